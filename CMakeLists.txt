@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(quadfuzz VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Hybrid-learning fuzzy control stack for small quadruped robots")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(QF_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(QF_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
+option(QF_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(QuadfuzzTargets)   # qf_add_module(), warnings, sanitizers
+
+if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endif()
+
+add_subdirectory(lcmtypes)
+
+if(QF_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(QF_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+  add_subdirectory(bench)
+endif()
+
+# --- install and export: find_package(quadfuzz CONFIG) in another project -----------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/quadfuzz DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT quadfuzzTargets NAMESPACE quadfuzz:: FILE quadfuzzTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadfuzz)
+configure_package_config_file(cmake/quadfuzzConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/quadfuzzConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadfuzz)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/quadfuzzConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/quadfuzzConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/quadfuzzConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadfuzz)

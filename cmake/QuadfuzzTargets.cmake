@@ -1,0 +1,44 @@
+# Helpers shared by every module: one warning set, sanitizers, and the
+# qf_add_module() convention (static library quadfuzz_<name>, alias
+# quadfuzz::<name>, public headers in include/quadfuzz/<name>/, exported).
+
+set(QF_WARNINGS -Wall -Wextra -Werror)
+
+if(QF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# qf_warnings(<target>): the project's own code compiles warning-free.
+function(qf_warnings target)
+  target_compile_options(${target} PRIVATE ${QF_WARNINGS})
+endfunction()
+
+# qf_add_module(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
+function(qf_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(quadfuzz_${name} STATIC ${ARG_SOURCES})
+  add_library(quadfuzz::${name} ALIAS quadfuzz_${name})
+  set_target_properties(quadfuzz_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME quadfuzz_${name}
+                                                   POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(quadfuzz_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(quadfuzz_${name} PUBLIC cxx_std_20)
+  target_link_libraries(quadfuzz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  qf_warnings(quadfuzz_${name})
+  install(TARGETS quadfuzz_${name} EXPORT quadfuzzTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+# qf_add_test(<name> SOURCES ... DEPS ...): one GoogleTest binary, tests discovered by ctest.
+function(qf_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  qf_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+                       PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 120)
+endfunction()

@@ -1,0 +1,151 @@
+// Checked decoding of quadfuzz messages (DESIGN.md §8).
+//
+// LCM's generated decode() rejects a wrong type fingerprint and a buffer too
+// short for the fields, but a corrupted payload still decodes into garbage
+// (a command code of 97, a NaN angle, a boolean of 5). decode() below adds a
+// field-by-field validation after LCM's own checks, so that a receiver gets
+// either a message whose every field is meaningful or an error naming the
+// first bad field. Every message uses fixed-size arrays only, so decoding
+// never allocates and is safe on the real-time path: no heap, no throw, the
+// error text is a string literal.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include <quadfuzz/behavior_t.hpp>
+#include <quadfuzz/joint_state_t.hpp>
+#include <quadfuzz/joint_targets_t.hpp>
+#include <quadfuzz/learning_t.hpp>
+#include <quadfuzz/step_command_t.hpp>
+#include <quadfuzz/truth_t.hpp>
+#include <quadfuzz/vision_t.hpp>
+
+namespace quadfuzz::msg {
+
+/// nullptr when the message is valid, else a literal naming the field and what was expected.
+using ValidationError = const char*;
+
+namespace detail {
+inline bool finite(double v) noexcept { return std::isfinite(v); }
+inline bool is_bool(int8_t v) noexcept { return v == 0 || v == 1; }
+inline bool angle(double v) noexcept { return std::isfinite(v) && std::fabs(v) <= 2.0 * M_PI; }
+template <int N>
+bool all_finite(const double (&a)[N]) noexcept {
+  for (double v : a)
+    if (!std::isfinite(v)) return false;
+  return true;
+}
+}  // namespace detail
+
+inline ValidationError validate(const vision_t& m) noexcept {
+  using namespace detail;
+  if (m.utime < 0) return "vision_t.utime: expected >= 0 microseconds";
+  if (m.frame < 0) return "vision_t.frame: expected >= 0";
+  if (!is_bool(m.ball_seen)) return "vision_t.ball_seen: expected a boolean (0 or 1)";
+  if (!is_bool(m.goal_seen)) return "vision_t.goal_seen: expected a boolean (0 or 1)";
+  if (!angle(m.head_tilt_rad)) return "vision_t.head_tilt_rad: expected a finite angle";
+  if (!angle(m.head_pan_rad)) return "vision_t.head_pan_rad: expected a finite angle";
+  if (!angle(m.head_nod_rad)) return "vision_t.head_nod_rad: expected a finite angle";
+  if (m.ball_seen) {
+    if (!finite(m.ball_px) || m.ball_px < 0) return "vision_t.ball_px: expected finite >= 0 px";
+    if (!angle(m.ball_bearing_rad)) return "vision_t.ball_bearing_rad: expected a finite angle";
+    if (!angle(m.ball_elevation_rad))
+      return "vision_t.ball_elevation_rad: expected a finite angle";
+  }
+  if (m.goal_seen) {
+    if (!angle(m.goal_bearing_rad)) return "vision_t.goal_bearing_rad: expected a finite angle";
+    if (!finite(m.goal_width_px) || m.goal_width_px < 0)
+      return "vision_t.goal_width_px: expected finite >= 0 px";
+  }
+  return nullptr;
+}
+
+inline ValidationError validate(const step_command_t& m) noexcept {
+  if (m.utime < 0) return "step_command_t.utime: expected >= 0 microseconds";
+  if (m.command < 0 || m.command >= step_command_t::NUM_COMMANDS)
+    return "step_command_t.command: expected a command code 0..8 (MF..SIDE_RIGHT)";
+  return nullptr;
+}
+
+inline ValidationError validate(const joint_targets_t& m) noexcept {
+  if (m.utime < 0) return "joint_targets_t.utime: expected >= 0 microseconds";
+  for (double v : m.position_rad)
+    if (!detail::angle(v)) return "joint_targets_t.position_rad: expected finite angles";
+  if (m.clipped < 0) return "joint_targets_t.clipped: expected >= 0";
+  return nullptr;
+}
+
+inline ValidationError validate(const joint_state_t& m) noexcept {
+  if (m.utime < 0) return "joint_state_t.utime: expected >= 0 microseconds";
+  for (double v : m.position_rad)
+    if (!detail::angle(v)) return "joint_state_t.position_rad: expected finite angles";
+  if (!detail::all_finite(m.velocity_rad_s))
+    return "joint_state_t.velocity_rad_s: expected finite values";
+  return nullptr;
+}
+
+inline ValidationError validate(const truth_t& m) noexcept {
+  using namespace detail;
+  if (m.utime < 0) return "truth_t.utime: expected >= 0 microseconds";
+  if (!finite(m.robot_x_m) || !finite(m.robot_y_m) || !finite(m.robot_z_m))
+    return "truth_t.robot_*_m: expected finite positions";
+  if (!angle(m.robot_heading_rad) || !angle(m.robot_roll_rad) || !angle(m.robot_pitch_rad))
+    return "truth_t.robot_*_rad: expected finite angles";
+  if (!finite(m.ball_x_m) || !finite(m.ball_y_m) || !finite(m.ball_vx_m_s) ||
+      !finite(m.ball_vy_m_s))
+    return "truth_t.ball_*: expected finite values";
+  if (!is_bool(m.fell) || !is_bool(m.scored)) return "truth_t.fell/scored: expected booleans";
+  return nullptr;
+}
+
+inline ValidationError validate(const behavior_t& m) noexcept {
+  using namespace detail;
+  if (m.utime < 0) return "behavior_t.utime: expected >= 0 microseconds";
+  if (m.state < 0 || m.state >= behavior_t::NUM_STATES)
+    return "behavior_t.state: expected a state code 0..3";
+  if (m.previous_state < 0 || m.previous_state >= behavior_t::NUM_STATES)
+    return "behavior_t.previous_state: expected a state code 0..3";
+  if (m.transitions < 0) return "behavior_t.transitions: expected >= 0";
+  if (!finite(m.state_time_s) || m.state_time_s < 0)
+    return "behavior_t.state_time_s: expected finite >= 0 s";
+  if (!is_bool(m.rule_fired)) return "behavior_t.rule_fired: expected a boolean";
+  if (!finite(m.flc_output)) return "behavior_t.flc_output: expected a finite value";
+  if (m.num_fired < 0 || m.num_fired > 27) return "behavior_t.num_fired: expected 0..27";
+  for (double s : m.rule_strength)
+    if (!finite(s) || s < 0 || s > 1) return "behavior_t.rule_strength: expected values in [0, 1]";
+  if (m.command < 0 || m.command >= step_command_t::NUM_COMMANDS)
+    return "behavior_t.command: expected a command code 0..8";
+  if (m.nan_inputs < 0 || m.no_rule_fired < 0 || m.stale_vision < 0 || m.bad_messages < 0)
+    return "behavior_t fault counters: expected >= 0";
+  return nullptr;
+}
+
+inline ValidationError validate(const learning_t& m) noexcept {
+  if (m.stage != learning_t::STRUCTURE && m.stage != learning_t::PARAMS)
+    return "learning_t.stage: expected STRUCTURE (0) or PARAMS (1)";
+  if (m.generation < 0 || m.generations_total < 0)
+    return "learning_t.generation: expected >= 0";
+  if (!std::isfinite(m.best_fitness) || !std::isfinite(m.mean_fitness))
+    return "learning_t.*_fitness: expected finite values";
+  if (!std::isfinite(m.elapsed_s) || m.elapsed_s < 0)
+    return "learning_t.elapsed_s: expected finite >= 0 s";
+  return nullptr;
+}
+
+struct DecodeResult {
+  const char* error = nullptr;  // nullptr on success
+  explicit operator bool() const noexcept { return error == nullptr; }
+};
+
+/// Decodes exactly `size` bytes into `out` and validates it. On failure `out` is unspecified.
+template <class Msg>
+DecodeResult decode(const void* data, int size, Msg& out) noexcept {
+  if (data == nullptr || size <= 0) return {"empty buffer"};
+  const int used = out.decode(data, 0, size);
+  if (used < 0) return {"not a valid encoding of this type (wrong fingerprint or truncated)"};
+  if (used != size) return {"trailing bytes after the message (wrong type or corrupted length)"};
+  return {validate(out)};
+}
+
+}  // namespace quadfuzz::msg

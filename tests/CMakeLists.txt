@@ -1,0 +1,3 @@
+# Tests mirror src/: one folder per module, plus the install/export check.
+add_subdirectory(lcmtypes)
+add_subdirectory(install)

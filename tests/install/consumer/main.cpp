@@ -1,0 +1,14 @@
+#include <quadfuzz/lcmtypes/channels.hpp>
+#include <quadfuzz/lcmtypes/validate.hpp>
+
+int main() {
+  quadfuzz::step_command_t cmd{};
+  cmd.command = quadfuzz::step_command_t::STOP;
+  unsigned char buf[64];
+  const int n = cmd.encode(buf, 0, sizeof buf);
+  quadfuzz::step_command_t back{};
+  return (n > 0 && quadfuzz::msg::decode(buf, n, back) && back.command == cmd.command &&
+          quadfuzz::channels::kStepCommand[0] == 'Q')
+             ? 0
+             : 1;
+}

@@ -1,0 +1,13 @@
+# cmake -P script: install, configure the consumer against the prefix, build and run it.
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+endfunction()
+file(REMOVE_RECURSE "${PREFIX}" "${CONSUMER_BUILD}")
+run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${PREFIX}")
+run(${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${CONSUMER_BUILD}" -DCMAKE_PREFIX_PATH=${PREFIX})
+run(${CMAKE_COMMAND} --build "${CONSUMER_BUILD}")
+run("${CONSUMER_BUILD}/consumer")
+message(STATUS "consumer built against ${PREFIX} and ran")

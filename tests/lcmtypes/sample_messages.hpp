@@ -1,0 +1,116 @@
+// One message of each type with every field set to a distinct, non-default value.
+#pragma once
+
+#include <cstring>
+#include <vector>
+
+#include <quadfuzz/lcmtypes/channels.hpp>
+#include <quadfuzz/lcmtypes/validate.hpp>
+
+namespace quadfuzz::test {
+
+inline vision_t sample_vision() {
+  vision_t m{};
+  m.utime = 1234567;
+  m.frame = 37;
+  m.ball_seen = 1;
+  m.ball_px = 16.25;
+  m.ball_bearing_rad = 0.3125;
+  m.ball_elevation_rad = -0.125;
+  m.head_tilt_rad = -0.5;
+  m.head_pan_rad = 0.75;
+  m.head_nod_rad = 0.0625;
+  m.goal_seen = 1;
+  m.goal_bearing_rad = -1.25;
+  m.goal_width_px = 44.5;
+  return m;
+}
+
+inline step_command_t sample_step_command() {
+  step_command_t m{};
+  m.utime = 2000001;
+  m.seq = 42;
+  m.command = step_command_t::SIDE_LEFT;
+  return m;
+}
+
+inline joint_targets_t sample_joint_targets() {
+  joint_targets_t m{};
+  m.utime = 3000002;
+  m.seq = 7;
+  for (int i = 0; i < 15; ++i) m.position_rad[i] = -1.0 + 0.125 * i;
+  m.clipped = 3;
+  return m;
+}
+
+inline joint_state_t sample_joint_state() {
+  joint_state_t m{};
+  m.utime = 4000003;
+  for (int i = 0; i < 15; ++i) {
+    m.position_rad[i] = 0.5 - 0.0625 * i;
+    m.velocity_rad_s[i] = -3.0 + 0.5 * i;
+  }
+  return m;
+}
+
+inline truth_t sample_truth() {
+  truth_t m{};
+  m.utime = 5000004;
+  m.robot_x_m = -1.5;
+  m.robot_y_m = 0.68;
+  m.robot_z_m = 0.11;
+  m.robot_heading_rad = 1.396;
+  m.robot_roll_rad = 0.01;
+  m.robot_pitch_rad = -0.02;
+  m.ball_x_m = 1.2;
+  m.ball_y_m = -0.4;
+  m.ball_vx_m_s = 0.25;
+  m.ball_vy_m_s = -0.125;
+  m.fell = 0;
+  m.scored = 1;
+  return m;
+}
+
+inline behavior_t sample_behavior() {
+  behavior_t m{};
+  m.utime = 6000005;
+  m.state = behavior_t::ALIGN_TO_GOAL;
+  m.previous_state = behavior_t::APPROACH_BALL;
+  m.transitions = 5;
+  m.state_time_s = 1.75;
+  m.theta_deg = -12.5;
+  m.ball_px = 30.0;
+  m.alpha_deg = 22.5;
+  m.rule_fired = 1;
+  m.flc_output = 2.75;
+  m.num_fired = 4;
+  for (int i = 0; i < 27; ++i) m.rule_strength[i] = (i % 7 == 0) ? 0.25 + 0.03125 * i : 0.0;
+  m.command = step_command_t::LF;
+  m.nan_inputs = 1;
+  m.no_rule_fired = 2;
+  m.stale_vision = 3;
+  m.bad_messages = 4;
+  return m;
+}
+
+inline learning_t sample_learning() {
+  learning_t m{};
+  m.utime = 7000006;
+  m.stage = learning_t::PARAMS;
+  m.generation = 12;
+  m.generations_total = 300;
+  m.best_fitness = 812.5;
+  m.mean_fitness = 640.25;
+  m.elapsed_s = 3.5;
+  return m;
+}
+
+template <class Msg>
+std::vector<unsigned char> encode(const Msg& m) {
+  std::vector<unsigned char> buf(static_cast<size_t>(m.getEncodedSize()));
+  const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  buf.resize(n < 0 ? 0 : static_cast<size_t>(n));
+  return buf;
+}
+
+}  // namespace quadfuzz::test

@@ -1,0 +1,254 @@
+// Every message type: encode -> decode keeps every field; truncated, corrupted or
+// trailing-byte buffers are rejected with an error, never a crash or a garbage value.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "sample_messages.hpp"
+
+namespace quadfuzz {
+namespace {
+
+using test::encode;
+
+// Field-by-field equality, so a dropped or reordered field names itself in the failure.
+void expect_same(const vision_t& a, const vision_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  EXPECT_EQ(a.frame, b.frame);
+  EXPECT_EQ(a.ball_seen, b.ball_seen);
+  EXPECT_EQ(a.ball_px, b.ball_px);
+  EXPECT_EQ(a.ball_bearing_rad, b.ball_bearing_rad);
+  EXPECT_EQ(a.ball_elevation_rad, b.ball_elevation_rad);
+  EXPECT_EQ(a.head_tilt_rad, b.head_tilt_rad);
+  EXPECT_EQ(a.head_pan_rad, b.head_pan_rad);
+  EXPECT_EQ(a.head_nod_rad, b.head_nod_rad);
+  EXPECT_EQ(a.goal_seen, b.goal_seen);
+  EXPECT_EQ(a.goal_bearing_rad, b.goal_bearing_rad);
+  EXPECT_EQ(a.goal_width_px, b.goal_width_px);
+}
+void expect_same(const step_command_t& a, const step_command_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.command, b.command);
+}
+void expect_same(const joint_targets_t& a, const joint_targets_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  EXPECT_EQ(a.seq, b.seq);
+  for (int i = 0; i < 15; ++i) EXPECT_EQ(a.position_rad[i], b.position_rad[i]) << "joint " << i;
+  EXPECT_EQ(a.clipped, b.clipped);
+}
+void expect_same(const joint_state_t& a, const joint_state_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  for (int i = 0; i < 15; ++i) {
+    EXPECT_EQ(a.position_rad[i], b.position_rad[i]) << "joint " << i;
+    EXPECT_EQ(a.velocity_rad_s[i], b.velocity_rad_s[i]) << "joint " << i;
+  }
+}
+void expect_same(const truth_t& a, const truth_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  EXPECT_EQ(a.robot_x_m, b.robot_x_m);
+  EXPECT_EQ(a.robot_y_m, b.robot_y_m);
+  EXPECT_EQ(a.robot_z_m, b.robot_z_m);
+  EXPECT_EQ(a.robot_heading_rad, b.robot_heading_rad);
+  EXPECT_EQ(a.robot_roll_rad, b.robot_roll_rad);
+  EXPECT_EQ(a.robot_pitch_rad, b.robot_pitch_rad);
+  EXPECT_EQ(a.ball_x_m, b.ball_x_m);
+  EXPECT_EQ(a.ball_y_m, b.ball_y_m);
+  EXPECT_EQ(a.ball_vx_m_s, b.ball_vx_m_s);
+  EXPECT_EQ(a.ball_vy_m_s, b.ball_vy_m_s);
+  EXPECT_EQ(a.fell, b.fell);
+  EXPECT_EQ(a.scored, b.scored);
+}
+void expect_same(const behavior_t& a, const behavior_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  EXPECT_EQ(a.state, b.state);
+  EXPECT_EQ(a.previous_state, b.previous_state);
+  EXPECT_EQ(a.transitions, b.transitions);
+  EXPECT_EQ(a.state_time_s, b.state_time_s);
+  EXPECT_EQ(a.theta_deg, b.theta_deg);
+  EXPECT_EQ(a.ball_px, b.ball_px);
+  EXPECT_EQ(a.alpha_deg, b.alpha_deg);
+  EXPECT_EQ(a.rule_fired, b.rule_fired);
+  EXPECT_EQ(a.flc_output, b.flc_output);
+  EXPECT_EQ(a.num_fired, b.num_fired);
+  for (int i = 0; i < 27; ++i) EXPECT_EQ(a.rule_strength[i], b.rule_strength[i]) << "rule " << i;
+  EXPECT_EQ(a.command, b.command);
+  EXPECT_EQ(a.nan_inputs, b.nan_inputs);
+  EXPECT_EQ(a.no_rule_fired, b.no_rule_fired);
+  EXPECT_EQ(a.stale_vision, b.stale_vision);
+  EXPECT_EQ(a.bad_messages, b.bad_messages);
+}
+void expect_same(const learning_t& a, const learning_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  EXPECT_EQ(a.stage, b.stage);
+  EXPECT_EQ(a.generation, b.generation);
+  EXPECT_EQ(a.generations_total, b.generations_total);
+  EXPECT_EQ(a.best_fitness, b.best_fitness);
+  EXPECT_EQ(a.mean_fitness, b.mean_fitness);
+  EXPECT_EQ(a.elapsed_s, b.elapsed_s);
+}
+
+template <class Msg>
+struct Sample;
+template <>
+struct Sample<vision_t> {
+  static vision_t make() { return test::sample_vision(); }
+};
+template <>
+struct Sample<step_command_t> {
+  static step_command_t make() { return test::sample_step_command(); }
+};
+template <>
+struct Sample<joint_targets_t> {
+  static joint_targets_t make() { return test::sample_joint_targets(); }
+};
+template <>
+struct Sample<joint_state_t> {
+  static joint_state_t make() { return test::sample_joint_state(); }
+};
+template <>
+struct Sample<truth_t> {
+  static truth_t make() { return test::sample_truth(); }
+};
+template <>
+struct Sample<behavior_t> {
+  static behavior_t make() { return test::sample_behavior(); }
+};
+template <>
+struct Sample<learning_t> {
+  static learning_t make() { return test::sample_learning(); }
+};
+
+template <class Msg>
+class MessageTest : public ::testing::Test {};
+using AllMessages = ::testing::Types<vision_t, step_command_t, joint_targets_t, joint_state_t,
+                                     truth_t, behavior_t, learning_t>;
+TYPED_TEST_SUITE(MessageTest, AllMessages);
+
+TYPED_TEST(MessageTest, SampleIsValid) {
+  EXPECT_EQ(msg::validate(Sample<TypeParam>::make()), nullptr);
+}
+
+TYPED_TEST(MessageTest, RoundTripPreservesEveryField) {
+  const TypeParam sent = Sample<TypeParam>::make();
+  const auto buf = encode(sent);
+  ASSERT_EQ(static_cast<int>(buf.size()), sent.getEncodedSize());
+  TypeParam got{};
+  const auto r = msg::decode(buf.data(), static_cast<int>(buf.size()), got);
+  ASSERT_TRUE(r) << r.error;
+  expect_same(sent, got);
+  EXPECT_EQ(encode(got), buf) << "re-encoding the decoded message changed its bytes";
+}
+
+TYPED_TEST(MessageTest, EveryTruncationIsRejected) {
+  const auto buf = encode(Sample<TypeParam>::make());
+  for (size_t n = 0; n < buf.size(); ++n) {
+    TypeParam got{};
+    EXPECT_FALSE(msg::decode(buf.data(), static_cast<int>(n), got)) << "accepted " << n << " bytes";
+  }
+}
+
+TYPED_TEST(MessageTest, TrailingBytesAreRejected) {
+  auto buf = encode(Sample<TypeParam>::make());
+  buf.push_back(0);
+  TypeParam got{};
+  EXPECT_FALSE(msg::decode(buf.data(), static_cast<int>(buf.size()), got));
+}
+
+TYPED_TEST(MessageTest, CorruptedFingerprintIsRejected) {
+  const auto good = encode(Sample<TypeParam>::make());
+  for (size_t byte = 0; byte < 8; ++byte) {
+    auto buf = good;
+    buf[byte] ^= 0x5a;
+    TypeParam got{};
+    EXPECT_FALSE(msg::decode(buf.data(), static_cast<int>(buf.size()), got)) << "byte " << byte;
+  }
+}
+
+// Random corruption of the payload: LCM has no checksum, so some flips decode. Nothing may
+// crash (this runs under ASan/UBSan too), some corruption must be caught, and whatever is
+// accepted is exactly what the bytes say (decoding is faithful: it re-encodes to the same bytes).
+TYPED_TEST(MessageTest, RandomCorruptionNeverYieldsAnInvalidMessage) {
+  const auto good = encode(Sample<TypeParam>::make());
+  std::mt19937 rng(20261214);
+  std::uniform_int_distribution<size_t> pos(0, good.size() - 1);
+  std::uniform_int_distribution<int> val(0, 255);
+  int rejected = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    auto buf = good;
+    const int flips = 1 + trial % 4;
+    for (int f = 0; f < flips; ++f) buf[pos(rng)] = static_cast<unsigned char>(val(rng));
+    TypeParam got{};
+    if (msg::decode(buf.data(), static_cast<int>(buf.size()), got)) {
+      EXPECT_EQ(encode(got), buf);
+    } else {
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 0) << "no corruption was ever detected";
+}
+
+TEST(Validation, RejectsOutOfRangeCommandCode) {
+  auto m = test::sample_step_command();
+  m.command = 97;
+  const auto buf = encode(m);
+  step_command_t got{};
+  const auto r = msg::decode(buf.data(), static_cast<int>(buf.size()), got);
+  ASSERT_FALSE(r);
+  EXPECT_NE(std::strstr(r.error, "step_command_t.command"), nullptr) << r.error;
+  m.command = -1;
+  EXPECT_NE(msg::validate(m), nullptr);
+  for (int8_t c = 0; c < step_command_t::NUM_COMMANDS; ++c) {
+    m.command = c;
+    EXPECT_EQ(msg::validate(m), nullptr) << int(c);
+  }
+}
+
+TEST(Validation, RejectsNonFiniteVision) {
+  auto m = test::sample_vision();
+  m.ball_px = std::numeric_limits<double>::quiet_NaN();
+  const auto buf = encode(m);
+  vision_t got{};
+  const auto r = msg::decode(buf.data(), static_cast<int>(buf.size()), got);
+  ASSERT_FALSE(r);
+  EXPECT_NE(std::strstr(r.error, "vision_t.ball_px"), nullptr) << r.error;
+  // An unseen ball's fields carry no meaning and are not checked.
+  m.ball_seen = 0;
+  EXPECT_EQ(msg::validate(m), nullptr);
+  m.head_pan_rad = std::numeric_limits<double>::infinity();
+  EXPECT_NE(std::strstr(msg::validate(m), "head_pan_rad"), nullptr);
+}
+
+TEST(Validation, RejectsNonBooleanAndBadCounters) {
+  auto v = test::sample_vision();
+  v.goal_seen = 5;
+  EXPECT_NE(std::strstr(msg::validate(v), "goal_seen"), nullptr);
+  auto b = test::sample_behavior();
+  b.rule_strength[3] = 1.5;
+  EXPECT_NE(std::strstr(msg::validate(b), "rule_strength"), nullptr);
+  b = test::sample_behavior();
+  b.num_fired = 28;
+  EXPECT_NE(std::strstr(msg::validate(b), "num_fired"), nullptr);
+  b = test::sample_behavior();
+  b.state = behavior_t::NUM_STATES;
+  EXPECT_NE(std::strstr(msg::validate(b), "behavior_t.state"), nullptr);
+  auto t = test::sample_joint_targets();
+  t.position_rad[14] = std::nan("");
+  EXPECT_NE(std::strstr(msg::validate(t), "position_rad"), nullptr);
+  auto l = test::sample_learning();
+  l.stage = 2;
+  EXPECT_NE(std::strstr(msg::validate(l), "stage"), nullptr);
+}
+
+TEST(Validation, WrongTypeIsRejected) {
+  const auto buf = encode(test::sample_step_command());
+  vision_t got{};
+  EXPECT_FALSE(msg::decode(buf.data(), static_cast<int>(buf.size()), got));
+  EXPECT_FALSE(msg::decode<vision_t>(nullptr, 10, got));
+}
+
+}  // namespace
+}  // namespace quadfuzz
