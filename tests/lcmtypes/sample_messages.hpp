@@ -38,7 +38,8 @@ inline joint_targets_t sample_joint_targets() {
   joint_targets_t m{};
   m.utime = 3000002;
   m.seq = 7;
-  for (int i = 0; i < 15; ++i) m.position_rad[i] = -1.0 + 0.125 * i;
+  for (int i = 0; i < 15; ++i)
+    m.position_rad[i] = -1.0 + 0.125 * i;
   m.clipped = 3;
   return m;
 }
@@ -84,7 +85,8 @@ inline behavior_t sample_behavior() {
   m.rule_fired = 1;
   m.flc_output = 2.75;
   m.num_fired = 4;
-  for (int i = 0; i < 27; ++i) m.rule_strength[i] = (i % 7 == 0) ? 0.25 + 0.03125 * i : 0.0;
+  for (int i = 0; i < 27; ++i)
+    m.rule_strength[i] = (i % 7 == 0) ? 0.25 + 0.03125 * i : 0.0;
   m.command = step_command_t::LF;
   m.nan_inputs = 1;
   m.no_rule_fired = 2;

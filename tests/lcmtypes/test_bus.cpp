@@ -2,14 +2,22 @@
 // (memq://) and UDP multicast with TTL 0 (udpm://, loopback only).
 #include <gtest/gtest.h>
 
+#include <lcm/lcm.h>
 #include <chrono>
-#include <lcm/lcm-cpp.hpp>
-#include <string>
+
+#include <memory>
 
 #include "sample_messages.hpp"
 
 namespace quadfuzz {
 namespace {
+
+// LCM's C API: Debian's LCM 1.3.1 C++ subscribe() hands its callback a null handler when
+// built with -fsanitize=undefined (seen in the asan preset), so the project uses the C API.
+using Bus = std::unique_ptr<lcm_t, decltype(&lcm_destroy)>;
+Bus open_bus(const char* url) {
+  return Bus(lcm_create(url), &lcm_destroy);
+}
 
 // Receives raw buffers and decodes them with the project's checked decoder.
 template <class Msg>
@@ -17,35 +25,42 @@ struct Receiver {
   int received = 0;
   int rejected = 0;
   Msg last{};
-  void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& /*channel*/) {
+  static void on_message(const lcm_recv_buf_t* rbuf, const char* /*channel*/, void* self) {
+    auto* rx = static_cast<Receiver*>(self);
     Msg m{};
     if (msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
-      last = m;
-      ++received;
+      rx->last = m;
+      ++rx->received;
     } else {
-      ++rejected;
+      ++rx->rejected;
     }
   }
 };
 
 template <class Msg>
-void exchange(lcm::LCM& bus, const char* channel, const Msg& sent) {
+int publish(lcm_t* bus, const char* channel, const Msg& m) {
+  const auto buf = test::encode(m);
+  return lcm_publish(bus, channel, buf.data(), static_cast<unsigned>(buf.size()));
+}
+
+template <class Msg>
+void exchange(lcm_t* bus, const char* channel, const Msg& sent) {
   Receiver<Msg> rx;
-  lcm::Subscription* sub = bus.subscribe(channel, &Receiver<Msg>::on_message, &rx);
+  lcm_subscription_t* sub = lcm_subscribe(bus, channel, &Receiver<Msg>::on_message, &rx);
   ASSERT_NE(sub, nullptr);
   // udpm delivery is asynchronous and may drop a datagram; resend until received or timeout.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (rx.received == 0 && std::chrono::steady_clock::now() < deadline) {
-    ASSERT_EQ(bus.publish(channel, &sent), 0);
-    bus.handleTimeout(100);
+    ASSERT_EQ(publish(bus, channel, sent), 0);
+    lcm_handle_timeout(bus, 100);
   }
-  bus.unsubscribe(sub);
+  lcm_unsubscribe(bus, sub);
   ASSERT_EQ(rx.received > 0, true) << "nothing received on " << channel;
   EXPECT_EQ(rx.rejected, 0);
   EXPECT_EQ(test::encode(rx.last), test::encode(sent)) << channel;
 }
 
-void exchange_all(lcm::LCM& bus) {
+void exchange_all(lcm_t* bus) {
   exchange(bus, channels::kVision, test::sample_vision());
   exchange(bus, channels::kStepCommand, test::sample_step_command());
   exchange(bus, channels::kJointTargets, test::sample_joint_targets());
@@ -56,31 +71,31 @@ void exchange_all(lcm::LCM& bus) {
 }
 
 TEST(MemqBus, EveryTypeArrives) {
-  lcm::LCM bus(channels::kInProcessLcmUrl);
-  ASSERT_TRUE(bus.good());
-  exchange_all(bus);
+  Bus bus = open_bus(channels::kInProcessLcmUrl);
+  ASSERT_NE(bus, nullptr);
+  exchange_all(bus.get());
 }
 
 TEST(MemqBus, GarbageOnAChannelIsRejectedNotDelivered) {
-  lcm::LCM bus(channels::kInProcessLcmUrl);
-  ASSERT_TRUE(bus.good());
+  Bus bus = open_bus(channels::kInProcessLcmUrl);
+  ASSERT_NE(bus, nullptr);
   Receiver<step_command_t> rx;
-  bus.subscribe(channels::kStepCommand, &Receiver<step_command_t>::on_message, &rx);
-  const auto vision = test::encode(test::sample_vision());  // the wrong type on the channel
-  bus.publish(channels::kStepCommand, vision.data(), static_cast<unsigned>(vision.size()));
-  bus.handleTimeout(100);
+  lcm_subscribe(bus.get(), channels::kStepCommand, &Receiver<step_command_t>::on_message, &rx);
+  // the wrong type on the channel
+  ASSERT_EQ(publish(bus.get(), channels::kStepCommand, test::sample_vision()), 0);
+  lcm_handle_timeout(bus.get(), 100);
   EXPECT_EQ(rx.received, 0);
   EXPECT_EQ(rx.rejected, 1);
 }
 
 TEST(UdpmBus, EveryTypeArrivesWithTtlZero) {
   // A port of the tests' own, so a running quadfuzz on the default port is not disturbed.
-  lcm::LCM bus("udpm://239.255.76.67:7699?ttl=0");
-  if (!bus.good()) {
+  Bus bus = open_bus("udpm://239.255.76.67:7699?ttl=0");
+  if (bus == nullptr) {
     GTEST_SKIP() << "LCM could not open udpm:// (no multicast route?). Fix: "
                     "sudo ip route add 239.0.0.0/8 dev lo";
   }
-  exchange_all(bus);
+  exchange_all(bus.get());
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ void expect_same(const step_command_t& a, const step_command_t& b) {
 void expect_same(const joint_targets_t& a, const joint_targets_t& b) {
   EXPECT_EQ(a.utime, b.utime);
   EXPECT_EQ(a.seq, b.seq);
-  for (int i = 0; i < 15; ++i) EXPECT_EQ(a.position_rad[i], b.position_rad[i]) << "joint " << i;
+  for (int i = 0; i < 15; ++i)
+    EXPECT_EQ(a.position_rad[i], b.position_rad[i]) << "joint " << i;
   EXPECT_EQ(a.clipped, b.clipped);
 }
 void expect_same(const joint_state_t& a, const joint_state_t& b) {
@@ -74,7 +75,8 @@ void expect_same(const behavior_t& a, const behavior_t& b) {
   EXPECT_EQ(a.rule_fired, b.rule_fired);
   EXPECT_EQ(a.flc_output, b.flc_output);
   EXPECT_EQ(a.num_fired, b.num_fired);
-  for (int i = 0; i < 27; ++i) EXPECT_EQ(a.rule_strength[i], b.rule_strength[i]) << "rule " << i;
+  for (int i = 0; i < 27; ++i)
+    EXPECT_EQ(a.rule_strength[i], b.rule_strength[i]) << "rule " << i;
   EXPECT_EQ(a.command, b.command);
   EXPECT_EQ(a.nan_inputs, b.nan_inputs);
   EXPECT_EQ(a.no_rule_fired, b.no_rule_fired);
@@ -180,7 +182,8 @@ TYPED_TEST(MessageTest, RandomCorruptionNeverYieldsAnInvalidMessage) {
   for (int trial = 0; trial < 5000; ++trial) {
     auto buf = good;
     const int flips = 1 + trial % 4;
-    for (int f = 0; f < flips; ++f) buf[pos(rng)] = static_cast<unsigned char>(val(rng));
+    for (int f = 0; f < flips; ++f)
+      buf[pos(rng)] = static_cast<unsigned char>(val(rng));
     TypeParam got{};
     if (msg::decode(buf.data(), static_cast<int>(buf.size()), got)) {
       EXPECT_EQ(encode(got), buf);

@@ -3,13 +3,13 @@
 
 namespace quadfuzz::channels {
 
-inline constexpr const char* kVision = "QF_VISION";              // vision_t, 30 Hz
-inline constexpr const char* kStepCommand = "QF_STEP_COMMAND";   // step_command_t, per decision
-inline constexpr const char* kJointTargets = "QF_JOINT_TARGETS"; // joint_targets_t, 125 Hz
-inline constexpr const char* kJointState = "QF_JOINT_STATE";     // joint_state_t, 125 Hz
-inline constexpr const char* kTruth = "QF_TRUTH";                // truth_t, sim only
-inline constexpr const char* kBehavior = "QF_BEHAVIOR";          // behavior_t, per decision
-inline constexpr const char* kLearning = "QF_LEARNING";          // learning_t, per generation
+inline constexpr const char* kVision = "QF_VISION";               // vision_t, 30 Hz
+inline constexpr const char* kStepCommand = "QF_STEP_COMMAND";    // step_command_t, per decision
+inline constexpr const char* kJointTargets = "QF_JOINT_TARGETS";  // joint_targets_t, 125 Hz
+inline constexpr const char* kJointState = "QF_JOINT_STATE";      // joint_state_t, 125 Hz
+inline constexpr const char* kTruth = "QF_TRUTH";                 // truth_t, sim only
+inline constexpr const char* kBehavior = "QF_BEHAVIOR";           // behavior_t, per decision
+inline constexpr const char* kLearning = "QF_LEARNING";           // learning_t, per generation
 
 // The default bus keeps traffic on this host: UDP multicast with TTL 0.
 inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";

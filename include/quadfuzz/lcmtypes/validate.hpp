@@ -27,9 +27,15 @@ namespace quadfuzz::msg {
 using ValidationError = const char*;
 
 namespace detail {
-inline bool finite(double v) noexcept { return std::isfinite(v); }
-inline bool is_bool(int8_t v) noexcept { return v == 0 || v == 1; }
-inline bool angle(double v) noexcept { return std::isfinite(v) && std::fabs(v) <= 2.0 * M_PI; }
+inline bool finite(double v) noexcept {
+  return std::isfinite(v);
+}
+inline bool is_bool(int8_t v) noexcept {
+  return v == 0 || v == 1;
+}
+inline bool angle(double v) noexcept {
+  return std::isfinite(v) && std::fabs(v) <= 2.0 * M_PI;
+}
 template <int N>
 bool all_finite(const double (&a)[N]) noexcept {
   for (double v : a)
@@ -50,8 +56,7 @@ inline ValidationError validate(const vision_t& m) noexcept {
   if (m.ball_seen) {
     if (!finite(m.ball_px) || m.ball_px < 0) return "vision_t.ball_px: expected finite >= 0 px";
     if (!angle(m.ball_bearing_rad)) return "vision_t.ball_bearing_rad: expected a finite angle";
-    if (!angle(m.ball_elevation_rad))
-      return "vision_t.ball_elevation_rad: expected a finite angle";
+    if (!angle(m.ball_elevation_rad)) return "vision_t.ball_elevation_rad: expected a finite angle";
   }
   if (m.goal_seen) {
     if (!angle(m.goal_bearing_rad)) return "vision_t.goal_bearing_rad: expected a finite angle";
@@ -124,8 +129,7 @@ inline ValidationError validate(const behavior_t& m) noexcept {
 inline ValidationError validate(const learning_t& m) noexcept {
   if (m.stage != learning_t::STRUCTURE && m.stage != learning_t::PARAMS)
     return "learning_t.stage: expected STRUCTURE (0) or PARAMS (1)";
-  if (m.generation < 0 || m.generations_total < 0)
-    return "learning_t.generation: expected >= 0";
+  if (m.generation < 0 || m.generations_total < 0) return "learning_t.generation: expected >= 0";
   if (!std::isfinite(m.best_fitness) || !std::isfinite(m.mean_fitness))
     return "learning_t.*_fitness: expected finite values";
   if (!std::isfinite(m.elapsed_s) || m.elapsed_s < 0)
