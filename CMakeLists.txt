@@ -20,6 +20,7 @@ if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
 endif()
 
 add_subdirectory(lcmtypes)
+add_subdirectory(src)
 
 if(QF_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,130 @@
+// The fuzzy logic controller (DESIGN.md §1): N inputs x up to K trapezoid sets each, a
+// complete rule table, Mamdani min (or algebraic product) firing, centre of area over
+// singleton outputs, o = sum(alpha_i c_i) / sum(alpha_i).
+//
+// Scalar-generic: explicitly instantiated for double, float and Fixed (Q16.16) in
+// src/fuzzy/flc.cpp for the shapes in kSupportedShapes. Storage is fixed-size (sized by
+// N and K); infer() is noexcept, allocation-free and evaluates each membership once, then
+// visits only the rules whose sets are all active.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/fuzzy/scalar.hpp"
+#include "quadfuzz/fuzzy/spec.hpp"
+
+namespace quadfuzz::fuzzy {
+
+constexpr int ipow(int base, int exp) { return exp == 0 ? 1 : base * ipow(base, exp - 1); }
+
+enum class InferenceStatus : uint8_t {
+  kOk,           // at least one rule fired: output and command are valid
+  kNoRuleFired,  // sum of firing strengths is 0: no output, no command
+  kFault,        // an input was NaN: no output, no command
+};
+
+const char* to_string(InferenceStatus s) noexcept;
+
+/// One inference's answer. The fired_* arrays list the rules with non-zero strength in
+/// ascending rule order (their first num_fired entries are meaningful).
+template <class S, int MaxRules>
+struct Inference {
+  InferenceStatus status = InferenceStatus::kNoRuleFired;
+  S output{};         // crisp output; zero unless status == kOk
+  int command = -1;   // index of the singleton nearest to output; -1 unless kOk
+  S strength_sum{};   // sum of the firing strengths
+  int num_fired = 0;
+  std::array<uint16_t, MaxRules> fired_rule{};
+  std::array<S, MaxRules> fired_strength{};
+
+  bool ok() const noexcept { return status == InferenceStatus::kOk; }
+  /// Firing strength of one rule (zero if it did not fire). O(num_fired).
+  S strength(int rule) const noexcept {
+    for (int i = 0; i < num_fired; ++i)
+      if (fired_rule[static_cast<size_t>(i)] == rule) return fired_strength[static_cast<size_t>(i)];
+    return S{};
+  }
+};
+
+template <class S, int N, int K>
+class Flc {
+ public:
+  static_assert(N >= 1 && K >= 1, "an FLC needs inputs and sets");
+  static constexpr int kInputs = N;
+  static constexpr int kMaxSets = K;
+  static constexpr int kMaxRules = ipow(K, N);
+  static constexpr int kMaxOutputs = 16;
+  static_assert(kMaxRules <= 65535, "rule indices are 16-bit");
+  using Scalar = S;
+  using Ops = ScalarOps<S>;
+  using Result = Inference<S, kMaxRules>;
+  using Inputs = std::array<S, N>;
+
+  /// Builds from a spec; on failure returns nullopt and appends every reason to *errors
+  /// (validate()'s errors, a shape that does not fit N/K, values outside the scalar's range).
+  static std::optional<Flc> build(const FlcSpec& spec, std::vector<std::string>* errors);
+  /// True if a spec of this shape fits this instantiation.
+  static bool fits(const FlcSpec& spec);
+
+  /// One inference. NaN in any input: kFault. Otherwise inputs are clamped to their ranges
+  /// if the spec says so, and memberships follow the trapezoid definition (spec.hpp).
+  void infer(const Inputs& x, Result& out) const noexcept;
+  Result infer(const Inputs& x) const noexcept {
+    Result r;
+    infer(x, r);
+    return r;
+  }
+  /// Converts double inputs first (NaN is a fault for every scalar type, ±inf saturates).
+  void infer_double(const std::array<double, N>& x, Result& out) const noexcept;
+
+  /// Membership of input i's set k at x (clamping as infer() does), for inspection.
+  S membership(int input, int set, S x) const noexcept;
+
+  int num_sets(int input) const noexcept { return n_sets_[static_cast<size_t>(input)]; }
+  int num_rules() const noexcept { return n_rules_; }
+  int num_outputs() const noexcept { return n_outputs_; }
+  S singleton(int m) const noexcept { return singleton_[static_cast<size_t>(m)]; }
+  int consequent(int rule) const noexcept { return consequent_[static_cast<size_t>(rule)]; }
+  /// Index of the singleton nearest to o (ties: the lower index).
+  int nearest_output(S o) const noexcept;
+
+ private:
+  struct Set {
+    S a{}, b{}, c{}, d{};
+    typename Ops::Slope rise{}, fall{};  // reciprocal widths of a->b and c->d
+  };
+  template <Conjunction C>
+  void infer_impl(const Inputs& x, Result& out) const noexcept;
+  S eval(const Set& s, S x) const noexcept;
+
+  std::array<std::array<Set, K>, N> sets_{};
+  std::array<S, N> lo_{}, hi_{};
+  std::array<int8_t, N> n_sets_{};
+  std::array<int, N> stride_{};
+  std::array<uint8_t, kMaxRules> consequent_{};
+  std::array<S, kMaxOutputs> singleton_{};
+  int n_rules_ = 0;
+  int n_outputs_ = 0;
+  Conjunction conjunction_ = Conjunction::kMinimum;
+  bool clamp_ = false;
+};
+
+/// The paper's approach-ball FLC: three inputs of three sets.
+template <class S>
+using ApproachFlc = Flc<S, 3, 3>;
+
+// The instantiated shapes (inputs, max sets per input), each for double, float and Fixed.
+// Others fail to link: add them to src/fuzzy/flc.cpp.
+#define QF_FLC_SHAPES(X) X(3, 3) X(1, 7) X(2, 7) X(3, 7) X(4, 5)
+#define QF_FLC_EXTERN(N, K)               \
+  extern template class Flc<double, N, K>; \
+  extern template class Flc<float, N, K>;  \
+  extern template class Flc<Fixed, N, K>;
+QF_FLC_SHAPES(QF_FLC_EXTERN)
+#undef QF_FLC_EXTERN
+
+}  // namespace quadfuzz::fuzzy

@@ -1,0 +1,2 @@
+add_subdirectory(fuzzy)
+add_subdirectory(apps)

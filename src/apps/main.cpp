@@ -1,0 +1,13 @@
+// quadfuzz: the host command-line tool. Units at this interface are the paper's (mm, deg,
+// px); the field frame has its origin at the centre spot, +x toward the opponent goal.
+#include <CLI/CLI.hpp>
+
+#include "flc_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"quadfuzz: hybrid-learning fuzzy control for quadruped robots"};
+  app.require_subcommand(1);
+  quadfuzz::apps::add_flc_command(app);
+  CLI11_PARSE(app, argc, argv);
+  return 0;
+}

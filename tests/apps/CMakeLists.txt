@@ -1,0 +1,25 @@
+# The CLI, end to end: golden input -> output tables and bad-input errors.
+set(cmp "${CMAKE_CURRENT_SOURCE_DIR}/run_and_compare.cmake")
+set(hand "${PROJECT_SOURCE_DIR}/tests/fuzzy/data/hand.fll")
+set(here "${CMAKE_CURRENT_SOURCE_DIR}")
+foreach(scalar double float fixed)
+  add_test(NAME cli.flc_eval.${scalar}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;flc;eval;--fll;${hand};--scalar;${scalar}"
+                   -DINPUT=${here}/flc_eval_input.csv -DEXPECTED=${here}/flc_eval_expected.txt -P ${cmp})
+  add_test(NAME cli.flc_eval_clamp.${scalar}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;flc;eval;--fll;${hand};--scalar;${scalar};--clamp"
+                   -DINPUT=${here}/flc_eval_input.csv -DEXPECTED=${here}/flc_eval_clamped_expected.txt
+                   -P ${cmp})
+endforeach()
+add_test(NAME cli.flc_eval_bad_row
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;flc;eval;--fll;${hand}"
+                 -DINPUT=${here}/flc_eval_bad_input.csv -DEXIT=2
+                 "-DSTDERR_HAS=stdin:3: expected 3 columns (one per input), got 2" -P ${cmp})
+add_test(NAME cli.flc_check_shipped
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;flc;check;--fll;${PROJECT_SOURCE_DIR}/config/approach_ball.fll" -P ${cmp})
+add_test(NAME cli.flc_check_malformed
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;flc;check;--fll;${PROJECT_SOURCE_DIR}/tests/fuzzy/data/bad_order.fll"
+                 -DEXIT=2 "-DSTDERR_HAS=bad_order.fll:23: input 'size' set 'Middle': b <= c broken" -P ${cmp})
+set_tests_properties(cli.flc_eval.double cli.flc_eval.float cli.flc_eval.fixed
+  cli.flc_eval_clamp.double cli.flc_eval_clamp.float cli.flc_eval_clamp.fixed
+  cli.flc_eval_bad_row cli.flc_check_shipped cli.flc_check_malformed PROPERTIES LABELS cli)

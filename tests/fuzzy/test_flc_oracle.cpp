@@ -1,0 +1,207 @@
+// Agreement with fuzzylite 6.0 (the independent oracle; a test-only dependency) on 10,000
+// random inputs for the shipped FLC and for 12 random valid parameter sets: the double
+// engine within 1e-12 with the same no-fire pattern, float and Fixed within a tolerance
+// derived from their quantisation (see Tolerance below).
+#include <gtest/gtest.h>
+
+#include <fl/Headers.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "quadfuzz/fuzzy/flc.hpp"
+#include "quadfuzz/fuzzy/fll.hpp"
+#include "test_specs.hpp"
+
+#ifndef QF_SOURCE_DIR
+#error "QF_SOURCE_DIR must point at the source tree"
+#endif
+
+namespace quadfuzz::fuzzy {
+namespace {
+
+constexpr int kSamples = 10000;
+
+struct Oracle {
+  std::unique_ptr<fl::Engine> engine;
+  explicit Oracle(const FlcSpec& spec) {
+    fl::fuzzylite::setMachEps(0.0);  // exact comparisons: evaluate the formula as written
+    fl::FllImporter importer;
+    engine.reset(importer.fromString(write_fll(spec)));
+    std::string status;
+    EXPECT_TRUE(engine->isReady(&status)) << status;
+  }
+  // NaN when no rule fired (the FLL's `default: nan`).
+  double infer(const std::array<double, 3>& x) {
+    for (int i = 0; i < 3; ++i) engine->getInputVariable(static_cast<size_t>(i))->setValue(x[static_cast<size_t>(i)]);
+    engine->process();
+    return engine->getOutputVariable(0)->getValue();
+  }
+};
+
+// Error bounds for the float and Fixed engines, derived from the double result.
+//
+// Let X be the largest magnitude among an input's range, vertices and sample values, w the
+// narrowest non-zero slope width (b - a or d - c) of that input, u the scalar's unit
+// roundoff (float: 2^-24 relative) or quantum (Fixed: q = 2^-16 absolute).
+// Float: x and a each round by X*u, the subtraction and the multiply by the rounded
+//   reciprocal add 3u relative, so a membership is off by dmu <= u * (2X / w + 3).
+// Fixed: x and a round by q/2 each, the reciprocal slope is exact to 2^-18 relative and the
+//   ramp rounds by q/2, so dmu <= q / w + q. Each product conjunction adds one more rounding
+//   (u relative or q/2).
+// Min and product propagate a membership error at most once per factor, so each firing
+// strength is off by dalpha <= 3 * dmu (+ the product roundings). The output
+// o = sum(a_i c_i) / sum(a_i) moves by sum_i |da_i| |c_i - o| / sum(a_i) <= n * dalpha * 2C
+// / sum(a) to first order (C = max |c|), plus the rounding of c (C*u or q/2) and of the sums
+// and the division (4 C u, or q in Fixed whose sums are exact integers).
+// A rule that fires with strength <= dalpha in double may not fire in the other engine (and
+// vice versa): the no-fire pattern may differ only where the double sum of strengths is
+// within n * dalpha of zero.
+struct Tolerance {
+  double dalpha;
+  double out_rounding;
+  double c_max;
+  double output(int n_fired, double sum_alpha) const {
+    return 2.0 * c_max * n_fired * dalpha / sum_alpha + out_rounding;
+  }
+};
+
+template <class S>
+Tolerance tolerance(const FlcSpec& spec, double x_max_sample) {
+  double c_max = 0;
+  for (const auto& o : spec.outputs) c_max = std::max(c_max, std::fabs(o.value));
+  double dmu = 0;
+  for (const auto& in : spec.inputs) {
+    double x_max = std::max({std::fabs(in.min), std::fabs(in.max), x_max_sample});
+    double w = HUGE_VAL;
+    for (const auto& s : in.sets) {
+      const auto& t = s.shape;
+      x_max = std::max({x_max, std::fabs(t.a), std::fabs(t.d)});
+      if (t.b > t.a) w = std::min(w, t.b - t.a);
+      if (t.d > t.c) w = std::min(w, t.d - t.c);
+    }
+    const double d = std::is_same_v<S, float> ? std::ldexp(1.0, -24) * (2 * x_max / w + 3)
+                                              : std::ldexp(1.0, -16) * (1 / w + 1);
+    dmu = std::max(dmu, d);
+  }
+  const double u = std::is_same_v<S, float> ? std::ldexp(1.0, -24) : std::ldexp(1.0, -16);
+  const double product_rounding = spec.conjunction == Conjunction::kProduct ? 2 * u : 0;
+  Tolerance t;
+  t.dalpha = 3 * dmu + product_rounding;
+  t.c_max = c_max;
+  t.out_rounding = std::is_same_v<S, float> ? 5 * c_max * u : 2 * u;
+  return t;
+}
+
+struct Counts {
+  int fired = 0, none = 0, pattern_edge = 0;
+};
+
+// Compares every engine with fuzzylite on kSamples inputs drawn over each range widened by
+// 20 % on both sides (out-of-range values and clamping are exercised).
+void compare(const FlcSpec& spec, uint64_t seed, Counts* counts) {
+  Oracle oracle(spec);
+  auto d = ApproachFlc<double>::build(spec, nullptr);
+  auto f = ApproachFlc<float>::build(spec, nullptr);
+  auto q = ApproachFlc<Fixed>::build(spec, nullptr);
+  ASSERT_TRUE(d && f && q);
+  std::mt19937_64 rng(seed);
+  std::array<std::uniform_real_distribution<double>, 3> dist;
+  double x_max = 0;
+  for (size_t i = 0; i < 3; ++i) {
+    const auto& in = spec.inputs[i];
+    const double pad = 0.2 * (in.max - in.min);
+    dist[i] = std::uniform_real_distribution<double>(in.min - pad, in.max + pad);
+    x_max = std::max({x_max, std::fabs(in.min - pad), std::fabs(in.max + pad)});
+  }
+  const Tolerance tf = tolerance<float>(spec, x_max), tq = tolerance<Fixed>(spec, x_max);
+  ApproachFlc<double>::Result rd;
+  ApproachFlc<float>::Result rf;
+  ApproachFlc<Fixed>::Result rq;
+  for (int n = 0; n < kSamples; ++n) {
+    std::array<double, 3> x{};
+    for (size_t i = 0; i < 3; ++i) x[i] = dist[i](rng);
+    // Half of the samples sit exactly on a vertex of one input: the breakpoints.
+    if (n % 2 == 1) {
+      const size_t i = static_cast<size_t>(n / 2) % 3;
+      const auto& t = spec.inputs[i].sets[static_cast<size_t>(n / 6) % 3].shape;
+      const double v[4] = {t.a, t.b, t.c, t.d};
+      x[i] = v[(n / 18) % 4];
+    }
+    const double expected = oracle.infer(x);
+    d->infer_double(x, rd);
+    ASSERT_EQ(rd.ok(), !std::isnan(expected))
+        << "no-fire pattern differs at " << x[0] << ", " << x[1] << ", " << x[2];
+    if (rd.ok()) {
+      ++counts->fired;
+      ASSERT_NEAR(rd.output, expected, 1e-12) << x[0] << ", " << x[1] << ", " << x[2];
+    } else {
+      ++counts->none;
+    }
+    f->infer_double(x, rf);
+    q->infer_double(x, rq);
+    const double sum = rd.ok() ? rd.strength_sum : 0.0;
+    auto check = [&](bool ok, double out, double other_sum, const Tolerance& t,
+                     const char* name) {
+      const int n_fired = std::max(rd.num_fired, 1);
+      if (ok != rd.ok()) {
+        // Only where the engine that fired is within quantisation of "no rule fired".
+        ++counts->pattern_edge;
+        ASSERT_LE(rd.ok() ? sum : other_sum, 27 * t.dalpha)
+            << name << " fire pattern differs away from an edge at " << x[0] << ", " << x[1]
+            << ", " << x[2];
+        return;
+      }
+      if (ok) {
+        ASSERT_NEAR(out, rd.output, t.output(n_fired, sum))
+            << name << " at " << x[0] << ", " << x[1] << ", " << x[2];
+      }
+    };
+    check(rf.ok(), static_cast<double>(rf.output), static_cast<double>(rf.strength_sum), tf,
+          "float");
+    check(rq.ok(), rq.output.to_double(), rq.strength_sum.to_double(), tq, "fixed");
+  }
+}
+
+TEST(FuzzyliteOracle, ShippedFlc) {
+  auto r = read_fll_file(std::string(QF_SOURCE_DIR) + "/config/approach_ball.fll");
+  ASSERT_TRUE(r.spec) << (r.errors.empty() ? "" : r.errors[0]);
+  Counts c;
+  compare(*r.spec, 1, &c);
+  EXPECT_GT(c.fired, kSamples / 2);
+  // The shipped FLC clamps its inputs and covers its ranges: some rule always fires.
+  EXPECT_EQ(c.none, 0);
+  // Unclamped, inputs beyond the range fire nothing: both outcomes are exercised.
+  FlcSpec unclamped = *r.spec;
+  unclamped.clamp_inputs = false;
+  Counts u;
+  compare(unclamped, 2, &u);
+  EXPECT_GT(u.none, 100);
+  EXPECT_GT(u.fired, 100);
+}
+
+TEST(FuzzyliteOracle, RandomValidParameterSets) {
+  std::mt19937_64 rng(20261214);
+  Counts total;
+  for (int k = 0; k < 12; ++k) {
+    FlcSpec spec;
+    do {
+      spec = test::random_spec(rng, /*clamp=*/k % 3 == 0);
+    } while (!validate(spec).empty());
+    SCOPED_TRACE("random spec " + std::to_string(k));
+    compare(spec, 100 + static_cast<uint64_t>(k), &total);
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GT(total.fired, 12 * kSamples / 4);
+  EXPECT_GT(total.none, 100);  // gaps between sets exercise "no rule fired"
+}
+
+TEST(FuzzyliteOracle, HandSpecThroughFll) {
+  Counts c;
+  compare(test::hand_spec(), 3, &c);
+  EXPECT_GT(c.fired, 0);
+}
+
+}  // namespace
+}  // namespace quadfuzz::fuzzy
