@@ -25,7 +25,8 @@ bool try_shape(const FlcSpec& spec, auto& run) {
   std::vector<std::string> errors;
   auto engine = Engine::build(spec, &errors);
   if (!engine) {
-    for (const auto& e : errors) std::cerr << "quadfuzz flc: " << e << "\n";
+    for (const auto& e : errors)
+      std::cerr << "quadfuzz flc: " << e << "\n";
     run.failed = true;
     return true;
   }
@@ -35,14 +36,16 @@ bool try_shape(const FlcSpec& spec, auto& run) {
 
 template <class S, class Run>
 bool dispatch(const FlcSpec& spec, Run& run) {
-#define QF_TRY(N, K) if (try_shape<S, N, K>(spec, run)) return true;
+#define QF_TRY(N, K) \
+  if (try_shape<S, N, K>(spec, run)) return true;
   QF_FLC_SHAPES(QF_TRY)
 #undef QF_TRY
   return false;
 }
 
 bool parse_double(std::string_view s, double& out) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
     s.remove_suffix(1);
   if (s == "nan" || s == "NaN" || s == "-nan") return out = std::nan(""), true;
@@ -101,7 +104,8 @@ struct EvalRun {
         return;
       }
       std::array<double, N> x{};
-      for (int i = 0; i < N; ++i) x[static_cast<size_t>(i)] = values[static_cast<size_t>(i)];
+      for (int i = 0; i < N; ++i)
+        x[static_cast<size_t>(i)] = values[static_cast<size_t>(i)];
       engine.infer_double(x, result);
       switch (result.status) {
         case fuzzy::InferenceStatus::kOk:
@@ -126,7 +130,8 @@ struct CheckRun {
 
 std::optional<FlcSpec> load(const std::string& path) {
   auto r = fuzzy::read_fll_file(path);
-  for (const auto& e : r.errors) std::cerr << e << "\n";
+  for (const auto& e : r.errors)
+    std::cerr << e << "\n";
   return r.spec;
 }
 
@@ -155,7 +160,7 @@ void add_flc_command(CLI::App& app) {
     if (!spec) throw CLI::RuntimeError(2);
     if (opts->clamp) spec->clamp_inputs = true;
     EvalRun run;
-    bool shaped = opts->scalar == "double" ? dispatch<double>(*spec, run)
+    bool shaped = opts->scalar == "double"  ? dispatch<double>(*spec, run)
                   : opts->scalar == "float" ? dispatch<float>(*spec, run)
                                             : dispatch<Fixed>(*spec, run);
     if (!shaped) {
@@ -177,7 +182,7 @@ void add_flc_command(CLI::App& app) {
     for (const char* scalar : {"double", "float", "fixed"}) {
       CheckRun run;
       const std::string s = scalar;
-      const bool shaped = s == "double" ? dispatch<double>(*spec, run)
+      const bool shaped = s == "double"  ? dispatch<double>(*spec, run)
                           : s == "float" ? dispatch<float>(*spec, run)
                                          : dispatch<Fixed>(*spec, run);
       if (!shaped || run.failed) {
@@ -198,7 +203,8 @@ void add_flc_command(CLI::App& app) {
       std::printf("\n");
     }
     std::printf("  output %s:", spec->output_name.c_str());
-    for (const auto& o : spec->outputs) std::printf(" %s=%g", o.name.c_str(), o.value);
+    for (const auto& o : spec->outputs)
+      std::printf(" %s=%g", o.name.c_str(), o.value);
     std::printf("\n");
   });
 }

@@ -15,9 +15,11 @@ std::vector<std::string> split_words(std::string_view s) {
   std::vector<std::string> words;
   size_t i = 0;
   while (i < s.size()) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t'))
+      ++i;
     size_t j = i;
-    while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
+    while (j < s.size() && s[j] != ' ' && s[j] != '\t')
+      ++j;
     if (j > i) words.emplace_back(s.substr(i, j - i));
     i = j;
   }
@@ -67,10 +69,10 @@ struct Parser {
   FlcSpec spec;
   Section section = Section::kNone;
   bool have_output = false, have_rule_block = false;
-  std::vector<int> input_line;                // line of each InputVariable
-  std::vector<std::vector<int>> set_line;     // line of each term
-  std::vector<int> output_line;               // line of each Constant
-  std::vector<int> rule_line;                 // line of the rule of each cell (0: none)
+  std::vector<int> input_line;                          // line of each InputVariable
+  std::vector<std::vector<int>> set_line;               // line of each term
+  std::vector<int> output_line;                         // line of each Constant
+  std::vector<int> rule_line;                           // line of the rule of each cell (0: none)
   std::vector<std::pair<int, std::string>> rules_text;  // parsed after all variables
   int output_section_line = 0;
   int rule_block_line = 0;
@@ -102,9 +104,9 @@ struct Parser {
       case Section::kInput: {
         InputVariable& in = spec.inputs.back();
         if (key == "range") {
-          expect(words.size() == 2 && parse_number(words[0], in.min) &&
-                     parse_number(words[1], in.max),
-                 "two numbers MIN MAX");
+          expect(
+              words.size() == 2 && parse_number(words[0], in.min) && parse_number(words[1], in.max),
+              "two numbers MIN MAX");
         } else if (key == "lock-range") {
           expect(value == "true" || value == "false", "true or false");
           const bool lock = value == "true";
@@ -188,9 +190,8 @@ struct Parser {
       s.shape = {v[0], v[1], v[1], v[2]};
     } else if (kind == "Trapezoid" || kind == "Triangle") {
       error(line, "term '" + s.name + "': " + kind + " expects " +
-                      (kind == "Trapezoid" ? "4" : "3") +
-                      " vertices (and only height 1), got " + std::to_string(v.size()) +
-                      " numbers");
+                      (kind == "Trapezoid" ? "4" : "3") + " vertices (and only height 1), got " +
+                      std::to_string(v.size()) + " numbers");
       return;
     } else {
       error(line, "term '" + s.name + "': " + kind +
@@ -207,8 +208,8 @@ struct Parser {
       spec.outputs.push_back({w[0], value});
       output_line.push_back(line);
     } else if (w.size() >= 2 && w[1] != "Constant") {
-      error(line, "term '" + w[0] + "': " + w[1] +
-                      " is not supported (only Constant singleton outputs)");
+      error(line,
+            "term '" + w[0] + "': " + w[1] + " is not supported (only Constant singleton outputs)");
     } else {
       error(line, "term: expected 'NAME Constant VALUE'");
     }
@@ -377,7 +378,8 @@ struct Parser {
     if (n < 0 || spec.inputs.empty()) return;
     spec.rules.assign(static_cast<size_t>(n), -1);
     rule_line.assign(static_cast<size_t>(n), 0);
-    for (const auto& [line, text_of_rule] : rules_text) rule(line, text_of_rule);
+    for (const auto& [line, text_of_rule] : rules_text)
+      rule(line, text_of_rule);
   }
 
   // Validation errors, each with the line of the element it is about.
@@ -449,7 +451,8 @@ std::string write_fll(const FlcSpec& spec) {
      << "  defuzzifier: WeightedAverage TakagiSugeno\n"
      << "  default: nan\n"
      << "  lock-previous: false\n";
-  for (const auto& o : spec.outputs) os << "  term: " << o.name << " Constant " << n(o.value) << "\n";
+  for (const auto& o : spec.outputs)
+    os << "  term: " << o.name << " Constant " << n(o.value) << "\n";
   os << "RuleBlock: rules\n"
      << "  enabled: true\n"
      << "  conjunction: "

@@ -15,12 +15,15 @@ int QRuleBase::greedy(int rule) const noexcept {
   return best;
 }
 
-double QRuleBase::max_q(int rule) const noexcept { return q(rule, greedy(rule)); }
+double QRuleBase::max_q(int rule) const noexcept {
+  return q(rule, greedy(rule));
+}
 
 FlcSpec QRuleBase::to_spec() const {
   FlcSpec s = base_;
   s.rules.assign(static_cast<size_t>(n_rules_), 0);
-  for (int r = 0; r < n_rules_; ++r) s.rules[static_cast<size_t>(r)] = greedy(r);
+  for (int r = 0; r < n_rules_; ++r)
+    s.rules[static_cast<size_t>(r)] = greedy(r);
   return s;
 }
 

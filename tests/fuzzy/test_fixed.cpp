@@ -42,8 +42,8 @@ TEST(Fixed, ArithmeticSaturatesInsteadOfWrapping) {
 
 TEST(Fixed, RawBoundaries) {
   const Fixed half = Fixed::from_raw(1 << 15);
-  EXPECT_EQ((half * Fixed::epsilon()).raw(), 1);   // 0.5 LSB rounds up
-  EXPECT_EQ((half * -Fixed::epsilon()).raw(), 0);  // -0.5 LSB rounds up to 0
+  EXPECT_EQ((half * Fixed::epsilon()).raw(), 1);                // 0.5 LSB rounds up
+  EXPECT_EQ((half * -Fixed::epsilon()).raw(), 0);               // -0.5 LSB rounds up to 0
   EXPECT_EQ((Fixed::epsilon() / Fixed::from_int(2)).raw(), 1);  // ties away from zero
   EXPECT_EQ((-Fixed::epsilon() / Fixed::from_int(2)).raw(), -1);
   EXPECT_EQ((Fixed::epsilon() / Fixed::from_int(3)).raw(), 0);

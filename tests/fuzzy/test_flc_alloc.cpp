@@ -21,7 +21,8 @@ TYPED_TEST(NoAlloc, InferenceDoesNotTouchTheHeap) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-200, 200);
   std::vector<std::array<double, 3>> inputs(2000);
-  for (auto& x : inputs) x = {u(rng), u(rng) / 2 + 60, u(rng)};
+  for (auto& x : inputs)
+    x = {u(rng), u(rng) / 2 + 60, u(rng)};
   inputs[0][0] = std::nan("");
   typename ApproachFlc<TypeParam>::Result r;
   int fired = 0;

@@ -34,7 +34,8 @@ struct Oracle {
   }
   // NaN when no rule fired (the FLL's `default: nan`).
   double infer(const std::array<double, 3>& x) {
-    for (int i = 0; i < 3; ++i) engine->getInputVariable(static_cast<size_t>(i))->setValue(x[static_cast<size_t>(i)]);
+    for (int i = 0; i < 3; ++i)
+      engine->getInputVariable(static_cast<size_t>(i))->setValue(x[static_cast<size_t>(i)]);
     engine->process();
     return engine->getOutputVariable(0)->getValue();
   }
@@ -70,7 +71,8 @@ struct Tolerance {
 template <class S>
 Tolerance tolerance(const FlcSpec& spec, double x_max_sample) {
   double c_max = 0;
-  for (const auto& o : spec.outputs) c_max = std::max(c_max, std::fabs(o.value));
+  for (const auto& o : spec.outputs)
+    c_max = std::max(c_max, std::fabs(o.value));
   double dmu = 0;
   for (const auto& in : spec.inputs) {
     double x_max = std::max({std::fabs(in.min), std::fabs(in.max), x_max_sample});
@@ -121,7 +123,8 @@ void compare(const FlcSpec& spec, uint64_t seed, Counts* counts) {
   ApproachFlc<Fixed>::Result rq;
   for (int n = 0; n < kSamples; ++n) {
     std::array<double, 3> x{};
-    for (size_t i = 0; i < 3; ++i) x[i] = dist[i](rng);
+    for (size_t i = 0; i < 3; ++i)
+      x[i] = dist[i](rng);
     // Half of the samples sit exactly on a vertex of one input: the breakpoints.
     if (n % 2 == 1) {
       const size_t i = static_cast<size_t>(n / 2) % 3;
@@ -142,15 +145,14 @@ void compare(const FlcSpec& spec, uint64_t seed, Counts* counts) {
     f->infer_double(x, rf);
     q->infer_double(x, rq);
     const double sum = rd.ok() ? rd.strength_sum : 0.0;
-    auto check = [&](bool ok, double out, double other_sum, const Tolerance& t,
-                     const char* name) {
+    auto check = [&](bool ok, double out, double other_sum, const Tolerance& t, const char* name) {
       const int n_fired = std::max(rd.num_fired, 1);
       if (ok != rd.ok()) {
         // Only where the engine that fired is within quantisation of "no rule fired".
         ++counts->pattern_edge;
         ASSERT_LE(rd.ok() ? sum : other_sum, 27 * t.dalpha)
-            << name << " fire pattern differs away from an edge at " << x[0] << ", " << x[1]
-            << ", " << x[2];
+            << name << " fire pattern differs away from an edge at " << x[0] << ", " << x[1] << ", "
+            << x[2];
         return;
       }
       if (ok) {

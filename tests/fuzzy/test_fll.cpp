@@ -73,8 +73,8 @@ std::vector<Malformed> malformed_cases() {
   while (std::getline(f, row)) {
     if (row.empty() || row[0] == '#') continue;
     const size_t p1 = row.find('|'), p2 = row.find('|', p1 + 1);
-    cases.push_back({row.substr(0, p1), std::stoi(row.substr(p1 + 1, p2 - p1 - 1)),
-                     row.substr(p2 + 1)});
+    cases.push_back(
+        {row.substr(0, p1), std::stoi(row.substr(p1 + 1, p2 - p1 - 1)), row.substr(p2 + 1)});
   }
   return cases;
 }
@@ -91,7 +91,8 @@ TEST(Fll, EachMalformedFileGivesItsExpectedError) {
     for (const auto& e : r.errors)
       found = found || (e.rfind(prefix, 0) == 0 && e.find(c.reason) != std::string::npos);
     std::string all;
-    for (const auto& e : r.errors) all += "\n  " + e;
+    for (const auto& e : r.errors)
+      all += "\n  " + e;
     EXPECT_TRUE(found) << c.file << ": expected '" << prefix << "..." << c.reason << "', got"
                        << all;
   }

@@ -19,7 +19,9 @@
 
 namespace quadfuzz::fuzzy {
 
-constexpr int ipow(int base, int exp) { return exp == 0 ? 1 : base * ipow(base, exp - 1); }
+constexpr int ipow(int base, int exp) {
+  return exp == 0 ? 1 : base * ipow(base, exp - 1);
+}
 
 enum class InferenceStatus : uint8_t {
   kOk,           // at least one rule fired: output and command are valid
@@ -34,9 +36,9 @@ const char* to_string(InferenceStatus s) noexcept;
 template <class S, int MaxRules>
 struct Inference {
   InferenceStatus status = InferenceStatus::kNoRuleFired;
-  S output{};         // crisp output; zero unless status == kOk
-  int command = -1;   // index of the singleton nearest to output; -1 unless kOk
-  S strength_sum{};   // sum of the firing strengths
+  S output{};        // crisp output; zero unless status == kOk
+  int command = -1;  // index of the singleton nearest to output; -1 unless kOk
+  S strength_sum{};  // sum of the firing strengths
   int num_fired = 0;
   std::array<uint16_t, MaxRules> fired_rule{};
   std::array<S, MaxRules> fired_strength{};
@@ -58,7 +60,7 @@ class Flc {
   static constexpr int kMaxSets = K;
   static constexpr int kMaxRules = ipow(K, N);
   static constexpr int kMaxOutputs = 16;
-  static_assert(kMaxRules <= 65535, "rule indices are 16-bit");
+  static_assert(kMaxRules <= 32767, "rule indices are 16-bit; a Q16.16 sum of strengths fits");
   using Scalar = S;
   using Ops = ScalarOps<S>;
   using Result = Inference<S, kMaxRules>;
@@ -89,7 +91,9 @@ class Flc {
   int num_outputs() const noexcept { return n_outputs_; }
   S singleton(int m) const noexcept { return singleton_[static_cast<size_t>(m)]; }
   int consequent(int rule) const noexcept { return consequent_[static_cast<size_t>(rule)]; }
-  /// Index of the singleton nearest to o (ties: the lower index).
+  /// Index of the singleton nearest to o: the one whose cell, bounded by the midpoints
+  /// between neighbouring singletons (computed once, in S), contains o; at a midpoint the
+  /// lower index wins. (Equal to the nearest by |o - c| up to the rounding of a midpoint.)
   int nearest_output(S o) const noexcept;
 
  private:
@@ -97,16 +101,25 @@ class Flc {
     S a{}, b{}, c{}, d{};
     typename Ops::Slope rise{}, fall{};  // reciprocal widths of a->b and c->d
   };
+  /// Fills out and returns true if some rule fired; leaves out's header alone otherwise.
   template <Conjunction C>
-  void infer_impl(const Inputs& x, Result& out) const noexcept;
+  bool infer_impl(const Inputs& x, Result& out) const noexcept;
   S eval(const Set& s, S x) const noexcept;
 
+  // Inputs with fewer than K sets are padded with sets that never fire (a > d), so that
+  // every loop over sets has the compile-time trip count K.
   std::array<std::array<Set, K>, N> sets_{};
   std::array<S, N> lo_{}, hi_{};
   std::array<int8_t, N> n_sets_{};
-  std::array<int, N> stride_{};
+  std::array<std::array<int, K>, N> set_offset_{};  // set index * the input's rule stride
   std::array<uint8_t, kMaxRules> consequent_{};
   std::array<S, kMaxOutputs> singleton_{};
+  // Singletons in ascending value (their indices), the midpoints between neighbours padded
+  // with the largest value, and which side a midpoint itself belongs to: nearest_output()
+  // binary-searches these.
+  std::array<uint8_t, kMaxOutputs> sorted_index_{};
+  std::array<S, kMaxOutputs> midpoint_{};
+  std::array<bool, kMaxOutputs> midpoint_goes_up_{};
   int n_rules_ = 0;
   int n_outputs_ = 0;
   Conjunction conjunction_ = Conjunction::kMinimum;
@@ -120,7 +133,7 @@ using ApproachFlc = Flc<S, 3, 3>;
 // The instantiated shapes (inputs, max sets per input), each for double, float and Fixed.
 // Others fail to link: add them to src/fuzzy/flc.cpp.
 #define QF_FLC_SHAPES(X) X(3, 3) X(1, 7) X(2, 7) X(3, 7) X(4, 5)
-#define QF_FLC_EXTERN(N, K)               \
+#define QF_FLC_EXTERN(N, K)                \
   extern template class Flc<double, N, K>; \
   extern template class Flc<float, N, K>;  \
   extern template class Flc<Fixed, N, K>;

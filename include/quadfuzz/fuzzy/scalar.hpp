@@ -25,14 +25,15 @@ struct FloatOps {
   static constexpr Scalar zero() noexcept { return F(0); }
   static constexpr Scalar one() noexcept { return F(1); }
   static Slope slope(Scalar lo, Scalar hi) noexcept { return hi > lo ? F(1) / (hi - lo) : F(0); }
-  /// Membership on a slope: delta in [0, width), gives delta / width.
-  static Scalar ramp(Scalar delta, Slope s) noexcept { return delta * s; }
+  /// Membership on a slope: (hi - lo) / width, for lo <= hi < lo + width.
+  static Scalar ramp(Scalar hi, Scalar lo, Slope s) noexcept { return (hi - lo) * s; }
   static Scalar mul(Scalar a, Scalar b) noexcept { return a * b; }
   static void accumulate(Acc& sum_w, Acc& sum_wc, Scalar w, Scalar c) noexcept {
     sum_w += w;
     sum_wc += w * c;
   }
   static Scalar ratio(Acc num, Acc den) noexcept { return num / den; }
+  static Scalar sum(Acc v) noexcept { return v; }
   static Scalar abs_diff(Scalar a, Scalar b) noexcept { return a > b ? a - b : b - a; }
 };
 
@@ -57,20 +58,27 @@ struct ScalarOps<Fixed> {
     const int64_t width = int64_t{hi.raw()} - lo.raw();
     return width > 0 ? Fixed::div_round(int64_t{1} << 48, width) : 0;
   }
-  static Scalar ramp(Scalar delta, Slope s) noexcept {
-    // delta_raw < width_raw, so delta_raw * s < 2^48: no overflow; result < 2^16 (one).
-    const int64_t raw = (int64_t{delta.raw()} * s + (int64_t{1} << 31)) >> 32;
-    return Fixed::from_wide(raw < Fixed::kOneRaw ? raw : Fixed::kOneRaw);
+  static Scalar ramp(Scalar hi, Scalar lo, Slope s) noexcept {
+    // 0 <= delta < width <= 2^32, so delta * s < 2^48 + 2^31: no overflow. The rounded
+    // result is at most one (capped, as the reciprocal's rounding could reach it).
+    const int64_t delta = int64_t{hi.raw()} - lo.raw();
+    const int64_t raw = (delta * s + (int64_t{1} << 31)) >> 32;
+    return Fixed::from_raw(static_cast<Fixed::Raw>(raw < Fixed::kOneRaw ? raw : Fixed::kOneRaw));
   }
   static Scalar mul(Scalar a, Scalar b) noexcept { return a * b; }
   static void accumulate(Acc& sum_w, Acc& sum_wc, Scalar w, Scalar c) noexcept {
     sum_w += w.raw();
     sum_wc += int64_t{w.raw()} * c.raw();
   }
+  /// den > 0 (some rule fired). num is in 2^-32 units, den in 2^-16: num / den is the
+  /// output in 2^-16 units, rounded to nearest (ties away from zero; division truncates).
+  /// The result is a weighted mean of singletons, so it is in range: no saturation needed.
   static Scalar ratio(Acc num, Acc den) noexcept {
-    // num is in 2^-32 units, den in 2^-16: num / den is the output in 2^-16 units.
-    return Fixed::from_wide(Fixed::div_round(num, den));
+    const Acc half = den / 2;
+    return Fixed::from_raw(static_cast<Fixed::Raw>((num + (num >= 0 ? half : -half)) / den));
   }
+  /// A sum of at most 32767 strengths <= 1 fits the raw range (kMaxRules is asserted so).
+  static Scalar sum(Acc raw) noexcept { return Fixed::from_raw(static_cast<Fixed::Raw>(raw)); }
   static Scalar abs_diff(Scalar a, Scalar b) noexcept { return a > b ? a - b : b - a; }
 };
 

@@ -50,9 +50,9 @@ struct Singleton {
 enum class Conjunction : uint8_t { kMinimum, kProduct };
 
 struct FlcSpec {
-  std::string name;          // engine name
+  std::string name;  // engine name
   std::vector<InputVariable> inputs;
-  std::string output_name;   // the output variable
+  std::string output_name;  // the output variable
   double output_min = 0, output_max = 0;
   std::vector<Singleton> outputs;
   /// rules[i] = index into outputs of rule i; size = product of the inputs' set counts.

@@ -1,0 +1,15 @@
+# Google Benchmark programs (DESIGN.md §9: benchmarks, not timed tests).
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)  # the baseline, bench only
+
+add_executable(bench_fuzzy bench_fuzzy.cpp)
+target_link_libraries(bench_fuzzy PRIVATE quadfuzz::fuzzy PkgConfig::FUZZYLITE benchmark::benchmark)
+target_compile_definitions(bench_fuzzy PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+qf_warnings(bench_fuzzy)
+
+# Instruction counts under callgrind: runs N inferences of one engine (tools/bench-callgrind).
+add_executable(fuzzy_inference_loop fuzzy_inference_loop.cpp)
+target_link_libraries(fuzzy_inference_loop PRIVATE quadfuzz::fuzzy PkgConfig::FUZZYLITE)
+target_compile_definitions(fuzzy_inference_loop PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+qf_warnings(fuzzy_inference_loop)
