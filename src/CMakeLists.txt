@@ -1,2 +1,3 @@
 add_subdirectory(fuzzy)
 add_subdirectory(apps)
+add_subdirectory(gait)

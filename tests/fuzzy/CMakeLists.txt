@@ -1,8 +1,5 @@
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)  # test oracle only
 
-add_library(qf_alloc_counter STATIC ../support/alloc_counter.cpp)
-qf_warnings(qf_alloc_counter)
-
 qf_add_test(test_fuzzy
   SOURCES test_fixed.cpp test_flc_hand.cpp test_fll.cpp test_q_rule_base.cpp
   DEPS quadfuzz::fuzzy LABELS fuzzy)

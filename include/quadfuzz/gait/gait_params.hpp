@@ -1,0 +1,57 @@
+// Gait parameters, every one with its unit, and the mapping of commands to body velocities.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "quadfuzz/gait/pattern_generator.hpp"
+#include "quadfuzz/gait/types.hpp"
+
+namespace quadfuzz::gait {
+
+struct GaitParams {
+  double tick_s = 0.008;  // control period (125 Hz: the AIBO's 8 ms joint frame)
+  int cycle_ticks = 60;   // one gait cycle, ticks (60 x 8 ms = 0.48 s)
+  GaitPattern pattern = GaitPattern::kTrot;
+  double duty = 0.5;               // share of the cycle on the ground
+  double stance_height_m = 0.105;  // shoulder height above the ground in stance
+  double home_dx_m = 0.0;          // paw neutral point: x offset from the shoulder (+ forward)
+  double home_dy_m = 0.012;        // paw neutral point: outward offset from the shoulder
+  double step_height_m = 0.015;    // paw lift during swing
+
+  // What the one-step commands mean (body frame).
+  double forward_m_s = 0.20;      // MF
+  double backward_m_s = 0.12;     // BACKWARD
+  double sideways_m_s = 0.08;     // SIDE_LEFT / SIDE_RIGHT
+  double turn_rad_s = 1.2;        // LT / RT, on the spot
+  double arc_forward_m_s = 0.14;  // LF / RF forward speed
+  double arc_turn_rad_s = 0.6;    // LF / RF yaw rate
+
+  // Limits of the omnidirectional velocity.
+  double max_vx_m_s = 0.30, max_vy_m_s = 0.15, max_yaw_rad_s = 2.0;
+  double max_stroke_m = 0.075;  // no paw strokes farther than this over one stance
+  // Blending: per cycle, the velocity changes by at most these amounts.
+  double max_dv_m_s = 0.12, max_dyaw_rad_s = 1.0;
+
+  double cycle_s() const { return tick_s * cycle_ticks; }
+  double stance_s() const { return cycle_s() * duty; }
+  /// Every broken condition, naming the field and what was expected (empty: valid).
+  std::vector<std::string> validate() const;
+};
+
+/// The body velocity a one-step command stands for (STOP is zero).
+BodyVelocity command_velocity(const GaitParams& p, StepCommand c) noexcept;
+
+/// v limited to the omnidirectional limits, then scaled down (direction kept) until no
+/// leg's stroke exceeds max_stroke_m. Non-finite components become 0.
+BodyVelocity limit_velocity(const GaitParams& p, const BodyVelocity& v,
+                            const std::array<Vec3, kNumLegs>& homes) noexcept;
+
+/// One blending step from `from` toward `to` by at most the per-cycle changes.
+BodyVelocity blend_toward(const GaitParams& p, const BodyVelocity& from,
+                          const BodyVelocity& to) noexcept;
+
+/// Paw stroke over one stance for a body velocity: the paw moves with -(v + w x r).
+Vec3 stroke_for(const BodyVelocity& v, const Vec3& home, double stance_s) noexcept;
+
+}  // namespace quadfuzz::gait

@@ -1,0 +1,63 @@
+// Basic vocabulary of the walking layer: legs, the project's fixed joint order, one-step
+// commands and body velocities. SI units: m, rad, s.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+
+namespace quadfuzz::gait {
+
+using Vec3 = Eigen::Vector3d;
+
+enum class Leg : uint8_t { kLeftFront = 0, kRightFront = 1, kLeftHind = 2, kRightHind = 3 };
+inline constexpr int kNumLegs = 4;
+inline constexpr std::array<Leg, kNumLegs> kAllLegs = {Leg::kLeftFront, Leg::kRightFront,
+                                                       Leg::kLeftHind, Leg::kRightHind};
+constexpr int index(Leg l) {
+  return static_cast<int>(l);
+}
+constexpr bool is_front(Leg l) {
+  return l == Leg::kLeftFront || l == Leg::kRightFront;
+}
+constexpr bool is_left(Leg l) {
+  return l == Leg::kLeftFront || l == Leg::kLeftHind;
+}
+
+/// The project's joint order (the same as joint_targets_t / joint_state_t):
+/// leg l's J1 (rotator), J2 (abductor), J3 (knee) at 3*l .. 3*l+2, then the head.
+inline constexpr int kNumLegJoints = 12;
+inline constexpr int kHeadTilt = 12, kHeadPan = 13, kHeadNod = 14;
+inline constexpr int kNumJoints = 15;
+constexpr int joint_index(Leg l, int j) {
+  return 3 * index(l) + j;
+}
+
+using JointArray = std::array<double, kNumJoints>;  // rad, in the order above
+using LegAngles = std::array<double, 3>;            // J1, J2, J3 of one leg, rad
+
+/// One-step commands, the values of step_command_t's codes.
+enum class StepCommand : int8_t {
+  kMoveForward = 0,
+  kLeftForward = 1,
+  kRightForward = 2,
+  kTurnLeft = 3,
+  kTurnRight = 4,
+  kBackward = 5,
+  kStop = 6,
+  kSideLeft = 7,
+  kSideRight = 8,
+};
+inline constexpr int kNumStepCommands = 9;
+constexpr bool is_valid(StepCommand c) {
+  return static_cast<int>(c) >= 0 && static_cast<int>(c) < kNumStepCommands;
+}
+const char* to_string(StepCommand c) noexcept;
+
+/// Body velocity in the body frame: +x forward, +y left, yaw rate counter-clockwise.
+struct BodyVelocity {
+  double vx_m_s = 0, vy_m_s = 0, yaw_rad_s = 0;
+  friend bool operator==(const BodyVelocity&, const BodyVelocity&) = default;
+};
+
+}  // namespace quadfuzz::gait

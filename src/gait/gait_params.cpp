@@ -1,0 +1,93 @@
+#include "quadfuzz/gait/gait_params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace quadfuzz::gait {
+
+std::vector<std::string> GaitParams::validate() const {
+  std::vector<std::string> e;
+  auto positive = [&](double v, const char* name, const char* unit) {
+    if (!(std::isfinite(v) && v > 0))
+      e.push_back(std::string("gait.") + name + ": expected a finite value > 0 " + unit);
+  };
+  auto non_negative = [&](double v, const char* name, const char* unit) {
+    if (!(std::isfinite(v) && v >= 0))
+      e.push_back(std::string("gait.") + name + ": expected a finite value >= 0 " + unit);
+  };
+  positive(tick_s, "tick_s", "s");
+  if (cycle_ticks < 4) e.push_back("gait.cycle_ticks: expected >= 4 ticks");
+  if (!(duty > 0 && duty < 1)) e.push_back("gait.duty: expected 0 < duty < 1");
+  positive(stance_height_m, "stance_height_m", "m");
+  if (!std::isfinite(home_dx_m)) e.push_back("gait.home_dx_m: expected a finite value (m)");
+  if (!std::isfinite(home_dy_m)) e.push_back("gait.home_dy_m: expected a finite value (m)");
+  non_negative(step_height_m, "step_height_m", "m");
+  non_negative(forward_m_s, "forward_m_s", "m/s");
+  non_negative(backward_m_s, "backward_m_s", "m/s");
+  non_negative(sideways_m_s, "sideways_m_s", "m/s");
+  non_negative(turn_rad_s, "turn_rad_s", "rad/s");
+  non_negative(arc_forward_m_s, "arc_forward_m_s", "m/s");
+  non_negative(arc_turn_rad_s, "arc_turn_rad_s", "rad/s");
+  positive(max_vx_m_s, "max_vx_m_s", "m/s");
+  positive(max_vy_m_s, "max_vy_m_s", "m/s");
+  positive(max_yaw_rad_s, "max_yaw_rad_s", "rad/s");
+  positive(max_stroke_m, "max_stroke_m", "m");
+  positive(max_dv_m_s, "max_dv_m_s", "m/s");
+  positive(max_dyaw_rad_s, "max_dyaw_rad_s", "rad/s");
+  return e;
+}
+
+BodyVelocity command_velocity(const GaitParams& p, StepCommand c) noexcept {
+  switch (c) {
+    case StepCommand::kMoveForward:
+      return {p.forward_m_s, 0, 0};
+    case StepCommand::kLeftForward:
+      return {p.arc_forward_m_s, 0, p.arc_turn_rad_s};
+    case StepCommand::kRightForward:
+      return {p.arc_forward_m_s, 0, -p.arc_turn_rad_s};
+    case StepCommand::kTurnLeft:
+      return {0, 0, p.turn_rad_s};
+    case StepCommand::kTurnRight:
+      return {0, 0, -p.turn_rad_s};
+    case StepCommand::kBackward:
+      return {-p.backward_m_s, 0, 0};
+    case StepCommand::kSideLeft:
+      return {0, p.sideways_m_s, 0};
+    case StepCommand::kSideRight:
+      return {0, -p.sideways_m_s, 0};
+    case StepCommand::kStop:
+      break;
+  }
+  return {};
+}
+
+Vec3 stroke_for(const BodyVelocity& v, const Vec3& home, double stance_s) noexcept {
+  // Velocity of a ground point relative to the body: -(v + w x r), r the paw's position.
+  const Vec3 paw_v(-(v.vx_m_s - v.yaw_rad_s * home.y()), -(v.vy_m_s + v.yaw_rad_s * home.x()), 0.0);
+  return paw_v * stance_s;
+}
+
+BodyVelocity limit_velocity(const GaitParams& p, const BodyVelocity& in,
+                            const std::array<Vec3, kNumLegs>& homes) noexcept {
+  auto finite_or_zero = [](double x) { return std::isfinite(x) ? x : 0.0; };
+  BodyVelocity v{std::clamp(finite_or_zero(in.vx_m_s), -p.max_vx_m_s, p.max_vx_m_s),
+                 std::clamp(finite_or_zero(in.vy_m_s), -p.max_vy_m_s, p.max_vy_m_s),
+                 std::clamp(finite_or_zero(in.yaw_rad_s), -p.max_yaw_rad_s, p.max_yaw_rad_s)};
+  double longest = 0;
+  for (const Vec3& h : homes)
+    longest = std::max(longest, stroke_for(v, h, p.stance_s()).norm());
+  if (longest > p.max_stroke_m) {
+    const double k = p.max_stroke_m / longest;
+    v = {v.vx_m_s * k, v.vy_m_s * k, v.yaw_rad_s * k};
+  }
+  return v;
+}
+
+BodyVelocity blend_toward(const GaitParams& p, const BodyVelocity& from,
+                          const BodyVelocity& to) noexcept {
+  auto step = [](double a, double b, double max_d) { return a + std::clamp(b - a, -max_d, max_d); };
+  return {step(from.vx_m_s, to.vx_m_s, p.max_dv_m_s), step(from.vy_m_s, to.vy_m_s, p.max_dv_m_s),
+          step(from.yaw_rad_s, to.yaw_rad_s, p.max_dyaw_rad_s)};
+}
+
+}  // namespace quadfuzz::gait

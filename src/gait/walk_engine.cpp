@@ -1,0 +1,137 @@
+#include "quadfuzz/gait/walk_engine.hpp"
+
+#include <cmath>
+
+namespace quadfuzz::gait {
+namespace {
+
+GaitParams sane(GaitParams p) {
+  if (!p.validate().empty()) {
+    const GaitParams defaults;
+    if (!(p.tick_s > 0) || !std::isfinite(p.tick_s)) p.tick_s = defaults.tick_s;
+    if (p.cycle_ticks < 4) p.cycle_ticks = defaults.cycle_ticks;
+    if (!(p.duty > 0 && p.duty < 1)) p.duty = defaults.duty;
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<std::string> WalkEngine::check(const RobotModel& model, const GaitParams& params) {
+  std::vector<std::string> errors = params.validate();
+  if (!errors.empty()) return errors;
+  const WalkEngine probe(model, params);
+  for (Leg l : kAllLegs) {
+    const IkResult r = probe.kin_[static_cast<size_t>(index(l))].inverse(
+        probe.home_[static_cast<size_t>(index(l))]);
+    if (!r.ok())
+      errors.push_back(
+          std::string("gait: the stance of leg ") + std::to_string(index(l)) +
+          " (stance_height_m, home_dx_m, home_dy_m) is unreachable: " + to_string(r.status));
+  }
+  return errors;
+}
+
+WalkEngine::WalkEngine(const RobotModel& model, const GaitParams& params) noexcept
+    : model_(model),
+      params_(sane(params)),
+      pattern_(params_.cycle_ticks, params_.pattern),
+      kin_{LegKinematics(model, Leg::kLeftFront), LegKinematics(model, Leg::kRightFront),
+           LegKinematics(model, Leg::kLeftHind), LegKinematics(model, Leg::kRightHind)},
+      clipper_(model, params_.tick_s) {
+  for (Leg l : kAllLegs) {
+    const Vec3 s = model.shoulder(l);
+    const double out = is_left(l) ? params_.home_dy_m : -params_.home_dy_m;
+    const double fwd = params_.home_dx_m;
+    home_[static_cast<size_t>(index(l))] = Vec3(s.x() + fwd, s.y() + out, -params_.stance_height_m);
+  }
+  for (Leg l : kAllLegs) {
+    current_[static_cast<size_t>(index(l))] = locus_for(l, BodyVelocity{}, false);
+    next_[static_cast<size_t>(index(l))] = current_[static_cast<size_t>(index(l))];
+  }
+  const JointArray stance = stance_pose();
+  clipper_.reset(stance);
+  last_safe_ = stance;
+}
+
+LocusParams WalkEngine::locus_for(Leg l, const BodyVelocity& v, bool lift) const noexcept {
+  LocusParams p;
+  p.home = home_[static_cast<size_t>(index(l))];
+  p.stroke = stroke_for(v, p.home, params_.stance_s());
+  p.step_height_m = lift ? params_.step_height_m : 0.0;
+  p.duty = params_.duty;
+  return p;
+}
+
+JointArray WalkEngine::stance_pose() const noexcept {
+  JointArray q{};
+  for (Leg l : kAllLegs) {
+    const IkResult r =
+        kin_[static_cast<size_t>(index(l))].inverse(home_[static_cast<size_t>(index(l))]);
+    for (int j = 0; j < 3; ++j)
+      q[static_cast<size_t>(joint_index(l, j))] = r.q[static_cast<size_t>(j)];
+  }
+  return q;
+}
+
+PawState WalkEngine::paw(Leg l) const noexcept {
+  const auto i = static_cast<size_t>(index(l));
+  return paw_at(current_[i], next_[i], pattern_.phase(l));
+}
+
+WalkOutput WalkEngine::step(const WalkInput& in) noexcept {
+  WalkOutput out;
+  const StepCommand cmd = is_valid(in.command) ? in.command : StepCommand::kStop;
+  const BodyVelocity wanted =
+      limit_velocity(params_, in.velocity ? *in.velocity : command_velocity(params_, cmd), home_);
+  const int cycle = pattern_.cycle_ticks();
+  // Once per cycle the executed velocity moves toward the command by a bounded step.
+  if (pattern_.tick() % cycle == 0) velocity_ = blend_toward(params_, velocity_, wanted);
+  const bool standing = velocity_ == BodyVelocity{} && wanted == BodyVelocity{};
+  const int liftoff_tick = static_cast<int>(std::lround(params_.duty * cycle));
+
+  JointArray target{};
+  bool rejected = false;
+  for (Leg l : kAllLegs) {
+    const auto i = static_cast<size_t>(index(l));
+    const int lt = pattern_.leg_tick(l);
+    if (lt == 0) current_[i] = next_[i];  // a new stance begins with the latched step
+    if (lt == liftoff_tick) {
+      // Lift-off: latch the next step. The paw lifts whenever it has somewhere to go.
+      LocusParams n = locus_for(l, velocity_, !standing);
+      const Vec3 end = current_[i].home + 0.5 * current_[i].stroke;
+      const Vec3 start = n.home - 0.5 * n.stroke;
+      if ((start - end).norm() > 5e-4) n.step_height_m = params_.step_height_m;
+      next_[i] = n;
+    }
+    const PawState ps = paw_at(current_[i], next_[i], static_cast<double>(lt) / cycle);
+    out.on_ground[i] = ps.on_ground;
+    const IkResult ik = kin_[i].inverse(ps.position);
+    if (!ik.ok()) {
+      if (!rejected) out.ik_status = ik.status;
+      rejected = true;
+      continue;
+    }
+    for (int j = 0; j < 3; ++j)
+      target[static_cast<size_t>(joint_index(l, j))] = ik.q[static_cast<size_t>(j)];
+  }
+  if (rejected) {
+    ++unreachable_ticks_;
+    for (int j = 0; j < kNumLegJoints; ++j)
+      target[static_cast<size_t>(j)] = last_safe_[static_cast<size_t>(j)];
+  } else {
+    for (int j = 0; j < kNumLegJoints; ++j)
+      last_safe_[static_cast<size_t>(j)] = target[static_cast<size_t>(j)];
+  }
+  target[kHeadTilt] = in.head_rad[0];
+  target[kHeadPan] = in.head_rad[1];
+  target[kHeadNod] = in.head_rad[2];
+  out.clipped = clipper_.clip(target, out.joints);
+  out.plan_rejected = rejected;
+  out.velocity = velocity_;
+  out.tick = pattern_.tick();
+  pattern_.advance();
+  return out;
+}
+
+}  // namespace quadfuzz::gait

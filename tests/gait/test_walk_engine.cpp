@@ -1,0 +1,221 @@
+// The walk engine's tick: trot timing, stride length, smooth command changes, rejected
+// plans, head clipping, and no heap allocation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "../support/alloc_counter.hpp"
+#include "quadfuzz/gait/walk_engine.hpp"
+
+namespace quadfuzz::gait {
+namespace {
+
+WalkInput cmd(StepCommand c) {
+  WalkInput in;
+  in.command = c;
+  return in;
+}
+
+TEST(PatternGenerator, TrotDiagonalsInPhasePairsInAntiphase) {
+  PatternGenerator pg(60, GaitPattern::kTrot);
+  for (int t = 0; t < 200; ++t, pg.advance()) {
+    EXPECT_EQ(pg.leg_tick(Leg::kLeftFront), pg.leg_tick(Leg::kRightHind));
+    EXPECT_EQ(pg.leg_tick(Leg::kRightFront), pg.leg_tick(Leg::kLeftHind));
+    EXPECT_EQ((pg.leg_tick(Leg::kLeftFront) + 30) % 60, pg.leg_tick(Leg::kRightFront));
+  }
+}
+
+TEST(PatternGenerator, WalkIsAQuarterCycleApartInLateralSequence) {
+  PatternGenerator pg(60, GaitPattern::kWalk);
+  // Stance starts (leg tick 0) in the order LH, LF, RH, RF, 15 ticks apart.
+  int start[4] = {-1, -1, -1, -1};
+  for (int t = 0; t < 60; ++t, pg.advance())
+    for (Leg l : kAllLegs)
+      if (pg.leg_tick(l) == 0) start[index(l)] = t;
+  EXPECT_EQ(start[index(Leg::kLeftHind)], 0);
+  EXPECT_EQ(start[index(Leg::kLeftFront)], 15);
+  EXPECT_EQ(start[index(Leg::kRightHind)], 30);
+  EXPECT_EQ(start[index(Leg::kRightFront)], 45);
+}
+
+TEST(WalkEngine, StandsInTheStanceWithoutClipping) {
+  WalkEngine w(RobotModel{}, GaitParams{});
+  const JointArray stance = w.stance_pose();
+  for (int t = 0; t < 200; ++t) {
+    const WalkOutput o = w.step(cmd(StepCommand::kStop));
+    ASSERT_FALSE(o.plan_rejected);
+    for (int j = 0; j < kNumLegJoints; ++j)
+      ASSERT_NEAR(o.joints[j], stance[j], 1e-12);
+    ASSERT_EQ(o.clipped, 0);
+  }
+}
+
+// Stride (paw displacement over one stance) equals commanded speed x stance time, once the
+// velocity has blended up to the command.
+TEST(WalkEngine, StrideEqualsSpeedTimesStanceTime) {
+  const GaitParams p;
+  WalkEngine w(RobotModel{}, p);
+  for (int t = 0; t < 10 * p.cycle_ticks; ++t)
+    w.step(cmd(StepCommand::kMoveForward));
+  EXPECT_NEAR(w.step(cmd(StepCommand::kMoveForward)).velocity.vx_m_s, p.forward_m_s, 1e-12);
+  // Follow the left-front paw through one whole stance (leg tick 0 .. liftoff).
+  while (w.pattern().leg_tick(Leg::kLeftFront) != 0)
+    w.step(cmd(StepCommand::kMoveForward));
+  const Vec3 start = w.paw(Leg::kLeftFront).position;
+  double x_prev = start.x();
+  const int stance_ticks = static_cast<int>(std::lround(p.duty * p.cycle_ticks));
+  for (int t = 0; t < stance_ticks; ++t) {
+    const PawState s = w.paw(Leg::kLeftFront);
+    ASSERT_TRUE(s.on_ground);
+    ASSERT_LE(s.position.x(), x_prev + 1e-15);  // moving backward relative to the body
+    x_prev = s.position.x();
+    w.step(cmd(StepCommand::kMoveForward));
+  }
+  const Vec3 end = w.paw(Leg::kLeftFront).position;  // first tick of the swing = stance end
+  EXPECT_NEAR(start.x() - end.x(), p.forward_m_s * p.stance_s(), 1e-12);
+  EXPECT_NEAR(start.y() - end.y(), 0, 1e-12);
+}
+
+TEST(WalkEngine, TurningStrokesAreTangentialAboutTheBodyCentre) {
+  const GaitParams p;
+  WalkEngine w(RobotModel{}, p);
+  for (int t = 0; t < 10 * p.cycle_ticks; ++t)
+    w.step(cmd(StepCommand::kTurnLeft));
+  for (Leg l : kAllLegs) {
+    const Vec3 home = w.homes()[index(l)];
+    const Vec3 stroke =
+        stroke_for(w.step(cmd(StepCommand::kTurnLeft)).velocity, home, p.stance_s());
+    EXPECT_NEAR(stroke.dot(Vec3(home.x(), home.y(), 0)), 0, 1e-12);  // perpendicular to r
+    // Turning left (counter-clockwise), the paw sweeps clockwise relative to the body.
+    EXPECT_LT(home.x() * stroke.y() - home.y() * stroke.x(), 0);
+  }
+}
+
+// Any sequence of command changes: no joint target moves more than the rate limit per tick,
+// and the gait itself is smooth enough that the rate limiter rarely has to act.
+TEST(WalkEngine, CommandChangesNeverJumpTheJoints) {
+  const RobotModel model;
+  const GaitParams p;
+  WalkEngine w(model, p);
+  JointClipper ref(model, p.tick_s);  // for the per-joint step limits
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> pick(0, kNumStepCommands - 1);
+  std::uniform_int_distribution<int> hold(1, 80);
+  JointArray prev = w.stance_pose();
+  double worst_ratio = 0;
+  int ticks = 0;
+  while (ticks < 20000) {
+    const auto c = static_cast<StepCommand>(pick(rng));
+    for (int k = hold(rng); k > 0; --k, ++ticks) {
+      const WalkOutput o = w.step(cmd(c));
+      ASSERT_FALSE(o.plan_rejected) << "unreachable under " << to_string(c);
+      for (int j = 0; j < kNumJoints; ++j) {
+        const double d = std::fabs(o.joints[j] - prev[j]);
+        ASSERT_LE(d, ref.max_step_rad(j) + 1e-12) << "joint " << j << " at tick " << ticks;
+        worst_ratio = std::max(worst_ratio, d / ref.max_step_rad(j));
+        ASSERT_TRUE(std::isfinite(o.joints[j]));
+      }
+      prev = o.joints;
+    }
+  }
+  // The gait itself stays within the servo limits: the clipper never had to act.
+  EXPECT_EQ(w.clip_stats().limit_clips, 0u);
+  EXPECT_EQ(w.clip_stats().rate_clips, 0u);
+  EXPECT_GT(worst_ratio, 0.5);  // and it did move, at more than half the speed limit
+}
+
+// Every one-step command, held: no joint reaches its limits or its speed limit.
+TEST(WalkEngine, EveryCommandWalksWithinTheServoLimits) {
+  for (int c = 0; c < kNumStepCommands; ++c) {
+    WalkEngine w(RobotModel{}, GaitParams{});
+    for (int t = 0; t < 2000; ++t)
+      ASSERT_FALSE(w.step(cmd(static_cast<StepCommand>(c))).plan_rejected);
+    EXPECT_EQ(w.clip_stats().rate_clips + w.clip_stats().limit_clips, 0u)
+        << to_string(static_cast<StepCommand>(c));
+  }
+}
+
+TEST(WalkEngine, UnreachablePlanIsRejectedAndTheLastSafeTargetsHeld) {
+  GaitParams p;
+  WalkEngine w(RobotModel{}, p);
+  // A body the legs cannot reach: the stance is higher than the legs are long.
+  GaitParams tall = p;
+  tall.stance_height_m = 0.20;
+  EXPECT_TRUE(WalkEngine::check(RobotModel{}, p).empty());
+  const auto errors = WalkEngine::check(RobotModel{}, tall);
+  ASSERT_EQ(errors.size(), 4u);
+  EXPECT_EQ(errors[0],
+            "gait: the stance of leg 0 (stance_height_m, home_dx_m, home_dy_m) is "
+            "unreachable: out of reach");
+  WalkEngine t(RobotModel{}, tall);
+  const WalkOutput o = t.step(cmd(StepCommand::kStop));
+  EXPECT_TRUE(o.plan_rejected);
+  EXPECT_EQ(o.ik_status, IkStatus::kTooFar);
+  EXPECT_EQ(t.unreachable_ticks(), 1u);
+  // The held targets are the start-up pose (the clipper's last output), not NaN.
+  for (double q : o.joints)
+    EXPECT_TRUE(std::isfinite(q));
+  const WalkOutput o2 = t.step(cmd(StepCommand::kMoveForward));
+  EXPECT_TRUE(o2.plan_rejected);
+  EXPECT_EQ(o2.joints, o.joints);
+  EXPECT_EQ(t.unreachable_ticks(), 2u);
+  // A reachable gait is never rejected.
+  WalkEngine ok(RobotModel{}, p);
+  EXPECT_FALSE(ok.step(cmd(StepCommand::kMoveForward)).plan_rejected);
+}
+
+TEST(WalkEngine, HeadTargetsAreClipped) {
+  const RobotModel model;
+  WalkEngine w(model, GaitParams{});
+  WalkInput in = cmd(StepCommand::kStop);
+  in.head_rad = {deg(20), deg(200), std::nan("")};  // tilt above +3, pan beyond 93, NaN nod
+  JointArray last{};
+  for (int t = 0; t < 400; ++t)
+    last = w.step(in).joints;
+  EXPECT_DOUBLE_EQ(last[kHeadTilt], model.head_tilt.max_rad);
+  EXPECT_DOUBLE_EQ(last[kHeadPan], model.head_pan.max_rad);
+  EXPECT_DOUBLE_EQ(last[kHeadNod], 0.0);  // held where it was
+  EXPECT_GT(w.clip_stats().non_finite, 0u);
+  EXPECT_GT(w.clip_stats().limit_clips, 0u);
+}
+
+TEST(WalkEngine, OmnidirectionalVelocityIsLimited) {
+  const GaitParams p;
+  WalkEngine w(RobotModel{}, p);
+  WalkInput in;
+  in.velocity = BodyVelocity{5.0, -3.0, 9.0};
+  BodyVelocity v;
+  for (int t = 0; t < 40 * p.cycle_ticks; ++t)
+    v = w.step(in).velocity;
+  EXPECT_LE(std::fabs(v.vx_m_s), p.max_vx_m_s + 1e-12);
+  EXPECT_LE(std::fabs(v.vy_m_s), p.max_vy_m_s + 1e-12);
+  EXPECT_LE(std::fabs(v.yaw_rad_s), p.max_yaw_rad_s + 1e-12);
+  for (Leg l : kAllLegs)
+    EXPECT_LE(stroke_for(v, w.homes()[index(l)], p.stance_s()).norm(), p.max_stroke_m + 1e-12);
+  in.velocity = BodyVelocity{std::nan(""), 0, 0};
+  EXPECT_FALSE(w.step(in).plan_rejected);
+}
+
+TEST(WalkEngine, TickAllocatesNothing) {
+  WalkEngine w(RobotModel{}, GaitParams{});
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> pick(0, kNumStepCommands - 1);
+  quadfuzz::test::AllocCounter::start();
+  for (int t = 0; t < 5000; ++t)
+    w.step(cmd(static_cast<StepCommand>(pick(rng))));
+  EXPECT_EQ(quadfuzz::test::AllocCounter::stop(), 0u);
+}
+
+TEST(GaitParams, ValidationNamesTheField) {
+  GaitParams p;
+  p.duty = 1.2;
+  p.step_height_m = -1;
+  const auto e = p.validate();
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0], "gait.duty: expected 0 < duty < 1");
+  EXPECT_EQ(e[1], "gait.step_height_m: expected a finite value >= 0 m");
+}
+
+}  // namespace
+}  // namespace quadfuzz::gait
