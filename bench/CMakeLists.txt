@@ -13,3 +13,11 @@ add_executable(fuzzy_inference_loop fuzzy_inference_loop.cpp)
 target_link_libraries(fuzzy_inference_loop PRIVATE quadfuzz::fuzzy PkgConfig::FUZZYLITE)
 target_compile_definitions(fuzzy_inference_loop PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 qf_warnings(fuzzy_inference_loop)
+
+add_executable(bench_gait bench_gait.cpp)
+target_link_libraries(bench_gait PRIVATE quadfuzz::gait quadfuzz::runtime benchmark::benchmark)
+qf_warnings(bench_gait)
+
+add_executable(gait_tick_loop gait_tick_loop.cpp)
+target_link_libraries(gait_tick_loop PRIVATE quadfuzz::gait)
+qf_warnings(gait_tick_loop)

@@ -38,6 +38,11 @@ target_include_directories(quadfuzz_lcmtypes INTERFACE
 # The generated code needs only <lcm/lcm_coretypes.h> (header-only, Debian liblcm-dev);
 # code that talks on the bus links PkgConfig::LCM itself.
 target_compile_features(quadfuzz_lcmtypes INTERFACE cxx_std_20)
+# LCM 1.3.1's lcm_coretypes.h encodes and decodes doubles through int64_t pointers, which
+# breaks strict aliasing: at -O2 GCC reads a decoded double before the decode has written it
+# (seen: joint_targets_t.position_rad read as 0). Every user of the generated types needs
+# -fno-strict-aliasing.
+target_compile_options(quadfuzz_lcmtypes INTERFACE -fno-strict-aliasing)
 install(TARGETS quadfuzz_lcmtypes EXPORT quadfuzzTargets)
 install(DIRECTORY "${gen_dir}/cpp/quadfuzz" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*_t.hpp")

@@ -1,3 +1,4 @@
 add_subdirectory(fuzzy)
 add_subdirectory(apps)
 add_subdirectory(gait)
+add_subdirectory(runtime)

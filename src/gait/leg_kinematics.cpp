@@ -50,7 +50,9 @@ LegKinematics::LegKinematics(const RobotModel& model, Leg leg) noexcept
       sy_(is_left(leg) ? 1.0 : -1.0),
       j1_(model.limit(joint_index(leg, 0))),
       j2_(model.limit(joint_index(leg, 1))),
-      j3_(model.limit(joint_index(leg, 2))) {}
+      j3_(model.limit(joint_index(leg, 2))),
+      knee_r_(std::hypot(g_.upper_m, g_.knee_offset_m)),
+      knee_phi_(std::atan2(g_.knee_offset_m, g_.upper_m)) {}
 
 Vec3 LegKinematics::to_local(const Vec3& b) const noexcept {
   const Vec3 d = b - shoulder_;
@@ -86,8 +88,7 @@ IkResult LegKinematics::inverse(const Vec3& paw_body) const noexcept {
   const Vec3 p = to_local(paw_body);
   const double L1 = g_.upper_m, L2 = g_.lower_m, e = g_.knee_offset_m;
   // |p|^2 = e^2 + L1^2 + L2^2 + 2 L2 (L1 cos q3 - e sin q3) = ... + 2 L2 R cos(q3 + phi)
-  const double R = std::hypot(L1, e);
-  const double phi = std::atan2(e, L1);
+  const double R = knee_r_, phi = knee_phi_;
   const double c = (p.squaredNorm() - e * e - L1 * L1 - L2 * L2) / (2.0 * L2 * R);
   if (c > 1.0 || c < -1.0) {
     r.status = IkStatus::kTooFar;

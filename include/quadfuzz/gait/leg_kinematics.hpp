@@ -48,8 +48,9 @@ class LegKinematics {
   Leg leg_;
   LegGeometry g_;
   Vec3 shoulder_;
-  double sx_, sy_;           // mirror signs: x for hind legs, y for right legs
-  JointLimit j1_, j2_, j3_;  // in joint-value convention for this leg
+  double sx_, sy_;            // mirror signs: x for hind legs, y for right legs
+  JointLimit j1_, j2_, j3_;   // in joint-value convention for this leg
+  double knee_r_, knee_phi_;  // hypot(L1, e) and atan2(e, L1): the knee's effective thigh
 };
 
 }  // namespace quadfuzz::gait

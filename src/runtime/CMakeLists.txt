@@ -1,0 +1,7 @@
+# quadfuzz::runtime -- the fixed-rate loop and its statistics, the motion node core, and
+# transport adapters. The LCM adapter is a separate target so that the LCM-free parts
+# cross-compile without LCM.
+find_package(Threads REQUIRED)
+qf_add_module(runtime SOURCES fixed_rate_loop.cpp motion_node.cpp DEPS quadfuzz::gait)
+qf_add_module(runtime_lcm SOURCES lcm_motion_transport.cpp
+              DEPS quadfuzz::runtime quadfuzz::lcmtypes PkgConfig::LCM Threads::Threads)

@@ -1,0 +1,51 @@
+#include "quadfuzz/runtime/motion_node.hpp"
+
+namespace quadfuzz::runtime {
+
+std::vector<std::string> MotionConfig::validate() const {
+  std::vector<std::string> e = gait::WalkEngine::check(model, gait);
+  if (command_timeout_us <= 0) e.push_back("motion.command_timeout_us: expected > 0 us");
+  return e;
+}
+
+MotionNode::MotionNode(const MotionConfig& config) noexcept
+    : config_(config), walk_(config.model, config.gait) {}
+
+MotionOutput MotionNode::step(const MotionInput& in) noexcept {
+  if (in.command) {
+    const StepCommandIn& c = *in.command;
+    const bool older = last_seq_ && c.seq - *last_seq_ <= 0;  // wrap-safe for gaps < 2^31
+    if (older) {
+      ++counters_.reordered;
+    } else {
+      if (last_seq_ && c.seq - *last_seq_ > 1)
+        counters_.lost += static_cast<uint32_t>(c.seq - *last_seq_ - 1);
+      last_seq_ = c.seq;
+      const auto code = static_cast<gait::StepCommand>(c.command);
+      if (gait::is_valid(code)) {
+        command_ = code;
+        ++counters_.commands;
+      } else {
+        command_ = gait::StepCommand::kStop;
+        ++counters_.invalid;
+      }
+      // Freshness is judged by arrival (this tick's clock), not by the sender's clock.
+      last_command_utime_ = in.utime;
+      have_command_ = true;
+    }
+  }
+  const bool stale = !have_command_ || in.utime - last_command_utime_ > config_.command_timeout_us;
+  if (stale && !watchdog_ && have_command_) ++counters_.watchdog_trips;
+  watchdog_ = stale;
+
+  MotionOutput out;
+  out.executing = stale ? gait::StepCommand::kStop : command_;
+  out.watchdog_stopped = stale;
+  gait::WalkInput wi;
+  wi.command = out.executing;
+  wi.head_rad = in.head_rad;
+  out.walk = walk_.step(wi);
+  return out;
+}
+
+}  // namespace quadfuzz::runtime

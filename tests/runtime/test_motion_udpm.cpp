@@ -1,0 +1,99 @@
+// The motion node as a process on UDP multicast (TTL 0): a test publisher sends MF for one
+// second and then goes silent; the node's joint targets arrive and move, and its watchdog
+// stops the robot (reported in its JSON summary).
+#include <gtest/gtest.h>
+#include <lcm/lcm.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <quadfuzz/lcmtypes/channels.hpp>
+#include <quadfuzz/lcmtypes/validate.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace quadfuzz {
+namespace {
+
+constexpr const char* kUrl = "udpm://239.255.76.67:7696?ttl=0";
+
+struct Targets {
+  int count = 0;
+  double min_j1 = 1e9, max_j1 = -1e9;
+  static void on(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+    auto* t = static_cast<Targets*>(self);
+    joint_targets_t m{};
+    if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) return;
+    ++t->count;
+    t->min_j1 = std::min(t->min_j1, m.position_rad[0]);
+    t->max_j1 = std::max(t->max_j1, m.position_rad[0]);
+  }
+};
+
+TEST(MotionNodeProcess, DrivesTheLegsOverUdpmAndStopsWhenCommandsStop) {
+  lcm_t* bus = lcm_create(kUrl);
+  if (bus == nullptr) GTEST_SKIP() << "no multicast route: sudo ip route add 239.0.0.0/8 dev lo";
+  Targets targets;
+  lcm_subscribe(bus, channels::kJointTargets, &Targets::on, &targets);
+
+  int out_pipe[2];
+  ASSERT_EQ(pipe(out_pipe), 0);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, out_pipe[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&fa, out_pipe[0]);
+  std::vector<std::string> args = {QF_QUADFUZZ_BIN, "motion", "--lcm-url", kUrl, "--seconds", "3"};
+  std::vector<char*> argv;
+  for (auto& a : args)
+    argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, QF_QUADFUZZ_BIN, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  close(out_pipe[1]);
+
+  // MF at ~30 Hz for 1 s, then silence (the watchdog's timeout is 0.5 s).
+  const auto start = std::chrono::steady_clock::now();
+  int32_t seq = 0;
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(1000)) {
+    step_command_t c{};
+    c.utime = seq * 33000;
+    c.seq = seq++;
+    c.command = step_command_t::MF;
+    std::vector<unsigned char> buf(static_cast<size_t>(c.getEncodedSize()));
+    c.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    lcm_publish(bus, channels::kStepCommand, buf.data(), static_cast<unsigned>(buf.size()));
+    lcm_handle_timeout(bus, 33);
+  }
+  const int during_walk = targets.count;
+  const double swing = targets.max_j1 - targets.min_j1;
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2500))
+    lcm_handle_timeout(bus, 50);
+
+  std::string output;
+  char chunk[4096];
+  for (ssize_t n; (n = read(out_pipe[0], chunk, sizeof chunk)) > 0;)
+    output.append(chunk, n);
+  close(out_pipe[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  lcm_destroy(bus);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+
+  EXPECT_GT(during_walk, 60);  // ~125 per second
+  EXPECT_GT(swing, 0.05);      // the left-front rotator swung while walking (rad)
+  const auto j = nlohmann::json::parse(output);
+  EXPECT_GE(j["commands"].get<int>(), 20);
+  EXPECT_EQ(j["lost_commands"].get<int>(), 0);
+  EXPECT_EQ(j["watchdog_trips"].get<int>(), 1);
+  EXPECT_EQ(j["ticks"].get<int>(), 375);
+}
+
+}  // namespace
+}  // namespace quadfuzz
