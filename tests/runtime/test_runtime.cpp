@@ -37,8 +37,8 @@ TEST(TripleBuffer, ReaderSeesWholeNewestValuesInOrder) {
   TripleBuffer<Pair> tb;
   Pair p;
   EXPECT_FALSE(tb.read(p));
-  tb.write({1, 1});
-  tb.write({2, 2});
+  EXPECT_TRUE(tb.write({1, 1}));
+  EXPECT_FALSE(tb.write({2, 2}));  // replaced the unread {1, 1}
   ASSERT_TRUE(tb.read(p));
   EXPECT_EQ(p.a, 2u);  // the newest; the older one was overwritten
   EXPECT_FALSE(tb.read(p));

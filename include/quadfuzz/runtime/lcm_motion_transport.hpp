@@ -43,6 +43,9 @@ class LcmMotionTransport {
   void post_targets(const TargetsOut& t) noexcept { targets_.write(t); }
 
   uint32_t bad_messages() const noexcept { return bad_messages_.load(std::memory_order_relaxed); }
+  /// Commands replaced by a newer one before the loop read them (the loop sees their
+  /// sequence numbers as a gap; the rest of its "lost" count is loss on the wire).
+  uint32_t superseded() const noexcept { return superseded_.load(std::memory_order_relaxed); }
   uint32_t published() const noexcept { return published_.load(std::memory_order_relaxed); }
 
  private:
@@ -55,7 +58,7 @@ class LcmMotionTransport {
   TripleBuffer<StepCommandIn> commands_;
   TripleBuffer<TargetsOut> targets_;
   std::atomic<bool> running_{false};
-  std::atomic<uint32_t> bad_messages_{0}, published_{0};
+  std::atomic<uint32_t> bad_messages_{0}, published_{0}, superseded_{0};
   std::thread io_;
 };
 

@@ -12,11 +12,13 @@ namespace quadfuzz::runtime {
 template <class T>
 class TripleBuffer {
  public:
-  /// Writer side: publishes a copy of v.
-  void write(const T& v) noexcept {
+  /// Writer side: publishes a copy of v. Returns false if it replaced a value the reader
+  /// had not read yet (that value is gone).
+  bool write(const T& v) noexcept {
     buf_[write_] = v;
     const uint32_t prev = shared_.exchange(write_ | kFresh, std::memory_order_acq_rel);
     write_ = prev & kIndexMask;
+    return (prev & kFresh) == 0;
   }
   /// Reader side: true and the newest value if one arrived since the last read.
   bool read(T& out) noexcept {

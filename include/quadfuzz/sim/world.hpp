@@ -1,0 +1,106 @@
+// The simulated body and its world (DESIGN.md §3, §6): an ODE world built from a
+// RobotDescription, a pitch with goals (and walls on legged2004), the ball, position servos
+// on the 15 joints. Joint targets in, joint state and ground truth out. Units SI; field
+// frame: origin at the centre spot, +x toward the opponent goal, +y left, +z up.
+//
+// Determinism: one World per thread (ODE's per-thread data is allocated in the
+// constructor); QuickStep's random constraint order is reseeded from the world's seed at
+// construction, so the same robot, configuration and targets give bit-identical runs.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/sim/robot_description.hpp"
+
+namespace quadfuzz::sim {
+
+struct FieldSpec {
+  std::string preset = "legged2005";
+  double length_m = 5.4, width_m = 3.6;  // between the goal lines / the touch lines
+  double goal_width_m = 0.8, goal_height_m = 0.3, goal_depth_m = 0.3, post_radius_m = 0.02;
+  bool walls = false;
+  double wall_height_m = 0.1, wall_margin_m = 0.1;  // walls stand this far outside the lines
+  /// legged2004 (about 4.2 x 2.7 m, walls, 0.6 m goals) or legged2005 (5.4 x 3.6 m, none).
+  static std::optional<FieldSpec> preset_named(const std::string& name);
+};
+
+struct PhysicsSpec {
+  double step_s = 0.001;
+  int quickstep_iterations = 20;
+  double erp = 0.2, cfm = 1e-5;
+  double gravity_m_s2 = 9.81;
+  double paw_friction = 1.0, body_friction = 0.5;
+  double contact_erp = 0.2, contact_cfm = 1e-4;
+  double servo_gain_1_s = 40.0;  // servo: velocity command = gain x angle error, rad/s per rad
+};
+
+struct BallSpec {
+  double radius_m = 0.042, mass_kg = 0.05;
+  double ground_friction = 0.4, rolling_friction = 0.002;  // rolling: ODE's rho, m
+  double bounce = 0.3, robot_friction = 0.3;
+};
+
+struct WorldSpec {
+  FieldSpec field;
+  PhysicsSpec physics;
+  BallSpec ball;
+  uint64_t seed = 1;
+};
+
+struct RobotPose2D {
+  double x_m = 0, y_m = 0, heading_rad = 0;
+};
+
+struct Truth {
+  int64_t utime = 0;
+  Pose body = Pose::Identity();  // body frame in the field frame
+  double heading_rad = 0, roll_rad = 0, pitch_rad = 0;
+  Vec3 ball = Vec3::Zero(), ball_velocity = Vec3::Zero();
+  bool fell = false, scored = false;
+};
+
+struct JointState {
+  std::array<double, 15> position_rad{};
+  std::array<double, 15> velocity_rad_s{};
+};
+
+class World {
+ public:
+  /// Builds the world; on failure (bad spec) errors say why and the world is not usable.
+  World(const RobotDescription& robot, const WorldSpec& spec);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Places the robot (all joints at `joints`, paws on the ground) and the ball; zero
+  /// velocities. The body height is found from the lowest collision shape.
+  void reset(const RobotPose2D& robot, const std::array<double, 15>& joints, const Vec3& ball);
+
+  /// Servo targets for the following steps (clamped to the joint limits).
+  void set_targets(const std::array<double, 15>& targets_rad);
+  /// One physics step of spec.physics.step_s.
+  void step();
+
+  int64_t utime() const { return utime_; }
+  JointState joints() const;
+  Truth truth() const;
+  /// A named frame (e.g. "camera") in the field frame.
+  Pose frame_pose(const std::string& name) const;
+  const WorldSpec& spec() const { return spec_; }
+  const RobotDescription& robot() const { return robot_; }
+  /// True if any state is NaN or inf (a blown-up simulation).
+  bool diverged() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  RobotDescription robot_;
+  WorldSpec spec_;
+  int64_t utime_ = 0;
+};
+
+}  // namespace quadfuzz::sim

@@ -1,0 +1,371 @@
+#include "quadfuzz/sim/world.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+namespace quadfuzz::sim {
+namespace {
+
+enum class Tag : uint8_t { kGround, kStatic, kPaw, kRobot, kBall };
+
+void ensure_ode() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  dAllocateODEDataForThread(dAllocateMaskAll);
+}
+
+Eigen::Quaterniond to_quat(const dReal* q) {
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
+
+void set_body_pose(dBodyID b, const Pose& p) {
+  const Vec3 t = p.translation();
+  dBodySetPosition(b, t.x(), t.y(), t.z());
+  const Eigen::Quaterniond q(p.linear());
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(b, dq);
+  dBodySetLinearVel(b, 0, 0, 0);
+  dBodySetAngularVel(b, 0, 0, 0);
+}
+
+Pose body_pose(dBodyID b) {
+  Pose p = Pose::Identity();
+  const dReal* t = dBodyGetPosition(b);
+  p.translation() = Vec3(t[0], t[1], t[2]);
+  p.linear() = to_quat(dBodyGetQuaternion(b)).normalized().toRotationMatrix();
+  return p;
+}
+
+}  // namespace
+
+std::optional<FieldSpec> FieldSpec::preset_named(const std::string& name) {
+  FieldSpec f;
+  f.preset = name;
+  if (name == "legged2005") return f;
+  if (name == "legged2004") {
+    f.length_m = 4.2;
+    f.width_m = 2.7;
+    f.goal_width_m = 0.6;
+    f.walls = true;
+    return f;
+  }
+  return std::nullopt;
+}
+
+struct World::Impl {
+  dWorldID world = nullptr;
+  dSpaceID static_space = nullptr, robot_space = nullptr;
+  dJointGroupID contacts = nullptr;
+  std::vector<dBodyID> bodies;    // one per link
+  std::vector<Pose> com_in_link;  // body (COM) frame in the link frame
+  std::array<dJointID, 15> hinges{};
+  std::array<double, 15> targets{};
+  std::array<double, 15> lo{}, hi{}, effort{}, vmax{};
+  dBodyID ball = nullptr;
+  dGeomID ball_geom = nullptr;
+  std::vector<Tag> tags;  // storage the geoms' data pointers point into (reserved up front)
+  const WorldSpec* spec = nullptr;
+
+  Tag* tag(Tag t) {
+    tags.push_back(t);
+    return &tags.back();
+  }
+
+  static void near(void* data, dGeomID a, dGeomID b) {
+    auto* self = static_cast<Impl*>(data);
+    if (dGeomIsSpace(a) || dGeomIsSpace(b)) {
+      dSpaceCollide2(a, b, data, &near);
+      return;
+    }
+    const Tag ta = *static_cast<Tag*>(dGeomGetData(a));
+    const Tag tb = *static_cast<Tag*>(dGeomGetData(b));
+    const bool robot_a = ta == Tag::kPaw || ta == Tag::kRobot;
+    const bool robot_b = tb == Tag::kPaw || tb == Tag::kRobot;
+    if (robot_a && robot_b) return;  // no self-collision
+    const bool static_a = ta == Tag::kGround || ta == Tag::kStatic;
+    const bool static_b = tb == Tag::kGround || tb == Tag::kStatic;
+    if (static_a && static_b) return;
+    constexpr int kMax = 6;
+    dContactGeom cg[kMax];
+    const int n = dCollide(a, b, kMax, cg, sizeof(dContactGeom));
+    if (n == 0) return;
+    const WorldSpec& s = *self->spec;
+    dSurfaceParameters sp{};
+    sp.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    sp.soft_erp = s.physics.contact_erp;
+    sp.soft_cfm = s.physics.contact_cfm;
+    const bool ball = ta == Tag::kBall || tb == Tag::kBall;
+    const bool paw = ta == Tag::kPaw || tb == Tag::kPaw;
+    if (ball) {
+      const bool with_robot = robot_a || robot_b;
+      sp.mu = with_robot ? s.ball.robot_friction : s.ball.ground_friction;
+      sp.mode |= dContactBounce;
+      sp.bounce = s.ball.bounce;
+      sp.bounce_vel = 0.05;
+      if (ta == Tag::kGround || tb == Tag::kGround) {
+        sp.mode |= dContactRolling;
+        sp.rho = s.ball.rolling_friction;
+      }
+    } else {
+      sp.mu = paw ? s.physics.paw_friction : s.physics.body_friction;
+    }
+    for (int i = 0; i < n; ++i) {
+      dContact c{};
+      c.surface = sp;
+      c.geom = cg[i];
+      dJointID j = dJointCreateContact(self->world, self->contacts, &c);
+      dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
+    }
+  }
+};
+
+World::World(const RobotDescription& robot, const WorldSpec& spec)
+    : impl_(std::make_unique<Impl>()), robot_(robot), spec_(spec) {
+  ensure_ode();
+  Impl& m = *impl_;
+  m.spec = &spec_;
+  m.tags.reserve(robot_.links.size() * 4 + 64);
+  m.world = dWorldCreate();
+  dWorldSetGravity(m.world, 0, 0, -spec_.physics.gravity_m_s2);
+  dWorldSetERP(m.world, spec_.physics.erp);
+  dWorldSetCFM(m.world, spec_.physics.cfm);
+  dWorldSetQuickStepNumIterations(m.world, spec_.physics.quickstep_iterations);
+  dWorldSetContactSurfaceLayer(m.world, 0.0005);
+  m.static_space = dSimpleSpaceCreate(nullptr);
+  m.robot_space = dSimpleSpaceCreate(nullptr);
+  m.contacts = dJointGroupCreate(0);
+
+  // The pitch: ground, goals, walls.
+  const FieldSpec& f = spec_.field;
+  dGeomID ground = dCreatePlane(m.static_space, 0, 0, 1, 0);
+  dGeomSetData(ground, m.tag(Tag::kGround));
+  auto box = [&](double x, double y, double z, double sx, double sy, double sz) {
+    dGeomID g = dCreateBox(m.static_space, sx, sy, sz);
+    dGeomSetPosition(g, x, y, z);
+    dGeomSetData(g, m.tag(Tag::kStatic));
+  };
+  for (double side : {-1.0, 1.0}) {
+    const double gx = side * f.length_m / 2;
+    for (double py : {-f.goal_width_m / 2, f.goal_width_m / 2}) {
+      dGeomID post = dCreateCylinder(m.static_space, f.post_radius_m, f.goal_height_m);
+      dGeomSetPosition(post, gx + side * f.post_radius_m, py, f.goal_height_m / 2);
+      dGeomSetData(post, m.tag(Tag::kStatic));
+      // goal box side walls
+      box(gx + side * f.goal_depth_m / 2, py, f.goal_height_m / 2, f.goal_depth_m, 0.01,
+          f.goal_height_m);
+    }
+    box(gx + side * (f.goal_depth_m + 0.005), 0, f.goal_height_m / 2, 0.01, f.goal_width_m,
+        f.goal_height_m);  // back
+    box(gx + side * f.goal_depth_m / 2, 0, f.goal_height_m + 0.005, f.goal_depth_m, f.goal_width_m,
+        0.01);  // roof (the crossbar)
+  }
+  if (f.walls) {
+    const double hx = f.length_m / 2 + f.wall_margin_m, hy = f.width_m / 2 + f.wall_margin_m;
+    const double h = f.wall_height_m, t = 0.02;
+    box(0, hy + t / 2, h / 2, 2 * hx, t, h);
+    box(0, -hy - t / 2, h / 2, 2 * hx, t, h);
+    const double seg = hy - f.goal_width_m / 2;  // beside each goal
+    for (double side : {-1.0, 1.0})
+      for (double sy : {-1.0, 1.0})
+        box(side * (hx + t / 2), sy * (f.goal_width_m / 2 + seg / 2), h / 2, t, seg, h);
+  }
+
+  // The robot: one body per link at its zero pose, geoms offset from the COM.
+  const size_t n = robot_.links.size();
+  m.bodies.resize(n);
+  m.com_in_link.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const LinkInfo& l = robot_.links[i];
+    dBodyID b = dBodyCreate(m.world);
+    Pose com = Pose::Identity();
+    com.translation() = l.com;
+    m.com_in_link[i] = com;
+    dMass mass;
+    const Eigen::Matrix3d& I = l.inertia;
+    dMassSetParameters(&mass, l.mass_kg, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
+                       I(1, 2));
+    dBodySetMass(b, &mass);
+    set_body_pose(b, l.world_at_zero * com);
+    for (const Shape& s : l.collisions) {
+      dGeomID g = nullptr;
+      switch (s.kind) {
+        case Shape::Kind::kBox:
+          g = dCreateBox(m.robot_space, s.box_size.x(), s.box_size.y(), s.box_size.z());
+          break;
+        case Shape::Kind::kSphere:
+          g = dCreateSphere(m.robot_space, s.radius);
+          break;
+        case Shape::Kind::kCylinder:
+          g = dCreateCylinder(m.robot_space, s.radius, s.length);
+          break;
+      }
+      dGeomSetBody(g, b);
+      const Pose off = com.inverse() * s.origin;
+      dGeomSetOffsetPosition(g, off.translation().x(), off.translation().y(),
+                             off.translation().z());
+      const Eigen::Quaterniond q(off.linear());
+      const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+      dGeomSetOffsetQuaternion(g, dq);
+      dGeomSetData(g, m.tag(s.kind == Shape::Kind::kSphere ? Tag::kPaw : Tag::kRobot));
+    }
+    m.bodies[i] = b;
+  }
+  for (size_t k = 0; k < robot_.joints.size(); ++k) {
+    const JointInfo& j = robot_.joints[k];
+    const Pose jw = robot_.links[static_cast<size_t>(j.parent)].world_at_zero * j.origin;
+    const Vec3 axis = jw.linear() * j.axis;
+    dJointID h = dJointCreateHinge(m.world, nullptr);
+    // (child, parent): the hinge angle is then the child's rotation about the URDF axis.
+    dJointAttach(h, m.bodies[static_cast<size_t>(j.child)],
+                 m.bodies[static_cast<size_t>(j.parent)]);
+    dJointSetHingeAnchor(h, jw.translation().x(), jw.translation().y(), jw.translation().z());
+    dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
+    dJointSetHingeParam(h, dParamLoStop, j.lower_rad);
+    dJointSetHingeParam(h, dParamHiStop, j.upper_rad);
+    dJointSetHingeParam(h, dParamFMax, j.effort_nm);
+    m.hinges[k] = h;
+    m.lo[k] = j.lower_rad;
+    m.hi[k] = j.upper_rad;
+    m.effort[k] = j.effort_nm;
+    m.vmax[k] = j.velocity_rad_s;
+  }
+  // The ball: in no space; step() collides it with the pitch and with the robot.
+  m.ball = dBodyCreate(m.world);
+  dMass bm;
+  dMassSetSphereTotal(&bm, spec_.ball.mass_kg, spec_.ball.radius_m);
+  dBodySetMass(m.ball, &bm);
+  m.ball_geom = dCreateSphere(nullptr, spec_.ball.radius_m);
+  dGeomSetBody(m.ball_geom, m.ball);
+  dGeomSetData(m.ball_geom, m.tag(Tag::kBall));
+  dRandSetSeed(static_cast<unsigned long>(spec_.seed));
+}
+
+World::~World() {
+  if (!impl_) return;
+  dGeomDestroy(impl_->ball_geom);
+  dJointGroupDestroy(impl_->contacts);
+  dSpaceDestroy(impl_->robot_space);
+  dSpaceDestroy(impl_->static_space);
+  dWorldDestroy(impl_->world);
+}
+
+void World::reset(const RobotPose2D& robot, const std::array<double, 15>& joints,
+                  const Vec3& ball) {
+  Impl& m = *impl_;
+  // Forward kinematics of the links at `joints` (links are in depth-first order: a joint's
+  // child always comes after its parent).
+  std::vector<Pose> link(robot_.links.size(), Pose::Identity());
+  std::vector<int> joint_of_child(robot_.links.size(), -1);
+  for (size_t k = 0; k < robot_.joints.size(); ++k)
+    joint_of_child[static_cast<size_t>(robot_.joints[k].child)] = static_cast<int>(k);
+  for (size_t i = 1; i < link.size(); ++i) {
+    const int k = joint_of_child[i];
+    const JointInfo& j = robot_.joints[static_cast<size_t>(k)];
+    const double q = std::clamp(joints[static_cast<size_t>(k)], j.lower_rad, j.upper_rad);
+    Pose rot = Pose::Identity();
+    rot.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
+    link[i] = link[static_cast<size_t>(j.parent)] * j.origin * rot;
+  }
+  Pose root = Pose::Identity();
+  root.linear() = Eigen::AngleAxisd(robot.heading_rad, Vec3::UnitZ()).toRotationMatrix();
+  root.translation() = Vec3(robot.x_m, robot.y_m, 0);
+  for (size_t i = 0; i < link.size(); ++i)
+    set_body_pose(m.bodies[i], root * link[i] * m.com_in_link[i]);
+  // Lift the robot so that its lowest shape touches the ground.
+  double lowest = HUGE_VAL;
+  for (int g = 0; g < dSpaceGetNumGeoms(m.robot_space); ++g) {
+    dReal aabb[6];
+    dGeomGetAABB(dSpaceGetGeom(m.robot_space, g), aabb);
+    lowest = std::min(lowest, static_cast<double>(aabb[4]));
+  }
+  for (dBodyID b : m.bodies) {
+    const dReal* p = dBodyGetPosition(b);
+    dBodySetPosition(b, p[0], p[1], p[2] - lowest + 0.0002);
+  }
+  m.targets = joints;
+  dBodySetPosition(m.ball, ball.x(), ball.y(), spec_.ball.radius_m + 0.0002);
+  dBodySetLinearVel(m.ball, 0, 0, 0);
+  dBodySetAngularVel(m.ball, 0, 0, 0);
+  utime_ = 0;
+  dJointGroupEmpty(m.contacts);
+  dRandSetSeed(static_cast<unsigned long>(spec_.seed));
+}
+
+void World::set_targets(const std::array<double, 15>& t) {
+  for (size_t k = 0; k < t.size(); ++k)
+    impl_->targets[k] =
+        std::isfinite(t[k]) ? std::clamp(t[k], impl_->lo[k], impl_->hi[k]) : impl_->targets[k];
+}
+
+void World::step() {
+  Impl& m = *impl_;
+  const double gain = spec_.physics.servo_gain_1_s;
+  for (size_t k = 0; k < m.hinges.size(); ++k) {
+    const double err = m.targets[k] - dJointGetHingeAngle(m.hinges[k]);
+    const double v = std::clamp(gain * err, -m.vmax[k], m.vmax[k]);
+    dJointSetHingeParam(m.hinges[k], dParamVel, v);
+    dJointSetHingeParam(m.hinges[k], dParamFMax, m.effort[k]);
+  }
+  dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space),
+                 reinterpret_cast<dGeomID>(m.static_space), &m, &Impl::near);
+  dSpaceCollide2(m.ball_geom, reinterpret_cast<dGeomID>(m.static_space), &m, &Impl::near);
+  dSpaceCollide2(m.ball_geom, reinterpret_cast<dGeomID>(m.robot_space), &m, &Impl::near);
+  dWorldQuickStep(m.world, spec_.physics.step_s);
+  dJointGroupEmpty(m.contacts);
+  utime_ += static_cast<int64_t>(std::llround(spec_.physics.step_s * 1e6));
+}
+
+JointState World::joints() const {
+  JointState s;
+  for (size_t k = 0; k < impl_->hinges.size(); ++k) {
+    s.position_rad[k] = dJointGetHingeAngle(impl_->hinges[k]);
+    s.velocity_rad_s[k] = dJointGetHingeAngleRate(impl_->hinges[k]);
+  }
+  return s;
+}
+
+Truth World::truth() const {
+  const Impl& m = *impl_;
+  Truth t;
+  t.utime = utime_;
+  t.body = body_pose(m.bodies[0]) * m.com_in_link[0].inverse();
+  const Eigen::Matrix3d R = t.body.linear();
+  t.heading_rad = std::atan2(R(1, 0), R(0, 0));
+  t.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  t.roll_rad = std::atan2(R(2, 1), R(2, 2));
+  t.fell = R(2, 2) < 0.5;  // the body's up axis more than 60 deg from vertical
+  {
+    const dReal* p = dBodyGetPosition(m.ball);
+    const dReal* v = dBodyGetLinearVel(m.ball);
+    t.ball = Vec3(p[0], p[1], p[2]);
+    t.ball_velocity = Vec3(v[0], v[1], v[2]);
+    const FieldSpec& f = spec_.field;
+    const double r = spec_.ball.radius_m;
+    t.scored = t.ball.x() > f.length_m / 2 + r && std::fabs(t.ball.y()) < f.goal_width_m / 2 &&
+               t.ball.z() < f.goal_height_m;
+  }
+  return t;
+}
+
+Pose World::frame_pose(const std::string& name) const {
+  const NamedFrame* f = robot_.frame(name);
+  if (!f) return Pose::Identity();
+  const size_t i = static_cast<size_t>(f->link);
+  return body_pose(impl_->bodies[i]) * impl_->com_in_link[i].inverse() * f->in_link;
+}
+
+bool World::diverged() const {
+  auto bad = [](const dReal* v, int n) {
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(v[i])) return true;
+    return false;
+  };
+  for (dBodyID b : impl_->bodies)
+    if (bad(dBodyGetPosition(b), 3) || bad(dBodyGetLinearVel(b), 3)) return true;
+  return bad(dBodyGetPosition(impl_->ball), 3);
+}
+
+}  // namespace quadfuzz::sim

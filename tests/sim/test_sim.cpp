@@ -1,0 +1,194 @@
+// The simulated robot: the URDF loads and agrees with the gait's kinematic model, hinge
+// angles have the URDF's signs, the robot stands in the gait's stance for 30 s, runs are
+// bit-identical, and broken URDFs are rejected naming the element.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "quadfuzz/gait/walk_engine.hpp"
+#include "quadfuzz/sim/world.hpp"
+
+namespace quadfuzz::sim {
+namespace {
+
+const std::string kUrdf = std::string(QF_SOURCE_DIR) + "/models/quadfuzz_ers7.urdf";
+
+RobotDescription robot() {
+  auto r = load_robot(kUrdf);
+  EXPECT_TRUE(r.errors.empty()) << r.errors[0];
+  return *r.robot;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(Urdf, LoadsWithThePlausibleMassAndTheFifteenJoints) {
+  const RobotDescription r = robot();
+  EXPECT_NEAR(r.total_mass_kg(), 1.6, 0.05);
+  EXPECT_EQ(r.links.size(), 16u);  // body + 4 x (hip, thigh, shin) + neck, pan link, head
+  for (size_t k = 0; k < r.joints.size(); ++k)
+    EXPECT_EQ(r.joints[k].name, kJointNames[k]);
+  ASSERT_NE(r.frame("camera"), nullptr);
+  EXPECT_EQ(r.links[static_cast<size_t>(r.frame("camera")->link)].name, "head");
+  // The joint limits are the gait model's (DESIGN.md §6).
+  const gait::RobotModel model;
+  for (int k = 0; k < 15; ++k) {
+    EXPECT_NEAR(r.joints[static_cast<size_t>(k)].lower_rad, model.limit(k).min_rad, 1e-6) << k;
+    EXPECT_NEAR(r.joints[static_cast<size_t>(k)].upper_rad, model.limit(k).max_rad, 1e-6) << k;
+  }
+}
+
+// Paw positions from the simulator's bodies (built from the URDF) equal the gait's FK.
+TEST(Urdf, KinematicsAgreeWithTheGaitModel) {
+  const RobotDescription r = robot();
+  const gait::RobotModel model;
+  const char* shins[] = {"lf_shin", "rf_shin", "lh_shin", "rh_shin"};
+  const double poses[][3] = {{0.3, 0.2, 0.5}, {-0.4, 0.1, 1.0}, {0.0, 0.0, 0.0}, {1.2, 0.6, -0.2}};
+  WorldSpec spec;
+  spec.physics.gravity_m_s2 = 0;
+  World w(r, spec);
+  for (const auto& v : poses) {
+    std::array<double, 15> q{};
+    for (int leg = 0; leg < 4; ++leg)
+      for (int j = 0; j < 3; ++j)
+        q[static_cast<size_t>(leg * 3 + j)] = v[j];
+    w.reset({0.5, -0.3, 0.7}, q, {2, 1, 0});
+    const Pose body_inv = w.truth().body.inverse();
+    for (int leg = 0; leg < 4; ++leg) {
+      const gait::Leg l = static_cast<gait::Leg>(leg);
+      const gait::Vec3 expected = gait::LegKinematics(model, l).forward({v[0], v[1], v[2]});
+      const Vec3 paw = body_inv * w.frame_pose(shins[leg]) * Vec3(0, 0, -model.leg(l).lower_m);
+      EXPECT_LT((paw - expected).norm(), 1e-9) << "leg " << leg;
+    }
+    // The hinges report the angles the robot was placed at, with the URDF's signs.
+    const JointState js = w.joints();
+    for (int k = 0; k < 12; ++k)
+      EXPECT_NEAR(js.position_rad[static_cast<size_t>(k)], q[static_cast<size_t>(k)], 1e-9) << k;
+  }
+}
+
+TEST(Urdf, CheckUrdfAcceptsTheModel) {
+  const std::string cmd = "check_urdf '" + kUrdf + "' > /dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+struct StandRun {
+  std::vector<Truth> truth;
+  bool diverged = false;
+};
+
+// The gait's stance held for `seconds` of sim time, sampled every 100 ms.
+StandRun stand(double seconds, uint64_t seed) {
+  const RobotDescription r = robot();
+  WorldSpec spec;
+  spec.seed = seed;
+  World w(r, spec);
+  const gait::WalkEngine walk(gait::RobotModel{}, gait::GaitParams{});
+  const gait::JointArray stance = walk.stance_pose();
+  w.reset({-1.0, 0.5, 0.3}, stance, {1.0, -0.5, 0});
+  w.set_targets(stance);
+  StandRun run;
+  const int steps = static_cast<int>(seconds / spec.physics.step_s);
+  for (int k = 0; k < steps; ++k) {
+    w.step();
+    if (k % 100 == 0) run.truth.push_back(w.truth());
+    if (w.diverged()) {
+      run.diverged = true;
+      break;
+    }
+  }
+  return run;
+}
+
+TEST(World, StandsUprightInTheGaitStanceFor30Seconds) {
+  const StandRun run = stand(30.0, 1);
+  ASSERT_FALSE(run.diverged);
+  const gait::GaitParams p;
+  for (const Truth& t : run.truth) {
+    ASSERT_FALSE(t.fell) << "at " << t.utime * 1e-6 << " s";
+    // Body at the stance height (paw centre stance_height below the shoulders, paw radius
+    // 10 mm), level, not drifting, and nothing below the ground.
+    ASSERT_NEAR(t.body.translation().z(), p.stance_height_m + 0.010, 0.005) << t.utime;
+    ASSERT_LT(std::fabs(t.roll_rad), 0.02);
+    ASSERT_LT(std::fabs(t.pitch_rad), 0.02);
+    ASSERT_NEAR(t.body.translation().x(), -1.0, 0.005);
+    ASSERT_NEAR(t.ball.z(), 0.042, 0.001);  // the ball rests on the ground
+  }
+  EXPECT_EQ(run.truth.back().utime, 29'901'000);
+}
+
+TEST(World, RunsAreBitIdenticalForTheSameSeed) {
+  const StandRun a = stand(3.0, 7), b = stand(3.0, 7);
+  ASSERT_EQ(a.truth.size(), b.truth.size());
+  for (size_t i = 0; i < a.truth.size(); ++i) {
+    ASSERT_EQ(std::memcmp(a.truth[i].body.data(), b.truth[i].body.data(), sizeof(double) * 16), 0)
+        << i;
+    ASSERT_EQ(a.truth[i].ball, b.truth[i].ball);
+  }
+}
+
+TEST(World, ScoringNeedsTheBallWhollyOverTheLineBetweenThePosts) {
+  const RobotDescription r = robot();
+  World w(r, WorldSpec{});
+  const gait::WalkEngine walk(gait::RobotModel{}, gait::GaitParams{});
+  const double half = w.spec().field.length_m / 2, rad = w.spec().ball.radius_m;
+  w.reset({0, 0, 0}, walk.stance_pose(), {half + rad + 0.01, 0.1, 0});
+  EXPECT_TRUE(w.truth().scored);
+  w.reset({0, 0, 0}, walk.stance_pose(), {half + rad - 0.01, 0.1, 0});  // on the line
+  EXPECT_FALSE(w.truth().scored);
+  w.reset({0, 0, 0}, walk.stance_pose(), {half + 0.1, 0.5, 0});  // beside the post
+  EXPECT_FALSE(w.truth().scored);
+}
+
+TEST(World, FieldPresets) {
+  const auto f4 = FieldSpec::preset_named("legged2004");
+  ASSERT_TRUE(f4);
+  EXPECT_TRUE(f4->walls);
+  EXPECT_DOUBLE_EQ(f4->length_m, 4.2);
+  const auto f5 = FieldSpec::preset_named("legged2005");
+  ASSERT_TRUE(f5);
+  EXPECT_FALSE(f5->walls);
+  EXPECT_DOUBLE_EQ(f5->goal_width_m, 0.8);
+  EXPECT_FALSE(FieldSpec::preset_named("legged1999"));
+}
+
+// Each broken URDF is rejected with an error naming the file and the element.
+TEST(Urdf, BrokenFilesNameTheElement) {
+  const std::string good = read(kUrdf);
+  auto broken = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const size_t at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+    return load_robot_from_string(s, "broken.urdf");
+  };
+  auto has = [](const RobotLoad& r, const std::string& text) {
+    for (const auto& e : r.errors)
+      if (e.find(text) != std::string::npos) return true;
+    return false;
+  };
+  RobotLoad r = broken("<sphere radius=\"0.01\"/>", "<mesh filename=\"paw.stl\"/>");
+  EXPECT_FALSE(r.robot);
+  EXPECT_TRUE(
+      has(r, "broken.urdf: link 'lf_shin': collision geometry must be a box, sphere or cylinder"));
+  r = broken("<joint name=\"head_nod\" type=\"revolute\">",
+             "<joint name=\"head_nod\" type=\"continuous\">");
+  EXPECT_TRUE(has(r, "joint 'head_nod': only revolute and fixed joints are simulated"));
+  EXPECT_TRUE(has(r, "joint 'head_nod' is missing"));
+  r = broken("<joint name=\"rh_j3\"", "<joint name=\"rh_knee\"");
+  EXPECT_TRUE(has(r, "joint 'rh_knee': not one of the robot's 15 joints"));
+  r = broken("<robot name=\"quadfuzz_ers7\">", "<robot name=\"quadfuzz_ers7\"><link name=\"x\">");
+  EXPECT_FALSE(r.robot);
+  EXPECT_TRUE(has(r, "broken.urdf: not a valid URDF"));
+  EXPECT_TRUE(has(load_robot("/nonexistent.urdf"), "/nonexistent.urdf: cannot open for reading"));
+}
+
+}  // namespace
+}  // namespace quadfuzz::sim
