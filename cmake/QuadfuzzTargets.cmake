@@ -28,6 +28,9 @@ function(qf_add_module name)
   target_compile_features(quadfuzz_${name} PUBLIC cxx_std_20)
   target_link_libraries(quadfuzz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   qf_warnings(quadfuzz_${name})
+  if(QF_SANITIZE)  # instrumented archives need the sanitizer runtimes wherever they are linked
+    target_link_options(quadfuzz_${name} INTERFACE -fsanitize=address,undefined)
+  endif()
   install(TARGETS quadfuzz_${name} EXPORT quadfuzzTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
