@@ -127,6 +127,7 @@ void add_motion_command(CLI::App& app) {
     j["commands"] = c.commands;
     j["lost_commands"] = c.lost;
     j["superseded_commands"] = transport.superseded();
+    j["received_commands"] = transport.received();
     j["reordered_commands"] = c.reordered;
     j["invalid_commands"] = c.invalid;
     j["bad_messages"] = transport.bad_messages();

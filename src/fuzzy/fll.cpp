@@ -1,5 +1,6 @@
 #include "quadfuzz/fuzzy/fll.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -50,7 +51,10 @@ bool parse_number(const std::string& s, double& out) {
   }
   const char* begin = s.data();
   const char* end = s.data() + s.size();
-  if (begin != end && *begin == '+') ++begin;
+  if (begin != end && *begin == '+') {
+    ++begin;
+    if (begin != end && (*begin == '-' || *begin == '+')) return false;  // "+-90"
+  }
   auto [ptr, ec] = std::from_chars(begin, end, out);
   return ec == std::errc() && ptr == end;
 }
@@ -76,8 +80,9 @@ struct Parser {
   std::vector<std::pair<int, std::string>> rules_text;  // parsed after all variables
   int output_section_line = 0;
   int rule_block_line = 0;
-  std::optional<bool> lock_range;
-  int lock_range_line = 0;
+  std::vector<bool> input_locked;  // lock-range of each input (fuzzylite's default: false)
+  std::vector<std::vector<std::string>> seen_keys;  // properties given in each section
+  int section_index = -1;
 
   void error(int line, const std::string& what) {
     errors.push_back(source + ":" + std::to_string(line) + ": " + what);
@@ -92,6 +97,14 @@ struct Parser {
     if (section == Section::kNone) {
       error(line, "'" + key + ":' outside a section (expected Engine:, InputVariable:, ...)");
       return;
+    }
+    if (key != "term" && key != "rule") {
+      auto& seen = seen_keys[static_cast<size_t>(section_index)];
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        error(line, key + ": given twice in this section");
+        return;
+      }
+      seen.push_back(key);
     }
     if (key == "enabled") {
       expect(value == "true", "true (disabled parts are not represented)");
@@ -109,12 +122,7 @@ struct Parser {
               "two numbers MIN MAX");
         } else if (key == "lock-range") {
           expect(value == "true" || value == "false", "true or false");
-          const bool lock = value == "true";
-          if (lock_range && *lock_range != lock)
-            error(line, "lock-range: every input must agree (line " +
-                            std::to_string(lock_range_line) + " says the other)");
-          lock_range = lock;
-          lock_range_line = line;
+          input_locked.back() = value == "true";
         } else if (key == "term") {
           input_term(line, in, words);
         } else {
@@ -315,6 +323,8 @@ struct Parser {
   }
 
   void section_header(int line, const std::string& key, const std::string& name) {
+    seen_keys.emplace_back();
+    section_index = static_cast<int>(seen_keys.size()) - 1;
     if (key == "Engine") {
       if (section != Section::kNone) error(line, "Engine: must come first, once");
       section = Section::kEngine;
@@ -325,6 +335,7 @@ struct Parser {
       section = Section::kInput;
       spec.inputs.push_back({name, 0, 0, {}});
       input_line.push_back(line);
+      input_locked.push_back(false);
       set_line.emplace_back();
     } else if (key == "OutputVariable") {
       if (have_output) error(line, "OutputVariable: only one output variable is supported");
@@ -373,7 +384,14 @@ struct Parser {
     }
     if (!have_output) error(line_no, "no OutputVariable");
     if (!have_rule_block) error(line_no, "no RuleBlock");
-    if (lock_range) spec.clamp_inputs = *lock_range;
+    // Clamping is one switch for the whole engine: every input must say the same.
+    for (size_t i = 1; i < input_locked.size(); ++i)
+      if (input_locked[i] != input_locked[0])
+        error(input_line[i], "InputVariable: lock-range " +
+                                 std::string(input_locked[i] ? "true" : "false (the default)") +
+                                 " differs from input '" + spec.inputs[0].name +
+                                 "'; every input must agree");
+    if (!input_locked.empty()) spec.clamp_inputs = input_locked[0];
     const int n = spec.rule_count();
     if (n < 0 || spec.inputs.empty()) return;
     spec.rules.assign(static_cast<size_t>(n), -1);
@@ -395,6 +413,7 @@ struct Parser {
       else if (e.rule >= 0 && static_cast<size_t>(e.rule) < rule_line.size())
         line = rule_line[static_cast<size_t>(e.rule)];
       if (line == 0 && e.rule >= 0) line = rule_block_line;  // a cell without a rule
+      if (line == 0 && e.message.rfind("output '", 0) == 0) line = output_section_line;
       if (line > 0)
         error(line, e.message);
       else

@@ -83,6 +83,10 @@ std::vector<SpecError> validate(const FlcSpec& spec) {
   }
   at_input = at_set = -1;
   const std::string out = "output '" + spec.output_name + "'";
+  if (!std::isfinite(spec.output_min) || !std::isfinite(spec.output_max) ||
+      !(spec.output_min <= spec.output_max))
+    err(out + ": range must be finite with min <= max (got " + num(spec.output_min) + " .. " +
+        num(spec.output_max) + ")");
   if (spec.outputs.empty()) err(out + ": no singletons");
   std::set<std::string> out_names;
   std::set<double> out_values;

@@ -18,6 +18,10 @@ std::vector<std::string> GaitParams::validate() const {
   positive(tick_s, "tick_s", "s");
   if (cycle_ticks < 4) e.push_back("gait.cycle_ticks: expected >= 4 ticks");
   if (!(duty > 0 && duty < 1)) e.push_back("gait.duty: expected 0 < duty < 1");
+  // A walk moves one leg at a time: with a quarter-cycle offset between legs it needs at
+  // least three on the ground, i.e. a duty of at least 0.75.
+  if (pattern == GaitPattern::kWalk && !(duty >= 0.75))
+    e.push_back("gait.duty: the walk pattern needs duty >= 0.75 (three legs on the ground)");
   positive(stance_height_m, "stance_height_m", "m");
   if (!std::isfinite(home_dx_m)) e.push_back("gait.home_dx_m: expected a finite value (m)");
   if (!std::isfinite(home_dy_m)) e.push_back("gait.home_dy_m: expected a finite value (m)");

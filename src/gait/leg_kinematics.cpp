@@ -42,6 +42,35 @@ JointLimit RobotModel::limit(int joint) const {
   }
 }
 
+std::vector<std::string> RobotModel::validate() const {
+  std::vector<std::string> e;
+  auto length = [&](double v, const char* name) {
+    if (!(std::isfinite(v) && v > 0))
+      e.push_back(std::string("robot.") + name + ": expected a finite length > 0 m");
+  };
+  length(shoulder_x_m, "shoulder_x_m");
+  length(shoulder_y_m, "shoulder_y_m");
+  length(front.upper_m, "front.upper_m");
+  length(front.lower_m, "front.lower_m");
+  length(hind.upper_m, "hind.upper_m");
+  length(hind.lower_m, "hind.lower_m");
+  if (!std::isfinite(front.knee_offset_m) || !std::isfinite(hind.knee_offset_m))
+    e.push_back("robot.knee_offset_m: expected a finite value (m)");
+  const std::pair<const char*, const JointLimit*> joints[] = {{"j1", &j1},
+                                                              {"j2", &j2},
+                                                              {"j3", &j3},
+                                                              {"head_tilt", &head_tilt},
+                                                              {"head_pan", &head_pan},
+                                                              {"head_nod", &head_nod}};
+  for (const auto& [name, j] : joints) {
+    if (!(std::isfinite(j->min_rad) && std::isfinite(j->max_rad) && j->min_rad < j->max_rad))
+      e.push_back(std::string("robot.") + name + ": expected finite limits min < max (rad)");
+    if (!(std::isfinite(j->max_speed_rad_s) && j->max_speed_rad_s > 0))
+      e.push_back(std::string("robot.") + name + ": expected a speed limit > 0 rad/s");
+  }
+  return e;
+}
+
 LegKinematics::LegKinematics(const RobotModel& model, Leg leg) noexcept
     : leg_(leg),
       g_(model.leg(leg)),
@@ -105,26 +134,29 @@ IkResult LegKinematics::inverse(const Vec3& paw_body) const noexcept {
       worst = IkStatus::kAbductorRange;
       continue;
     }
-    const double q2 = std::asin(sin_q2);
-    const double az = vz * std::cos(q2);
-    // (p.x, p.z) is (vx, az) rotated by q1 in the x-z plane.
-    double q1 = std::atan2(p.z(), p.x()) - std::atan2(az, vx);
-    if (q1 > M_PI) q1 -= 2 * M_PI;
-    if (q1 <= -M_PI) q1 += 2 * M_PI;
-    LegAngles q = {sx_ * q1, q2, q3};
-    // A solution on a limit comes back a rounding error away from it (acos, atan2):
-    // accept 1e-9 rad beyond a limit and clamp it in (1e-9 rad moves the paw < 1 nm).
-    constexpr double kSlack = 1e-9;
-    const JointLimit* lim[3] = {&j1_, &j2_, &j3_};
-    bool inside = true;
-    for (size_t k = 0; k < 3; ++k) {
-      if (q[k] < lim[k]->min_rad - kSlack || q[k] > lim[k]->max_rad + kSlack) inside = false;
-      q[k] = std::clamp(q[k], lim[k]->min_rad, lim[k]->max_rad);
-    }
-    if (inside) {
-      r.status = IkStatus::kOk;
-      r.q = q;
-      return r;
+    // Two abductor branches: asin's, and its mirror beyond 90 deg (J2 reaches 93 deg).
+    const double q2_principal = std::asin(sin_q2);
+    for (const double q2 : {q2_principal, M_PI - q2_principal}) {
+      const double az = vz * std::cos(q2);
+      // (p.x, p.z) is (vx, az) rotated by q1 in the x-z plane.
+      double q1 = std::atan2(p.z(), p.x()) - std::atan2(az, vx);
+      if (q1 > M_PI) q1 -= 2 * M_PI;
+      if (q1 <= -M_PI) q1 += 2 * M_PI;
+      LegAngles q = {sx_ * q1, q2, q3};
+      // A solution on a limit comes back a rounding error away from it (acos, atan2):
+      // accept 1e-9 rad beyond a limit and clamp it in (1e-9 rad moves the paw < 1 nm).
+      constexpr double kSlack = 1e-9;
+      const JointLimit* lim[3] = {&j1_, &j2_, &j3_};
+      bool inside = true;
+      for (size_t k = 0; k < 3; ++k) {
+        if (q[k] < lim[k]->min_rad - kSlack || q[k] > lim[k]->max_rad + kSlack) inside = false;
+        q[k] = std::clamp(q[k], lim[k]->min_rad, lim[k]->max_rad);
+      }
+      if (inside) {
+        r.status = IkStatus::kOk;
+        r.q = q;
+        return r;
+      }
     }
   }
   r.status = worst;

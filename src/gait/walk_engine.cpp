@@ -5,20 +5,21 @@
 namespace quadfuzz::gait {
 namespace {
 
-GaitParams sane(GaitParams p) {
-  if (!p.validate().empty()) {
-    const GaitParams defaults;
-    if (!(p.tick_s > 0) || !std::isfinite(p.tick_s)) p.tick_s = defaults.tick_s;
-    if (p.cycle_ticks < 4) p.cycle_ticks = defaults.cycle_ticks;
-    if (!(p.duty > 0 && p.duty < 1)) p.duty = defaults.duty;
-  }
-  return p;
+// An invalid configuration (check() says why) is replaced by the defaults, so that the tick
+// never computes with, say, inverted limits.
+GaitParams sane(const GaitParams& p) {
+  return p.validate().empty() ? p : GaitParams{};
+}
+RobotModel sane(const RobotModel& m) {
+  return m.validate().empty() ? m : RobotModel{};
 }
 
 }  // namespace
 
 std::vector<std::string> WalkEngine::check(const RobotModel& model, const GaitParams& params) {
-  std::vector<std::string> errors = params.validate();
+  std::vector<std::string> errors = model.validate();
+  for (auto& e : params.validate())
+    errors.push_back(std::move(e));
   if (!errors.empty()) return errors;
   const WalkEngine probe(model, params);
   for (Leg l : kAllLegs) {
@@ -33,14 +34,14 @@ std::vector<std::string> WalkEngine::check(const RobotModel& model, const GaitPa
 }
 
 WalkEngine::WalkEngine(const RobotModel& model, const GaitParams& params) noexcept
-    : model_(model),
+    : model_(sane(model)),
       params_(sane(params)),
       pattern_(params_.cycle_ticks, params_.pattern),
-      kin_{LegKinematics(model, Leg::kLeftFront), LegKinematics(model, Leg::kRightFront),
-           LegKinematics(model, Leg::kLeftHind), LegKinematics(model, Leg::kRightHind)},
-      clipper_(model, params_.tick_s) {
+      kin_{LegKinematics(model_, Leg::kLeftFront), LegKinematics(model_, Leg::kRightFront),
+           LegKinematics(model_, Leg::kLeftHind), LegKinematics(model_, Leg::kRightHind)},
+      clipper_(model_, params_.tick_s) {
   for (Leg l : kAllLegs) {
-    const Vec3 s = model.shoulder(l);
+    const Vec3 s = model_.shoulder(l);
     const double out = is_left(l) ? params_.home_dy_m : -params_.home_dy_m;
     const double fwd = params_.home_dx_m;
     home_[static_cast<size_t>(index(l))] = Vec3(s.x() + fwd, s.y() + out, -params_.stance_height_m);

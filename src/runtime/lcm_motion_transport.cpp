@@ -30,6 +30,7 @@ void LcmMotionTransport::on_command(const lcm_recv_buf_t* rbuf, const char*, voi
     t->bad_messages_.fetch_add(1, std::memory_order_relaxed);
     return;
   }
+  t->received_.fetch_add(1, std::memory_order_relaxed);
   if (!t->commands_.write(StepCommandIn{m.utime, m.seq, m.command}))
     t->superseded_.fetch_add(1, std::memory_order_relaxed);
 }

@@ -12,14 +12,24 @@ MotionNode::MotionNode(const MotionConfig& config) noexcept
     : config_(config), walk_(config.model, config.gait) {}
 
 MotionOutput MotionNode::step(const MotionInput& in) noexcept {
+  const bool stale_before =
+      !have_command_ || in.utime - last_command_utime_ > config_.command_timeout_us;
   if (in.command) {
     const StepCommandIn& c = *in.command;
-    const bool older = last_seq_ && c.seq - *last_seq_ <= 0;  // wrap-safe for gaps < 2^31
-    if (older) {
+    // Sequence arithmetic modulo 2^32 (C++20 makes the conversion back to int32 modular):
+    // wrap-safe for gaps below 2^31.
+    const int32_t ahead =
+        last_seq_
+            ? static_cast<int32_t>(static_cast<uint32_t>(c.seq) - static_cast<uint32_t>(*last_seq_))
+            : 1;
+    // After a silence longer than the timeout, any sequence number starts a new stream (the
+    // sender may have restarted from 0).
+    const bool restart = last_seq_ && stale_before && ahead <= 0;
+    if (ahead <= 0 && !restart) {
       ++counters_.reordered;
     } else {
-      if (last_seq_ && c.seq - *last_seq_ > 1)
-        counters_.lost += static_cast<uint32_t>(c.seq - *last_seq_ - 1);
+      if (restart) ++counters_.restarts;
+      if (!restart && ahead > 1) counters_.lost += static_cast<uint32_t>(ahead - 1);
       last_seq_ = c.seq;
       const auto code = static_cast<gait::StepCommand>(c.command);
       if (gait::is_valid(code)) {

@@ -194,6 +194,13 @@ TEST(Validation, NamesVariableSetAndCondition) {
   EXPECT_EQ(errors[0].message, "rule table: 26 rules given, 27 expected (one consequent per cell)");
 
   s = test::hand_spec();
+  s.output_max = std::numeric_limits<double>::quiet_NaN();
+  errors = validate(s);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message,
+            "output 'command': range must be finite with min <= max (got -2 .. nan)");
+
+  s = test::hand_spec();
   s.inputs[0].min = 90;
   errors = validate(s);
   ASSERT_FALSE(errors.empty());

@@ -51,28 +51,32 @@ struct Oracle {
 // Fixed: x and a round by q/2 each, the reciprocal slope is exact to 2^-18 relative and the
 //   ramp rounds by q/2, so dmu <= q / w + q. Each product conjunction adds one more rounding
 //   (u relative or q/2).
-// Min and product propagate a membership error at most once per factor, so each firing
-// strength is off by dalpha <= 3 * dmu (+ the product roundings). The output
-// o = sum(a_i c_i) / sum(a_i) moves by sum_i |da_i| |c_i - o| / sum(a_i) <= n * dalpha * 2C
-// / sum(a) to first order (C = max |c|), plus the rounding of c (C*u or q/2) and of the sums
-// and the division (4 C u, or q in Fixed whose sums are exact integers).
+// Minimum passes one membership's error through (dalpha <= dmu); the product of three
+// memberships <= 1 adds them, plus its own roundings (dalpha <= 3 dmu + 2u). The output
+// o = sum(a_i c_i) / sum(a_i) moves by sum_i |da_i| |c_i - o| / sum(a_i) <= n * dalpha * S
+// / sum(a) to first order (S = max c - min c, as o and every c_i lie in [min c, max c]),
+// plus the rounding of c (C*u or q/2, C = max |c|) and of the sums and the division (4 C u,
+// or q in Fixed whose sums are exact integers).
 // A rule that fires with strength <= dalpha in double may not fire in the other engine (and
 // vice versa): the no-fire pattern may differ only where the double sum of strengths is
 // within n * dalpha of zero.
 struct Tolerance {
   double dalpha;
   double out_rounding;
-  double c_max;
+  double c_span;
   double output(int n_fired, double sum_alpha) const {
-    return 2.0 * c_max * n_fired * dalpha / sum_alpha + out_rounding;
+    return c_span * n_fired * dalpha / sum_alpha + out_rounding;
   }
 };
 
 template <class S>
 Tolerance tolerance(const FlcSpec& spec, double x_max_sample) {
-  double c_max = 0;
-  for (const auto& o : spec.outputs)
+  double c_max = 0, c_lo = HUGE_VAL, c_hi = -HUGE_VAL;
+  for (const auto& o : spec.outputs) {
     c_max = std::max(c_max, std::fabs(o.value));
+    c_lo = std::min(c_lo, o.value);
+    c_hi = std::max(c_hi, o.value);
+  }
   double dmu = 0;
   for (const auto& in : spec.inputs) {
     double x_max = std::max({std::fabs(in.min), std::fabs(in.max), x_max_sample});
@@ -88,10 +92,9 @@ Tolerance tolerance(const FlcSpec& spec, double x_max_sample) {
     dmu = std::max(dmu, d);
   }
   const double u = std::is_same_v<S, float> ? std::ldexp(1.0, -24) : std::ldexp(1.0, -16);
-  const double product_rounding = spec.conjunction == Conjunction::kProduct ? 2 * u : 0;
   Tolerance t;
-  t.dalpha = 3 * dmu + product_rounding;
-  t.c_max = c_max;
+  t.dalpha = spec.conjunction == Conjunction::kProduct ? 3 * dmu + 2 * u : dmu;
+  t.c_span = c_hi - c_lo;
   t.out_rounding = std::is_same_v<S, float> ? 5 * c_max * u : 2 * u;
   return t;
 }

@@ -77,18 +77,28 @@ TEST(WalkEngine, StrideEqualsSpeedTimesStanceTime) {
   EXPECT_NEAR(start.y() - end.y(), 0, 1e-12);
 }
 
+// Turning on the spot, each paw's stance path (from the engine, tick by tick) is a chord
+// perpendicular to its position about the body centre, swept clockwise relative to the body
+// (the body turns counter-clockwise over it).
 TEST(WalkEngine, TurningStrokesAreTangentialAboutTheBodyCentre) {
   const GaitParams p;
   WalkEngine w(RobotModel{}, p);
   for (int t = 0; t < 10 * p.cycle_ticks; ++t)
     w.step(cmd(StepCommand::kTurnLeft));
   for (Leg l : kAllLegs) {
-    const Vec3 home = w.homes()[index(l)];
-    const Vec3 stroke =
-        stroke_for(w.step(cmd(StepCommand::kTurnLeft)).velocity, home, p.stance_s());
-    EXPECT_NEAR(stroke.dot(Vec3(home.x(), home.y(), 0)), 0, 1e-12);  // perpendicular to r
-    // Turning left (counter-clockwise), the paw sweeps clockwise relative to the body.
-    EXPECT_LT(home.x() * stroke.y() - home.y() * stroke.x(), 0);
+    while (w.pattern().leg_tick(l) != 0)
+      w.step(cmd(StepCommand::kTurnLeft));
+    const Vec3 start = w.paw(l).position;
+    const int stance_ticks = static_cast<int>(std::lround(p.duty * p.cycle_ticks));
+    for (int t = 0; t < stance_ticks; ++t)
+      w.step(cmd(StepCommand::kTurnLeft));
+    const Vec3 end = w.paw(l).position;
+    const Vec3 chord = end - start, mid = 0.5 * (start + end);
+    ASSERT_GT(chord.norm(), 0.01) << index(l);
+    EXPECT_NEAR(chord.dot(Vec3(mid.x(), mid.y(), 0)) / (chord.norm() * mid.head<2>().norm()), 0,
+                1e-9)
+        << index(l);
+    EXPECT_LT(mid.x() * chord.y() - mid.y() * chord.x(), 0) << index(l);
   }
 }
 
@@ -111,6 +121,8 @@ TEST(WalkEngine, CommandChangesNeverJumpTheJoints) {
       const WalkOutput o = w.step(cmd(c));
       ASSERT_FALSE(o.plan_rejected) << "unreachable under " << to_string(c);
       for (int j = 0; j < kNumJoints; ++j) {
+        // The output as the servos get it: within the rate limit (the clipper's job, checked
+        // end to end so that a walk engine bypassing its clipper fails here).
         const double d = std::fabs(o.joints[j] - prev[j]);
         ASSERT_LE(d, ref.max_step_rad(j) + 1e-12) << "joint " << j << " at tick " << ticks;
         worst_ratio = std::max(worst_ratio, d / ref.max_step_rad(j));
@@ -205,6 +217,38 @@ TEST(WalkEngine, TickAllocatesNothing) {
   for (int t = 0; t < 5000; ++t)
     w.step(cmd(static_cast<StepCommand>(pick(rng))));
   EXPECT_EQ(quadfuzz::test::AllocCounter::stop(), 0u);
+}
+
+TEST(GaitParams, TheWalkNeedsThreeLegsOnTheGround) {
+  GaitParams p;
+  p.pattern = GaitPattern::kWalk;
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0],
+            "gait.duty: the walk pattern needs duty >= 0.75 (three legs on the ground)");
+  p.duty = 0.75;
+  EXPECT_TRUE(WalkEngine::check(RobotModel{}, p).empty());
+  // With that duty at least three paws are on the ground at every tick of a walk.
+  WalkEngine w(RobotModel{}, p);
+  for (int t = 0; t < 4 * p.cycle_ticks; ++t) {
+    const WalkOutput o = w.step(cmd(StepCommand::kMoveForward));
+    int down = 0;
+    for (bool g : o.on_ground)
+      down += g;
+    ASSERT_GE(down, 3) << "tick " << t;
+  }
+}
+
+TEST(RobotModel, InvalidModelIsReportedAndReplacedByTheDefaults) {
+  RobotModel m;
+  m.j3 = {deg(10), deg(-10), deg(400)};  // inverted
+  m.front.lower_m = -1;
+  const auto e = WalkEngine::check(m, GaitParams{});
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0], "robot.front.lower_m: expected a finite length > 0 m");
+  EXPECT_EQ(e[1], "robot.j3: expected finite limits min < max (rad)");
+  WalkEngine w(m, GaitParams{});  // falls back to the default model: still walks
+  EXPECT_FALSE(w.step(cmd(StepCommand::kMoveForward)).plan_rejected);
+  EXPECT_EQ(w.stance_pose(), WalkEngine(RobotModel{}, GaitParams{}).stance_pose());
 }
 
 TEST(GaitParams, ValidationNamesTheField) {

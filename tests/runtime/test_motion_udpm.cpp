@@ -48,7 +48,7 @@ TEST(MotionNodeProcess, DrivesTheLegsOverUdpmAndStopsWhenCommandsStop) {
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, out_pipe[1], STDOUT_FILENO);
   posix_spawn_file_actions_addclose(&fa, out_pipe[0]);
-  std::vector<std::string> args = {QF_QUADFUZZ_BIN, "motion", "--lcm-url", kUrl, "--seconds", "3"};
+  std::vector<std::string> args = {QF_QUADFUZZ_BIN, "motion", "--lcm-url", kUrl, "--seconds", "4"};
   std::vector<char*> argv;
   for (auto& a : args)
     argv.push_back(a.data());
@@ -58,7 +58,13 @@ TEST(MotionNodeProcess, DrivesTheLegsOverUdpmAndStopsWhenCommandsStop) {
   posix_spawn_file_actions_destroy(&fa);
   close(out_pipe[1]);
 
-  // MF at ~30 Hz for 1 s, then silence (the watchdog's timeout is 0.5 s).
+  // Wait until the node is up (its targets arrive), so no command is sent before it listens.
+  const auto up_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (targets.count == 0 && std::chrono::steady_clock::now() < up_deadline)
+    lcm_handle_timeout(bus, 10);
+  ASSERT_GT(targets.count, 0) << "the motion node never published";
+  targets = Targets{};
+  // MF for 1 s (one per handled message or 33 ms), then silence (the watchdog: 0.5 s).
   const auto start = std::chrono::steady_clock::now();
   int32_t seq = 0;
   while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(1000)) {
@@ -73,7 +79,7 @@ TEST(MotionNodeProcess, DrivesTheLegsOverUdpmAndStopsWhenCommandsStop) {
   }
   const int during_walk = targets.count;
   const double swing = targets.max_j1 - targets.min_j1;
-  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2500))
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2000))
     lcm_handle_timeout(bus, 50);
 
   std::string output;
@@ -90,11 +96,13 @@ TEST(MotionNodeProcess, DrivesTheLegsOverUdpmAndStopsWhenCommandsStop) {
   EXPECT_GT(swing, 0.05);      // the left-front rotator swung while walking (rad)
   const auto j = nlohmann::json::parse(output);
   EXPECT_GE(j["commands"].get<int>(), 20);
-  // Commands the node never saw were superseded in its mailbox (two arrived within one
-  // tick), not lost on the wire.
-  EXPECT_EQ(j["lost_commands"].get<int>(), j["superseded_commands"].get<int>());
+  // Nothing lost on the (loopback) wire, and every received command either reached the
+  // node or was superseded in its mailbox by a newer one before the loop read it.
+  EXPECT_EQ(j["received_commands"].get<int>(), seq);
+  EXPECT_EQ(j["commands"].get<int>() + j["superseded_commands"].get<int>(),
+            j["received_commands"].get<int>());
   EXPECT_EQ(j["watchdog_trips"].get<int>(), 1);
-  EXPECT_EQ(j["ticks"].get<int>(), 375);
+  EXPECT_EQ(j["ticks"].get<int>(), 500);
 }
 
 }  // namespace

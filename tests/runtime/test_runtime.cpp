@@ -150,6 +150,35 @@ TEST(MotionNode, SequenceGapsReorderingAndBadCodesAreCounted) {
   EXPECT_EQ(node.counters().commands, 2u);
 }
 
+TEST(MotionNode, SequenceNumbersWrapAround) {
+  MotionNode node(MotionConfig{});
+  node.step(with_command(0, INT32_MAX - 1, 0));
+  node.step(with_command(8000, INT32_MAX, 0));
+  const MotionOutput o = node.step(with_command(16000, INT32_MIN, 3));  // the next one
+  EXPECT_EQ(o.executing, gait::StepCommand::kTurnLeft);
+  EXPECT_EQ(node.counters().lost, 0u);
+  EXPECT_EQ(node.counters().reordered, 0u);
+  node.step(with_command(24000, INT32_MIN + 3, 3));  // two lost across nothing special
+  EXPECT_EQ(node.counters().lost, 2u);
+}
+
+TEST(MotionNode, ARestartedSenderIsFollowedAfterASilence) {
+  MotionConfig cfg;
+  MotionNode node(cfg);
+  node.step(with_command(0, 5000, 0));
+  // Within the timeout an older number is reordering...
+  node.step(with_command(8000, 0, 3));
+  EXPECT_EQ(node.counters().reordered, 1u);
+  // ...after a silence longer than the timeout it is a new stream.
+  const int64_t later = cfg.command_timeout_us + 100'000;
+  const MotionOutput o = node.step(with_command(later, 0, 3));
+  EXPECT_EQ(node.counters().restarts, 1u);
+  EXPECT_EQ(o.executing, gait::StepCommand::kTurnLeft);
+  EXPECT_FALSE(o.watchdog_stopped);
+  EXPECT_EQ(node.step(with_command(later + 8000, 1, 0)).executing, gait::StepCommand::kMoveForward);
+  EXPECT_EQ(node.counters().lost, 0u);
+}
+
 TEST(MotionNode, TickAllocatesNothing) {
   MotionNode node(MotionConfig{});
   quadfuzz::test::AllocCounter::start();

@@ -1,5 +1,7 @@
 // Counts heap allocations made by this thread between start() and stop(), through a
-// replacement of the global operator new (linked into a test binary via alloc_counter.cpp).
+// replacement of every global operator new (plain, nothrow, aligned; linked into a test
+// binary via alloc_counter.cpp). Direct malloc calls are not counted: replacing malloc would
+// fight the sanitizers' own interposition; the code under test uses no malloc.
 #pragma once
 
 #include <cstddef>

@@ -4,7 +4,8 @@
 //   p = Ry(-q1) * Rx(q2) * ( (e, 0, -L1) + Ry(q3) * (0, 0, -L2) )
 // with Ry(a) rotating +z toward +x, e the knee offset, L1 the thigh, L2 the lower leg.
 // IK: |p| fixes the knee (two branches: the folding one is tried first), then the
-// abductor from p.y (principal branch), then the rotator from the x-z angle. Every
+// abductor from p.y (asin's branch, then its mirror beyond 90 deg), then the rotator from
+// the x-z angle. Every
 // candidate is checked against the joint limits; none within them is "unreachable".
 #pragma once
 

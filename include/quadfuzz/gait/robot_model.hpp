@@ -16,6 +16,8 @@
 #pragma once
 
 #include <array>
+#include <string>
+#include <vector>
 
 #include "quadfuzz/gait/types.hpp"
 
@@ -57,6 +59,8 @@ struct RobotModel {
   }
   /// Limits of joint i of the project's joint order, in that joint's own value convention.
   JointLimit limit(int joint) const;
+  /// Every broken condition (finite positive lengths, min < max, speeds > 0); empty: valid.
+  std::vector<std::string> validate() const;
 };
 
 }  // namespace quadfuzz::gait

@@ -42,12 +42,12 @@ struct WalkOutput {
 
 class WalkEngine {
  public:
-  /// Configuration check, before the loop: the parameters' own validate() and the stance
-  /// (every paw at home) reachable within the joint limits. Empty: fine.
+  /// Configuration check, before the loop: the model's and the parameters' validate() and
+  /// the stance (every paw at home) reachable within the joint limits. Empty: fine.
   static std::vector<std::string> check(const RobotModel& model, const GaitParams& params);
 
-  /// params should pass check(); an invalid tick_s or cycle falls back to defaults, and an
-  /// unreachable stance makes every tick a rejected plan (the joints hold still).
+  /// model and params should pass check(): an invalid one is replaced by the defaults, and
+  /// an unreachable stance makes every tick a rejected plan (the joints hold still).
   WalkEngine(const RobotModel& model, const GaitParams& params) noexcept;
 
   WalkOutput step(const WalkInput& in) noexcept;

@@ -46,6 +46,8 @@ class LcmMotionTransport {
   /// Commands replaced by a newer one before the loop read them (the loop sees their
   /// sequence numbers as a gap; the rest of its "lost" count is loss on the wire).
   uint32_t superseded() const noexcept { return superseded_.load(std::memory_order_relaxed); }
+  /// Valid step commands received from the bus.
+  uint32_t received() const noexcept { return received_.load(std::memory_order_relaxed); }
   uint32_t published() const noexcept { return published_.load(std::memory_order_relaxed); }
 
  private:
@@ -58,7 +60,7 @@ class LcmMotionTransport {
   TripleBuffer<StepCommandIn> commands_;
   TripleBuffer<TargetsOut> targets_;
   std::atomic<bool> running_{false};
-  std::atomic<uint32_t> bad_messages_{0}, published_{0}, superseded_{0};
+  std::atomic<uint32_t> bad_messages_{0}, published_{0}, superseded_{0}, received_{0};
   std::thread io_;
 };
 

@@ -2,7 +2,8 @@
 // knows nothing about transport (the LCM adapter and the lockstep runner both call step()).
 // A command older than the timeout stops the robot (the watchdog) and is reported; commands
 // carry a sequence number, so loss (a gap) and reordering (an older seq) are counted and an
-// out-of-order command is ignored.
+// out-of-order command is ignored -- except after a silence longer than the timeout, when
+// any sequence number starts a new stream (a restarted sender counts from 0 again).
 #pragma once
 
 #include <cstdint>
@@ -45,6 +46,7 @@ struct MotionCounters {
   uint32_t invalid = 0;         // bad command code (answered with STOP)
   uint32_t lost = 0;            // sequence numbers skipped
   uint32_t reordered = 0;       // older than the last accepted, ignored
+  uint32_t restarts = 0;        // an older sequence number after a silence: a new stream
   uint32_t watchdog_trips = 0;  // times the watchdog stopped the robot
 };
 
