@@ -69,7 +69,8 @@ void add_motion_command(CLI::App& app) {
   cmd->callback([o] {
     runtime::MotionConfig cfg;
     cfg.gait.tick_s = 1.0 / o->rate_hz;
-    cfg.gait.cycle_ticks = static_cast<int>(0.48 * o->rate_hz + 0.5);  // keep a 0.48 s cycle
+    // Keep the default cycle's duration at either rate.
+    cfg.gait.cycle_ticks = static_cast<int>(gait::GaitParams{}.cycle_s() * o->rate_hz + 0.5);
     cfg.command_timeout_us = static_cast<int64_t>(o->timeout_s * 1e6);
     if (const auto errors = cfg.validate(); !errors.empty()) {
       for (const auto& e : errors)

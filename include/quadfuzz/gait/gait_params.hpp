@@ -11,13 +11,16 @@ namespace quadfuzz::gait {
 
 struct GaitParams {
   double tick_s = 0.008;  // control period (125 Hz: the AIBO's 8 ms joint frame)
-  int cycle_ticks = 60;   // one gait cycle, ticks (60 x 8 ms = 0.48 s)
+  int cycle_ticks = 48;   // one gait cycle, ticks (48 x 8 ms = 0.384 s)
   GaitPattern pattern = GaitPattern::kTrot;
   double duty = 0.5;               // share of the cycle on the ground
-  double stance_height_m = 0.105;  // shoulder height above the ground in stance
-  double home_dx_m = 0.0;          // paw neutral point: x offset from the shoulder (+ forward)
-  double home_dy_m = 0.012;        // paw neutral point: outward offset from the shoulder
-  double step_height_m = 0.015;    // paw lift during swing
+  double stance_height_m = 0.105;  // paw centre below the shoulders in stance
+  // Paw neutral point: x offset from the shoulder (+ forward). Forward of the shoulders the
+  // support sits under the centre of mass, which the head moves forward: in ODE the trot
+  // falls within seconds with 0 and walks steadily with 15 mm.
+  double home_dx_m = 0.015;
+  double home_dy_m = 0.012;      // paw neutral point: outward offset from the shoulder
+  double step_height_m = 0.012;  // paw lift during swing
 
   // What the one-step commands mean (body frame).
   double forward_m_s = 0.20;      // MF

@@ -30,12 +30,13 @@ struct FieldSpec {
 
 struct PhysicsSpec {
   double step_s = 0.001;
-  int quickstep_iterations = 20;
+  int quickstep_iterations = 40;  // 20 leaves the servos spongy enough to trip the trot
   double erp = 0.2, cfm = 1e-5;
   double gravity_m_s2 = 9.81;
   double paw_friction = 1.0, body_friction = 0.5;
   double contact_erp = 0.2, contact_cfm = 1e-4;
-  double servo_gain_1_s = 40.0;  // servo: velocity command = gain x angle error, rad/s per rad
+  // Servo: velocity command = target rate (feed-forward) + gain x angle error, rad/s.
+  double servo_gain_1_s = 40.0;
 };
 
 struct BallSpec {
