@@ -4,12 +4,14 @@
 
 #include "flc_command.hpp"
 #include "motion_command.hpp"
+#include "sim_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"quadfuzz: hybrid-learning fuzzy control for quadruped robots"};
   app.require_subcommand(1);
   quadfuzz::apps::add_flc_command(app);
   quadfuzz::apps::add_motion_command(app);
+  quadfuzz::apps::add_sim_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

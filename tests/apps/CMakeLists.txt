@@ -23,3 +23,14 @@ add_test(NAME cli.flc_check_malformed
 set_tests_properties(cli.flc_eval.double cli.flc_eval.float cli.flc_eval.fixed
   cli.flc_eval_clamp.double cli.flc_eval_clamp.float cli.flc_eval_clamp.fixed
   cli.flc_eval_bad_row cli.flc_check_shipped cli.flc_check_malformed PROPERTIES LABELS cli)
+
+add_test(NAME cli.sim_deterministic_across_processes
+         COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz> -P ${here}/sim_deterministic.cmake)
+add_test(NAME cli.sim_bad_command
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;JUMP;--seconds;1" -DEXIT=2
+                 "-DSTDERR_HAS=--command 'JUMP': expected one of MF LF RF LT RT BACKWARD STOP" -P ${cmp})
+add_test(NAME cli.sim_broken_model
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;MF;--model;${PROJECT_SOURCE_DIR}/config/approach_ball.fll"
+                 -DEXIT=2 "-DSTDERR_HAS=approach_ball.fll: not a valid URDF" -P ${cmp})
+set_tests_properties(cli.sim_deterministic_across_processes cli.sim_bad_command cli.sim_broken_model
+                     PROPERTIES LABELS cli)

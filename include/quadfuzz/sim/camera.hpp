@@ -1,0 +1,59 @@
+// The robot's camera (DESIGN.md §6): a pinhole model of the ERS-7's 208 x 160 px camera
+// (56.9 x 45.2 deg field of view, f ~ 192 px) at 30 frames/s, with Gaussian noise on every
+// reading and random dropouts. Pure geometry on poses: the world supplies the camera pose
+// and the ball; the same model serves the step-model environment of the learners.
+//
+// Camera frame: +x along the optical axis, +y left, +z up. Bearings positive to the left,
+// elevations positive up.
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "quadfuzz/sim/robot_description.hpp"
+#include "quadfuzz/sim/world.hpp"
+
+namespace quadfuzz::sim {
+
+struct CameraSpec {
+  double focal_px = 192.0;
+  double hfov_rad = 56.9 * M_PI / 180, vfov_rad = 45.2 * M_PI / 180;
+  double rate_hz = 30.0;
+  double min_ball_px = 2.0;  // smaller than this is not detected
+  // Noise and dropouts (every parameter is in the scenario file).
+  double ball_px_sigma_rel = 0.05;  // relative sigma of the ball's pixel diameter
+  double bearing_sigma_rad = 0.01;  // ball bearing and elevation
+  double goal_bearing_sigma_rad = 0.02;
+  double ball_dropout = 0.05, goal_dropout = 0.05;  // probability a detection is missed
+};
+
+struct VisionReading {
+  int64_t utime = 0;
+  bool ball_seen = false;
+  double ball_px = 0, ball_bearing_rad = 0, ball_elevation_rad = 0;
+  bool goal_seen = false;
+  double goal_bearing_rad = 0, goal_width_px = 0;
+};
+
+/// What the camera would see without noise (the geometry alone).
+VisionReading observe_exact(const CameraSpec& cam, const Pose& camera_in_field, const Vec3& ball,
+                            double ball_radius_m, const FieldSpec& field);
+
+/// A camera with its own random stream: observe() adds noise and dropouts to the exact view.
+class Camera {
+ public:
+  Camera(const CameraSpec& spec, uint64_t seed) : spec_(spec), rng_(seed) {}
+  VisionReading observe(const Pose& camera_in_field, const Vec3& ball, double ball_radius_m,
+                        const FieldSpec& field, int64_t utime);
+  const CameraSpec& spec() const { return spec_; }
+  /// Exposure time of frame n, microseconds (frames at exactly rate_hz from 0).
+  int64_t frame_utime(int64_t n) const {
+    return static_cast<int64_t>(static_cast<double>(n) * 1e6 / spec_.rate_hz);
+  }
+
+ private:
+  CameraSpec spec_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace quadfuzz::sim
