@@ -13,6 +13,7 @@
 
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "quadfuzz/sim/camera.hpp"
+#include "quadfuzz/sim/scenario.hpp"
 #include "quadfuzz/sim/world.hpp"
 
 #ifndef QF_SOURCE_DIR
@@ -58,7 +59,7 @@ void add_sim_command(CLI::App& app) {
     std::string model = QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf";
     std::string field = "legged2005";
     std::string command;
-    std::string log;
+    std::string log, scenario;
     double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
     uint64_t seed = 1;
     bool json = false;
@@ -69,38 +70,63 @@ void add_sim_command(CLI::App& app) {
       "Run the ODE-simulated robot headless, in lockstep with the controller (the simulator "
       "is the clock). Positions in mm and angles in degrees, field frame: origin at the centre "
       "spot, +x toward the opponent goal, +y left, heading counter-clockwise from +x.");
-  cmd->add_option("--model", o->model, "robot URDF")->check(CLI::ExistingFile);
+  auto* scenario_opt = cmd->add_option(
+      "--scenario", o->scenario,
+      "scenario file (TOML: pitch, physics, ball, camera noise, starts, seed, duration); "
+      "--seconds and --seed given on the command line override it");
+  cmd->add_option("--model", o->model, "robot URDF (without --scenario)")->check(CLI::ExistingFile);
   cmd->add_option("--field", o->field, "pitch preset")
       ->check(CLI::IsMember({"legged2004", "legged2005"}));
   cmd->add_option("--command", o->command,
                   "drive the robot with one fixed one-step command: MF LF RF LT RT BACKWARD "
                   "STOP SIDE_LEFT SIDE_RIGHT (the behaviours arrive with the attacker scenario)")
       ->required();
-  cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(CLI::PositiveNumber);
+  auto* seconds_opt =
+      cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(CLI::PositiveNumber);
   cmd->add_option("--x-mm", o->x_mm, "robot start x, mm");
   cmd->add_option("--y-mm", o->y_mm, "robot start y, mm");
   cmd->add_option("--heading-deg", o->heading_deg, "robot start heading, deg");
   cmd->add_option("--ball-x-mm", o->ball_x_mm, "ball start x, mm");
   cmd->add_option("--ball-y-mm", o->ball_y_mm, "ball start y, mm");
-  cmd->add_option("--seed", o->seed, "seed of the physics and the camera noise");
+  auto* seed_opt = cmd->add_option("--seed", o->seed, "seed of the physics and the camera noise");
   cmd->add_option("--log", o->log, "write an LCM log (lcm-logplayer replays it)");
   cmd->add_flag("--json", o->json, "print a JSON summary");
-  cmd->callback([o] {
+  for (auto* start :
+       {"--x-mm", "--y-mm", "--heading-deg", "--ball-x-mm", "--ball-y-mm", "--model", "--field"})
+    cmd->get_option(start)->excludes(scenario_opt);
+  cmd->callback([o, scenario_opt, seconds_opt, seed_opt] {
     const int code = command_code(o->command);
     if (code < 0) {
       std::cerr << "quadfuzz sim: --command '" << o->command
                 << "': expected one of MF LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT\n";
       throw CLI::RuntimeError(2);
     }
-    auto loaded = sim::load_robot(o->model);
+    sim::Scenario sc;
+    if (scenario_opt->count() > 0) {
+      auto r = sim::load_scenario(o->scenario, o->model);
+      if (!r.scenario) {
+        for (const auto& e : r.errors)
+          std::cerr << e << "\n";
+        throw CLI::RuntimeError(2);
+      }
+      sc = *r.scenario;
+    } else {
+      sc.model_path = o->model;
+      sc.world.field = *sim::FieldSpec::preset_named(o->field);
+      sc.robot = {o->x_mm / 1000, o->y_mm / 1000, o->heading_deg * M_PI / 180};
+      sc.ball = {o->ball_x_mm / 1000, o->ball_y_mm / 1000, 0};
+      sc.seconds = o->seconds;
+      sc.world.seed = o->seed;
+    }
+    if (seconds_opt->count() > 0) sc.seconds = o->seconds;
+    if (seed_opt->count() > 0) sc.world.seed = o->seed;
+    auto loaded = sim::load_robot(sc.model_path);
     if (!loaded.robot) {
       for (const auto& e : loaded.errors)
         std::cerr << e << "\n";
       throw CLI::RuntimeError(2);
     }
-    sim::WorldSpec spec;
-    spec.field = *sim::FieldSpec::preset_named(o->field);
-    spec.seed = o->seed;
+    const sim::WorldSpec& spec = sc.world;
     runtime::MotionConfig mcfg;
     if (const auto errors = mcfg.validate(); !errors.empty()) {
       for (const auto& e : errors)
@@ -114,13 +140,12 @@ void add_sim_command(CLI::App& app) {
     }
     auto world = std::make_unique<sim::World>(*loaded.robot, spec);
     auto node = std::make_unique<runtime::MotionNode>(mcfg);
-    sim::Camera camera(sim::CameraSpec{}, o->seed ^ 0x9e3779b97f4a7c15ull);
-    world->reset({o->x_mm / 1000, o->y_mm / 1000, o->heading_deg * M_PI / 180},
-                 node->walk().stance_pose(), {o->ball_x_mm / 1000, o->ball_y_mm / 1000, 0});
+    sim::Camera camera(sc.camera, spec.seed ^ 0x9e3779b97f4a7c15ull);
+    world->reset(sc.robot, node->walk().stance_pose(), sc.ball);
 
     const double step = spec.physics.step_s;
     const int per_tick = static_cast<int>(std::lround(mcfg.gait.tick_s / step));
-    const int64_t steps = static_cast<int64_t>(std::llround(o->seconds / step));
+    const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / step));
     const sim::Truth start = world->truth();
     double heading = 0, last_raw = start.heading_rad;
     bool fell = false, scored = false;
@@ -221,7 +246,8 @@ void add_sim_command(CLI::App& app) {
                         {"final_heading_deg", end.heading_rad * 180 / M_PI},
                         {"vision_frames", frame},
                         {"physics_step_s", step},
-                        {"seed", o->seed}};
+                        {"seed", spec.seed},
+                        {"scenario", sc.name}};
     if (o->json)
       std::cout << j.dump(2) << "\n";
     else

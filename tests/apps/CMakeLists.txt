@@ -34,3 +34,9 @@ add_test(NAME cli.sim_broken_model
                  -DEXIT=2 "-DSTDERR_HAS=approach_ball.fll: not a valid URDF" -P ${cmp})
 set_tests_properties(cli.sim_deterministic_across_processes cli.sim_bad_command cli.sim_broken_model
                      PROPERTIES LABELS cli)
+add_test(NAME cli.sim_bad_scenario
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;MF;--scenario;${here}/bad_scenario.toml"
+                 -DEXIT=2 "-DSTDERR_HAS=bad_scenario.toml:3: camera.ball_dropout: expected a number in [0, 1]" -P ${cmp})
+add_test(NAME cli.sim_walk_scenario
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;STOP;--scenario;${PROJECT_SOURCE_DIR}/config/walk.toml;--seconds;1" -P ${cmp})
+set_tests_properties(cli.sim_bad_scenario cli.sim_walk_scenario PROPERTIES LABELS cli)

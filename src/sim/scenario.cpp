@@ -1,0 +1,195 @@
+#include "quadfuzz/sim/scenario.hpp"
+
+#include <toml++/toml.h>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace quadfuzz::sim {
+namespace {
+
+struct Reader {
+  std::string source;
+  std::vector<std::string> errors;
+
+  std::string where(const toml::node& n) const {
+    return source + ":" + std::to_string(n.source().begin.line);
+  }
+
+  // Every key of `table` must be one of `known`.
+  void only(const toml::table& table, const std::string& section,
+            std::initializer_list<const char*> known) {
+    for (const auto& [key, node] : table) {
+      bool ok = false;
+      for (const char* k : known)
+        ok = ok || key.str() == k;
+      if (!ok) {
+        std::string list;
+        for (const char* k : known)
+          list += std::string(list.empty() ? "" : ", ") + k;
+        errors.push_back(where(node) + ": " + (section.empty() ? "" : section + ".") +
+                         std::string(key.str()) + ": unknown key (expected one of " + list + ")");
+      }
+    }
+  }
+
+  // A number (integer or float) in [lo, hi]; absent keys keep `out`.
+  void number(const toml::table& t, const std::string& section, const char* key, double& out,
+              double lo, double hi, const char* unit) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    std::optional<double> v = n->value<double>();
+    const std::string name = (section.empty() ? "" : section + ".") + key;
+    if (!v || !std::isfinite(*v) || *v < lo || *v > hi) {
+      std::ostringstream os;
+      os << where(*n) << ": " << name << ": expected a number in [" << lo << ", " << hi << "] "
+         << unit;
+      errors.push_back(os.str());
+      return;
+    }
+    out = *v;
+  }
+
+  void integer(const toml::table& t, const std::string& section, const char* key, int64_t& out,
+               int64_t lo, int64_t hi) {
+    const toml::node* n = t.get(key);
+    if (!n) return;
+    const std::optional<int64_t> v = n->value_exact<int64_t>();
+    if (!v || *v < lo || *v > hi) {
+      errors.push_back(where(*n) + ": " + section + (section.empty() ? "" : ".") + key +
+                       ": expected an integer in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+      return;
+    }
+    out = *v;
+  }
+
+  const toml::table* section(const toml::table& root, const char* name) {
+    const toml::node* n = root.get(name);
+    if (!n) return nullptr;
+    if (!n->is_table()) {
+      errors.push_back(where(*n) + ": " + name + ": expected a table ([" + name + "])");
+      return nullptr;
+    }
+    return n->as_table();
+  }
+};
+
+}  // namespace
+
+ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
+                            const std::string& base_dir, const std::string& default_model) {
+  ScenarioLoad out;
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    out.errors.push_back(source + ":" + std::to_string(e.source().begin.line) + ": " +
+                         std::string(e.description()));
+    return out;
+  }
+  Reader r;
+  r.source = source;
+  Scenario s;
+  s.name = std::filesystem::path(source).stem().string();
+  s.model_path = default_model;
+  r.only(root, "", {"seconds", "seed", "model", "field", "robot", "ball", "physics", "camera"});
+  r.number(root, "", "seconds", s.seconds, 1e-3, 3600, "s");
+  int64_t seed = static_cast<int64_t>(s.world.seed);
+  r.integer(root, "", "seed", seed, 0, INT64_MAX);
+  s.world.seed = static_cast<uint64_t>(seed);
+  if (const toml::node* m = root.get("model")) {
+    if (auto v = m->value<std::string>())
+      s.model_path = (std::filesystem::path(base_dir) / *v).lexically_normal().string();
+    else
+      r.errors.push_back(r.where(*m) + ": model: expected a path (string)");
+  }
+  if (const toml::table* f = r.section(root, "field")) {
+    r.only(*f, "field", {"preset"});
+    if (const toml::node* p = f->get("preset")) {
+      const auto name = p->value<std::string>();
+      const auto preset = name ? FieldSpec::preset_named(*name) : std::nullopt;
+      if (preset)
+        s.world.field = *preset;
+      else
+        r.errors.push_back(r.where(*p) +
+                           ": field.preset: expected \"legged2004\" or \"legged2005\"");
+    }
+  }
+  if (const toml::table* t = r.section(root, "robot")) {
+    r.only(*t, "robot", {"x_mm", "y_mm", "heading_deg"});
+    double x = s.robot.x_m * 1e3, y = s.robot.y_m * 1e3, h = s.robot.heading_rad * 180 / M_PI;
+    r.number(*t, "robot", "x_mm", x, -1e4, 1e4, "mm");
+    r.number(*t, "robot", "y_mm", y, -1e4, 1e4, "mm");
+    r.number(*t, "robot", "heading_deg", h, -360, 360, "deg");
+    s.robot = {x / 1e3, y / 1e3, h * M_PI / 180};
+  }
+  if (const toml::table* t = r.section(root, "ball")) {
+    r.only(*t, "ball",
+           {"x_mm", "y_mm", "radius_m", "mass_kg", "ground_friction", "rolling_friction", "bounce",
+            "robot_friction"});
+    double x = s.ball.x() * 1e3, y = s.ball.y() * 1e3;
+    r.number(*t, "ball", "x_mm", x, -1e4, 1e4, "mm");
+    r.number(*t, "ball", "y_mm", y, -1e4, 1e4, "mm");
+    s.ball = Vec3(x / 1e3, y / 1e3, 0);
+    BallSpec& b = s.world.ball;
+    r.number(*t, "ball", "radius_m", b.radius_m, 0.01, 0.5, "m");
+    r.number(*t, "ball", "mass_kg", b.mass_kg, 0.001, 5, "kg");
+    r.number(*t, "ball", "ground_friction", b.ground_friction, 0, 10, "");
+    r.number(*t, "ball", "rolling_friction", b.rolling_friction, 0, 1, "m");
+    r.number(*t, "ball", "bounce", b.bounce, 0, 1, "");
+    r.number(*t, "ball", "robot_friction", b.robot_friction, 0, 10, "");
+  }
+  if (const toml::table* t = r.section(root, "physics")) {
+    r.only(*t, "physics",
+           {"step_s", "quickstep_iterations", "erp", "cfm", "gravity_m_s2", "paw_friction",
+            "body_friction", "contact_erp", "contact_cfm", "servo_gain_1_s"});
+    PhysicsSpec& p = s.world.physics;
+    r.number(*t, "physics", "step_s", p.step_s, 1e-5, 0.02, "s");
+    int64_t it = p.quickstep_iterations;
+    r.integer(*t, "physics", "quickstep_iterations", it, 1, 1000);
+    p.quickstep_iterations = static_cast<int>(it);
+    r.number(*t, "physics", "erp", p.erp, 0, 1, "");
+    r.number(*t, "physics", "cfm", p.cfm, 0, 1, "");
+    r.number(*t, "physics", "gravity_m_s2", p.gravity_m_s2, 0, 100, "m/s^2");
+    r.number(*t, "physics", "paw_friction", p.paw_friction, 0, 10, "");
+    r.number(*t, "physics", "body_friction", p.body_friction, 0, 10, "");
+    r.number(*t, "physics", "contact_erp", p.contact_erp, 0, 1, "");
+    r.number(*t, "physics", "contact_cfm", p.contact_cfm, 0, 1, "");
+    r.number(*t, "physics", "servo_gain_1_s", p.servo_gain_1_s, 0, 1e4, "1/s");
+  }
+  if (const toml::table* t = r.section(root, "camera")) {
+    r.only(*t, "camera",
+           {"focal_px", "hfov_deg", "vfov_deg", "rate_hz", "min_ball_px", "ball_px_sigma_rel",
+            "bearing_sigma_rad", "goal_bearing_sigma_rad", "ball_dropout", "goal_dropout"});
+    CameraSpec& c = s.camera;
+    double hfov = c.hfov_rad * 180 / M_PI, vfov = c.vfov_rad * 180 / M_PI;
+    r.number(*t, "camera", "focal_px", c.focal_px, 1, 1e4, "px");
+    r.number(*t, "camera", "hfov_deg", hfov, 1, 179, "deg");
+    r.number(*t, "camera", "vfov_deg", vfov, 1, 179, "deg");
+    c.hfov_rad = hfov * M_PI / 180;
+    c.vfov_rad = vfov * M_PI / 180;
+    r.number(*t, "camera", "rate_hz", c.rate_hz, 1, 1000, "Hz");
+    r.number(*t, "camera", "min_ball_px", c.min_ball_px, 0, 1000, "px");
+    r.number(*t, "camera", "ball_px_sigma_rel", c.ball_px_sigma_rel, 0, 1, "");
+    r.number(*t, "camera", "bearing_sigma_rad", c.bearing_sigma_rad, 0, 1, "rad");
+    r.number(*t, "camera", "goal_bearing_sigma_rad", c.goal_bearing_sigma_rad, 0, 1, "rad");
+    r.number(*t, "camera", "ball_dropout", c.ball_dropout, 0, 1, "(probability)");
+    r.number(*t, "camera", "goal_dropout", c.goal_dropout, 0, 1, "(probability)");
+  }
+  out.errors = std::move(r.errors);
+  if (out.errors.empty()) out.scenario = std::move(s);
+  return out;
+}
+
+ScenarioLoad load_scenario(const std::string& path, const std::string& default_model) {
+  std::ifstream f(path);
+  if (!f) return {std::nullopt, {path + ": cannot open for reading"}};
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_scenario(ss.str(), path, std::filesystem::path(path).parent_path().string(),
+                        default_model);
+}
+
+}  // namespace quadfuzz::sim

@@ -1,0 +1,54 @@
+// Scenario files: the shipped one loads; bad ones name the file, the line and the key.
+#include <gtest/gtest.h>
+
+#include "quadfuzz/sim/scenario.hpp"
+
+namespace quadfuzz::sim {
+namespace {
+
+ScenarioLoad parse(const std::string& text) {
+  return parse_scenario(text, "s.toml", "/base", "/default.urdf");
+}
+
+TEST(Scenario, ShippedWalkScenarioLoads) {
+  const auto r = load_scenario(std::string(QF_SOURCE_DIR) + "/config/walk.toml", "unused");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  const Scenario& s = *r.scenario;
+  EXPECT_EQ(s.name, "walk");
+  EXPECT_EQ(s.model_path, std::string(QF_SOURCE_DIR) + "/models/quadfuzz_ers7.urdf");
+  EXPECT_DOUBLE_EQ(s.robot.x_m, -1.8);
+  EXPECT_DOUBLE_EQ(s.ball.y(), -0.3);
+  EXPECT_EQ(s.world.field.preset, "legged2005");
+  EXPECT_EQ(s.world.physics.quickstep_iterations, 40);
+  EXPECT_DOUBLE_EQ(s.seconds, 10.0);
+}
+
+TEST(Scenario, DefaultsWhereTheFileIsSilent) {
+  const auto r = parse("seconds = 2\n");
+  ASSERT_TRUE(r.scenario);
+  EXPECT_EQ(r.scenario->model_path, "/default.urdf");
+  EXPECT_EQ(r.scenario->world.field.preset, "legged2005");
+  EXPECT_DOUBLE_EQ(r.scenario->camera.focal_px, 192.0);
+}
+
+TEST(Scenario, ErrorsNameTheLineAndTheKey) {
+  auto first = [](const ScenarioLoad& r) { return r.errors.empty() ? std::string() : r.errors[0]; };
+  EXPECT_EQ(first(parse("seconds = 2\n[camera]\nball_dropout = 1.5\n")),
+            "s.toml:3: camera.ball_dropout: expected a number in [0, 1] (probability)");
+  EXPECT_EQ(first(parse("[physics]\nstep_s = \"fast\"\n")),
+            "s.toml:2: physics.step_s: expected a number in [1e-05, 0.02] s");
+  EXPECT_EQ(first(parse("[robot]\nx_mm = 1\nheadin_deg = 3\n")),
+            "s.toml:3: robot.headin_deg: unknown key (expected one of x_mm, y_mm, heading_deg)");
+  EXPECT_EQ(first(parse("[field]\npreset = \"legged1999\"\n")),
+            "s.toml:2: field.preset: expected \"legged2004\" or \"legged2005\"");
+  EXPECT_EQ(first(parse("[physics]\nquickstep_iterations = 2.5\n")),
+            "s.toml:2: physics.quickstep_iterations: expected an integer in [1, 1000]");
+  const auto syntax = parse("seconds = 2\n[ball\nx_mm = 1\n");
+  ASSERT_FALSE(syntax.scenario);
+  EXPECT_EQ(first(syntax).rfind("s.toml:2: ", 0), 0u) << first(syntax);
+  EXPECT_EQ(first(load_scenario("/nonexistent.toml", "")),
+            "/nonexistent.toml: cannot open for reading");
+}
+
+}  // namespace
+}  // namespace quadfuzz::sim
