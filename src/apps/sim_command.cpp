@@ -11,6 +11,7 @@
 #include <quadfuzz/lcmtypes/validate.hpp>
 #include <vector>
 
+#include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/scenario.hpp"
@@ -62,6 +63,7 @@ void add_sim_command(CLI::App& app) {
     std::string log, scenario;
     double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
     uint64_t seed = 1;
+    int delay_steps = 1;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -90,6 +92,10 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--ball-y-mm", o->ball_y_mm, "ball start y, mm");
   auto* seed_opt = cmd->add_option("--seed", o->seed, "seed of the physics and the camera noise");
   cmd->add_option("--log", o->log, "write an LCM log (lcm-logplayer replays it)");
+  cmd->add_option("--delay-steps", o->delay_steps,
+                  "actuation delay: a decision (one per gait cycle) executes this many steps "
+                  "later")
+      ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
   cmd->add_flag("--json", o->json, "print a JSON summary");
   for (auto* start :
        {"--x-mm", "--y-mm", "--heading-deg", "--ball-x-mm", "--ball-y-mm", "--model", "--field"})
@@ -151,13 +157,23 @@ void add_sim_command(CLI::App& app) {
     bool fell = false, scored = false;
     int64_t frame = 0;
     int32_t seq = 0;
+    // Decisions once per gait cycle (one step), executed delay_steps later. The robot first
+    // stands for two cycles, so that every run starts deciding from a settled stance.
+    runtime::ActuationDelay delay(o->delay_steps);
+    const int decision_ticks = mcfg.gait.cycle_ticks;
+    auto executing = gait::StepCommand::kStop;
+    int64_t tick = 0;
+    double first_motion_s = -1;
     const auto t0 = std::chrono::steady_clock::now();
     for (int64_t k = 0; k < steps; ++k) {
       const int64_t now = world->utime();
       if (k % per_tick == 0) {
+        if (tick >= 2 * decision_ticks && tick % decision_ticks == 0)
+          executing = delay.push(static_cast<gait::StepCommand>(code));
+        ++tick;
         runtime::MotionInput in;
         in.utime = now;
-        in.command = runtime::StepCommandIn{now, seq++, static_cast<int8_t>(code)};
+        in.command = runtime::StepCommandIn{now, seq++, static_cast<int8_t>(executing)};
         const runtime::MotionOutput out = node->step(in);
         world->set_targets(out.walk.joints);
         joint_targets_t jt{};
@@ -204,6 +220,9 @@ void add_sim_command(CLI::App& app) {
       last_raw = t.heading_rad;
       fell = fell || t.fell;
       scored = scored || t.scored;
+      if (first_motion_s < 0 &&
+          (t.body.translation() - start.body.translation()).head<2>().norm() > 0.002)
+        first_motion_s = t.utime * 1e-6;
       if (k % 10 == 0) {
         truth_t tm{};
         tm.utime = t.utime;
@@ -245,6 +264,8 @@ void add_sim_command(CLI::App& app) {
                         {"final_y_mm", end.body.translation().y() * 1000},
                         {"final_heading_deg", end.heading_rad * 180 / M_PI},
                         {"vision_frames", frame},
+                        {"delay_steps", delay.steps()},
+                        {"first_motion_s", first_motion_s},
                         {"physics_step_s", step},
                         {"seed", spec.seed},
                         {"scenario", sc.name}};

@@ -40,3 +40,6 @@ add_test(NAME cli.sim_bad_scenario
 add_test(NAME cli.sim_walk_scenario
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;STOP;--scenario;${PROJECT_SOURCE_DIR}/config/walk.toml;--seconds;1" -P ${cmp})
 set_tests_properties(cli.sim_bad_scenario cli.sim_walk_scenario PROPERTIES LABELS cli)
+add_test(NAME cli.sim_actuation_delay_shifts_by_one_step
+         COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz> -P ${here}/sim_delay.cmake)
+set_tests_properties(cli.sim_actuation_delay_shifts_by_one_step PROPERTIES LABELS cli)

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "../support/alloc_counter.hpp"
+#include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "quadfuzz/runtime/triple_buffer.hpp"
@@ -185,6 +186,23 @@ TEST(MotionNode, TickAllocatesNothing) {
   for (int k = 0; k < 3000; ++k)
     node.step(k % 50 == 0 ? with_command(k * 8000, k, static_cast<int8_t>(k % 9)) : at(k * 8000));
   EXPECT_EQ(quadfuzz::test::AllocCounter::stop(), 0u);
+}
+
+TEST(ActuationDelay, ExecutesEachDecisionTheGivenNumberOfStepsLater) {
+  using gait::StepCommand;
+  const StepCommand seq[] = {StepCommand::kMoveForward, StepCommand::kTurnLeft,
+                             StepCommand::kBackward, StepCommand::kSideLeft,
+                             StepCommand::kTurnRight};
+  for (int d = 0; d <= 3; ++d) {
+    ActuationDelay delay(d);
+    for (int k = 0; k < 5; ++k) {
+      const StepCommand executed = delay.push(seq[k]);
+      EXPECT_EQ(executed, k < d ? StepCommand::kStop : seq[k - d])
+          << "delay " << d << " step " << k;
+    }
+  }
+  EXPECT_EQ(ActuationDelay(99).steps(), ActuationDelay::kMaxSteps);
+  EXPECT_EQ(ActuationDelay(-1).steps(), 0);
 }
 
 TEST(MotionConfig, ValidationReportsBadConfiguration) {
