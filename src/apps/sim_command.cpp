@@ -1,6 +1,7 @@
 #include "sim_command.hpp"
 
 #include <lcm/lcm.h>
+#include <poll.h>
 
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "quadfuzz/runtime/actuation_delay.hpp"
+#include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/scenario.hpp"
@@ -24,27 +26,50 @@
 namespace quadfuzz::apps {
 namespace {
 
-// Writes messages into an LCM log through LCM's file provider (lcm-logplayer replays it).
-class LogWriter {
+// Publishes every message into an LCM log (LCM's file provider; lcm-logplayer replays it)
+// and, in the distributed mode, onto the bus.
+class Publisher {
  public:
-  explicit LogWriter(const std::string& path) {
-    if (!path.empty()) lcm_ = lcm_create(("file://" + path + "?mode=w").c_str());
+  Publisher(const std::string& log_path, lcm_t* bus) : bus_(bus) {
+    if (!log_path.empty()) log_ = lcm_create(("file://" + log_path + "?mode=w").c_str());
   }
-  ~LogWriter() {
-    if (lcm_) lcm_destroy(lcm_);
+  ~Publisher() {
+    if (log_) lcm_destroy(log_);
   }
-  bool failed(const std::string& path) const { return !path.empty() && !lcm_; }
+  bool log_failed(const std::string& path) const { return !path.empty() && !log_; }
   template <class Msg>
   void publish(const char* channel, const Msg& m) {
-    if (!lcm_) return;
+    if (!log_ && !bus_) return;
     buf_.resize(static_cast<size_t>(m.getEncodedSize()));
     const int n = m.encode(buf_.data(), 0, static_cast<int>(buf_.size()));
-    if (n > 0) lcm_publish(lcm_, channel, buf_.data(), static_cast<unsigned>(n));
+    if (n <= 0) return;
+    if (log_) lcm_publish(log_, channel, buf_.data(), static_cast<unsigned>(n));
+    if (bus_) lcm_publish(bus_, channel, buf_.data(), static_cast<unsigned>(n));
   }
 
  private:
-  lcm_t* lcm_ = nullptr;
+  lcm_t* log_ = nullptr;
+  lcm_t* bus_;
   std::vector<unsigned char> buf_;
+};
+
+// The distributed mode's input: the newest valid joint_targets_t from the bus.
+struct TargetsIn {
+  bool fresh = false;
+  int received = 0, rejected = 0;
+  std::array<double, 15> position_rad{};
+  static void on(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+    auto* t = static_cast<TargetsIn*>(self);
+    joint_targets_t m{};
+    if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
+      ++t->rejected;
+      return;
+    }
+    ++t->received;
+    for (size_t j = 0; j < 15; ++j)
+      t->position_rad[j] = m.position_rad[j];
+    t->fresh = true;
+  }
 };
 
 int command_code(const std::string& name) {
@@ -60,7 +85,7 @@ void add_sim_command(CLI::App& app) {
     std::string model = QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf";
     std::string field = "legged2005";
     std::string command;
-    std::string log, scenario;
+    std::string log, scenario, lcm_url;
     double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
     uint64_t seed = 1;
     int delay_steps = 1;
@@ -81,8 +106,7 @@ void add_sim_command(CLI::App& app) {
       ->check(CLI::IsMember({"legged2004", "legged2005"}));
   cmd->add_option("--command", o->command,
                   "drive the robot with one fixed one-step command: MF LF RF LT RT BACKWARD "
-                  "STOP SIDE_LEFT SIDE_RIGHT (the behaviours arrive with the attacker scenario)")
-      ->required();
+                  "STOP SIDE_LEFT SIDE_RIGHT (the behaviours arrive with the attacker scenario)");
   auto* seconds_opt =
       cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(CLI::PositiveNumber);
   cmd->add_option("--x-mm", o->x_mm, "robot start x, mm");
@@ -97,11 +121,22 @@ void add_sim_command(CLI::App& app) {
                   "later")
       ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
   cmd->add_flag("--json", o->json, "print a JSON summary");
+  auto* url_opt = cmd->add_option(
+      "--lcm-url", o->lcm_url,
+      "distributed mode: run as a standalone node paced in real time, publishing vision_t, "
+      "joint_state_t and truth_t and driving the servos with the joint_targets_t it receives "
+      "(e.g. from `quadfuzz motion`); instead of --command");
+  url_opt->excludes("--command");
   for (auto* start :
        {"--x-mm", "--y-mm", "--heading-deg", "--ball-x-mm", "--ball-y-mm", "--model", "--field"})
     cmd->get_option(start)->excludes(scenario_opt);
-  cmd->callback([o, scenario_opt, seconds_opt, seed_opt] {
-    const int code = command_code(o->command);
+  cmd->callback([o, scenario_opt, seconds_opt, seed_opt, url_opt] {
+    const bool distributed = url_opt->count() > 0;
+    const int code = distributed ? 0 : command_code(o->command);
+    if (!distributed && o->command.empty()) {
+      std::cerr << "quadfuzz sim: --command NAME or --lcm-url URL is required\n";
+      throw CLI::RuntimeError(2);
+    }
     if (code < 0) {
       std::cerr << "quadfuzz sim: --command '" << o->command
                 << "': expected one of MF LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT\n";
@@ -139,8 +174,20 @@ void add_sim_command(CLI::App& app) {
         std::cerr << "quadfuzz sim: " << e << "\n";
       throw CLI::RuntimeError(2);
     }
-    LogWriter log(o->log);
-    if (log.failed(o->log)) {
+    lcm_t* bus = nullptr;
+    TargetsIn targets_in;
+    if (distributed) {
+      bus = lcm_create(o->lcm_url.c_str());
+      if (!bus) {
+        std::cerr << "quadfuzz sim: cannot open LCM at '" << o->lcm_url
+                  << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
+        throw CLI::RuntimeError(2);
+      }
+      lcm_subscribe(bus, channels::kJointTargets, &TargetsIn::on, &targets_in);
+    }
+    std::unique_ptr<lcm_t, decltype(&lcm_destroy)> bus_owner(bus, &lcm_destroy);
+    Publisher log(o->log, bus);
+    if (log.log_failed(o->log)) {
       std::cerr << "quadfuzz sim: --log " << o->log << ": cannot open for writing\n";
       throw CLI::RuntimeError(2);
     }
@@ -165,9 +212,19 @@ void add_sim_command(CLI::App& app) {
     int64_t tick = 0;
     double first_motion_s = -1;
     const auto t0 = std::chrono::steady_clock::now();
-    for (int64_t k = 0; k < steps; ++k) {
+    auto physics_step = [&](int64_t k) {
       const int64_t now = world->utime();
-      if (k % per_tick == 0) {
+      if (distributed && k % per_tick == 0) {
+        const sim::JointState js = world->joints();
+        joint_state_t st{};
+        st.utime = now;
+        for (size_t j = 0; j < 15; ++j) {
+          st.position_rad[j] = js.position_rad[j];
+          st.velocity_rad_s[j] = js.velocity_rad_s[j];
+        }
+        log.publish(channels::kJointState, st);
+      }
+      if (!distributed && k % per_tick == 0) {
         if (tick >= 2 * decision_ticks && tick % decision_ticks == 0)
           executing = delay.push(static_cast<gait::StepCommand>(code));
         ++tick;
@@ -244,6 +301,30 @@ void add_sim_command(CLI::App& app) {
         std::cerr << "quadfuzz sim: the simulation diverged at " << world->utime() * 1e-6 << " s\n";
         throw CLI::RuntimeError(3);
       }
+    };
+    if (!distributed) {
+      for (int64_t k = 0; k < steps; ++k)
+        physics_step(k);
+    } else {
+      // Paced by the wall clock: one controller tick of physics per tick period.
+      runtime::FixedRateLoop loop(static_cast<int64_t>(std::llround(mcfg.gait.tick_s * 1e9)));
+      std::atomic<bool> stop{false};
+      const int fd = lcm_get_fileno(bus);
+      int64_t k = 0;
+      loop.run(
+          [&](uint64_t) {
+            pollfd p{fd, POLLIN, 0};
+            while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN))
+              lcm_handle(bus);
+            if (targets_in.fresh) {
+              world->set_targets(targets_in.position_rad);
+              targets_in.fresh = false;
+            }
+            for (int i = 0; i < per_tick && k < steps; ++i)
+              physics_step(k++);
+            if (k >= steps) stop = true;
+          },
+          stop);
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -252,7 +333,7 @@ void add_sim_command(CLI::App& app) {
     const Eigen::Vector3d d = end.body.translation() - start.body.translation();
     // Forward speed: displacement along the start heading.
     const double fwd = d.x() * std::cos(start.heading_rad) + d.y() * std::sin(start.heading_rad);
-    nlohmann::json j = {{"command", o->command},
+    nlohmann::json j = {{"command", distributed ? "" : o->command},
                         {"sim_time_s", sim_s},
                         {"wall_time_s", wall},
                         {"real_time_factor", sim_s / wall},
@@ -268,14 +349,18 @@ void add_sim_command(CLI::App& app) {
                         {"first_motion_s", first_motion_s},
                         {"physics_step_s", step},
                         {"seed", spec.seed},
-                        {"scenario", sc.name}};
+                        {"scenario", sc.name},
+                        {"mode", distributed ? "distributed" : "lockstep"},
+                        {"targets_received", targets_in.received},
+                        {"targets_rejected", targets_in.rejected}};
     if (o->json)
       std::cout << j.dump(2) << "\n";
     else
-      std::cout << "quadfuzz sim: " << o->command << " for " << sim_s << " s: forward "
-                << j["forward_speed_mm_s"].get<double>() << " mm/s, heading drift "
-                << j["heading_drift_deg"].get<double>() << " deg, " << (fell ? "fell" : "upright")
-                << ", real-time factor " << j["real_time_factor"].get<double>() << "\n";
+      std::cout << "quadfuzz sim: " << (distributed ? "distributed" : o->command) << " for "
+                << sim_s << " s: forward " << j["forward_speed_mm_s"].get<double>()
+                << " mm/s, heading drift " << j["heading_drift_deg"].get<double>() << " deg, "
+                << (fell ? "fell" : "upright") << ", real-time factor "
+                << j["real_time_factor"].get<double>() << "\n";
   });
 }
 

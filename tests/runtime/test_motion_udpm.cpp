@@ -3,9 +3,6 @@
 // stops the robot (reported in its JSON summary).
 #include <gtest/gtest.h>
 #include <lcm/lcm.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -16,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-extern char** environ;
+#include "../support/spawn.hpp"
 
 namespace quadfuzz {
 namespace {
@@ -42,21 +39,8 @@ TEST(MotionNodeProcess, DrivesTheLegsOverUdpmAndStopsWhenCommandsStop) {
   Targets targets;
   lcm_subscribe(bus, channels::kJointTargets, &Targets::on, &targets);
 
-  int out_pipe[2];
-  ASSERT_EQ(pipe(out_pipe), 0);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, out_pipe[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&fa, out_pipe[0]);
-  std::vector<std::string> args = {QF_QUADFUZZ_BIN, "motion", "--lcm-url", kUrl, "--seconds", "4"};
-  std::vector<char*> argv;
-  for (auto& a : args)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, QF_QUADFUZZ_BIN, &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
-  close(out_pipe[1]);
+  test::Child child = test::spawn({QF_QUADFUZZ_BIN, "motion", "--lcm-url", kUrl, "--seconds", "4"});
+  ASSERT_GT(child.pid, 0);
 
   // Wait until the node is up (its targets arrive), so no command is sent before it listens.
   const auto up_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
@@ -82,15 +66,10 @@ TEST(MotionNodeProcess, DrivesTheLegsOverUdpmAndStopsWhenCommandsStop) {
   while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2000))
     lcm_handle_timeout(bus, 50);
 
-  std::string output;
-  char chunk[4096];
-  for (ssize_t n; (n = read(out_pipe[0], chunk, sizeof chunk)) > 0;)
-    output.append(chunk, n);
-  close(out_pipe[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  int exit_code = 0;
+  const std::string output = test::finish(child, &exit_code);
   lcm_destroy(bus);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  ASSERT_EQ(exit_code, 0) << output;
 
   EXPECT_GT(during_walk, 60);  // ~125 per second
   EXPECT_GT(swing, 0.05);      // the left-front rotator swung while walking (rad)
