@@ -214,7 +214,8 @@ void add_sim_command(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     auto physics_step = [&](int64_t k) {
       const int64_t now = world->utime();
-      if (distributed && k % per_tick == 0) {
+      if (k % per_tick == 0) {
+        // The servos' state each controller tick (before this tick's targets take effect).
         const sim::JointState js = world->joints();
         joint_state_t st{};
         st.utime = now;
@@ -240,14 +241,6 @@ void add_sim_command(CLI::App& app) {
           jt.position_rad[j] = out.walk.joints[j];
         jt.clipped = out.walk.clipped;
         log.publish(channels::kJointTargets, jt);
-        const sim::JointState js = world->joints();
-        joint_state_t st{};
-        st.utime = now;
-        for (size_t j = 0; j < 15; ++j) {
-          st.position_rad[j] = js.position_rad[j];
-          st.velocity_rad_s[j] = js.velocity_rad_s[j];
-        }
-        log.publish(channels::kJointState, st);
       }
       if (now >= camera.frame_utime(frame)) {
         const sim::VisionReading v = camera.observe(

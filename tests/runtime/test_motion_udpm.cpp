@@ -56,9 +56,7 @@ TEST(MotionNodeProcess, DrivesTheLegsOverUdpmAndStopsWhenCommandsStop) {
     c.utime = seq * 33000;
     c.seq = seq++;
     c.command = step_command_t::MF;
-    std::vector<unsigned char> buf(static_cast<size_t>(c.getEncodedSize()));
-    c.encode(buf.data(), 0, static_cast<int>(buf.size()));
-    lcm_publish(bus, channels::kStepCommand, buf.data(), static_cast<unsigned>(buf.size()));
+    ASSERT_EQ(test::publish(bus, channels::kStepCommand, c), 0);
     lcm_handle_timeout(bus, 33);
   }
   const int during_walk = targets.count;
