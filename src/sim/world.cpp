@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <mutex>
 
 namespace quadfuzz::sim {
@@ -68,7 +69,7 @@ struct World::Impl {
   std::array<double, 15> lo{}, hi{}, effort{}, vmax{};
   dBodyID ball = nullptr;
   dGeomID ball_geom = nullptr;
-  std::vector<Tag> tags;  // storage the geoms' data pointers point into (reserved up front)
+  std::deque<Tag> tags;  // the geoms' data pointers point here (a deque never moves them)
   const WorldSpec* spec = nullptr;
 
   Tag* tag(Tag t) {
@@ -129,7 +130,6 @@ World::World(const RobotDescription& robot, const WorldSpec& spec)
   ensure_ode();
   Impl& m = *impl_;
   m.spec = &spec_;
-  m.tags.reserve(robot_.links.size() * 4 + 64);
   m.world = dWorldCreate();
   dWorldSetGravity(m.world, 0, 0, -spec_.physics.gravity_m_s2);
   dWorldSetERP(m.world, spec_.physics.erp);

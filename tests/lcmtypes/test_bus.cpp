@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "../support/lcm_publish.hpp"
 #include "sample_messages.hpp"
 
 namespace quadfuzz {
@@ -38,12 +39,6 @@ struct Receiver {
 };
 
 template <class Msg>
-int publish(lcm_t* bus, const char* channel, const Msg& m) {
-  const auto buf = test::encode(m);
-  return lcm_publish(bus, channel, buf.data(), static_cast<unsigned>(buf.size()));
-}
-
-template <class Msg>
 void exchange(lcm_t* bus, const char* channel, const Msg& sent) {
   Receiver<Msg> rx;
   lcm_subscription_t* sub = lcm_subscribe(bus, channel, &Receiver<Msg>::on_message, &rx);
@@ -51,7 +46,7 @@ void exchange(lcm_t* bus, const char* channel, const Msg& sent) {
   // udpm delivery is asynchronous and may drop a datagram; resend until received or timeout.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (rx.received == 0 && std::chrono::steady_clock::now() < deadline) {
-    ASSERT_EQ(publish(bus, channel, sent), 0);
+    ASSERT_EQ(test::publish(bus, channel, sent), 0);
     lcm_handle_timeout(bus, 100);
   }
   lcm_unsubscribe(bus, sub);
@@ -82,7 +77,7 @@ TEST(MemqBus, GarbageOnAChannelIsRejectedNotDelivered) {
   Receiver<step_command_t> rx;
   lcm_subscribe(bus.get(), channels::kStepCommand, &Receiver<step_command_t>::on_message, &rx);
   // the wrong type on the channel
-  ASSERT_EQ(publish(bus.get(), channels::kStepCommand, test::sample_vision()), 0);
+  ASSERT_EQ(test::publish(bus.get(), channels::kStepCommand, test::sample_vision()), 0);
   lcm_handle_timeout(bus.get(), 100);
   EXPECT_EQ(rx.received, 0);
   EXPECT_EQ(rx.rejected, 1);

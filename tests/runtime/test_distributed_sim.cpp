@@ -11,6 +11,7 @@
 #include <quadfuzz/lcmtypes/validate.hpp>
 #include <vector>
 
+#include "../support/lcm_publish.hpp"
 #include "../support/spawn.hpp"
 
 namespace quadfuzz {

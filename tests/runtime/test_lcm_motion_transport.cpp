@@ -8,17 +8,11 @@
 #include <thread>
 #include <vector>
 
+#include "../support/lcm_publish.hpp"
 #include "quadfuzz/runtime/lcm_motion_transport.hpp"
 
 namespace quadfuzz::runtime {
 namespace {
-
-template <class Msg>
-void publish(lcm_t* bus, const char* channel, const Msg& m) {
-  std::vector<unsigned char> buf(static_cast<size_t>(m.getEncodedSize()));
-  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  ASSERT_EQ(lcm_publish(bus, channel, buf.data(), static_cast<unsigned>(buf.size())), 0);
-}
 
 struct TargetsSeen {
   int count = 0;
@@ -42,8 +36,9 @@ TEST(LcmMotionTransport, CommandsInTargetsOutBadMessagesCounted) {
     cmd.utime = 1000;
     cmd.seq = 7;
     cmd.command = step_command_t::LT;
-    publish(bus, channels::kStepCommand, cmd);
-    publish(bus, channels::kStepCommand, joint_state_t{});  // wrong type: counted, dropped
+    ASSERT_EQ(test::publish(bus, channels::kStepCommand, cmd), 0);
+    // wrong type: counted, dropped
+    ASSERT_EQ(test::publish(bus, channels::kStepCommand, joint_state_t{}), 0);
     StepCommandIn got;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     bool have = false;

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/lcm_publish.hpp"
 #include "../support/spawn.hpp"
 
 namespace quadfuzz {

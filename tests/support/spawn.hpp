@@ -1,12 +1,10 @@
 // Starts a program with its standard output captured, for tests that run the project's
-// programs as processes; and publishes a message on an LCM bus.
+// programs as processes.
 #pragma once
 
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <lcm/lcm.h>
 
 #include <string>
 #include <vector>
@@ -50,14 +48,6 @@ inline std::string finish(Child& c, int* exit_code) {
   waitpid(c.pid, &status, 0);
   *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return output;
-}
-
-/// Encodes and publishes one message; 0 on success (lcm_publish's answer).
-template <class Msg>
-int publish(lcm_t* bus, const char* channel, const Msg& m) {
-  std::vector<unsigned char> buf(static_cast<size_t>(m.getEncodedSize()));
-  const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  return n < 0 ? n : lcm_publish(bus, channel, buf.data(), static_cast<unsigned>(n));
 }
 
 }  // namespace quadfuzz::test

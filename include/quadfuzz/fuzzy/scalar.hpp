@@ -34,7 +34,6 @@ struct FloatOps {
   }
   static Scalar ratio(Acc num, Acc den) noexcept { return num / den; }
   static Scalar sum(Acc v) noexcept { return v; }
-  static Scalar abs_diff(Scalar a, Scalar b) noexcept { return a > b ? a - b : b - a; }
 };
 
 template <>
@@ -79,7 +78,6 @@ struct ScalarOps<Fixed> {
   }
   /// A sum of at most 32767 strengths <= 1 fits the raw range (kMaxRules is asserted so).
   static Scalar sum(Acc raw) noexcept { return Fixed::from_raw(static_cast<Fixed::Raw>(raw)); }
-  static Scalar abs_diff(Scalar a, Scalar b) noexcept { return a > b ? a - b : b - a; }
 };
 
 }  // namespace quadfuzz::fuzzy

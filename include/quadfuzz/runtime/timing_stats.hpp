@@ -42,8 +42,8 @@ struct TimingStats {
   explicit TimingStats(int64_t period_ns) noexcept
       : nominal_period_ns(period_ns),
         period(bin_width(period_ns)),
-        jitter(bin_width(period_ns) / 4 > 0 ? bin_width(period_ns) / 4 : 1),
-        runtime(bin_width(period_ns) / 4 > 0 ? bin_width(period_ns) / 4 : 1) {}
+        jitter(fine_bin_width(period_ns)),
+        runtime(fine_bin_width(period_ns)) {}
   int64_t nominal_period_ns;
   Histogram period;   // wake-to-wake time, ns
   Histogram jitter;   // |period - nominal|, ns
@@ -56,6 +56,11 @@ struct TimingStats {
   // Two nominal periods over the histogram's bins.
   static int64_t bin_width(int64_t period_ns) noexcept {
     const int64_t w = 2 * period_ns / Histogram::kBins;
+    return w > 0 ? w : 1;
+  }
+  // Jitter and runtime are small next to the period: bins four times finer.
+  static int64_t fine_bin_width(int64_t period_ns) noexcept {
+    const int64_t w = bin_width(period_ns) / 4;
     return w > 0 ? w : 1;
   }
 };
