@@ -15,6 +15,14 @@
       <origin xyz="0 0 0.01" rpy="0 0 0"/>
       <geometry><box size="0.20 0.11 0.08"/></geometry>
     </visual>
+    <collision>
+      <origin xyz="0.085 0 -0.035" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.08 0.05"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0.085 0 -0.035" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.08 0.05"/></geometry>
+    </visual>
   </link>
   <link name="lf_hip">
     <inertial>

@@ -1,5 +1,6 @@
 add_subdirectory(fuzzy)
 add_subdirectory(apps)
+add_subdirectory(behaviors)
 add_subdirectory(gait)
 add_subdirectory(runtime)
 add_subdirectory(sim)

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -14,44 +15,15 @@
 
 #include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
-#include "quadfuzz/runtime/motion_node.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
+#include "quadfuzz/runtime/sim_messages.hpp"
 #include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/scenario.hpp"
 #include "quadfuzz/sim/world.hpp"
-
-#ifndef QF_SOURCE_DIR
-#error "QF_SOURCE_DIR must name the source tree (for the default model)"
-#endif
+#include "setup.hpp"
 
 namespace quadfuzz::apps {
 namespace {
-
-// Publishes every message into an LCM log (LCM's file provider; lcm-logplayer replays it)
-// and, in the distributed mode, onto the bus.
-class Publisher {
- public:
-  Publisher(const std::string& log_path, lcm_t* bus) : bus_(bus) {
-    if (!log_path.empty()) log_ = lcm_create(("file://" + log_path + "?mode=w").c_str());
-  }
-  ~Publisher() {
-    if (log_) lcm_destroy(log_);
-  }
-  bool log_failed(const std::string& path) const { return !path.empty() && !log_; }
-  template <class Msg>
-  void publish(const char* channel, const Msg& m) {
-    if (!log_ && !bus_) return;
-    buf_.resize(static_cast<size_t>(m.getEncodedSize()));
-    const int n = m.encode(buf_.data(), 0, static_cast<int>(buf_.size()));
-    if (n <= 0) return;
-    if (log_) lcm_publish(log_, channel, buf_.data(), static_cast<unsigned>(n));
-    if (bus_) lcm_publish(bus_, channel, buf_.data(), static_cast<unsigned>(n));
-  }
-
- private:
-  lcm_t* log_ = nullptr;
-  lcm_t* bus_;
-  std::vector<unsigned char> buf_;
-};
 
 // The distributed mode's input: the newest valid joint_targets_t from the bus.
 struct TargetsIn {
@@ -78,14 +50,107 @@ int command_code(const std::string& name) {
   return -1;
 }
 
+
+// Per-step samples as CSV (field frame, mm and deg like the CLI), for the plots.
+void write_samples(const std::string& path, const runtime::RunResult& r) {
+  std::ofstream f(path);
+  if (!f) {
+    std::cerr << "quadfuzz sim: --samples " << path << ": cannot open for writing\n";
+    throw CLI::RuntimeError(2);
+  }
+  f << "step,time_s,x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm,pan_deg,tilt_deg,state,command,"
+       "map_ball_dist_mm,map_ball_bearing_deg,map_goal_bearing_deg,ball_px\n";
+  for (const auto& s : r.samples)
+    f << s.step << ',' << static_cast<double>(s.utime) * 1e-6 << ',' << s.x_m * 1e3 << ','
+      << s.y_m * 1e3 << ',' << s.heading_rad * 180 / M_PI << ',' << s.ball_x_m * 1e3 << ','
+      << s.ball_y_m * 1e3 << ',' << s.pan_rad * 180 / M_PI << ',' << s.tilt_rad * 180 / M_PI
+      << ',' << behaviors::to_string(s.state) << ',' << gait::to_string(s.command) << ','
+      << (s.map_ball_known ? std::to_string(s.map_ball_dist_m * 1e3) : "") << ','
+      << (s.map_ball_known ? std::to_string(s.map_ball_bearing_rad * 180 / M_PI) : "") << ','
+      << (s.map_goal_known ? std::to_string(s.map_goal_bearing_rad * 180 / M_PI) : "") << ','
+      << s.ball_px << '\n';
+}
+
+// The standalone simulator node of the distributed mode: paced by the wall clock, one
+// controller tick of physics per tick period; sensors out, joint targets in.
+runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDescription& robot,
+                                   const std::string& url, const std::string& log_path,
+                                   TargetsIn& targets_in) {
+  lcm_t* bus = lcm_create(url.c_str());
+  if (!bus) {
+    std::cerr << "quadfuzz sim: cannot open LCM at '" << url
+              << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
+    throw CLI::RuntimeError(2);
+  }
+  std::unique_ptr<lcm_t, decltype(&lcm_destroy)> bus_owner(bus, &lcm_destroy);
+  lcm_subscribe(bus, channels::kJointTargets, &TargetsIn::on, &targets_in);
+  runtime::LogPublisher out(log_path, bus);
+  const sim::WorldSpec& spec = sc.world;
+  const gait::GaitParams gait;
+  auto world = std::make_unique<sim::World>(robot, spec);
+  sim::Camera camera(sc.camera, spec.seed ^ 0x9e3779b97f4a7c15ull);
+  world->reset(sc.robot, gait::WalkEngine(gait::RobotModel{}, gait).stance_pose(), sc.ball);
+  const int per_tick = static_cast<int>(std::lround(gait.tick_s / spec.physics.step_s));
+  const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / spec.physics.step_s));
+  runtime::RunResult res;
+  res.start = world->truth();
+  runtime::HeadingUnwrap heading(res.start.heading_rad);
+  runtime::FixedRateLoop loop(static_cast<int64_t>(std::llround(gait.tick_s * 1e9)));
+  std::atomic<bool> stop{false};
+  const int fd = lcm_get_fileno(bus);
+  int64_t k = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  loop.run(
+      [&](uint64_t) {
+        pollfd p{fd, POLLIN, 0};
+        while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN))
+          lcm_handle(bus);
+        if (targets_in.fresh) {
+          world->set_targets(targets_in.position_rad);
+          targets_in.fresh = false;
+        }
+        for (int i = 0; i < per_tick && k < steps; ++i, ++k) {
+          const int64_t now = world->utime();
+          if (i == 0) out.publish(channels::kJointState, runtime::joint_state_message(now, world->joints()));
+          if (now >= camera.frame_utime(res.vision_frames)) {
+            const sim::VisionReading v = camera.observe(
+                world->frame_pose("camera"), world->truth().ball, spec.ball.radius_m, spec.field, now);
+            out.publish(channels::kVision,
+                        runtime::vision_message(v, world->joints(), res.vision_frames++));
+          }
+          world->step();
+          const sim::Truth t = world->truth();
+          heading.update(t.heading_rad);
+          res.fell = res.fell || t.fell;
+          res.scored = res.scored || t.scored;
+          if (res.first_motion_s < 0 &&
+              (t.body.translation() - res.start.body.translation()).head<2>().norm() > 0.002)
+            res.first_motion_s = static_cast<double>(t.utime) * 1e-6;
+          if (k % 10 == 0) out.publish(channels::kTruth, runtime::truth_message(t));
+          if (world->diverged()) {
+            std::cerr << "quadfuzz sim: the simulation diverged at " << world->utime() * 1e-6 << " s\n";
+            throw CLI::RuntimeError(3);
+          }
+        }
+        if (k >= steps || (sc.task.kind == sim::TaskSpec::Kind::kAttack && res.scored)) stop = true;
+      },
+      stop);
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.end = world->truth();
+  res.sim_time_s = static_cast<double>(world->utime()) * 1e-6;
+  res.heading_change_rad = heading.change_rad();
+  res.final = runtime::final_state(res.end, spec.field);
+  return res;
+}
+
 }  // namespace
 
 void add_sim_command(CLI::App& app) {
   struct Options {
-    std::string model = QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf";
+    std::string model = kDefaultModel;
     std::string field = "legged2005";
-    std::string command;
-    std::string log, scenario, lcm_url;
+    std::string command, flc;
+    std::string log, scenario, lcm_url, samples;
     double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
     uint64_t seed = 1;
     int delay_steps = 1;
@@ -94,19 +159,24 @@ void add_sim_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
       "sim",
-      "Run the ODE-simulated robot headless, in lockstep with the controller (the simulator "
-      "is the clock). Positions in mm and angles in degrees, field frame: origin at the centre "
-      "spot, +x toward the opponent goal, +y left, heading counter-clockwise from +x.");
+      "Run the ODE-simulated robot headless. By default in lockstep with the controller (the "
+      "simulator is the clock): the scenario's behaviours (attacker or approach) with its FLC, "
+      "or one fixed one-step command with --command. Positions in mm and angles in degrees, "
+      "field frame: origin at the centre spot, +x toward the opponent goal, +y left, heading "
+      "counter-clockwise from +x.");
   auto* scenario_opt = cmd->add_option(
       "--scenario", o->scenario,
-      "scenario file (TOML: pitch, physics, ball, camera noise, starts, seed, duration); "
-      "--seconds and --seed given on the command line override it");
+      "scenario file (TOML: pitch, physics, ball, camera noise, start, seed, duration, task); "
+      "--seconds, --seed and --delay-steps given on the command line override it");
   cmd->add_option("--model", o->model, "robot URDF (without --scenario)")->check(CLI::ExistingFile);
   cmd->add_option("--field", o->field, "pitch preset")
       ->check(CLI::IsMember({"legged2004", "legged2005"}));
   cmd->add_option("--command", o->command,
-                  "drive the robot with one fixed one-step command: MF LF RF LT RT BACKWARD "
-                  "STOP SIDE_LEFT SIDE_RIGHT (the behaviours arrive with the attacker scenario)");
+                  "drive the robot with one fixed one-step command instead of the behaviours: MF "
+                  "LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT");
+  auto* flc_opt = cmd->add_option("--flc", o->flc,
+                                  "approach-ball FLC (FLL) for the behaviours; default: the "
+                                  "scenario's, else config/approach_ball.fll");
   auto* seconds_opt =
       cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(CLI::PositiveNumber);
   cmd->add_option("--x-mm", o->x_mm, "robot start x, mm");
@@ -116,41 +186,39 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--ball-y-mm", o->ball_y_mm, "ball start y, mm");
   auto* seed_opt = cmd->add_option("--seed", o->seed, "seed of the physics and the camera noise");
   cmd->add_option("--log", o->log, "write an LCM log (lcm-logplayer replays it)");
-  cmd->add_option("--delay-steps", o->delay_steps,
-                  "actuation delay: a decision (one per gait cycle) executes this many steps "
-                  "later")
-      ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
+  cmd->add_option("--samples", o->samples,
+                  "write the robot's state at every step as CSV (mm, deg; for plots)");
+  auto* delay_opt =
+      cmd->add_option("--delay-steps", o->delay_steps,
+                      "actuation delay: a decision (one per gait cycle) executes this many steps "
+                      "later")
+          ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
   cmd->add_flag("--json", o->json, "print a JSON summary");
   auto* url_opt = cmd->add_option(
       "--lcm-url", o->lcm_url,
       "distributed mode: run as a standalone node paced in real time, publishing vision_t, "
       "joint_state_t and truth_t and driving the servos with the joint_targets_t it receives "
-      "(e.g. from `quadfuzz motion`); instead of --command");
+      "(from quadfuzz-robot or `quadfuzz motion`); instead of --command");
   url_opt->excludes("--command");
+  url_opt->excludes(flc_opt);
   for (auto* start :
        {"--x-mm", "--y-mm", "--heading-deg", "--ball-x-mm", "--ball-y-mm", "--model", "--field"})
     cmd->get_option(start)->excludes(scenario_opt);
-  cmd->callback([o, scenario_opt, seconds_opt, seed_opt, url_opt] {
+  cmd->callback([o, scenario_opt, seconds_opt, seed_opt, url_opt, delay_opt, flc_opt] {
     const bool distributed = url_opt->count() > 0;
-    const int code = distributed ? 0 : command_code(o->command);
-    if (!distributed && o->command.empty()) {
-      std::cerr << "quadfuzz sim: --command NAME or --lcm-url URL is required\n";
-      throw CLI::RuntimeError(2);
-    }
-    if (code < 0) {
-      std::cerr << "quadfuzz sim: --command '" << o->command
-                << "': expected one of MF LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT\n";
-      throw CLI::RuntimeError(2);
+    std::optional<gait::StepCommand> fixed;
+    if (!o->command.empty()) {
+      const int code = command_code(o->command);
+      if (code < 0) {
+        std::cerr << "quadfuzz sim: --command '" << o->command
+                  << "': expected one of MF LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT\n";
+        throw CLI::RuntimeError(2);
+      }
+      fixed = static_cast<gait::StepCommand>(code);
     }
     sim::Scenario sc;
     if (scenario_opt->count() > 0) {
-      auto r = sim::load_scenario(o->scenario, o->model);
-      if (!r.scenario) {
-        for (const auto& e : r.errors)
-          std::cerr << e << "\n";
-        throw CLI::RuntimeError(2);
-      }
-      sc = *r.scenario;
+      sc = load_scenario_or_exit("quadfuzz sim", o->scenario);
     } else {
       sc.model_path = o->model;
       sc.world.field = *sim::FieldSpec::preset_named(o->field);
@@ -158,202 +226,88 @@ void add_sim_command(CLI::App& app) {
       sc.ball = {o->ball_x_mm / 1000, o->ball_y_mm / 1000, 0};
       sc.seconds = o->seconds;
       sc.world.seed = o->seed;
+      sc.task.kind = sim::TaskSpec::Kind::kAttack;
     }
+    if (fixed) sc.task.kind = sim::TaskSpec::Kind::kWalk;
     if (seconds_opt->count() > 0) sc.seconds = o->seconds;
     if (seed_opt->count() > 0) sc.world.seed = o->seed;
-    auto loaded = sim::load_robot(sc.model_path);
-    if (!loaded.robot) {
-      for (const auto& e : loaded.errors)
-        std::cerr << e << "\n";
-      throw CLI::RuntimeError(2);
-    }
-    const sim::WorldSpec& spec = sc.world;
-    runtime::MotionConfig mcfg;
-    if (const auto errors = mcfg.validate(); !errors.empty()) {
-      for (const auto& e : errors)
-        std::cerr << "quadfuzz sim: " << e << "\n";
-      throw CLI::RuntimeError(2);
-    }
-    lcm_t* bus = nullptr;
+    if (delay_opt->count() > 0) sc.task.delay_steps = o->delay_steps;
+    const sim::RobotDescription robot = load_robot_or_exit("quadfuzz sim", sc.model_path);
+    runtime::RunResult res;
     TargetsIn targets_in;
-    if (distributed) {
-      bus = lcm_create(o->lcm_url.c_str());
-      if (!bus) {
-        std::cerr << "quadfuzz sim: cannot open LCM at '" << o->lcm_url
-                  << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
-        throw CLI::RuntimeError(2);
+    std::string flc_path;
+    try {
+      if (distributed) {
+        res = run_distributed(sc, robot, o->lcm_url, o->log, targets_in);
+      } else {
+        runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz sim", sc);
+        cfg.fixed_command = fixed;
+        flc_path = flc_opt->count() > 0         ? o->flc
+                   : !sc.task.flc_path.empty() ? sc.task.flc_path
+                                               : kDefaultFlc;
+        const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
+        runtime::RunOptions ro;
+        ro.log_path = o->log;
+        ro.record_samples = !o->samples.empty();
+        res = runtime::run_lockstep(sc, robot, cfg, flc, ro);
       }
-      lcm_subscribe(bus, channels::kJointTargets, &TargetsIn::on, &targets_in);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "quadfuzz sim: " << e.what() << "\n";
+      throw CLI::RuntimeError(3);
     }
-    std::unique_ptr<lcm_t, decltype(&lcm_destroy)> bus_owner(bus, &lcm_destroy);
-    Publisher log(o->log, bus);
-    if (log.log_failed(o->log)) {
-      std::cerr << "quadfuzz sim: --log " << o->log << ": cannot open for writing\n";
-      throw CLI::RuntimeError(2);
-    }
-    auto world = std::make_unique<sim::World>(*loaded.robot, spec);
-    auto node = std::make_unique<runtime::MotionNode>(mcfg);
-    sim::Camera camera(sc.camera, spec.seed ^ 0x9e3779b97f4a7c15ull);
-    world->reset(sc.robot, node->walk().stance_pose(), sc.ball);
-
-    const double step = spec.physics.step_s;
-    const int per_tick = static_cast<int>(std::lround(mcfg.gait.tick_s / step));
-    const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / step));
-    const sim::Truth start = world->truth();
-    double heading = 0, last_raw = start.heading_rad;
-    bool fell = false, scored = false;
-    int64_t frame = 0;
-    int32_t seq = 0;
-    // Decisions once per gait cycle (one step), executed delay_steps later. The robot first
-    // stands for two cycles, so that every run starts deciding from a settled stance.
-    runtime::ActuationDelay delay(o->delay_steps);
-    const int decision_ticks = mcfg.gait.cycle_ticks;
-    auto executing = gait::StepCommand::kStop;
-    int64_t tick = 0;
-    double first_motion_s = -1;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto physics_step = [&](int64_t k) {
-      const int64_t now = world->utime();
-      if (k % per_tick == 0) {
-        // The servos' state each controller tick (before this tick's targets take effect).
-        const sim::JointState js = world->joints();
-        joint_state_t st{};
-        st.utime = now;
-        for (size_t j = 0; j < 15; ++j) {
-          st.position_rad[j] = js.position_rad[j];
-          st.velocity_rad_s[j] = js.velocity_rad_s[j];
-        }
-        log.publish(channels::kJointState, st);
-      }
-      if (!distributed && k % per_tick == 0) {
-        if (tick >= 2 * decision_ticks && tick % decision_ticks == 0)
-          executing = delay.push(static_cast<gait::StepCommand>(code));
-        ++tick;
-        runtime::MotionInput in;
-        in.utime = now;
-        in.command = runtime::StepCommandIn{now, seq++, static_cast<int8_t>(executing)};
-        const runtime::MotionOutput out = node->step(in);
-        world->set_targets(out.walk.joints);
-        joint_targets_t jt{};
-        jt.utime = now;
-        jt.seq = seq;
-        for (size_t j = 0; j < 15; ++j)
-          jt.position_rad[j] = out.walk.joints[j];
-        jt.clipped = out.walk.clipped;
-        log.publish(channels::kJointTargets, jt);
-      }
-      if (now >= camera.frame_utime(frame)) {
-        const sim::VisionReading v = camera.observe(
-            world->frame_pose("camera"), world->truth().ball, spec.ball.radius_m, spec.field, now);
-        const sim::JointState js = world->joints();
-        vision_t vm{};
-        vm.utime = now;
-        vm.frame = static_cast<int32_t>(frame);
-        vm.ball_seen = v.ball_seen;
-        vm.ball_px = v.ball_px;
-        vm.ball_bearing_rad = v.ball_bearing_rad;
-        vm.ball_elevation_rad = v.ball_elevation_rad;
-        vm.head_tilt_rad = js.position_rad[12];
-        vm.head_pan_rad = js.position_rad[13];
-        vm.head_nod_rad = js.position_rad[14];
-        vm.goal_seen = v.goal_seen;
-        vm.goal_bearing_rad = v.goal_bearing_rad;
-        vm.goal_width_px = v.goal_width_px;
-        log.publish(channels::kVision, vm);
-        ++frame;
-      }
-      world->step();
-      const sim::Truth t = world->truth();
-      double d = t.heading_rad - last_raw;
-      d -= 2 * M_PI * std::round(d / (2 * M_PI));
-      heading += d;
-      last_raw = t.heading_rad;
-      fell = fell || t.fell;
-      scored = scored || t.scored;
-      if (first_motion_s < 0 &&
-          (t.body.translation() - start.body.translation()).head<2>().norm() > 0.002)
-        first_motion_s = t.utime * 1e-6;
-      if (k % 10 == 0) {
-        truth_t tm{};
-        tm.utime = t.utime;
-        tm.robot_x_m = t.body.translation().x();
-        tm.robot_y_m = t.body.translation().y();
-        tm.robot_z_m = t.body.translation().z();
-        tm.robot_heading_rad = t.heading_rad;
-        tm.robot_roll_rad = t.roll_rad;
-        tm.robot_pitch_rad = t.pitch_rad;
-        tm.ball_x_m = t.ball.x();
-        tm.ball_y_m = t.ball.y();
-        tm.ball_vx_m_s = t.ball_velocity.x();
-        tm.ball_vy_m_s = t.ball_velocity.y();
-        tm.fell = t.fell;
-        tm.scored = t.scored;
-        log.publish(channels::kTruth, tm);
-      }
-      if (world->diverged()) {
-        std::cerr << "quadfuzz sim: the simulation diverged at " << world->utime() * 1e-6 << " s\n";
-        throw CLI::RuntimeError(3);
-      }
-    };
-    if (!distributed) {
-      for (int64_t k = 0; k < steps; ++k)
-        physics_step(k);
-    } else {
-      // Paced by the wall clock: one controller tick of physics per tick period.
-      runtime::FixedRateLoop loop(static_cast<int64_t>(std::llround(mcfg.gait.tick_s * 1e9)));
-      std::atomic<bool> stop{false};
-      const int fd = lcm_get_fileno(bus);
-      int64_t k = 0;
-      loop.run(
-          [&](uint64_t) {
-            pollfd p{fd, POLLIN, 0};
-            while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN))
-              lcm_handle(bus);
-            if (targets_in.fresh) {
-              world->set_targets(targets_in.position_rad);
-              targets_in.fresh = false;
-            }
-            for (int i = 0; i < per_tick && k < steps; ++i)
-              physics_step(k++);
-            if (k >= steps) stop = true;
-          },
-          stop);
-    }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const sim::Truth end = world->truth();
-    const double sim_s = world->utime() * 1e-6;
-    const Eigen::Vector3d d = end.body.translation() - start.body.translation();
+    if (!o->samples.empty()) write_samples(o->samples, res);
+    const Eigen::Vector3d d = res.end.body.translation() - res.start.body.translation();
     // Forward speed: displacement along the start heading.
-    const double fwd = d.x() * std::cos(start.heading_rad) + d.y() * std::sin(start.heading_rad);
+    const double fwd =
+        d.x() * std::cos(res.start.heading_rad) + d.y() * std::sin(res.start.heading_rad);
+    const std::string mode = distributed ? "distributed" : "lockstep";
+    const std::string task = sim::to_string(sc.task.kind);
     nlohmann::json j = {{"command", distributed ? "" : o->command},
-                        {"sim_time_s", sim_s},
-                        {"wall_time_s", wall},
-                        {"real_time_factor", sim_s / wall},
-                        {"fell", fell},
-                        {"scored", scored},
-                        {"forward_speed_mm_s", fwd / sim_s * 1000},
-                        {"heading_drift_deg", heading * 180 / M_PI},
-                        {"final_x_mm", end.body.translation().x() * 1000},
-                        {"final_y_mm", end.body.translation().y() * 1000},
-                        {"final_heading_deg", end.heading_rad * 180 / M_PI},
-                        {"vision_frames", frame},
-                        {"delay_steps", delay.steps()},
-                        {"first_motion_s", first_motion_s},
-                        {"physics_step_s", step},
-                        {"seed", spec.seed},
+                        {"task", task},
+                        {"flc", flc_path},
+                        {"sim_time_s", res.sim_time_s},
+                        {"wall_time_s", res.wall_time_s},
+                        {"real_time_factor", res.sim_time_s / res.wall_time_s},
+                        {"steps", res.steps},
+                        {"fell", res.fell},
+                        {"scored", res.scored},
+                        {"arrived", res.arrived},
+                        {"success", res.success},
+                        {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
+                        {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
+                        {"final_x_mm", res.end.body.translation().x() * 1000},
+                        {"final_y_mm", res.end.body.translation().y() * 1000},
+                        {"final_heading_deg", res.end.heading_rad * 180 / M_PI},
+                        {"final_ball_x_mm", res.end.ball.x() * 1000},
+                        {"final_ball_y_mm", res.end.ball.y() * 1000},
+                        {"final_dist_mm", res.final.dist_m * 1000},
+                        {"final_theta_deg", res.final.theta_rad * 180 / M_PI},
+                        {"final_alpha_deg", res.final.alpha_rad * 180 / M_PI},
+                        {"vision_frames", res.vision_frames},
+                        {"delay_steps", sc.task.delay_steps},
+                        {"first_motion_s", res.first_motion_s},
+                        {"physics_step_s", sc.world.physics.step_s},
+                        {"seed", sc.world.seed},
                         {"scenario", sc.name},
-                        {"mode", distributed ? "distributed" : "lockstep"},
+                        {"mode", mode},
                         {"targets_received", targets_in.received},
                         {"targets_rejected", targets_in.rejected}};
-    if (o->json)
+    if (o->json) {
       std::cout << j.dump(2) << "\n";
-    else
+    } else if (fixed || distributed) {
       std::cout << "quadfuzz sim: " << (distributed ? "distributed" : o->command) << " for "
-                << sim_s << " s: forward " << j["forward_speed_mm_s"].get<double>()
+                << res.sim_time_s << " s: forward " << j["forward_speed_mm_s"].get<double>()
                 << " mm/s, heading drift " << j["heading_drift_deg"].get<double>() << " deg, "
-                << (fell ? "fell" : "upright") << ", real-time factor "
+                << (res.fell ? "fell" : "upright") << ", real-time factor "
                 << j["real_time_factor"].get<double>() << "\n";
+    } else {
+      std::cout << "quadfuzz sim: " << (sc.name.empty() ? task : sc.name) << ": "
+                << (res.scored ? "SCORED" : (res.success ? "success" : "no success")) << " after "
+                << res.steps << " steps, " << res.sim_time_s << " s simulated ("
+                << res.wall_time_s << " s wall)" << (res.fell ? ", the robot fell" : "")
+                << "; final distance to the ball " << j["final_dist_mm"].get<double>()
+                << " mm\n";
+    }
   });
 }
 

@@ -2,6 +2,10 @@
 # transport adapters. The LCM adapter is a separate target so that the LCM-free parts
 # cross-compile without LCM.
 find_package(Threads REQUIRED)
-qf_add_module(runtime SOURCES fixed_rate_loop.cpp motion_node.cpp DEPS quadfuzz::gait)
-qf_add_module(runtime_lcm SOURCES lcm_motion_transport.cpp
+qf_add_module(runtime SOURCES fixed_rate_loop.cpp motion_node.cpp robot_controller.cpp
+              DEPS quadfuzz::gait quadfuzz::behaviors)
+qf_add_module(runtime_lcm SOURCES lcm_motion_transport.cpp messages.cpp
               DEPS quadfuzz::runtime quadfuzz::lcmtypes PkgConfig::LCM Threads::Threads)
+# The lockstep runtime: the ODE world and the robot controller in one process.
+qf_add_module(lockstep SOURCES lockstep.cpp sim_messages.cpp
+              DEPS quadfuzz::runtime_lcm quadfuzz::sim quadfuzz::behaviors)

@@ -78,6 +78,15 @@ struct Reader {
 
 }  // namespace
 
+const char* to_string(TaskSpec::Kind k) {
+  switch (k) {
+    case TaskSpec::Kind::kWalk: return "walk";
+    case TaskSpec::Kind::kAttack: return "attack";
+    case TaskSpec::Kind::kApproach: return "approach";
+  }
+  return "?";
+}
+
 ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
                             const std::string& base_dir, const std::string& default_model) {
   ScenarioLoad out;
@@ -94,7 +103,8 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   Scenario s;
   s.name = std::filesystem::path(source).stem().string();
   s.model_path = default_model;
-  r.only(root, "", {"seconds", "seed", "model", "field", "robot", "ball", "physics", "camera"});
+  r.only(root, "",
+         {"seconds", "seed", "model", "field", "robot", "ball", "physics", "camera", "task"});
   r.number(root, "", "seconds", s.seconds, 1e-3, 3600, "s");
   int64_t seed = static_cast<int64_t>(s.world.seed);
   r.integer(root, "", "seed", seed, 0, INT64_MAX);
@@ -177,6 +187,43 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
     r.number(*t, "camera", "goal_bearing_sigma_rad", c.goal_bearing_sigma_rad, 0, 1, "rad");
     r.number(*t, "camera", "ball_dropout", c.ball_dropout, 0, 1, "(probability)");
     r.number(*t, "camera", "goal_dropout", c.goal_dropout, 0, 1, "(probability)");
+  }
+  if (const toml::table* t = r.section(root, "task")) {
+    r.only(*t, "task",
+           {"kind", "max_steps", "flc", "delay_steps", "success_dist_mm", "success_theta_deg",
+            "success_alpha_deg"});
+    TaskSpec& k = s.task;
+    if (const toml::node* n = t->get("kind")) {
+      const auto v = n->value<std::string>();
+      if (v && *v == "walk")
+        k.kind = TaskSpec::Kind::kWalk;
+      else if (v && *v == "attack")
+        k.kind = TaskSpec::Kind::kAttack;
+      else if (v && *v == "approach")
+        k.kind = TaskSpec::Kind::kApproach;
+      else
+        r.errors.push_back(r.where(*n) +
+                           ": task.kind: expected \"walk\", \"attack\" or \"approach\"");
+    }
+    int64_t steps = k.max_steps, delay = k.delay_steps;
+    r.integer(*t, "task", "max_steps", steps, 0, 100000);
+    r.integer(*t, "task", "delay_steps", delay, 0, 8);
+    k.max_steps = static_cast<int>(steps);
+    k.delay_steps = static_cast<int>(delay);
+    if (const toml::node* n = t->get("flc")) {
+      if (auto v = n->value<std::string>())
+        k.flc_path = (std::filesystem::path(base_dir) / *v).lexically_normal().string();
+      else
+        r.errors.push_back(r.where(*n) + ": task.flc: expected a path (string)");
+    }
+    double dist = k.success_dist_m * 1e3, th = k.success_theta_rad * 180 / M_PI,
+           al = k.success_alpha_rad * 180 / M_PI;
+    r.number(*t, "task", "success_dist_mm", dist, 0, 1e4, "mm");
+    r.number(*t, "task", "success_theta_deg", th, 0, 180, "deg");
+    r.number(*t, "task", "success_alpha_deg", al, 0, 180, "deg");
+    k.success_dist_m = dist / 1e3;
+    k.success_theta_rad = th * M_PI / 180;
+    k.success_alpha_rad = al * M_PI / 180;
   }
   out.errors = std::move(r.errors);
   if (out.errors.empty()) out.scenario = std::move(s);

@@ -11,6 +11,9 @@
 //   [ball]    x_mm = 1200.0  y_mm = -300.0  radius_m, mass_kg, ground_friction, ...
 //   [physics] step_s, quickstep_iterations, erp, cfm, paw_friction, servo_gain_1_s, ...
 //   [camera]  rate_hz, focal_px, ball_px_sigma_rel, bearing_sigma_rad, ball_dropout, ...
+//   [task]    kind = "attack" | "approach" | "walk",  max_steps = 150,
+//             flc = "approach_ball.fll" (relative to the file), delay_steps = 1,
+//             success_dist_mm, success_theta_deg, success_alpha_deg (approach)
 #pragma once
 
 #include <optional>
@@ -22,6 +25,20 @@
 
 namespace quadfuzz::sim {
 
+/// What the controller is to do in the scenario, and when a run has succeeded. Plain data:
+/// the runners interpret it (the simulator itself does not).
+struct TaskSpec {
+  enum class Kind { kWalk, kAttack, kApproach } kind = Kind::kWalk;
+  int max_steps = 0;     // decisions (one per step); 0: bounded by `seconds` only
+  std::string flc_path;  // the approach-ball FLC (resolved); empty: none given
+  int delay_steps = 1;   // the one-step actuation delay
+  // kApproach succeeds when the run ends this close to the ball, facing it, and with the
+  // goal behind it: distance body centre -> ball centre, |theta|, |alpha| (DESIGN.md §1).
+  double success_dist_m = 0.30;
+  double success_theta_rad = 20 * M_PI / 180, success_alpha_rad = 20 * M_PI / 180;
+};
+const char* to_string(TaskSpec::Kind k);
+
 struct Scenario {
   std::string name;        // the file's stem
   std::string model_path;  // resolved
@@ -30,6 +47,7 @@ struct Scenario {
   RobotPose2D robot;  // field frame, SI
   Vec3 ball = Vec3(1, 0, 0);
   double seconds = 10;
+  TaskSpec task;
 };
 
 struct ScenarioLoad {

@@ -1,0 +1,135 @@
+// The deliberative layer (Hu & Gu's hybrid architecture): a finite-state machine whose
+// states are the reactive behaviours LookForBall -> ApproachBall -> AlignToGoal -> Kick,
+// with head tracking and the local map. One object, one step(in) -> out per controller
+// tick: every tick it fuses the newest exposure, carries the map along the odometry and
+// moves the head; on a decision tick (once per step) it runs the FSM and its behaviour and
+// returns the one-step command. noexcept, no heap, no I/O.
+//
+// Transitions use hysteresis (different thresholds to enter and to leave) and are kept in
+// a fixed ring of the most recent ones. Near the ball the head glances up at the goal
+// when the map's goal is old, then returns to the ball from the map (the paper's
+// behaviour), while the body keeps acting on the map.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "quadfuzz/behaviors/behaviors.hpp"
+
+namespace quadfuzz::behaviors {
+
+enum class State : int8_t { kLookForBall = 0, kApproachBall = 1, kAlignToGoal = 2, kKick = 3 };
+inline constexpr int kNumStates = 4;
+const char* to_string(State s) noexcept;
+
+/// What the attacker is for: the whole play (score), or only the approach of the paper's
+/// FLC experiments (reach the ball facing the goal; done when the FLC says STOP there).
+enum class Task : uint8_t { kAttack, kApproach };
+
+struct AttackerParams {
+  Task task = Task::kAttack;
+  double dt_s = 0.008;             // controller tick
+  double ball_lost_s = 1.5;        // map ball older than this: back to LookForBall
+  double ball_found_s = 0.1;       // LookForBall ends when the ball was seen this recently
+  double near_m = 0.40;            // enter AlignToGoal / Kick within this distance ...
+  double far_m = 0.65;             // ... and leave them beyond this one (hysteresis)
+  double facing_ball_deg = 20;     // |theta| within this to align or kick
+  double aligned_deg = 15;         // |alpha| within this: aligned, kick; beyond: align
+  int kick_steps = 4;              // steps of a fast-walk kick
+  double vision_timeout_s = 0.5;   // a decision on older vision counts as stale
+  // Goal glances near the ball.
+  double glance_within_m = 0.6;    // glance when the ball is this close ...
+  double glance_goal_age_s = 3.0;  // ... and the map's goal is older than this
+  double glance_max_s = 0.7;       // the longest look up
+  double glance_min_s = 0.25;      // the shortest (time for the head to get there)
+  LookForBall::Params look;
+  AlignToGoal::Params align;
+  Kick::Params kick;
+  HeadParams head;
+  LocalMapParams map;
+};
+
+struct Transition {
+  int64_t utime = 0;
+  State from = State::kLookForBall, to = State::kLookForBall;
+};
+
+/// The record of one decision (the content of behavior_t).
+struct DecisionRecord {
+  int64_t utime = 0;
+  State state = State::kLookForBall, previous = State::kLookForBall;
+  int32_t transitions = 0;
+  double state_time_s = 0;
+  FlcInputs flc;             // the FLC's inputs (also outside ApproachBall, for the log)
+  bool flc_used = false;     // this decision came from the FLC
+  bool rule_fired = false;
+  double flc_output = 0;
+  int num_fired = 0;
+  std::array<double, 27> rule_strength{};
+  gait::StepCommand command = gait::StepCommand::kStop;
+  HeadMode head = HeadMode::kScan;
+  bool done = false;         // Task::kApproach: arrived (the FLC said STOP at the ball)
+  // fault counters since start
+  int32_t nan_inputs = 0, no_rule_fired = 0, stale_vision = 0, rejected_frames = 0;
+};
+
+struct AttackerInput {
+  int64_t utime = 0;
+  std::optional<VisionFrame> vision;  // a new exposure since the last tick
+  Odometry odometry;                  // the body's motion since the last tick
+  bool decide = false;                // a step boundary: choose the next command
+};
+
+struct AttackerOutput {
+  HeadAngles head;
+  bool decided = false;  // command and record are this tick's decision
+  gait::StepCommand command = gait::StepCommand::kStop;
+};
+
+class Attacker {
+ public:
+  static constexpr int kTransitionLog = 16;
+  Attacker(const AttackerParams& p, const ApproachBall& approach) noexcept;
+  AttackerOutput step(const AttackerInput& in) noexcept;
+
+  State state() const noexcept { return state_; }
+  const DecisionRecord& record() const noexcept { return record_; }
+  const LocalMap& map() const noexcept { return map_; }
+  /// Transitions since start, and the i-th most recent one (0: the last; i < the
+  /// smaller of num_transitions() and kTransitionLog).
+  int32_t num_transitions() const noexcept { return num_transitions_; }
+  Transition recent_transition(int i) const noexcept;
+  const AttackerParams& params() const noexcept { return p_; }
+
+ private:
+  State next_state(State s) const noexcept;
+  void enter(State s, int64_t utime) noexcept;
+  HeadMode head_mode(HeadMode wanted, int64_t utime) noexcept;
+
+  AttackerParams p_;
+  LocalMap map_;
+  HeadController head_;
+  LookForBall look_;
+  ApproachBall approach_;
+  AlignToGoal align_;
+  Kick kick_;
+  State state_ = State::kLookForBall, previous_ = State::kLookForBall;
+  int64_t entered_utime_ = 0;
+  bool started_ = false;
+  int kick_steps_done_ = 0;
+  int64_t last_vision_utime_ = 0;
+  bool have_vision_ = false;
+  // head mode bookkeeping (for the scan phase and the glances)
+  HeadMode head_mode_ = HeadMode::kScan;
+  int64_t head_mode_utime_ = 0;
+  bool glancing_ = false;
+  int64_t glance_utime_ = 0, glance_end_utime_ = INT64_MIN / 2;
+  int64_t last_utime_ = 0;
+  HeadMode wanted_head_ = HeadMode::kScan;
+  DecisionRecord record_;
+  std::array<Transition, kTransitionLog> ring_{};
+  int32_t num_transitions_ = 0;
+};
+
+}  // namespace quadfuzz::behaviors

@@ -1,0 +1,110 @@
+// The reactive behaviours (Hu & Gu's hybrid architecture): each a small object from the
+// local map to one one-step command and a head mode, decided once per step. Angles in the
+// map are SI; ApproachBall converts to the FLC's units (deg, px) at its edge.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/behaviors/head_control.hpp"
+#include "quadfuzz/behaviors/local_map.hpp"
+#include "quadfuzz/fuzzy/flc.hpp"
+#include "quadfuzz/gait/types.hpp"
+
+namespace quadfuzz::behaviors {
+
+struct Decision {
+  gait::StepCommand command = gait::StepCommand::kStop;
+  HeadMode head = HeadMode::kTrackBall;
+};
+
+/// The FLC's inputs in its own units: s1 = theta (deg, ball direction relative to the
+/// body, which equals the head pan while the head tracks the ball), s2 = ball size (px),
+/// s3 = alpha (deg, goal direction relative to the head, i.e. to the ball direction).
+/// alpha is 0 while the goal is unknown (the ball alone is approached).
+struct FlcInputs {
+  double theta_deg = 0, ball_px = 0, alpha_deg = 0;
+};
+FlcInputs flc_inputs(const LocalMap& map) noexcept;
+/// Angle wrapped to (-pi, pi].
+double wrap_angle(double a) noexcept;
+
+/// LookForBall: scan with the head for one sweep, then turn the body toward the side the
+/// ball was last seen on (left if never), still scanning. A ball lost very close is
+/// likely under the camera: back off during the first sweep.
+struct LookForBallParams {
+  double scan_before_turn_s = 2.4;
+  double too_close_m = 0.35;  // lost this close: under the camera -- back off while scanning
+};
+class LookForBall {
+ public:
+  using Params = LookForBallParams;
+  explicit LookForBall(const Params& p = {}) noexcept : p_(p) {}
+  Decision decide(const LocalMap& map, double time_in_state_s) noexcept;
+
+ private:
+  Params p_;
+  bool last_seen_left_ = true;
+  bool last_seen_close_ = false;
+};
+
+/// ApproachBall: the fuzzy controller. The result of the last decision is kept for the
+/// behaviour record.
+class ApproachBall {
+ public:
+  using Flc = fuzzy::ApproachFlc<double>;
+  /// Builds from an FLL spec: three inputs of up to three sets; every singleton must be
+  /// named after a one-step command (MF LF RF LT RT BACKWARD STOP ...). nullopt + errors.
+  static std::optional<ApproachBall> build(const fuzzy::FlcSpec& spec,
+                                           std::vector<std::string>* errors);
+  Decision decide(const LocalMap& map) noexcept;
+  const Flc::Result& last() const noexcept { return last_; }
+  const FlcInputs& last_inputs() const noexcept { return inputs_; }
+  const Flc& flc() const noexcept { return flc_; }
+  uint32_t no_rule_fired() const noexcept { return no_rule_fired_; }
+  uint32_t faults() const noexcept { return faults_; }
+
+ private:
+  ApproachBall(const Flc& flc, const std::array<gait::StepCommand, Flc::kMaxOutputs>& map)
+      : flc_(flc), command_of_(map) {}
+  Flc flc_;
+  std::array<gait::StepCommand, Flc::kMaxOutputs> command_of_{};
+  Flc::Result last_;
+  FlcInputs inputs_;
+  uint32_t no_rule_fired_ = 0, faults_ = 0;
+};
+
+/// AlignToGoal: orbit the ball -- side steps away from the goal's side, turning to keep the
+/// ball ahead and stepping in when it drifts away -- until ball and goal line up.
+struct AlignToGoalParams {
+  double face_ball_deg = 20;  // turn to the ball first when it is further off than this
+  double close_in_m = 0.45;   // walk in when the ball is further than this
+  double back_off_m = 0.30;   // step back when it is closer than this (out of sight below)
+};
+class AlignToGoal {
+ public:
+  using Params = AlignToGoalParams;
+  explicit AlignToGoal(const Params& p = {}) noexcept : p_(p) {}
+  Decision decide(const LocalMap& map) const noexcept;
+
+ private:
+  Params p_;
+};
+
+/// Kick: a fast-walk kick -- full speed into the ball, steering to keep it centred.
+struct KickParams {
+  double steer_deg = 12;  // steer (LF/RF) when the ball is further off centre
+};
+class Kick {
+ public:
+  using Params = KickParams;
+  explicit Kick(const Params& p = {}) noexcept : p_(p) {}
+  Decision decide(const LocalMap& map) const noexcept;
+
+ private:
+  Params p_;
+};
+
+}  // namespace quadfuzz::behaviors

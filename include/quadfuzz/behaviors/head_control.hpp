@@ -1,0 +1,37 @@
+// Head control: where the camera looks. Tracking keeps the ball (as the local map has it)
+// on the camera's axis; scanning sweeps the pan range at two tilts; looking at the goal
+// raises the head toward the goal's remembered bearing (straight ahead if unknown). The
+// targets move at a bounded rate, so a mode change never jerks the head.
+#pragma once
+
+#include "quadfuzz/behaviors/local_map.hpp"
+#include "quadfuzz/behaviors/perception.hpp"
+
+namespace quadfuzz::behaviors {
+
+enum class HeadMode : uint8_t { kScan, kTrackBall, kLookAtGoal };
+const char* to_string(HeadMode m) noexcept;
+
+struct HeadParams {
+  double scan_period_s = 2.4;    // one sweep from one side to the other and back
+  double scan_pan_rad = 1.45;    // sweep amplitude (the pan joint stops at 1.62)
+  double scan_tilt_near_rad = -1.1, scan_tilt_far_rad = -0.2;  // alternate sweeps
+  double max_rate_rad_s = 1.5;  // slew limit: faster head swings (4 rad/s) tip the robot in ODE
+  double min_tilt_rad = -1.35, max_tilt_rad = 0.05;  // the joints' ranges (DESIGN.md §6)
+  double max_pan_rad = 1.6;
+};
+
+class HeadController {
+ public:
+  explicit HeadController(const HeadParams& p = {}) noexcept : p_(p) {}
+  /// Targets after dt_s in `mode`; `mode_time_s` is the time since the mode began.
+  HeadAngles step(HeadMode mode, double mode_time_s, const LocalMap& map, double dt_s) noexcept;
+  void reset(const HeadAngles& start) noexcept { target_ = start; }
+  const HeadAngles& target() const noexcept { return target_; }
+
+ private:
+  HeadParams p_;
+  HeadAngles target_;
+};
+
+}  // namespace quadfuzz::behaviors

@@ -1,0 +1,65 @@
+// The local map (Hu & Gu's hybrid architecture): where the ball and the opponent goal were
+// last seen, in the body frame, aged and carried along with odometry, so that a short
+// dropout -- or the head looking away at the goal -- does not reset a behaviour.
+// Fixed-size state; every function noexcept and allocation-free.
+#pragma once
+
+#include <cstdint>
+
+#include "quadfuzz/behaviors/perception.hpp"
+
+namespace quadfuzz::behaviors {
+
+struct LocalMapParams {
+  double ball_diameter_m = 0.084;
+  double goal_width_m = 0.8;
+  double focal_px = 192.0;       // the camera's focal length, px (pinhole)
+  double ball_gain = 0.5;        // weight of a new ball observation against the map
+  double goal_gain = 0.5;        // and of a new goal observation
+  double ball_forget_s = 4.0;    // older than this: the ball is unknown
+  double goal_forget_s = 20.0;   // older than this: the goal is unknown
+  double ball_z_m = -0.07;  // the ball's centre below the body centre: prior, m
+  HeadGeometry head;
+};
+
+/// One remembered object, body frame (+x forward, +y left; from the body centre), m.
+struct Landmark {
+  bool known = false;
+  double x_m = 0, y_m = 0;
+  double age_s = 0;  // since it was last seen
+  double bearing_rad() const noexcept;
+  double distance_m() const noexcept;
+};
+
+class LocalMap {
+ public:
+  explicit LocalMap(const LocalMapParams& params = {}) noexcept
+      : p_(params), ball_z_m_(params.ball_z_m) {}
+  /// Fuses one exposure (an invalid one -- see is_valid() -- is counted and ignored).
+  void observe(const VisionFrame& v) noexcept;
+  /// Carries the map along the body's motion and ages it by dt_s.
+  void propagate(const Odometry& o, double dt_s) noexcept;
+  void reset() noexcept;
+
+  const Landmark& ball() const noexcept { return ball_; }
+  const Landmark& goal() const noexcept { return goal_; }
+  /// The ball's apparent size predicted from its remembered distance (the FLC's s2), px;
+  /// 0 when the ball is unknown.
+  double ball_px() const noexcept;
+  /// Direction of the remembered ball's centre from the camera (at `head`), body axes.
+  Direction ball_from_camera(const HeadAngles& head) const noexcept;
+  /// True if the ball was in the last valid exposure.
+  bool ball_in_view() const noexcept { return ball_in_view_; }
+  uint32_t rejected_frames() const noexcept { return rejected_; }
+  const LocalMapParams& params() const noexcept { return p_; }
+
+ private:
+  LocalMapParams p_;
+  Landmark ball_, goal_;
+  double ball_z_m_;  // the ball centre's height in the body frame, estimated
+  HeadAngles head_;  // at the last exposure
+  bool ball_in_view_ = false;
+  uint32_t rejected_ = 0;
+};
+
+}  // namespace quadfuzz::behaviors

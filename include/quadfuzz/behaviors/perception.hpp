@@ -1,0 +1,68 @@
+// What the behaviour layer perceives (DESIGN.md §3, §5): one camera exposure as vision_t
+// reports it, in SI units, and the head geometry that turns camera-frame directions into
+// body-frame ones. Angles positive to the left / up (AIBO convention).
+//
+// Head chain of the ERS-7 (models/quadfuzz_ers7.urdf): tilt about the body's -y axis (+ up),
+// then pan about z (+ left), then nod about -y (+ up); the camera looks along the head's +x.
+// Distances need the camera's position too: HeadGeometry holds the chain's offsets.
+#pragma once
+
+#include <cstdint>
+
+namespace quadfuzz::behaviors {
+
+struct HeadAngles {
+  double tilt_rad = 0, pan_rad = 0, nod_rad = 0;
+  friend bool operator==(const HeadAngles&, const HeadAngles&) = default;
+};
+
+/// A direction as bearing (about z, + left) and elevation (+ up), rad.
+struct Direction {
+  double bearing_rad = 0, elevation_rad = 0;
+};
+
+/// One camera exposure (the fields of vision_t), SI.
+struct VisionFrame {
+  int64_t utime = 0;  // exposure time, us
+  int32_t frame = 0;
+  bool ball_seen = false;
+  double ball_px = 0;  // apparent diameter, px
+  Direction ball;      // in the camera frame
+  HeadAngles head;     // joint angles at exposure
+  bool goal_seen = false;
+  double goal_bearing_rad = 0, goal_width_px = 0;  // camera frame
+};
+
+/// The body's motion over one interval, in the body frame at the interval's start.
+struct Odometry {
+  double dx_m = 0, dy_m = 0, dtheta_rad = 0;
+};
+
+/// The head chain's offsets (defaults: models/quadfuzz_ers7.urdf), body frame at zero, m.
+struct HeadGeometry {
+  double neck_x_m = 0.09, neck_z_m = 0.05;  // tilt axis from the body centre
+  double pan_z_m = 0.06;                    // pan axis above the tilt axis
+  double camera_x_m = 0.07, camera_z_m = 0.02;  // camera from the nod axis
+};
+
+struct Point3 {
+  double x = 0, y = 0, z = 0;
+};
+
+/// The camera's position in the body frame for the given head angles.
+Point3 camera_position(const HeadGeometry& g, const HeadAngles& head) noexcept;
+
+/// True if every number a seen object carries is finite (and sizes are non-negative).
+bool is_valid(const VisionFrame& v) noexcept;
+
+/// A camera-frame direction in the body frame, through the head chain.
+Direction camera_to_body(const HeadAngles& head, const Direction& in_camera) noexcept;
+
+/// Body-frame bearing of a point on the horizon (body elevation 0) that the camera sees at
+/// `bearing_rad` (the goal, whose elevation vision_t does not report).
+double horizon_bearing_to_body(const HeadAngles& head, double bearing_rad) noexcept;
+
+/// Tilt and pan (nod as given) that put a body-frame direction on the camera's axis.
+HeadAngles point_head(const Direction& in_body, double nod_rad) noexcept;
+
+}  // namespace quadfuzz::behaviors

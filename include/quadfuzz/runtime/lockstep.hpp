@@ -1,0 +1,83 @@
+// The lockstep runtime (DESIGN.md §3): one process, the simulator is the clock. The ODE
+// world, the camera and the robot controller advance together -- physics every step,
+// the controller every tick, the camera at its frame rate -- and every message is
+// written to an LCM log (lcm-logplayer replays it; lcm-spy reads it). Deterministic for a
+// given scenario and seed. Tests, `quadfuzz sim`, `quadfuzz eval` and learning in ODE run
+// the controller through this. Host side (allocates, may throw on a log it cannot open).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/runtime/robot_controller.hpp"
+#include "quadfuzz/sim/scenario.hpp"
+#include "quadfuzz/sim/world.hpp"
+
+namespace quadfuzz::runtime {
+
+/// The robot at one decision (a step), for plots and tests. Field frame, SI.
+struct StepSample {
+  int64_t utime = 0;
+  int32_t step = 0;
+  double x_m = 0, y_m = 0, heading_rad = 0;  // heading unwrapped from the start
+  double ball_x_m = 0, ball_y_m = 0;
+  double pan_rad = 0, tilt_rad = 0;  // measured head joints
+  behaviors::State state = behaviors::State::kLookForBall;
+  gait::StepCommand command = gait::StepCommand::kStop;  // decided this step
+  // What the robot believed (its local map, body frame) when it decided.
+  bool map_ball_known = false, map_goal_known = false;
+  double map_ball_dist_m = 0, map_ball_bearing_rad = 0, map_goal_bearing_rad = 0;
+  double ball_px = 0;  // the FLC's s2
+};
+
+/// The final state relative to ball and goal, from ground truth (DESIGN.md §1's θ and α):
+/// distance body centre -> ball centre, ball direction relative to the heading, and the
+/// goal's direction relative to the ball's.
+struct FinalState {
+  double dist_m = 0, theta_rad = 0, alpha_rad = 0;
+};
+FinalState final_state(const sim::Truth& t, const sim::FieldSpec& field);
+
+/// Accumulates a heading across the ±pi wrap.
+class HeadingUnwrap {
+ public:
+  explicit HeadingUnwrap(double start_rad) : last_(start_rad) {}
+  /// The total change since the start after this reading.
+  double update(double heading_rad);
+  double change_rad() const { return total_; }
+
+ private:
+  double last_, total_ = 0;
+};
+
+struct RunOptions {
+  std::string log_path;       // LCM log to write; empty: none
+  bool record_samples = false;
+  bool stop_at_end = true;    // stop when the task is over (scored, arrived, fell)
+};
+
+struct RunResult {
+  double sim_time_s = 0, wall_time_s = 0;
+  int32_t steps = 0;  // decisions taken
+  bool scored = false, fell = false, arrived = false, success = false;
+  sim::Truth start, end;
+  double heading_change_rad = 0;
+  double first_motion_s = -1;  // when the body first moved 2 mm
+  int64_t vision_frames = 0;
+  FinalState final;
+  std::vector<StepSample> samples;
+  MotionCounters motion;
+  behaviors::DecisionRecord last_record;
+};
+
+/// Runs `scenario` with the controller until its time, its step budget or (with
+/// stop_at_end) the end of its task. Throws std::runtime_error if the log cannot be
+/// opened or the simulation diverges (with the time).
+RunResult run_lockstep(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+                       const RobotConfig& config, const behaviors::ApproachBall& approach,
+                       const RunOptions& options);
+
+}  // namespace quadfuzz::runtime

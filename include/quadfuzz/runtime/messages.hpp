@@ -1,0 +1,21 @@
+// Conversions between the controller's plain structs and the LCM messages (lcmtypes/),
+// in one place, for both runtimes (lockstep and quadfuzz-robot). No allocation.
+#pragma once
+
+#include <quadfuzz/behavior_t.hpp>
+#include <quadfuzz/joint_targets_t.hpp>
+#include <quadfuzz/step_command_t.hpp>
+#include <quadfuzz/vision_t.hpp>
+
+#include "quadfuzz/behaviors/attacker.hpp"
+#include "quadfuzz/gait/walk_engine.hpp"
+#include "quadfuzz/runtime/motion_node.hpp"
+
+namespace quadfuzz::runtime {
+
+behaviors::VisionFrame from_message(const vision_t& m) noexcept;
+behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) noexcept;
+joint_targets_t to_message(int64_t utime, int32_t seq, const gait::WalkOutput& w) noexcept;
+step_command_t to_message(const StepCommandIn& c) noexcept;
+
+}  // namespace quadfuzz::runtime

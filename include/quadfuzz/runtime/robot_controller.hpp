@@ -1,0 +1,68 @@
+// The robot's controller as one object (DESIGN.md §3): behaviours (the attacker FSM) decide
+// one one-step command per step, the actuation delay holds it back, and the motion node
+// turns the executed command and the head targets into joint targets every tick. Both
+// runtimes call step() once per controller tick: the lockstep runner (the simulator is
+// the clock) and quadfuzz-robot (paced by the fixed-rate loop, on LCM). noexcept, no heap.
+//
+// Steps: a decision every gait cycle, after `settle_cycles` cycles of standing, so that
+// every run starts from a settled stance. With `fixed_command` set the behaviours are
+// bypassed (the walking tests of `quadfuzz sim --command`), the head looks straight ahead.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/behaviors/attacker.hpp"
+#include "quadfuzz/runtime/actuation_delay.hpp"
+#include "quadfuzz/runtime/motion_node.hpp"
+
+namespace quadfuzz::runtime {
+
+struct RobotConfig {
+  MotionConfig motion;
+  behaviors::AttackerParams behavior;
+  int delay_steps = 1;
+  int settle_cycles = 2;
+  std::optional<gait::StepCommand> fixed_command;
+  std::vector<std::string> validate() const;
+};
+
+struct RobotInput {
+  int64_t utime = 0;
+  std::optional<behaviors::VisionFrame> vision;  // a new exposure since the last tick
+};
+
+struct RobotOutput {
+  MotionOutput motion;                     // joint targets in motion.walk.joints
+  bool decided = false;                    // a decision this tick (a step boundary)
+  gait::StepCommand decided_command = gait::StepCommand::kStop;
+  StepCommandIn sent;                      // the command sent to the gait this tick
+  bool sent_new = false;                   // a new step began with this tick's command
+};
+
+class RobotController {
+ public:
+  RobotController(const RobotConfig& config, const behaviors::ApproachBall& approach) noexcept;
+  RobotOutput step(const RobotInput& in) noexcept;
+
+  const behaviors::Attacker& attacker() const noexcept { return attacker_; }
+  const MotionNode& motion() const noexcept { return motion_; }
+  int64_t ticks() const noexcept { return tick_; }
+  int32_t decisions() const noexcept { return decisions_; }
+  const RobotConfig& config() const noexcept { return config_; }
+
+ private:
+  RobotConfig config_;
+  behaviors::Attacker attacker_;
+  ActuationDelay delay_;
+  MotionNode motion_;
+  int64_t tick_ = 0;
+  int32_t decisions_ = 0;
+  int32_t seq_ = 0;
+  gait::StepCommand executing_ = gait::StepCommand::kStop;
+  gait::BodyVelocity velocity_;  // executed last tick (the odometry of this tick)
+};
+
+}  // namespace quadfuzz::runtime

@@ -1,0 +1,48 @@
+// The simulator's side of the messages: what the simulated robot's sensors publish
+// (vision_t, joint_state_t) and the ground truth (truth_t), built from the sim's structs,
+// and a publisher that writes messages to an LCM log and/or a bus. Host side.
+#pragma once
+
+#include <lcm/lcm.h>
+
+#include <quadfuzz/joint_state_t.hpp>
+#include <quadfuzz/truth_t.hpp>
+#include <quadfuzz/vision_t.hpp>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/sim/camera.hpp"
+#include "quadfuzz/sim/world.hpp"
+
+namespace quadfuzz::runtime {
+
+vision_t vision_message(const sim::VisionReading& v, const sim::JointState& js, int64_t frame);
+joint_state_t joint_state_message(int64_t utime, const sim::JointState& js);
+truth_t truth_message(const sim::Truth& t);
+
+/// Publishes every message into an LCM log (LCM's file provider; lcm-logplayer replays it)
+/// and onto a bus, either optional. Throws std::runtime_error naming the log if it cannot
+/// be opened for writing.
+class LogPublisher {
+ public:
+  LogPublisher(const std::string& log_path, lcm_t* bus);
+  ~LogPublisher();
+  LogPublisher(const LogPublisher&) = delete;
+  LogPublisher& operator=(const LogPublisher&) = delete;
+  template <class Msg>
+  void publish(const char* channel, const Msg& m) {
+    if (!log_ && !bus_) return;
+    buf_.resize(static_cast<size_t>(m.getEncodedSize()));
+    const int n = m.encode(buf_.data(), 0, static_cast<int>(buf_.size()));
+    if (n <= 0) return;
+    if (log_) lcm_publish(log_, channel, buf_.data(), static_cast<unsigned>(n));
+    if (bus_) lcm_publish(bus_, channel, buf_.data(), static_cast<unsigned>(n));
+  }
+
+ private:
+  lcm_t* log_ = nullptr;
+  lcm_t* bus_;
+  std::vector<unsigned char> buf_;
+};
+
+}  // namespace quadfuzz::runtime

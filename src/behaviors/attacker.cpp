@@ -1,0 +1,172 @@
+#include "quadfuzz/behaviors/attacker.hpp"
+
+#include <cmath>
+
+namespace quadfuzz::behaviors {
+namespace {
+
+using gait::StepCommand;
+
+double seconds(int64_t us) {
+  return static_cast<double>(us) * 1e-6;
+}
+
+}  // namespace
+
+const char* to_string(State s) noexcept {
+  switch (s) {
+    case State::kLookForBall: return "LookForBall";
+    case State::kApproachBall: return "ApproachBall";
+    case State::kAlignToGoal: return "AlignToGoal";
+    case State::kKick: return "Kick";
+  }
+  return "?";
+}
+
+Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach) noexcept
+    : p_(p),
+      map_(p.map),
+      head_(p.head),
+      look_(p.look),
+      approach_(approach),
+      align_(p.align),
+      kick_(p.kick) {}
+
+Transition Attacker::recent_transition(int i) const noexcept {
+  const int n = num_transitions_ < kTransitionLog ? num_transitions_ : kTransitionLog;
+  if (i < 0 || i >= n) return {};
+  return ring_[static_cast<size_t>((num_transitions_ - 1 - i) % kTransitionLog)];
+}
+
+void Attacker::enter(State s, int64_t utime) noexcept {
+  ring_[static_cast<size_t>(num_transitions_ % kTransitionLog)] = {utime, state_, s};
+  ++num_transitions_;
+  previous_ = state_;
+  state_ = s;
+  entered_utime_ = utime;
+  kick_steps_done_ = 0;
+}
+
+State Attacker::next_state(State s) const noexcept {
+  const Landmark& ball = map_.ball();
+  const bool ball_recent = ball.known && ball.age_s <= p_.ball_lost_s;
+  if (s == State::kLookForBall)
+    return ball.known && ball.age_s <= p_.ball_found_s ? State::kApproachBall : s;
+  if (!ball_recent) return State::kLookForBall;
+  if (p_.task == Task::kApproach) return State::kApproachBall;
+  const FlcInputs in = flc_inputs(map_);
+  const double dist = ball.distance_m();
+  const bool facing = std::fabs(in.theta_deg) <= p_.facing_ball_deg;
+  const bool aligned = map_.goal().known && std::fabs(in.alpha_deg) <= p_.aligned_deg;
+  switch (s) {
+    case State::kApproachBall:
+      if (dist < p_.near_m && facing && map_.goal().known)
+        return aligned ? State::kKick : State::kAlignToGoal;
+      return s;
+    case State::kAlignToGoal:
+      if (dist > p_.far_m) return State::kApproachBall;
+      return aligned && facing ? State::kKick : s;
+    case State::kKick:
+      return kick_steps_done_ >= p_.kick_steps || dist > p_.far_m ? State::kApproachBall : s;
+    case State::kLookForBall: break;
+  }
+  return s;
+}
+
+HeadMode Attacker::head_mode(HeadMode wanted, int64_t utime) noexcept {
+  // Glance at the goal near the ball when the map's goal is old (not right after one).
+  const Landmark& goal = map_.goal();
+  if (glancing_) {
+    const double t = seconds(utime - glance_utime_);
+    const bool seen = goal.known && goal.age_s < 0.05;
+    if (t >= p_.glance_max_s || (t >= p_.glance_min_s && seen) || wanted == HeadMode::kScan) {
+      glancing_ = false;
+      glance_end_utime_ = utime;
+    }
+  } else if (wanted == HeadMode::kTrackBall && map_.ball().known &&
+             map_.ball().distance_m() < p_.glance_within_m &&
+             (!goal.known || goal.age_s > p_.glance_goal_age_s) &&
+             seconds(utime - glance_end_utime_) > p_.glance_goal_age_s) {
+    glancing_ = true;
+    glance_utime_ = utime;
+  }
+  return glancing_ ? HeadMode::kLookAtGoal : wanted;
+}
+
+AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
+  if (!started_) {
+    started_ = true;
+    entered_utime_ = head_mode_utime_ = last_utime_ = in.utime;
+  }
+  const double dt = in.utime > last_utime_ ? seconds(in.utime - last_utime_) : 0.0;
+  last_utime_ = in.utime;
+  map_.propagate(in.odometry, dt);
+  if (in.vision) {
+    const uint32_t rejected = map_.rejected_frames();
+    map_.observe(*in.vision);
+    if (map_.rejected_frames() == rejected) {
+      last_vision_utime_ = in.vision->utime;
+      have_vision_ = true;
+    }
+  }
+  AttackerOutput out;
+  if (in.decide) {
+    const State next = next_state(state_);
+    if (next != state_) enter(next, in.utime);
+    DecisionRecord& r = record_;
+    r.utime = in.utime;
+    r.flc = flc_inputs(map_);
+    r.flc_used = false;
+    r.done = false;
+    Decision d;
+    switch (state_) {
+      case State::kLookForBall: d = look_.decide(map_, seconds(in.utime - entered_utime_)); break;
+      case State::kApproachBall: {
+        d = approach_.decide(map_);
+        const auto& res = approach_.last();
+        r.flc_used = true;
+        r.rule_fired = res.ok();
+        r.flc_output = res.ok() ? res.output : 0.0;
+        r.num_fired = res.num_fired;
+        r.rule_strength.fill(0);
+        for (int i = 0; i < res.num_fired; ++i)
+          r.rule_strength[res.fired_rule[static_cast<size_t>(i)] % 27] =
+              res.fired_strength[static_cast<size_t>(i)];
+        r.done = p_.task == Task::kApproach && res.ok() && d.command == StepCommand::kStop;
+        break;
+      }
+      case State::kAlignToGoal: d = align_.decide(map_); break;
+      case State::kKick:
+        d = kick_.decide(map_);
+        ++kick_steps_done_;
+        break;
+    }
+    if (!std::isfinite(r.flc.theta_deg) || !std::isfinite(r.flc.ball_px) ||
+        !std::isfinite(r.flc.alpha_deg)) {
+      ++r.nan_inputs;  // cannot happen from validated frames; a safe answer if it does
+      d.command = StepCommand::kStop;
+    }
+    if (!have_vision_ || seconds(in.utime - last_vision_utime_) > p_.vision_timeout_s)
+      ++r.stale_vision;
+    r.state = state_;
+    r.previous = previous_;
+    r.transitions = num_transitions_;
+    r.state_time_s = seconds(in.utime - entered_utime_);
+    r.command = d.command;
+    r.head = d.head;
+    r.no_rule_fired = static_cast<int32_t>(approach_.no_rule_fired());
+    r.rejected_frames = static_cast<int32_t>(map_.rejected_frames());
+    wanted_head_ = d.head;
+    out.decided = true;
+    out.command = d.command;
+  }
+  const HeadMode mode = head_mode(wanted_head_, in.utime);
+  if (mode != head_mode_) {
+    head_mode_ = mode;
+    head_mode_utime_ = in.utime;
+  }
+  out.head = head_.step(mode, seconds(in.utime - head_mode_utime_), map_, dt);
+  return out;
+}
+
+}  // namespace quadfuzz::behaviors

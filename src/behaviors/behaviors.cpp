@@ -1,0 +1,106 @@
+#include "quadfuzz/behaviors/behaviors.hpp"
+
+#include <cmath>
+
+namespace quadfuzz::behaviors {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+using gait::StepCommand;
+
+StepCommand turn_toward(double bearing_rad) {
+  return bearing_rad >= 0 ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
+}
+
+}  // namespace
+
+double wrap_angle(double a) noexcept {
+  a = std::remainder(a, 2 * M_PI);
+  return a <= -M_PI ? a + 2 * M_PI : a;
+}
+
+FlcInputs flc_inputs(const LocalMap& map) noexcept {
+  FlcInputs in;
+  in.theta_deg = map.ball().bearing_rad() * kDeg;
+  in.ball_px = map.ball_px();
+  if (map.goal().known)
+    in.alpha_deg = wrap_angle(map.goal().bearing_rad() - map.ball().bearing_rad()) * kDeg;
+  return in;
+}
+
+Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
+  if (map.ball().known) {
+    last_seen_left_ = map.ball().y_m >= 0;
+    last_seen_close_ = map.ball().distance_m() < p_.too_close_m;
+  }
+  Decision d{StepCommand::kStop, HeadMode::kScan};
+  if (t < p_.scan_before_turn_s && last_seen_close_) d.command = StepCommand::kBackward;
+  if (t >= p_.scan_before_turn_s)
+    d.command = last_seen_left_ ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
+  return d;
+}
+
+std::optional<ApproachBall> ApproachBall::build(const fuzzy::FlcSpec& spec,
+                                                std::vector<std::string>* errors) {
+  std::vector<std::string> local;
+  std::vector<std::string>& err = errors ? *errors : local;
+  const size_t before = err.size();
+  if (spec.inputs.size() != 3)
+    err.push_back("approach-ball FLC: expected 3 inputs (theta deg, ball size px, alpha deg), got " +
+                  std::to_string(spec.inputs.size()));
+  std::array<StepCommand, Flc::kMaxOutputs> map{};
+  map.fill(StepCommand::kStop);
+  for (size_t m = 0; m < spec.outputs.size() && m < map.size(); ++m) {
+    bool found = false;
+    for (int c = 0; c < gait::kNumStepCommands; ++c) {
+      if (spec.outputs[m].name == gait::to_string(static_cast<StepCommand>(c))) {
+        map[m] = static_cast<StepCommand>(c);
+        found = true;
+      }
+    }
+    if (!found)
+      err.push_back("approach-ball FLC: output term '" + spec.outputs[m].name +
+                    "': expected the name of a one-step command (MF LF RF LT RT BACKWARD STOP "
+                    "SIDE_LEFT SIDE_RIGHT)");
+  }
+  auto flc = Flc::build(spec, &err);
+  if (!flc || err.size() != before) return std::nullopt;
+  return ApproachBall(*flc, map);
+}
+
+Decision ApproachBall::decide(const LocalMap& map) noexcept {
+  inputs_ = flc_inputs(map);
+  flc_.infer_double({inputs_.theta_deg, inputs_.ball_px, inputs_.alpha_deg}, last_);
+  Decision d{StepCommand::kStop, HeadMode::kTrackBall};
+  if (last_.ok())
+    d.command = command_of_[static_cast<size_t>(last_.command)];
+  else if (last_.status == fuzzy::InferenceStatus::kNoRuleFired)
+    ++no_rule_fired_;  // a defined state: stand still
+  else
+    ++faults_;
+  return d;
+}
+
+Decision AlignToGoal::decide(const LocalMap& map) const noexcept {
+  const FlcInputs in = flc_inputs(map);
+  Decision d{StepCommand::kStop, HeadMode::kTrackBall};
+  if (std::fabs(in.theta_deg) > p_.face_ball_deg)
+    d.command = turn_toward(map.ball().bearing_rad());
+  else if (map.ball().distance_m() > p_.close_in_m)
+    d.command = StepCommand::kMoveForward;
+  else if (map.ball().distance_m() < p_.back_off_m)
+    d.command = StepCommand::kBackward;
+  else  // goal left of the ball: circle clockwise (step right), and the other way round
+    d.command = in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;
+  return d;
+}
+
+Decision Kick::decide(const LocalMap& map) const noexcept {
+  const double theta = map.ball().bearing_rad() * kDeg;
+  Decision d{StepCommand::kMoveForward, HeadMode::kTrackBall};
+  if (theta > p_.steer_deg) d.command = StepCommand::kLeftForward;
+  if (theta < -p_.steer_deg) d.command = StepCommand::kRightForward;
+  return d;
+}
+
+}  // namespace quadfuzz::behaviors

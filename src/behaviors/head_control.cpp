@@ -1,0 +1,56 @@
+#include "quadfuzz/behaviors/head_control.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace quadfuzz::behaviors {
+namespace {
+
+double approach(double from, double to, double max_step) {
+  return from + std::clamp(to - from, -max_step, max_step);
+}
+
+}  // namespace
+
+const char* to_string(HeadMode m) noexcept {
+  switch (m) {
+    case HeadMode::kScan: return "scan";
+    case HeadMode::kTrackBall: return "track-ball";
+    case HeadMode::kLookAtGoal: return "look-at-goal";
+  }
+  return "?";
+}
+
+HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
+                                double dt_s) noexcept {
+  HeadAngles want = target_;
+  want.nod_rad = 0;
+  switch (mode) {
+    case HeadMode::kScan: {
+      // A triangle wave in pan; the tilt alternates between near and far sweeps.
+      const double half = p_.scan_period_s / 2;
+      const double phase = std::fmod(std::fmax(t, 0.0), p_.scan_period_s) / half;  // 0..2
+      const double tri = phase < 1 ? 2 * phase - 1 : 3 - 2 * phase;              // -1..1..-1
+      const bool far = std::fmod(std::fmax(t, 0.0), 2 * p_.scan_period_s) >= p_.scan_period_s;
+      want.pan_rad = p_.scan_pan_rad * tri;
+      want.tilt_rad = far ? p_.scan_tilt_far_rad : p_.scan_tilt_near_rad;
+      break;
+    }
+    case HeadMode::kTrackBall:
+      if (map.ball().known)
+        want = point_head(map.ball_from_camera(target_), 0);
+      break;
+    case HeadMode::kLookAtGoal:
+      want = point_head({map.goal().known ? map.goal().bearing_rad() : 0.0, 0.0}, 0);
+      break;
+  }
+  want.tilt_rad = std::clamp(want.tilt_rad, p_.min_tilt_rad, p_.max_tilt_rad);
+  want.pan_rad = std::clamp(want.pan_rad, -p_.max_pan_rad, p_.max_pan_rad);
+  const double m = p_.max_rate_rad_s * dt_s;
+  target_.tilt_rad = approach(target_.tilt_rad, want.tilt_rad, m);
+  target_.pan_rad = approach(target_.pan_rad, want.pan_rad, m);
+  target_.nod_rad = approach(target_.nod_rad, want.nod_rad, m);
+  return target_;
+}
+
+}  // namespace quadfuzz::behaviors

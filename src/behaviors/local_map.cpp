@@ -1,0 +1,90 @@
+#include "quadfuzz/behaviors/local_map.hpp"
+
+#include <cmath>
+#include <initializer_list>
+
+namespace quadfuzz::behaviors {
+namespace {
+
+void fuse(Landmark& l, double x, double y, double gain) {
+  if (l.known) {
+    l.x_m += gain * (x - l.x_m);
+    l.y_m += gain * (y - l.y_m);
+  } else {
+    l.x_m = x;
+    l.y_m = y;
+  }
+  l.known = true;
+  l.age_s = 0;
+}
+
+}  // namespace
+
+double Landmark::bearing_rad() const noexcept {
+  return std::atan2(y_m, x_m);
+}
+double Landmark::distance_m() const noexcept {
+  return std::hypot(x_m, y_m);
+}
+
+void LocalMap::reset() noexcept {
+  ball_ = goal_ = Landmark{};
+  ball_z_m_ = p_.ball_z_m;
+  ball_in_view_ = false;
+}
+
+void LocalMap::observe(const VisionFrame& v) noexcept {
+  if (!is_valid(v)) {
+    ++rejected_;
+    return;
+  }
+  ball_in_view_ = v.ball_seen;
+  head_ = v.head;
+  if (v.ball_seen) {
+    // The ball's centre: along the ray from the camera, at the range its size gives.
+    const Direction d = camera_to_body(v.head, v.ball);
+    const double range = p_.focal_px * p_.ball_diameter_m / v.ball_px;
+    const Point3 c = camera_position(p_.head, v.head);
+    const double ground = range * std::cos(d.elevation_rad);
+    const double z = c.z + range * std::sin(d.elevation_rad);
+    if (z > -0.3 && z < 0.1) ball_z_m_ += 0.2 * (z - ball_z_m_);
+    fuse(ball_, c.x + ground * std::cos(d.bearing_rad), c.y + ground * std::sin(d.bearing_rad),
+         p_.ball_gain);
+  }
+  if (v.goal_seen && v.goal_width_px > 0) {
+    const double b = horizon_bearing_to_body(v.head, v.goal_bearing_rad);
+    const double dist = p_.focal_px * p_.goal_width_m / v.goal_width_px;
+    const Point3 c = camera_position(p_.head, v.head);
+    fuse(goal_, c.x + dist * std::cos(b), c.y + dist * std::sin(b), p_.goal_gain);
+  }
+}
+
+void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
+  // A point fixed in the world, seen from the moved body: translate back, rotate by -dtheta.
+  const double c = std::cos(o.dtheta_rad), s = std::sin(o.dtheta_rad);
+  for (Landmark* l : {&ball_, &goal_}) {
+    if (!l->known) continue;
+    const double x = l->x_m - o.dx_m, y = l->y_m - o.dy_m;
+    l->x_m = c * x + s * y;
+    l->y_m = -s * x + c * y;
+    l->age_s += dt_s;
+  }
+  if (ball_.known && ball_.age_s > p_.ball_forget_s) ball_.known = false;
+  if (goal_.known && goal_.age_s > p_.goal_forget_s) goal_.known = false;
+}
+
+double LocalMap::ball_px() const noexcept {
+  if (!ball_.known) return 0;
+  const Point3 c = camera_position(p_.head, head_);
+  const double r = std::sqrt((ball_.x_m - c.x) * (ball_.x_m - c.x) +
+                             (ball_.y_m - c.y) * (ball_.y_m - c.y) + (ball_z_m_ - c.z) * (ball_z_m_ - c.z));
+  return p_.focal_px * p_.ball_diameter_m / std::fmax(r, 1e-3);
+}
+
+Direction LocalMap::ball_from_camera(const HeadAngles& head) const noexcept {
+  const Point3 c = camera_position(p_.head, head);
+  const double dx = ball_.x_m - c.x, dy = ball_.y_m - c.y;
+  return {std::atan2(dy, dx), std::atan2(ball_z_m_ - c.z, std::hypot(dx, dy))};
+}
+
+}  // namespace quadfuzz::behaviors

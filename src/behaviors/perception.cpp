@@ -1,0 +1,78 @@
+#include "quadfuzz/behaviors/perception.hpp"
+
+#include <cmath>
+
+namespace quadfuzz::behaviors {
+namespace {
+
+struct V3 {
+  double x, y, z;
+};
+
+// Rotation about -y by a (positive a turns +x up toward +z).
+V3 rot_up(const V3& v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * v.x - s * v.z, v.y, s * v.x + c * v.z};
+}
+V3 rot_z(const V3& v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * v.x - s * v.y, s * v.x + c * v.y, v.z};
+}
+V3 unit(const Direction& d) {
+  const double ce = std::cos(d.elevation_rad);
+  return {ce * std::cos(d.bearing_rad), ce * std::sin(d.bearing_rad), std::sin(d.elevation_rad)};
+}
+Direction to_direction(const V3& v) {
+  return {std::atan2(v.y, v.x), std::atan2(v.z, std::hypot(v.x, v.y))};
+}
+bool finite(double x) {
+  return std::isfinite(x);
+}
+
+}  // namespace
+
+bool is_valid(const VisionFrame& v) noexcept {
+  if (!finite(v.head.tilt_rad) || !finite(v.head.pan_rad) || !finite(v.head.nod_rad)) return false;
+  if (v.ball_seen && (!finite(v.ball_px) || v.ball_px <= 0 || !finite(v.ball.bearing_rad) ||
+                      !finite(v.ball.elevation_rad)))
+    return false;
+  if (v.goal_seen &&
+      (!finite(v.goal_bearing_rad) || !finite(v.goal_width_px) || v.goal_width_px < 0))
+    return false;
+  return true;
+}
+
+Direction camera_to_body(const HeadAngles& h, const Direction& in_camera) noexcept {
+  return to_direction(rot_up(rot_z(rot_up(unit(in_camera), h.nod_rad), h.pan_rad), h.tilt_rad));
+}
+
+double horizon_bearing_to_body(const HeadAngles& h, double bearing_rad) noexcept {
+  // Find the camera elevation whose body elevation is 0; d(body)/d(camera elevation) is
+  // close to 1 for the head's range, so a few fixed-point steps converge (bounded loop).
+  Direction c{bearing_rad, -(h.tilt_rad + h.nod_rad)};
+  for (int i = 0; i < 4; ++i)
+    c.elevation_rad -= camera_to_body(h, c).elevation_rad;
+  return camera_to_body(h, c).bearing_rad;
+}
+
+Point3 camera_position(const HeadGeometry& g, const HeadAngles& h) noexcept {
+  const V3 in_head = rot_up({g.camera_x_m, 0, g.camera_z_m}, h.nod_rad);
+  const V3 in_neck = rot_z(in_head, h.pan_rad);
+  const V3 p = rot_up({in_neck.x, in_neck.y, in_neck.z + g.pan_z_m}, h.tilt_rad);
+  return {g.neck_x_m + p.x, p.y, g.neck_z_m + p.z};
+}
+
+HeadAngles point_head(const Direction& d, double nod_rad) noexcept {
+  // With nod n the camera axis in the pan frame is (cos n, 0, sin n); pan turns it about z
+  // and tilt about -y. Solve pan from the lateral component, then tilt in the x-z plane.
+  const V3 u = unit(d);
+  const double cn = std::cos(nod_rad);
+  const double sp = std::fmax(-1.0, std::fmin(1.0, u.y / cn));
+  const double pan = std::asin(sp);
+  // Axis after nod and pan, before tilt: (cos n cos p, cos n sin p, sin n); tilt rotates its
+  // (x, z) = (cos n cos p, sin n) onto u's (x, z).
+  const double tilt = std::atan2(u.z, u.x) - std::atan2(std::sin(nod_rad), cn * std::cos(pan));
+  return {tilt, pan, nod_rad};
+}
+
+}  // namespace quadfuzz::behaviors
