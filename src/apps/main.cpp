@@ -2,6 +2,7 @@
 // px); the field frame has its origin at the centre spot, +x toward the opponent goal.
 #include <CLI/CLI.hpp>
 
+#include "eval_command.hpp"
 #include "flc_command.hpp"
 #include "motion_command.hpp"
 #include "sim_command.hpp"
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   quadfuzz::apps::add_flc_command(app);
   quadfuzz::apps::add_motion_command(app);
   quadfuzz::apps::add_sim_command(app);
+  quadfuzz::apps::add_eval_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -1,0 +1,156 @@
+#include "eval_command.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "quadfuzz/runtime/lockstep.hpp"
+#include "setup.hpp"
+
+namespace quadfuzz::apps {
+namespace {
+
+struct Start {
+  double x_mm, y_mm, heading_deg, ball_x_mm, ball_y_mm;
+};
+
+// x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm per row; a header row and '#' comments allowed.
+std::vector<Start> read_starts(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) {
+    std::cerr << "quadfuzz eval: " << path << ": cannot open for reading\n";
+    throw CLI::RuntimeError(2);
+  }
+  std::vector<Start> out;
+  std::string line;
+  for (int n = 1; std::getline(f, line); ++n) {
+    if (line.empty() || line[0] == '#' || line.rfind("x_mm", 0) == 0) continue;
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> v;
+    bool ok = true;
+    while (std::getline(ss, cell, ',')) {
+      try {
+        size_t used = 0;
+        const double d = std::stod(cell, &used);
+        ok = ok && std::isfinite(d) && cell.find_first_not_of(" \t\r", used) == std::string::npos;
+        v.push_back(d);
+      } catch (const std::exception&) {
+        ok = false;
+      }
+    }
+    if (!ok || v.size() != 5) {
+      std::cerr << "quadfuzz eval: " << path << ":" << n
+                << ": expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm\n";
+      throw CLI::RuntimeError(2);
+    }
+    out.push_back({v[0], v[1], v[2], v[3], v[4]});
+  }
+  if (out.empty()) {
+    std::cerr << "quadfuzz eval: " << path << ": no starts\n";
+    throw CLI::RuntimeError(2);
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  struct Options {
+    std::string scenario, flc, starts;
+    uint64_t seed = 1;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "eval",
+      "Run a scenario (lockstep, ODE) from every row of a starts file and report per-start and "
+      "aggregate results. Starts in the field frame (origin at the centre spot, +x toward the "
+      "opponent goal, +y left), mm and degrees. Run i uses seed N + i.");
+  cmd->add_option("--scenario", o->scenario, "scenario file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* flc_opt = cmd->add_option("--flc", o->flc, "approach-ball FLC (FLL); default: the "
+                                                   "scenario's");
+  cmd->add_option("--starts", o->starts, "CSV: x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm")
+      ->required();
+  auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)");
+  cmd->add_flag("--json", o->json, "print JSON (otherwise a summary line)");
+  cmd->callback([o, flc_opt, seed_opt] {
+    const sim::Scenario base = load_scenario_or_exit("quadfuzz eval", o->scenario);
+    const std::vector<Start> starts = read_starts(o->starts);
+    const sim::RobotDescription robot = load_robot_or_exit("quadfuzz eval", base.model_path);
+    const std::string flc_path = flc_opt->count() > 0          ? o->flc
+                                 : !base.task.flc_path.empty() ? base.task.flc_path
+                                                               : kDefaultFlc;
+    const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz eval", flc_path);
+    const runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz eval", base);
+    const uint64_t seed0 = seed_opt->count() > 0 ? o->seed : base.world.seed;
+    nlohmann::json runs = nlohmann::json::array();
+    double n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
+    int falls = 0, scored = 0;
+    for (size_t i = 0; i < starts.size(); ++i) {
+      sim::Scenario sc = base;
+      const Start& s = starts[i];
+      sc.robot = {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180};
+      sc.ball = sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0);
+      sc.world.seed = seed0 + i;
+      runtime::RunResult r;
+      try {
+        r = runtime::run_lockstep(sc, robot, cfg, flc, {});
+      } catch (const std::runtime_error& e) {
+        std::cerr << "quadfuzz eval: start " << i + 1 << ": " << e.what() << "\n";
+        throw CLI::RuntimeError(3);
+      }
+      n_ok += r.success;
+      steps += r.steps;
+      dist += r.final.dist_m * 1e3;
+      theta += std::fabs(r.final.theta_rad) * 180 / M_PI;
+      alpha += std::fabs(r.final.alpha_rad) * 180 / M_PI;
+      falls += r.fell;
+      scored += r.scored;
+      wall += r.wall_time_s;
+      runs.push_back({{"start", i + 1},
+                      {"seed", sc.world.seed},
+                      {"success", r.success},
+                      {"scored", r.scored},
+                      {"arrived", r.arrived},
+                      {"fell", r.fell},
+                      {"steps", r.steps},
+                      {"sim_time_s", r.sim_time_s},
+                      {"final_dist_mm", r.final.dist_m * 1e3},
+                      {"final_theta_deg", r.final.theta_rad * 180 / M_PI},
+                      {"final_alpha_deg", r.final.alpha_rad * 180 / M_PI}});
+    }
+    const double n = static_cast<double>(starts.size());
+    const nlohmann::json agg = {{"starts", starts.size()},
+                                {"success_rate", n_ok / n},
+                                {"mean_steps", steps / n},
+                                {"mean_final_dist_mm", dist / n},
+                                {"mean_final_theta_deg", theta / n},
+                                {"mean_final_alpha_deg", alpha / n},
+                                {"falls", falls},
+                                {"scored", scored},
+                                {"wall_time_s", wall}};
+    if (o->json) {
+      std::cout << nlohmann::json{{"scenario", base.name},
+                                  {"task", sim::to_string(base.task.kind)},
+                                  {"flc", flc_path},
+                                  {"runs", runs},
+                                  {"aggregate", agg}}
+                       .dump(2)
+                << "\n";
+    } else {
+      std::cout << "quadfuzz eval: " << base.name << " with " << flc_path << ": success "
+                << agg["success_rate"].get<double>() * 100 << " % of " << starts.size()
+                << " starts, mean steps " << steps / n << ", mean final distance " << dist / n
+                << " mm, |theta| " << theta / n << " deg, |alpha| " << alpha / n << " deg, "
+                << falls << " falls\n";
+    }
+  });
+}
+
+}  // namespace quadfuzz::apps
