@@ -48,9 +48,10 @@ Direction camera_to_body(const HeadAngles& h, const Direction& in_camera) noexce
 
 double horizon_bearing_to_body(const HeadAngles& h, double bearing_rad) noexcept {
   // Find the camera elevation whose body elevation is 0; d(body)/d(camera elevation) is
-  // close to 1 for the head's range, so a few fixed-point steps converge (bounded loop).
+  // close to 1 for the head's range, so a few fixed-point steps converge (bounded loop; 16
+  // steps leave an error below 1e-9 rad over the head's range).
   Direction c{bearing_rad, -(h.tilt_rad + h.nod_rad)};
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < 16; ++i)
     c.elevation_rad -= camera_to_body(h, c).elevation_rad;
   return camera_to_body(h, c).bearing_rad;
 }

@@ -96,6 +96,8 @@ class Attacker {
   State state() const noexcept { return state_; }
   const DecisionRecord& record() const noexcept { return record_; }
   const LocalMap& map() const noexcept { return map_; }
+  /// The head targets of the last tick.
+  const HeadAngles& head_targets() const noexcept { return head_.target(); }
   /// Transitions since start, and the i-th most recent one (0: the last; i < the
   /// smaller of num_transitions() and kTransitionLog).
   int32_t num_transitions() const noexcept { return num_transitions_; }

@@ -35,7 +35,7 @@ double wrap_angle(double a) noexcept;
 /// ball was last seen on (left if never), still scanning. A ball lost very close is
 /// likely under the camera: back off during the first sweep.
 struct LookForBallParams {
-  double scan_before_turn_s = 2.4;
+  double scan_before_turn_s = 4.0;  // one head sweep
   double too_close_m = 0.35;  // lost this close: under the camera -- back off while scanning
 };
 class LookForBall {

@@ -1,0 +1,234 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "../support/alloc_counter.hpp"
+#include "quadfuzz/behaviors/attacker.hpp"
+#include "quadfuzz/fuzzy/fll.hpp"
+#include "synthetic.hpp"
+
+namespace quadfuzz::behaviors {
+namespace {
+
+using gait::StepCommand;
+
+ApproachBall shipped_flc() {
+  auto r = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");
+  EXPECT_TRUE(r.spec.has_value());
+  auto a = ApproachBall::build(*r.spec, nullptr);
+  EXPECT_TRUE(a.has_value());
+  return *a;
+}
+
+// Drives an attacker tick by tick: the ball (and the goal) fixed in the body frame, an
+// exact camera at the head's current targets, one exposure every 4 ticks (~31 Hz).
+struct Rig {
+  AttackerParams params;
+  Attacker attacker;
+  int64_t utime = 0;
+  int64_t tick = 0;
+  explicit Rig(AttackerParams p = {}) : params(p), attacker(p, shipped_flc()) {}
+
+  AttackerOutput tick_once(const std::optional<Eigen::Vector3d>& ball,
+                           const std::optional<Eigen::Vector3d>& goal, bool decide) {
+    AttackerInput in;
+    in.utime = utime;
+    in.decide = decide;
+    if (tick % 4 == 0) {
+      const HeadAngles h = attacker.head_targets();
+      VisionFrame v = ball ? test::see(params.map, h, *ball, goal.has_value(),
+                                       goal.value_or(Eigen::Vector3d::Zero()), utime)
+                           : VisionFrame{};
+      v.utime = utime;
+      v.head = h;
+      in.vision = v;
+    }
+    ++tick;
+    utime += 8000;
+    return attacker.step(in);
+  }
+  /// One step (48 ticks), deciding on its first tick; returns the decision.
+  AttackerOutput step(const std::optional<Eigen::Vector3d>& ball,
+                      const std::optional<Eigen::Vector3d>& goal = std::nullopt) {
+    const AttackerOutput d = tick_once(ball, goal, true);
+    for (int i = 1; i < 48; ++i)
+      tick_once(ball, goal, false);
+    return d;
+  }
+};
+
+const Eigen::Vector3d kFarBall(1.5, 0.0, -0.07), kNearBall(0.33, 0.0, -0.07);
+const Eigen::Vector3d kGoalBehindBall(3.0, 0.0, 0), kGoalLeft(1.0, 2.0, 0);
+
+TEST(Attacker, LooksForTheBallByScanningThenTurning) {
+  Rig r;
+  double min_pan = 0, max_pan = 0;
+  AttackerOutput first = r.step(std::nullopt);
+  EXPECT_EQ(r.attacker.state(), State::kLookForBall);
+  EXPECT_EQ(first.command, StepCommand::kStop);  // one sweep first
+  for (int s = 0; s < 16; ++s) {
+    for (int i = 0; i < 48; ++i) {
+      const AttackerOutput o = r.tick_once(std::nullopt, std::nullopt, i == 0);
+      min_pan = std::min(min_pan, o.head.pan_rad);
+      max_pan = std::max(max_pan, o.head.pan_rad);
+      if (i == 0 && s > 11) {  // after the first sweep (4 s)
+        EXPECT_EQ(o.command, StepCommand::kTurnLeft) << s;
+      }
+    }
+  }
+  EXPECT_LT(min_pan, -1.3);
+  EXPECT_GT(max_pan, 1.3);
+  EXPECT_EQ(r.attacker.num_transitions(), 0);
+}
+
+TEST(Attacker, FindsTheBallThenApproachesItWithTheFlc) {
+  Rig r;
+  r.step(std::nullopt);
+  r.step(kFarBall);  // seen during this step
+  const AttackerOutput d = r.step(kFarBall);
+  EXPECT_EQ(r.attacker.state(), State::kApproachBall);
+  ASSERT_EQ(r.attacker.num_transitions(), 1);
+  EXPECT_EQ(r.attacker.recent_transition(0).from, State::kLookForBall);
+  EXPECT_EQ(r.attacker.recent_transition(0).to, State::kApproachBall);
+  // The decision is the FLC's on the map's inputs: ball straight ahead and far: MF.
+  const DecisionRecord& rec = r.attacker.record();
+  EXPECT_TRUE(rec.flc_used);
+  EXPECT_NEAR(rec.flc.theta_deg, 0, 0.5);
+  EXPECT_NEAR(rec.flc.ball_px, 192 * 0.084 / 1.5, 1.5);
+  EXPECT_EQ(d.command, StepCommand::kMoveForward);
+  // A ball to the left, far: LF (the FLC's rule theta Left, size Small).
+  r.step(Eigen::Vector3d(1.0, 0.8, -0.07));
+  const AttackerOutput left = r.step(Eigen::Vector3d(1.0, 0.8, -0.07));
+  EXPECT_GT(r.attacker.record().flc.theta_deg, 30);
+  EXPECT_EQ(left.command, StepCommand::kLeftForward);
+}
+
+TEST(Attacker, ShortDropoutsKeepTheStateAndALostBallSendsItBackToLooking) {
+  Rig r;
+  r.step(kFarBall);
+  r.step(kFarBall);
+  ASSERT_EQ(r.attacker.state(), State::kApproachBall);
+  // One step (0.38 s) without the ball: the local map carries it.
+  r.step(std::nullopt);
+  EXPECT_EQ(r.attacker.state(), State::kApproachBall);
+  EXPECT_TRUE(r.attacker.map().ball().known);
+  // Longer than ball_lost_s (1.5 s): back to LookForBall.
+  for (int i = 0; i < 5; ++i)
+    r.step(std::nullopt);
+  EXPECT_EQ(r.attacker.state(), State::kLookForBall);
+  // And recovery when it is seen again.
+  r.step(kFarBall);
+  r.step(kFarBall);
+  EXPECT_EQ(r.attacker.state(), State::kApproachBall);
+  EXPECT_EQ(r.attacker.recent_transition(0).from, State::kLookForBall);
+  EXPECT_EQ(r.attacker.recent_transition(1).to, State::kLookForBall);
+}
+
+TEST(Attacker, NearTheBallFacingTheGoalItKicksThenApproachesAgain) {
+  Rig r;
+  int kick_steps = 0;
+  for (int s = 0; s < 12; ++s) {
+    const AttackerOutput o = r.step(kNearBall, kGoalBehindBall);
+    if (r.attacker.record().state == State::kKick) {
+      EXPECT_EQ(o.command, StepCommand::kMoveForward);
+      ++kick_steps;
+    } else if (kick_steps > 0) {
+      break;
+    }
+  }
+  EXPECT_EQ(kick_steps, r.params.kick_steps);
+  EXPECT_EQ(r.attacker.state(), State::kApproachBall);
+}
+
+TEST(Attacker, NearTheBallWithTheGoalOffToOneSideItOrbits) {
+  Rig r;
+  r.step(kNearBall, kGoalLeft);
+  r.step(kNearBall, kGoalLeft);
+  const AttackerOutput o = r.step(kNearBall, kGoalLeft);
+  EXPECT_EQ(r.attacker.state(), State::kAlignToGoal);
+  EXPECT_GT(r.attacker.record().flc.alpha_deg, r.params.aligned_deg);
+  // The goal left of the ball: circle clockwise around it, stepping right.
+  EXPECT_EQ(o.command, StepCommand::kSideRight);
+  // Once ball and goal line up (the map needs a few exposures to move the goal): kick.
+  for (int s = 0; s < 4 && r.attacker.state() != State::kKick; ++s)
+    r.step(kNearBall, kGoalBehindBall);
+  EXPECT_EQ(r.attacker.state(), State::kKick);
+}
+
+TEST(Attacker, ApproachTaskEndsWhenTheFlcStopsAtTheBall) {
+  AttackerParams p;
+  p.task = Task::kApproach;
+  Rig r(p);
+  r.step(kNearBall, kGoalBehindBall);
+  r.step(kNearBall, kGoalBehindBall);
+  const AttackerOutput o = r.step(kNearBall, kGoalBehindBall);
+  EXPECT_EQ(r.attacker.state(), State::kApproachBall);  // never aligns or kicks
+  EXPECT_EQ(o.command, StepCommand::kStop);            // theta Zero, size Large, alpha Zero
+  EXPECT_TRUE(r.attacker.record().done);
+}
+
+TEST(Attacker, GlancesAtTheGoalNearTheBallAndReturns) {
+  Rig r;
+  bool looked_up = false, back_on_ball = false;
+  r.step(Eigen::Vector3d(0.5, 0, -0.07));
+  for (int i = 0; i < 48 * 6; ++i) {
+    const AttackerOutput o =
+        r.tick_once(Eigen::Vector3d(0.5, 0, -0.07), std::nullopt, i % 48 == 0);
+    if (o.head.tilt_rad > -0.05) looked_up = true;
+    if (looked_up && o.head.tilt_rad < -0.4) back_on_ball = true;  // the ball: -0.5
+  }
+  EXPECT_TRUE(looked_up);
+  EXPECT_TRUE(back_on_ball);
+}
+
+TEST(Attacker, HeadTargetsMoveAtABoundedRate) {
+  Rig r;
+  HeadAngles prev = r.attacker.head_targets();
+  for (int i = 0; i < 48 * 10; ++i) {
+    const AttackerOutput o = r.tick_once(i < 200 ? std::nullopt : std::optional(kFarBall),
+                                         std::nullopt, i % 48 == 0);
+    const double m = r.params.head.max_rate_rad_s * 0.008 + 1e-12;
+    EXPECT_LE(std::fabs(o.head.pan_rad - prev.pan_rad), m);
+    EXPECT_LE(std::fabs(o.head.tilt_rad - prev.tilt_rad), m);
+    prev = o.head;
+  }
+}
+
+TEST(Attacker, NanFramesAreCountedAndIgnored) {
+  Rig r;
+  r.step(kFarBall);
+  AttackerInput in;
+  in.utime = r.utime;
+  VisionFrame v = test::see(r.params.map, {}, kFarBall);
+  v.ball_px = NAN;
+  in.vision = v;
+  in.decide = true;
+  const AttackerOutput o = r.attacker.step(in);
+  EXPECT_EQ(r.attacker.record().rejected_frames, 1);
+  EXPECT_TRUE(std::isfinite(r.attacker.record().flc.ball_px));
+  EXPECT_TRUE(gait::is_valid(o.command));
+}
+
+TEST(Attacker, TicksDoNotAllocate) {
+  Rig r;
+  r.step(kFarBall);
+  test::AllocCounter::start();
+  for (int s = 0; s < 20; ++s)
+    r.step(s % 5 == 4 ? std::nullopt : std::optional(s < 10 ? kFarBall : kNearBall), kGoalLeft);
+  EXPECT_EQ(test::AllocCounter::stop(), 0u);
+}
+
+TEST(ApproachBall, RejectsOutputsThatAreNotCommands) {
+  auto r = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");
+  ASSERT_TRUE(r.spec);
+  fuzzy::FlcSpec spec = *r.spec;
+  spec.outputs[2].name = "JUMP";
+  std::vector<std::string> errors;
+  EXPECT_FALSE(ApproachBall::build(spec, &errors));
+  ASSERT_FALSE(errors.empty());
+  EXPECT_NE(errors[0].find("'JUMP'"), std::string::npos) << errors[0];
+}
+
+}  // namespace
+}  // namespace quadfuzz::behaviors

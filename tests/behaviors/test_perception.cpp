@@ -1,0 +1,173 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "quadfuzz/behaviors/local_map.hpp"
+#include "quadfuzz/behaviors/perception.hpp"
+#include "synthetic.hpp"
+
+namespace quadfuzz::behaviors {
+namespace {
+
+Eigen::Vector3d unit(const Direction& d) {
+  return {std::cos(d.elevation_rad) * std::cos(d.bearing_rad),
+          std::cos(d.elevation_rad) * std::sin(d.bearing_rad), std::sin(d.elevation_rad)};
+}
+
+TEST(Perception, CameraToBodyAgreesWithAnIndependentHeadChain) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> tilt(-1.3, 0.05), pan(-1.6, 1.6), nod(-0.3, 0.8),
+      b(-0.5, 0.5), e(-0.4, 0.4);
+  for (int i = 0; i < 1000; ++i) {
+    const HeadAngles h{tilt(rng), pan(rng), nod(rng)};
+    const Direction in_cam{b(rng), e(rng)};
+    const Eigen::Vector3d want = test::head_rotation(h) * unit(in_cam);
+    const Eigen::Vector3d got = unit(camera_to_body(h, in_cam));
+    EXPECT_LT((got - want).norm(), 1e-12) << i;
+  }
+}
+
+TEST(Perception, PanAloneAddsToTheBearing) {
+  const Direction d = camera_to_body({0, 0.4, 0}, {0.1, 0});
+  EXPECT_NEAR(d.bearing_rad, 0.5, 1e-12);
+  EXPECT_NEAR(d.elevation_rad, 0, 1e-12);
+}
+
+TEST(Perception, PointHeadPutsTheDirectionOnTheCameraAxis) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> b(-1.4, 1.4), e(-1.0, 0.3), nod(-0.2, 0.5);
+  int reachable = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const Direction want{b(rng), e(rng)};
+    const double n = nod(rng);
+    // With the head nodded by n the axis leans at most cos(n) sideways: beyond, no pan
+    // reaches the direction.
+    if (std::fabs(unit(want).y()) > std::cos(n)) continue;
+    ++reachable;
+    const HeadAngles h = point_head(want, n);
+    const Direction axis = camera_to_body(h, {0, 0});
+    EXPECT_LT((unit(axis) - unit(want)).norm(), 1e-9) << i;
+  }
+  EXPECT_GT(reachable, 800);
+}
+
+TEST(Perception, CameraPositionMatchesTheChain) {
+  const HeadGeometry g;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> tilt(-1.3, 0.05), pan(-1.6, 1.6), nod(-0.3, 0.8);
+  for (int i = 0; i < 200; ++i) {
+    const HeadAngles h{tilt(rng), pan(rng), nod(rng)};
+    const Point3 p = camera_position(g, h);
+    EXPECT_LT((Eigen::Vector3d(p.x, p.y, p.z) - test::camera_in_body(g, h)).norm(), 1e-12);
+  }
+  const Point3 zero = camera_position(g, {});
+  EXPECT_NEAR(zero.x, 0.16, 1e-12);
+  EXPECT_NEAR(zero.z, 0.13, 1e-12);
+}
+
+TEST(Perception, HorizonBearingOfATiltedAndPannedHead) {
+  const LocalMapParams p;
+  for (double tilt : {-0.6, -0.2, 0.0}) {
+    for (double pan : {-0.8, 0.0, 0.5}) {
+      const HeadAngles h{tilt, pan, 0};
+      // A point level with the camera, 2 m away, 20 degrees left of the camera's yaw.
+      const Eigen::Vector3d c = test::camera_in_body(p.head, h);
+      const Eigen::Vector3d g = c + 2.0 * Eigen::Vector3d(std::cos(pan + 0.35), std::sin(pan + 0.35), 0);
+      const Eigen::Vector3d d = test::head_rotation(h).transpose() * (g - c);
+      const double got = horizon_bearing_to_body(h, std::atan2(d.y(), d.x()));
+      EXPECT_NEAR(got, pan + 0.35, 1e-9) << tilt << " " << pan;
+    }
+  }
+}
+
+TEST(Perception, InvalidFramesAreRecognised) {
+  VisionFrame v;
+  v.ball_seen = true;
+  v.ball_px = 10;
+  EXPECT_TRUE(is_valid(v));
+  v.ball.bearing_rad = NAN;
+  EXPECT_FALSE(is_valid(v));
+  v.ball.bearing_rad = 0;
+  v.ball_px = -1;
+  EXPECT_FALSE(is_valid(v));
+  v.ball_px = 10;
+  v.head.pan_rad = INFINITY;
+  EXPECT_FALSE(is_valid(v));
+  v.head.pan_rad = 0;
+  v.ball_seen = false;
+  v.ball_px = NAN;  // meaningless when not seen
+  EXPECT_TRUE(is_valid(v));
+}
+
+TEST(LocalMap, PlacesTheBallFromItsSizeAndDirection) {
+  const LocalMapParams p;
+  for (const Eigen::Vector3d& ball : {Eigen::Vector3d(0.5, 0.1, -0.07), Eigen::Vector3d(1.5, -0.6, -0.07),
+                                     Eigen::Vector3d(0.35, 0.0, -0.07)}) {
+    LocalMap m(p);
+    const Eigen::Vector3d c = test::camera_in_body(p.head, {});
+    const Eigen::Vector3d d = ball - c;
+    const HeadAngles h = point_head({std::atan2(d.y(), d.x()), std::atan2(d.z(), d.head<2>().norm())}, 0);
+    m.observe(test::see(p, h, ball));
+    ASSERT_TRUE(m.ball().known);
+    EXPECT_NEAR(m.ball().x_m, ball.x(), 1e-9);
+    EXPECT_NEAR(m.ball().y_m, ball.y(), 1e-9);
+    EXPECT_NEAR(m.ball().age_s, 0, 0);
+    EXPECT_TRUE(m.ball_in_view());
+  }
+}
+
+TEST(LocalMap, PlacesTheGoalFromItsBearingAndWidth) {
+  const LocalMapParams p;
+  LocalMap m(p);
+  const Eigen::Vector3d goal(2.0, -0.5, 0);
+  m.observe(test::see(p, {-0.1, -0.2, 0}, {0.6, 0, -0.07}, true, goal));
+  ASSERT_TRUE(m.goal().known);
+  EXPECT_NEAR(m.goal().x_m, goal.x(), 1e-6);
+  EXPECT_NEAR(m.goal().y_m, goal.y(), 1e-6);
+}
+
+TEST(LocalMap, OdometryCarriesTheMapAlong) {
+  const LocalMapParams p;
+  LocalMap m(p);
+  m.observe(test::see(p, point_head({0, -0.5}, 0), {1.0, 0.0, -0.07}));
+  ASSERT_NEAR(m.ball().x_m, 1.0, 1e-9);
+  // Forward 0.2 m: the ball is 0.8 m ahead.
+  m.propagate({0.2, 0, 0}, 0.5);
+  EXPECT_NEAR(m.ball().x_m, 0.8, 1e-12);
+  EXPECT_NEAR(m.ball().y_m, 0.0, 1e-12);
+  EXPECT_NEAR(m.ball().age_s, 0.5, 1e-12);
+  // A quarter turn to the left: the ball is now on the right.
+  m.propagate({0, 0, M_PI / 2}, 0.5);
+  EXPECT_NEAR(m.ball().x_m, 0.0, 1e-12);
+  EXPECT_NEAR(m.ball().y_m, -0.8, 1e-12);
+}
+
+TEST(LocalMap, ForgetsAfterItsTimeAndRejectsBadFrames) {
+  LocalMapParams p;
+  p.ball_forget_s = 1.0;
+  LocalMap m(p);
+  m.observe(test::see(p, point_head({0, -0.5}, 0), {1.0, 0.0, -0.07}));
+  VisionFrame bad = test::see(p, {}, {1.0, 0.3, -0.07});
+  bad.ball_px = NAN;
+  m.observe(bad);
+  EXPECT_EQ(m.rejected_frames(), 1u);
+  EXPECT_NEAR(m.ball().y_m, 0.0, 1e-9);  // unchanged
+  m.propagate({}, 0.9);
+  EXPECT_TRUE(m.ball().known);
+  m.propagate({}, 0.2);
+  EXPECT_FALSE(m.ball().known);
+  EXPECT_EQ(m.ball_px(), 0);
+}
+
+TEST(LocalMap, PredictedBallSizeMatchesTheObservedOne) {
+  const LocalMapParams p;
+  LocalMap m(p);
+  const Eigen::Vector3d ball(0.7, 0.2, p.ball_z_m);
+  const VisionFrame v = test::see(p, point_head({0.2, -0.3}, 0), ball);
+  m.observe(v);
+  EXPECT_NEAR(m.ball_px(), v.ball_px, 1e-9);
+}
+
+}  // namespace
+}  // namespace quadfuzz::behaviors
