@@ -22,3 +22,7 @@ endfunction()
 # the motion node alone; the simulator and the motion node together (distributed mode)
 qf_add_process_test(motion_node_udpm test_motion_udpm.cpp)
 qf_add_process_test(distributed_sim_and_motion test_distributed_sim.cpp)
+
+# The lockstep runtime: the ODE world and the whole controller (behaviours + gait).
+qf_add_test(test_lockstep SOURCES test_lockstep.cpp DEPS quadfuzz::lockstep LABELS runtime)
+target_compile_definitions(test_lockstep PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,108 @@
+// The lockstep runtime end to end (ODE world, camera, behaviours, delay, gait): short runs
+// of the shipped scenarios, checked against ground truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
+
+namespace quadfuzz::runtime {
+namespace {
+
+struct Rig {
+  sim::Scenario scenario;
+  sim::RobotDescription robot;
+  RobotConfig config;
+  behaviors::ApproachBall flc;
+};
+
+Rig load(const std::string& name) {
+  auto s = sim::load_scenario(QF_SOURCE_DIR "/config/" + name, "");
+  EXPECT_TRUE(s.scenario) << (s.errors.empty() ? "" : s.errors[0]);
+  auto r = sim::load_robot(s.scenario->model_path);
+  EXPECT_TRUE(r.robot);
+  auto f = fuzzy::read_fll_file(s.scenario->task.flc_path);
+  EXPECT_TRUE(f.spec);
+  auto a = behaviors::ApproachBall::build(*f.spec, nullptr);
+  EXPECT_TRUE(a);
+  RobotConfig c;
+  c.behavior.task = s.scenario->task.kind == sim::TaskSpec::Kind::kApproach
+                        ? behaviors::Task::kApproach
+                        : behaviors::Task::kAttack;
+  c.delay_steps = s.scenario->task.delay_steps;
+  return {*s.scenario, *r.robot, c, *a};
+}
+
+double start_distance(const sim::Scenario& s) {
+  return std::hypot(s.ball.x() - s.robot.x_m, s.ball.y() - s.robot.y_m);
+}
+
+TEST(Lockstep, TheApproachScenarioFindsAndClosesOnTheBall) {
+  Rig s = load("approach.toml");
+  s.scenario.seconds = 16;
+  RunOptions o;
+  o.record_samples = true;
+  const RunResult r = run_lockstep(s.scenario, s.robot, s.config, s.flc, o);
+  EXPECT_FALSE(r.fell);
+  EXPECT_GT(r.steps, 30);
+  ASSERT_EQ(r.samples.size(), static_cast<size_t>(r.steps));
+  // It looked for the ball, found it and walked at it: at least 0.6 m closer.
+  EXPECT_EQ(r.samples.front().state, behaviors::State::kLookForBall);
+  EXPECT_EQ(r.samples.back().state, behaviors::State::kApproachBall);
+  EXPECT_LT(r.final.dist_m, start_distance(s.scenario) - 0.6);
+  // The map's ball agrees with the truth to within 15 % of the distance at the end.
+  const StepSample& last = r.samples.back();
+  const double true_dist = std::hypot(last.ball_x_m - last.x_m, last.ball_y_m - last.y_m);
+  EXPECT_NEAR(last.map_ball_dist_m, true_dist, 0.15 * true_dist);
+}
+
+TEST(Lockstep, RunsAreBitIdenticalForASeedAndDifferForAnother) {
+  Rig s = load("attacker.toml");
+  s.scenario.seconds = 6;
+  const RunResult a = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  const RunResult b = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  EXPECT_EQ(a.end.body.translation(), b.end.body.translation());
+  EXPECT_EQ(a.end.heading_rad, b.end.heading_rad);
+  s.scenario.world.seed = 99;
+  const RunResult c = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  EXPECT_NE(a.end.body.translation(), c.end.body.translation());
+}
+
+TEST(Lockstep, WritesAnLcmLogAndReportsAnUnwritableOne) {
+  Rig s = load("attacker.toml");
+  s.scenario.seconds = 1;
+  const std::string path = (std::filesystem::temp_directory_path() / "qf_lockstep_test.lcm").string();
+  RunOptions o;
+  o.log_path = path;
+  run_lockstep(s.scenario, s.robot, s.config, s.flc, o);
+  EXPECT_GT(std::filesystem::file_size(path), 10000u);
+  std::filesystem::remove(path);
+  o.log_path = "/nonexistent-dir/x.lcm";
+  EXPECT_THROW(run_lockstep(s.scenario, s.robot, s.config, s.flc, o), std::runtime_error);
+}
+
+TEST(Lockstep, FinalStateAnglesFollowTheDefinitions) {
+  sim::Truth t;
+  t.body = sim::Pose::Identity();
+  t.body.translation() = sim::Vec3(0, 0, 0.1);
+  t.heading_rad = 0;
+  t.ball = sim::Vec3(1, 1, 0.042);
+  sim::FieldSpec f;
+  const FinalState s = final_state(t, f);
+  EXPECT_NEAR(s.dist_m, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(s.theta_rad, M_PI / 4, 1e-12);
+  EXPECT_NEAR(s.alpha_rad, -M_PI / 4, 1e-12);  // the goal (+x) is right of the ball
+}
+
+TEST(Lockstep, HeadingUnwrapCountsWholeTurns) {
+  HeadingUnwrap h(3.0);
+  h.update(-3.0);  // across the wrap: +0.28 rad
+  EXPECT_NEAR(h.change_rad(), 2 * M_PI - 6.0, 1e-12);
+  h.update(3.0);
+  EXPECT_NEAR(h.change_rad(), 0, 1e-12);
+}
+
+}  // namespace
+}  // namespace quadfuzz::runtime
