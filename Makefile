@@ -1,11 +1,12 @@
 # quadfuzz: the two commands a newcomer needs.
 #   make test   install what is missing, configure, build, run every test
-#   make run    (arrives with the end-to-end scenario)
+#   make run    install what is missing, build, play the attacker scenario headless in ODE,
+#               write its LCM log and plots to out/
 # Other targets: deps, build, asan, format, clean.
 
 PRESET ?= default
 
-.PHONY: all deps build test asan format clean
+.PHONY: all deps build test run asan format clean
 
 all: build
 
@@ -19,6 +20,13 @@ build: deps
 test: build
 	ctest --preset $(PRESET)
 
+OUT ?= out
+run: build
+	mkdir -p $(OUT)
+	build/$(PRESET)/bin/quadfuzz sim --scenario config/attacker.toml --log $(OUT)/attacker.lcm \
+	  --samples $(OUT)/attacker_steps.csv
+	tools/plot-run $(OUT)/attacker_steps.csv $(OUT)
+
 asan: deps
 	cmake --workflow --preset asan
 
@@ -26,4 +34,4 @@ format:
 	git ls-files '*.cpp' '*.hpp' '*.h' | xargs clang-format -i
 
 clean:
-	rm -rf build
+	rm -rf build out

@@ -73,8 +73,9 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--scenario", o->scenario, "scenario file (TOML)")
       ->required()
       ->check(CLI::ExistingFile);
-  auto* flc_opt = cmd->add_option("--flc", o->flc, "approach-ball FLC (FLL); default: the "
-                                                   "scenario's");
+  auto* flc_opt = cmd->add_option("--flc", o->flc,
+                                  "approach-ball FLC (FLL); default: the "
+                                  "scenario's");
   cmd->add_option("--starts", o->starts, "CSV: x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm")
       ->required();
   auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)");

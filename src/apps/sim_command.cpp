@@ -50,7 +50,6 @@ int command_code(const std::string& name) {
   return -1;
 }
 
-
 // Per-step samples as CSV (field frame, mm and deg like the CLI), for the plots.
 void write_samples(const std::string& path, const runtime::RunResult& r) {
   std::ofstream f(path);
@@ -63,8 +62,8 @@ void write_samples(const std::string& path, const runtime::RunResult& r) {
   for (const auto& s : r.samples)
     f << s.step << ',' << static_cast<double>(s.utime) * 1e-6 << ',' << s.x_m * 1e3 << ','
       << s.y_m * 1e3 << ',' << s.heading_rad * 180 / M_PI << ',' << s.ball_x_m * 1e3 << ','
-      << s.ball_y_m * 1e3 << ',' << s.pan_rad * 180 / M_PI << ',' << s.tilt_rad * 180 / M_PI
-      << ',' << behaviors::to_string(s.state) << ',' << gait::to_string(s.command) << ','
+      << s.ball_y_m * 1e3 << ',' << s.pan_rad * 180 / M_PI << ',' << s.tilt_rad * 180 / M_PI << ','
+      << behaviors::to_string(s.state) << ',' << gait::to_string(s.command) << ','
       << (s.map_ball_known ? std::to_string(s.map_ball_dist_m * 1e3) : "") << ','
       << (s.map_ball_known ? std::to_string(s.map_ball_bearing_rad * 180 / M_PI) : "") << ','
       << (s.map_goal_known ? std::to_string(s.map_goal_bearing_rad * 180 / M_PI) : "") << ','
@@ -111,10 +110,12 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
         }
         for (int i = 0; i < per_tick && k < steps; ++i, ++k) {
           const int64_t now = world->utime();
-          if (i == 0) out.publish(channels::kJointState, runtime::joint_state_message(now, world->joints()));
+          if (i == 0)
+            out.publish(channels::kJointState, runtime::joint_state_message(now, world->joints()));
           if (now >= camera.frame_utime(res.vision_frames)) {
-            const sim::VisionReading v = camera.observe(
-                world->frame_pose("camera"), world->truth().ball, spec.ball.radius_m, spec.field, now);
+            const sim::VisionReading v =
+                camera.observe(world->frame_pose("camera"), world->truth().ball, spec.ball.radius_m,
+                               spec.field, now);
             out.publish(channels::kVision,
                         runtime::vision_message(v, world->joints(), res.vision_frames++));
           }
@@ -128,7 +129,8 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
             res.first_motion_s = static_cast<double>(t.utime) * 1e-6;
           if (k % 10 == 0) out.publish(channels::kTruth, runtime::truth_message(t));
           if (world->diverged()) {
-            std::cerr << "quadfuzz sim: the simulation diverged at " << world->utime() * 1e-6 << " s\n";
+            std::cerr << "quadfuzz sim: the simulation diverged at " << world->utime() * 1e-6
+                      << " s\n";
             throw CLI::RuntimeError(3);
           }
         }
@@ -242,7 +244,7 @@ void add_sim_command(CLI::App& app) {
       } else {
         runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz sim", sc);
         cfg.fixed_command = fixed;
-        flc_path = flc_opt->count() > 0         ? o->flc
+        flc_path = flc_opt->count() > 0        ? o->flc
                    : !sc.task.flc_path.empty() ? sc.task.flc_path
                                                : kDefaultFlc;
         const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
@@ -303,10 +305,9 @@ void add_sim_command(CLI::App& app) {
     } else {
       std::cout << "quadfuzz sim: " << (sc.name.empty() ? task : sc.name) << ": "
                 << (res.scored ? "SCORED" : (res.success ? "success" : "no success")) << " after "
-                << res.steps << " steps, " << res.sim_time_s << " s simulated ("
-                << res.wall_time_s << " s wall)" << (res.fell ? ", the robot fell" : "")
-                << "; final distance to the ball " << j["final_dist_mm"].get<double>()
-                << " mm\n";
+                << res.steps << " steps, " << res.sim_time_s << " s simulated (" << res.wall_time_s
+                << " s wall)" << (res.fell ? ", the robot fell" : "")
+                << "; final distance to the ball " << j["final_dist_mm"].get<double>() << " mm\n";
     }
   });
 }

@@ -15,10 +15,14 @@ double seconds(int64_t us) {
 
 const char* to_string(State s) noexcept {
   switch (s) {
-    case State::kLookForBall: return "LookForBall";
-    case State::kApproachBall: return "ApproachBall";
-    case State::kAlignToGoal: return "AlignToGoal";
-    case State::kKick: return "Kick";
+    case State::kLookForBall:
+      return "LookForBall";
+    case State::kApproachBall:
+      return "ApproachBall";
+    case State::kAlignToGoal:
+      return "AlignToGoal";
+    case State::kKick:
+      return "Kick";
   }
   return "?";
 }
@@ -68,7 +72,8 @@ State Attacker::next_state(State s) const noexcept {
       return aligned && facing ? State::kKick : s;
     case State::kKick:
       return kick_steps_done_ >= p_.kick_steps || dist > p_.far_m ? State::kApproachBall : s;
-    case State::kLookForBall: break;
+    case State::kLookForBall:
+      break;
   }
   return s;
 }
@@ -120,7 +125,9 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     r.done = false;
     Decision d;
     switch (state_) {
-      case State::kLookForBall: d = look_.decide(map_, seconds(in.utime - entered_utime_)); break;
+      case State::kLookForBall:
+        d = look_.decide(map_, seconds(in.utime - entered_utime_));
+        break;
       case State::kApproachBall: {
         d = approach_.decide(map_);
         const auto& res = approach_.last();
@@ -135,7 +142,9 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         r.done = p_.task == Task::kApproach && res.ok() && d.command == StepCommand::kStop;
         break;
       }
-      case State::kAlignToGoal: d = align_.decide(map_); break;
+      case State::kAlignToGoal:
+        d = align_.decide(map_);
+        break;
       case State::kKick:
         d = kick_.decide(map_);
         ++kick_steps_done_;

@@ -46,8 +46,9 @@ std::optional<ApproachBall> ApproachBall::build(const fuzzy::FlcSpec& spec,
   std::vector<std::string>& err = errors ? *errors : local;
   const size_t before = err.size();
   if (spec.inputs.size() != 3)
-    err.push_back("approach-ball FLC: expected 3 inputs (theta deg, ball size px, alpha deg), got " +
-                  std::to_string(spec.inputs.size()));
+    err.push_back(
+        "approach-ball FLC: expected 3 inputs (theta deg, ball size px, alpha deg), got " +
+        std::to_string(spec.inputs.size()));
   std::array<StepCommand, Flc::kMaxOutputs> map{};
   map.fill(StepCommand::kStop);
   for (size_t m = 0; m < spec.outputs.size() && m < map.size(); ++m) {

@@ -14,9 +14,12 @@ double approach(double from, double to, double max_step) {
 
 const char* to_string(HeadMode m) noexcept {
   switch (m) {
-    case HeadMode::kScan: return "scan";
-    case HeadMode::kTrackBall: return "track-ball";
-    case HeadMode::kLookAtGoal: return "look-at-goal";
+    case HeadMode::kScan:
+      return "scan";
+    case HeadMode::kTrackBall:
+      return "track-ball";
+    case HeadMode::kLookAtGoal:
+      return "look-at-goal";
   }
   return "?";
 }
@@ -30,15 +33,14 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
       // A triangle wave in pan; the tilt alternates between near and far sweeps.
       const double half = p_.scan_period_s / 2;
       const double phase = std::fmod(std::fmax(t, 0.0), p_.scan_period_s) / half;  // 0..2
-      const double tri = phase < 1 ? 2 * phase - 1 : 3 - 2 * phase;              // -1..1..-1
+      const double tri = phase < 1 ? 2 * phase - 1 : 3 - 2 * phase;                // -1..1..-1
       const bool far = std::fmod(std::fmax(t, 0.0), 2 * p_.scan_period_s) >= p_.scan_period_s;
       want.pan_rad = p_.scan_pan_rad * tri;
       want.tilt_rad = far ? p_.scan_tilt_far_rad : p_.scan_tilt_near_rad;
       break;
     }
     case HeadMode::kTrackBall:
-      if (map.ball().known)
-        want = point_head(map.ball_from_camera(target_), 0);
+      if (map.ball().known) want = point_head(map.ball_from_camera(target_), 0);
       break;
     case HeadMode::kLookAtGoal:
       want = point_head({map.goal().known ? map.goal().bearing_rad() : 0.0, 0.0}, 0);

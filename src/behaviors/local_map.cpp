@@ -76,8 +76,9 @@ void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
 double LocalMap::ball_px() const noexcept {
   if (!ball_.known) return 0;
   const Point3 c = camera_position(p_.head, head_);
-  const double r = std::sqrt((ball_.x_m - c.x) * (ball_.x_m - c.x) +
-                             (ball_.y_m - c.y) * (ball_.y_m - c.y) + (ball_z_m_ - c.z) * (ball_z_m_ - c.z));
+  const double r =
+      std::sqrt((ball_.x_m - c.x) * (ball_.x_m - c.x) + (ball_.y_m - c.y) * (ball_.y_m - c.y) +
+                (ball_z_m_ - c.z) * (ball_z_m_ - c.z));
   return p_.focal_px * p_.ball_diameter_m / std::fmax(r, 1e-3);
 }
 

@@ -133,8 +133,12 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
   res.motion = ctl->motion().counters();
   res.last_record = ctl->attacker().record();
   switch (task.kind) {
-    case sim::TaskSpec::Kind::kWalk: res.success = !res.fell; break;
-    case sim::TaskSpec::Kind::kAttack: res.success = res.scored; break;
+    case sim::TaskSpec::Kind::kWalk:
+      res.success = !res.fell;
+      break;
+    case sim::TaskSpec::Kind::kAttack:
+      res.success = res.scored;
+      break;
     case sim::TaskSpec::Kind::kApproach:
       res.success = !res.fell && res.final.dist_m <= task.success_dist_m &&
                     std::fabs(res.final.theta_rad) <= task.success_theta_rad &&

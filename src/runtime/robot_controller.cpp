@@ -51,8 +51,7 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   MotionInput mi;
   mi.utime = in.utime;
   mi.command = out.sent;
-  if (!config_.fixed_command)
-    mi.head_rad = {ao.head.tilt_rad, ao.head.pan_rad, ao.head.nod_rad};
+  if (!config_.fixed_command) mi.head_rad = {ao.head.tilt_rad, ao.head.pan_rad, ao.head.nod_rad};
   out.motion = motion_.step(mi);
   velocity_ = out.motion.walk.velocity;
   return out;

@@ -80,9 +80,12 @@ struct Reader {
 
 const char* to_string(TaskSpec::Kind k) {
   switch (k) {
-    case TaskSpec::Kind::kWalk: return "walk";
-    case TaskSpec::Kind::kAttack: return "attack";
-    case TaskSpec::Kind::kApproach: return "approach";
+    case TaskSpec::Kind::kWalk:
+      return "walk";
+    case TaskSpec::Kind::kAttack:
+      return "attack";
+    case TaskSpec::Kind::kApproach:
+      return "approach";
   }
   return "?";
 }

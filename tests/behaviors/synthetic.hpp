@@ -12,8 +12,8 @@ namespace quadfuzz::test {
 
 inline Eigen::Matrix3d head_rotation(const behaviors::HeadAngles& h) {
   const Eigen::Vector3d up = -Eigen::Vector3d::UnitY();
-  return (Eigen::AngleAxisd(h.tilt_rad, up) * Eigen::AngleAxisd(h.pan_rad, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(h.nod_rad, up))
+  return (Eigen::AngleAxisd(h.tilt_rad, up) *
+          Eigen::AngleAxisd(h.pan_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(h.nod_rad, up))
       .toRotationMatrix();
 }
 

@@ -164,7 +164,7 @@ TEST(Attacker, ApproachTaskEndsWhenTheFlcStopsAtTheBall) {
   r.step(kNearBall, kGoalBehindBall);
   const AttackerOutput o = r.step(kNearBall, kGoalBehindBall);
   EXPECT_EQ(r.attacker.state(), State::kApproachBall);  // never aligns or kicks
-  EXPECT_EQ(o.command, StepCommand::kStop);            // theta Zero, size Large, alpha Zero
+  EXPECT_EQ(o.command, StepCommand::kStop);             // theta Zero, size Large, alpha Zero
   EXPECT_TRUE(r.attacker.record().done);
 }
 
@@ -173,8 +173,7 @@ TEST(Attacker, GlancesAtTheGoalNearTheBallAndReturns) {
   bool looked_up = false, back_on_ball = false;
   r.step(Eigen::Vector3d(0.5, 0, -0.07));
   for (int i = 0; i < 48 * 6; ++i) {
-    const AttackerOutput o =
-        r.tick_once(Eigen::Vector3d(0.5, 0, -0.07), std::nullopt, i % 48 == 0);
+    const AttackerOutput o = r.tick_once(Eigen::Vector3d(0.5, 0, -0.07), std::nullopt, i % 48 == 0);
     if (o.head.tilt_rad > -0.05) looked_up = true;
     if (looked_up && o.head.tilt_rad < -0.4) back_on_ball = true;  // the ball: -0.5
   }
@@ -186,8 +185,8 @@ TEST(Attacker, HeadTargetsMoveAtABoundedRate) {
   Rig r;
   HeadAngles prev = r.attacker.head_targets();
   for (int i = 0; i < 48 * 10; ++i) {
-    const AttackerOutput o = r.tick_once(i < 200 ? std::nullopt : std::optional(kFarBall),
-                                         std::nullopt, i % 48 == 0);
+    const AttackerOutput o =
+        r.tick_once(i < 200 ? std::nullopt : std::optional(kFarBall), std::nullopt, i % 48 == 0);
     const double m = r.params.head.max_rate_rad_s * 0.008 + 1e-12;
     EXPECT_LE(std::fabs(o.head.pan_rad - prev.pan_rad), m);
     EXPECT_LE(std::fabs(o.head.tilt_rad - prev.tilt_rad), m);

@@ -73,7 +73,8 @@ TEST(Perception, HorizonBearingOfATiltedAndPannedHead) {
       const HeadAngles h{tilt, pan, 0};
       // A point level with the camera, 2 m away, 20 degrees left of the camera's yaw.
       const Eigen::Vector3d c = test::camera_in_body(p.head, h);
-      const Eigen::Vector3d g = c + 2.0 * Eigen::Vector3d(std::cos(pan + 0.35), std::sin(pan + 0.35), 0);
+      const Eigen::Vector3d g =
+          c + 2.0 * Eigen::Vector3d(std::cos(pan + 0.35), std::sin(pan + 0.35), 0);
       const Eigen::Vector3d d = test::head_rotation(h).transpose() * (g - c);
       const double got = horizon_bearing_to_body(h, std::atan2(d.y(), d.x()));
       EXPECT_NEAR(got, pan + 0.35, 1e-9) << tilt << " " << pan;
@@ -102,12 +103,14 @@ TEST(Perception, InvalidFramesAreRecognised) {
 
 TEST(LocalMap, PlacesTheBallFromItsSizeAndDirection) {
   const LocalMapParams p;
-  for (const Eigen::Vector3d& ball : {Eigen::Vector3d(0.5, 0.1, -0.07), Eigen::Vector3d(1.5, -0.6, -0.07),
-                                     Eigen::Vector3d(0.35, 0.0, -0.07)}) {
+  for (const Eigen::Vector3d& ball :
+       {Eigen::Vector3d(0.5, 0.1, -0.07), Eigen::Vector3d(1.5, -0.6, -0.07),
+        Eigen::Vector3d(0.35, 0.0, -0.07)}) {
     LocalMap m(p);
     const Eigen::Vector3d c = test::camera_in_body(p.head, {});
     const Eigen::Vector3d d = ball - c;
-    const HeadAngles h = point_head({std::atan2(d.y(), d.x()), std::atan2(d.z(), d.head<2>().norm())}, 0);
+    const HeadAngles h =
+        point_head({std::atan2(d.y(), d.x()), std::atan2(d.z(), d.head<2>().norm())}, 0);
     m.observe(test::see(p, h, ball));
     ASSERT_TRUE(m.ball().known);
     EXPECT_NEAR(m.ball().x_m, ball.x(), 1e-9);

@@ -73,7 +73,8 @@ TEST(Lockstep, RunsAreBitIdenticalForASeedAndDifferForAnother) {
 TEST(Lockstep, WritesAnLcmLogAndReportsAnUnwritableOne) {
   Rig s = load("attacker.toml");
   s.scenario.seconds = 1;
-  const std::string path = (std::filesystem::temp_directory_path() / "qf_lockstep_test.lcm").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "qf_lockstep_test.lcm").string();
   RunOptions o;
   o.log_path = path;
   run_lockstep(s.scenario, s.robot, s.config, s.flc, o);

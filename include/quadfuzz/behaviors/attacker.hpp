@@ -29,15 +29,15 @@ enum class Task : uint8_t { kAttack, kApproach };
 
 struct AttackerParams {
   Task task = Task::kAttack;
-  double dt_s = 0.008;             // controller tick
-  double ball_lost_s = 1.5;        // map ball older than this: back to LookForBall
-  double ball_found_s = 0.1;       // LookForBall ends when the ball was seen this recently
-  double near_m = 0.40;            // enter AlignToGoal / Kick within this distance ...
-  double far_m = 0.65;             // ... and leave them beyond this one (hysteresis)
-  double facing_ball_deg = 20;     // |theta| within this to align or kick
-  double aligned_deg = 15;         // |alpha| within this: aligned, kick; beyond: align
-  int kick_steps = 4;              // steps of a fast-walk kick
-  double vision_timeout_s = 0.5;   // a decision on older vision counts as stale
+  double dt_s = 0.008;            // controller tick
+  double ball_lost_s = 1.5;       // map ball older than this: back to LookForBall
+  double ball_found_s = 0.1;      // LookForBall ends when the ball was seen this recently
+  double near_m = 0.40;           // enter AlignToGoal / Kick within this distance ...
+  double far_m = 0.65;            // ... and leave them beyond this one (hysteresis)
+  double facing_ball_deg = 20;    // |theta| within this to align or kick
+  double aligned_deg = 15;        // |alpha| within this: aligned, kick; beyond: align
+  int kick_steps = 4;             // steps of a fast-walk kick
+  double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
   // Goal glances near the ball.
   double glance_within_m = 0.6;    // glance when the ball is this close ...
   double glance_goal_age_s = 3.0;  // ... and the map's goal is older than this
@@ -61,15 +61,15 @@ struct DecisionRecord {
   State state = State::kLookForBall, previous = State::kLookForBall;
   int32_t transitions = 0;
   double state_time_s = 0;
-  FlcInputs flc;             // the FLC's inputs (also outside ApproachBall, for the log)
-  bool flc_used = false;     // this decision came from the FLC
+  FlcInputs flc;          // the FLC's inputs (also outside ApproachBall, for the log)
+  bool flc_used = false;  // this decision came from the FLC
   bool rule_fired = false;
   double flc_output = 0;
   int num_fired = 0;
   std::array<double, 27> rule_strength{};
   gait::StepCommand command = gait::StepCommand::kStop;
   HeadMode head = HeadMode::kScan;
-  bool done = false;         // Task::kApproach: arrived (the FLC said STOP at the ball)
+  bool done = false;  // Task::kApproach: arrived (the FLC said STOP at the ball)
   // fault counters since start
   int32_t nan_inputs = 0, no_rule_fired = 0, stale_vision = 0, rejected_frames = 0;
 };

@@ -36,7 +36,7 @@ double wrap_angle(double a) noexcept;
 /// likely under the camera: back off during the first sweep.
 struct LookForBallParams {
   double scan_before_turn_s = 4.0;  // one head sweep
-  double too_close_m = 0.35;  // lost this close: under the camera -- back off while scanning
+  double too_close_m = 0.35;        // lost this close: under the camera -- back off while scanning
 };
 class LookForBall {
  public:

@@ -13,12 +13,12 @@ namespace quadfuzz::behaviors {
 struct LocalMapParams {
   double ball_diameter_m = 0.084;
   double goal_width_m = 0.8;
-  double focal_px = 192.0;       // the camera's focal length, px (pinhole)
-  double ball_gain = 0.5;        // weight of a new ball observation against the map
-  double goal_gain = 0.5;        // and of a new goal observation
-  double ball_forget_s = 4.0;    // older than this: the ball is unknown
-  double goal_forget_s = 20.0;   // older than this: the goal is unknown
-  double ball_z_m = -0.07;  // the ball's centre below the body centre: prior, m
+  double focal_px = 192.0;      // the camera's focal length, px (pinhole)
+  double ball_gain = 0.5;       // weight of a new ball observation against the map
+  double goal_gain = 0.5;       // and of a new goal observation
+  double ball_forget_s = 4.0;   // older than this: the ball is unknown
+  double goal_forget_s = 20.0;  // older than this: the goal is unknown
+  double ball_z_m = -0.07;      // the ball's centre below the body centre: prior, m
   HeadGeometry head;
 };
 

@@ -40,8 +40,8 @@ struct Odometry {
 
 /// The head chain's offsets (defaults: models/quadfuzz_ers7.urdf), body frame at zero, m.
 struct HeadGeometry {
-  double neck_x_m = 0.09, neck_z_m = 0.05;  // tilt axis from the body centre
-  double pan_z_m = 0.06;                    // pan axis above the tilt axis
+  double neck_x_m = 0.09, neck_z_m = 0.05;      // tilt axis from the body centre
+  double pan_z_m = 0.06;                        // pan axis above the tilt axis
   double camera_x_m = 0.07, camera_z_m = 0.02;  // camera from the nod axis
 };
 

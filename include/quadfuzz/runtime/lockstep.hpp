@@ -54,9 +54,9 @@ class HeadingUnwrap {
 };
 
 struct RunOptions {
-  std::string log_path;       // LCM log to write; empty: none
+  std::string log_path;  // LCM log to write; empty: none
   bool record_samples = false;
-  bool stop_at_end = true;    // stop when the task is over (scored, arrived, fell)
+  bool stop_at_end = true;  // stop when the task is over (scored, arrived, fell)
 };
 
 struct RunResult {

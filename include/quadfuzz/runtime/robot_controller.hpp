@@ -35,11 +35,11 @@ struct RobotInput {
 };
 
 struct RobotOutput {
-  MotionOutput motion;                     // joint targets in motion.walk.joints
-  bool decided = false;                    // a decision this tick (a step boundary)
+  MotionOutput motion;   // joint targets in motion.walk.joints
+  bool decided = false;  // a decision this tick (a step boundary)
   gait::StepCommand decided_command = gait::StepCommand::kStop;
-  StepCommandIn sent;                      // the command sent to the gait this tick
-  bool sent_new = false;                   // a new step began with this tick's command
+  StepCommandIn sent;     // the command sent to the gait this tick
+  bool sent_new = false;  // a new step began with this tick's command
 };
 
 class RobotController {
