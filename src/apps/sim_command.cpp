@@ -121,12 +121,7 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
           }
           world->step();
           const sim::Truth t = world->truth();
-          heading.update(t.heading_rad);
-          res.fell = res.fell || t.fell;
-          res.scored = res.scored || t.scored;
-          if (res.first_motion_s < 0 &&
-              (t.body.translation() - res.start.body.translation()).head<2>().norm() > 0.002)
-            res.first_motion_s = static_cast<double>(t.utime) * 1e-6;
+          runtime::track_truth(res, heading, t);
           if (k % 10 == 0) out.publish(channels::kTruth, runtime::truth_message(t));
           if (world->diverged()) {
             std::cerr << "quadfuzz sim: the simulation diverged at " << world->utime() * 1e-6

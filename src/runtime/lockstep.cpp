@@ -32,6 +32,15 @@ FinalState final_state(const sim::Truth& t, const sim::FieldSpec& field) {
           behaviors::wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - ball_dir)};
 }
 
+void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t) {
+  heading.update(t.heading_rad);
+  r.fell = r.fell || t.fell;
+  r.scored = r.scored || t.scored;
+  if (r.first_motion_s < 0 &&
+      (t.body.translation() - r.start.body.translation()).head<2>().norm() > 0.002)
+    r.first_motion_s = static_cast<double>(t.utime) * 1e-6;
+}
+
 RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& robot,
                        const RobotConfig& config, const behaviors::ApproachBall& approach,
                        const RunOptions& opt) {
@@ -107,12 +116,7 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
     }
     world->step();
     const sim::Truth t = world->truth();
-    heading.update(t.heading_rad);
-    res.fell = res.fell || t.fell;
-    res.scored = res.scored || t.scored;
-    if (res.first_motion_s < 0 &&
-        (t.body.translation() - res.start.body.translation()).head<2>().norm() > 0.002)
-      res.first_motion_s = static_cast<double>(t.utime) * 1e-6;
+    track_truth(res, heading, t);
     if (k % 10 == 0) log.publish(channels::kTruth, truth_message(t));
     if (world->diverged())
       throw std::runtime_error("the simulation diverged at " +

@@ -73,6 +73,10 @@ struct RunResult {
   behaviors::DecisionRecord last_record;
 };
 
+/// Folds one physics step's ground truth into a run's result (heading, falls, goals, the
+/// first motion of 2 mm): shared by the lockstep and the distributed simulator loops.
+void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
+
 /// Runs `scenario` with the controller until its time, its step budget or (with
 /// stop_at_end) the end of its task. Throws std::runtime_error if the log cannot be
 /// opened or the simulation diverges (with the time).
