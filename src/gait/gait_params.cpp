@@ -89,9 +89,18 @@ BodyVelocity limit_velocity(const GaitParams& p, const BodyVelocity& in,
 
 BodyVelocity blend_toward(const GaitParams& p, const BodyVelocity& from,
                           const BodyVelocity& to) noexcept {
-  auto step = [](double a, double b, double max_d) { return a + std::clamp(b - a, -max_d, max_d); };
-  return {step(from.vx_m_s, to.vx_m_s, p.max_dv_m_s), step(from.vy_m_s, to.vy_m_s, p.max_dv_m_s),
-          step(from.yaw_rad_s, to.yaw_rad_s, p.max_dyaw_rad_s)};
+  // Along the straight line from -> to, as far as the per-cycle limits allow: every
+  // intermediate velocity is a mix of the two, so no paw moves faster than it does at one
+  // of the ends (stepping each component on its own would pass through combinations such
+  // as full speed and half the turn, faster at the outer paws than any command).
+  const double dx = to.vx_m_s - from.vx_m_s, dy = to.vy_m_s - from.vy_m_s,
+               dw = to.yaw_rad_s - from.yaw_rad_s;
+  double f = 1.0;
+  if (std::fabs(dx) > p.max_dv_m_s) f = std::min(f, p.max_dv_m_s / std::fabs(dx));
+  if (std::fabs(dy) > p.max_dv_m_s) f = std::min(f, p.max_dv_m_s / std::fabs(dy));
+  if (std::fabs(dw) > p.max_dyaw_rad_s) f = std::min(f, p.max_dyaw_rad_s / std::fabs(dw));
+  if (f >= 1.0) return to;
+  return {from.vx_m_s + f * dx, from.vy_m_s + f * dy, from.yaw_rad_s + f * dw};
 }
 
 }  // namespace quadfuzz::gait

@@ -39,6 +39,30 @@ TEST(PatternGenerator, WalkIsAQuarterCycleApartInLateralSequence) {
   EXPECT_EQ(start[index(Leg::kRightFront)], 45);
 }
 
+TEST(Blend, MovesAlongTheStraightLineWithinThePerCycleLimits) {
+  const GaitParams p;
+  const BodyVelocity mf{0.20, 0, 0}, lt{0, 0, 1.2};
+  const BodyVelocity v = blend_toward(p, mf, lt);
+  // The binding limit is the speed change (0.12 of 0.20): 60 % of the way, every component.
+  const double f = p.max_dv_m_s / 0.20;
+  EXPECT_NEAR(v.vx_m_s, 0.20 * (1 - f), 1e-12);
+  EXPECT_NEAR(v.yaw_rad_s, 1.2 * f, 1e-12);
+  EXPECT_LE(std::fabs(v.yaw_rad_s - mf.yaw_rad_s), p.max_dyaw_rad_s + 1e-12);
+  // Never a mix faster than both ends (with max_dyaw 0.3 the per-component step made
+  // (0.2, 0, 0.3) on MF -> LF: full speed and half the turn, and the clipper had to act).
+  const BodyVelocity lf{p.arc_forward_m_s, 0, p.arc_turn_rad_s};
+  BodyVelocity w = mf;
+  for (int i = 0; i < 5; ++i) {
+    w = blend_toward(p, w, lf);
+    EXPECT_LE(w.vx_m_s, mf.vx_m_s + 1e-12);
+    // On the segment: the turn is the same fraction of the way as the speed.
+    EXPECT_NEAR((w.vx_m_s - mf.vx_m_s) / (lf.vx_m_s - mf.vx_m_s), w.yaw_rad_s / lf.yaw_rad_s,
+                1e-12);
+  }
+  EXPECT_EQ(w, lf);
+  EXPECT_EQ(blend_toward(p, lf, lf), lf);
+}
+
 TEST(WalkEngine, StandsInTheStanceWithoutClipping) {
   WalkEngine w(RobotModel{}, GaitParams{});
   const JointArray stance = w.stance_pose();
