@@ -1,10 +1,18 @@
 # The programs. `quadfuzz` is the host CLI (exceptions, heap and I/O are fine here).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(quadfuzz main.cpp flc_command.cpp motion_command.cpp sim_command.cpp setup.cpp
+add_executable(quadfuzz main.cpp flc_command.cpp motion_command.cpp sim_command.cpp setup.cpp robot_setup.cpp
                         eval_command.cpp)
 target_compile_definitions(quadfuzz PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(quadfuzz PRIVATE quadfuzz::fuzzy quadfuzz::runtime_lcm quadfuzz::lockstep CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 qf_warnings(quadfuzz)
 install(TARGETS quadfuzz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The on-robot controller program: behaviours + gait on LCM.
+add_executable(quadfuzz-robot robot_main.cpp robot_setup.cpp)
+target_compile_definitions(quadfuzz-robot PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(quadfuzz-robot PRIVATE quadfuzz::runtime_lcm CLI11::CLI11
+                                             nlohmann_json::nlohmann_json)
+qf_warnings(quadfuzz-robot)
+install(TARGETS quadfuzz-robot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

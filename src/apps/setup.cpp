@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
 
 namespace quadfuzz::apps {
@@ -29,30 +28,16 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
   return *r.robot;
 }
 
-behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll) {
-  auto r = fuzzy::read_fll_file(fll);
-  if (!r.spec) fail(program, r.errors);
-  std::vector<std::string> errors;
-  auto a = behaviors::ApproachBall::build(*r.spec, &errors);
-  if (!a) {
-    for (auto& e : errors)
-      e = fll + ": " + e;
-    fail(program, errors);
-  }
-  return *a;
-}
-
 runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim::Scenario& s) {
-  runtime::RobotConfig c;
-  c.behavior.dt_s = c.motion.gait.tick_s;
-  c.behavior.task = s.task.kind == sim::TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
-                                                                  : behaviors::Task::kAttack;
-  c.behavior.map.focal_px = s.camera.focal_px;
-  c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
-  c.behavior.map.goal_width_m = s.world.field.goal_width_m;
-  c.delay_steps = s.task.delay_steps;
-  if (const auto errors = c.validate(); !errors.empty()) fail(program, errors);
-  return c;
+  behaviors::LocalMapParams map;
+  map.focal_px = s.camera.focal_px;
+  map.ball_diameter_m = 2 * s.world.ball.radius_m;
+  map.goal_width_m = s.world.field.goal_width_m;
+  return robot_config_or_exit(program,
+                              s.task.kind == sim::TaskSpec::Kind::kApproach
+                                  ? behaviors::Task::kApproach
+                                  : behaviors::Task::kAttack,
+                              s.task.delay_steps, map);
 }
 
 }  // namespace quadfuzz::apps

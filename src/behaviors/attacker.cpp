@@ -110,7 +110,8 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     const uint32_t rejected = map_.rejected_frames();
     map_.observe(*in.vision);
     if (map_.rejected_frames() == rejected) {
-      last_vision_utime_ = in.vision->utime;
+      // Arrival on this controller's clock (a distributed sender's clock may differ).
+      last_vision_utime_ = in.utime;
       have_vision_ = true;
     }
   }

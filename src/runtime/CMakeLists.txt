@@ -4,7 +4,7 @@
 find_package(Threads REQUIRED)
 qf_add_module(runtime SOURCES fixed_rate_loop.cpp motion_node.cpp robot_controller.cpp
               DEPS quadfuzz::gait quadfuzz::behaviors)
-qf_add_module(runtime_lcm SOURCES lcm_motion_transport.cpp messages.cpp
+qf_add_module(runtime_lcm SOURCES lcm_motion_transport.cpp lcm_robot_transport.cpp messages.cpp
               DEPS quadfuzz::runtime quadfuzz::lcmtypes PkgConfig::LCM Threads::Threads)
 # The lockstep runtime: the ODE world and the robot controller in one process.
 qf_add_module(lockstep SOURCES lockstep.cpp sim_messages.cpp

@@ -10,8 +10,10 @@ function(qf_add_process_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE quadfuzz::lcmtypes PkgConfig::LCM
                         nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE QF_QUADFUZZ_BIN="$<TARGET_FILE:quadfuzz>")
-  add_dependencies(${name} quadfuzz)
+  target_compile_definitions(${name} PRIVATE QF_QUADFUZZ_BIN="$<TARGET_FILE:quadfuzz>"
+                             QF_ROBOT_BIN="$<TARGET_FILE:quadfuzz-robot>"
+                             QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} quadfuzz quadfuzz-robot)
   qf_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   add_test(NAME runtime.${name}
@@ -22,6 +24,8 @@ endfunction()
 # the motion node alone; the simulator and the motion node together (distributed mode)
 qf_add_process_test(motion_node_udpm test_motion_udpm.cpp)
 qf_add_process_test(distributed_sim_and_motion test_distributed_sim.cpp)
+# the simulator and quadfuzz-robot (behaviours + gait) playing the attacker scenario
+qf_add_process_test(distributed_sim_and_robot test_distributed_robot.cpp)
 
 # The lockstep runtime: the ODE world and the whole controller (behaviours + gait).
 qf_add_test(test_lockstep SOURCES test_lockstep.cpp DEPS quadfuzz::lockstep LABELS runtime)

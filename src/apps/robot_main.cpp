@@ -1,0 +1,102 @@
+// quadfuzz-robot: the controller as a program -- behaviours (the attacker FSM with the FLC)
+// and the gait -- on LCM: vision_t in; step_command_t, joint_targets_t and behavior_t out;
+// paced by the fixed-rate loop at the gait's tick (125 Hz). The same RobotController the
+// lockstep runtime drives. Prints its counters and timing as JSON when it ends.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <quadfuzz/lcmtypes/channels.hpp>
+
+#include "quadfuzz/runtime/fixed_rate_loop.hpp"
+#include "quadfuzz/runtime/lcm_robot_transport.hpp"
+#include "quadfuzz/runtime/messages.hpp"
+#include "quadfuzz/runtime/robot_controller.hpp"
+#include "robot_setup.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) {
+  g_stop.store(true);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace quadfuzz;
+  CLI::App app{
+      "quadfuzz-robot: the robot controller (behaviours + gait) on LCM. Consumes vision_t; "
+      "publishes step_command_t, joint_targets_t and behavior_t; paced in real time."};
+  std::string url = channels::kDefaultLcmUrl, flc = apps::kDefaultFlc, task = "attack";
+  double seconds = 0;
+  int delay_steps = 1;
+  app.add_option("--lcm-url", url, "LCM URL (default: this host only, TTL 0)");
+  app.add_option("--flc", flc, "approach-ball FLC (FLL)")->check(CLI::ExistingFile);
+  app.add_option("--task", task, "attack (score) or approach (reach the ball facing the goal)")
+      ->check(CLI::IsMember({"attack", "approach"}));
+  app.add_option("--delay-steps", delay_steps, "actuation delay, steps")
+      ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
+  app.add_option("--seconds", seconds, "stop after this long (0: run until a signal)")
+      ->check(CLI::NonNegativeNumber);
+  try {
+    app.parse(argc, argv);
+    const runtime::RobotConfig cfg = apps::robot_config_or_exit(
+        "quadfuzz-robot", task == "approach" ? behaviors::Task::kApproach : behaviors::Task::kAttack,
+        delay_steps, behaviors::LocalMapParams{});
+    const behaviors::ApproachBall approach = apps::load_flc_or_exit("quadfuzz-robot", flc);
+    runtime::LcmRobotTransport transport(url);
+    if (!transport.good()) {
+      std::cerr << "quadfuzz-robot: cannot open LCM at '" << url
+                << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
+      return 2;
+    }
+    auto ctl = std::make_unique<runtime::RobotController>(cfg, approach);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    transport.start();
+    const double tick_s = cfg.motion.gait.tick_s;
+    runtime::FixedRateLoop loop(static_cast<int64_t>(tick_s * 1e9 + 0.5));
+    const uint64_t max_ticks = static_cast<uint64_t>(seconds / tick_s + 0.5);
+    const int64_t t0 = runtime::monotonic_ns();
+    loop.run(
+        [&](uint64_t i) {
+          runtime::RobotInput in;
+          in.utime = (runtime::monotonic_ns() - t0) / 1000;
+          behaviors::VisionFrame v;
+          if (transport.poll_vision(v)) in.vision = v;
+          const runtime::RobotOutput out = ctl->step(in);
+          runtime::TargetsOut t;
+          t.utime = in.utime;
+          t.seq = static_cast<int32_t>(i);
+          t.position_rad = out.motion.walk.joints;
+          t.clipped = out.motion.walk.clipped;
+          transport.post_targets(t);
+          transport.post_command(out.sent);
+          if (out.decided)
+            transport.post_behavior(runtime::to_message(ctl->attacker().record(),
+                                                        static_cast<int32_t>(transport.bad_messages())));
+        },
+        g_stop, max_ticks);
+    transport.stop();
+    const auto& s = loop.stats();
+    const auto& r = ctl->attacker().record();
+    nlohmann::json j = {{"ticks", s.ticks},
+                        {"overruns", s.overruns},
+                        {"runtime_p99_us", s.runtime.percentile(0.99) / 1e3},
+                        {"runtime_max_us", s.runtime.max_ns() / 1e3},
+                        {"decisions", ctl->decisions()},
+                        {"state", behaviors::to_string(ctl->attacker().state())},
+                        {"transitions", ctl->attacker().num_transitions()},
+                        {"frames_received", transport.frames_received()},
+                        {"bad_messages", transport.bad_messages()},
+                        {"published", transport.published()},
+                        {"stale_vision_decisions", r.stale_vision},
+                        {"no_rule_fired", r.no_rule_fired}};
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+}

@@ -1,0 +1,26 @@
+// Set-up of the robot controller, shared by quadfuzz-robot and the host CLI: the FLC and
+// the controller's configuration, loaded and checked before any loop runs; errors are
+// printed ("<program>: FILE:LINE: ...") and end the program with exit status 2. No
+// simulator here: quadfuzz-robot links none.
+#pragma once
+
+#include <string>
+
+#include "quadfuzz/behaviors/behaviors.hpp"
+#include "quadfuzz/runtime/robot_controller.hpp"
+
+#ifndef QF_SOURCE_DIR
+#error "QF_SOURCE_DIR must name the source tree (for the default model and FLC)"
+#endif
+
+namespace quadfuzz::apps {
+
+inline const std::string kDefaultFlc = QF_SOURCE_DIR "/config/approach_ball.fll";
+
+/// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
+behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll);
+/// The controller for a task with the given actuation delay and camera/map facts.
+runtime::RobotConfig robot_config_or_exit(const std::string& program, behaviors::Task task,
+                                          int delay_steps, const behaviors::LocalMapParams& map);
+
+}  // namespace quadfuzz::apps
