@@ -1,0 +1,98 @@
+// A soak of the trot in ODE: for each seed, 30 s (default) of one-step commands drawn at
+// random from a range, every step, with the head held at a tilt or swept at a given rate;
+// counts falls. The walking tests run single commands for seconds; this is the long run.
+//
+//   gait_soak [--seeds N] [--seconds S] [--first-cmd C] [--last-cmd C] [--tilt RAD]
+//             [--head-rate RAD_S] [--urdf FILE]
+//
+// Findings at the time of writing (docs/benchmarks.md): MF alone with the head held at
+// tilt -0.3 rad falls in 10 of 10 seeds within 30 s, with tilt 0 or -0.8 in none.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "quadfuzz/runtime/motion_node.hpp"
+#include "quadfuzz/sim/world.hpp"
+
+using namespace quadfuzz;
+
+int main(int argc, char** argv) {
+  CLI::App app{"gait_soak: falls of the ODE trot under random one-step commands"};
+  int seeds = 10, first = 0, last = 0;
+  double seconds = 30, tilt = -0.3, head_rate = 0;
+  std::string urdf = QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf";
+  app.add_option("--seeds", seeds)->check(CLI::PositiveNumber);
+  app.add_option("--seconds", seconds)->check(CLI::PositiveNumber);
+  app.add_option("--first-cmd", first, "first step_command_t code drawn")->check(CLI::Range(0, 8));
+  app.add_option("--last-cmd", last, "last code drawn")->check(CLI::Range(0, 8));
+  app.add_option("--tilt", tilt, "head tilt held (or the start of the sweep), rad");
+  app.add_option("--head-rate", head_rate, "head sweep slew rate, rad/s (0: held)");
+  app.add_option("--urdf", urdf)->check(CLI::ExistingFile);
+  gait::GaitParams gp;
+  app.add_option("--stance-height", gp.stance_height_m, "gait parameter, m");
+  app.add_option("--home-dx", gp.home_dx_m, "gait parameter, m");
+  app.add_option("--home-dy", gp.home_dy_m, "gait parameter, m");
+  app.add_option("--step-height", gp.step_height_m, "gait parameter, m");
+  app.add_option("--duty", gp.duty, "gait parameter");
+  app.add_option("--cycle-ticks", gp.cycle_ticks, "gait parameter");
+  CLI11_PARSE(app, argc, argv);
+  if (last < first) last = first;
+  const auto robot = sim::load_robot(urdf);
+  if (!robot.robot) {
+    for (const auto& e : robot.errors)
+      std::fprintf(stderr, "gait_soak: %s\n", e.c_str());
+    return 2;
+  }
+  int falls = 0;
+  double fall_time = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    sim::WorldSpec ws;
+    ws.seed = static_cast<uint64_t>(seed);
+    sim::World w(*robot.robot, ws);
+    runtime::MotionConfig mc;
+    mc.gait = gp;
+    if (const auto e = mc.validate(); !e.empty()) {
+      std::fprintf(stderr, "gait_soak: %s\n", e[0].c_str());
+      return 2;
+    }
+    runtime::MotionNode node(mc);
+    w.reset({0, 0, 0}, node.walk().stance_pose(), sim::Vec3(50, 50, 0));  // ball out of the way
+    std::mt19937 rng(static_cast<uint32_t>(seed));
+    std::uniform_int_distribution<int> pick(first, last);
+    std::uniform_real_distribution<double> pan_to(-1.4, 1.4), tilt_to(-1.2, 0.0);
+    int cmd = pick(rng);
+    double pan = 0, t = tilt, want_pan = 0, want_tilt = tilt;
+    const int per_tick = static_cast<int>(mc.gait.tick_s / ws.physics.step_s + 0.5);
+    const auto steps = static_cast<int64_t>(seconds / ws.physics.step_s);
+    for (int64_t k = 0; k < steps; ++k) {
+      if (k % per_tick == 0) {
+        const int64_t tick = k / per_tick;
+        if (tick % mc.gait.cycle_ticks == 0) cmd = pick(rng);
+        if (head_rate > 0 && tick % 100 == 0) {
+          want_pan = pan_to(rng);
+          want_tilt = tilt_to(rng);
+        }
+        const double m = head_rate * mc.gait.tick_s;
+        pan += std::clamp(want_pan - pan, -m, m);
+        t += std::clamp(want_tilt - t, -m, m);
+        runtime::MotionInput in;
+        in.utime = w.utime();
+        in.command = runtime::StepCommandIn{in.utime, static_cast<int32_t>(tick),
+                                            static_cast<int8_t>(cmd)};
+        in.head_rad = {t, pan, 0};
+        w.set_targets(node.step(in).walk.joints);
+      }
+      w.step();
+      if (w.truth().fell) {
+        ++falls;
+        fall_time += static_cast<double>(w.utime()) * 1e-6;
+        break;
+      }
+    }
+  }
+  std::printf("{\"seeds\": %d, \"seconds\": %g, \"commands\": [%d, %d], \"tilt_rad\": %g, "
+              "\"head_rate_rad_s\": %g, \"falls\": %d, \"mean_fall_time_s\": %g}\n",
+              seeds, seconds, first, last, tilt, head_rate, falls, falls ? fall_time / falls : 0.0);
+  return 0;
+}
