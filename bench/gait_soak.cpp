@@ -78,8 +78,8 @@ int main(int argc, char** argv) {
         t += std::clamp(want_tilt - t, -m, m);
         runtime::MotionInput in;
         in.utime = w.utime();
-        in.command = runtime::StepCommandIn{in.utime, static_cast<int32_t>(tick),
-                                            static_cast<int8_t>(cmd)};
+        in.command =
+            runtime::StepCommandIn{in.utime, static_cast<int32_t>(tick), static_cast<int8_t>(cmd)};
         in.head_rad = {t, pan, 0};
         w.set_targets(node.step(in).walk.joints);
       }
@@ -91,8 +91,9 @@ int main(int argc, char** argv) {
       }
     }
   }
-  std::printf("{\"seeds\": %d, \"seconds\": %g, \"commands\": [%d, %d], \"tilt_rad\": %g, "
-              "\"head_rate_rad_s\": %g, \"falls\": %d, \"mean_fall_time_s\": %g}\n",
-              seeds, seconds, first, last, tilt, head_rate, falls, falls ? fall_time / falls : 0.0);
+  std::printf(
+      "{\"seeds\": %d, \"seconds\": %g, \"commands\": [%d, %d], \"tilt_rad\": %g, "
+      "\"head_rate_rad_s\": %g, \"falls\": %d, \"mean_fall_time_s\": %g}\n",
+      seeds, seconds, first, last, tilt, head_rate, falls, falls ? fall_time / falls : 0.0);
   return 0;
 }

@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     const runtime::RobotConfig cfg = apps::robot_config_or_exit(
-        "quadfuzz-robot", task == "approach" ? behaviors::Task::kApproach : behaviors::Task::kAttack,
-        delay_steps, behaviors::LocalMapParams{});
+        "quadfuzz-robot",
+        task == "approach" ? behaviors::Task::kApproach : behaviors::Task::kAttack, delay_steps,
+        behaviors::LocalMapParams{});
     const behaviors::ApproachBall approach = apps::load_flc_or_exit("quadfuzz-robot", flc);
     runtime::LcmRobotTransport transport(url);
     if (!transport.good()) {
@@ -75,8 +76,8 @@ int main(int argc, char** argv) {
           transport.post_targets(t);
           transport.post_command(out.sent);
           if (out.decided)
-            transport.post_behavior(runtime::to_message(ctl->attacker().record(),
-                                                        static_cast<int32_t>(transport.bad_messages())));
+            transport.post_behavior(runtime::to_message(
+                ctl->attacker().record(), static_cast<int32_t>(transport.bad_messages())));
         },
         g_stop, max_ticks);
     transport.stop();

@@ -1,5 +1,8 @@
 qf_add_test(test_runtime SOURCES test_runtime.cpp DEPS quadfuzz::runtime qf_alloc_counter
             LABELS runtime)
+qf_add_test(test_robot_controller SOURCES test_robot_controller.cpp
+            DEPS quadfuzz::runtime qf_alloc_counter LABELS runtime)
+target_compile_definitions(test_robot_controller PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 qf_add_test(test_runtime_lcm SOURCES test_lcm_motion_transport.cpp DEPS quadfuzz::runtime_lcm
             LABELS runtime)
 

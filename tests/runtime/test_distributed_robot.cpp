@@ -35,8 +35,9 @@ TEST(Distributed, SimAndRobotPlayTheAttackerScenarioOverUdpm) {
   Behavior seen;
   lcm_subscribe(bus, channels::kBehavior, &Behavior::on, &seen);
   test::Child robot = test::spawn({QF_ROBOT_BIN, "--lcm-url", kUrl, "--seconds", "13"});
-  test::Child sim = test::spawn({QF_QUADFUZZ_BIN, "sim", "--lcm-url", kUrl, "--scenario",
-                                 QF_SOURCE_DIR "/config/attacker.toml", "--seconds", "12", "--json"});
+  test::Child sim =
+      test::spawn({QF_QUADFUZZ_BIN, "sim", "--lcm-url", kUrl, "--scenario",
+                   QF_SOURCE_DIR "/config/attacker.toml", "--seconds", "12", "--json"});
   ASSERT_GT(robot.pid, 0);
   ASSERT_GT(sim.pid, 0);
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(12);
@@ -58,7 +59,7 @@ TEST(Distributed, SimAndRobotPlayTheAttackerScenarioOverUdpm) {
   EXPECT_EQ(s["targets_rejected"].get<int>(), 0);
   EXPECT_EQ(r["bad_messages"].get<int>(), 0);
   EXPECT_GT(r["frames_received"].get<int>(), 250);  // 30 frames/s
-  EXPECT_GT(r["decisions"].get<int>(), 20);          // one per 0.384 s step
+  EXPECT_GT(r["decisions"].get<int>(), 20);         // one per 0.384 s step
   EXPECT_GT(seen.received, 20);
   EXPECT_GT(seen.approaching, 5);
   // From (-1950, -1120) mm the ball at (1000, 300) mm is 3.27 m away: at least 0.8 m closer.
