@@ -36,6 +36,12 @@ int main(int argc, char** argv) {
   app.add_option("--step-height", gp.step_height_m, "gait parameter, m");
   app.add_option("--duty", gp.duty, "gait parameter");
   app.add_option("--cycle-ticks", gp.cycle_ticks, "gait parameter");
+  sim::PhysicsSpec phys;
+  app.add_option("--servo-gain", phys.servo_gain_1_s, "physics parameter, 1/s");
+  app.add_option("--iterations", phys.quickstep_iterations, "physics parameter");
+  app.add_option("--contact-cfm", phys.contact_cfm, "physics parameter");
+  app.add_option("--contact-erp", phys.contact_erp, "physics parameter");
+  app.add_option("--paw-friction", phys.paw_friction, "physics parameter");
   CLI11_PARSE(app, argc, argv);
   if (last < first) last = first;
   const auto robot = sim::load_robot(urdf);
@@ -49,6 +55,7 @@ int main(int argc, char** argv) {
   for (int seed = 1; seed <= seeds; ++seed) {
     sim::WorldSpec ws;
     ws.seed = static_cast<uint64_t>(seed);
+    ws.physics = phys;
     sim::World w(*robot.robot, ws);
     runtime::MotionConfig mc;
     mc.gait = gp;

@@ -37,7 +37,7 @@ void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t) {
   r.fell = r.fell || t.fell;
   r.scored = r.scored || t.scored;
   if (r.first_motion_s < 0 &&
-      (t.body.translation() - r.start.body.translation()).head<2>().norm() > 0.002)
+      (t.body.translation() - r.start.body.translation()).head<2>().norm() > 0.005)
     r.first_motion_s = static_cast<double>(t.utime) * 1e-6;
 }
 

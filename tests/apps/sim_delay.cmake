@@ -1,5 +1,6 @@
-# cmake -P: one more step of actuation delay starts the robot's motion exactly one step (one
-# gait cycle, 0.384 s) later, to the millisecond resolution of the motion detector (+-4 ms).
+# cmake -P: one more step of actuation delay starts the robot's motion one step (one gait
+# cycle, 0.384 s) later, within +-4 ms: the detector (5 mm of body motion, 1 ms steps) and the
+# stance's settling, which makes the physics not exactly time-invariant (a few ms).
 foreach(d 0 1 2)
   execute_process(COMMAND ${QUADFUZZ} sim --command MF --seconds 3 --delay-steps ${d} --json
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -65,7 +65,7 @@ struct RunResult {
   bool scored = false, fell = false, arrived = false, success = false;
   sim::Truth start, end;
   double heading_change_rad = 0;
-  double first_motion_s = -1;  // when the body first moved 2 mm
+  double first_motion_s = -1;  // when the body first moved 5 mm (more than its sway in stance)
   int64_t vision_frames = 0;
   FinalState final;
   std::vector<StepSample> samples;
@@ -74,7 +74,7 @@ struct RunResult {
 };
 
 /// Folds one physics step's ground truth into a run's result (heading, falls, goals, the
-/// first motion of 2 mm): shared by the lockstep and the distributed simulator loops.
+/// first motion of 5 mm): shared by the lockstep and the distributed simulator loops.
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 
 /// Runs `scenario` with the controller until its time, its step budget or (with

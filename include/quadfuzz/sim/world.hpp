@@ -33,7 +33,7 @@ struct PhysicsSpec {
   int quickstep_iterations = 40;  // 20 leaves the servos spongy enough to trip the trot
   double erp = 0.2, cfm = 1e-5;
   double gravity_m_s2 = 9.81;
-  double paw_friction = 1.0, body_friction = 0.5;
+  double paw_friction = 0.6, body_friction = 0.5;  // 1.0: the trot trips (bench/gait_soak)
   double contact_erp = 0.2, contact_cfm = 1e-4;
   // Servo: velocity command = target rate (feed-forward) + gain x angle error, rad/s.
   double servo_gain_1_s = 40.0;
