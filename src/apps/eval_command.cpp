@@ -83,6 +83,7 @@ void add_eval_command(CLI::App& app) {
   cmd->callback([o, flc_opt, seed_opt] {
     const sim::Scenario base = load_scenario_or_exit("quadfuzz eval", o->scenario);
     const std::vector<Start> starts = read_starts(o->starts);
+    check_step_or_exit("quadfuzz eval", base, o->scenario);
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz eval", base.model_path);
     const std::string flc_path = flc_opt->count() > 0          ? o->flc
                                  : !base.task.flc_path.empty() ? base.task.flc_path

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
 
 namespace quadfuzz::apps {
@@ -26,6 +27,15 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
   auto r = sim::load_robot(urdf);
   if (!r.robot) fail(program, r.errors);
   return *r.robot;
+}
+
+void check_step_or_exit(const std::string& program, const sim::Scenario& s,
+                        const std::string& source) {
+  try {
+    runtime::physics_steps_per_tick(s.world.physics.step_s, gait::GaitParams{}.tick_s);
+  } catch (const std::runtime_error& e) {
+    fail(program, {(source.empty() ? "" : source + ": ") + e.what()});
+  }
 }
 
 runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim::Scenario& s) {

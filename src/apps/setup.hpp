@@ -16,6 +16,9 @@ inline const std::string kDefaultModel = QF_SOURCE_DIR "/models/quadfuzz_ers7.ur
 /// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
 sim::Scenario load_scenario_or_exit(const std::string& program, const std::string& path);
 sim::RobotDescription load_robot_or_exit(const std::string& program, const std::string& urdf);
+/// Checks that the scenario's physics step divides the controller's tick.
+void check_step_or_exit(const std::string& program, const sim::Scenario& s,
+                        const std::string& source);
 /// The controller for a scenario's task (attack or approach; the actuation delay).
 runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim::Scenario& s);
 

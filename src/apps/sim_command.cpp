@@ -89,7 +89,7 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
   auto world = std::make_unique<sim::World>(robot, spec);
   sim::Camera camera(sc.camera, spec.seed ^ 0x9e3779b97f4a7c15ull);
   world->reset(sc.robot, gait::WalkEngine(gait::RobotModel{}, gait).stance_pose(), sc.ball);
-  const int per_tick = static_cast<int>(std::lround(gait.tick_s / spec.physics.step_s));
+  const int per_tick = runtime::physics_steps_per_tick(spec.physics.step_s, gait.tick_s);
   const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / spec.physics.step_s));
   runtime::RunResult res;
   res.start = world->truth();
@@ -98,6 +98,7 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
   std::atomic<bool> stop{false};
   const int fd = lcm_get_fileno(bus);
   int64_t k = 0;
+  bool diverged = false;
   const auto t0 = std::chrono::steady_clock::now();
   loop.run(
       [&](uint64_t) {
@@ -124,14 +125,17 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
           runtime::track_truth(res, heading, t);
           if (k % 10 == 0) out.publish(channels::kTruth, runtime::truth_message(t));
           if (world->diverged()) {
-            std::cerr << "quadfuzz sim: the simulation diverged at " << world->utime() * 1e-6
-                      << " s\n";
-            throw CLI::RuntimeError(3);
+            diverged = true;  // reported after the loop (the loop's body must not throw)
+            stop = true;
+            return;
           }
         }
         if (k >= steps || (sc.task.kind == sim::TaskSpec::Kind::kAttack && res.scored)) stop = true;
       },
       stop);
+  if (diverged)
+    throw std::runtime_error("the simulation diverged at " +
+                             std::to_string(static_cast<double>(world->utime()) * 1e-6) + " s");
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.end = world->truth();
   res.sim_time_s = static_cast<double>(world->utime()) * 1e-6;
@@ -229,6 +233,7 @@ void add_sim_command(CLI::App& app) {
     if (seconds_opt->count() > 0) sc.seconds = o->seconds;
     if (seed_opt->count() > 0) sc.world.seed = o->seed;
     if (delay_opt->count() > 0) sc.task.delay_steps = o->delay_steps;
+    check_step_or_exit("quadfuzz sim", sc, o->scenario);
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz sim", sc.model_path);
     runtime::RunResult res;
     TargetsIn targets_in;
@@ -248,6 +253,8 @@ void add_sim_command(CLI::App& app) {
         ro.record_samples = !o->samples.empty();
         res = runtime::run_lockstep(sc, robot, cfg, flc, ro);
       }
+    } catch (const CLI::Error&) {
+      throw;  // already reported (bad input: exit 2)
     } catch (const std::runtime_error& e) {
       std::cerr << "quadfuzz sim: " << e.what() << "\n";
       throw CLI::RuntimeError(3);

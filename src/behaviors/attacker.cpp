@@ -123,6 +123,10 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     r.utime = in.utime;
     r.flc = flc_inputs(map_);
     r.flc_used = false;
+    r.rule_fired = false;
+    r.flc_output = 0;
+    r.num_fired = 0;
+    r.rule_strength.fill(0);
     r.done = false;
     Decision d;
     switch (state_) {
@@ -136,7 +140,6 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         r.rule_fired = res.ok();
         r.flc_output = res.ok() ? res.output : 0.0;
         r.num_fired = res.num_fired;
-        r.rule_strength.fill(0);
         for (int i = 0; i < res.num_fired; ++i)
           r.rule_strength[res.fired_rule[static_cast<size_t>(i)] % 27] =
               res.fired_strength[static_cast<size_t>(i)];

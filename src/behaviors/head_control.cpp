@@ -46,6 +46,7 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
       want = point_head({map.goal().known ? map.goal().bearing_rad() : 0.0, 0.0}, 0);
       break;
   }
+  if (!std::isfinite(want.tilt_rad) || !std::isfinite(want.pan_rad)) want = target_;
   want.tilt_rad = std::clamp(want.tilt_rad, p_.min_tilt_rad, p_.max_tilt_rad);
   want.pan_rad = std::clamp(want.pan_rad, -p_.max_pan_rad, p_.max_pan_rad);
   const double m = p_.max_rate_rad_s * dt_s;

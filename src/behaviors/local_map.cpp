@@ -7,6 +7,7 @@ namespace quadfuzz::behaviors {
 namespace {
 
 void fuse(Landmark& l, double x, double y, double gain) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return;  // never let a NaN into the map
   if (l.known) {
     l.x_m += gain * (x - l.x_m);
     l.y_m += gain * (y - l.y_m);

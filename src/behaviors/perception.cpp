@@ -33,7 +33,7 @@ bool finite(double x) {
 
 bool is_valid(const VisionFrame& v) noexcept {
   if (!finite(v.head.tilt_rad) || !finite(v.head.pan_rad) || !finite(v.head.nod_rad)) return false;
-  if (v.ball_seen && (!finite(v.ball_px) || v.ball_px <= 0 || !finite(v.ball.bearing_rad) ||
+  if (v.ball_seen && (!finite(v.ball_px) || v.ball_px < kMinBallPx || !finite(v.ball.bearing_rad) ||
                       !finite(v.ball.elevation_rad)))
     return false;
   if (v.goal_seen &&
@@ -67,6 +67,12 @@ HeadAngles point_head(const Direction& d, double nod_rad) noexcept {
   // With nod n the camera axis in the pan frame is (cos n, 0, sin n); pan turns it about z
   // and tilt about -y. Solve pan from the lateral component, then tilt in the x-z plane.
   const V3 u = unit(d);
+  if (u.x < 0) {
+    // Behind the head's reach (pan turns +-90 deg at most in this solution): look fully to
+    // that side, at the target's elevation.
+    const double pan = u.y >= 0 ? M_PI / 2 : -M_PI / 2;
+    return {std::atan2(u.z, std::hypot(u.x, u.y)) - nod_rad, pan, nod_rad};
+  }
   const double cn = std::cos(nod_rad);
   const double sp = std::fmax(-1.0, std::fmin(1.0, u.y / cn));
   const double pan = std::asin(sp);

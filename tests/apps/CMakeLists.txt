@@ -43,3 +43,10 @@ set_tests_properties(cli.sim_bad_scenario cli.sim_walk_scenario PROPERTIES LABEL
 add_test(NAME cli.sim_actuation_delay_shifts_by_one_step
          COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz> -P ${here}/sim_delay.cmake)
 set_tests_properties(cli.sim_actuation_delay_shifts_by_one_step PROPERTIES LABELS cli)
+add_test(NAME cli.sim_step_must_divide_the_tick
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;MF;--scenario;${here}/bad_step.toml"
+                 -DEXIT=2 "-DSTDERR_HAS=bad_step.toml: physics.step_s = 0.003000 s: expected a divisor of the controller's tick" -P ${cmp})
+add_test(NAME cli.eval_bad_starts
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/approach.toml;--starts;${here}/bad_starts.csv"
+                 -DEXIT=2 "-DSTDERR_HAS=bad_starts.csv:3: expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm" -P ${cmp})
+set_tests_properties(cli.sim_step_must_divide_the_tick cli.eval_bad_starts PROPERTIES LABELS cli)

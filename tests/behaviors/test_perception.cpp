@@ -52,6 +52,13 @@ TEST(Perception, PointHeadPutsTheDirectionOnTheCameraAxis) {
   EXPECT_GT(reachable, 800);
 }
 
+TEST(Perception, PointHeadTurnsToTheSideOfATargetBehind) {
+  const HeadAngles left = point_head({3.0, -0.2}, 0);
+  EXPECT_NEAR(left.pan_rad, M_PI / 2, 1e-12);
+  EXPECT_NEAR(left.tilt_rad, -0.2, 1e-12);
+  EXPECT_NEAR(point_head({-2.5, 0}, 0).pan_rad, -M_PI / 2, 1e-12);
+}
+
 TEST(Perception, CameraPositionMatchesTheChain) {
   const HeadGeometry g;
   std::mt19937 rng(5);
@@ -91,6 +98,8 @@ TEST(Perception, InvalidFramesAreRecognised) {
   EXPECT_FALSE(is_valid(v));
   v.ball.bearing_rad = 0;
   v.ball_px = -1;
+  EXPECT_FALSE(is_valid(v));
+  v.ball_px = 1e-320;  // a denormal size would put the ball at an infinite range
   EXPECT_FALSE(is_valid(v));
   v.ball_px = 10;
   v.head.pan_rad = INFINITY;

@@ -52,7 +52,12 @@ struct Point3 {
 /// The camera's position in the body frame for the given head angles.
 Point3 camera_position(const HeadGeometry& g, const HeadAngles& head) noexcept;
 
-/// True if every number a seen object carries is finite (and sizes are non-negative).
+/// A ball smaller than this is not a detection (the camera reports from 2 px): below it the
+/// range from the size would be absurd (a denormal size gives an infinite range).
+inline constexpr double kMinBallPx = 0.5;
+
+/// True if every number a seen object carries is finite, a seen ball is at least
+/// kMinBallPx and a seen goal's width is non-negative.
 bool is_valid(const VisionFrame& v) noexcept;
 
 /// A camera-frame direction in the body frame, through the head chain.
@@ -62,7 +67,8 @@ Direction camera_to_body(const HeadAngles& head, const Direction& in_camera) noe
 /// `bearing_rad` (the goal, whose elevation vision_t does not report).
 double horizon_bearing_to_body(const HeadAngles& head, double bearing_rad) noexcept;
 
-/// Tilt and pan (nod as given) that put a body-frame direction on the camera's axis.
+/// Tilt and pan (nod as given) that put a body-frame direction on the camera's axis; a
+/// direction behind (x < 0) gets the pan turned a quarter turn to its side.
 HeadAngles point_head(const Direction& in_body, double nod_rad) noexcept;
 
 }  // namespace quadfuzz::behaviors

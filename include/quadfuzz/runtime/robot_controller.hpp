@@ -60,7 +60,7 @@ class RobotController {
   MotionNode motion_;
   int64_t tick_ = 0;
   int32_t decisions_ = 0;
-  int32_t seq_ = 0;
+  uint32_t seq_ = 0;  // wraps modulo 2^32 (step_command_t.seq is its int32 image)
   gait::StepCommand executing_ = gait::StepCommand::kStop;
   gait::BodyVelocity velocity_;  // executed last tick (the odometry of this tick)
 };
