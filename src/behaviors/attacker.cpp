@@ -64,8 +64,9 @@ State Attacker::next_state(State s) const noexcept {
   const bool aligned = map_.goal().known && std::fabs(in.alpha_deg) <= p_.aligned_deg;
   switch (s) {
     case State::kApproachBall:
-      if (dist < p_.near_m && facing && map_.goal().known)
-        return aligned ? State::kKick : State::kAlignToGoal;
+      // Near the ball: kick when lined up with the goal, otherwise orbit (also while the
+      // goal is unknown: orbiting turns the head's glances toward it).
+      if (dist < p_.near_m && facing) return aligned ? State::kKick : State::kAlignToGoal;
       return s;
     case State::kAlignToGoal:
       if (dist > p_.far_m) return State::kApproachBall;
@@ -84,15 +85,18 @@ HeadMode Attacker::head_mode(HeadMode wanted, int64_t utime) noexcept {
   if (glancing_) {
     const double t = seconds(utime - glance_utime_);
     const bool seen = goal.known && goal.age_s < 0.05;
-    if (t >= p_.glance_max_s || (t >= p_.glance_min_s && seen) || wanted == HeadMode::kScan) {
+    // An unknown goal is searched for with a sweep, which takes longer than a look.
+    const double max_s = glance_for_unknown_ ? p_.glance_search_s : p_.glance_max_s;
+    if (t >= max_s || (t >= p_.glance_min_s && seen) || wanted == HeadMode::kScan) {
       glancing_ = false;
       glance_end_utime_ = utime;
     }
-  } else if (wanted == HeadMode::kTrackBall && map_.ball().known &&
+  } else if ((wanted == HeadMode::kTrackBall) && map_.ball().known &&
              map_.ball().distance_m() < p_.glance_within_m &&
              (!goal.known || goal.age_s > p_.glance_goal_age_s) &&
              seconds(utime - glance_end_utime_) > p_.glance_goal_age_s) {
     glancing_ = true;
+    glance_for_unknown_ = !goal.known;
     glance_utime_ = utime;
   }
   return glancing_ ? HeadMode::kLookAtGoal : wanted;

@@ -91,8 +91,10 @@ Decision AlignToGoal::decide(const LocalMap& map) const noexcept {
     d.command = StepCommand::kMoveForward;
   else if (map.ball().distance_m() < p_.back_off_m)
     d.command = StepCommand::kBackward;
-  else  // goal left of the ball: circle clockwise (step right), and the other way round
-    d.command = in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;
+  else  // goal left of the ball: circle clockwise (step right), and the other way round;
+        // while the goal is unknown, circle clockwise to look for it
+    d.command =
+        !map.goal().known || in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;
   return d;
 }
 

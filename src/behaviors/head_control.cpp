@@ -43,7 +43,13 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
       if (map.ball().known) want = point_head(map.ball_from_camera(target_), 0);
       break;
     case HeadMode::kLookAtGoal:
-      want = point_head({map.goal().known ? map.goal().bearing_rad() : 0.0, 0.0}, 0);
+      if (map.goal().known) {
+        want = point_head({map.goal().bearing_rad(), 0.0}, 0);
+      } else {  // sweep the horizon: out to the left, across to the right, back to centre
+        const double p = std::fmod(std::fmax(t, 0.0), p_.scan_period_s) / p_.scan_period_s;
+        const double tri = p < 0.25 ? 4 * p : (p < 0.75 ? 2 - 4 * p : 4 * p - 4);
+        want = {0.0, p_.scan_pan_rad * tri, 0.0};
+      }
       break;
   }
   if (!std::isfinite(want.tilt_rad) || !std::isfinite(want.pan_rad)) want = target_;

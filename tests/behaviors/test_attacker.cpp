@@ -172,13 +172,20 @@ TEST(Attacker, GlancesAtTheGoalNearTheBallAndReturns) {
   Rig r;
   bool looked_up = false, back_on_ball = false;
   r.step(Eigen::Vector3d(0.5, 0, -0.07));
-  for (int i = 0; i < 48 * 6; ++i) {
+  double min_pan = 0, max_pan = 0;
+  for (int i = 0; i < 48 * 14; ++i) {  // the goal is unknown: a sweep of up to 4 s
     const AttackerOutput o = r.tick_once(Eigen::Vector3d(0.5, 0, -0.07), std::nullopt, i % 48 == 0);
     if (o.head.tilt_rad > -0.05) looked_up = true;
+    if (looked_up && !back_on_ball) {
+      min_pan = std::min(min_pan, o.head.pan_rad);
+      max_pan = std::max(max_pan, o.head.pan_rad);
+    }
     if (looked_up && o.head.tilt_rad < -0.4) back_on_ball = true;  // the ball: -0.5
   }
   EXPECT_TRUE(looked_up);
   EXPECT_TRUE(back_on_ball);
+  EXPECT_LT(min_pan, -1.0);  // it swept the horizon for the goal
+  EXPECT_GT(max_pan, 1.0);
 }
 
 TEST(Attacker, HeadTargetsMoveAtABoundedRate) {

@@ -35,14 +35,15 @@ struct AttackerParams {
   double near_m = 0.40;           // enter AlignToGoal / Kick within this distance ...
   double far_m = 0.65;            // ... and leave them beyond this one (hysteresis)
   double facing_ball_deg = 20;    // |theta| within this to align or kick
-  double aligned_deg = 15;        // |alpha| within this: aligned, kick; beyond: align
-  int kick_steps = 4;             // steps of a fast-walk kick
+  double aligned_deg = 25;        // |alpha| within this: aligned, kick; beyond: align
+  int kick_steps = 8;             // steps of a fast-walk kick
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
   // Goal glances near the ball.
   double glance_within_m = 0.6;    // glance when the ball is this close ...
   double glance_goal_age_s = 3.0;  // ... and the map's goal is older than this
   double glance_max_s = 0.7;       // the longest look up
   double glance_min_s = 0.25;      // the shortest (time for the head to get there)
+  double glance_search_s = 4.0;    // the longest sweep for a goal the map does not know
   LookForBall::Params look;
   AlignToGoal::Params align;
   Kick::Params kick;
@@ -125,7 +126,7 @@ class Attacker {
   // head mode bookkeeping (for the scan phase and the glances)
   HeadMode head_mode_ = HeadMode::kScan;
   int64_t head_mode_utime_ = 0;
-  bool glancing_ = false;
+  bool glancing_ = false, glance_for_unknown_ = false;
   int64_t glance_utime_ = 0, glance_end_utime_ = INT64_MIN / 2;
   int64_t last_utime_ = 0;
   HeadMode wanted_head_ = HeadMode::kScan;

@@ -1,6 +1,6 @@
 // Head control: where the camera looks. Tracking keeps the ball (as the local map has it)
 // on the camera's axis; scanning sweeps the pan range at two tilts; looking at the goal
-// raises the head toward the goal's remembered bearing (straight ahead if unknown). The
+// raises the head toward the goal's remembered bearing (sweeping the horizon if unknown). The
 // targets move at a bounded rate, so a mode change never jerks the head.
 #pragma once
 
