@@ -16,7 +16,7 @@
 namespace quadfuzz {
 namespace {
 
-constexpr const char* kUrl = "udpm://239.255.76.67:7696?ttl=0";
+constexpr const char* kUrl = "udpm://239.255.76.67:7698?ttl=0";  // a port of its own (ctest -j)
 
 struct Behavior {
   int received = 0, approaching = 0;
