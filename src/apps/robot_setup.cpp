@@ -6,25 +6,22 @@
 #include "quadfuzz/fuzzy/fll.hpp"
 
 namespace quadfuzz::apps {
-namespace {
 
-[[noreturn]] void fail(const std::string& program, const std::vector<std::string>& errors) {
+void fail_and_exit(const std::string& program, const std::vector<std::string>& errors) {
   for (const auto& e : errors)
     std::cerr << program << ": " << e << "\n";
   throw CLI::RuntimeError(2);
 }
 
-}  // namespace
-
 behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll) {
   auto r = fuzzy::read_fll_file(fll);
-  if (!r.spec) fail(program, r.errors);
+  if (!r.spec) fail_and_exit(program, r.errors);
   std::vector<std::string> errors;
   auto a = behaviors::ApproachBall::build(*r.spec, &errors);
   if (!a) {
     for (auto& e : errors)
       e = fll + ": " + e;
-    fail(program, errors);
+    fail_and_exit(program, errors);
   }
   return *a;
 }
@@ -36,7 +33,7 @@ runtime::RobotConfig robot_config_or_exit(const std::string& program, behaviors:
   c.behavior.task = task;
   c.behavior.map = map;
   c.delay_steps = delay_steps;
-  if (const auto errors = c.validate(); !errors.empty()) fail(program, errors);
+  if (const auto errors = c.validate(); !errors.empty()) fail_and_exit(program, errors);
   return c;
 }
 

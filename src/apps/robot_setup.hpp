@@ -17,6 +17,9 @@ namespace quadfuzz::apps {
 
 inline const std::string kDefaultFlc = QF_SOURCE_DIR "/config/approach_ball.fll";
 
+/// Prints each error as "<program>: error" to stderr and throws CLI::RuntimeError(2).
+[[noreturn]] void fail_and_exit(const std::string& program, const std::vector<std::string>& errors);
+
 /// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
 behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll);
 /// The controller for a task with the given actuation delay and camera/map facts.

@@ -7,25 +7,16 @@
 #include "quadfuzz/sim/robot_description.hpp"
 
 namespace quadfuzz::apps {
-namespace {
-
-[[noreturn]] void fail(const std::string& program, const std::vector<std::string>& errors) {
-  for (const auto& e : errors)
-    std::cerr << program << ": " << e << "\n";
-  throw CLI::RuntimeError(2);
-}
-
-}  // namespace
 
 sim::Scenario load_scenario_or_exit(const std::string& program, const std::string& path) {
   auto r = sim::load_scenario(path, kDefaultModel);
-  if (!r.scenario) fail(program, r.errors);
+  if (!r.scenario) fail_and_exit(program, r.errors);
   return *r.scenario;
 }
 
 sim::RobotDescription load_robot_or_exit(const std::string& program, const std::string& urdf) {
   auto r = sim::load_robot(urdf);
-  if (!r.robot) fail(program, r.errors);
+  if (!r.robot) fail_and_exit(program, r.errors);
   return *r.robot;
 }
 
@@ -34,7 +25,7 @@ void check_step_or_exit(const std::string& program, const sim::Scenario& s,
   try {
     runtime::physics_steps_per_tick(s.world.physics.step_s, gait::GaitParams{}.tick_s);
   } catch (const std::runtime_error& e) {
-    fail(program, {(source.empty() ? "" : source + ": ") + e.what()});
+    fail_and_exit(program, {(source.empty() ? "" : source + ": ") + e.what()});
   }
 }
 
