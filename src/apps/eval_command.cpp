@@ -85,9 +85,7 @@ void add_eval_command(CLI::App& app) {
     const std::vector<Start> starts = read_starts(o->starts);
     check_step_or_exit("quadfuzz eval", base, o->scenario);
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz eval", base.model_path);
-    const std::string flc_path = flc_opt->count() > 0          ? o->flc
-                                 : !base.task.flc_path.empty() ? base.task.flc_path
-                                                               : kDefaultFlc;
+    const std::string flc_path = flc_path_for(o->flc, base);
     const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz eval", flc_path);
     const runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz eval", base);
     const uint64_t seed0 = seed_opt->count() > 0 ? o->seed : base.world.seed;

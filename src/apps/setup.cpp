@@ -20,6 +20,11 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
   return *r.robot;
 }
 
+std::string flc_path_for(const std::string& given, const sim::Scenario& s) {
+  if (!given.empty()) return given;
+  return s.task.flc_path.empty() ? kDefaultFlc : s.task.flc_path;
+}
+
 void check_step_or_exit(const std::string& program, const sim::Scenario& s,
                         const std::string& source) {
   try {

@@ -16,6 +16,9 @@ inline const std::string kDefaultModel = QF_SOURCE_DIR "/models/quadfuzz_ers7.ur
 /// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
 sim::Scenario load_scenario_or_exit(const std::string& program, const std::string& path);
 sim::RobotDescription load_robot_or_exit(const std::string& program, const std::string& urdf);
+/// The FLC a run uses: the one given on the command line, else the scenario's, else the
+/// shipped config/approach_ball.fll.
+std::string flc_path_for(const std::string& given, const sim::Scenario& s);
 /// Checks that the scenario's physics step divides the controller's tick.
 void check_step_or_exit(const std::string& program, const sim::Scenario& s,
                         const std::string& source);

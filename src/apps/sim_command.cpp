@@ -114,11 +114,8 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
           if (i == 0)
             out.publish(channels::kJointState, runtime::joint_state_message(now, world->joints()));
           if (now >= camera.frame_utime(res.vision_frames)) {
-            const sim::VisionReading v =
-                camera.observe(world->frame_pose("camera"), world->truth().ball, spec.ball.radius_m,
-                               spec.field, now);
             out.publish(channels::kVision,
-                        runtime::vision_message(v, world->joints(), res.vision_frames++));
+                        runtime::capture_vision(camera, *world, res.vision_frames++));
           }
           world->step();
           const sim::Truth t = world->truth();
@@ -244,9 +241,7 @@ void add_sim_command(CLI::App& app) {
       } else {
         runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz sim", sc);
         cfg.fixed_command = fixed;
-        flc_path = flc_opt->count() > 0        ? o->flc
-                   : !sc.task.flc_path.empty() ? sc.task.flc_path
-                                               : kDefaultFlc;
+        flc_path = flc_path_for(o->flc, sc);
         const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
         runtime::RunOptions ro;
         ro.log_path = o->log;

@@ -73,9 +73,7 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
   for (int64_t k = 0; k < steps && !over; ++k) {
     const int64_t now = world->utime();
     if (now >= camera.frame_utime(res.vision_frames)) {
-      const sim::VisionReading v = camera.observe(world->frame_pose("camera"), world->truth().ball,
-                                                  spec.ball.radius_m, spec.field, now);
-      const vision_t vm = vision_message(v, world->joints(), res.vision_frames);
+      const vision_t vm = capture_vision(camera, *world, res.vision_frames);
       log.publish(channels::kVision, vm);
       pending = from_message(vm);
       ++res.vision_frames;

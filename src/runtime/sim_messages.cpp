@@ -23,6 +23,13 @@ vision_t vision_message(const sim::VisionReading& v, const sim::JointState& js, 
   return m;
 }
 
+vision_t capture_vision(sim::Camera& camera, const sim::World& world, int64_t frame) {
+  const sim::WorldSpec& spec = world.spec();
+  const sim::VisionReading v = camera.observe(world.frame_pose("camera"), world.truth().ball,
+                                              spec.ball.radius_m, spec.field, world.utime());
+  return vision_message(v, world.joints(), frame);
+}
+
 joint_state_t joint_state_message(int64_t utime, const sim::JointState& js) {
   joint_state_t m{};
   m.utime = utime;

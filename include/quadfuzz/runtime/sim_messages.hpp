@@ -17,6 +17,8 @@
 namespace quadfuzz::runtime {
 
 vision_t vision_message(const sim::VisionReading& v, const sim::JointState& js, int64_t frame);
+/// One exposure of the world's camera now (noise drawn from `camera`), as vision_t.
+vision_t capture_vision(sim::Camera& camera, const sim::World& world, int64_t frame);
 joint_state_t joint_state_message(int64_t utime, const sim::JointState& js);
 truth_t truth_message(const sim::Truth& t);
 
