@@ -38,12 +38,19 @@ int main(int argc, char** argv) {
   app.add_option("--cycle-ticks", gp.cycle_ticks, "gait parameter");
   sim::PhysicsSpec phys;
   app.add_option("--servo-gain", phys.servo_gain_1_s, "physics parameter, 1/s");
+  std::string solver = "quickstep";
+  app.add_option("--solver", solver, "physics parameter")
+      ->check(CLI::IsMember({"quickstep", "dantzig"}));
+  app.add_option("--step", phys.step_s, "physics parameter, s (divides the 8 ms tick)")
+      ->check(CLI::Range(1e-4, 0.008));
   app.add_option("--iterations", phys.quickstep_iterations, "physics parameter");
   app.add_option("--contact-cfm", phys.contact_cfm, "physics parameter");
   app.add_option("--contact-erp", phys.contact_erp, "physics parameter");
   app.add_option("--paw-friction", phys.paw_friction, "physics parameter");
   CLI11_PARSE(app, argc, argv);
   if (last < first) last = first;
+  phys.solver = solver == "dantzig" ? sim::PhysicsSpec::Solver::kDantzig
+                                    : sim::PhysicsSpec::Solver::kQuickStep;
   const auto robot = sim::load_robot(urdf);
   if (!robot.robot) {
     for (const auto& e : robot.errors)

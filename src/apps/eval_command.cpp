@@ -134,6 +134,7 @@ void add_eval_command(CLI::App& app) {
                                 {"mean_final_alpha_deg", alpha / n},
                                 {"falls", falls},
                                 {"scored", scored},
+                                {"solver_messages", sim::World::solver_messages()},
                                 {"wall_time_s", wall}};
     if (o->json) {
       std::cout << nlohmann::json{{"scenario", base.name},

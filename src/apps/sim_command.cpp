@@ -90,6 +90,7 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
   sim::Camera camera(sc.camera, spec.seed ^ 0x9e3779b97f4a7c15ull);
   world->reset(sc.robot, gait::WalkEngine(gait::RobotModel{}, gait).stance_pose(), sc.ball);
   const int per_tick = runtime::physics_steps_per_tick(spec.physics.step_s, gait.tick_s);
+  const int truth_every = runtime::truth_every_steps(spec.physics.step_s);
   const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / spec.physics.step_s));
   runtime::RunResult res;
   res.start = world->truth();
@@ -120,7 +121,7 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
           world->step();
           const sim::Truth t = world->truth();
           runtime::track_truth(res, heading, t);
-          if (k % 10 == 0) out.publish(channels::kTruth, runtime::truth_message(t));
+          if (k % truth_every == 0) out.publish(channels::kTruth, runtime::truth_message(t));
           if (world->diverged()) {
             diverged = true;  // reported after the loop (the loop's body must not throw)
             stop = true;
@@ -261,36 +262,40 @@ void add_sim_command(CLI::App& app) {
         d.x() * std::cos(res.start.heading_rad) + d.y() * std::sin(res.start.heading_rad);
     const std::string mode = distributed ? "distributed" : "lockstep";
     const std::string task = sim::to_string(sc.task.kind);
-    nlohmann::json j = {{"command", distributed ? "" : o->command},
-                        {"task", task},
-                        {"flc", flc_path},
-                        {"sim_time_s", res.sim_time_s},
-                        {"wall_time_s", res.wall_time_s},
-                        {"real_time_factor", res.sim_time_s / res.wall_time_s},
-                        {"steps", res.steps},
-                        {"fell", res.fell},
-                        {"scored", res.scored},
-                        {"arrived", res.arrived},
-                        {"success", res.success},
-                        {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
-                        {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
-                        {"final_x_mm", res.end.body.translation().x() * 1000},
-                        {"final_y_mm", res.end.body.translation().y() * 1000},
-                        {"final_heading_deg", res.end.heading_rad * 180 / M_PI},
-                        {"final_ball_x_mm", res.end.ball.x() * 1000},
-                        {"final_ball_y_mm", res.end.ball.y() * 1000},
-                        {"final_dist_mm", res.final.dist_m * 1000},
-                        {"final_theta_deg", res.final.theta_rad * 180 / M_PI},
-                        {"final_alpha_deg", res.final.alpha_rad * 180 / M_PI},
-                        {"vision_frames", res.vision_frames},
-                        {"delay_steps", sc.task.delay_steps},
-                        {"first_motion_s", res.first_motion_s},
-                        {"physics_step_s", sc.world.physics.step_s},
-                        {"seed", sc.world.seed},
-                        {"scenario", sc.name},
-                        {"mode", mode},
-                        {"targets_received", targets_in.received},
-                        {"targets_rejected", targets_in.rejected}};
+    nlohmann::json j = {
+        {"command", distributed ? "" : o->command},
+        {"task", task},
+        {"flc", flc_path},
+        {"sim_time_s", res.sim_time_s},
+        {"wall_time_s", res.wall_time_s},
+        {"real_time_factor", res.sim_time_s / res.wall_time_s},
+        {"steps", res.steps},
+        {"fell", res.fell},
+        {"scored", res.scored},
+        {"arrived", res.arrived},
+        {"success", res.success},
+        {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
+        {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
+        {"final_x_mm", res.end.body.translation().x() * 1000},
+        {"final_y_mm", res.end.body.translation().y() * 1000},
+        {"final_heading_deg", res.end.heading_rad * 180 / M_PI},
+        {"final_ball_x_mm", res.end.ball.x() * 1000},
+        {"final_ball_y_mm", res.end.ball.y() * 1000},
+        {"final_dist_mm", res.final.dist_m * 1000},
+        {"final_theta_deg", res.final.theta_rad * 180 / M_PI},
+        {"final_alpha_deg", res.final.alpha_rad * 180 / M_PI},
+        {"vision_frames", res.vision_frames},
+        {"delay_steps", sc.task.delay_steps},
+        {"first_motion_s", res.first_motion_s},
+        {"physics_step_s", sc.world.physics.step_s},
+        {"physics_solver",
+         sc.world.physics.solver == sim::PhysicsSpec::Solver::kDantzig ? "dantzig" : "quickstep"},
+        {"solver_messages", sim::World::solver_messages()},
+        {"seed", sc.world.seed},
+        {"scenario", sc.name},
+        {"mode", mode},
+        {"targets_received", targets_in.received},
+        {"targets_rejected", targets_in.rejected}};
     if (o->json) {
       std::cout << j.dump(2) << "\n";
     } else if (fixed || distributed) {

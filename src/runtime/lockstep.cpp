@@ -62,6 +62,7 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
 
   const double step = spec.physics.step_s;
   const int per_tick = physics_steps_per_tick(step, config.motion.gait.tick_s);
+  const int truth_every = truth_every_steps(step);
   const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / step));
   const sim::TaskSpec& task = sc.task;
   RunResult res;
@@ -124,7 +125,7 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
     world->step();
     const sim::Truth t = world->truth();
     track_truth(res, heading, t);
-    if (k % 10 == 0) log.publish(channels::kTruth, truth_message(t));
+    if (k % truth_every == 0) log.publish(channels::kTruth, truth_message(t));
     if (world->diverged())
       throw std::runtime_error("the simulation diverged at " +
                                std::to_string(static_cast<double>(world->utime()) * 1e-6) + " s");

@@ -1,5 +1,7 @@
 #include "quadfuzz/runtime/sim_messages.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "quadfuzz/gait/types.hpp"
@@ -38,6 +40,10 @@ joint_state_t joint_state_message(int64_t utime, const sim::JointState& js) {
     m.velocity_rad_s[j] = js.velocity_rad_s[j];
   }
   return m;
+}
+
+int truth_every_steps(double step_s) {
+  return std::max(1, static_cast<int>(std::lround(0.01 / step_s)));
 }
 
 truth_t truth_message(const sim::Truth& t) {

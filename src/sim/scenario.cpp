@@ -156,9 +156,18 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   }
   if (const toml::table* t = r.section(root, "physics")) {
     r.only(*t, "physics",
-           {"step_s", "quickstep_iterations", "erp", "cfm", "gravity_m_s2", "paw_friction",
-            "body_friction", "contact_erp", "contact_cfm", "servo_gain_1_s"});
+           {"solver", "step_s", "quickstep_iterations", "erp", "cfm", "gravity_m_s2",
+            "paw_friction", "body_friction", "contact_erp", "contact_cfm", "servo_gain_1_s"});
     PhysicsSpec& p = s.world.physics;
+    if (const toml::node* n = t->get("solver")) {
+      const auto name = n->value<std::string>();
+      if (name && *name == "quickstep")
+        p.solver = PhysicsSpec::Solver::kQuickStep;
+      else if (name && *name == "dantzig")
+        p.solver = PhysicsSpec::Solver::kDantzig;
+      else
+        r.errors.push_back(r.where(*n) + ": physics.solver: expected \"quickstep\" or \"dantzig\"");
+    }
     r.number(*t, "physics", "step_s", p.step_s, 1e-5, 0.02, "s");
     int64_t it = p.quickstep_iterations;
     r.integer(*t, "physics", "quickstep_iterations", it, 1, 1000);

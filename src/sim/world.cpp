@@ -3,18 +3,39 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <deque>
 #include <mutex>
+#include <string>
 
 namespace quadfuzz::sim {
 namespace {
 
 enum class Tag : uint8_t { kGround, kStatic, kPaw, kRobot, kBall };
 
+// ODE's messages (warnings such as a degenerate LCP) are counted, not printed: a run
+// reports how many it had (World::solver_messages()) and the last one's text.
+std::atomic<uint64_t> g_ode_messages{0};
+std::mutex g_last_message_mutex;
+std::string g_last_message;
+
+void on_ode_message(int num, const char* fmt, va_list ap) {
+  char text[256];
+  std::vsnprintf(text, sizeof text, fmt, ap);
+  g_ode_messages.fetch_add(1, std::memory_order_relaxed);
+  const std::lock_guard<std::mutex> lock(g_last_message_mutex);
+  g_last_message = "ODE message " + std::to_string(num) + ": " + text;
+}
+
 void ensure_ode() {
   static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dSetMessageHandler(&on_ode_message);
+  });
   dAllocateODEDataForThread(dAllocateMaskAll);
 }
 
@@ -69,7 +90,8 @@ struct World::Impl {
   std::array<double, 15> lo{}, hi{}, effort{}, vmax{};
   dBodyID ball = nullptr;
   dGeomID ball_geom = nullptr;
-  std::deque<Tag> tags;  // the geoms' data pointers point here (a deque never moves them)
+  bool ball_on_ground = false;  // this step's collision found a ball-ground contact
+  std::deque<Tag> tags;         // the geoms' data pointers point here (a deque never moves them)
   const WorldSpec* spec = nullptr;
 
   Tag* tag(Tag t) {
@@ -108,10 +130,10 @@ struct World::Impl {
       sp.mode |= dContactBounce;
       sp.bounce = s.ball.bounce;
       sp.bounce_vel = 0.05;
-      if (ta == Tag::kGround || tb == Tag::kGround) {
-        sp.mode |= dContactRolling;
-        sp.rho = s.ball.rolling_friction;
-      }
+      // Rolling resistance is a torque applied in step(), not ODE's dContactRolling: its
+      // three extra rows made the exact (Dantzig) solver's LCP degenerate whenever the
+      // ball came to rest ("LCP internal error, s <= 0" every step).
+      if (ta == Tag::kGround || tb == Tag::kGround) self->ball_on_ground = true;
     } else {
       sp.mu = paw ? s.physics.paw_friction : s.physics.body_friction;
     }
@@ -320,13 +342,54 @@ void World::step() {
     dJointSetHingeParam(m.hinges[k], dParamVel, v);
     dJointSetHingeParam(m.hinges[k], dParamFMax, m.effort[k]);
   }
+  m.ball_on_ground = false;
   dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space),
                  reinterpret_cast<dGeomID>(m.static_space), &m, &Impl::near);
   dSpaceCollide2(m.ball_geom, reinterpret_cast<dGeomID>(m.static_space), &m, &Impl::near);
   dSpaceCollide2(m.ball_geom, reinterpret_cast<dGeomID>(m.robot_space), &m, &Impl::near);
-  dWorldQuickStep(m.world, spec_.physics.step_s);
+  if (m.ball_on_ground) roll_resistance();
+  if (spec_.physics.solver == PhysicsSpec::Solver::kDantzig)
+    dWorldStep(m.world, spec_.physics.step_s);
+  else
+    dWorldQuickStep(m.world, spec_.physics.step_s);
   dJointGroupEmpty(m.contacts);
   utime_ += static_cast<int64_t>(std::llround(spec_.physics.step_s * 1e6));
+}
+
+// Rolling resistance: the ground's normal force N acts a distance rho ahead of the contact
+// point, a torque of rho N against the ball's rolling and spinning (N = m g on the ground).
+// A rolling ball turns about its contact point (inertia 7/5 m r^2), a spinning one about its
+// centre (2/5 m r^2); the torque is capped at what stops the motion within this step, so it
+// never reverses it.
+void World::roll_resistance() {
+  Impl& m = *impl_;
+  const BallSpec& b = spec_.ball;
+  const double dt = spec_.physics.step_s;
+  const double limit = b.rolling_friction * b.mass_kg * spec_.physics.gravity_m_s2;
+  const double mr2 = b.mass_kg * b.radius_m * b.radius_m;
+  const dReal* w = dBodyGetAngularVel(m.ball);
+  const Vec3 roll(w[0], w[1], 0);
+  Vec3 torque = Vec3::Zero();
+  if (const double r = roll.norm(); r > 0) torque -= roll / r * std::min(limit, 1.4 * mr2 * r / dt);
+  if (const double z = std::fabs(w[2]); z > 0)
+    torque.z() = -std::copysign(std::min(limit, 0.4 * mr2 * z / dt), w[2]);
+  dBodyAddTorque(m.ball, torque.x(), torque.y(), torque.z());
+}
+
+uint64_t World::solver_messages() {
+  return g_ode_messages.load(std::memory_order_relaxed);
+}
+
+std::string World::last_solver_message() {
+  const std::lock_guard<std::mutex> lock(g_last_message_mutex);
+  return g_last_message;
+}
+
+void World::kick_ball(const Vec3& velocity_m_s) {
+  dBodySetLinearVel(impl_->ball, velocity_m_s.x(), velocity_m_s.y(), velocity_m_s.z());
+  // rolling without slipping on the ground: omega = z x v / r
+  const double r = spec_.ball.radius_m;
+  dBodySetAngularVel(impl_->ball, -velocity_m_s.y() / r, velocity_m_s.x() / r, 0);
 }
 
 JointState World::joints() const {

@@ -2,6 +2,7 @@
 // of the shipped scenarios, checked against ground truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -48,14 +49,25 @@ TEST(Lockstep, TheApproachScenarioFindsAndClosesOnTheBall) {
   EXPECT_FALSE(r.fell);
   EXPECT_GT(r.steps, 30);
   ASSERT_EQ(r.samples.size(), static_cast<size_t>(r.steps));
-  // It looked for the ball, found it and walked at it: at least 0.6 m closer.
+  // It looked for the ball, found it and walked at it: at least 0.6 m closer, in
+  // ApproachBall for at least 10 steps in a row.
   EXPECT_EQ(r.samples.front().state, behaviors::State::kLookForBall);
-  EXPECT_EQ(r.samples.back().state, behaviors::State::kApproachBall);
   EXPECT_LT(r.final.dist_m, start_distance(s.scenario) - 0.6);
-  // The map's ball agrees with the truth to within 15 % of the distance at the end.
-  const StepSample& last = r.samples.back();
-  const double true_dist = std::hypot(last.ball_x_m - last.x_m, last.ball_y_m - last.y_m);
-  EXPECT_NEAR(last.map_ball_dist_m, true_dist, 0.15 * true_dist);
+  int run = 0, longest = 0, checked = 0;
+  for (const StepSample& x : r.samples) {
+    run = x.state == behaviors::State::kApproachBall ? run + 1 : 0;
+    longest = std::max(longest, run);
+    // The map's ball agrees with the truth to within 15 % of the distance while the
+    // robot approaches and has not reached the ball (once it pushes the ball along unseen
+    // under its chin, the map rightly keeps the ball where it was last seen).
+    const double true_dist = std::hypot(x.ball_x_m - x.x_m, x.ball_y_m - x.y_m);
+    if (x.state == behaviors::State::kApproachBall && true_dist > 0.3) {
+      EXPECT_NEAR(x.map_ball_dist_m, true_dist, 0.15 * true_dist) << "step " << x.step;
+      ++checked;
+    }
+  }
+  EXPECT_GE(longest, 10);
+  EXPECT_GE(checked, 10);
 }
 
 TEST(Lockstep, RunsAreBitIdenticalForASeedAndDifferForAnother) {

@@ -19,7 +19,8 @@ TEST(Scenario, ShippedWalkScenarioLoads) {
   EXPECT_DOUBLE_EQ(s.robot.x_m, -1.8);
   EXPECT_DOUBLE_EQ(s.ball.y(), -0.3);
   EXPECT_EQ(s.world.field.preset, "legged2005");
-  EXPECT_EQ(s.world.physics.quickstep_iterations, 40);
+  EXPECT_EQ(s.world.physics.solver, sim::PhysicsSpec::Solver::kDantzig);
+  EXPECT_DOUBLE_EQ(s.world.physics.step_s, 0.008);
   EXPECT_DOUBLE_EQ(s.seconds, 10.0);
 }
 
@@ -41,6 +42,8 @@ TEST(Scenario, ErrorsNameTheLineAndTheKey) {
             "s.toml:3: robot.headin_deg: unknown key (expected one of x_mm, y_mm, heading_deg)");
   EXPECT_EQ(first(parse("[field]\npreset = \"legged1999\"\n")),
             "s.toml:2: field.preset: expected \"legged2004\" or \"legged2005\"");
+  EXPECT_EQ(first(parse("[physics]\nsolver = \"pgs\"\n")),
+            "s.toml:2: physics.solver: expected \"quickstep\" or \"dantzig\"");
   EXPECT_EQ(first(parse("[physics]\nquickstep_iterations = 2.5\n")),
             "s.toml:2: physics.quickstep_iterations: expected an integer in [1, 1000]");
   const auto syntax = parse("seconds = 2\n[ball\nx_mm = 1\n");

@@ -82,6 +82,7 @@ TEST(Urdf, CheckUrdfAcceptsTheModel) {
 struct StandRun {
   std::vector<Truth> truth;
   bool diverged = false;
+  int64_t end_utime = 0;
 };
 
 // The gait's stance held for `seconds` of sim time, sampled every 100 ms.
@@ -95,15 +96,17 @@ StandRun stand(double seconds, uint64_t seed) {
   w.reset({-1.0, 0.5, 0.3}, stance, {1.0, -0.5, 0});
   w.set_targets(stance);
   StandRun run;
-  const int steps = static_cast<int>(seconds / spec.physics.step_s);
+  const int steps = static_cast<int>(std::lround(seconds / spec.physics.step_s));
+  const int every = static_cast<int>(std::lround(0.1 / spec.physics.step_s));
   for (int k = 0; k < steps; ++k) {
     w.step();
-    if (k % 100 == 0) run.truth.push_back(w.truth());
+    if (k % every == 0) run.truth.push_back(w.truth());
     if (w.diverged()) {
       run.diverged = true;
       break;
     }
   }
+  run.end_utime = w.utime();
   return run;
 }
 
@@ -120,11 +123,11 @@ TEST(World, StandsUprightInTheGaitStanceFor30Seconds) {
     ASSERT_LT(std::fabs(t.pitch_rad), 0.02);
     ASSERT_NEAR(t.ball.z(), 0.042, 0.001);  // the ball rests on the ground
   }
-  // Standing still, the body creeps slowly backward: QuickStep's friction is not fully
-  // converged at 40 iterations (measured 0.18 mm/s; 80 iterations halve it). Bound it.
+  // Standing still, the body must not creep (QuickStep at 40 iterations crept 0.18 mm/s:
+  // its friction was not converged). Bound it.
   const Vec3 drift = run.truth.back().body.translation() - run.truth.front().body.translation();
   EXPECT_LT(drift.head<2>().norm() / 30.0, 0.25e-3) << "creep, m/s";
-  EXPECT_EQ(run.truth.back().utime, 29'901'000);
+  EXPECT_EQ(run.end_utime, 30'000'000);  // the clock counts whole steps, no drift
 }
 
 // The gait driving the simulated robot in lockstep: one walk-engine tick per 8 physics
@@ -142,14 +145,16 @@ Walked walk(gait::StepCommand c, double seconds) {
   gait::WalkEngine engine(gait::RobotModel{}, gait::GaitParams{});
   w.reset({0, 0, 0}, engine.stance_pose(), {2.0, 1.5, 0});
   const int per_tick = static_cast<int>(std::lround(engine.params().tick_s / spec.physics.step_s));
-  const int settle = 2000, total = settle + static_cast<int>(seconds / spec.physics.step_s);
+  const int settle = static_cast<int>(std::lround(2.0 / spec.physics.step_s));
+  const int total = settle + static_cast<int>(std::lround(seconds / spec.physics.step_s));
+  const int stand_steps = settle / 2;
   Walked out;
   Truth start;
   double heading = 0, last_raw = 0;  // unwrapped heading
   for (int k = 0; k < total; ++k) {
     if (k % per_tick == 0) {
       gait::WalkInput in;
-      in.command = k < 1000 ? gait::StepCommand::kStop : c;
+      in.command = k < stand_steps ? gait::StepCommand::kStop : c;
       w.set_targets(engine.step(in).joints);
     }
     w.step();
@@ -237,6 +242,42 @@ TEST(World, ScoringNeedsTheBallWhollyOverTheLineBetweenThePosts) {
   EXPECT_FALSE(w.truth().scored);
   w.reset({0, 0, 0}, walk.stance_pose(), {half + 0.1, 0.5, 0});  // beside the post
   EXPECT_FALSE(w.truth().scored);
+}
+
+// A kicked ball rolls out against the rolling resistance rho N: a rolling sphere decelerates
+// at 5/7 g rho / r, so from v it stops after v^2 / (2 a). Both solvers, and neither reports
+// a solver problem on the way (ODE's own rolling rows made the exact solver's LCP degenerate
+// at rest).
+TEST(World, AKickedBallRollsOutAgainstItsRollingResistance) {
+  for (const auto solver : {PhysicsSpec::Solver::kDantzig, PhysicsSpec::Solver::kQuickStep}) {
+    const RobotDescription r = robot();
+    WorldSpec spec;
+    spec.physics.solver = solver;
+    if (solver == PhysicsSpec::Solver::kQuickStep) spec.physics.step_s = 0.001;
+    World w(r, spec);
+    const gait::WalkEngine walk(gait::RobotModel{}, gait::GaitParams{});
+    const Vec3 start(-1.0, 0.5, 0);
+    w.reset({1.5, -1.0, 0}, walk.stance_pose(), start);
+    w.set_targets(walk.stance_pose());
+    for (int k = 0; k < 50; ++k)
+      w.step();  // settle on the ground
+    const uint64_t messages = World::solver_messages();
+    const double v = 1.0;
+    w.kick_ball(Vec3(v * 0.8, v * 0.6, 0));
+    const BallSpec& b = spec.ball;
+    const double a = 5.0 / 7.0 * spec.physics.gravity_m_s2 * b.rolling_friction / b.radius_m;
+    const double t_stop = v / a;
+    const int steps = static_cast<int>((t_stop + 2.0) / spec.physics.step_s);
+    for (int k = 0; k < steps; ++k)
+      w.step();
+    const Truth t = w.truth();
+    const Vec3 d = t.ball - start;
+    const double rolled = std::hypot(d.x(), d.y());
+    EXPECT_NEAR(rolled, v * v / (2 * a), 0.05 * v * v / (2 * a)) << static_cast<int>(solver);
+    EXPECT_NEAR(std::atan2(d.y(), d.x()), std::atan2(0.6, 0.8), 0.01);  // straight on
+    EXPECT_LT(t.ball_velocity.norm(), 1e-3);                            // at rest
+    EXPECT_EQ(World::solver_messages(), messages) << World::last_solver_message();
+  }
 }
 
 TEST(World, FieldPresets) {

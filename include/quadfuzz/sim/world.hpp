@@ -29,8 +29,16 @@ struct FieldSpec {
 };
 
 struct PhysicsSpec {
-  double step_s = 0.001;
-  int quickstep_iterations = 40;  // 20 leaves the servos spongy enough to trip the trot
+  /// kDantzig: ODE's dWorldStep, which solves each step's constraints exactly (a pivoting
+  /// LCP solver); kQuickStep: dWorldQuickStep, a fixed number of SOR sweeps. On this robot
+  /// (links of 20 g and 4e-6 kg m^2 on a 0.75 kg body) the sweeps converge slowly: at 1 ms
+  /// the walking velocities still move by up to 32 mm/s between 40 and 200 sweeps, while the
+  /// exact solver at 8 ms stays within 18 mm/s of the converged result and runs 6x faster
+  /// (bench/physics-accuracy, docs/benchmarks.md).
+  enum class Solver { kQuickStep, kDantzig };
+  Solver solver = Solver::kDantzig;
+  double step_s = 0.008;          // one step per controller tick; must divide the 8 ms tick
+  int quickstep_iterations = 40;  // kQuickStep only; 20 left the trot spongy enough to trip
   double erp = 0.2, cfm = 1e-5;
   double gravity_m_s2 = 9.81;
   double paw_friction = 0.6, body_friction = 0.5;  // 1.0: the trot trips (bench/gait_soak)
@@ -41,7 +49,8 @@ struct PhysicsSpec {
 
 struct BallSpec {
   double radius_m = 0.042, mass_kg = 0.05;
-  double ground_friction = 0.4, rolling_friction = 0.002;  // rolling: ODE's rho, m
+  // rolling: rho, m -- the torque rho N against rolling and spinning (N: the normal force)
+  double ground_friction = 0.4, rolling_friction = 0.002;
   double bounce = 0.3, robot_friction = 0.3;
 };
 
@@ -85,6 +94,13 @@ class World {
   void set_targets(const std::array<double, 15>& targets_rad);
   /// One physics step of spec.physics.step_s.
   void step();
+  /// Sets the ball rolling (without slipping) at `velocity_m_s`, as a kick would.
+  void kick_ball(const Vec3& velocity_m_s);
+  /// ODE's warnings in this process so far (e.g. "LCP internal error": a step whose
+  /// constraints the solver could not solve exactly), counted instead of printed, and the
+  /// text of the last one.
+  static uint64_t solver_messages();
+  static std::string last_solver_message();
 
   int64_t utime() const { return utime_; }
   JointState joints() const;
@@ -97,6 +113,7 @@ class World {
   bool diverged() const;
 
  private:
+  void roll_resistance();
   struct Impl;
   std::unique_ptr<Impl> impl_;
   RobotDescription robot_;
