@@ -10,6 +10,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(QF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(QF_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
 option(QF_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# The on-robot build (the cross presets): only what runs on the robot -- fuzzy, gait,
+# behaviors, the LCM-free runtime, the message types' encoding -- and their tests; no
+# simulator, no host programs, no host-only test oracles.
+option(QF_CORE_ONLY "Build only the on-robot libraries and their tests" OFF)
+option(QF_CORE_NO_EXCEPTIONS "Compile the core libraries with -fno-exceptions -fno-rtti" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -24,13 +29,26 @@ add_subdirectory(src)
 
 if(QF_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
+  if(CMAKE_CROSSCOMPILING)
+    # Debian's GoogleTest sources, built with the cross compiler (the host's libgtest is
+    # x86-64). gtest_discover_tests runs the binaries through CMAKE_CROSSCOMPILING_EMULATOR.
+    set(QF_GTEST_SOURCE /usr/src/googletest CACHE PATH "GoogleTest sources (Debian googletest)")
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+    add_subdirectory(${QF_GTEST_SOURCE} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+  else()
+    find_package(GTest REQUIRED)
+  endif()
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
 
-if(QF_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+if(QF_BUILD_BENCHMARKS AND NOT QF_CORE_ONLY AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
   add_subdirectory(bench)
+endif()
+
+if(QF_CORE_ONLY)
+  return()  # the package export below describes the host build's targets
 endif()
 
 # --- install and export: find_package(quadfuzz CONFIG) in another project -----------------------

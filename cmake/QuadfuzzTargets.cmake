@@ -3,6 +3,9 @@
 # quadfuzz::<name>, public headers in include/quadfuzz/<name>/, exported).
 
 set(QF_WARNINGS -Wall -Wextra -Werror)
+# Bit-identical floating point across targets: no fused multiply-add contraction (GCC fuses
+# a*b+c on ARM and MIPS by default).
+add_compile_options(-ffp-contract=off)
 
 if(QF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -15,9 +18,11 @@ function(qf_warnings target)
   target_compile_options(${target} PRIVATE ${QF_WARNINGS})
 endfunction()
 
-# qf_add_module(<name> SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
+# qf_add_module(<name> [CORE] SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
+# CORE: an on-robot library; with QF_CORE_NO_EXCEPTIONS it compiles without exceptions and
+# RTTI (it uses neither: DESIGN.md §7).
 function(qf_add_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "CORE" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(quadfuzz_${name} STATIC ${ARG_SOURCES})
   add_library(quadfuzz::${name} ALIAS quadfuzz_${name})
   set_target_properties(quadfuzz_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME quadfuzz_${name}
@@ -28,6 +33,9 @@ function(qf_add_module name)
   target_compile_features(quadfuzz_${name} PUBLIC cxx_std_20)
   target_link_libraries(quadfuzz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   qf_warnings(quadfuzz_${name})
+  if(ARG_CORE AND QF_CORE_NO_EXCEPTIONS)
+    target_compile_options(quadfuzz_${name} PRIVATE -fno-exceptions -fno-rtti)
+  endif()
   if(QF_SANITIZE)  # instrumented archives need the sanitizer runtimes wherever they are linked
     target_link_options(quadfuzz_${name} INTERFACE -fsanitize=address,undefined)
   endif()

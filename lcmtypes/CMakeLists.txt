@@ -2,9 +2,11 @@
 #   quadfuzz::lcmtypes      header-only C++ interface target (generated headers + channels.hpp)
 #   quadfuzz_lcmtypes_jar   the Java classes, for lcm-spy (host builds with a JDK only)
 
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(LCM REQUIRED IMPORTED_TARGET GLOBAL lcm)
-find_program(LCM_GEN lcm-gen REQUIRED)
+find_program(LCM_GEN lcm-gen REQUIRED)  # a host program, also when cross-compiling
+if(NOT QF_CORE_ONLY)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LCM REQUIRED IMPORTED_TARGET GLOBAL lcm)
+endif()
 
 file(GLOB QF_LCM_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.lcm")
 set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
@@ -36,7 +38,14 @@ target_include_directories(quadfuzz_lcmtypes INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The generated code needs only <lcm/lcm_coretypes.h> (header-only, Debian liblcm-dev);
-# code that talks on the bus links PkgConfig::LCM itself.
+# code that talks on the bus links PkgConfig::LCM itself. The on-robot build takes that one
+# header from the host's package (it is plain C99 and the same for every target) into the
+# build tree, so that the host's /usr/include never reaches the cross compiler.
+if(QF_CORE_ONLY)
+  find_file(QF_LCM_CORETYPES lcm_coretypes.h PATHS /usr/include/lcm NO_DEFAULT_PATH
+            NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  file(COPY ${QF_LCM_CORETYPES} DESTINATION "${gen_dir}/cpp/lcm")
+endif()
 target_compile_features(quadfuzz_lcmtypes INTERFACE cxx_std_20)
 # LCM 1.3.1's lcm_coretypes.h encodes and decodes doubles through int64_t pointers, which
 # breaks strict aliasing: at -O2 GCC reads a decoded double before the decode has written it
@@ -48,6 +57,9 @@ install(DIRECTORY "${gen_dir}/cpp/quadfuzz" DESTINATION ${CMAKE_INSTALL_INCLUDED
         FILES_MATCHING PATTERN "*_t.hpp")
 
 # Java classes for lcm-spy / lcm-logplayer-gui.
+if(QF_CORE_ONLY)
+  return()
+endif()
 find_package(Java COMPONENTS Development)
 set(LCM_JAR "/usr/share/java/lcm.jar" CACHE FILEPATH "LCM's Java runtime (Debian liblcm-java)")
 if(Java_FOUND AND EXISTS "${LCM_JAR}" AND NOT CMAKE_CROSSCOMPILING)

@@ -1,6 +1,10 @@
+# The core (on-robot) libraries first; the simulator and the host programs only in the host
+# build (QF_CORE_ONLY off).
 add_subdirectory(fuzzy)
-add_subdirectory(apps)
-add_subdirectory(behaviors)
 add_subdirectory(gait)
+add_subdirectory(behaviors)
 add_subdirectory(runtime)
-add_subdirectory(sim)
+if(NOT QF_CORE_ONLY)
+  add_subdirectory(sim)
+  add_subdirectory(apps)
+endif()

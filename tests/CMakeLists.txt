@@ -1,5 +1,7 @@
 # Tests mirror src/: one folder per module, plus the install/export check.
 find_package(PkgConfig REQUIRED)
+# QF_CORE_ONLY (the on-robot build) keeps the tests of the core libraries and of the message
+# encoding, and drops those that need the simulator, LCM's library or a host-only oracle.
 
 add_library(qf_alloc_counter STATIC support/alloc_counter.cpp)  # counts heap allocations
 qf_warnings(qf_alloc_counter)
@@ -9,6 +11,8 @@ add_subdirectory(fuzzy)
 add_subdirectory(gait)
 add_subdirectory(behaviors)
 add_subdirectory(runtime)
-add_subdirectory(sim)
-add_subdirectory(apps)
-add_subdirectory(install)
+if(NOT QF_CORE_ONLY)
+  add_subdirectory(sim)
+  add_subdirectory(apps)
+  add_subdirectory(install)
+endif()

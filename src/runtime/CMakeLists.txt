@@ -2,8 +2,11 @@
 # transport adapters. The LCM adapter is a separate target so that the LCM-free parts
 # cross-compile without LCM.
 find_package(Threads REQUIRED)
-qf_add_module(runtime SOURCES fixed_rate_loop.cpp motion_node.cpp robot_controller.cpp
+qf_add_module(runtime CORE SOURCES fixed_rate_loop.cpp motion_node.cpp robot_controller.cpp
               DEPS quadfuzz::gait quadfuzz::behaviors)
+if(QF_CORE_ONLY)
+  return()
+endif()
 qf_add_module(runtime_lcm SOURCES lcm_motion_transport.cpp lcm_robot_transport.cpp messages.cpp
               DEPS quadfuzz::runtime quadfuzz::lcmtypes PkgConfig::LCM Threads::Threads)
 # The lockstep runtime: the ODE world and the robot controller in one process.

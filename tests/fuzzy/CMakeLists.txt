@@ -1,5 +1,3 @@
-pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)  # test oracle only
-
 qf_add_test(test_fuzzy
   SOURCES test_fixed.cpp test_flc_hand.cpp test_fll.cpp test_q_rule_base.cpp
   DEPS quadfuzz::fuzzy LABELS fuzzy)
@@ -8,6 +6,10 @@ target_compile_definitions(test_fuzzy PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DI
 qf_add_test(test_fuzzy_alloc SOURCES test_flc_alloc.cpp DEPS quadfuzz::fuzzy qf_alloc_counter
             LABELS fuzzy)
 
+if(QF_CORE_ONLY)
+  return()  # fuzzylite, the oracle, is a host library
+endif()
+pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)  # test oracle only
 qf_add_test(test_fuzzy_oracle SOURCES test_flc_oracle.cpp DEPS quadfuzz::fuzzy
             PkgConfig::FUZZYLITE LABELS fuzzy)
 target_compile_definitions(test_fuzzy_oracle PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

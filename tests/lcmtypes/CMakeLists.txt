@@ -1,4 +1,7 @@
 qf_add_test(test_lcmtypes SOURCES test_messages.cpp DEPS quadfuzz::lcmtypes LABELS lcmtypes)
+if(QF_CORE_ONLY)
+  return()
+endif()
 
 # The bus tests need liblcm itself.
 add_executable(test_lcm_bus test_bus.cpp)

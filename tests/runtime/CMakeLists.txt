@@ -3,6 +3,9 @@ qf_add_test(test_runtime SOURCES test_runtime.cpp DEPS quadfuzz::runtime qf_allo
 qf_add_test(test_robot_controller SOURCES test_robot_controller.cpp
             DEPS quadfuzz::runtime qf_alloc_counter LABELS runtime)
 target_compile_definitions(test_robot_controller PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(QF_CORE_ONLY)
+  return()
+endif()
 qf_add_test(test_runtime_lcm SOURCES test_lcm_motion_transport.cpp DEPS quadfuzz::runtime_lcm
             LABELS runtime)
 
