@@ -1,7 +1,16 @@
 qf_add_test(test_lcmtypes SOURCES test_messages.cpp DEPS quadfuzz::lcmtypes LABELS lcmtypes)
+# The byte-order check: the same bytes on every target as in a table written on the host.
+qf_add_test(test_lcm_golden SOURCES test_lcm_golden.cpp DEPS quadfuzz::lcmtypes LABELS lcmtypes)
+target_compile_definitions(test_lcm_golden PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(QF_CORE_ONLY)
   return()
 endif()
+
+# Writes tests/lcmtypes/data/encoded_golden.txt (see encoded.hpp); not a test.
+add_executable(make_lcm_golden make_lcm_golden.cpp)
+target_link_libraries(make_lcm_golden PRIVATE quadfuzz::lcmtypes)
+qf_warnings(make_lcm_golden)
+set_target_properties(make_lcm_golden PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
 
 # The bus tests need liblcm itself.
 add_executable(test_lcm_bus test_bus.cpp)
