@@ -24,8 +24,36 @@ if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endif()
 
+# LCM's library: the host's through pkg-config (lcmtypes/), or, in the on-robot build, the
+# target's from Debian's packages of its architecture (tools/fetch-target-lcm), which builds
+# quadfuzz-robot for the target; without it the core alone.
+set(QF_LCM_LIB PkgConfig::LCM)
+set(QF_WITH_LCM ON)
+if(QF_CORE_ONLY)
+  set(QF_TARGET_LCM_ROOT "" CACHE PATH "LCM unpacked for the target (tools/fetch-target-lcm)")
+  set(_lcm_dir "${QF_TARGET_LCM_ROOT}/usr/lib/${QF_TRIPLET}")
+  if(QF_TARGET_LCM_ROOT AND EXISTS "${_lcm_dir}/liblcm.so")
+    add_library(qf_target_lcm SHARED IMPORTED GLOBAL)
+    set_target_properties(qf_target_lcm PROPERTIES
+      IMPORTED_LOCATION "${_lcm_dir}/liblcm.so"
+      INTERFACE_INCLUDE_DIRECTORIES "${QF_TARGET_LCM_ROOT}/usr/include"
+      INTERFACE_LINK_OPTIONS "-Wl,-rpath-link,${_lcm_dir}")
+    set(QF_LCM_LIB qf_target_lcm)
+    # liblcm and glib for the target's loader (tests pass it to qemu as LD_LIBRARY_PATH).
+    set(QF_TARGET_LIBRARY_PATH "${_lcm_dir}")
+    message(STATUS "quadfuzz: LCM for ${QF_TRIPLET} from ${QF_TARGET_LCM_ROOT}: quadfuzz-robot")
+  else()
+    set(QF_WITH_LCM OFF)
+    message(STATUS "quadfuzz: no LCM for the target (QF_TARGET_LCM_ROOT='${QF_TARGET_LCM_ROOT}'): "
+                   "the core libraries only, no quadfuzz-robot")
+  endif()
+endif()
+
 add_subdirectory(lcmtypes)
 add_subdirectory(src)
+if(QF_CORE_ONLY)
+  add_subdirectory(tools/footprint)
+endif()
 
 if(QF_BUILD_TESTS)
   enable_testing()

@@ -2,11 +2,13 @@
 #   make test   install what is missing, configure, build, run every test
 #   make run    install what is missing, build, play the attacker scenario headless in ODE,
 #               write its LCM log and plots to out/
+#   make cross  the on-robot targets (mipsel, armhf, aarch64, big-endian mips): cross-build the
+#               core and quadfuzz-robot, run their tests under qemu-user, footprint report
 # Other targets: deps, build, asan, format, clean.
 
 PRESET ?= default
 
-.PHONY: all deps build test run asan format clean
+.PHONY: all deps build test run asan cross format clean
 
 all: build
 
@@ -29,6 +31,18 @@ run: build
 
 asan: deps
 	cmake --workflow --preset asan
+
+# preset:triplet; LCM for quadfuzz-robot comes from Debian's packages of the target
+# (tools/fetch-target-lcm; exit 3: Debian has none, as for mips, and the core is built alone).
+CROSS ?= mipsel:mipsel-linux-gnu armhf:arm-linux-gnueabihf aarch64:aarch64-linux-gnu mips:mips-linux-gnu
+cross:
+	@tools/install-deps --cross --check >/dev/null 2>&1 || tools/install-deps --cross
+	@set -e; for pt in $(CROSS); do p=$${pt%%:*}; t=$${pt#*:}; \
+	  rc=0; tools/fetch-target-lcm $$t build/target-lcm/$$t || rc=$$?; \
+	  if [ $$rc -ne 0 ] && [ $$rc -ne 3 ]; then exit $$rc; fi; \
+	  echo "== $$p"; s=$$(date +%s); cmake --workflow --preset $$p; \
+	  echo "== $$p: configure, build and test in $$(( $$(date +%s) - s )) s"; done
+	tools/footprint-report --out $(OUT)
 
 format:
 	git ls-files '*.cpp' '*.hpp' '*.h' | xargs clang-format -i

@@ -4,6 +4,15 @@ qf_add_test(test_robot_controller SOURCES test_robot_controller.cpp
             DEPS quadfuzz::runtime qf_alloc_counter LABELS runtime)
 target_compile_definitions(test_robot_controller PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(QF_CORE_ONLY)
+  if(QF_WITH_LCM)
+    # quadfuzz-robot built for the target, run through the emulator with the target's LCM.
+    set(run ${CMAKE_CROSSCOMPILING_EMULATOR} -E LD_LIBRARY_PATH=${QF_TARGET_LIBRARY_PATH}
+        $<TARGET_FILE:quadfuzz-robot>)
+    add_test(NAME robot.runs_on_the_target
+             COMMAND ${CMAKE_COMMAND} "-DRUN=${run}" -DFLC=${PROJECT_SOURCE_DIR}/config/approach_ball.fll
+                     -DSECONDS=4 -P ${CMAKE_CURRENT_SOURCE_DIR}/robot_on_target.cmake)
+    set_tests_properties(robot.runs_on_the_target PROPERTIES LABELS runtime TIMEOUT 150)
+  endif()
   return()
 endif()
 qf_add_test(test_runtime_lcm SOURCES test_lcm_motion_transport.cpp DEPS quadfuzz::runtime_lcm
