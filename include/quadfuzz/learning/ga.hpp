@@ -1,0 +1,108 @@
+// Parameter learning (DESIGN.md §1): a real-valued genetic algorithm over the FLC's
+// membership quadruples. Fitness-proportional reproduction, one-point crossover (p_c),
+// Michalewicz's non-uniform mutation (p_m per gene, Delta(t, y) = y (1 - r^((1 - t/T)^b))),
+// optional elitism, and two encodings:
+//   kDirect   the quadruples themselves, each point within its input's range; an offspring
+//             that breaks a <= b <= c <= d is rejected (the paper's validity check) and its
+//             parent survives instead;
+//   kOrdered  constraint-preserving: four numbers in [0, 1] per set, each point the previous
+//             one plus a fraction of what is left of the range, so every genome is a valid FLC.
+// Fitness is evaluated on all cores; each individual's fitness depends only on its genes and
+// the generation, so results are identical for a seed whatever the thread count.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/fuzzy/spec.hpp"
+
+namespace quadfuzz::learning {
+
+using Genes = std::vector<double>;
+
+/// Uniform in [0, 1) from 53 random bits: the same sequence on every platform.
+double uniform01(std::mt19937_64& rng);
+
+/// y moved toward hi or lo (a fair coin) by Delta(t, distance): stays within [lo, hi];
+/// the expected step shrinks as t approaches T (0 at t = T).
+double non_uniform_mutation(double y, double lo, double hi, int t, int T, double b,
+                            std::mt19937_64& rng);
+/// Swaps the genes from `point` on (1 <= point < size).
+void one_point_crossover(Genes& x, Genes& y, size_t point);
+/// Roulette wheel: index i with probability weight[i] / sum (weights >= 0; all zero:
+/// uniform). `cumulative` is the running sum of the weights.
+size_t select_proportional(const std::vector<double>& cumulative, std::mt19937_64& rng);
+
+enum class Encoding { kDirect, kOrdered };
+const char* to_string(Encoding e);
+
+/// The membership functions of a base FLC as genes (rules, outputs and ranges stay).
+class MembershipGenome {
+ public:
+  MembershipGenome(const fuzzy::FlcSpec& base, Encoding encoding);
+  size_t size() const { return lo_.size(); }
+  double lo(size_t i) const { return lo_[i]; }
+  double hi(size_t i) const { return hi_[i]; }
+  Encoding encoding() const { return encoding_; }
+  /// The spec's quadruples as genes (kOrdered: points clamped to their input's range).
+  Genes encode(const fuzzy::FlcSpec& spec) const;
+  fuzzy::FlcSpec decode(const Genes& genes) const;
+  /// decode() passes fuzzy::validate() (always true for kOrdered within the bounds).
+  bool valid(const Genes& genes) const;
+
+ private:
+  fuzzy::FlcSpec base_;
+  Encoding encoding_;
+  std::vector<double> lo_, hi_;
+};
+
+struct GaParams {
+  int population = 50, generations = 300;
+  double p_crossover = 0.2, p_mutation = 0.2, b = 5;
+  bool elitism = false;
+  uint64_t seed = 1;
+  int threads = 0;  // 0: every core
+  std::vector<std::string> validate() const;
+};
+
+/// Fitness of one FLC in generation `generation` (bigger is better; finite).
+using Fitness = std::function<double(const fuzzy::FlcSpec&, int generation)>;
+
+struct GenerationStats {
+  int generation = 0;
+  double best = 0, mean = 0;  // of this generation's population
+  int rejected = 0;           // offspring rejected by the validity check while breeding it
+};
+
+class Ga {
+ public:
+  /// Individual 0 is `start`; the others are `start` with every gene mutated as at t = 0
+  /// (kDirect: a move that breaks the FLC is not made).
+  Ga(const GaParams& p, const MembershipGenome& genome, const fuzzy::FlcSpec& start);
+  /// Evaluates the current population, then breeds the next one. Returns the stats of the
+  /// evaluated generation.
+  GenerationStats step(const Fitness& fitness);
+  bool done() const { return generation_ >= p_.generations; }
+  int generation() const { return generation_; }
+  const std::vector<Genes>& population() const { return population_; }
+  /// The best individual evaluated so far, and its fitness.
+  const Genes& best() const { return best_; }
+  double best_fitness() const { return best_fitness_; }
+  const MembershipGenome& genome() const { return genome_; }
+
+ private:
+  std::vector<double> evaluate(const Fitness& fitness) const;
+  GaParams p_;
+  MembershipGenome genome_;
+  std::mt19937_64 rng_;
+  std::vector<Genes> population_;
+  int generation_ = 0;
+  Genes best_;
+  double best_fitness_ = -HUGE_VAL;
+};
+
+}  // namespace quadfuzz::learning

@@ -1,0 +1,203 @@
+#include "quadfuzz/learning/ga.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <numeric>
+#include <thread>
+
+namespace quadfuzz::learning {
+
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+double non_uniform_mutation(double y, double lo, double hi, int t, int T, double b,
+                            std::mt19937_64& rng) {
+  const bool up = (rng() >> 63) != 0;
+  const double r = uniform01(rng);
+  const double frac = T > 0 ? std::clamp(1.0 - static_cast<double>(t) / T, 0.0, 1.0) : 0.0;
+  const double shrink = 1.0 - std::pow(r, std::pow(frac, b));
+  const double moved = up ? y + (hi - y) * shrink : y - (y - lo) * shrink;
+  return std::clamp(moved, lo, hi);
+}
+
+void one_point_crossover(Genes& x, Genes& y, size_t point) {
+  for (size_t i = point; i < x.size() && i < y.size(); ++i)
+    std::swap(x[i], y[i]);
+}
+
+size_t select_proportional(const std::vector<double>& cumulative, std::mt19937_64& rng) {
+  const double total = cumulative.back();
+  if (!(total > 0))
+    return static_cast<size_t>(uniform01(rng) * static_cast<double>(cumulative.size()));
+  const double x = uniform01(rng) * total;
+  const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), x);
+  return std::min(static_cast<size_t>(it - cumulative.begin()), cumulative.size() - 1);
+}
+
+const char* to_string(Encoding e) {
+  return e == Encoding::kDirect ? "direct" : "ordered";
+}
+
+MembershipGenome::MembershipGenome(const fuzzy::FlcSpec& base, Encoding encoding)
+    : base_(base), encoding_(encoding) {
+  for (const fuzzy::InputVariable& v : base_.inputs)
+    for (size_t s = 0; s < v.sets.size(); ++s)
+      for (int k = 0; k < 4; ++k) {
+        lo_.push_back(encoding_ == Encoding::kDirect ? v.min : 0.0);
+        hi_.push_back(encoding_ == Encoding::kDirect ? v.max : 1.0);
+      }
+}
+
+Genes MembershipGenome::encode(const fuzzy::FlcSpec& spec) const {
+  Genes g;
+  for (const fuzzy::InputVariable& v : spec.inputs)
+    for (const fuzzy::FuzzySet& s : v.sets) {
+      const double pts[4] = {s.shape.a, s.shape.b, s.shape.c, s.shape.d};
+      if (encoding_ == Encoding::kDirect) {
+        for (double p : pts)
+          g.push_back(std::clamp(p, v.min, v.max));
+        continue;
+      }
+      double prev = v.min;  // each point: prev + u (max - prev)
+      for (double p : pts) {
+        const double x = std::clamp(p, prev, v.max);
+        const double room = v.max - prev;
+        g.push_back(room > 0 ? (x - prev) / room : 0.0);
+        prev = x;
+      }
+    }
+  return g;
+}
+
+fuzzy::FlcSpec MembershipGenome::decode(const Genes& genes) const {
+  fuzzy::FlcSpec spec = base_;
+  size_t i = 0;
+  for (fuzzy::InputVariable& v : spec.inputs)
+    for (fuzzy::FuzzySet& s : v.sets) {
+      double pts[4];
+      double prev = v.min;
+      for (double& p : pts) {
+        const double u = i < genes.size() ? genes[i] : 0.0;
+        ++i;
+        p = encoding_ == Encoding::kDirect ? u : prev + std::clamp(u, 0.0, 1.0) * (v.max - prev);
+        prev = p;
+      }
+      s.shape = {pts[0], pts[1], pts[2], pts[3]};
+    }
+  return spec;
+}
+
+bool MembershipGenome::valid(const Genes& genes) const {
+  return genes.size() == size() && fuzzy::validate(decode(genes)).empty();
+}
+
+std::vector<std::string> GaParams::validate() const {
+  std::vector<std::string> e;
+  if (population < 2) e.push_back("ga.population: expected at least 2");
+  if (generations < 1) e.push_back("ga.generations: expected at least 1");
+  auto prob = [&](const char* name, double v) {
+    if (!(v >= 0 && v <= 1))
+      e.push_back(std::string("ga.") + name + ": expected a probability in [0, 1]");
+  };
+  prob("p_crossover", p_crossover);
+  prob("p_mutation", p_mutation);
+  if (!(b > 0)) e.push_back("ga.b: expected a number > 0");
+  if (threads < 0) e.push_back("ga.threads: expected 0 (every core) or more");
+  return e;
+}
+
+Ga::Ga(const GaParams& p, const MembershipGenome& genome, const fuzzy::FlcSpec& start)
+    : p_(p), genome_(genome), rng_(p.seed) {
+  const Genes first = genome_.encode(start);
+  population_.push_back(first);
+  while (static_cast<int>(population_.size()) < p_.population) {
+    // Every gene mutated as at t = 0, one at a time; kDirect keeps a move only if the FLC
+    // stays valid (moving all genes at once breaks some set's order almost surely).
+    Genes g = first;
+    for (size_t i = 0; i < g.size(); ++i) {
+      const double old = g[i];
+      g[i] = non_uniform_mutation(old, genome_.lo(i), genome_.hi(i), 0, 1, p_.b, rng_);
+      if (!genome_.valid(g)) g[i] = old;
+    }
+    population_.push_back(g);
+  }
+  best_ = first;
+}
+
+std::vector<double> Ga::evaluate(const Fitness& fitness) const {
+  const size_t n = population_.size();
+  std::vector<double> f(n);
+  int threads = p_.threads > 0 ? p_.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, static_cast<int>(n));
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < n; i = next++)
+      f[i] = fitness(genome_.decode(population_[i]), generation_);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool)
+    t.join();
+  return f;
+}
+
+GenerationStats Ga::step(const Fitness& fitness) {
+  const std::vector<double> f = evaluate(fitness);
+  const size_t n = population_.size();
+  GenerationStats st;
+  st.generation = generation_;
+  const auto best_it = std::max_element(f.begin(), f.end());
+  const size_t best_i = static_cast<size_t>(best_it - f.begin());
+  st.best = *best_it;
+  st.mean = std::accumulate(f.begin(), f.end(), 0.0) / static_cast<double>(n);
+  if (st.best > best_fitness_) {
+    best_fitness_ = st.best;
+    best_ = population_[best_i];
+  }
+  // Fitness-proportional reproduction on f - min(f): the worst individual is not chosen
+  // (payoffs can be negative); all equal: uniform.
+  const double fmin = *std::min_element(f.begin(), f.end());
+  std::vector<double> cumulative(n);
+  double run = 0;
+  for (size_t i = 0; i < n; ++i)
+    cumulative[i] = run += f[i] - fmin;
+  std::vector<Genes> next;
+  next.reserve(n);
+  for (size_t i = 0; i < n; ++i)
+    next.push_back(population_[select_proportional(cumulative, rng_)]);
+  // One-point crossover of consecutive pairs.
+  for (size_t i = 0; i + 1 < n; i += 2) {
+    if (uniform01(rng_) >= p_.p_crossover || next[i].size() < 2) continue;
+    const size_t point =
+        1 + static_cast<size_t>(uniform01(rng_) * static_cast<double>(next[i].size() - 1));
+    Genes x = next[i], y = next[i + 1];
+    one_point_crossover(x, y, point);
+    if (genome_.valid(x) && genome_.valid(y)) {
+      next[i] = std::move(x);
+      next[i + 1] = std::move(y);
+    } else {
+      ++st.rejected;  // the parents survive
+    }
+  }
+  // Non-uniform mutation, gene by gene.
+  for (Genes& g : next)
+    for (size_t k = 0; k < g.size(); ++k) {
+      if (uniform01(rng_) >= p_.p_mutation) continue;
+      const double old = g[k];
+      g[k] = non_uniform_mutation(old, genome_.lo(k), genome_.hi(k), generation_, p_.generations,
+                                  p_.b, rng_);
+      if (!genome_.valid(g)) {
+        g[k] = old;
+        ++st.rejected;
+      }
+    }
+  if (p_.elitism) next[0] = population_[best_i];
+  population_ = std::move(next);
+  ++generation_;
+  return st;
+}
+
+}  // namespace quadfuzz::learning
