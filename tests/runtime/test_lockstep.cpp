@@ -70,6 +70,22 @@ TEST(Lockstep, TheApproachScenarioFindsAndClosesOnTheBall) {
   EXPECT_GE(checked, 10);
 }
 
+// The paper's run end to end: the attacker from (750 mm, 680 mm, 80 deg) off its own
+// goal-line corner, the ball on the far half, the shipped FLC, noise on; it must score within
+// the scenario's budget of one-step commands, standing. (The paper: about 96 steps; this
+// seed scores in 399, see docs/benchmarks.md for ten seeds.)
+TEST(Lockstep, TheAttackerScoresFromThePapersStartWithinTheStepBudget) {
+  Rig s = load("attacker.toml");
+  ASSERT_GT(s.scenario.task.max_steps, 0);
+  RunOptions o;
+  o.stop_at_end = true;
+  const RunResult r = run_lockstep(s.scenario, s.robot, s.config, s.flc, o);
+  EXPECT_TRUE(r.scored) << "after " << r.steps << " steps, ball at " << r.end.ball.transpose();
+  EXPECT_LE(r.steps, s.scenario.task.max_steps);
+  EXPECT_FALSE(r.fell);
+  EXPECT_GT(r.end.ball.x(), s.scenario.world.field.length_m / 2);  // over the opponent's line
+}
+
 TEST(Lockstep, RunsAreBitIdenticalForASeedAndDifferForAnother) {
   Rig s = load("attacker.toml");
   s.scenario.seconds = 6;
