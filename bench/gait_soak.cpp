@@ -5,8 +5,9 @@
 //   gait_soak [--seeds N] [--seconds S] [--first-cmd C] [--last-cmd C] [--tilt RAD]
 //             [--head-rate RAD_S] [--urdf FILE]
 //
-// Findings at the time of writing (docs/benchmarks.md): MF alone with the head held at
-// tilt -0.3 rad falls in 10 of 10 seeds within 30 s, with tilt 0 or -0.8 in none.
+// Findings (docs/benchmarks.md): with QuickStep at 1 ms and the paws' friction at 1.0, MF with
+// the head held at tilt -0.3 rad fell in 10 of 10 seeds within 30 s; with the shipped physics
+// (friction 0.6, the exact solver at 8 ms) no condition falls.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
   app.add_option("--cycle-ticks", gp.cycle_ticks, "gait parameter");
   sim::PhysicsSpec phys;
   app.add_option("--servo-gain", phys.servo_gain_1_s, "physics parameter, 1/s");
-  std::string solver = "quickstep";
+  // defaults: the shipped physics (sim::PhysicsSpec)
+  std::string solver = phys.solver == sim::PhysicsSpec::Solver::kDantzig ? "dantzig" : "quickstep";
   app.add_option("--solver", solver, "physics parameter")
       ->check(CLI::IsMember({"quickstep", "dantzig"}));
   app.add_option("--step", phys.step_s, "physics parameter, s (divides the 8 ms tick)")

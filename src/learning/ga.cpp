@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
+#include <mutex>
 #include <numeric>
+#include <stdexcept>
 #include <thread>
 
 namespace quadfuzz::learning {
@@ -131,9 +134,18 @@ std::vector<double> Ga::evaluate(const Fitness& fitness) const {
   int threads = p_.threads > 0 ? p_.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::clamp(threads, 1, static_cast<int>(n));
   std::atomic<size_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;  // the first evaluation that threw; the others stop early
   auto work = [&] {
-    for (size_t i = next++; i < n; i = next++)
-      f[i] = fitness(genome_.decode(population_[i]), generation_);
+    for (size_t i = next++; i < n; i = next++) {
+      try {
+        f[i] = fitness(genome_.decode(population_[i]), generation_);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = n;
+      }
+    }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t)
@@ -141,6 +153,12 @@ std::vector<double> Ga::evaluate(const Fitness& fitness) const {
   work();
   for (std::thread& t : pool)
     t.join();
+  if (failure) std::rethrow_exception(failure);
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(f[i]))
+      throw std::invalid_argument("GA fitness of individual " + std::to_string(i) +
+                                  " in generation " + std::to_string(generation_) +
+                                  " is not finite (" + std::to_string(f[i]) + ")");
   return f;
 }
 

@@ -1,5 +1,5 @@
 // Writes the golden table of golden.hpp to stdout: every breakpoint of every set (and one
-// LSB either side) combined with mid-range values, then 1000 uniform random triples over
+// LSB either side) with the other inputs near mid-range, then 1000 uniform random triples over
 // each input's range widened by 10 % (so clamping is exercised). Run on the host after a
 // deliberate change of the engine or of config/approach_ball.fll:
 //   build/default/tests/make_fuzzy_golden config/approach_ball.fll >
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   const auto& inputs = spec.spec->inputs;
   std::printf("# %s: golden.hpp's line per input triple; written by make_fuzzy_golden\n", argv[1]);
   std::vector<golden::Raw3> rows;
-  // Breakpoints of input i (the others at their range's centre).
+  // Breakpoints of input i (the others near their range's centre: centre + j + 1).
   for (size_t i = 0; i < 3; ++i) {
     std::set<int32_t> points;
     for (const FuzzySet& s : inputs[i].sets)

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/learning/ga.hpp"
@@ -196,6 +198,32 @@ TEST(Ga, WithoutElitismThePopulationConvergesAndTheDirectEncodingRejects) {
   EXPECT_GT(o.stats.back().mean, 0.5 * o.stats.front().mean);
   for (const auto& st : o.stats)
     EXPECT_EQ(st.rejected, 0);  // every genome is valid
+}
+
+// A fitness that throws (a diverged simulation, say) or returns NaN stops the step with an
+// error, after every thread has stopped, and leaves the population as it was.
+TEST(Ga, AFitnessThatThrowsOrIsNotFiniteStopsTheStep) {
+  const fuzzy::FlcSpec s = shipped();
+  GaParams p;
+  p.population = 12;
+  p.threads = 3;
+  Ga ga(p, MembershipGenome(s, Encoding::kOrdered), s);
+  const auto before = ga.population();
+  std::atomic<int> calls{0};
+  EXPECT_THROW(ga.step([&](const fuzzy::FlcSpec&, int) -> double {
+    if (++calls == 5) throw std::runtime_error("diverged");
+    return 1.0;
+  }),
+               std::runtime_error);
+  EXPECT_EQ(ga.population(), before);
+  EXPECT_EQ(ga.generation(), 0);
+  try {
+    ga.step([](const fuzzy::FlcSpec&, int) { return std::nan(""); });
+    ADD_FAILURE() << "no error for a NaN fitness";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is not finite"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ga.population(), before);
 }
 
 TEST(GaParams, ValidateNamesTheField) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -42,31 +43,28 @@ double start_distance(const sim::Scenario& s) {
 
 TEST(Lockstep, TheApproachScenarioFindsAndClosesOnTheBall) {
   Rig s = load("approach.toml");
-  s.scenario.seconds = 16;
+  // 12 s: the robot is still closing in (by 16 s it reaches the ball and pushes it, and the
+  // ball rolls out of sight under its chin).
+  s.scenario.seconds = 12;
   RunOptions o;
   o.record_samples = true;
   const RunResult r = run_lockstep(s.scenario, s.robot, s.config, s.flc, o);
   EXPECT_FALSE(r.fell);
-  EXPECT_GT(r.steps, 30);
+  EXPECT_GT(r.steps, 25);
   ASSERT_EQ(r.samples.size(), static_cast<size_t>(r.steps));
-  // It looked for the ball, found it and walked at it: at least 0.6 m closer, in
-  // ApproachBall for at least 10 steps in a row.
+  // It looked for the ball, found it and walked at it: at least 0.6 m closer.
   EXPECT_EQ(r.samples.front().state, behaviors::State::kLookForBall);
+  EXPECT_EQ(r.samples.back().state, behaviors::State::kApproachBall);
   EXPECT_LT(r.final.dist_m, start_distance(s.scenario) - 0.6);
-  int run = 0, longest = 0, checked = 0;
+  // The map's ball agrees with the truth to within 15 % of the distance at every step of
+  // the approach.
+  int checked = 0;
   for (const StepSample& x : r.samples) {
-    run = x.state == behaviors::State::kApproachBall ? run + 1 : 0;
-    longest = std::max(longest, run);
-    // The map's ball agrees with the truth to within 15 % of the distance while the
-    // robot approaches and has not reached the ball (once it pushes the ball along unseen
-    // under its chin, the map rightly keeps the ball where it was last seen).
+    if (x.state != behaviors::State::kApproachBall) continue;
     const double true_dist = std::hypot(x.ball_x_m - x.x_m, x.ball_y_m - x.y_m);
-    if (x.state == behaviors::State::kApproachBall && true_dist > 0.3) {
-      EXPECT_NEAR(x.map_ball_dist_m, true_dist, 0.15 * true_dist) << "step " << x.step;
-      ++checked;
-    }
+    EXPECT_NEAR(x.map_ball_dist_m, true_dist, 0.15 * true_dist) << "step " << x.step;
+    ++checked;
   }
-  EXPECT_GE(longest, 10);
   EXPECT_GE(checked, 10);
 }
 
@@ -76,14 +74,20 @@ TEST(Lockstep, TheApproachScenarioFindsAndClosesOnTheBall) {
 // seed scores in 399, see docs/benchmarks.md for ten seeds.)
 TEST(Lockstep, TheAttackerScoresFromThePapersStartWithinTheStepBudget) {
   Rig s = load("attacker.toml");
-  ASSERT_GT(s.scenario.task.max_steps, 0);
+  ASSERT_GT(s.scenario.task.max_steps, 0);  // the run ends there if it has not scored
   RunOptions o;
-  o.stop_at_end = true;
+  o.record_samples = true;
   const RunResult r = run_lockstep(s.scenario, s.robot, s.config, s.flc, o);
   EXPECT_TRUE(r.scored) << "after " << r.steps << " steps, ball at " << r.end.ball.transpose();
-  EXPECT_LE(r.steps, s.scenario.task.max_steps);
   EXPECT_FALSE(r.fell);
-  EXPECT_GT(r.end.ball.x(), s.scenario.world.field.length_m / 2);  // over the opponent's line
+  // The paper's sequence: look for the ball, approach it, align to the goal, kick.
+  std::array<bool, behaviors::kNumStates> visited{};
+  for (const StepSample& x : r.samples)
+    visited[static_cast<size_t>(x.state)] = true;
+  for (int k = 0; k < behaviors::kNumStates; ++k)
+    EXPECT_TRUE(visited[static_cast<size_t>(k)])
+        << behaviors::to_string(static_cast<behaviors::State>(k));
+  EXPECT_EQ(r.samples.front().state, behaviors::State::kLookForBall);
 }
 
 TEST(Lockstep, RunsAreBitIdenticalForASeedAndDifferForAnother) {

@@ -127,7 +127,7 @@ TEST(World, StandsUprightInTheGaitStanceFor30Seconds) {
   // its friction was not converged). Bound it.
   const Vec3 drift = run.truth.back().body.translation() - run.truth.front().body.translation();
   EXPECT_LT(drift.head<2>().norm() / 30.0, 0.25e-3) << "creep, m/s";
-  EXPECT_EQ(run.end_utime, 30'000'000);  // the clock counts whole steps, no drift
+  EXPECT_EQ(run.end_utime, 30'000'000);  // the clock: whole steps of whole microseconds
 }
 
 // The gait driving the simulated robot in lockstep: one walk-engine tick per 8 physics

@@ -2,7 +2,8 @@
 // one JSON object with the static RAM of the core's objects (sizeof: all their storage is
 // inline, nothing on the heap after construction) and the stack a controller tick uses,
 // measured by painting a thread's stack, running ticks on it and finding the high-water
-// mark (less the same thread's use without ticks).
+// mark (less the same thread's use without ticks); a scripted camera takes the FSM through
+// all four states (states_reached says how many it reached).
 //   probe FLL
 #include <pthread.h>
 
@@ -24,27 +25,39 @@ constexpr unsigned char kPaint = 0xa5;
 struct Job {
   runtime::RobotController* ctl = nullptr;
   int ticks = 0;
+  unsigned states = 0;  // bit per attacker state the ticks reached
 };
+
+// A scripted camera: nothing for 2.4 s (LookForBall), then, every 4 s, the ball straight
+// ahead growing from 12 to 72 px (far to under 0.3 m: ApproachBall, then the near-ball
+// states) with the goal seen off to one side in odd rounds (AlignToGoal) and ahead in even
+// ones (Kick).
+behaviors::VisionFrame scripted_frame(int k) {
+  behaviors::VisionFrame v;
+  v.utime = int64_t{k} * 8000;
+  v.frame = k;
+  if (k < 300) return v;
+  const int round = (k - 300) / 500, phase = (k - 300) % 500;
+  v.ball_seen = true;
+  v.ball_px = 12 + 60.0 * phase / 500;
+  v.ball = {0.02 * ((k % 5) - 2), -0.3};  // bearing, elevation in the camera frame
+  v.goal_seen = phase > 250;
+  v.goal_bearing_rad = round % 2 ? 0.8 : 0.05;
+  v.goal_width_px = 60;
+  return v;
+}
 
 void* run_ticks(void* arg) {
   auto* job = static_cast<Job*>(arg);
   for (int k = 0; k < job->ticks; ++k) {
-    behaviors::VisionFrame v;
-    v.utime = k * 8000;
-    v.frame = k;
-    v.ball_seen = true;
-    v.ball_px = 20 + (k % 30);
-    v.ball = {0.1 * ((k % 7) - 3), -0.2};  // bearing, elevation in the camera frame
-    v.goal_seen = k % 3 == 0;
-    v.goal_bearing_rad = 0.3;
-    v.goal_width_px = 40;
-    job->ctl->step({k * 8000, v});
+    job->ctl->step({int64_t{k} * 8000, scripted_frame(k)});
+    job->states |= 1u << static_cast<unsigned>(job->ctl->attacker().state());
   }
   return nullptr;
 }
 
 // Bytes of the painted stack that `job` touched.
-size_t stack_used(Job job) {
+size_t stack_used(Job& job) {
   std::vector<unsigned char> stack(kStack, kPaint);
   pthread_attr_t attr;
   pthread_attr_init(&attr);
@@ -77,13 +90,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   runtime::RobotController ctl(runtime::RobotConfig{}, *flc);
-  const size_t idle = stack_used({&ctl, 0});
-  const size_t busy = stack_used({&ctl, 2000});  // 16 s of ticks: every behaviour decides
+  Job idle_job{&ctl, 0}, busy_job{&ctl, 3000};  // 24 s of ticks, a decision every cycle
+  const size_t idle = stack_used(idle_job);
+  const size_t busy = stack_used(busy_job);
+  int states = 0;
+  for (unsigned b = busy_job.states; b; b >>= 1)
+    states += b & 1;
   std::printf(
       "{\"flc_fixed_bytes\": %zu, \"flc_double_bytes\": %zu, \"approach_ball_bytes\": %zu, "
-      "\"robot_controller_bytes\": %zu, \"tick_stack_bytes\": %zu}\n",
+      "\"robot_controller_bytes\": %zu, \"tick_stack_bytes\": %zu, \"states_reached\": %d}\n",
       sizeof(fuzzy::ApproachFlc<fuzzy::Fixed>), sizeof(fuzzy::ApproachFlc<double>),
       sizeof(behaviors::ApproachBall), sizeof(runtime::RobotController),
-      busy > idle ? busy - idle : 0);
+      busy > idle ? busy - idle : 0, states);
   return 0;
 }

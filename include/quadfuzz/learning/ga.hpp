@@ -2,13 +2,15 @@
 // membership quadruples. Fitness-proportional reproduction, one-point crossover (p_c),
 // Michalewicz's non-uniform mutation (p_m per gene, Delta(t, y) = y (1 - r^((1 - t/T)^b))),
 // optional elitism, and two encodings:
-//   kDirect   the quadruples themselves, each point within its input's range; an offspring
-//             that breaks a <= b <= c <= d is rejected (the paper's validity check) and its
-//             parent survives instead;
+//   kDirect   the quadruples themselves, each point within its input's range; a crossover
+//             or a mutation that breaks a <= b <= c <= d is rejected (the paper's validity
+//             check): the crossed pair keeps its parents' genes, a mutated gene its old value;
 //   kOrdered  constraint-preserving: four numbers in [0, 1] per set, each point the previous
 //             one plus a fraction of what is left of the range, so every genome is a valid FLC.
 // Fitness is evaluated on all cores; each individual's fitness depends only on its genes and
-// the generation, so results are identical for a seed whatever the thread count.
+// the generation, so results are identical for a seed whatever the thread count -- provided
+// the fitness function is thread-safe and deterministic. (A fitness that runs ODE's QuickStep
+// is neither: QuickStep draws from one process-wide random generator.)
 #pragma once
 
 #include <cmath>
@@ -69,13 +71,16 @@ struct GaParams {
   std::vector<std::string> validate() const;
 };
 
-/// Fitness of one FLC in generation `generation` (bigger is better; finite).
+/// Fitness of one FLC in generation `generation` (bigger is better). Called from several
+/// threads at once; must be thread-safe and return a finite value (else step() throws
+/// std::invalid_argument); an exception it throws is rethrown by step() after every thread
+/// has stopped.
 using Fitness = std::function<double(const fuzzy::FlcSpec&, int generation)>;
 
 struct GenerationStats {
   int generation = 0;
   double best = 0, mean = 0;  // of this generation's population
-  int rejected = 0;           // offspring rejected by the validity check while breeding it
+  int rejected = 0;           // crossovers (pairs) and mutations (genes) the validity check undid
 };
 
 class Ga {
@@ -84,7 +89,8 @@ class Ga {
   /// (kDirect: a move that breaks the FLC is not made).
   Ga(const GaParams& p, const MembershipGenome& genome, const fuzzy::FlcSpec& start);
   /// Evaluates the current population, then breeds the next one. Returns the stats of the
-  /// evaluated generation.
+  /// evaluated generation. Throws what the fitness throws, or std::invalid_argument for a
+  /// fitness that is not finite; the population is then unchanged.
   GenerationStats step(const Fitness& fitness);
   bool done() const { return generation_ >= p_.generations; }
   int generation() const { return generation_; }

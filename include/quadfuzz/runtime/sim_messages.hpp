@@ -21,8 +21,9 @@ vision_t vision_message(const sim::VisionReading& v, const sim::JointState& js, 
 vision_t capture_vision(sim::Camera& camera, const sim::World& world, int64_t frame);
 joint_state_t joint_state_message(int64_t utime, const sim::JointState& js);
 truth_t truth_message(const sim::Truth& t);
-/// truth_t goes out at 100 Hz, or at every physics step when the step is longer than 10 ms
-/// (the shipped 8 ms step: every step): publish when `k % truth_every_steps(step_s) == 0`.
+/// truth_t goes out about every 10 ms: every lround(10 ms / step) physics steps, at least
+/// every step (the shipped 8 ms step: every step, 125 Hz; 1 ms: 100 Hz). Publish when
+/// `k % truth_every_steps(step_s) == 0`.
 int truth_every_steps(double step_s);
 
 /// Publishes every message into an LCM log (LCM's file provider; lcm-logplayer replays it)

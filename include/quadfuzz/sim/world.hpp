@@ -32,9 +32,9 @@ struct PhysicsSpec {
   /// kDantzig: ODE's dWorldStep, which solves each step's constraints exactly (a pivoting
   /// LCP solver); kQuickStep: dWorldQuickStep, a fixed number of SOR sweeps. On this robot
   /// (links of 20 g and 4e-6 kg m^2 on a 0.75 kg body) the sweeps converge slowly: at 1 ms
-  /// the walking velocities still move by up to 32 mm/s between 40 and 200 sweeps, while the
-  /// exact solver at 8 ms stays within 18 mm/s of the converged result and runs 6x faster
-  /// (bench/physics-accuracy, docs/benchmarks.md).
+  /// the walking velocities still move by up to 39 mm/s between 40 and 200 sweeps, while the
+  /// exact solver at 8 ms stays within 16 mm/s of the converged result (whose own seed-to-seed
+  /// spread is 21 mm/s) and runs 6x faster (bench/physics-accuracy, docs/benchmarks.md).
   enum class Solver { kQuickStep, kDantzig };
   Solver solver = Solver::kDantzig;
   double step_s = 0.008;          // one step per controller tick; must divide the 8 ms tick
