@@ -1,5 +1,7 @@
-# quadfuzz::learning -- the payoff of eq. (5) and the GA over membership functions (issue 7;
-# structure learning, the step model and the trial runner follow). Host side: threads for
-# parallel evaluation.
+# quadfuzz::learning -- the payoff of eq. (5), the GA over membership functions and the
+# identified step model (issue 7; structure learning and the trial runner follow). Host
+# side: threads for parallel evaluation, toml++ for the step model's file.
 find_package(Threads REQUIRED)
-qf_add_module(learning SOURCES payoff.cpp ga.cpp DEPS quadfuzz::fuzzy Threads::Threads)
+find_package(Eigen3 REQUIRED NO_MODULE)
+qf_add_module(learning SOURCES payoff.cpp ga.cpp step_model.cpp
+              DEPS quadfuzz::fuzzy quadfuzz::gait Eigen3::Eigen Threads::Threads)

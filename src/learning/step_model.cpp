@@ -1,0 +1,181 @@
+#include "quadfuzz/learning/step_model.hpp"
+
+#include <toml++/toml.h>
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <sstream>
+
+namespace quadfuzz::learning {
+namespace {
+
+size_t index(gait::StepCommand c) {
+  return static_cast<size_t>(c);
+}
+
+std::optional<gait::StepCommand> command_named(const std::string& name) {
+  for (int i = 0; i < gait::kNumStepCommands; ++i) {
+    const auto c = static_cast<gait::StepCommand>(i);
+    if (name == gait::to_string(c)) return c;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+void StepModel::add(gait::StepCommand previous, gait::StepCommand command,
+                    const Eigen::Vector3d& d) {
+  Acc& a = acc_[index(previous)][index(command)];
+  ++a.n;
+  const Eigen::Vector3d delta = d - a.mean;
+  a.mean += delta / a.n;
+  a.m2 += delta * (d - a.mean).transpose();
+}
+
+StepStats StepModel::stats_of(const Acc& a) {
+  StepStats s;
+  s.count = a.n;
+  s.mean = a.mean;
+  if (a.n > 1) s.cov = a.m2 / (a.n - 1);
+  return s;
+}
+
+StepStats StepModel::pair(gait::StepCommand previous, gait::StepCommand command) const {
+  return stats_of(acc_[index(previous)][index(command)]);
+}
+
+StepStats StepModel::command(gait::StepCommand command) const {
+  // Chan et al.'s pairwise combination of the per-pair accumulators.
+  Acc all;
+  for (const auto& row : acc_) {
+    const Acc& b = row[index(command)];
+    if (b.n == 0) continue;
+    const int n = all.n + b.n;
+    const Eigen::Vector3d delta = b.mean - all.mean;
+    all.m2 += b.m2 + delta * delta.transpose() * (static_cast<double>(all.n) * b.n / n);
+    all.mean += delta * (static_cast<double>(b.n) / n);
+    all.n = n;
+  }
+  return stats_of(all);
+}
+
+int StepModel::total() const {
+  int n = 0;
+  for (const auto& row : acc_)
+    for (const Acc& a : row)
+      n += a.n;
+  return n;
+}
+
+Eigen::Vector3d StepModel::sample(gait::StepCommand previous, gait::StepCommand command,
+                                  std::mt19937_64& rng) const {
+  StepStats s = pair(previous, command);
+  if (s.count < min_pair_count) s = this->command(command);
+  std::normal_distribution<double> z;
+  const Eigen::LLT<Eigen::Matrix3d> llt(s.cov + 1e-15 * Eigen::Matrix3d::Identity());
+  if (llt.info() != Eigen::Success) return s.mean;
+  const Eigen::Vector3d u(z(rng), z(rng), z(rng));
+  return s.mean + llt.matrixL() * u;
+}
+
+std::string StepModel::to_toml() const {
+  std::ostringstream o;
+  o.precision(17);
+  o << "# quadfuzz step model: per one-step command and the command before it, the body's\n"
+       "# displacement over one step in the body frame at the step's start: mean [dx_m,\n"
+       "# dy_m, dtheta_rad] and covariance (row-major 3x3), from `count` observed steps.\n";
+  o << "min_pair_count = " << min_pair_count << "\n";
+  for (int p = 0; p < kCommands; ++p)
+    for (int c = 0; c < kCommands; ++c) {
+      const Acc& a = acc_[static_cast<size_t>(p)][static_cast<size_t>(c)];
+      if (a.n == 0) continue;
+      const StepStats s = stats_of(a);
+      o << "\n[[step]]\nprevious = \"" << gait::to_string(static_cast<gait::StepCommand>(p))
+        << "\"\ncommand = \"" << gait::to_string(static_cast<gait::StepCommand>(c))
+        << "\"\ncount = " << s.count << "\nmean = [" << s.mean(0) << ", " << s.mean(1) << ", "
+        << s.mean(2) << "]\ncov = [";
+      for (int i = 0; i < 9; ++i)
+        o << (i ? ", " : "") << s.cov(i / 3, i % 3);
+      o << "]\n";
+    }
+  return o.str();
+}
+
+StepModelLoad StepModel::from_toml(const std::string& text, const std::string& source) {
+  StepModelLoad out;
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    out.errors.push_back(source + ":" + std::to_string(e.source().begin.line) + ": " +
+                         std::string(e.description()));
+    return out;
+  }
+  auto where = [&](const toml::node& n) {
+    return source + ":" + std::to_string(n.source().begin.line) + ": ";
+  };
+  StepModel m;
+  if (const toml::node* n = root.get("min_pair_count")) {
+    const auto v = n->value<int64_t>();
+    if (!v || *v < 1)
+      out.errors.push_back(where(*n) + "min_pair_count: expected an integer >= 1");
+    else
+      m.min_pair_count = static_cast<int>(*v);
+  }
+  const toml::array* steps = root["step"].as_array();
+  if (!steps) {
+    out.errors.push_back(source + ": no [[step]] tables");
+    return out;
+  }
+  for (const toml::node& node : *steps) {
+    const toml::table* t = node.as_table();
+    if (!t) continue;
+    const std::string at = where(node);
+    auto cmd = [&](const char* key) -> std::optional<gait::StepCommand> {
+      const auto name = (*t)[key].value<std::string>();
+      const auto c = name ? command_named(*name) : std::nullopt;
+      if (!c)
+        out.errors.push_back(at + "step." + key +
+                             ": expected a command name (MF LF RF LT RT BACKWARD STOP "
+                             "SIDE_LEFT SIDE_RIGHT)");
+      return c;
+    };
+    auto numbers = [&](const char* key, size_t n) -> std::optional<std::vector<double>> {
+      const toml::array* a = (*t)[key].as_array();
+      std::vector<double> v;
+      if (a)
+        for (const toml::node& x : *a)
+          if (const auto d = x.value<double>(); d && std::isfinite(*d)) v.push_back(*d);
+      if (!a || v.size() != n || a->size() != n) {
+        out.errors.push_back(at + "step." + key + ": expected " + std::to_string(n) +
+                             " finite numbers");
+        return std::nullopt;
+      }
+      return v;
+    };
+    const auto prev = cmd("previous"), c = cmd("command");
+    const auto count = (*t)["count"].value<int64_t>();
+    if (!count || *count < 1) out.errors.push_back(at + "step.count: expected an integer >= 1");
+    const auto mean = numbers("mean", 3), cov = numbers("cov", 9);
+    if (!prev || !c || !count || *count < 1 || !mean || !cov) continue;
+    Acc& a = m.acc_[index(*prev)][index(*c)];
+    if (a.n != 0) {
+      out.errors.push_back(at + "step: a second entry for " + gait::to_string(*prev) + " -> " +
+                           gait::to_string(*c));
+      continue;
+    }
+    a.n = static_cast<int>(*count);
+    a.mean = Eigen::Vector3d((*mean)[0], (*mean)[1], (*mean)[2]);
+    Eigen::Matrix3d s;
+    for (int i = 0; i < 9; ++i)
+      s(i / 3, i % 3) = (*cov)[static_cast<size_t>(i)];
+    if (!s.isApprox(s.transpose(), 1e-9) || s.diagonal().minCoeff() < 0) {
+      out.errors.push_back(at + "step.cov: expected a symmetric matrix with a diagonal >= 0");
+      continue;
+    }
+    a.m2 = s * std::max(0, a.n - 1);
+  }
+  if (out.errors.empty()) out.model = m;
+  return out;
+}
+
+}  // namespace quadfuzz::learning

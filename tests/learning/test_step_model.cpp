@@ -1,0 +1,133 @@
+// The step model: incremental fit against a direct computation, pooling over the preceding
+// command, sampling statistics, the TOML round trip and bad files.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "quadfuzz/learning/step_model.hpp"
+
+namespace quadfuzz::learning {
+namespace {
+
+using gait::StepCommand;
+
+std::vector<Eigen::Vector3d> draws(int n, const Eigen::Vector3d& mean, double s, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> z;
+  std::vector<Eigen::Vector3d> v;
+  for (int i = 0; i < n; ++i) {
+    const double a = z(rng), b = z(rng), c = z(rng);
+    v.push_back(mean + Eigen::Vector3d(s * a, s * (0.5 * a + b), 0.1 * s * c));
+  }
+  return v;
+}
+
+void expect_stats(const StepStats& got, const std::vector<Eigen::Vector3d>& x) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& d : x)
+    mean += d;
+  mean /= static_cast<double>(x.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& d : x)
+    cov += (d - mean) * (d - mean).transpose();
+  cov /= static_cast<double>(x.size() - 1);
+  EXPECT_EQ(got.count, static_cast<int>(x.size()));
+  EXPECT_LT((got.mean - mean).norm(), 1e-12);
+  EXPECT_LT((got.cov - cov).norm(), 1e-12);
+}
+
+TEST(StepModel, FitsMeanAndCovariancePerPairAndPooled) {
+  StepModel m;
+  const auto a = draws(200, {0.07, 0.0, 0.01}, 0.005, 1);  // MF after MF
+  const auto b = draws(50, {0.05, 0.01, 0.0}, 0.008, 2);   // MF after STOP
+  for (const auto& d : a)
+    m.add(StepCommand::kMoveForward, StepCommand::kMoveForward, d);
+  for (const auto& d : b)
+    m.add(StepCommand::kStop, StepCommand::kMoveForward, d);
+  expect_stats(m.pair(StepCommand::kMoveForward, StepCommand::kMoveForward), a);
+  expect_stats(m.pair(StepCommand::kStop, StepCommand::kMoveForward), b);
+  std::vector<Eigen::Vector3d> all = a;
+  all.insert(all.end(), b.begin(), b.end());
+  expect_stats(m.command(StepCommand::kMoveForward), all);
+  EXPECT_EQ(m.pair(StepCommand::kTurnLeft, StepCommand::kMoveForward).count, 0);
+  EXPECT_EQ(m.total(), 250);
+}
+
+TEST(StepModel, SamplesFollowThePairOrThePooledCommand) {
+  StepModel m;
+  m.min_pair_count = 10;
+  for (const auto& d : draws(500, {0.07, 0.0, 0.02}, 0.01, 3))
+    m.add(StepCommand::kMoveForward, StepCommand::kMoveForward, d);
+  for (const auto& d : draws(5, {-0.03, 0.0, 0.0}, 0.01, 4))  // too few: pooled instead
+    m.add(StepCommand::kTurnLeft, StepCommand::kMoveForward, d);
+  std::mt19937_64 rng(9);
+  const int n = 40000;
+  for (const auto prev : {StepCommand::kMoveForward, StepCommand::kTurnLeft}) {
+    const StepStats want = prev == StepCommand::kMoveForward
+                               ? m.pair(prev, StepCommand::kMoveForward)
+                               : m.command(StepCommand::kMoveForward);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector3d> x;
+    for (int i = 0; i < n; ++i)
+      x.push_back(m.sample(prev, StepCommand::kMoveForward, rng));
+    for (const auto& d : x)
+      mean += d;
+    mean /= n;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& d : x)
+      cov += (d - mean) * (d - mean).transpose();
+    cov /= n - 1;
+    // standard error of the mean ~ sigma / sqrt(n) = 5e-5; of a variance ~ sqrt(2/n) = 0.7 %
+    EXPECT_LT((mean - want.mean).cwiseAbs().maxCoeff(), 3e-4);
+    EXPECT_NEAR(cov(0, 0), want.cov(0, 0), 0.05 * want.cov(0, 0));
+    EXPECT_NEAR(cov(1, 1), want.cov(1, 1), 0.05 * want.cov(1, 1));
+    EXPECT_NEAR(cov(0, 1), want.cov(0, 1), 0.05 * want.cov(0, 0));
+  }
+}
+
+TEST(StepModel, TomlRoundTrip) {
+  StepModel m;
+  m.min_pair_count = 7;
+  for (const auto& d : draws(30, {0.07, 0.0, 0.01}, 0.005, 5))
+    m.add(StepCommand::kStop, StepCommand::kTurnRight, d);
+  for (const auto& d : draws(1, {0.0, 0.0, 0.3}, 0.005, 6))
+    m.add(StepCommand::kSideLeft, StepCommand::kSideLeft, d);
+  const auto back = StepModel::from_toml(m.to_toml(), "m.toml");
+  ASSERT_TRUE(back.model) << back.errors[0];
+  EXPECT_EQ(back.model->min_pair_count, 7);
+  EXPECT_EQ(back.model->total(), 31);
+  for (const auto& [p, c] : {std::pair{StepCommand::kStop, StepCommand::kTurnRight},
+                             std::pair{StepCommand::kSideLeft, StepCommand::kSideLeft}}) {
+    const StepStats a = m.pair(p, c), b = back.model->pair(p, c);
+    EXPECT_EQ(a.count, b.count);
+    EXPECT_LT((a.mean - b.mean).norm(), 1e-15);
+    EXPECT_LT((a.cov - b.cov).norm(), 1e-15);
+  }
+}
+
+TEST(StepModel, BadFilesNameTheLineAndWhatWasExpected) {
+  auto first = [](const std::string& text) {
+    const auto r = StepModel::from_toml(text, "m.toml");
+    return r.errors.empty() ? std::string("no error") : r.errors[0];
+  };
+  const std::string ok = "count = 3\nmean = [0.1, 0, 0]\ncov = [1, 0, 0, 0, 1, 0, 0, 0, 1]\n";
+  EXPECT_EQ(first("[[step]]\nprevious = \"MF\"\ncommand = \"JUMP\"\n" + ok),
+            "m.toml:1: step.command: expected a command name (MF LF RF LT RT BACKWARD STOP "
+            "SIDE_LEFT SIDE_RIGHT)");
+  EXPECT_EQ(first("[[step]]\nprevious = \"MF\"\ncommand = \"LT\"\ncount = 3\nmean = [0.1, 0]\n"
+                  "cov = [1, 0, 0, 0, 1, 0, 0, 0, 1]\n"),
+            "m.toml:1: step.mean: expected 3 finite numbers");
+  EXPECT_EQ(first("[[step]]\nprevious = \"MF\"\ncommand = \"LT\"\ncount = 3\nmean = [0, 0, 0]\n"
+                  "cov = [1, 2, 0, 0, 1, 0, 0, 0, 1]\n"),
+            "m.toml:1: step.cov: expected a symmetric matrix with a diagonal >= 0");
+  EXPECT_EQ(first("min_pair_count = 0\n"), "m.toml:1: min_pair_count: expected an integer >= 1");
+  EXPECT_EQ(first("# nothing\n"), "m.toml: no [[step]] tables");
+  EXPECT_EQ(first("[[step]]\nprevious = \"MF\"\ncommand = \"LT\"\n" + ok +
+                  "[[step]]\nprevious = \"MF\"\ncommand = \"LT\"\n" + ok),
+            "m.toml:7: step: a second entry for MF -> LT");
+  EXPECT_NE(first("[[step]\n").find("m.toml:1:"), std::string::npos);  // TOML syntax
+}
+
+}  // namespace
+}  // namespace quadfuzz::learning
