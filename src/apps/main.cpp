@@ -4,6 +4,7 @@
 
 #include "eval_command.hpp"
 #include "flc_command.hpp"
+#include "identify_command.hpp"
 #include "motion_command.hpp"
 #include "sim_command.hpp"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   quadfuzz::apps::add_motion_command(app);
   quadfuzz::apps::add_sim_command(app);
   quadfuzz::apps::add_eval_command(app);
+  quadfuzz::apps::add_identify_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

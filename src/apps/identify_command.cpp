@@ -1,0 +1,86 @@
+#include "identify_command.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "quadfuzz/learning/identify.hpp"
+#include "setup.hpp"
+
+namespace quadfuzz::apps {
+
+void add_identify_command(CLI::App& app) {
+  struct Options {
+    std::string scenario = QF_SOURCE_DIR "/config/walk.toml", out;
+    learning::IdentifyOptions id;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "identify",
+      "Identify the step model in ODE: random one-step commands, one per gait cycle, from the "
+      "scenario's start; per command and preceding command the mean and covariance of a "
+      "step's displacement (dx, dy in m, dtheta in rad, body frame at the step's start).");
+  cmd->add_option("--scenario", o->scenario, "scenario file (TOML): pitch, physics, start")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--steps", o->id.steps, "steps to record")->check(CLI::Range(1, 10'000'000));
+  cmd->add_option("--steps-per-run", o->id.steps_per_run, "back to the start after this many")
+      ->check(CLI::Range(1, 100'000));
+  cmd->add_option("--seed", o->id.seed, "seed of the command sequence and the physics");
+  cmd->add_option("--out", o->out, "write the model here (TOML; default: stdout)");
+  cmd->add_flag("--json", o->json, "print a JSON summary (per-command means, mm and deg)");
+  cmd->callback([o] {
+    const sim::Scenario sc = load_scenario_or_exit("quadfuzz identify", o->scenario);
+    check_step_or_exit("quadfuzz identify", sc, o->scenario);
+    const sim::RobotDescription robot = load_robot_or_exit("quadfuzz identify", sc.model_path);
+    const learning::IdentifyResult r = learning::identify(sc, robot, o->id);
+    const std::string toml = "# written by: quadfuzz identify --scenario " +
+                             std::filesystem::path(o->scenario).filename().string() + " --steps " +
+                             std::to_string(o->id.steps) + " --steps-per-run " +
+                             std::to_string(o->id.steps_per_run) + " --seed " +
+                             std::to_string(o->id.seed) + " (" + std::to_string(r.falls) +
+                             " falls)\n" + r.model.to_toml();
+    if (o->out.empty()) {
+      if (!o->json) std::cout << toml;
+    } else {
+      // written whole, then renamed: a reader never sees half a model
+      const std::string tmp = o->out + ".tmp";
+      std::ofstream f(tmp);
+      f << toml;
+      f.close();
+      if (!f) {
+        std::cerr << "quadfuzz identify: cannot write " << tmp << "\n";
+        std::exit(2);
+      }
+      std::filesystem::rename(tmp, o->out);
+    }
+    if (o->json) {
+      nlohmann::json per = nlohmann::json::object();
+      for (int c = 0; c < gait::kNumStepCommands; ++c) {
+        const auto cmdc = static_cast<gait::StepCommand>(c);
+        const learning::StepStats s = r.model.command(cmdc);
+        per[gait::to_string(cmdc)] = {{"count", s.count},
+                                      {"dx_mm", s.mean(0) * 1e3},
+                                      {"dy_mm", s.mean(1) * 1e3},
+                                      {"dtheta_deg", s.mean(2) * 180 / M_PI},
+                                      {"sd_dx_mm", std::sqrt(s.cov(0, 0)) * 1e3},
+                                      {"sd_dy_mm", std::sqrt(s.cov(1, 1)) * 1e3},
+                                      {"sd_dtheta_deg", std::sqrt(s.cov(2, 2)) * 180 / M_PI}};
+      }
+      std::cout << nlohmann::json{{"steps", r.model.total()},
+                                  {"falls", r.falls},
+                                  {"runs", r.runs},
+                                  {"sim_time_s", r.sim_time_s},
+                                  {"wall_time_s", r.wall_time_s},
+                                  {"out", o->out},
+                                  {"per_command", per}}
+                       .dump(2)
+                << "\n";
+    }
+  });
+}
+
+}  // namespace quadfuzz::apps
