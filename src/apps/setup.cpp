@@ -28,7 +28,7 @@ std::string flc_path_for(const std::string& given, const sim::Scenario& s) {
 void check_step_or_exit(const std::string& program, const sim::Scenario& s,
                         const std::string& source) {
   try {
-    runtime::physics_steps_per_tick(s.world.physics.step_s, gait::GaitParams{}.tick_s);
+    sim::physics_steps_per_tick(s.world.physics.step_s, gait::GaitParams{}.tick_s);
   } catch (const std::runtime_error& e) {
     fail_and_exit(program, {(source.empty() ? "" : source + ": ") + e.what()});
   }

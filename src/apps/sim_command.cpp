@@ -89,7 +89,7 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
   auto world = std::make_unique<sim::World>(robot, spec);
   sim::Camera camera(sc.camera, spec.seed ^ 0x9e3779b97f4a7c15ull);
   world->reset(sc.robot, gait::WalkEngine(gait::RobotModel{}, gait).stance_pose(), sc.ball);
-  const int per_tick = runtime::physics_steps_per_tick(spec.physics.step_s, gait.tick_s);
+  const int per_tick = sim::physics_steps_per_tick(spec.physics.step_s, gait.tick_s);
   const int truth_every = runtime::truth_every_steps(spec.physics.step_s);
   const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / spec.physics.step_s));
   runtime::RunResult res;

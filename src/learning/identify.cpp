@@ -32,9 +32,7 @@ IdentifyResult identify(const sim::Scenario& sc, const sim::RobotDescription& ro
   if (o.steps < 1 || o.steps_per_run < 1 || o.settle_cycles < 0)
     throw std::invalid_argument("identify: steps and steps_per_run must be >= 1");
   runtime::MotionConfig mc;
-  const int per_tick = static_cast<int>(std::lround(mc.gait.tick_s / sc.world.physics.step_s));
-  if (per_tick < 1 || std::fabs(per_tick * sc.world.physics.step_s - mc.gait.tick_s) > 1e-9)
-    throw std::invalid_argument("identify: physics.step_s must divide the gait's tick");
+  const int per_tick = sim::physics_steps_per_tick(sc.world.physics.step_s, mc.gait.tick_s);
   sim::WorldSpec ws = sc.world;
   ws.seed = o.seed;
   sim::World world(robot, ws);

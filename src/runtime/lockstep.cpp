@@ -32,15 +32,6 @@ FinalState final_state(const sim::Truth& t, const sim::FieldSpec& field) {
           behaviors::wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - ball_dir)};
 }
 
-int physics_steps_per_tick(double step_s, double tick_s) {
-  const long n = std::lround(tick_s / step_s);
-  if (n < 1 || std::fabs(static_cast<double>(n) * step_s - tick_s) > 1e-9)
-    throw std::runtime_error("physics.step_s = " + std::to_string(step_s) +
-                             " s: expected a divisor of the controller's tick (" +
-                             std::to_string(tick_s) + " s)");
-  return static_cast<int>(n);
-}
-
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t) {
   heading.update(t.heading_rad);
   r.fell = r.fell || t.fell;
@@ -61,7 +52,7 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
   world->reset(sc.robot, ctl->motion().walk().stance_pose(), sc.ball);
 
   const double step = spec.physics.step_s;
-  const int per_tick = physics_steps_per_tick(step, config.motion.gait.tick_s);
+  const int per_tick = sim::physics_steps_per_tick(step, config.motion.gait.tick_s);
   const int truth_every = truth_every_steps(step);
   const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / step));
   const sim::TaskSpec& task = sc.task;

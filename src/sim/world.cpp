@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <deque>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 
 namespace quadfuzz::sim {
@@ -146,6 +147,15 @@ struct World::Impl {
     }
   }
 };
+
+int physics_steps_per_tick(double step_s, double tick_s) {
+  const long n = std::lround(tick_s / step_s);
+  if (n < 1 || std::fabs(static_cast<double>(n) * step_s - tick_s) > 1e-9)
+    throw std::runtime_error("physics.step_s = " + std::to_string(step_s) +
+                             " s: expected a divisor of the controller's tick (" +
+                             std::to_string(tick_s) + " s)");
+  return static_cast<int>(n);
+}
 
 World::World(const RobotDescription& robot, const WorldSpec& spec)
     : impl_(std::make_unique<Impl>()), robot_(robot), spec_(spec) {

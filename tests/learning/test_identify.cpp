@@ -63,7 +63,7 @@ TEST(Identify, RejectsBadOptions) {
   EXPECT_THROW(identify(g.scenario, g.robot, o), std::invalid_argument);
   sim::Scenario s = g.scenario;
   s.world.physics.step_s = 0.003;
-  EXPECT_THROW(identify(s, g.robot, IdentifyOptions{}), std::invalid_argument);
+  EXPECT_THROW(identify(s, g.robot, IdentifyOptions{}), std::runtime_error);
 }
 
 }  // namespace

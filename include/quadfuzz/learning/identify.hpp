@@ -27,8 +27,8 @@ struct IdentifyResult {
   double sim_time_s = 0, wall_time_s = 0;
 };
 
-/// Throws std::invalid_argument for options out of range or a physics step that does not
-/// divide the gait's tick.
+/// Throws std::invalid_argument for options out of range, std::runtime_error (from
+/// sim::physics_steps_per_tick) for a physics step that does not divide the gait's tick.
 IdentifyResult identify(const sim::Scenario& scenario, const sim::RobotDescription& robot,
                         const IdentifyOptions& options);
 

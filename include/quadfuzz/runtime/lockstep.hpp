@@ -73,10 +73,6 @@ struct RunResult {
   behaviors::DecisionRecord last_record;
 };
 
-/// Physics steps per controller tick; throws std::runtime_error naming physics.step_s if
-/// the step does not divide the tick (the controller would run at the wrong rate).
-int physics_steps_per_tick(double step_s, double tick_s);
-
 /// Folds one physics step's ground truth into a run's result (heading, falls, goals, the
 /// first motion of 5 mm): shared by the lockstep and the distributed simulator loops.
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);

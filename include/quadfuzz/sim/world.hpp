@@ -61,6 +61,10 @@ struct WorldSpec {
   uint64_t seed = 1;
 };
 
+/// Physics steps per controller tick; throws std::runtime_error naming physics.step_s if
+/// the step does not divide the tick (the controller would run at the wrong rate).
+int physics_steps_per_tick(double step_s, double tick_s);
+
 struct RobotPose2D {
   double x_m = 0, y_m = 0, heading_rad = 0;
 };
