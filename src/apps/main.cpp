@@ -5,6 +5,7 @@
 #include "eval_command.hpp"
 #include "flc_command.hpp"
 #include "identify_command.hpp"
+#include "learn_command.hpp"
 #include "motion_command.hpp"
 #include "sim_command.hpp"
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   quadfuzz::apps::add_sim_command(app);
   quadfuzz::apps::add_eval_command(app);
   quadfuzz::apps::add_identify_command(app);
+  quadfuzz::apps::add_learn_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -35,15 +35,9 @@ void check_step_or_exit(const std::string& program, const sim::Scenario& s,
 }
 
 runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim::Scenario& s) {
-  behaviors::LocalMapParams map;
-  map.focal_px = s.camera.focal_px;
-  map.ball_diameter_m = 2 * s.world.ball.radius_m;
-  map.goal_width_m = s.world.field.goal_width_m;
-  return robot_config_or_exit(program,
-                              s.task.kind == sim::TaskSpec::Kind::kApproach
-                                  ? behaviors::Task::kApproach
-                                  : behaviors::Task::kAttack,
-                              s.task.delay_steps, map);
+  const runtime::RobotConfig c = runtime::config_for(s);
+  if (const auto errors = c.validate(); !errors.empty()) fail_and_exit(program, errors);
+  return c;
 }
 
 }  // namespace quadfuzz::apps

@@ -70,11 +70,21 @@ std::optional<ApproachBall> ApproachBall::build(const fuzzy::FlcSpec& spec,
 }
 
 Decision ApproachBall::decide(const LocalMap& map) noexcept {
-  inputs_ = flc_inputs(map);
+  return decide(flc_inputs(map));
+}
+
+Decision ApproachBall::decide(const FlcInputs& inputs) noexcept {
+  inputs_ = inputs;
   flc_.infer_double({inputs_.theta_deg, inputs_.ball_px, inputs_.alpha_deg}, last_);
   Decision d{StepCommand::kStop, HeadMode::kTrackBall};
-  if (last_.ok())
-    d.command = command_of_[static_cast<size_t>(last_.command)];
+  if (last_.ok()) {
+    int m = last_.command;
+    if (chooser_) {
+      const int chosen = chooser_->choose(inputs_, last_, flc_);
+      if (chosen >= 0 && chosen < flc_.num_outputs()) m = chosen;
+    }
+    d.command = command_of_[static_cast<size_t>(m)];
+  }
   else if (last_.status == fuzzy::InferenceStatus::kNoRuleFired)
     ++no_rule_fired_;  // a defined state: stand still
   else

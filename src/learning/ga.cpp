@@ -1,12 +1,11 @@
 #include "quadfuzz/learning/ga.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
-#include <thread>
+
+#include "quadfuzz/learning/parallel.hpp"
 
 namespace quadfuzz::learning {
 
@@ -131,35 +130,51 @@ Ga::Ga(const GaParams& p, const MembershipGenome& genome, const fuzzy::FlcSpec& 
 std::vector<double> Ga::evaluate(const Fitness& fitness) const {
   const size_t n = population_.size();
   std::vector<double> f(n);
-  int threads = p_.threads > 0 ? p_.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, static_cast<int>(n));
-  std::atomic<size_t> next{0};
-  std::mutex failure_mutex;
-  std::exception_ptr failure;  // the first evaluation that threw; the others stop early
-  auto work = [&] {
-    for (size_t i = next++; i < n; i = next++) {
-      try {
-        f[i] = fitness(genome_.decode(population_[i]), generation_);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = n;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-    pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool)
-    t.join();
-  if (failure) std::rethrow_exception(failure);
+  parallel_for(n, p_.threads,
+               [&](size_t i) { f[i] = fitness(genome_.decode(population_[i]), generation_); });
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(f[i]))
       throw std::invalid_argument("GA fitness of individual " + std::to_string(i) +
                                   " in generation " + std::to_string(generation_) +
                                   " is not finite (" + std::to_string(f[i]) + ")");
   return f;
+}
+
+GaState Ga::state() const {
+  std::ostringstream rng;
+  rng << rng_;
+  return {generation_, population_, best_, best_fitness_, rng.str()};
+}
+
+void Ga::restore(const GaState& s) {
+  if (s.generation < 0 || s.generation > p_.generations)
+    throw std::invalid_argument("GA state: generation " + std::to_string(s.generation) +
+                                ": expected 0.." + std::to_string(p_.generations));
+  if (static_cast<int>(s.population.size()) != p_.population)
+    throw std::invalid_argument("GA state: population of " + std::to_string(s.population.size()) +
+                                ": expected " + std::to_string(p_.population));
+  for (const Genes& g : s.population) {
+    if (g.size() != genome_.size())
+      throw std::invalid_argument("GA state: an individual of " + std::to_string(g.size()) +
+                                  " genes: expected " + std::to_string(genome_.size()));
+    for (size_t i = 0; i < g.size(); ++i)
+      if (!(g[i] >= genome_.lo(i) && g[i] <= genome_.hi(i)))
+        throw std::invalid_argument("GA state: gene " + std::to_string(i) + " = " +
+                                    std::to_string(g[i]) + " outside its bounds");
+  }
+  if (s.best.size() != genome_.size())
+    throw std::invalid_argument("GA state: the best individual has " +
+                                std::to_string(s.best.size()) + " genes: expected " +
+                                std::to_string(genome_.size()));
+  std::istringstream in(s.rng);
+  std::mt19937_64 rng;
+  in >> rng;
+  if (!in) throw std::invalid_argument("GA state: rng: not a saved std::mt19937_64 state");
+  rng_ = rng;
+  generation_ = s.generation;
+  population_ = s.population;
+  best_ = s.best;
+  best_fitness_ = s.best_fitness;
 }
 
 GenerationStats Ga::step(const Fitness& fitness) {

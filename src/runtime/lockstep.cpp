@@ -41,6 +41,18 @@ void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t) {
     r.first_motion_s = static_cast<double>(t.utime) * 1e-6;
 }
 
+RobotConfig config_for(const sim::Scenario& s) {
+  RobotConfig c;
+  c.behavior.dt_s = c.motion.gait.tick_s;
+  c.behavior.task = s.task.kind == sim::TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
+                                                                   : behaviors::Task::kAttack;
+  c.behavior.map.focal_px = s.camera.focal_px;
+  c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
+  c.behavior.map.goal_width_m = s.world.field.goal_width_m;
+  c.delay_steps = s.task.delay_steps;
+  return c;
+}
+
 RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& robot,
                        const RobotConfig& config, const behaviors::ApproachBall& approach,
                        const RunOptions& opt) {

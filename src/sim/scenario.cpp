@@ -78,6 +78,22 @@ struct Reader {
 
 }  // namespace
 
+std::vector<std::string> PayoffSpec::validate() const {
+  std::vector<std::string> errors;
+  const struct {
+    const char* name;
+    double value;
+    bool positive;  // else non-negative
+  } fields[] = {{"w1", w1, false}, {"w2", w2, false}, {"w3", w3, false}, {"w4", w4, false},
+                {"w5", w5, false}, {"A", A, true},    {"B", B, true},    {"C", C, true}};
+  for (const auto& f : fields) {
+    if (!std::isfinite(f.value) || f.value < 0 || (f.positive && f.value == 0))
+      errors.push_back(std::string("payoff.") + f.name + ": expected a finite number " +
+                       (f.positive ? "> 0" : ">= 0") + ", got " + std::to_string(f.value));
+  }
+  return errors;
+}
+
 const char* to_string(TaskSpec::Kind k) {
   switch (k) {
     case TaskSpec::Kind::kWalk:
@@ -107,7 +123,8 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   s.name = std::filesystem::path(source).stem().string();
   s.model_path = default_model;
   r.only(root, "",
-         {"seconds", "seed", "model", "field", "robot", "ball", "physics", "camera", "task"});
+         {"seconds", "seed", "model", "field", "robot", "ball", "physics", "camera", "task",
+          "payoff"});
   r.number(root, "", "seconds", s.seconds, 1e-3, 3600, "s");
   int64_t seed = static_cast<int64_t>(s.world.seed);
   r.integer(root, "", "seed", seed, 0, INT64_MAX);
@@ -236,6 +253,18 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
     k.success_dist_m = dist / 1e3;
     k.success_theta_rad = th * M_PI / 180;
     k.success_alpha_rad = al * M_PI / 180;
+  }
+  if (const toml::table* t = r.section(root, "payoff")) {
+    r.only(*t, "payoff", {"w1", "w2", "w3", "w4", "w5", "A_steps", "B_deg", "C_deg"});
+    PayoffSpec& p = s.task.payoff;
+    r.number(*t, "payoff", "w1", p.w1, 0, 1e6, "");
+    r.number(*t, "payoff", "w2", p.w2, 0, 1e6, "");
+    r.number(*t, "payoff", "w3", p.w3, 0, 1e6, "");
+    r.number(*t, "payoff", "w4", p.w4, 0, 1e6, "");
+    r.number(*t, "payoff", "w5", p.w5, 0, 1e6, "");
+    r.number(*t, "payoff", "A_steps", p.A, 1, 1e6, "steps");
+    r.number(*t, "payoff", "B_deg", p.B, 1e-3, 360, "deg");
+    r.number(*t, "payoff", "C_deg", p.C, 1e-3, 360, "deg");
   }
   out.errors = std::move(r.errors);
   if (out.errors.empty()) out.scenario = std::move(s);

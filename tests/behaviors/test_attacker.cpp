@@ -104,6 +104,55 @@ TEST(Attacker, FindsTheBallThenApproachesItWithTheFlc) {
   EXPECT_EQ(left.command, StepCommand::kLeftForward);
 }
 
+// A structure learner stands in for the rule table: it sees the inputs and firing
+// strengths of every FLC decision, and its choice is executed; out of range, the FLC's own.
+TEST(Attacker, AChooserPicksTheApproachCommandFromTheFiringStrengths) {
+  struct Fixed : ApproachBall::Chooser {
+    int answer = 0, calls = 0;
+    double strength_sum = 0, ball_px = 0;
+    int choose(const FlcInputs& in, const ApproachBall::Flc::Result& firing,
+               const ApproachBall::Flc&) noexcept override {
+      ++calls;
+      strength_sum = firing.strength_sum;
+      ball_px = in.ball_px;
+      return answer;
+    }
+  } chooser;
+  ApproachBall flc = shipped_flc();
+  flc.set_chooser(&chooser);
+  AttackerParams p;
+  Attacker a(p, flc);
+  int64_t utime = 0;
+  auto step = [&](int chosen) {
+    chooser.answer = chosen;
+    gait::StepCommand c = StepCommand::kStop;
+    for (int i = 0; i < 48; ++i, utime += 8000) {
+      AttackerInput in;
+      in.utime = utime;
+      in.decide = i == 0;
+      if (i % 4 == 0) {
+        const HeadAngles h = a.head_targets();
+        in.vision = test::see(p.map, h, kFarBall, false, Eigen::Vector3d::Zero(), utime);
+        in.vision->head = h;
+      }
+      const AttackerOutput o = a.step(in);
+      if (o.decided) c = o.command;
+    }
+    return c;
+  };
+  step(0);
+  step(0);
+  ASSERT_EQ(a.state(), State::kApproachBall);
+  const int before = chooser.calls;
+  // The shipped FLC's singletons: MF LF RF LT RT BACKWARD STOP.
+  EXPECT_EQ(step(3), StepCommand::kTurnLeft);
+  EXPECT_EQ(chooser.calls, before + 1);
+  EXPECT_GT(chooser.strength_sum, 0);
+  EXPECT_NEAR(chooser.ball_px, 192 * 0.084 / 1.5, 1.5);
+  EXPECT_EQ(step(5), StepCommand::kBackward);
+  EXPECT_EQ(step(99), StepCommand::kMoveForward);  // out of range: the FLC's MF
+}
+
 TEST(Attacker, ShortDropoutsKeepTheStateAndALostBallSendsItBackToLooking) {
   Rig r;
   r.step(kFarBall);

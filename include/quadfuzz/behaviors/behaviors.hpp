@@ -59,7 +59,21 @@ class ApproachBall {
   /// named after a one-step command (MF LF RF LT RT BACKWARD STOP ...). nullopt + errors.
   static std::optional<ApproachBall> build(const fuzzy::FlcSpec& spec,
                                            std::vector<std::string>* errors);
+  /// A structure learner standing in for the rule table (host side: learning only). At
+  /// every decision on which a rule fired it sees the inputs and the firing strengths and
+  /// names the output singleton to execute (an index into the FLC's outputs; outside them:
+  /// the FLC's own answer stands). Not owned: it must outlive every copy that points to it.
+  class Chooser {
+   public:
+    virtual ~Chooser() = default;
+    virtual int choose(const FlcInputs& in, const Flc::Result& firing,
+                       const Flc& flc) noexcept = 0;
+  };
+  void set_chooser(Chooser* chooser) noexcept { chooser_ = chooser; }
+
   Decision decide(const LocalMap& map) noexcept;
+  /// The decision on inputs given directly (decide() passes the map's flc_inputs()).
+  Decision decide(const FlcInputs& inputs) noexcept;
   const Flc::Result& last() const noexcept { return last_; }
   const FlcInputs& last_inputs() const noexcept { return inputs_; }
   const Flc& flc() const noexcept { return flc_; }
@@ -74,6 +88,7 @@ class ApproachBall {
   Flc::Result last_;
   FlcInputs inputs_;
   uint32_t no_rule_fired_ = 0, faults_ = 0;
+  Chooser* chooser_ = nullptr;
 };
 
 /// AlignToGoal: orbit the ball -- side steps away from the goal's side, turning to keep the

@@ -83,6 +83,15 @@ struct GenerationStats {
   int rejected = 0;           // crossovers (pairs) and mutations (genes) the validity check undid
 };
 
+/// Everything a GA needs to continue where it stopped (a checkpoint).
+struct GaState {
+  int generation = 0;
+  std::vector<Genes> population;
+  Genes best;
+  double best_fitness = -HUGE_VAL;
+  std::string rng;  // the generator's state as std::mt19937_64's operator<< writes it
+};
+
 class Ga {
  public:
   /// Individual 0 is `start`; the others are `start` with every gene mutated as at t = 0
@@ -99,6 +108,10 @@ class Ga {
   const Genes& best() const { return best_; }
   double best_fitness() const { return best_fitness_; }
   const MembershipGenome& genome() const { return genome_; }
+  GaState state() const;
+  /// Continues from a saved state of a GA with the same params and genome; throws
+  /// std::invalid_argument (naming the field) for a state that does not fit them.
+  void restore(const GaState& state);
 
  private:
   std::vector<double> evaluate(const Fitness& fitness) const;

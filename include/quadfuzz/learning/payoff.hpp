@@ -5,19 +5,12 @@
 // better: a trial that keeps the ball large, ends early, and ends facing ball and goal.
 #pragma once
 
-#include <string>
-#include <vector>
+#include "quadfuzz/sim/scenario.hpp"
 
 namespace quadfuzz::learning {
 
-struct PayoffParams {
-  double w1 = 0.01, w2 = 1.0, w3 = 1.0, w4 = 1.0, w5 = 1.0;
-  double A = 100;  // steps: the budget the step term counts down from
-  double B = 90;   // deg: |theta| at which the theta term is zero
-  double C = 180;  // deg: |alpha| at which the alpha term is zero
-  /// Every broken condition (empty: valid): finite values, non-negative weights, A, B, C > 0.
-  std::vector<std::string> validate() const;
-};
+/// The weights and constants, from the scenario's [payoff] section.
+using PayoffParams = sim::PayoffSpec;
 
 /// What a trial leaves for the payoff.
 struct TrialOutcome {

@@ -14,6 +14,7 @@
 //   [task]    kind = "attack" | "approach" | "walk",  max_steps = 150,
 //             flc = "approach_ball.fll" (relative to the file), delay_steps = 1,
 //             success_dist_mm, success_theta_deg, success_alpha_deg (approach)
+//   [payoff]  w1, w2, w3, w4, w5, A_steps, B_deg, C_deg (learning's eq. 5)
 #pragma once
 
 #include <optional>
@@ -24,6 +25,18 @@
 #include "quadfuzz/sim/world.hpp"
 
 namespace quadfuzz::sim {
+
+/// The weights and constants of the learners' payoff, eq. (5) (DESIGN.md §1; learning
+/// interprets them, the simulator does not):
+///   r = w1 sum_steps s + w2 (A - l) + w3 (B - |theta_l|) + w4 (C - |alpha_l|) + w5 s_l
+struct PayoffSpec {
+  double w1 = 0.01, w2 = 1.0, w3 = 1.0, w4 = 1.0, w5 = 1.0;
+  double A = 100;  // steps: the budget the step term counts down from
+  double B = 90;   // deg: |theta| at which the theta term is zero
+  double C = 180;  // deg: |alpha| at which the alpha term is zero
+  /// Every broken condition (empty: valid): finite values, non-negative weights, A, B, C > 0.
+  std::vector<std::string> validate() const;
+};
 
 /// What the controller is to do in the scenario, and when a run has succeeded. Plain data:
 /// the runners interpret it (the simulator itself does not).
@@ -36,6 +49,7 @@ struct TaskSpec {
   // goal behind it: distance body centre -> ball centre, |theta|, |alpha| (DESIGN.md §1).
   double success_dist_m = 0.30;
   double success_theta_rad = 20 * M_PI / 180, success_alpha_rad = 20 * M_PI / 180;
+  PayoffSpec payoff;  // [payoff] w1 .. w5, A_steps, B_deg, C_deg
 };
 const char* to_string(TaskSpec::Kind k);
 

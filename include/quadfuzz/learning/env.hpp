@@ -1,0 +1,126 @@
+// The learners' environments (issue 7): one trial of the approach-ball task -- the attacker
+// FSM with a given FLC, from a start, with a noise seed -- and what it leaves for the payoff.
+// Two implementations of one interface, so that every learner runs on either:
+//   StepEnv  the paper's simulator: the same field, ball, camera model and noise, the same
+//            behaviours (FSM, head control, local map, FLC) and the same one-step actuation
+//            delay, but the body is moved by the identified step model (one Gaussian draw
+//            per step) and the head follows its targets a tick late. Fast, thread-safe.
+//   OdeEnv   the lockstep ODE simulation (runtime::run_lockstep): the proof. One trial at a
+//            time (ODE's random generator is process-wide).
+// Both score a trial the same way: s at every decision is the local map's ball size (the
+// FLC's s2), the final theta and alpha come from the ground truth, and the final s is the
+// pinhole size of the ball at the true final distance.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/behaviors/behaviors.hpp"
+#include "quadfuzz/learning/payoff.hpp"
+#include "quadfuzz/learning/step_model.hpp"
+#include "quadfuzz/runtime/robot_controller.hpp"
+#include "quadfuzz/sim/robot_description.hpp"
+#include "quadfuzz/sim/scenario.hpp"
+
+namespace quadfuzz::learning {
+
+/// Where a trial starts: the robot's pose and the ball, field frame, SI.
+struct Start {
+  double x_m = 0, y_m = 0, heading_rad = 0, ball_x_m = 1, ball_y_m = 0;
+};
+
+/// `n` starts drawn uniformly on the field as tools/make-starts draws them (robot and ball
+/// 0.3 m inside the lines, the ball not in the last 0.3 m before the goal line, at least
+/// 0.5 m apart), from their own random stream: deterministic for a seed.
+std::vector<Start> random_starts(const sim::FieldSpec& field, int n, uint64_t seed);
+
+struct TrialResult {
+  TrialOutcome outcome;  // for the payoff
+  int steps = 0;         // decisions taken
+  bool arrived = false;  // the FLC said STOP at the ball
+  bool fell = false;
+  bool success = false;  // the scenario's approach criteria on the final state
+  double final_dist_m = 0, final_theta_rad = 0, final_alpha_rad = 0;
+};
+
+/// The pinhole size of the ball at a distance (the final s of the payoff), px.
+double ball_px_at(const sim::CameraSpec& camera, double ball_radius_m, double distance_m);
+
+class Env {
+ public:
+  virtual ~Env() = default;
+  virtual const char* name() const = 0;
+  /// Whether run() may be called from several threads at once.
+  virtual bool thread_safe() const = 0;
+  /// One trial of the scenario's approach task with this FLC (and its chooser, if set) from
+  /// `start`, its noise drawn from `seed`. Deterministic for (approach, start, seed).
+  virtual TrialResult run(const behaviors::ApproachBall& approach, const Start& start,
+                          uint64_t seed) const = 0;
+  const sim::Scenario& scenario() const { return scenario_; }
+
+ protected:
+  explicit Env(const sim::Scenario& scenario) : scenario_(scenario) {}
+  sim::Scenario scenario_;
+};
+
+/// The body's height above the ground and its pitch (sim::Truth's: + nose down) standing
+/// in the scenario's ODE world after `settle_s`: where the step model's camera sits.
+struct Stance {
+  double height_m = 0, pitch_rad = 0;
+};
+Stance measure_stance(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+                      const runtime::RobotConfig& config, double settle_s = 0.5);
+
+/// The camera in the field frame for a body at (x, y, heading) standing as `stance`, with
+/// the head at `head`: the step model's camera, through the behaviours' head geometry.
+sim::Pose camera_in_field(const Stance& stance, const behaviors::HeadGeometry& geometry, double x_m,
+                          double y_m, double heading_rad, const behaviors::HeadAngles& head);
+
+struct StepEnvParams {
+  int ticks_per_step = 12;      // behaviour ticks per step (12: 32 ms, a camera frame each)
+  double body_height_m = 0.11;  // body centre above the ground (measure_stance)
+  double body_pitch_rad = 0;    // + nose down (measure_stance)
+  // A ball closer to the body centre than this, ahead of it, is pushed along (the body's
+  // front and the chest: the ball's radius plus the head's reach in front of the centre).
+  double push_distance_m = 0.17;
+  std::vector<std::string> validate() const;
+};
+
+class StepEnv final : public Env {
+ public:
+  /// Throws std::invalid_argument for invalid params or a config that does not validate.
+  StepEnv(const sim::Scenario& scenario, const StepModel& model,
+          const runtime::RobotConfig& config, const StepEnvParams& params);
+  const char* name() const override { return "step"; }
+  bool thread_safe() const override { return true; }
+  TrialResult run(const behaviors::ApproachBall& approach, const Start& start,
+                  uint64_t seed) const override;
+  const StepEnvParams& params() const { return p_; }
+
+ private:
+  StepModel model_;
+  runtime::RobotConfig config_;
+  StepEnvParams p_;
+  std::array<gait::Vec3, gait::kNumLegs> homes_;
+};
+
+class OdeEnv final : public Env {
+ public:
+  OdeEnv(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+         const runtime::RobotConfig& config);
+  const char* name() const override { return "ode"; }
+  bool thread_safe() const override { return false; }
+  /// Throws std::runtime_error if the simulation diverges.
+  TrialResult run(const behaviors::ApproachBall& approach, const Start& start,
+                  uint64_t seed) const override;
+
+ private:
+  sim::RobotDescription robot_;
+  runtime::RobotConfig config_;
+};
+
+/// The scenario with the robot and ball at `start` and the world's seed `seed`.
+sim::Scenario at_start(const sim::Scenario& scenario, const Start& start, uint64_t seed);
+
+}  // namespace quadfuzz::learning

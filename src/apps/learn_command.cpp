@@ -1,0 +1,262 @@
+#include "learn_command.hpp"
+
+#include <lcm/lcm.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <quadfuzz/learning_t.hpp>
+#include <quadfuzz/lcmtypes/channels.hpp>
+#include <sstream>
+
+#include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/learning/run.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
+#include "quadfuzz/runtime/sim_messages.hpp"
+#include "robot_setup.hpp"
+#include "setup.hpp"
+
+namespace quadfuzz::apps {
+namespace {
+
+namespace fs = std::filesystem;
+const char* const kProgram = "quadfuzz learn";
+
+// What a run needs besides its checkpoint: the files its environment came from (kept in
+// DIR/command.json so that --resume rebuilds the same environment).
+struct Sources {
+  std::string scenario, env, step_model;
+};
+
+std::unique_ptr<learning::Env> make_env(const Sources& s, const sim::Scenario& sc) {
+  const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
+  const runtime::RobotConfig cfg = robot_config_or_exit(kProgram, sc);
+  if (s.env == "ode") return std::make_unique<learning::OdeEnv>(sc, robot, cfg);
+  std::ifstream f(s.step_model);
+  if (!f) fail_and_exit(kProgram, {s.step_model + ": cannot open for reading"});
+  std::stringstream ss;
+  ss << f.rdbuf();
+  auto m = learning::StepModel::from_toml(ss.str(), s.step_model);
+  if (!m.model) fail_and_exit(kProgram, m.errors);
+  learning::StepEnvParams p;
+  const learning::Stance st = learning::measure_stance(sc, robot, cfg);
+  p.body_height_m = st.height_m;
+  p.body_pitch_rad = st.pitch_rad;
+  return std::make_unique<learning::StepEnv>(sc, *m.model, cfg, p);
+}
+
+// learning_t on a bus (none if the URL is empty or cannot be opened: a warning, the run
+// goes on).
+class Progress {
+ public:
+  Progress(const std::string& url, bool bar) : bar_(bar && ::isatty(2)) {
+    if (url.empty() || url == "none") return;
+    bus_ = lcm_create(url.c_str());
+    if (!bus_)
+      std::cerr << kProgram << ": cannot open LCM URL " << url
+                << "; progress is not published\n";
+    else
+      pub_ = std::make_unique<runtime::LogPublisher>("", bus_);
+  }
+  ~Progress() {
+    pub_.reset();
+    if (bus_) lcm_destroy(bus_);
+  }
+  void report(const learning::GenerationRow& r, double session_s, int session_generations) {
+    learning_t m{};
+    m.utime = std::chrono::duration_cast<std::chrono::microseconds>(
+                  std::chrono::system_clock::now().time_since_epoch())
+                  .count();
+    m.stage = r.stage == "structure" ? learning_t::STRUCTURE : learning_t::PARAMS;
+    m.generation = r.generation;
+    m.generations_total = r.total;
+    m.best_fitness = r.best;
+    m.mean_fitness = r.mean;
+    m.elapsed_s = r.elapsed_s;
+    if (pub_) pub_->publish(channels::kLearning, m);
+    if (bar_) {
+      const int left = r.total - r.generation - 1;
+      const double eta = session_generations > 0 ? session_s / session_generations * left : 0;
+      const int width = 24;
+      const int filled = r.total > 0 ? width * (r.generation + 1) / r.total : width;
+      std::fprintf(stderr, "\r%-9s [%-*s] %4d/%-4d best %8.2f mean %8.2f  %5.0f s, %4.0f s left ",
+                   r.stage.c_str(), width, std::string(static_cast<size_t>(filled), '#').c_str(),
+                   r.generation + 1, r.total, r.best, r.mean, r.elapsed_s, eta);
+      if (left == 0) std::fputc('\n', stderr);
+      std::fflush(stderr);
+    }
+  }
+
+ private:
+  bool bar_;
+  lcm_t* bus_ = nullptr;
+  std::unique_ptr<runtime::LogPublisher> pub_;
+};
+
+}  // namespace
+
+void add_learn_command(CLI::App& app) {
+  struct Options {
+    std::string stages = "all", out, resume, flc, method = "grid", encoding = "direct";
+    Sources src{QF_SOURCE_DIR "/config/approach.toml", "step",
+                QF_SOURCE_DIR "/config/step_model.toml"};
+    std::string lcm_url = channels::kDefaultLcmUrl;
+    learning::LearnConfig cfg;
+    bool json = false, no_progress = false;
+    int stop_after = -1;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand(
+      "learn",
+      "Learn the approach-ball FLC: its rule table (structure: grid backup updating or fuzzy "
+      "Q-learning), then its membership functions (params: the genetic algorithm), in the "
+      "step-model or the ODE environment. A checkpoint after every generation; --resume "
+      "continues a stopped run to the same result.");
+  cmd->add_option("stages", o->stages, "structure | params | all")
+      ->check(CLI::IsMember({"structure", "params", "all"}));
+  cmd->add_option("--scenario", o->src.scenario,
+                  "scenario file (TOML): field, camera noise, delay, step budget, [payoff]")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--env", o->src.env, "step (the identified step model) | ode")
+      ->check(CLI::IsMember({"step", "ode"}));
+  cmd->add_option("--step-model", o->src.step_model, "the step model (TOML)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--flc", o->flc,
+                  "the FLC to start from (FLL; default: the scenario's): its sets define the "
+                  "grid, its rules the starting table");
+  cmd->add_option("--out", o->out, "the run's folder (checkpoint, CSV, FLL files)");
+  cmd->add_option("--resume", o->resume, "continue the run in this folder");
+  cmd->add_option("--seed", o->cfg.seed, "the run's seed (starts, noise, exploration, GA)");
+  cmd->add_option("--method", o->method, "structure learning: grid | fql")
+      ->check(CLI::IsMember({"grid", "fql"}));
+  cmd->add_option("--starts-per-cell", o->cfg.grid.starts_per_cell, "grid: trials per command")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--sweeps", o->cfg.grid.sweeps, "grid: passes over the cells")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--episodes", o->cfg.fql.episodes, "fql: episodes")
+      ->check(CLI::Range(1, 10'000'000));
+  cmd->add_option("--population", o->cfg.ga.population, "GA population")
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--generations", o->cfg.ga.generations, "GA generations")
+      ->check(CLI::Range(1, 1'000'000));
+  cmd->add_option("--p-crossover", o->cfg.ga.p_crossover, "GA one-point crossover probability")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--p-mutation", o->cfg.ga.p_mutation, "GA non-uniform mutation probability")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--b", o->cfg.ga.b, "GA non-uniform mutation's b")->check(CLI::PositiveNumber);
+  cmd->add_option("--encoding", o->encoding,
+                  "direct (invalid FLCs rejected, the paper's) | ordered (every genome valid)")
+      ->check(CLI::IsMember({"direct", "ordered"}));
+  cmd->add_flag("--elitism", o->cfg.ga.elitism, "GA: keep the best individual");
+  cmd->add_option("--fitness-starts", o->cfg.fitness_starts, "trials per GA fitness")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--validation-starts", o->cfg.validation_starts,
+                  "trials of the structure stage's validation")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--threads", o->cfg.threads, "threads (0: every core)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--lcm-url", o->lcm_url, "publish learning_t here (none: do not)");
+  cmd->add_option("--stop-after", o->stop_after,
+                  "stop after this many generations (the run stays resumable)")
+      ->check(CLI::Range(1, 1'000'000));
+  cmd->add_flag("--no-progress", o->no_progress, "no progress bar on the terminal");
+  cmd->add_flag("--json", o->json, "print a JSON summary at the end");
+  cmd->callback([o] {
+    if (o->resume.empty() == o->out.empty())
+      fail_and_exit(kProgram, {"give either --out DIR (a new run) or --resume DIR"});
+    const std::string dir = o->resume.empty() ? o->out : o->resume;
+    Sources src = o->src;
+    const fs::path command_path = fs::path(dir) / "command.json";
+    if (!o->resume.empty()) {
+      std::ifstream f(command_path);
+      if (!f) fail_and_exit(kProgram, {command_path.string() + ": cannot open for reading"});
+      try {
+        const nlohmann::json j = nlohmann::json::parse(f);
+        src = {j.at("scenario").get<std::string>(), j.at("env").get<std::string>(),
+               j.at("step_model").get<std::string>()};
+      } catch (const nlohmann::json::exception& e) {
+        fail_and_exit(kProgram, {command_path.string() + ": " + e.what()});
+      }
+    }
+    const sim::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
+    check_step_or_exit(kProgram, sc, src.scenario);
+    if (sc.task.kind != sim::TaskSpec::Kind::kApproach)
+      fail_and_exit(kProgram, {src.scenario + ": task.kind: expected \"approach\" (learning "
+                                              "learns the approach-ball FLC)"});
+    const std::unique_ptr<learning::Env> env = make_env(src, sc);
+    std::optional<learning::LearningRun> run;
+    try {
+      if (o->resume.empty()) {
+        learning::LearnConfig cfg = o->cfg;
+        cfg.stages = *learning::stages_named(o->stages);
+        cfg.method = *learning::method_named(o->method);
+        cfg.encoding = *learning::encoding_named(o->encoding);
+        const std::string flc_path = flc_path_for(o->flc, sc);
+        auto fll = fuzzy::read_fll_file(flc_path);
+        if (!fll.spec) fail_and_exit(kProgram, fll.errors);
+        run.emplace(learning::LearningRun::start(*env, *fll.spec, sc.task.payoff, cfg, dir));
+        const nlohmann::json j = {{"scenario", fs::absolute(src.scenario).string()},
+                                  {"env", src.env},
+                                  {"step_model", fs::absolute(src.step_model).string()},
+                                  {"flc", fs::absolute(flc_path).string()}};
+        learning::write_file_atomically(command_path.string(), j.dump(2) + "\n");
+      } else {
+        run.emplace(learning::LearningRun::resume(*env, sc.task.payoff, dir, o->cfg.threads));
+      }
+    } catch (const std::exception& e) {
+      fail_and_exit(kProgram, {e.what()});
+    }
+    Progress progress(o->lcm_url, !o->no_progress);
+    const auto t0 = std::chrono::steady_clock::now();
+    int generations = 0;
+    std::string last_stage;
+    try {
+      run->run(
+          [&](const learning::GenerationRow& r) {
+            if (r.stage != last_stage) {
+              generations = 0;
+              last_stage = r.stage;
+            }
+            ++generations;
+            progress.report(
+                r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                generations);
+          },
+          o->stop_after);
+    } catch (const std::exception& e) {
+      fail_and_exit(kProgram, {std::string("stopped (the last checkpoint stays in ") + dir +
+                               "): " + e.what()});
+    }
+    const int g95_params = learning::generations_to_fraction(run->history(), "params", 0.95);
+    if (o->json) {
+      std::cout << nlohmann::json{{"dir", dir},
+                                  {"env", env->name()},
+                                  {"stage", run->stage()},
+                                  {"done", run->done()},
+                                  {"generations_run", run->history().size()},
+                                  {"structure_wall_s", run->structure_wall_s()},
+                                  {"params_wall_s", run->params_wall_s()},
+                                  {"params_generations_to_95", g95_params},
+                                  {"final_best", run->history().empty()
+                                                     ? 0.0
+                                                     : run->history().back().best}}
+                       .dump(2)
+                << "\n";
+    } else {
+      std::cout << kProgram << ": " << (run->done() ? "done" : "stopped") << " in " << dir
+                << " (" << env->name() << " env): structure " << run->structure_wall_s()
+                << " s, params " << run->params_wall_s() << " s"
+                << (run->done() ? "; learned FLC: " + (fs::path(dir) / "learned.fll").string()
+                                : std::string("; continue with --resume ") + dir)
+                << "\n";
+    }
+  });
+}
+
+}  // namespace quadfuzz::apps

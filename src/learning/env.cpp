@@ -1,0 +1,274 @@
+#include "quadfuzz/learning/env.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+
+#include "quadfuzz/behaviors/attacker.hpp"
+#include "quadfuzz/gait/gait_params.hpp"
+#include "quadfuzz/gait/walk_engine.hpp"
+#include "quadfuzz/learning/ga.hpp"
+#include "quadfuzz/runtime/actuation_delay.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
+#include "quadfuzz/runtime/motion_node.hpp"
+#include "quadfuzz/sim/camera.hpp"
+#include "quadfuzz/sim/world.hpp"
+
+namespace quadfuzz::learning {
+namespace {
+
+constexpr double kDeg = 180 / M_PI;
+
+// Approach criteria of the scenario on a final state (as runtime::run_lockstep decides).
+bool approach_success(const sim::TaskSpec& task, const runtime::FinalState& f, bool fell) {
+  return !fell && f.dist_m <= task.success_dist_m &&
+         std::fabs(f.theta_rad) <= task.success_theta_rad &&
+         std::fabs(f.alpha_rad) <= task.success_alpha_rad;
+}
+
+void finish(TrialResult& r, const sim::Scenario& sc, const runtime::FinalState& f) {
+  r.final_dist_m = f.dist_m;
+  r.final_theta_rad = f.theta_rad;
+  r.final_alpha_rad = f.alpha_rad;
+  r.success = approach_success(sc.task, f, r.fell);
+  r.outcome.steps = r.steps;
+  r.outcome.final_theta_deg = f.theta_rad * kDeg;
+  r.outcome.final_alpha_deg = f.alpha_rad * kDeg;
+  r.outcome.final_ball_px = ball_px_at(sc.camera, sc.world.ball.radius_m, f.dist_m);
+}
+
+// V(phi) of the planar exponential map: the chord of a constant-twist motion that turns by
+// phi is V(phi) times the straight-line distance travelled.
+Eigen::Matrix2d chord_matrix(double phi) {
+  double s, c;
+  if (std::fabs(phi) < 1e-9) {
+    s = 1 - phi * phi / 6;
+    c = phi / 2;
+  } else {
+    s = std::sin(phi) / phi;
+    c = (1 - std::cos(phi)) / phi;
+  }
+  Eigen::Matrix2d v;
+  v << s, -c, c, s;
+  return v;
+}
+
+}  // namespace
+
+std::vector<Start> random_starts(const sim::FieldSpec& field, int n, uint64_t seed) {
+  constexpr double kMargin = 0.3, kMinDist = 0.5;
+  std::mt19937_64 rng(seed);
+  auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * uniform01(rng); };
+  const double hl = field.length_m / 2, hw = field.width_m / 2;
+  std::vector<Start> out;
+  for (int i = 0; i < n; ++i) {
+    Start s;
+    do {
+      s.x_m = uniform(-hl + kMargin, hl - kMargin);
+      s.y_m = uniform(-hw + kMargin, hw - kMargin);
+      s.ball_x_m = uniform(-hl + kMargin, hl - 2 * kMargin);
+      s.ball_y_m = uniform(-hw + kMargin, hw - kMargin);
+    } while (std::hypot(s.ball_x_m - s.x_m, s.ball_y_m - s.y_m) < kMinDist);
+    s.heading_rad = uniform(-M_PI, M_PI);
+    out.push_back(s);
+  }
+  return out;
+}
+
+double ball_px_at(const sim::CameraSpec& camera, double ball_radius_m, double distance_m) {
+  return camera.focal_px * 2 * ball_radius_m / std::fmax(distance_m, ball_radius_m);
+}
+
+sim::Scenario at_start(const sim::Scenario& scenario, const Start& s, uint64_t seed) {
+  sim::Scenario sc = scenario;
+  sc.robot = {s.x_m, s.y_m, s.heading_rad};
+  sc.ball = sim::Vec3(s.ball_x_m, s.ball_y_m, 0);
+  sc.world.seed = seed;
+  return sc;
+}
+
+Stance measure_stance(const sim::Scenario& sc, const sim::RobotDescription& robot,
+                      const runtime::RobotConfig& config, double settle_s) {
+  runtime::MotionNode node(config.motion);
+  sim::World world(robot, sc.world);
+  world.reset(sc.robot, node.walk().stance_pose(), sc.ball);
+  const int per_tick =
+      sim::physics_steps_per_tick(sc.world.physics.step_s, config.motion.gait.tick_s);
+  const int ticks = static_cast<int>(std::ceil(settle_s / config.motion.gait.tick_s));
+  for (int k = 0; k < ticks; ++k) {
+    runtime::MotionInput in;
+    in.utime = world.utime();
+    in.command =
+        runtime::StepCommandIn{in.utime, k, static_cast<int8_t>(gait::StepCommand::kStop)};
+    world.set_targets(node.step(in).walk.joints);
+    for (int i = 0; i < per_tick; ++i)
+      world.step();
+  }
+  const sim::Truth t = world.truth();
+  return {t.body.translation().z(), t.pitch_rad};
+}
+
+sim::Pose camera_in_field(const Stance& stance, const behaviors::HeadGeometry& geom, double x,
+                          double y, double heading, const behaviors::HeadAngles& head) {
+  using Eigen::AngleAxisd;
+  using Eigen::Vector3d;
+  const Eigen::Matrix3d body_r = (AngleAxisd(heading, Vector3d::UnitZ()) *
+                                  AngleAxisd(stance.pitch_rad, Vector3d::UnitY()))
+                                     .toRotationMatrix();
+  // The head chain (behaviors/perception.hpp): tilt about -y, pan about z, nod about -y.
+  const behaviors::Point3 cp = behaviors::camera_position(geom, head);
+  sim::Pose cam = sim::Pose::Identity();
+  cam.linear() = body_r * (AngleAxisd(-head.tilt_rad, Vector3d::UnitY()) *
+                           AngleAxisd(head.pan_rad, Vector3d::UnitZ()) *
+                           AngleAxisd(-head.nod_rad, Vector3d::UnitY()))
+                              .toRotationMatrix();
+  cam.translation() = Vector3d(x, y, stance.height_m) + body_r * Vector3d(cp.x, cp.y, cp.z);
+  return cam;
+}
+
+std::vector<std::string> StepEnvParams::validate() const {
+  std::vector<std::string> e;
+  if (ticks_per_step < 1 || ticks_per_step > 1000)
+    e.push_back("step env: ticks_per_step: expected 1..1000");
+  if (!(body_height_m > 0 && body_height_m < 1))
+    e.push_back("step env: body_height_m: expected a height in (0, 1) m");
+  if (!(std::fabs(body_pitch_rad) < 1))
+    e.push_back("step env: body_pitch_rad: expected an angle in (-1, 1) rad");
+  if (!(push_distance_m >= 0 && push_distance_m < 1))
+    e.push_back("step env: push_distance_m: expected a distance in [0, 1) m");
+  return e;
+}
+
+StepEnv::StepEnv(const sim::Scenario& scenario, const StepModel& model,
+                 const runtime::RobotConfig& config, const StepEnvParams& params)
+    : Env(scenario), model_(model), config_(config), p_(params) {
+  std::vector<std::string> e = p_.validate();
+  for (const std::string& s : config_.validate())
+    e.push_back("robot config: " + s);
+  if (!e.empty()) {
+    std::string all;
+    for (const std::string& s : e)
+      all += (all.empty() ? "" : "; ") + s;
+    throw std::invalid_argument(all);
+  }
+  gait::WalkEngine walk(config_.motion.model, config_.motion.gait);
+  homes_ = walk.homes();
+}
+
+TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& st,
+                         uint64_t seed) const {
+  using gait::StepCommand;
+  const sim::Scenario& sc = scenario_;
+  const gait::GaitParams& gp = config_.motion.gait;
+  const int tps = p_.ticks_per_step;
+  const double dt = gp.cycle_s() / tps;
+  behaviors::AttackerParams ap = config_.behavior;
+  ap.dt_s = dt;
+  behaviors::Attacker attacker(ap, approach);
+  runtime::ActuationDelay delay(config_.delay_steps);
+  std::mt19937_64 rng(seed);
+  sim::Camera camera(sc.camera, seed ^ 0x9e3779b97f4a7c15ull);
+  const behaviors::HeadGeometry& geom = ap.map.head;
+  const double radius = sc.world.ball.radius_m;
+
+  double x = st.x_m, y = st.y_m, heading = st.heading_rad;
+  Eigen::Vector2d ball(st.ball_x_m, st.ball_y_m);
+  behaviors::HeadAngles head{};  // the measured head: last tick's targets
+  StepCommand executing = StepCommand::kStop, previous = StepCommand::kStop;
+  gait::BodyVelocity velocity{};  // the gait's blended velocity: the robot's odometry
+  Eigen::Vector2d tick_move = Eigen::Vector2d::Zero();  // this step's motion per tick
+  double tick_turn = 0;
+  int64_t frames = 0;
+  TrialResult res;
+  const int64_t settle_ticks = static_cast<int64_t>(config_.settle_cycles) * tps;
+  const int64_t max_ticks = std::llround(sc.seconds / dt);
+  for (int64_t k = 0; k < max_ticks; ++k) {
+    const int64_t utime = std::llround(static_cast<double>(k) * dt * 1e6);
+    const bool boundary = k % tps == 0;
+    const bool decide = k >= settle_ticks && boundary;
+    if (decide && sc.task.max_steps > 0 && res.steps >= sc.task.max_steps) break;
+    behaviors::AttackerInput in;
+    in.utime = utime;
+    in.decide = decide;
+    const double dth = velocity.yaw_rad_s * dt;
+    const double c = std::cos(dth / 2), s = std::sin(dth / 2);
+    in.odometry = {(c * velocity.vx_m_s - s * velocity.vy_m_s) * dt,
+                   (s * velocity.vx_m_s + c * velocity.vy_m_s) * dt, dth};
+    if (utime >= camera.frame_utime(frames)) {
+      const sim::Pose cam = camera_in_field({p_.body_height_m, p_.body_pitch_rad}, geom, x, y,
+                                            heading, head);
+      const sim::VisionReading v =
+          camera.observe(cam, sim::Vec3(ball.x(), ball.y(), radius), radius, sc.world.field, utime);
+      behaviors::VisionFrame f;
+      f.utime = v.utime;
+      f.frame = static_cast<int32_t>(frames);
+      f.ball_seen = v.ball_seen;
+      f.ball_px = v.ball_px;
+      f.ball = {v.ball_bearing_rad, v.ball_elevation_rad};
+      f.head = head;
+      f.goal_seen = v.goal_seen;
+      f.goal_bearing_rad = v.goal_bearing_rad;
+      f.goal_width_px = v.goal_width_px;
+      in.vision = f;
+      ++frames;
+    }
+    const behaviors::AttackerOutput out = attacker.step(in);
+    if (decide) {
+      ++res.steps;
+      res.outcome.sum_ball_px += attacker.map().ball_px();
+      executing = delay.push(out.command);
+      res.arrived = res.arrived || attacker.record().done;
+    }
+    if (boundary) {  // a step begins: draw its displacement; the gait blends once a cycle
+      const Eigen::Vector3d d = model_.sample(previous, executing, rng);
+      previous = executing;
+      // The constant twist that ends at d after tps ticks, one tick of it.
+      const Eigen::Vector2d straight = chord_matrix(d.z()).inverse() * d.head<2>();
+      tick_turn = d.z() / tps;
+      tick_move = chord_matrix(tick_turn) * straight / tps;
+      velocity = gait::blend_toward(
+          gp, velocity,
+          gait::limit_velocity(gp, gait::command_velocity(gp, executing), homes_));
+    }
+    head = out.head;
+    const double ch = std::cos(heading), sh = std::sin(heading);
+    x += ch * tick_move.x() - sh * tick_move.y();
+    y += sh * tick_move.x() + ch * tick_move.y();
+    heading = behaviors::wrap_angle(heading + tick_turn);
+    // The ball is pushed ahead of the body, out to the push distance.
+    const Eigen::Vector2d rel = ball - Eigen::Vector2d(x, y);
+    const double dist = rel.norm();
+    if (dist < p_.push_distance_m && rel.dot(Eigen::Vector2d(ch, sh)) > 0 && dist > 1e-9)
+      ball = Eigen::Vector2d(x, y) + rel * (p_.push_distance_m / dist);
+    if (res.arrived) break;
+  }
+  sim::Truth end;
+  end.body = sim::Pose::Identity();
+  end.body.translation() = Eigen::Vector3d(x, y, p_.body_height_m);
+  end.heading_rad = heading;
+  end.ball = sim::Vec3(ball.x(), ball.y(), radius);
+  finish(res, sc, runtime::final_state(end, sc.world.field));
+  return res;
+}
+
+OdeEnv::OdeEnv(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+               const runtime::RobotConfig& config)
+    : Env(scenario), robot_(robot), config_(config) {}
+
+TrialResult OdeEnv::run(const behaviors::ApproachBall& approach, const Start& st,
+                        uint64_t seed) const {
+  runtime::RunOptions opt;
+  opt.record_samples = true;
+  const sim::Scenario sc = at_start(scenario_, st, seed);
+  const runtime::RunResult r = runtime::run_lockstep(sc, robot_, config_, approach, opt);
+  TrialResult res;
+  res.steps = r.steps;
+  res.arrived = r.arrived;
+  res.fell = r.fell;
+  for (const runtime::StepSample& s : r.samples)
+    res.outcome.sum_ball_px += s.ball_px;
+  finish(res, sc, r.final);
+  return res;
+}
+
+}  // namespace quadfuzz::learning

@@ -1,0 +1,483 @@
+#include "quadfuzz/learning/run.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "quadfuzz/fuzzy/fll.hpp"
+
+namespace quadfuzz::learning {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr int kCheckpointVersion = 1;
+
+enum class Stage { kStructure = 0, kParams = 1, kDone = 2 };
+const char* stage_name(Stage s) {
+  return s == Stage::kStructure ? "structure" : s == Stage::kParams ? "params" : "done";
+}
+
+uint64_t derive(uint64_t seed, uint64_t k) {
+  uint64_t x = seed * 0x9e3779b97f4a7c15ull + k;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+json to_json(const LearnConfig& c) {
+  return {{"stages", to_string(c.stages)},
+          {"method", to_string(c.method)},
+          {"grid", {{"starts_per_cell", c.grid.starts_per_cell}, {"sweeps", c.grid.sweeps}}},
+          {"fql",
+           {{"episodes", c.fql.episodes},
+            {"gamma", c.fql.gamma},
+            {"lambda", c.fql.lambda},
+            {"learning_rate", c.fql.learning_rate},
+            {"epsilon", c.fql.epsilon},
+            {"epsilon_final", c.fql.epsilon_final},
+            {"initial_q", c.fql.initial_q},
+            {"batch", c.fql.batch}}},
+          {"ga",
+           {{"population", c.ga.population},
+            {"generations", c.ga.generations},
+            {"p_crossover", c.ga.p_crossover},
+            {"p_mutation", c.ga.p_mutation},
+            {"b", c.ga.b},
+            {"elitism", c.ga.elitism}}},
+          {"encoding", to_string(c.encoding)},
+          {"fitness_starts", c.fitness_starts},
+          {"validation_starts", c.validation_starts},
+          {"seed", c.seed}};
+}
+
+LearnConfig config_from_json(const json& j, int threads) {
+  LearnConfig c;
+  c.stages = stages_named(j.at("stages").get<std::string>()).value();
+  c.method = method_named(j.at("method").get<std::string>()).value();
+  c.grid.starts_per_cell = j.at("grid").at("starts_per_cell").get<int>();
+  c.grid.sweeps = j.at("grid").at("sweeps").get<int>();
+  const json& f = j.at("fql");
+  c.fql.episodes = f.at("episodes").get<int>();
+  c.fql.gamma = f.at("gamma").get<double>();
+  c.fql.lambda = f.at("lambda").get<double>();
+  c.fql.learning_rate = f.at("learning_rate").get<double>();
+  c.fql.epsilon = f.at("epsilon").get<double>();
+  c.fql.epsilon_final = f.at("epsilon_final").get<double>();
+  c.fql.initial_q = f.at("initial_q").get<double>();
+  c.fql.batch = f.at("batch").get<int>();
+  const json& g = j.at("ga");
+  c.ga.population = g.at("population").get<int>();
+  c.ga.generations = g.at("generations").get<int>();
+  c.ga.p_crossover = g.at("p_crossover").get<double>();
+  c.ga.p_mutation = g.at("p_mutation").get<double>();
+  c.ga.b = g.at("b").get<double>();
+  c.ga.elitism = g.at("elitism").get<bool>();
+  c.encoding = encoding_named(j.at("encoding").get<std::string>()).value();
+  c.fitness_starts = j.at("fitness_starts").get<int>();
+  c.validation_starts = j.at("validation_starts").get<int>();
+  c.seed = j.at("seed").get<uint64_t>();
+  c.threads = threads;
+  return c;
+}
+
+// A finite double or null (JSON has no infinity).
+json number(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+double number_or(const json& j, double fallback) {
+  return j.is_null() ? fallback : j.get<double>();
+}
+
+fuzzy::FlcSpec spec_from_fll(const std::string& text, const std::string& where) {
+  fuzzy::FllResult r = fuzzy::parse_fll(text, where);
+  if (!r.spec) {
+    std::string all;
+    for (const auto& e : r.errors)
+      all += (all.empty() ? "" : "; ") + e;
+    throw std::invalid_argument(all);
+  }
+  return *r.spec;
+}
+
+std::string csv_of(const std::vector<GenerationRow>& rows) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "stage,generation,best,mean,rejected,elapsed_s\n";
+  for (const GenerationRow& r : rows)
+    o << r.stage << "," << r.generation << "," << r.best << "," << r.mean << "," << r.rejected
+      << "," << r.elapsed_s << "\n";
+  return o.str();
+}
+
+}  // namespace
+
+const char* to_string(LearnConfig::Stages s) {
+  switch (s) {
+    case LearnConfig::Stages::kStructure:
+      return "structure";
+    case LearnConfig::Stages::kParams:
+      return "params";
+    case LearnConfig::Stages::kAll:
+      return "all";
+  }
+  return "?";
+}
+const char* to_string(LearnConfig::Method m) {
+  return m == LearnConfig::Method::kGrid ? "grid" : "fql";
+}
+std::optional<LearnConfig::Stages> stages_named(const std::string& n) {
+  if (n == "structure") return LearnConfig::Stages::kStructure;
+  if (n == "params") return LearnConfig::Stages::kParams;
+  if (n == "all") return LearnConfig::Stages::kAll;
+  return std::nullopt;
+}
+std::optional<LearnConfig::Method> method_named(const std::string& n) {
+  if (n == "grid") return LearnConfig::Method::kGrid;
+  if (n == "fql") return LearnConfig::Method::kFuzzyQ;
+  return std::nullopt;
+}
+std::optional<Encoding> encoding_named(const std::string& n) {
+  if (n == "direct") return Encoding::kDirect;
+  if (n == "ordered") return Encoding::kOrdered;
+  return std::nullopt;
+}
+
+std::vector<std::string> LearnConfig::validate() const {
+  std::vector<std::string> e = grid.validate();
+  for (auto& s : fql.validate())
+    e.push_back(s);
+  for (auto& s : ga.validate())
+    e.push_back(s);
+  if (fitness_starts < 1) e.push_back("fitness_starts: expected at least 1");
+  if (validation_starts < 1) e.push_back("validation_starts: expected at least 1");
+  if (threads < 0) e.push_back("threads: expected 0 (every core) or more");
+  return e;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(path + ": " + what + ": " + std::strerror(errno));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("cannot open " + tmp + " for writing");
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      fail("cannot write");
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    ::close(fd);
+    fail("cannot fsync");
+  }
+  if (::close(fd) != 0) fail("cannot close");
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename " + tmp);
+  const std::string parent = fs::path(path).parent_path().empty()
+                                 ? std::string(".")
+                                 : fs::path(path).parent_path().string();
+  const int dfd = ::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);  // the rename itself is durable once the folder is
+    ::close(dfd);
+  }
+}
+
+struct LearningRun::Impl {
+  Stage stage = Stage::kStructure;
+  TrialSet validation, fitness;
+  std::optional<GridBackup> grid;
+  std::optional<FuzzyQ> fql;
+  std::optional<MembershipGenome> genome;
+  std::optional<Ga> ga;
+  std::optional<fuzzy::FlcSpec> structure_result;
+};
+
+LearningRun::~LearningRun() = default;
+LearningRun::LearningRun(LearningRun&&) noexcept = default;
+
+LearningRun::LearningRun(const Env& env, const PayoffParams& payoff, const LearnConfig& config,
+                         const fuzzy::FlcSpec& initial, const std::string& dir)
+    : impl_(std::make_unique<Impl>()),
+      env_(&env),
+      payoff_(payoff),
+      config_(config),
+      initial_(initial),
+      dir_(dir) {
+  std::vector<std::string> e = config_.validate();
+  for (auto& s : payoff_.validate())
+    e.push_back(s);
+  if (!e.empty()) {
+    std::string all;
+    for (const auto& s : e)
+      all += (all.empty() ? "" : "; ") + s;
+    throw std::invalid_argument(all);
+  }
+  approach_of(initial_);
+  const sim::FieldSpec& field = env.scenario().world.field;
+  impl_->validation = random_trials(field, config_.validation_starts, derive(config_.seed, 1));
+  impl_->fitness = random_trials(field, config_.fitness_starts, derive(config_.seed, 2));
+  GridBackupParams gp = config_.grid;
+  gp.seed = derive(config_.seed, 3);
+  gp.threads = config_.threads;
+  FuzzyQParams fp = config_.fql;
+  fp.seed = derive(config_.seed, 4);
+  if (config_.stages == LearnConfig::Stages::kParams) {
+    begin_params(initial_);
+  } else if (config_.method == LearnConfig::Method::kGrid) {
+    impl_->grid.emplace(env, initial_, payoff_, gp);
+  } else {
+    impl_->fql.emplace(env, initial_, payoff_, fp);
+  }
+}
+
+void LearningRun::begin_params(const fuzzy::FlcSpec& from) {
+  impl_->stage = Stage::kParams;
+  GaParams g = config_.ga;
+  g.seed = derive(config_.seed, 5);
+  g.threads = env_->thread_safe() ? config_.threads : 1;
+  impl_->genome.emplace(from, config_.encoding);
+  impl_->ga.emplace(g, *impl_->genome, from);
+}
+
+LearningRun LearningRun::start(const Env& env, const fuzzy::FlcSpec& initial,
+                               const PayoffParams& payoff, const LearnConfig& config,
+                               const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create the folder: " + ec.message());
+  if (fs::exists(fs::path(dir) / "checkpoint.json"))
+    throw std::runtime_error(dir + ": holds a checkpoint already (continue it with --resume, or "
+                                   "choose another folder)");
+  LearningRun r(env, payoff, config, initial, dir);
+  write_file_atomically((fs::path(dir) / "initial.fll").string(), fuzzy::write_fll(initial));
+  r.checkpoint();
+  return r;
+}
+
+LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, const std::string& dir,
+                                std::optional<int> threads) {
+  const std::string path = (fs::path(dir) / "checkpoint.json").string();
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open for reading");
+  json j;
+  try {
+    j = json::parse(f);
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path + ": not a checkpoint (" + e.what() + ")");
+  }
+  try {
+    if (j.at("version").get<int>() != kCheckpointVersion)
+      throw std::runtime_error(path + ": version: expected " + std::to_string(kCheckpointVersion));
+    if (j.at("env").get<std::string>() != env.name())
+      throw std::runtime_error(path + ": env: the run was made in \"" +
+                               j.at("env").get<std::string>() + "\", not \"" + env.name() + "\"");
+    const LearnConfig c = config_from_json(j.at("config"), threads.value_or(0));
+    LearningRun r(env, payoff, c, spec_from_fll(j.at("initial_fll").get<std::string>(), path + ": initial_fll"), dir);
+    for (const json& h : j.at("history"))
+      r.history_.push_back({h.at("stage").get<std::string>(), h.at("generation").get<int>(),
+                            h.at("total").get<int>(), h.at("best").get<double>(),
+                            h.at("mean").get<double>(), h.at("rejected").get<int>(),
+                            h.at("elapsed_s").get<double>()});
+    r.wall_[0] = j.at("wall_s").at(0).get<double>();
+    r.wall_[1] = j.at("wall_s").at(1).get<double>();
+    const std::string stage = j.at("stage").get<std::string>();
+    if (j.contains("structure_fll"))
+      r.impl_->structure_result =
+          spec_from_fll(j.at("structure_fll").get<std::string>(), path + ": structure_fll");
+    if (stage == "structure") {
+      const json& s = j.at("structure");
+      if (r.impl_->grid) {
+        r.impl_->grid->restore({s.at("next").get<int>(), s.at("consequents").get<std::vector<int>>(),
+                                s.at("q").get<std::vector<double>>()});
+      } else if (r.impl_->fql) {
+        r.impl_->fql->restore({s.at("episodes").get<int>(), s.at("q").get<std::vector<double>>(),
+                               s.at("rng").get<std::string>()});
+      } else {
+        throw std::runtime_error(path + ": stage: \"structure\" in a params-only run");
+      }
+    } else if (stage == "params" || stage == "done") {
+      r.impl_->grid.reset();
+      r.impl_->fql.reset();
+      if (j.contains("ga")) {
+        if (!r.impl_->ga) {
+          if (!r.impl_->structure_result)
+            throw std::runtime_error(path + ": structure_fll: expected after the structure stage");
+          r.begin_params(*r.impl_->structure_result);
+        }
+        const json& g = j.at("ga");
+        GaState st;
+        st.generation = g.at("generation").get<int>();
+        st.population = g.at("population").get<std::vector<Genes>>();
+        st.best = g.at("best").get<Genes>();
+        st.best_fitness = number_or(g.at("best_fitness"), -HUGE_VAL);
+        st.rng = g.at("rng").get<std::string>();
+        r.impl_->ga->restore(st);
+      } else if (stage == "params" || !r.impl_->structure_result) {
+        throw std::runtime_error(path + ": ga: expected in stage \"" + stage + "\"");
+      }
+      r.impl_->stage = stage == "done" ? Stage::kDone : Stage::kParams;
+    } else {
+      throw std::runtime_error(path + ": stage: expected \"structure\", \"params\" or \"done\"");
+    }
+    return r;
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  } catch (const std::bad_optional_access&) {
+    throw std::runtime_error(path + ": config: an unknown stage, method or encoding name");
+  }
+}
+
+bool LearningRun::done() const {
+  return impl_->stage == Stage::kDone;
+}
+
+std::string LearningRun::stage() const {
+  return stage_name(impl_->stage);
+}
+
+fuzzy::FlcSpec LearningRun::current() const {
+  if (impl_->ga) return impl_->genome->decode(impl_->ga->best());
+  if (impl_->grid) return impl_->grid->spec();
+  if (impl_->fql) return impl_->fql->spec();
+  return impl_->structure_result.value_or(initial_);
+}
+
+void LearningRun::checkpoint() const {
+  json j;
+  j["version"] = kCheckpointVersion;
+  j["env"] = env_->name();
+  j["config"] = to_json(config_);
+  j["initial_fll"] = fuzzy::write_fll(initial_);
+  j["stage"] = stage_name(impl_->stage);
+  j["wall_s"] = {wall_[0], wall_[1]};
+  if (impl_->structure_result) j["structure_fll"] = fuzzy::write_fll(*impl_->structure_result);
+  if (impl_->stage == Stage::kStructure) {
+    if (impl_->grid) {
+      const GridBackup::State s = impl_->grid->state();
+      j["structure"] = {{"method", "grid"}, {"next", s.next}, {"consequents", s.consequents},
+                        {"q", s.q}};
+    } else if (impl_->fql) {
+      const FuzzyQ::State s = impl_->fql->state();
+      j["structure"] = {{"method", "fql"}, {"episodes", s.episodes}, {"q", s.q}, {"rng", s.rng}};
+    }
+  }
+  if (impl_->ga) {
+    const GaState s = impl_->ga->state();
+    j["ga"] = {{"generation", s.generation},
+               {"population", s.population},
+               {"best", s.best},
+               {"best_fitness", number(s.best_fitness)},
+               {"rng", s.rng}};
+  }
+  json h = json::array();
+  for (const GenerationRow& r : history_)
+    h.push_back({{"stage", r.stage},
+                 {"generation", r.generation},
+                 {"total", r.total},
+                 {"best", r.best},
+                 {"mean", r.mean},
+                 {"rejected", r.rejected},
+                 {"elapsed_s", r.elapsed_s}});
+  j["history"] = h;
+  write_file_atomically((fs::path(dir_) / "checkpoint.json").string(), j.dump(1));
+  write_file_atomically((fs::path(dir_) / "fitness.csv").string(), csv_of(history_));
+}
+
+void LearningRun::run(const std::function<void(const GenerationRow&)>& on_generation,
+                      int max_generations) {
+  Impl& m = *impl_;
+  for (int n = 0; !done() && (max_generations < 0 || n < max_generations); ++n) {
+    const auto t0 = std::chrono::steady_clock::now();
+    GenerationRow row;
+    if (m.stage == Stage::kStructure) {
+      row.stage = "structure";
+      double mean = 0;
+      if (m.grid) {
+        row.generation = m.grid->learned();
+        row.total = m.grid->total();
+        mean = m.grid->step().second;
+      } else {
+        row.generation = m.fql->batches_done();
+        row.total = m.fql->total_batches();
+        mean = m.fql->step();
+      }
+      const fuzzy::FlcSpec table = current();
+      row.best = evaluate(*env_, table, m.validation, payoff_, config_.threads).mean_payoff;
+      row.mean = mean;
+      const bool finished = m.grid ? m.grid->done() : m.fql->done();
+      if (finished) {
+        m.structure_result = table;
+        write_file_atomically((fs::path(dir_) / "structure.fll").string(), fuzzy::write_fll(table));
+      }
+      wall_[0] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      row.elapsed_s = wall_[0];
+      if (finished) {
+        m.grid.reset();
+        m.fql.reset();
+        if (config_.stages == LearnConfig::Stages::kAll)
+          begin_params(table);
+        else
+          m.stage = Stage::kDone;
+      }
+    } else {
+      row.stage = "params";
+      row.total = config_.ga.generations;
+      const TrialSet& trials = m.fitness;
+      const Env& env = *env_;
+      const PayoffParams& pay = payoff_;
+      const GenerationStats st = m.ga->step([&](const fuzzy::FlcSpec& spec, int) {
+        std::vector<std::string> errors;
+        auto a = behaviors::ApproachBall::build(spec, &errors);
+        if (!a) throw std::invalid_argument("GA: an individual is not a valid FLC");
+        double sum = 0;
+        for (size_t i = 0; i < trials.starts.size(); ++i)
+          sum += payoff(pay, env.run(*a, trials.starts[i], trials.seeds[i]).outcome);
+        return sum / static_cast<double>(trials.starts.size());
+      });
+      row.generation = st.generation;
+      row.best = st.best;
+      row.mean = st.mean;
+      row.rejected = st.rejected;
+      wall_[1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      row.elapsed_s = wall_[1];
+      if (m.ga->done()) m.stage = Stage::kDone;
+    }
+    history_.push_back(row);
+    if (done())
+      write_file_atomically((fs::path(dir_) / "learned.fll").string(), fuzzy::write_fll(current()));
+    checkpoint();
+    if (on_generation) on_generation(row);
+  }
+}
+
+int generations_to_fraction(const std::vector<GenerationRow>& history, const std::string& stage,
+                            double fraction) {
+  double best = -HUGE_VAL;
+  for (const GenerationRow& r : history)
+    if (r.stage == stage) best = std::max(best, r.best);
+  if (!std::isfinite(best)) return -1;
+  for (const GenerationRow& r : history)
+    if (r.stage == stage && r.mean >= fraction * best) return r.generation;
+  return -1;
+}
+
+}  // namespace quadfuzz::learning
