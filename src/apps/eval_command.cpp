@@ -1,5 +1,6 @@
 #include "eval_command.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "setup.hpp"
 
@@ -60,7 +62,8 @@ std::vector<Start> read_starts(const std::string& path) {
 
 void add_eval_command(CLI::App& app) {
   struct Options {
-    std::string scenario, flc, starts;
+    std::string scenario, flc, starts, env = "ode",
+                                           step_model = QF_SOURCE_DIR "/config/step_model.toml";
     uint64_t seed = 1;
     bool json = false;
   };
@@ -79,6 +82,12 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--starts", o->starts, "CSV: x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm")
       ->required();
   auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)");
+  cmd->add_option("--env", o->env,
+                  "ode (the lockstep simulation) | step (the learners' step-model environment: "
+                  "the same behaviours, camera and delay, the body moved by the step model)")
+      ->check(CLI::IsMember({"ode", "step"}));
+  cmd->add_option("--step-model", o->step_model, "the step model for --env step (TOML)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--json", o->json, "print JSON (otherwise a summary line)");
   cmd->callback([o, flc_opt, seed_opt] {
     const sim::Scenario base = load_scenario_or_exit("quadfuzz eval", o->scenario);
@@ -89,6 +98,8 @@ void add_eval_command(CLI::App& app) {
     const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz eval", flc_path);
     const runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz eval", base);
     const uint64_t seed0 = seed_opt->count() > 0 ? o->seed : base.world.seed;
+    std::unique_ptr<learning::StepEnv> step_env;
+    if (o->env == "step") step_env = make_step_env("quadfuzz eval", base, robot, cfg, o->step_model);
     nlohmann::json runs = nlohmann::json::array();
     double n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
     int falls = 0, scored = 0;
@@ -99,11 +110,27 @@ void add_eval_command(CLI::App& app) {
       sc.ball = sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0);
       sc.world.seed = seed0 + i;
       runtime::RunResult r;
-      try {
-        r = runtime::run_lockstep(sc, robot, cfg, flc, {});
-      } catch (const std::runtime_error& e) {
-        std::cerr << "quadfuzz eval: start " << i + 1 << ": " << e.what() << "\n";
-        throw CLI::RuntimeError(3);
+      if (step_env) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const learning::TrialResult t = step_env->run(
+            flc, {sc.robot.x_m, sc.robot.y_m, sc.robot.heading_rad, sc.ball.x(), sc.ball.y()},
+            sc.world.seed);
+        r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        r.success = t.success;
+        r.arrived = t.arrived;
+        r.steps = t.steps;
+        r.sim_time_s = t.sim_time_s;
+        r.final = {t.final_dist_m, t.final_theta_rad, t.final_alpha_rad};
+        r.end.body.translation() = Eigen::Vector3d(t.final_x_m, t.final_y_m, 0);
+        r.end.heading_rad = t.final_heading_rad;
+        r.end.ball = sim::Vec3(t.final_ball_x_m, t.final_ball_y_m, 0);
+      } else {
+        try {
+          r = runtime::run_lockstep(sc, robot, cfg, flc, {});
+        } catch (const std::runtime_error& e) {
+          std::cerr << "quadfuzz eval: start " << i + 1 << ": " << e.what() << "\n";
+          throw CLI::RuntimeError(3);
+        }
       }
       n_ok += r.success;
       steps += r.steps;
@@ -123,7 +150,12 @@ void add_eval_command(CLI::App& app) {
                       {"sim_time_s", r.sim_time_s},
                       {"final_dist_mm", r.final.dist_m * 1e3},
                       {"final_theta_deg", r.final.theta_rad * 180 / M_PI},
-                      {"final_alpha_deg", r.final.alpha_rad * 180 / M_PI}});
+                      {"final_alpha_deg", r.final.alpha_rad * 180 / M_PI},
+                      {"final_x_mm", r.end.body.translation().x() * 1e3},
+                      {"final_y_mm", r.end.body.translation().y() * 1e3},
+                      {"final_heading_deg", r.end.heading_rad * 180 / M_PI},
+                      {"final_ball_x_mm", r.end.ball.x() * 1e3},
+                      {"final_ball_y_mm", r.end.ball.y() * 1e3}});
     }
     const double n = static_cast<double>(starts.size());
     const nlohmann::json agg = {{"starts", starts.size()},
@@ -138,6 +170,7 @@ void add_eval_command(CLI::App& app) {
                                 {"wall_time_s", wall}};
     if (o->json) {
       std::cout << nlohmann::json{{"scenario", base.name},
+                                  {"env", o->env},
                                   {"task", sim::to_string(base.task.kind)},
                                   {"flc", flc_path},
                                   {"runs", runs},
@@ -145,7 +178,7 @@ void add_eval_command(CLI::App& app) {
                        .dump(2)
                 << "\n";
     } else {
-      std::cout << "quadfuzz eval: " << base.name << " with " << flc_path << ": success "
+      std::cout << "quadfuzz eval: " << base.name << " (" << o->env << ") with " << flc_path << ": success "
                 << agg["success_rate"].get<double>() * 100 << " % of " << starts.size()
                 << " starts, mean steps " << steps / n << ", mean final distance " << dist / n
                 << " mm, |theta| " << theta / n << " deg, |alpha| " << alpha / n << " deg, "

@@ -38,17 +38,7 @@ std::unique_ptr<learning::Env> make_env(const Sources& s, const sim::Scenario& s
   const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
   const runtime::RobotConfig cfg = robot_config_or_exit(kProgram, sc);
   if (s.env == "ode") return std::make_unique<learning::OdeEnv>(sc, robot, cfg);
-  std::ifstream f(s.step_model);
-  if (!f) fail_and_exit(kProgram, {s.step_model + ": cannot open for reading"});
-  std::stringstream ss;
-  ss << f.rdbuf();
-  auto m = learning::StepModel::from_toml(ss.str(), s.step_model);
-  if (!m.model) fail_and_exit(kProgram, m.errors);
-  learning::StepEnvParams p;
-  const learning::Stance st = learning::measure_stance(sc, robot, cfg);
-  p.body_height_m = st.height_m;
-  p.body_pitch_rad = st.pitch_rad;
-  return std::make_unique<learning::StepEnv>(sc, *m.model, cfg, p);
+  return make_step_env(kProgram, sc, robot, cfg, s.step_model);
 }
 
 // learning_t on a bus (none if the URL is empty or cannot be opened: a warning, the run

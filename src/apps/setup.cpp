@@ -1,7 +1,9 @@
 #include "setup.hpp"
 
 #include <CLI/CLI.hpp>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
@@ -38,6 +40,24 @@ runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim:
   const runtime::RobotConfig c = runtime::config_for(s);
   if (const auto errors = c.validate(); !errors.empty()) fail_and_exit(program, errors);
   return c;
+}
+
+std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
+                                                const sim::Scenario& sc,
+                                                const sim::RobotDescription& robot,
+                                                const runtime::RobotConfig& cfg,
+                                                const std::string& step_model) {
+  std::ifstream f(step_model);
+  if (!f) fail_and_exit(program, {step_model + ": cannot open for reading"});
+  std::stringstream ss;
+  ss << f.rdbuf();
+  auto m = learning::StepModel::from_toml(ss.str(), step_model);
+  if (!m.model) fail_and_exit(program, m.errors);
+  learning::StepEnvParams p;
+  const learning::Stance st = learning::measure_stance(sc, robot, cfg);
+  p.body_height_m = st.height_m;
+  p.body_pitch_rad = st.pitch_rad;
+  return std::make_unique<learning::StepEnv>(sc, *m.model, cfg, p);
 }
 
 }  // namespace quadfuzz::apps

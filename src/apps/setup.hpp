@@ -4,8 +4,10 @@
 // expected) and end the program with exit status 2.
 #pragma once
 
+#include <memory>
 #include <string>
 
+#include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/sim/scenario.hpp"
 #include "robot_setup.hpp"
 
@@ -24,5 +26,12 @@ void check_step_or_exit(const std::string& program, const sim::Scenario& s,
                         const std::string& source);
 /// The controller for a scenario's task (attack or approach; the actuation delay).
 runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim::Scenario& s);
+/// The learners' step-model environment for a scenario: the model read from its TOML file,
+/// the camera's height and pitch measured standing in the scenario's ODE world.
+std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
+                                                const sim::Scenario& sc,
+                                                const sim::RobotDescription& robot,
+                                                const runtime::RobotConfig& cfg,
+                                                const std::string& step_model);
 
 }  // namespace quadfuzz::apps

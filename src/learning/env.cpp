@@ -26,7 +26,13 @@ bool approach_success(const sim::TaskSpec& task, const runtime::FinalState& f, b
          std::fabs(f.alpha_rad) <= task.success_alpha_rad;
 }
 
-void finish(TrialResult& r, const sim::Scenario& sc, const runtime::FinalState& f) {
+void finish(TrialResult& r, const sim::Scenario& sc, const sim::Truth& end) {
+  const runtime::FinalState f = runtime::final_state(end, sc.world.field);
+  r.final_x_m = end.body.translation().x();
+  r.final_y_m = end.body.translation().y();
+  r.final_heading_rad = end.heading_rad;
+  r.final_ball_x_m = end.ball.x();
+  r.final_ball_y_m = end.ball.y();
   r.final_dist_m = f.dist_m;
   r.final_theta_rad = f.theta_rad;
   r.final_alpha_rad = f.alpha_rad;
@@ -182,6 +188,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
   TrialResult res;
   const int64_t settle_ticks = static_cast<int64_t>(config_.settle_cycles) * tps;
   const int64_t max_ticks = std::llround(sc.seconds / dt);
+  int64_t ticks = 0;
   for (int64_t k = 0; k < max_ticks; ++k) {
     const int64_t utime = std::llround(static_cast<double>(k) * dt * 1e6);
     const bool boundary = k % tps == 0;
@@ -240,6 +247,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
     const double dist = rel.norm();
     if (dist < p_.push_distance_m && rel.dot(Eigen::Vector2d(ch, sh)) > 0 && dist > 1e-9)
       ball = Eigen::Vector2d(x, y) + rel * (p_.push_distance_m / dist);
+    ticks = k + 1;
     if (res.arrived) break;
   }
   sim::Truth end;
@@ -247,7 +255,9 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
   end.body.translation() = Eigen::Vector3d(x, y, p_.body_height_m);
   end.heading_rad = heading;
   end.ball = sim::Vec3(ball.x(), ball.y(), radius);
-  finish(res, sc, runtime::final_state(end, sc.world.field));
+  end.utime = std::llround(static_cast<double>(ticks) * dt * 1e6);
+  res.sim_time_s = static_cast<double>(end.utime) * 1e-6;
+  finish(res, sc, end);
   return res;
 }
 
@@ -267,7 +277,8 @@ TrialResult OdeEnv::run(const behaviors::ApproachBall& approach, const Start& st
   res.fell = r.fell;
   for (const runtime::StepSample& s : r.samples)
     res.outcome.sum_ball_px += s.ball_px;
-  finish(res, sc, r.final);
+  res.sim_time_s = r.sim_time_s;
+  finish(res, sc, r.end);
   return res;
 }
 

@@ -10,11 +10,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/learning/parallel.hpp"
 
 namespace quadfuzz::learning {
 namespace {
@@ -201,7 +203,8 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 
 struct LearningRun::Impl {
   Stage stage = Stage::kStructure;
-  TrialSet validation, fitness;
+  TrialSet validation;
+  std::optional<fuzzy::FlcSpec> result;  // the GA's pick, once it is done
   std::optional<GridBackup> grid;
   std::optional<FuzzyQ> fql;
   std::optional<MembershipGenome> genome;
@@ -232,7 +235,6 @@ LearningRun::LearningRun(const Env& env, const PayoffParams& payoff, const Learn
   approach_of(initial_);
   const sim::FieldSpec& field = env.scenario().world.field;
   impl_->validation = random_trials(field, config_.validation_starts, derive(config_.seed, 1));
-  impl_->fitness = random_trials(field, config_.fitness_starts, derive(config_.seed, 2));
   GridBackupParams gp = config_.grid;
   gp.seed = derive(config_.seed, 3);
   gp.threads = config_.threads;
@@ -298,6 +300,10 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     r.wall_[0] = j.at("wall_s").at(0).get<double>();
     r.wall_[1] = j.at("wall_s").at(1).get<double>();
     const std::string stage = j.at("stage").get<std::string>();
+    if (j.contains("result_fll")) {
+      r.impl_->result = spec_from_fll(j.at("result_fll").get<std::string>(), path + ": result_fll");
+      r.selected_payoff_ = j.at("result_validation_payoff").get<double>();
+    }
     if (j.contains("structure_fll"))
       r.impl_->structure_result =
           spec_from_fll(j.at("structure_fll").get<std::string>(), path + ": structure_fll");
@@ -354,7 +360,41 @@ std::string LearningRun::stage() const {
   return stage_name(impl_->stage);
 }
 
+void LearningRun::select_result() {
+  // The best-so-far is the luckiest of many noisy evaluations; the final population has
+  // been selected over many start sets. Each candidate on the validation set, the best kept.
+  Impl& m = *impl_;
+  std::vector<Genes> candidates = {m.ga->best()};
+  for (const Genes& g : m.ga->population())
+    if (std::find(candidates.begin(), candidates.end(), g) == candidates.end())
+      candidates.push_back(g);
+  const TrialSet& v = m.validation;
+  const size_t k = v.starts.size();
+  std::vector<behaviors::ApproachBall> flcs;
+  for (const Genes& g : candidates)
+    flcs.push_back(approach_of(m.genome->decode(g)));
+  std::vector<double> pay(candidates.size() * k);
+  parallel_for(pay.size(), env_->thread_safe() ? config_.threads : 1, [&](size_t j) {
+    pay[j] = payoff(payoff_, env_->run(flcs[j / k], v.starts[j % k], v.seeds[j % k]).outcome);
+  });
+  size_t best = 0;
+  double best_mean = -HUGE_VAL;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    const double mean =
+        std::accumulate(pay.begin() + static_cast<std::ptrdiff_t>(c * k),
+                        pay.begin() + static_cast<std::ptrdiff_t>((c + 1) * k), 0.0) /
+        static_cast<double>(k);
+    if (mean > best_mean) {
+      best_mean = mean;
+      best = c;
+    }
+  }
+  m.result = m.genome->decode(candidates[best]);
+  selected_payoff_ = best_mean;
+}
+
 fuzzy::FlcSpec LearningRun::current() const {
+  if (impl_->result) return *impl_->result;
   if (impl_->ga) return impl_->genome->decode(impl_->ga->best());
   if (impl_->grid) return impl_->grid->spec();
   if (impl_->fql) return impl_->fql->spec();
@@ -370,6 +410,10 @@ void LearningRun::checkpoint() const {
   j["stage"] = stage_name(impl_->stage);
   j["wall_s"] = {wall_[0], wall_[1]};
   if (impl_->structure_result) j["structure_fll"] = fuzzy::write_fll(*impl_->structure_result);
+  if (impl_->result) {
+    j["result_fll"] = fuzzy::write_fll(*impl_->result);
+    j["result_validation_payoff"] = selected_payoff_;
+  }
   if (impl_->stage == Stage::kStructure) {
     if (impl_->grid) {
       const GridBackup::State s = impl_->grid->state();
@@ -441,7 +485,10 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
     } else {
       row.stage = "params";
       row.total = config_.ga.generations;
-      const TrialSet& trials = m.fitness;
+      // Fresh starts and seeds every generation (the same for every individual of it): a
+      // fixed handful would be learned by heart.
+      const TrialSet trials = random_trials(env_->scenario().world.field, config_.fitness_starts,
+                                            derive(config_.seed, 1000 + static_cast<uint64_t>(m.ga->generation())));
       const Env& env = *env_;
       const PayoffParams& pay = payoff_;
       const GenerationStats st = m.ga->step([&](const fuzzy::FlcSpec& spec, int) {
@@ -459,7 +506,10 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
       row.rejected = st.rejected;
       wall_[1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       row.elapsed_s = wall_[1];
-      if (m.ga->done()) m.stage = Stage::kDone;
+      if (m.ga->done()) {
+        select_result();
+        m.stage = Stage::kDone;
+      }
     }
     history_.push_back(row);
     if (done())

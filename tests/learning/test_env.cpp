@@ -2,15 +2,15 @@
 // repeatable for a seed, and the hand-crafted FLC behaves alike in the step model and ODE.
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <Eigen/Geometry>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
+#include "quadfuzz/runtime/motion_node.hpp"
 #include "quadfuzz/sim/world.hpp"
 
 namespace quadfuzz::learning {
@@ -41,30 +41,93 @@ Rig rig() {
   return {*s.scenario, *r.robot, runtime::config_for(*s.scenario), *m.model, *a};
 }
 
-TEST(Env, Explore) {
+// The step model's camera is ODE's camera: standing, with the head at a few angles, the
+// pose from the behaviours' head geometry matches the URDF's camera frame in the world.
+TEST(StepEnv, ItsCameraSitsWhereTheOdeRobotsCameraIs) {
   const Rig g = rig();
   const Stance st = measure_stance(g.scenario, g.robot, g.config);
-  std::printf("stance %.4f m pitch %.4f rad\n", st.height_m, st.pitch_rad);
+  EXPECT_GT(st.height_m, 0.08);
+  EXPECT_LT(st.height_m, 0.16);
+  runtime::MotionNode node(g.config.motion);
+  sim::World world(g.robot, g.scenario.world);
+  world.reset(g.scenario.robot, node.walk().stance_pose(), g.scenario.ball);
+  const int per_tick =
+      sim::physics_steps_per_tick(g.scenario.world.physics.step_s, g.config.motion.gait.tick_s);
+  for (const behaviors::HeadAngles head :
+       {behaviors::HeadAngles{0, 0, 0}, behaviors::HeadAngles{-0.4, 0.6, 0.2},
+        behaviors::HeadAngles{-0.8, -1.0, 0.5}}) {
+    for (int k = 0; k < 125; ++k) {  // 1 s standing with the head there
+      runtime::MotionInput in;
+      in.utime = world.utime();
+      in.command = runtime::StepCommandIn{in.utime, k, 6};
+      in.head_rad = {head.tilt_rad, head.pan_rad, head.nod_rad};
+      world.set_targets(node.step(in).walk.joints);
+      for (int i = 0; i < per_tick; ++i)
+        world.step();
+    }
+    const sim::Truth t = world.truth();
+    const sim::JointState js = world.joints();
+    const behaviors::HeadAngles measured{js.position_rad[gait::kHeadTilt],
+                                         js.position_rad[gait::kHeadPan],
+                                         js.position_rad[gait::kHeadNod]};
+    const sim::Pose ode = world.frame_pose("camera");
+    const sim::Pose ours =
+        camera_in_field({t.body.translation().z(), t.pitch_rad}, g.config.behavior.map.head,
+                        t.body.translation().x(), t.body.translation().y(), t.heading_rad,
+                        measured);
+    EXPECT_LT((ode.translation() - ours.translation()).norm(), 0.01) << head.pan_rad;
+    const double angle = Eigen::AngleAxisd(ode.linear().transpose() * ours.linear()).angle();
+    EXPECT_LT(angle, 2.0 * M_PI / 180) << head.pan_rad;
+  }
+}
+
+StepEnv step_env(const Rig& g) {
+  const Stance st = measure_stance(g.scenario, g.robot, g.config);
   StepEnvParams p;
   p.body_height_m = st.height_m;
   p.body_pitch_rad = st.pitch_rad;
-  const StepEnv step(g.scenario, g.model, g.config, p);
+  return StepEnv(g.scenario, g.model, g.config, p);
+}
+
+TEST(StepEnv, ATrialRepeatsForItsSeedAndTheNoiseFollowsTheSeed) {
+  const Rig g = rig();
+  const StepEnv env = step_env(g);
+  const Start s{-1.0, -0.5, 0.3, 0.5, 0.2};
+  const TrialResult a = env.run(g.hand, s, 5), b = env.run(g.hand, s, 5), c = env.run(g.hand, s, 6);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.final_x_m, b.final_x_m);
+  EXPECT_EQ(a.outcome.sum_ball_px, b.outcome.sum_ball_px);
+  EXPECT_NE(a.final_x_m, c.final_x_m);
+}
+
+// The hand-crafted FLC, ball ahead 1.2 m: in both environments the robot walks up to the
+// ball and stops in front of it; the two agree on where to a few decimetres.
+TEST(Env, TheHandFlcClosesOnABallAheadInTheStepModelAndInOde) {
+  const Rig g = rig();
+  const StepEnv step = step_env(g);
   const OdeEnv ode(g.scenario, g.robot, g.config);
-  const auto starts = random_starts(g.scenario.world.field, 10, 7);
-  PayoffParams pp = g.scenario.task.payoff;
-  for (size_t i = 0; i < starts.size(); ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const TrialResult a = step.run(g.hand, starts[i], 100 + i);
-    const auto t1 = std::chrono::steady_clock::now();
-    const TrialResult b = ode.run(g.hand, starts[i], 100 + i);
-    const auto t2 = std::chrono::steady_clock::now();
-    std::printf("%zu step: %d steps arr %d dist %.0f th %.0f al %.0f pay %.1f (%.2f ms) | ode: %d steps arr %d dist %.0f th %.0f al %.0f pay %.1f (%.0f ms)\n",
-                i, a.steps, a.arrived, a.final_dist_m * 1e3, a.final_theta_rad * 57.3,
-                a.final_alpha_rad * 57.3, payoff(pp, a.outcome),
-                std::chrono::duration<double, std::milli>(t1 - t0).count(), b.steps, b.arrived,
-                b.final_dist_m * 1e3, b.final_theta_rad * 57.3, b.final_alpha_rad * 57.3,
-                payoff(pp, b.outcome), std::chrono::duration<double, std::milli>(t2 - t1).count());
+  const Start s{-1.0, 0.0, 0.0, 0.2, 0.0};
+  const TrialResult a = step.run(g.hand, s, 3), b = ode.run(g.hand, s, 3);
+  for (const TrialResult* r : {&a, &b}) {
+    EXPECT_TRUE(r->arrived);
+    EXPECT_LT(r->final_dist_m, 0.6);  // from 1.2 m; the hand FLC stops at s Large (~0.45 m)
+    EXPECT_LT(std::fabs(r->final_theta_rad), 25 * M_PI / 180);
+    EXPECT_GT(r->steps, 5);
+    EXPECT_GT(r->outcome.sum_ball_px, 100);
   }
+  EXPECT_NEAR(a.final_x_m, b.final_x_m, 0.3);
+  EXPECT_NEAR(a.steps, b.steps, 10);
+  EXPECT_FALSE(b.fell);
+}
+
+TEST(StepEnv, RejectsBadParams) {
+  const Rig g = rig();
+  StepEnvParams p;
+  p.ticks_per_step = 0;
+  EXPECT_THROW(StepEnv(g.scenario, g.model, g.config, p), std::invalid_argument);
+  p = {};
+  p.body_height_m = -1;
+  EXPECT_THROW(StepEnv(g.scenario, g.model, g.config, p), std::invalid_argument);
 }
 
 }  // namespace

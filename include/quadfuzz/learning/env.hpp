@@ -42,6 +42,10 @@ struct TrialResult {
   bool fell = false;
   bool success = false;  // the scenario's approach criteria on the final state
   double final_dist_m = 0, final_theta_rad = 0, final_alpha_rad = 0;
+  // Where it ended (field frame) and the time it took (simulated).
+  double final_x_m = 0, final_y_m = 0, final_heading_rad = 0, final_ball_x_m = 0,
+         final_ball_y_m = 0;
+  double sim_time_s = 0;
 };
 
 /// The pinhole size of the ball at a distance (the final s of the payoff), px.

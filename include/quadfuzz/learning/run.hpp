@@ -13,7 +13,10 @@
 // "Generations" of the structure stage are cells (grid backup) or batches of episodes (fuzzy
 // Q-learning); their `best` is the current table's mean payoff on a fixed validation set
 // and their `mean` the generation's own mean payoff (over the cell's commands, or over the
-// batch's exploring episodes). A GA generation's best and mean are its population's.
+// batch's exploring episodes). A GA generation's best and mean are its population's, on
+// that generation's starts (new every generation, the same for all its individuals). At
+// the end the GA keeps the individual -- of the final population and the best-so-far --
+// with the best payoff on the validation set.
 #pragma once
 
 #include <functional>
@@ -36,7 +39,7 @@ struct LearnConfig {
   FuzzyQParams fql;
   GaParams ga;
   Encoding encoding = Encoding::kDirect;
-  int fitness_starts = 6;      // trials per GA fitness (fixed starts and seeds)
+  int fitness_starts = 6;      // trials per GA fitness (new starts every generation)
   int validation_starts = 24;  // trials of the structure stage's validation
   uint64_t seed = 1;           // every learner's seed derives from it
   int threads = 0;             // 0: every core (a run's result does not depend on it)
@@ -85,6 +88,9 @@ class LearningRun {
   double structure_wall_s() const { return wall_[0]; }
   double params_wall_s() const { return wall_[1]; }
   std::string stage() const;
+  /// After the GA: the validation payoff of the individual kept (the best of the final
+  /// population and the best-so-far on the validation set).
+  double selected_payoff() const { return selected_payoff_; }
   ~LearningRun();
   LearningRun(LearningRun&&) noexcept;
 
@@ -92,6 +98,7 @@ class LearningRun {
   LearningRun(const Env& env, const PayoffParams& payoff, const LearnConfig& config,
               const fuzzy::FlcSpec& initial, const std::string& dir);
   void begin_params(const fuzzy::FlcSpec& from);
+  void select_result();
   void checkpoint() const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
@@ -102,6 +109,7 @@ class LearningRun {
   std::string dir_;
   std::vector<GenerationRow> history_;
   double wall_[2] = {0, 0};
+  double selected_payoff_ = 0;
 };
 
 /// The first generation of `stage` whose mean reaches `fraction` of the stage's final best

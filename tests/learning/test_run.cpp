@@ -1,0 +1,160 @@
+// The learning run: a run killed after any generation and resumed ends where the
+// uninterrupted run ends; the thread count does not change a result; a corrupt checkpoint
+// is refused with its name and the field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/learning/run.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
+
+namespace quadfuzz::learning {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Rig {
+  sim::Scenario scenario;
+  std::unique_ptr<StepEnv> env;
+  fuzzy::FlcSpec hand;
+};
+
+Rig rig() {
+  auto s = sim::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
+  EXPECT_TRUE(s.scenario);
+  std::ifstream f(QF_SOURCE_DIR "/config/step_model.toml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  auto m = StepModel::from_toml(ss.str(), "step_model.toml");
+  EXPECT_TRUE(m.model);
+  auto fll = fuzzy::read_fll_file(s.scenario->task.flc_path);
+  EXPECT_TRUE(fll.spec);
+  return {*s.scenario,
+          std::make_unique<StepEnv>(*s.scenario, *m.model, runtime::config_for(*s.scenario),
+                                    StepEnvParams{}),
+          *fll.spec};
+}
+
+// A small two-stage run: 27 cells of one start per command, then 5 generations of 6.
+LearnConfig small(int threads) {
+  LearnConfig c;
+  c.grid.starts_per_cell = 1;
+  c.ga.population = 6;
+  c.ga.generations = 5;
+  c.fitness_starts = 2;
+  c.validation_starts = 3;
+  c.seed = 11;
+  c.threads = threads;
+  return c;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("quadfuzz_run_" + name);
+  fs::remove_all(d);
+  return d.string();
+}
+
+std::string read(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// The history without wall times (they differ between runs).
+std::vector<std::tuple<std::string, int, double, double, int>> rows(const LearningRun& r) {
+  std::vector<std::tuple<std::string, int, double, double, int>> out;
+  for (const GenerationRow& g : r.history())
+    out.emplace_back(g.stage, g.generation, g.best, g.mean, g.rejected);
+  return out;
+}
+
+TEST(LearningRun, AResumedRunEndsWhereTheUninterruptedOneEnds) {
+  const Rig g = rig();
+  const std::string whole = fresh_dir("whole");
+  LearningRun a = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, small(2), whole);
+  a.run(nullptr);
+  ASSERT_TRUE(a.done());
+  ASSERT_EQ(a.history().size(), 27u + 5u);
+  EXPECT_TRUE(fs::exists(fs::path(whole) / "structure.fll"));
+  EXPECT_TRUE(fs::exists(fs::path(whole) / "learned.fll"));
+  EXPECT_TRUE(fs::exists(fs::path(whole) / "fitness.csv"));
+  // Killed after 10 generations (in the structure stage), again after 29 (in the GA).
+  const std::string cut = fresh_dir("cut");
+  {
+    LearningRun b = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, small(2), cut);
+    b.run(nullptr, 10);
+    EXPECT_FALSE(b.done());
+  }
+  {
+    LearningRun b = LearningRun::resume(*g.env, g.scenario.task.payoff, cut);
+    EXPECT_EQ(b.stage(), "structure");
+    b.run(nullptr, 19);
+    EXPECT_EQ(b.stage(), "params");
+  }
+  LearningRun c = LearningRun::resume(*g.env, g.scenario.task.payoff, cut, 1);
+  c.run(nullptr);
+  ASSERT_TRUE(c.done());
+  EXPECT_EQ(rows(a), rows(c));
+  EXPECT_EQ(read(whole + "/learned.fll"), read(cut + "/learned.fll"));
+  EXPECT_EQ(read(whole + "/structure.fll"), read(cut + "/structure.fll"));
+  EXPECT_EQ(fuzzy::write_fll(a.current()), fuzzy::write_fll(c.current()));
+  // The learned FLC is a valid FLC that differs from the start.
+  EXPECT_TRUE(fuzzy::validate(a.current()).empty());
+  EXPECT_NE(a.current(), g.hand);
+}
+
+TEST(LearningRun, TheThreadCountDoesNotChangeTheResult) {
+  const Rig g = rig();
+  LearnConfig c = small(1);
+  c.stages = LearnConfig::Stages::kParams;
+  const std::string d1 = fresh_dir("t1"), d3 = fresh_dir("t3");
+  LearningRun a = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, c, d1);
+  c.threads = 3;
+  LearningRun b = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, c, d3);
+  a.run(nullptr);
+  b.run(nullptr);
+  EXPECT_EQ(rows(a), rows(b));
+  EXPECT_EQ(fuzzy::write_fll(a.current()), fuzzy::write_fll(b.current()));
+}
+
+TEST(LearningRun, AStartedFolderIsNotOverwrittenAndABadCheckpointIsNamed) {
+  const Rig g = rig();
+  const std::string d = fresh_dir("bad");
+  LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, small(1), d);
+  EXPECT_THROW(LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, small(1), d),
+               std::runtime_error);
+  const std::string path = d + "/checkpoint.json";
+  std::string text = read(path);
+  const std::vector<std::pair<std::string, std::string>> corruptions = {
+      {"{", "checkpoint.json: not a checkpoint"},
+      {text.substr(0, text.size() / 2), "checkpoint.json: not a checkpoint"},
+      {R"({"version": 7})", "version: expected 1"},
+  };
+  for (const auto& [bad, expected] : corruptions) {
+    std::ofstream(path) << bad;
+    try {
+      LearningRun::resume(*g.env, g.scenario.task.payoff, d);
+      ADD_FAILURE() << "accepted: " << bad.substr(0, 40);
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(GenerationsToFraction, FirstGenerationWhoseMeanReachesTheFractionOfTheBest) {
+  std::vector<GenerationRow> h = {{"params", 0, 0, 10, 50, 0, 0},
+                                  {"params", 1, 0, 20, 80, 0, 0},
+                                  {"params", 2, 0, 100, 96, 0, 0},
+                                  {"params", 3, 0, 90, 99, 0, 0}};
+  EXPECT_EQ(generations_to_fraction(h, "params", 0.95), 2);
+  EXPECT_EQ(generations_to_fraction(h, "params", 0.995), -1);
+  EXPECT_EQ(generations_to_fraction(h, "structure", 0.95), -1);
+}
+
+}  // namespace
+}  // namespace quadfuzz::learning
