@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "quadfuzz/learning/env.hpp"
+#include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "setup.hpp"
 
@@ -101,7 +102,7 @@ void add_eval_command(CLI::App& app) {
     std::unique_ptr<learning::StepEnv> step_env;
     if (o->env == "step") step_env = make_step_env("quadfuzz eval", base, robot, cfg, o->step_model);
     nlohmann::json runs = nlohmann::json::array();
-    double n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
+    double payoff_sum = 0, n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
     int falls = 0, scored = 0;
     for (size_t i = 0; i < starts.size(); ++i) {
       sim::Scenario sc = base;
@@ -110,9 +111,10 @@ void add_eval_command(CLI::App& app) {
       sc.ball = sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0);
       sc.world.seed = seed0 + i;
       runtime::RunResult r;
+      learning::TrialResult trial;
       if (step_env) {
         const auto t0 = std::chrono::steady_clock::now();
-        const learning::TrialResult t = step_env->run(
+        const learning::TrialResult& t = trial = step_env->run(
             flc, {sc.robot.x_m, sc.robot.y_m, sc.robot.heading_rad, sc.ball.x(), sc.ball.y()},
             sc.world.seed);
         r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -126,12 +128,17 @@ void add_eval_command(CLI::App& app) {
         r.end.ball = sim::Vec3(t.final_ball_x_m, t.final_ball_y_m, 0);
       } else {
         try {
-          r = runtime::run_lockstep(sc, robot, cfg, flc, {});
+          runtime::RunOptions opt;
+          opt.record_samples = true;  // the payoff's s at every step
+          r = runtime::run_lockstep(sc, robot, cfg, flc, opt);
+          trial = learning::trial_result(r, sc);
         } catch (const std::runtime_error& e) {
           std::cerr << "quadfuzz eval: start " << i + 1 << ": " << e.what() << "\n";
           throw CLI::RuntimeError(3);
         }
       }
+      const double pay = learning::payoff(base.task.payoff, trial.outcome);
+      payoff_sum += pay;
       n_ok += r.success;
       steps += r.steps;
       dist += r.final.dist_m * 1e3;
@@ -143,6 +150,7 @@ void add_eval_command(CLI::App& app) {
       runs.push_back({{"start", i + 1},
                       {"seed", sc.world.seed},
                       {"success", r.success},
+                      {"payoff", pay},
                       {"scored", r.scored},
                       {"arrived", r.arrived},
                       {"fell", r.fell},
@@ -164,6 +172,7 @@ void add_eval_command(CLI::App& app) {
                                 {"mean_final_dist_mm", dist / n},
                                 {"mean_final_theta_deg", theta / n},
                                 {"mean_final_alpha_deg", alpha / n},
+                                {"mean_payoff", payoff_sum / n},
                                 {"falls", falls},
                                 {"scored", scored},
                                 {"solver_messages", sim::World::solver_messages()},
@@ -182,7 +191,7 @@ void add_eval_command(CLI::App& app) {
                 << agg["success_rate"].get<double>() * 100 << " % of " << starts.size()
                 << " starts, mean steps " << steps / n << ", mean final distance " << dist / n
                 << " mm, |theta| " << theta / n << " deg, |alpha| " << alpha / n << " deg, "
-                << falls << " falls\n";
+                << falls << " falls, mean payoff " << payoff_sum / n << "\n";
     }
   });
 }

@@ -270,7 +270,10 @@ TrialResult OdeEnv::run(const behaviors::ApproachBall& approach, const Start& st
   runtime::RunOptions opt;
   opt.record_samples = true;
   const sim::Scenario sc = at_start(scenario_, st, seed);
-  const runtime::RunResult r = runtime::run_lockstep(sc, robot_, config_, approach, opt);
+  return trial_result(runtime::run_lockstep(sc, robot_, config_, approach, opt), sc);
+}
+
+TrialResult trial_result(const runtime::RunResult& r, const sim::Scenario& sc) {
   TrialResult res;
   res.steps = r.steps;
   res.arrived = r.arrived;

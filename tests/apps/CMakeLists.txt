@@ -56,3 +56,15 @@ add_test(NAME cli.identify_bad_step
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;identify;--scenario;${here}/bad_step.toml"
                  -DEXIT=2 "-DSTDERR_HAS=bad_step.toml: physics.step_s = 0.003000 s: expected a divisor of the controller's tick" -P ${cmp})
 set_tests_properties(cli.identify_writes_a_model cli.identify_bad_step PROPERTIES LABELS cli)
+add_test(NAME cli.learn_resumes_to_the_same_result
+         COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz>
+                 -DPLOT=${PROJECT_SOURCE_DIR}/tools/plot-learning
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/learn_resume -P ${here}/learn_resume.cmake)
+add_test(NAME cli.learn_resume_without_a_run
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;learn;--resume;${CMAKE_CURRENT_BINARY_DIR}/no_such_run"
+                 -DEXIT=2 "-DSTDERR_HAS=no_such_run/command.json: cannot open for reading" -P ${cmp})
+add_test(NAME cli.learn_needs_an_approach_scenario
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;learn;structure;--scenario;${PROJECT_SOURCE_DIR}/config/attacker.toml;--out;${CMAKE_CURRENT_BINARY_DIR}/learn_attack"
+                 -DEXIT=2 "-DSTDERR_HAS=attacker.toml: task.kind: expected \"approach\"" -P ${cmp})
+set_tests_properties(cli.learn_resumes_to_the_same_result cli.learn_resume_without_a_run
+                     cli.learn_needs_an_approach_scenario PROPERTIES LABELS cli)

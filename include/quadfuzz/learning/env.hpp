@@ -19,6 +19,7 @@
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/learning/step_model.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/robot_controller.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
 #include "quadfuzz/sim/scenario.hpp"
@@ -47,6 +48,10 @@ struct TrialResult {
          final_ball_y_m = 0;
   double sim_time_s = 0;
 };
+
+/// A lockstep run's result as a trial's (what OdeEnv returns): s from the recorded steps
+/// (the run needs RunOptions::record_samples), the final state from its ground truth.
+TrialResult trial_result(const runtime::RunResult& run, const sim::Scenario& scenario);
 
 /// The pinhole size of the ball at a distance (the final s of the payoff), px.
 double ball_px_at(const sim::CameraSpec& camera, double ball_radius_m, double distance_m);

@@ -1,0 +1,53 @@
+# cmake -P: `quadfuzz learn` end to end, small. A run stopped after 20 generations (inside
+# the structure stage) and resumed twice ends with the same learned FLC and the same
+# fitness.csv (but the wall times) as one uninterrupted run; the files of the run are
+# there, the plots draw, and a second start in a used folder is refused.
+set(args all --starts-per-cell 1 --population 4 --generations 4 --fitness-starts 1
+         --validation-starts 2 --seed 3 --lcm-url memq:// --no-progress)
+file(REMOVE_RECURSE ${WORK})
+function(learn)
+  execute_process(COMMAND ${QUADFUZZ} learn ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "quadfuzz learn ${ARGN} failed (${rc}): ${err}")
+  endif()
+endfunction()
+learn(${args} --out ${WORK}/whole)
+learn(${args} --out ${WORK}/cut --stop-after 20)
+if(EXISTS ${WORK}/cut/learned.fll)
+  message(FATAL_ERROR "a stopped run wrote learned.fll")
+endif()
+learn(--resume ${WORK}/cut --stop-after 9)
+learn(--resume ${WORK}/cut --threads 1)
+foreach(f initial.fll structure.fll learned.fll checkpoint.json fitness.csv command.json)
+  if(NOT EXISTS ${WORK}/whole/${f})
+    message(FATAL_ERROR "no ${f} in the run's folder")
+  endif()
+endforeach()
+file(READ ${WORK}/whole/learned.fll a)
+file(READ ${WORK}/cut/learned.fll b)
+if(NOT a STREQUAL b)
+  message(FATAL_ERROR "the resumed run learned another FLC:\n${a}\n---\n${b}")
+endif()
+foreach(run whole cut)
+  file(STRINGS ${WORK}/${run}/fitness.csv rows)
+  set(kept "")
+  foreach(row IN LISTS rows)
+    string(REGEX REPLACE ",[^,]*$" "" row "${row}")  # drop elapsed_s
+    list(APPEND kept "${row}")
+  endforeach()
+  set(csv_${run} "${kept}")
+endforeach()
+list(LENGTH csv_whole n)
+if(NOT n EQUAL 32 OR NOT csv_whole STREQUAL csv_cut)  # a header, 27 cells, 4 generations
+  message(FATAL_ERROR "fitness.csv differs or has ${n} lines:\n${csv_whole}\n---\n${csv_cut}")
+endif()
+execute_process(COMMAND ${QUADFUZZ} learn ${args} --out ${WORK}/whole RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "holds a checkpoint already")
+  message(FATAL_ERROR "a used folder was not refused (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${PLOT} ${WORK}/whole ${WORK}/plots RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/plots/fitness.png OR NOT EXISTS ${WORK}/plots/membership.png)
+  message(FATAL_ERROR "tools/plot-learning failed (${rc}): ${err}")
+endif()
