@@ -93,7 +93,8 @@ class Progress {
 
 void add_learn_command(CLI::App& app) {
   struct Options {
-    std::string stages = "all", out, resume, flc, method = "grid", encoding = "direct";
+    std::string stages = "all", out, resume, flc, method = "grid", encoding = "direct",
+                grid_starts = "field";
     Sources src{QF_SOURCE_DIR "/config/approach.toml", "step",
                 QF_SOURCE_DIR "/config/step_model.toml"};
     std::string lcm_url = channels::kDefaultLcmUrl;
@@ -129,8 +130,25 @@ void add_learn_command(CLI::App& app) {
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--sweeps", o->cfg.grid.sweeps, "grid: passes over the cells")
       ->check(CLI::Range(1, 100));
+  cmd->add_option("--min-advantage-se", o->cfg.grid.min_advantage_se,
+                  "grid: a command replaces a consequent if better by more than this many "
+                  "standard errors")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--grid-starts", o->grid_starts,
+                  "grid: where a cell's trials start: field (anywhere: judged by the whole "
+                  "task) | cell (in states the cell dominates, the paper's)")
+      ->check(CLI::IsMember({"field", "cell"}));
   cmd->add_option("--episodes", o->cfg.fql.episodes, "fql: episodes")
       ->check(CLI::Range(1, 10'000'000));
+  cmd->add_option("--fql-initial-q", o->cfg.fql.initial_q,
+                  "fql: every q-value's start (above every payoff: optimistic exploration)");
+  cmd->add_option("--fql-learning-rate", o->cfg.fql.learning_rate, "fql: eta")
+      ->check(CLI::Range(1e-9, 1.0));
+  cmd->add_option("--fql-epsilon", o->cfg.fql.epsilon,
+                  "fql: exploration at the start (decays linearly to --fql-epsilon-final)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--fql-epsilon-final", o->cfg.fql.epsilon_final, "fql: exploration at the end")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--population", o->cfg.ga.population, "GA population")
       ->check(CLI::Range(2, 100000));
   cmd->add_option("--generations", o->cfg.ga.generations, "GA generations")
@@ -146,6 +164,8 @@ void add_learn_command(CLI::App& app) {
   cmd->add_flag("--elitism", o->cfg.ga.elitism, "GA: keep the best individual");
   cmd->add_option("--fitness-starts", o->cfg.fitness_starts, "trials per GA fitness")
       ->check(CLI::Range(1, 100000));
+  cmd->add_flag("--fresh-fitness-starts", o->cfg.fresh_fitness_starts,
+                "GA: new fitness starts every generation (default: one set for the run)");
   cmd->add_option("--validation-starts", o->cfg.validation_starts,
                   "trials of the structure stage's validation")
       ->check(CLI::Range(1, 100000));
@@ -187,6 +207,7 @@ void add_learn_command(CLI::App& app) {
         cfg.stages = *learning::stages_named(o->stages);
         cfg.method = *learning::method_named(o->method);
         cfg.encoding = *learning::encoding_named(o->encoding);
+        cfg.grid.field_starts = o->grid_starts == "field";
         const std::string flc_path = flc_path_for(o->flc, sc);
         auto fll = fuzzy::read_fll_file(flc_path);
         if (!fll.spec) fail_and_exit(kProgram, fll.errors);

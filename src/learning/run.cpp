@@ -41,7 +41,11 @@ uint64_t derive(uint64_t seed, uint64_t k) {
 json to_json(const LearnConfig& c) {
   return {{"stages", to_string(c.stages)},
           {"method", to_string(c.method)},
-          {"grid", {{"starts_per_cell", c.grid.starts_per_cell}, {"sweeps", c.grid.sweeps}}},
+          {"grid",
+           {{"starts_per_cell", c.grid.starts_per_cell},
+            {"sweeps", c.grid.sweeps},
+            {"min_advantage_se", c.grid.min_advantage_se},
+            {"field_starts", c.grid.field_starts}}},
           {"fql",
            {{"episodes", c.fql.episodes},
             {"gamma", c.fql.gamma},
@@ -60,6 +64,7 @@ json to_json(const LearnConfig& c) {
             {"elitism", c.ga.elitism}}},
           {"encoding", to_string(c.encoding)},
           {"fitness_starts", c.fitness_starts},
+          {"fresh_fitness_starts", c.fresh_fitness_starts},
           {"validation_starts", c.validation_starts},
           {"seed", c.seed}};
 }
@@ -70,6 +75,8 @@ LearnConfig config_from_json(const json& j, int threads) {
   c.method = method_named(j.at("method").get<std::string>()).value();
   c.grid.starts_per_cell = j.at("grid").at("starts_per_cell").get<int>();
   c.grid.sweeps = j.at("grid").at("sweeps").get<int>();
+  c.grid.min_advantage_se = j.at("grid").at("min_advantage_se").get<double>();
+  c.grid.field_starts = j.at("grid").at("field_starts").get<bool>();
   const json& f = j.at("fql");
   c.fql.episodes = f.at("episodes").get<int>();
   c.fql.gamma = f.at("gamma").get<double>();
@@ -88,6 +95,7 @@ LearnConfig config_from_json(const json& j, int threads) {
   c.ga.elitism = g.at("elitism").get<bool>();
   c.encoding = encoding_named(j.at("encoding").get<std::string>()).value();
   c.fitness_starts = j.at("fitness_starts").get<int>();
+  c.fresh_fitness_starts = j.at("fresh_fitness_starts").get<bool>();
   c.validation_starts = j.at("validation_starts").get<int>();
   c.seed = j.at("seed").get<uint64_t>();
   c.threads = threads;
@@ -485,10 +493,13 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
     } else {
       row.stage = "params";
       row.total = config_.ga.generations;
-      // Fresh starts and seeds every generation (the same for every individual of it): a
-      // fixed handful would be learned by heart.
+      // The same starts for every individual of a generation; new ones every generation
+      // (fresh_fitness_starts) or the same for the whole run.
+      const uint64_t set = config_.fresh_fitness_starts
+                               ? 1000 + static_cast<uint64_t>(m.ga->generation())
+                               : 2;
       const TrialSet trials = random_trials(env_->scenario().world.field, config_.fitness_starts,
-                                            derive(config_.seed, 1000 + static_cast<uint64_t>(m.ga->generation())));
+                                            derive(config_.seed, set));
       const Env& env = *env_;
       const PayoffParams& pay = payoff_;
       const GenerationStats st = m.ga->step([&](const fuzzy::FlcSpec& spec, int) {
@@ -521,12 +532,12 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
 
 int generations_to_fraction(const std::vector<GenerationRow>& history, const std::string& stage,
                             double fraction) {
-  double best = -HUGE_VAL;
+  const GenerationRow* last = nullptr;
   for (const GenerationRow& r : history)
-    if (r.stage == stage) best = std::max(best, r.best);
-  if (!std::isfinite(best)) return -1;
+    if (r.stage == stage) last = &r;
+  if (!last) return -1;
   for (const GenerationRow& r : history)
-    if (r.stage == stage && r.mean >= fraction * best) return r.generation;
+    if (r.stage == stage && r.mean >= fraction * last->best) return r.generation;
   return -1;
 }
 

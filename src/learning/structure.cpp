@@ -92,6 +92,8 @@ std::vector<std::string> GridBackupParams::validate() const {
   std::vector<std::string> e;
   if (starts_per_cell < 1) e.push_back("grid.starts_per_cell: expected at least 1");
   if (sweeps < 1) e.push_back("grid.sweeps: expected at least 1");
+  if (!(min_advantage_se >= 0 && std::isfinite(min_advantage_se)))
+    e.push_back("grid.min_advantage_se: expected a finite number >= 0");
   if (threads < 0) e.push_back("grid.threads: expected 0 (every core) or more");
   return e;
 }
@@ -176,7 +178,11 @@ std::pair<double, double> GridBackup::step() {
   if (done()) throw std::logic_error("grid backup: every cell is learned");
   const int n = static_cast<int>(order_.size());
   const int rule = order_[static_cast<size_t>(next_ % n)];
-  const TrialSet trials = cell_trials(rule, next_ / n);
+  const TrialSet trials =
+      p_.field_starts
+          ? random_trials(env_.scenario().world.field, p_.starts_per_cell,
+                          seed_of(p_.seed, 4, static_cast<uint64_t>(next_ / n)) % 1000000007u)
+          : cell_trials(rule, next_ / n);
   const int actions = static_cast<int>(base_.outputs.size());
   const size_t k = trials.starts.size();
   std::vector<behaviors::ApproachBall> candidates;
@@ -190,23 +196,40 @@ std::pair<double, double> GridBackup::step() {
     const size_t m = j / k, i = j % k;
     pay[j] = payoff(payoff_, env_.run(candidates[m], trials.starts[i], trials.seeds[i]).outcome);
   });
-  double best = -HUGE_VAL, sum = 0;
-  int best_m = consequent_[static_cast<size_t>(rule)];
+  std::vector<double> mean(static_cast<size_t>(actions), 0.0);
+  double sum = 0;
   for (int m = 0; m < actions; ++m) {
-    double mean = 0;
     for (size_t i = 0; i < k; ++i)
-      mean += pay[static_cast<size_t>(m) * k + i];
-    mean /= static_cast<double>(k);
-    q_.q(rule, m) = mean;
-    sum += mean;
-    if (mean > best) {
-      best = mean;
+      mean[static_cast<size_t>(m)] += pay[static_cast<size_t>(m) * k + i];
+    mean[static_cast<size_t>(m)] /= static_cast<double>(k);
+    q_.q(rule, m) = mean[static_cast<size_t>(m)];
+    sum += mean[static_cast<size_t>(m)];
+  }
+  // The best command replaces the rule's consequent only if it beats it by more than
+  // min_advantage_se standard errors of the paired differences (the same starts and seeds
+  // for every command): a noisy win must not undo a good rule.
+  const int incumbent = consequent_[static_cast<size_t>(rule)];
+  int best_m = incumbent;
+  double best = mean[static_cast<size_t>(incumbent)];
+  for (int m = 0; m < actions; ++m)
+    if (mean[static_cast<size_t>(m)] > best) {
+      best = mean[static_cast<size_t>(m)];
       best_m = m;
     }
+  if (best_m != incumbent && k > 1) {
+    double ss = 0;
+    const double d_mean = best - mean[static_cast<size_t>(incumbent)];
+    for (size_t i = 0; i < k; ++i) {
+      const double d = pay[static_cast<size_t>(best_m) * k + i] -
+                       pay[static_cast<size_t>(incumbent) * k + i] - d_mean;
+      ss += d * d;
+    }
+    const double se = std::sqrt(ss / static_cast<double>(k - 1) / static_cast<double>(k));
+    if (d_mean <= p_.min_advantage_se * se) best_m = incumbent;
   }
   consequent_[static_cast<size_t>(rule)] = best_m;
   ++next_;
-  return {best, sum / actions};
+  return {mean[static_cast<size_t>(best_m)], sum / actions};
 }
 
 fuzzy::FlcSpec GridBackup::spec() const {

@@ -151,8 +151,10 @@ TEST(GenerationsToFraction, FirstGenerationWhoseMeanReachesTheFractionOfTheBest)
                                   {"params", 1, 0, 20, 80, 0, 0},
                                   {"params", 2, 0, 100, 96, 0, 0},
                                   {"params", 3, 0, 90, 99, 0, 0}};
+  // The final best is the last generation's best (90): 95 % of it is 85.5.
   EXPECT_EQ(generations_to_fraction(h, "params", 0.95), 2);
-  EXPECT_EQ(generations_to_fraction(h, "params", 0.995), -1);
+  EXPECT_EQ(generations_to_fraction(h, "params", 0.5), 0);
+  EXPECT_EQ(generations_to_fraction(h, "params", 1.2), -1);
   EXPECT_EQ(generations_to_fraction(h, "structure", 0.95), -1);
 }
 

@@ -39,8 +39,11 @@ struct LearnConfig {
   FuzzyQParams fql;
   GaParams ga;
   Encoding encoding = Encoding::kDirect;
-  int fitness_starts = 6;      // trials per GA fitness (new starts every generation)
-  int validation_starts = 24;  // trials of the structure stage's validation
+  int fitness_starts = 8;      // trials per GA fitness
+  // New fitness starts every generation (a fixed handful can be learned by heart, but
+  // fitness then varies with the starts from one generation to the next) or one set.
+  bool fresh_fitness_starts = false;
+  int validation_starts = 48;  // trials of the validation (structure rows, the GA's pick)
   uint64_t seed = 1;           // every learner's seed derives from it
   int threads = 0;             // 0: every core (a run's result does not depend on it)
   std::vector<std::string> validate() const;
@@ -113,7 +116,7 @@ class LearningRun {
 };
 
 /// The first generation of `stage` whose mean reaches `fraction` of the stage's final best
-/// (the generation's best in its last row), or -1 if none does.
+/// (the best of its last generation), or -1 if none does.
 int generations_to_fraction(const std::vector<GenerationRow>& history, const std::string& stage,
                             double fraction);
 

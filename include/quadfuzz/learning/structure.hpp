@@ -2,9 +2,10 @@
 //   GridBackup  the paper's backup updating: the grid cells (one per rule: a set of each
 //               input) in order from the one nearest the ball (s Large, theta and alpha
 //               Zero) outward; in each, trials start from states the cell dominates, every
-//               command is tried as its consequent, and the best mean payoff is kept --
-//               later (farther) cells exploit the rules already learned. q(i, j) is the
-//               mean payoff of command j in cell i.
+//               command is tried as its consequent, and the best mean payoff is kept (if
+//               it beats the rule's consequent by more than the noise) -- later (farther)
+//               cells exploit the rules already learned. q(i, j) is the mean payoff of
+//               command j in cell i.
 //   FuzzyQ      canonical fuzzy Q-learning (Glorennec & Jouffe 1997; Jouffe 1998): at each
 //               decision every fired rule picks a consequent (epsilon-greedy on its q), the
 //               action is the centre of area of the picks, Q = sum phi_i q(i, a_i),
@@ -50,8 +51,15 @@ Evaluation evaluate(const Env& env, const fuzzy::FlcSpec& flc, const TrialSet& t
 behaviors::ApproachBall approach_of(const fuzzy::FlcSpec& flc);
 
 struct GridBackupParams {
-  int starts_per_cell = 8;  // trials per command in a cell
-  int sweeps = 1;           // passes over the grid (a later pass sees every rule learned)
+  int starts_per_cell = 32;  // trials per command in a cell
+  int sweeps = 2;            // passes over the grid (a later pass sees every rule learned)
+  // A command replaces a rule's consequent only if its mean payoff is higher by more than
+  // this many standard errors of the paired differences (0: the best mean always wins).
+  double min_advantage_se = 1.0;
+  // Where a cell's trials start: false, in states the cell dominates (the paper's); true,
+  // anywhere on the field (the same starts for every cell of a sweep), so that a command
+  // is judged by what it does to the whole task -- measured better (docs/learning.md).
+  bool field_starts = true;
   uint64_t seed = 1;
   int threads = 0;
   std::vector<std::string> validate() const;
