@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "quadfuzz/learning/identify.hpp"
+#include "quadfuzz/learning/atomic_file.hpp"
 #include "setup.hpp"
 
 namespace quadfuzz::apps {
@@ -46,16 +46,12 @@ void add_identify_command(CLI::App& app) {
     if (o->out.empty()) {
       if (!o->json) std::cout << toml;
     } else {
-      // written whole, then renamed: a reader never sees half a model
-      const std::string tmp = o->out + ".tmp";
-      std::ofstream f(tmp);
-      f << toml;
-      f.close();
-      if (!f) {
-        std::cerr << "quadfuzz identify: cannot write " << tmp << "\n";
+      try {  // written whole, then renamed: a reader never sees half a model
+        learning::write_file_atomically(o->out, toml);
+      } catch (const std::runtime_error& e) {
+        std::cerr << "quadfuzz identify: " << e.what() << "\n";
         std::exit(2);
       }
-      std::filesystem::rename(tmp, o->out);
     }
     if (o->json) {
       nlohmann::json per = nlohmann::json::object();

@@ -47,13 +47,19 @@ Direction camera_to_body(const HeadAngles& h, const Direction& in_camera) noexce
 }
 
 double horizon_bearing_to_body(const HeadAngles& h, double bearing_rad) noexcept {
-  // Find the camera elevation whose body elevation is 0; d(body)/d(camera elevation) is
-  // close to 1 for the head's range, so a few fixed-point steps converge (bounded loop; 16
-  // steps leave an error below 1e-9 rad over the head's range).
-  Direction c{bearing_rad, -(h.tilt_rad + h.nod_rad)};
-  for (int i = 0; i < 16; ++i)
-    c.elevation_rad -= camera_to_body(h, c).elevation_rad;
-  return camera_to_body(h, c).bearing_rad;
+  // The camera elevation e whose body elevation is 0, in closed form: with the chain's
+  // rotation R, the body z of (cos e cos b, cos e sin b, sin e) is
+  //   cos e (R31 cos b + R32 sin b) + sin e R33 = 0,
+  // so tan e = -(R31 cos b + R32 sin b) / R33 (the root in front: |e| < pi / 2).
+  const V3 r1 = rot_up(rot_z(rot_up({1, 0, 0}, h.nod_rad), h.pan_rad), h.tilt_rad);
+  const V3 r2 = rot_up(rot_z(rot_up({0, 1, 0}, h.nod_rad), h.pan_rad), h.tilt_rad);
+  const V3 r3 = rot_up(rot_z(rot_up({0, 0, 1}, h.nod_rad), h.pan_rad), h.tilt_rad);
+  const double cb = std::cos(bearing_rad), sb = std::sin(bearing_rad);
+  const double num = -(r1.z * cb + r2.z * sb);
+  const double e = r3.z != 0 ? std::atan(num / r3.z) : (num >= 0 ? M_PI / 2 : -M_PI / 2);
+  const double ce = std::cos(e), se = std::sin(e);
+  const V3 d{ce * cb, ce * sb, se};  // in the camera frame; R d in the body frame
+  return std::atan2(r1.y * d.x + r2.y * d.y + r3.y * d.z, r1.x * d.x + r2.x * d.y + r3.x * d.z);
 }
 
 Point3 camera_position(const HeadGeometry& g, const HeadAngles& h) noexcept {

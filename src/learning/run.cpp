@@ -1,13 +1,8 @@
 #include "quadfuzz/learning/run.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -176,39 +171,6 @@ std::vector<std::string> LearnConfig::validate() const {
   return e;
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  auto fail = [&](const std::string& what) {
-    throw std::runtime_error(path + ": " + what + ": " + std::strerror(errno));
-  };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot open " + tmp + " for writing");
-  size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      fail("cannot write");
-    }
-    done += static_cast<size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    fail("cannot fsync");
-  }
-  if (::close(fd) != 0) fail("cannot close");
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename " + tmp);
-  const std::string parent = fs::path(path).parent_path().empty()
-                                 ? std::string(".")
-                                 : fs::path(path).parent_path().string();
-  const int dfd = ::open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);  // the rename itself is durable once the folder is
-    ::close(dfd);
-  }
-}
-
 struct LearningRun::Impl {
   Stage stage = Stage::kStructure;
   TrialSet validation;
@@ -218,6 +180,7 @@ struct LearningRun::Impl {
   std::optional<MembershipGenome> genome;
   std::optional<Ga> ga;
   std::optional<fuzzy::FlcSpec> structure_result;
+  std::optional<fuzzy::FlcSpec> ga_start;  // what the GA started from
 };
 
 LearningRun::~LearningRun() = default;
@@ -263,6 +226,7 @@ void LearningRun::begin_params(const fuzzy::FlcSpec& from) {
   g.seed = derive(config_.seed, 5);
   g.threads = env_->thread_safe() ? config_.threads : 1;
   impl_->genome.emplace(from, config_.encoding);
+  impl_->ga_start = from;
   impl_->ga.emplace(g, *impl_->genome, from);
 }
 
@@ -372,7 +336,9 @@ void LearningRun::select_result() {
   // The best-so-far is the luckiest of many noisy evaluations; the final population has
   // been selected over many start sets. Each candidate on the validation set, the best kept.
   Impl& m = *impl_;
-  std::vector<Genes> candidates = {m.ga->best()};
+  // The GA's starting individual (the structure stage's result) is a candidate too: the
+  // stage then never ends worse on the validation set than it began.
+  std::vector<Genes> candidates = {m.genome->encode(*m.ga_start), m.ga->best()};
   for (const Genes& g : m.ga->population())
     if (std::find(candidates.begin(), candidates.end(), g) == candidates.end())
       candidates.push_back(g);

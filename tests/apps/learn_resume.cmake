@@ -2,7 +2,7 @@
 # the structure stage) and resumed twice ends with the same learned FLC and the same
 # fitness.csv (but the wall times) as one uninterrupted run; the files of the run are
 # there, the plots draw, and a second start in a used folder is refused.
-set(args all --starts-per-cell 1 --population 4 --generations 4 --fitness-starts 1
+set(args all --starts-per-cell 1 --sweeps 1 --population 4 --generations 4 --fitness-starts 1
          --validation-starts 2 --seed 3 --lcm-url memq:// --no-progress)
 file(REMOVE_RECURSE ${WORK})
 function(learn)

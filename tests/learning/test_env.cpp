@@ -34,7 +34,7 @@ Rig rig() {
   ss << f.rdbuf();
   auto m = StepModel::from_toml(ss.str(), "step_model.toml");
   EXPECT_TRUE(m.model);
-  auto fll = fuzzy::read_fll_file(s.scenario->task.flc_path);
+  auto fll = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");  // hand-crafted
   EXPECT_TRUE(fll.spec);
   auto a = behaviors::ApproachBall::build(*fll.spec, nullptr);
   EXPECT_TRUE(a);
@@ -101,7 +101,9 @@ TEST(StepEnv, ATrialRepeatsForItsSeedAndTheNoiseFollowsTheSeed) {
 }
 
 // The hand-crafted FLC, ball ahead 1.2 m: in both environments the robot walks up to the
-// ball and stops in front of it; the two agree on where to a few decimetres.
+// ball and stops in front of it; the two agree on where to a few decimetres (not on the
+// number of steps: near the ball the hand FLC dithers between turns for a while -- 57 steps
+// in the step model, 35 in ODE with this seed; docs/learning.md compares 100 starts).
 TEST(Env, TheHandFlcClosesOnABallAheadInTheStepModelAndInOde) {
   const Rig g = rig();
   const StepEnv step = step_env(g);
@@ -116,7 +118,7 @@ TEST(Env, TheHandFlcClosesOnABallAheadInTheStepModelAndInOde) {
     EXPECT_GT(r->outcome.sum_ball_px, 100);
   }
   EXPECT_NEAR(a.final_x_m, b.final_x_m, 0.3);
-  EXPECT_NEAR(a.steps, b.steps, 10);
+  EXPECT_NEAR(a.final_y_m, b.final_y_m, 0.3);
   EXPECT_FALSE(b.fell);
 }
 

@@ -30,7 +30,7 @@ Rig rig() {
   ss << f.rdbuf();
   auto m = StepModel::from_toml(ss.str(), "step_model.toml");
   EXPECT_TRUE(m.model);
-  auto fll = fuzzy::read_fll_file(s.scenario->task.flc_path);
+  auto fll = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");
   EXPECT_TRUE(fll.spec);
   return {*s.scenario,
           std::make_unique<StepEnv>(*s.scenario, *m.model, runtime::config_for(*s.scenario),
@@ -42,6 +42,7 @@ Rig rig() {
 LearnConfig small(int threads) {
   LearnConfig c;
   c.grid.starts_per_cell = 1;
+  c.grid.sweeps = 1;
   c.ga.population = 6;
   c.ga.generations = 5;
   c.fitness_starts = 2;
@@ -143,6 +144,22 @@ TEST(LearningRun, AStartedFolderIsNotOverwrittenAndABadCheckpointIsNamed) {
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
+  }
+}
+
+TEST(AtomicFile, ReplacesTheFileWholeAndNamesWhatFailed) {
+  const std::string d = fresh_dir("atomic");
+  fs::create_directories(d);
+  const std::string path = d + "/a.txt";
+  write_file_atomically(path, "first");
+  write_file_atomically(path, "second");
+  EXPECT_EQ(read(path), "second");
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  try {
+    write_file_atomically(d + "/no/such/folder/b.txt", "x");
+    ADD_FAILURE() << "wrote into a missing folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no/such/folder/b.txt"), std::string::npos) << e.what();
   }
 }
 

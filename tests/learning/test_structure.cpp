@@ -29,6 +29,10 @@ sim::Scenario approach_scenario() {
   return *s.scenario;
 }
 
+// The payoff's defaults (w1 = 0.01, w2 = 1, w3 = w4 = w5 = 1): a step costs more than the
+// ball's size at the goal earns, so standing at the goal is worse than STOP there.
+const PayoffParams kToyPayoff{};
+
 // The FLC's singletons: MF LF RF LT RT BACKWARD STOP (indices 0..6).
 constexpr int kStop = 6;
 
@@ -141,7 +145,7 @@ fuzzy::FlcSpec all_stop(fuzzy::FlcSpec s) {
 TEST(GridBackup, LearnsFromTheCellNearestTheBallOutward) {
   const sim::Scenario sc = approach_scenario();
   const Toy toy(sc, hand());
-  const GridBackup g(toy, hand(), sc.task.payoff, {});
+  const GridBackup g(toy, hand(), kToyPayoff, {});
   ASSERT_EQ(g.order().size(), 27u);
   EXPECT_EQ(g.order().front(), toy.goal());
   // s Large cells first, s Small cells last.
@@ -157,7 +161,7 @@ TEST(GridBackup, ACellsStartsLieInThatCell) {
   const Toy toy(sc, hand());
   GridBackupParams p;
   p.starts_per_cell = 12;
-  const GridBackup g(toy, hand(), sc.task.payoff, p);
+  const GridBackup g(toy, hand(), kToyPayoff, p);
   for (int rule = 0; rule < 27; ++rule) {
     const TrialSet t = g.cell_trials(rule, 0);
     ASSERT_EQ(t.starts.size(), 12u);
@@ -174,7 +178,9 @@ TEST(GridBackup, RecoversTheToysRuleTableFromAllStop) {
   const Toy toy(sc, hand());
   GridBackupParams p;
   p.starts_per_cell = 2;
-  GridBackup g(toy, all_stop(hand()), sc.task.payoff, p);
+  p.sweeps = 1;
+  p.field_starts = false;  // the paper's: trials start in the cell being learned
+  GridBackup g(toy, all_stop(hand()), kToyPayoff, p);
   while (!g.done())
     g.step();
   EXPECT_EQ(g.spec().rules, toy.best());
@@ -189,13 +195,14 @@ TEST(GridBackup, SameResultWhateverTheThreadCountAndAfterARestore) {
   GridBackupParams one, three;
   one.threads = 1;
   three.threads = 3;
-  GridBackup a(toy, all_stop(hand()), sc.task.payoff, one);
-  GridBackup b(toy, all_stop(hand()), sc.task.payoff, three);
+  one.starts_per_cell = three.starts_per_cell = 4;
+  GridBackup a(toy, all_stop(hand()), kToyPayoff, one);
+  GridBackup b(toy, all_stop(hand()), kToyPayoff, three);
   for (int i = 0; i < 10; ++i) {
     a.step();
     b.step();
   }
-  GridBackup c(toy, all_stop(hand()), sc.task.payoff, one);
+  GridBackup c(toy, all_stop(hand()), kToyPayoff, one);
   c.restore(b.state());
   while (!a.done()) {
     a.step();
@@ -217,7 +224,7 @@ TEST(FuzzyQ, RecoversTheToysRuleTable) {
   p.epsilon = 0.3;
   p.epsilon_final = 0.05;
   p.initial_q = 500;  // optimistic: above every payoff, so that every command gets tried
-  FuzzyQ q(toy, all_stop(hand()), sc.task.payoff, p);
+  FuzzyQ q(toy, all_stop(hand()), kToyPayoff, p);
   while (!q.done())
     q.step();
   int right = 0;
@@ -226,7 +233,7 @@ TEST(FuzzyQ, RecoversTheToysRuleTable) {
   EXPECT_EQ(right, 27);
   // And the greedy table walks every random start to the goal.
   const TrialSet t = random_trials(sc.world.field, 50, 9);
-  const Evaluation e = evaluate(toy, q.spec(), t, sc.task.payoff, 1);
+  const Evaluation e = evaluate(toy, q.spec(), t, kToyPayoff, 1);
   EXPECT_EQ(e.arrived_rate, 1.0);
 }
 
@@ -235,10 +242,10 @@ TEST(FuzzyQ, ARestoredLearnerContinuesExactly) {
   const Toy toy(sc, hand());
   FuzzyQParams p;
   p.episodes = 600;
-  FuzzyQ a(toy, all_stop(hand()), sc.task.payoff, p);
+  FuzzyQ a(toy, all_stop(hand()), kToyPayoff, p);
   a.step();
   a.step();
-  FuzzyQ b(toy, all_stop(hand()), sc.task.payoff, p);
+  FuzzyQ b(toy, all_stop(hand()), kToyPayoff, p);
   b.restore(a.state());
   while (!a.done()) {
     EXPECT_EQ(a.step(), b.step());

@@ -14,9 +14,9 @@
 // Q-learning); their `best` is the current table's mean payoff on a fixed validation set
 // and their `mean` the generation's own mean payoff (over the cell's commands, or over the
 // batch's exploring episodes). A GA generation's best and mean are its population's, on
-// that generation's starts (new every generation, the same for all its individuals). At
-// the end the GA keeps the individual -- of the final population and the best-so-far --
-// with the best payoff on the validation set.
+// the fitness starts (the same for all individuals; one set for the run, or new every
+// generation). At the end the GA keeps the individual -- of the final population, the
+// best-so-far and the one it started from -- with the best payoff on the validation set.
 #pragma once
 
 #include <functional>
@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "quadfuzz/fuzzy/spec.hpp"
+#include "quadfuzz/learning/atomic_file.hpp"
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/learning/ga.hpp"
 #include "quadfuzz/learning/structure.hpp"
@@ -43,7 +44,7 @@ struct LearnConfig {
   // New fitness starts every generation (a fixed handful can be learned by heart, but
   // fitness then varies with the starts from one generation to the next) or one set.
   bool fresh_fitness_starts = false;
-  int validation_starts = 48;  // trials of the validation (structure rows, the GA's pick)
+  int validation_starts = 64;  // trials of the validation (structure rows, the GA's pick)
   uint64_t seed = 1;           // every learner's seed derives from it
   int threads = 0;             // 0: every core (a run's result does not depend on it)
   std::vector<std::string> validate() const;
@@ -61,10 +62,6 @@ struct GenerationRow {
   int rejected = 0;        // GA: moves the validity check undid
   double elapsed_s = 0;    // wall time in this stage so far (over resumes)
 };
-
-/// Writes `text` to `path` atomically: a temporary file beside it, fsync, rename, fsync of
-/// the folder. Throws std::runtime_error naming the path.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 class LearningRun {
  public:
@@ -91,8 +88,8 @@ class LearningRun {
   double structure_wall_s() const { return wall_[0]; }
   double params_wall_s() const { return wall_[1]; }
   std::string stage() const;
-  /// After the GA: the validation payoff of the individual kept (the best of the final
-  /// population and the best-so-far on the validation set).
+  /// After the GA: the validation payoff of the individual kept (the best on the validation
+  /// set of the final population, the best-so-far and the GA's starting individual).
   double selected_payoff() const { return selected_payoff_; }
   ~LearningRun();
   LearningRun(LearningRun&&) noexcept;
