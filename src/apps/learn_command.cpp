@@ -93,7 +93,8 @@ class Progress {
 
 void add_learn_command(CLI::App& app) {
   struct Options {
-    std::string stages = "all", out, resume, flc, method = "grid", encoding = "direct",
+    std::string stages = "all", out, resume, flc = QF_SOURCE_DIR "/config/approach_ball.fll",
+                method = "grid", encoding = "direct",
                 grid_starts = "field";
     Sources src{QF_SOURCE_DIR "/config/approach.toml", "step",
                 QF_SOURCE_DIR "/config/step_model.toml"};
@@ -119,8 +120,10 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--step-model", o->src.step_model, "the step model (TOML)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--flc", o->flc,
-                  "the FLC to start from (FLL; default: the scenario's): its sets define the "
-                  "grid, its rules the starting table");
+                  "the FLC to start from (FLL; default: the hand-crafted "
+                  "config/approach_ball.fll): its sets define the grid, its rules the starting "
+                  "table")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "the run's folder (checkpoint, CSV, FLL files)");
   cmd->add_option("--resume", o->resume, "continue the run in this folder");
   cmd->add_option("--seed", o->cfg.seed, "the run's seed (starts, noise, exploration, GA)");
@@ -208,7 +211,7 @@ void add_learn_command(CLI::App& app) {
         cfg.method = *learning::method_named(o->method);
         cfg.encoding = *learning::encoding_named(o->encoding);
         cfg.grid.field_starts = o->grid_starts == "field";
-        const std::string flc_path = flc_path_for(o->flc, sc);
+        const std::string& flc_path = o->flc;
         auto fll = fuzzy::read_fll_file(flc_path);
         if (!fll.spec) fail_and_exit(kProgram, fll.errors);
         run.emplace(learning::LearningRun::start(*env, *fll.spec, sc.task.payoff, cfg, dir));

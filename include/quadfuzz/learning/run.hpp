@@ -40,7 +40,7 @@ struct LearnConfig {
   FuzzyQParams fql;
   GaParams ga;
   Encoding encoding = Encoding::kDirect;
-  int fitness_starts = 8;      // trials per GA fitness
+  int fitness_starts = 12;     // trials per GA fitness
   // New fitness starts every generation (a fixed handful can be learned by heart, but
   // fitness then varies with the starts from one generation to the next) or one set.
   bool fresh_fitness_starts = false;
