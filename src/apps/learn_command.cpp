@@ -45,14 +45,14 @@ std::unique_ptr<learning::Env> make_env(const Sources& s, const sim::Scenario& s
 // goes on).
 class Progress {
  public:
-  Progress(const std::string& url, bool bar) : bar_(bar && ::isatty(2)) {
-    if (url.empty() || url == "none") return;
-    bus_ = lcm_create(url.c_str());
-    if (!bus_)
-      std::cerr << kProgram << ": cannot open LCM URL " << url
-                << "; progress is not published\n";
-    else
-      pub_ = std::make_unique<runtime::LogPublisher>("", bus_);
+  Progress(const std::string& url, const std::string& log, bool bar) : bar_(bar && ::isatty(2)) {
+    if (!url.empty() && url != "none") {
+      bus_ = lcm_create(url.c_str());
+      if (!bus_)
+        std::cerr << kProgram << ": cannot open LCM URL " << url
+                  << "; progress is not published\n";
+    }
+    if (bus_ || !log.empty()) pub_ = std::make_unique<runtime::LogPublisher>(log, bus_);
   }
   ~Progress() {
     pub_.reset();
@@ -98,7 +98,7 @@ void add_learn_command(CLI::App& app) {
                 grid_starts = "field";
     Sources src{QF_SOURCE_DIR "/config/approach.toml", "step",
                 QF_SOURCE_DIR "/config/step_model.toml"};
-    std::string lcm_url = channels::kDefaultLcmUrl;
+    std::string lcm_url = channels::kDefaultLcmUrl, log;
     learning::LearnConfig cfg;
     bool json = false, no_progress = false;
     int stop_after = -1;
@@ -175,6 +175,7 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--threads", o->cfg.threads, "threads (0: every core)")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--lcm-url", o->lcm_url, "publish learning_t here (none: do not)");
+  cmd->add_option("--log", o->log, "also write the learning_t messages to this LCM log");
   cmd->add_option("--stop-after", o->stop_after,
                   "stop after this many generations (the run stays resumable)")
       ->check(CLI::Range(1, 1'000'000));
@@ -226,7 +227,12 @@ void add_learn_command(CLI::App& app) {
     } catch (const std::exception& e) {
       fail_and_exit(kProgram, {e.what()});
     }
-    Progress progress(o->lcm_url, !o->no_progress);
+    std::optional<Progress> progress;
+    try {
+      progress.emplace(o->lcm_url, o->log, !o->no_progress);
+    } catch (const std::runtime_error& e) {
+      fail_and_exit(kProgram, {e.what()});
+    }
     const auto t0 = std::chrono::steady_clock::now();
     int generations = 0;
     std::string last_stage;
@@ -238,7 +244,7 @@ void add_learn_command(CLI::App& app) {
               last_stage = r.stage;
             }
             ++generations;
-            progress.report(
+            progress->report(
                 r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                 generations);
           },

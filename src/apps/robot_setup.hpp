@@ -15,7 +15,7 @@
 
 namespace quadfuzz::apps {
 
-inline const std::string kDefaultFlc = QF_SOURCE_DIR "/config/approach_ball.fll";
+inline const std::string kDefaultFlc = QF_SOURCE_DIR "/config/approach_learned.fll";
 
 /// Prints each error as "<program>: error" to stderr and throws CLI::RuntimeError(2).
 [[noreturn]] void fail_and_exit(const std::string& program, const std::vector<std::string>& errors);

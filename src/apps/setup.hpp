@@ -19,7 +19,7 @@ inline const std::string kDefaultModel = QF_SOURCE_DIR "/models/quadfuzz_ers7.ur
 sim::Scenario load_scenario_or_exit(const std::string& program, const std::string& path);
 sim::RobotDescription load_robot_or_exit(const std::string& program, const std::string& urdf);
 /// The FLC a run uses: the one given on the command line, else the scenario's, else the
-/// shipped config/approach_ball.fll.
+/// shipped config/approach_learned.fll (learned; config/approach_ball.fll is the hand-made one).
 std::string flc_path_for(const std::string& given, const sim::Scenario& s);
 /// Checks that the scenario's physics step divides the controller's tick.
 void check_step_or_exit(const std::string& program, const sim::Scenario& s,

@@ -175,7 +175,7 @@ void add_sim_command(CLI::App& app) {
                   "LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT");
   auto* flc_opt = cmd->add_option("--flc", o->flc,
                                   "approach-ball FLC (FLL) for the behaviours; default: the "
-                                  "scenario's, else config/approach_ball.fll");
+                                  "scenario's, else config/approach_learned.fll");
   auto* seconds_opt =
       cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(CLI::PositiveNumber);
   cmd->add_option("--x-mm", o->x_mm, "robot start x, mm");

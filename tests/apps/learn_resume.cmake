@@ -1,7 +1,8 @@
 # cmake -P: `quadfuzz learn` end to end, small. A run stopped after 20 generations (inside
 # the structure stage) and resumed twice ends with the same learned FLC and the same
 # fitness.csv (but the wall times) as one uninterrupted run; the files of the run are
-# there, the plots draw, and a second start in a used folder is refused.
+# there, learning_t is logged, the plots draw, and a second start in a used folder is
+# refused.
 set(args all --starts-per-cell 1 --sweeps 1 --population 4 --generations 4 --fitness-starts 1
          --validation-starts 2 --seed 3 --lcm-url memq:// --no-progress)
 file(REMOVE_RECURSE ${WORK})
@@ -12,7 +13,13 @@ function(learn)
     message(FATAL_ERROR "quadfuzz learn ${ARGN} failed (${rc}): ${err}")
   endif()
 endfunction()
-learn(${args} --out ${WORK}/whole)
+learn(${args} --out ${WORK}/whole --log ${WORK}/learning.lcm)
+file(READ ${WORK}/learning.lcm log HEX)
+string(HEX "QF_LEARNING" channel)
+string(FIND "${log}" "${channel}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "no QF_LEARNING message in the run's LCM log")
+endif()
 learn(${args} --out ${WORK}/cut --stop-after 20)
 if(EXISTS ${WORK}/cut/learned.fll)
   message(FATAL_ERROR "a stopped run wrote learned.fll")

@@ -20,12 +20,14 @@ struct Rig {
   behaviors::ApproachBall flc;
 };
 
-Rig load(const std::string& name) {
+// The scenario with its own FLC, or with `flc` (a file in config/).
+Rig load(const std::string& name, const std::string& flc = "") {
   auto s = sim::load_scenario(QF_SOURCE_DIR "/config/" + name, "");
   EXPECT_TRUE(s.scenario) << (s.errors.empty() ? "" : s.errors[0]);
   auto r = sim::load_robot(s.scenario->model_path);
   EXPECT_TRUE(r.robot);
-  auto f = fuzzy::read_fll_file(s.scenario->task.flc_path);
+  auto f = fuzzy::read_fll_file(flc.empty() ? s.scenario->task.flc_path
+                                            : QF_SOURCE_DIR "/config/" + flc);
   EXPECT_TRUE(f.spec);
   auto a = behaviors::ApproachBall::build(*f.spec, nullptr);
   EXPECT_TRUE(a);
@@ -69,25 +71,40 @@ TEST(Lockstep, TheApproachScenarioFindsAndClosesOnTheBall) {
 }
 
 // The paper's run end to end: the attacker from (750 mm, 680 mm, 80 deg) off its own
-// goal-line corner, the ball on the far half, the shipped FLC, noise on; it must score within
-// the scenario's budget of one-step commands, standing. (The paper: about 96 steps; this
-// seed scores in 399, see docs/benchmarks.md for ten seeds.)
-TEST(Lockstep, TheAttackerScoresFromThePapersStartWithinTheStepBudget) {
-  Rig s = load("attacker.toml");
-  ASSERT_GT(s.scenario.task.max_steps, 0);  // the run ends there if it has not scored
+// goal-line corner, the ball on the far half, noise on; it must score within the scenario's
+// budget of one-step commands, standing, looking for the ball first, approaching it and
+// kicking. (The paper: about 96 steps; with this seed the shipped, learned FLC scores in
+// 122 and the hand-crafted one in 399; docs/learning.md has ten seeds.) Returns the states
+// the run went through.
+std::array<bool, behaviors::kNumStates> attack_scores(const Rig& s) {
+  EXPECT_GT(s.scenario.task.max_steps, 0);  // the run ends there if it has not scored
   RunOptions o;
   o.record_samples = true;
   const RunResult r = run_lockstep(s.scenario, s.robot, s.config, s.flc, o);
   EXPECT_TRUE(r.scored) << "after " << r.steps << " steps, ball at " << r.end.ball.transpose();
   EXPECT_FALSE(r.fell);
-  // The paper's sequence: look for the ball, approach it, align to the goal, kick.
   std::array<bool, behaviors::kNumStates> visited{};
   for (const StepSample& x : r.samples)
     visited[static_cast<size_t>(x.state)] = true;
+  EXPECT_EQ(r.samples.front().state, behaviors::State::kLookForBall);
+  EXPECT_TRUE(visited[static_cast<size_t>(behaviors::State::kApproachBall)]);
+  EXPECT_TRUE(visited[static_cast<size_t>(behaviors::State::kKick)]);
+  return visited;
+}
+
+TEST(Lockstep, TheAttackerScoresFromThePapersStartWithinTheStepBudget) {
+  attack_scores(load("attacker.toml"));
+}
+
+// The hand-crafted FLC reaches the ball off the line to the goal and the attacker aligns
+// before it kicks: the paper's whole sequence, all four states. (With this seed the learned
+// FLC comes in behind the ball and kicks without aligning.)
+TEST(Lockstep, WithTheHandCraftedFlcTheAttackerPassesThroughAllFourStates) {
+  const std::array<bool, behaviors::kNumStates> visited =
+      attack_scores(load("attacker.toml", "approach_ball.fll"));
   for (int k = 0; k < behaviors::kNumStates; ++k)
     EXPECT_TRUE(visited[static_cast<size_t>(k)])
         << behaviors::to_string(static_cast<behaviors::State>(k));
-  EXPECT_EQ(r.samples.front().state, behaviors::State::kLookForBall);
 }
 
 TEST(Lockstep, RunsAreBitIdenticalForASeedAndDifferForAnother) {
