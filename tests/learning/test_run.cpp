@@ -3,6 +3,7 @@
 // is refused with its name and the field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -145,6 +146,31 @@ TEST(LearningRun, AStartedFolderIsNotOverwrittenAndABadCheckpointIsNamed) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
   }
+}
+
+// Every learner runs on either environment: the same run, tiny, in ODE (one trial at a
+// time: OdeEnv is not thread-safe, so the run uses one thread whatever it is given).
+TEST(LearningRun, RunsInTheOdeEnvironmentToo) {
+  const Rig g = rig();
+  auto robot = sim::load_robot(g.scenario.model_path);
+  ASSERT_TRUE(robot.robot);
+  sim::Scenario sc = g.scenario;
+  sc.task.max_steps = 12;
+  const OdeEnv ode(sc, *robot.robot, runtime::config_for(sc));
+  LearnConfig c;
+  c.stages = LearnConfig::Stages::kParams;
+  c.ga.population = 2;
+  c.ga.generations = 1;
+  c.fitness_starts = 1;
+  c.validation_starts = 1;
+  c.threads = 4;
+  LearningRun r = LearningRun::start(ode, g.hand, sc.task.payoff, c, fresh_dir("ode"));
+  r.run(nullptr);
+  ASSERT_TRUE(r.done());
+  ASSERT_EQ(r.history().size(), 1u);
+  EXPECT_TRUE(std::isfinite(r.history()[0].best));
+  EXPECT_GT(r.history()[0].best, 0);
+  EXPECT_TRUE(fuzzy::validate(r.current()).empty());
 }
 
 TEST(AtomicFile, ReplacesTheFileWholeAndNamesWhatFailed) {
