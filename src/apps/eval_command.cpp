@@ -64,7 +64,7 @@ std::vector<Start> read_starts(const std::string& path) {
 void add_eval_command(CLI::App& app) {
   struct Options {
     std::string scenario, flc, starts, env = "ode",
-                                           step_model = QF_SOURCE_DIR "/config/step_model.toml";
+                                       step_model = QF_SOURCE_DIR "/config/step_model.toml";
     uint64_t seed = 1;
     bool json = false;
   };
@@ -100,7 +100,8 @@ void add_eval_command(CLI::App& app) {
     const runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz eval", base);
     const uint64_t seed0 = seed_opt->count() > 0 ? o->seed : base.world.seed;
     std::unique_ptr<learning::StepEnv> step_env;
-    if (o->env == "step") step_env = make_step_env("quadfuzz eval", base, robot, cfg, o->step_model);
+    if (o->env == "step")
+      step_env = make_step_env("quadfuzz eval", base, robot, cfg, o->step_model);
     nlohmann::json runs = nlohmann::json::array();
     double payoff_sum = 0, n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
     int falls = 0, scored = 0;
@@ -117,7 +118,8 @@ void add_eval_command(CLI::App& app) {
         const learning::TrialResult& t = trial = step_env->run(
             flc, {sc.robot.x_m, sc.robot.y_m, sc.robot.heading_rad, sc.ball.x(), sc.ball.y()},
             sc.world.seed);
-        r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        r.wall_time_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         r.success = t.success;
         r.arrived = t.arrived;
         r.steps = t.steps;
@@ -187,11 +189,11 @@ void add_eval_command(CLI::App& app) {
                        .dump(2)
                 << "\n";
     } else {
-      std::cout << "quadfuzz eval: " << base.name << " (" << o->env << ") with " << flc_path << ": success "
-                << agg["success_rate"].get<double>() * 100 << " % of " << starts.size()
-                << " starts, mean steps " << steps / n << ", mean final distance " << dist / n
-                << " mm, |theta| " << theta / n << " deg, |alpha| " << alpha / n << " deg, "
-                << falls << " falls, mean payoff " << payoff_sum / n << "\n";
+      std::cout << "quadfuzz eval: " << base.name << " (" << o->env << ") with " << flc_path
+                << ": success " << agg["success_rate"].get<double>() * 100 << " % of "
+                << starts.size() << " starts, mean steps " << steps / n << ", mean final distance "
+                << dist / n << " mm, |theta| " << theta / n << " deg, |alpha| " << alpha / n
+                << " deg, " << falls << " falls, mean payoff " << payoff_sum / n << "\n";
     }
   });
 }

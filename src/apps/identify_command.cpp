@@ -6,8 +6,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "quadfuzz/learning/identify.hpp"
 #include "quadfuzz/learning/atomic_file.hpp"
+#include "quadfuzz/learning/identify.hpp"
 #include "setup.hpp"
 
 namespace quadfuzz::apps {

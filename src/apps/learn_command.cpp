@@ -11,8 +11,8 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <quadfuzz/learning_t.hpp>
 #include <quadfuzz/lcmtypes/channels.hpp>
+#include <quadfuzz/learning_t.hpp>
 #include <sstream>
 
 #include "quadfuzz/fuzzy/fll.hpp"
@@ -49,8 +49,7 @@ class Progress {
     if (!url.empty() && url != "none") {
       bus_ = lcm_create(url.c_str());
       if (!bus_)
-        std::cerr << kProgram << ": cannot open LCM URL " << url
-                  << "; progress is not published\n";
+        std::cerr << kProgram << ": cannot open LCM URL " << url << "; progress is not published\n";
     }
     if (bus_ || !log.empty()) pub_ = std::make_unique<runtime::LogPublisher>(log, bus_);
   }
@@ -94,8 +93,7 @@ class Progress {
 void add_learn_command(CLI::App& app) {
   struct Options {
     std::string stages = "all", out, resume, flc = QF_SOURCE_DIR "/config/approach_ball.fll",
-                method = "grid", encoding = "direct",
-                grid_starts = "field";
+                method = "grid", encoding = "direct", grid_starts = "field";
     Sources src{QF_SOURCE_DIR "/config/approach.toml", "step",
                 QF_SOURCE_DIR "/config/step_model.toml"};
     std::string lcm_url = channels::kDefaultLcmUrl, log;
@@ -263,15 +261,14 @@ void add_learn_command(CLI::App& app) {
                                   {"structure_wall_s", run->structure_wall_s()},
                                   {"params_wall_s", run->params_wall_s()},
                                   {"params_generations_to_95", g95_params},
-                                  {"final_best", run->history().empty()
-                                                     ? 0.0
-                                                     : run->history().back().best}}
+                                  {"final_best",
+                                   run->history().empty() ? 0.0 : run->history().back().best}}
                        .dump(2)
                 << "\n";
     } else {
-      std::cout << kProgram << ": " << (run->done() ? "done" : "stopped") << " in " << dir
-                << " (" << env->name() << " env): structure " << run->structure_wall_s()
-                << " s, params " << run->params_wall_s() << " s"
+      std::cout << kProgram << ": " << (run->done() ? "done" : "stopped") << " in " << dir << " ("
+                << env->name() << " env): structure " << run->structure_wall_s() << " s, params "
+                << run->params_wall_s() << " s"
                 << (run->done() ? "; learned FLC: " + (fs::path(dir) / "learned.fll").string()
                                 : std::string("; continue with --resume ") + dir)
                 << "\n";

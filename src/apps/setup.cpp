@@ -43,10 +43,10 @@ runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim:
 }
 
 std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
-                                                const sim::Scenario& sc,
-                                                const sim::RobotDescription& robot,
-                                                const runtime::RobotConfig& cfg,
-                                                const std::string& step_model) {
+                                                 const sim::Scenario& sc,
+                                                 const sim::RobotDescription& robot,
+                                                 const runtime::RobotConfig& cfg,
+                                                 const std::string& step_model) {
   std::ifstream f(step_model);
   if (!f) fail_and_exit(program, {step_model + ": cannot open for reading"});
   std::stringstream ss;

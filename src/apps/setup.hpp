@@ -29,9 +29,9 @@ runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim:
 /// The learners' step-model environment for a scenario: the model read from its TOML file,
 /// the camera's height and pitch measured standing in the scenario's ODE world.
 std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
-                                                const sim::Scenario& sc,
-                                                const sim::RobotDescription& robot,
-                                                const runtime::RobotConfig& cfg,
-                                                const std::string& step_model);
+                                                 const sim::Scenario& sc,
+                                                 const sim::RobotDescription& robot,
+                                                 const runtime::RobotConfig& cfg,
+                                                 const std::string& step_model);
 
 }  // namespace quadfuzz::apps

@@ -84,8 +84,7 @@ Decision ApproachBall::decide(const FlcInputs& inputs) noexcept {
       if (chosen >= 0 && chosen < flc_.num_outputs()) m = chosen;
     }
     d.command = command_of_[static_cast<size_t>(m)];
-  }
-  else if (last_.status == fuzzy::InferenceStatus::kNoRuleFired)
+  } else if (last_.status == fuzzy::InferenceStatus::kNoRuleFired)
     ++no_rule_fired_;  // a defined state: stand still
   else
     ++faults_;

@@ -104,8 +104,7 @@ Stance measure_stance(const sim::Scenario& sc, const sim::RobotDescription& robo
   for (int k = 0; k < ticks; ++k) {
     runtime::MotionInput in;
     in.utime = world.utime();
-    in.command =
-        runtime::StepCommandIn{in.utime, k, static_cast<int8_t>(gait::StepCommand::kStop)};
+    in.command = runtime::StepCommandIn{in.utime, k, static_cast<int8_t>(gait::StepCommand::kStop)};
     world.set_targets(node.step(in).walk.joints);
     for (int i = 0; i < per_tick; ++i)
       world.step();
@@ -118,9 +117,9 @@ sim::Pose camera_in_field(const Stance& stance, const behaviors::HeadGeometry& g
                           double y, double heading, const behaviors::HeadAngles& head) {
   using Eigen::AngleAxisd;
   using Eigen::Vector3d;
-  const Eigen::Matrix3d body_r = (AngleAxisd(heading, Vector3d::UnitZ()) *
-                                  AngleAxisd(stance.pitch_rad, Vector3d::UnitY()))
-                                     .toRotationMatrix();
+  const Eigen::Matrix3d body_r =
+      (AngleAxisd(heading, Vector3d::UnitZ()) * AngleAxisd(stance.pitch_rad, Vector3d::UnitY()))
+          .toRotationMatrix();
   // The head chain (behaviors/perception.hpp): tilt about -y, pan about z, nod about -y.
   const behaviors::Point3 cp = behaviors::camera_position(geom, head);
   sim::Pose cam = sim::Pose::Identity();
@@ -202,8 +201,8 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
     in.odometry = {(c * velocity.vx_m_s - s * velocity.vy_m_s) * dt,
                    (s * velocity.vx_m_s + c * velocity.vy_m_s) * dt, dth};
     if (utime >= camera.frame_utime(frames)) {
-      const sim::Pose cam = camera_in_field({p_.body_height_m, p_.body_pitch_rad}, geom, x, y,
-                                            heading, head);
+      const sim::Pose cam =
+          camera_in_field({p_.body_height_m, p_.body_pitch_rad}, geom, x, y, heading, head);
       const sim::VisionReading v =
           camera.observe(cam, sim::Vec3(ball.x(), ball.y(), radius), radius, sc.world.field, utime);
       behaviors::VisionFrame f;
@@ -234,8 +233,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
       tick_turn = d.z() / tps;
       tick_move = chord_matrix(tick_turn) * straight / tps;
       velocity = gait::blend_toward(
-          gp, velocity,
-          gait::limit_velocity(gp, gait::command_velocity(gp, executing), homes_));
+          gp, velocity, gait::limit_velocity(gp, gait::command_velocity(gp, executing), homes_));
     }
     head = out.head;
     const double ch = std::cos(heading), sh = std::sin(heading);

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numeric>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -237,8 +237,9 @@ LearningRun LearningRun::start(const Env& env, const fuzzy::FlcSpec& initial,
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the folder: " + ec.message());
   if (fs::exists(fs::path(dir) / "checkpoint.json"))
-    throw std::runtime_error(dir + ": holds a checkpoint already (continue it with --resume, or "
-                                   "choose another folder)");
+    throw std::runtime_error(dir +
+                             ": holds a checkpoint already (continue it with --resume, or "
+                             "choose another folder)");
   LearningRun r(env, payoff, config, initial, dir);
   write_file_atomically((fs::path(dir) / "initial.fll").string(), fuzzy::write_fll(initial));
   r.checkpoint();
@@ -263,7 +264,9 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
       throw std::runtime_error(path + ": env: the run was made in \"" +
                                j.at("env").get<std::string>() + "\", not \"" + env.name() + "\"");
     const LearnConfig c = config_from_json(j.at("config"), threads.value_or(0));
-    LearningRun r(env, payoff, c, spec_from_fll(j.at("initial_fll").get<std::string>(), path + ": initial_fll"), dir);
+    LearningRun r(env, payoff, c,
+                  spec_from_fll(j.at("initial_fll").get<std::string>(), path + ": initial_fll"),
+                  dir);
     for (const json& h : j.at("history"))
       r.history_.push_back({h.at("stage").get<std::string>(), h.at("generation").get<int>(),
                             h.at("total").get<int>(), h.at("best").get<double>(),
@@ -282,7 +285,8 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     if (stage == "structure") {
       const json& s = j.at("structure");
       if (r.impl_->grid) {
-        r.impl_->grid->restore({s.at("next").get<int>(), s.at("consequents").get<std::vector<int>>(),
+        r.impl_->grid->restore({s.at("next").get<int>(),
+                                s.at("consequents").get<std::vector<int>>(),
                                 s.at("q").get<std::vector<double>>()});
       } else if (r.impl_->fql) {
         r.impl_->fql->restore({s.at("episodes").get<int>(), s.at("q").get<std::vector<double>>(),
@@ -391,8 +395,8 @@ void LearningRun::checkpoint() const {
   if (impl_->stage == Stage::kStructure) {
     if (impl_->grid) {
       const GridBackup::State s = impl_->grid->state();
-      j["structure"] = {{"method", "grid"}, {"next", s.next}, {"consequents", s.consequents},
-                        {"q", s.q}};
+      j["structure"] = {
+          {"method", "grid"}, {"next", s.next}, {"consequents", s.consequents}, {"q", s.q}};
     } else if (impl_->fql) {
       const FuzzyQ::State s = impl_->fql->state();
       j["structure"] = {{"method", "fql"}, {"episodes", s.episodes}, {"q", s.q}, {"rng", s.rng}};
@@ -461,9 +465,8 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
       row.total = config_.ga.generations;
       // The same starts for every individual of a generation; new ones every generation
       // (fresh_fitness_starts) or the same for the whole run.
-      const uint64_t set = config_.fresh_fitness_starts
-                               ? 1000 + static_cast<uint64_t>(m.ga->generation())
-                               : 2;
+      const uint64_t set =
+          config_.fresh_fitness_starts ? 1000 + static_cast<uint64_t>(m.ga->generation()) : 2;
       const TrialSet trials = random_trials(env_->scenario().world.field, config_.fitness_starts,
                                             derive(config_.seed, set));
       const Env& env = *env_;

@@ -79,8 +79,8 @@ Evaluation evaluate(const Env& env, const fuzzy::FlcSpec& flc, const TrialSet& t
     e.falls += t.fell;
   }
   const double n = std::max<double>(1, static_cast<double>(r.size()));
-  for (double* v : {&e.mean_payoff, &e.success_rate, &e.arrived_rate, &e.mean_steps,
-                    &e.mean_dist_m, &e.mean_abs_theta_deg, &e.mean_abs_alpha_deg})
+  for (double* v : {&e.mean_payoff, &e.success_rate, &e.arrived_rate, &e.mean_steps, &e.mean_dist_m,
+                    &e.mean_abs_theta_deg, &e.mean_abs_alpha_deg})
     *v /= n;
   return e;
 }
@@ -107,7 +107,8 @@ GridBackup::GridBackup(const Env& env, const fuzzy::FlcSpec& base, const PayoffP
   // Nearest the ball first: the sets of s in descending order of their centre, then theta
   // and alpha by how far their centre is from straight ahead.
   auto centre = [&](int input, int set) {
-    const fuzzy::Trapezoid& t = base_.inputs[static_cast<size_t>(input)].sets[static_cast<size_t>(set)].shape;
+    const fuzzy::Trapezoid& t =
+        base_.inputs[static_cast<size_t>(input)].sets[static_cast<size_t>(set)].shape;
     return (t.b + t.c) / 2;
   };
   order_.resize(static_cast<size_t>(base_.rule_count()));
@@ -126,12 +127,15 @@ TrialSet GridBackup::cell_trials(int rule, int sweep) const {
   const std::vector<int> cell = base_.rule_cell(rule);
   const sim::Scenario& sc = env_.scenario();
   const sim::FieldSpec& field = sc.world.field;
-  std::mt19937_64 rng(seed_of(p_.seed, 1, static_cast<uint64_t>(rule), static_cast<uint64_t>(sweep)));
+  std::mt19937_64 rng(
+      seed_of(p_.seed, 1, static_cast<uint64_t>(rule), static_cast<uint64_t>(sweep)));
   auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * uniform01(rng); };
   // Each input within the band where its set's membership is at least 1/2, and plausible.
   double lo[3], hi[3];
   for (int i = 0; i < 3; ++i) {
-    const fuzzy::Trapezoid& t = base_.inputs[static_cast<size_t>(i)].sets[static_cast<size_t>(cell[static_cast<size_t>(i)])].shape;
+    const fuzzy::Trapezoid& t = base_.inputs[static_cast<size_t>(i)]
+                                    .sets[static_cast<size_t>(cell[static_cast<size_t>(i)])]
+                                    .shape;
     lo[i] = std::clamp((t.a + t.b) / 2, kPlausibleLo[i], kPlausibleHi[i]);
     hi[i] = std::clamp((t.c + t.d) / 2, kPlausibleLo[i], kPlausibleHi[i]);
   }
@@ -167,7 +171,9 @@ TrialSet GridBackup::cell_trials(int rule, int sweep) const {
       s.ball_x_m = ball.x();
       s.ball_y_m = ball.y();
       out.starts.push_back(s);
-      out.seeds.push_back(seed_of(p_.seed, 2, static_cast<uint64_t>(rule) * 1000 + static_cast<uint64_t>(k), static_cast<uint64_t>(sweep)));
+      out.seeds.push_back(seed_of(p_.seed, 2,
+                                  static_cast<uint64_t>(rule) * 1000 + static_cast<uint64_t>(k),
+                                  static_cast<uint64_t>(sweep)));
       break;
     }
   }
@@ -247,12 +253,14 @@ GridBackup::State GridBackup::state() const {
 }
 
 void GridBackup::restore(const State& s) {
-  const size_t rules = static_cast<size_t>(q_.num_rules()), actions = static_cast<size_t>(q_.num_actions());
+  const size_t rules = static_cast<size_t>(q_.num_rules()),
+               actions = static_cast<size_t>(q_.num_actions());
   if (s.next < 0 || s.next > total())
     throw std::invalid_argument("grid backup state: next: expected 0.." + std::to_string(total()));
   if (s.consequents.size() != rules || s.q.size() != rules * actions)
     throw std::invalid_argument("grid backup state: expected " + std::to_string(rules) +
-                                " consequents and " + std::to_string(rules * actions) + " q-values");
+                                " consequents and " + std::to_string(rules * actions) +
+                                " q-values");
   for (int c : s.consequents)
     if (c < 0 || c >= static_cast<int>(actions))
       throw std::invalid_argument("grid backup state: a consequent outside 0.." +
@@ -304,7 +312,8 @@ int FuzzyQ::choose(const behaviors::FlcInputs& in, const behaviors::ApproachBall
   if (have_previous_) {
     double v = 0;
     for (int i = 0; i < f.num_fired; ++i)
-      v += f.fired_strength[static_cast<size_t>(i)] / sum * q_.max_q(f.fired_rule[static_cast<size_t>(i)]);
+      v += f.fired_strength[static_cast<size_t>(i)] / sum *
+           q_.max_q(f.fired_rule[static_cast<size_t>(i)]);
     update(payoff_.w1 * in.ball_px - payoff_.w2 + p_.gamma * v - previous_q_);
   }
   const double decay = p_.gamma * p_.lambda;
@@ -378,7 +387,8 @@ FuzzyQ::State FuzzyQ::state() const {
 void FuzzyQ::restore(const State& s) {
   const size_t n = static_cast<size_t>(q_.num_rules() * q_.num_actions());
   if (s.episodes < 0 || s.episodes > p_.episodes)
-    throw std::invalid_argument("fuzzy Q state: episodes: expected 0.." + std::to_string(p_.episodes));
+    throw std::invalid_argument("fuzzy Q state: episodes: expected 0.." +
+                                std::to_string(p_.episodes));
   if (s.q.size() != n)
     throw std::invalid_argument("fuzzy Q state: expected " + std::to_string(n) + " q-values");
   std::istringstream in(s.rng);

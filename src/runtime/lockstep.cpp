@@ -45,7 +45,7 @@ RobotConfig config_for(const sim::Scenario& s) {
   RobotConfig c;
   c.behavior.dt_s = c.motion.gait.tick_s;
   c.behavior.task = s.task.kind == sim::TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
-                                                                   : behaviors::Task::kAttack;
+                                                                  : behaviors::Task::kAttack;
   c.behavior.map.focal_px = s.camera.focal_px;
   c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
   c.behavior.map.goal_width_m = s.world.field.goal_width_m;

@@ -71,10 +71,9 @@ TEST(StepEnv, ItsCameraSitsWhereTheOdeRobotsCameraIs) {
                                          js.position_rad[gait::kHeadPan],
                                          js.position_rad[gait::kHeadNod]};
     const sim::Pose ode = world.frame_pose("camera");
-    const sim::Pose ours =
-        camera_in_field({t.body.translation().z(), t.pitch_rad}, g.config.behavior.map.head,
-                        t.body.translation().x(), t.body.translation().y(), t.heading_rad,
-                        measured);
+    const sim::Pose ours = camera_in_field({t.body.translation().z(), t.pitch_rad},
+                                           g.config.behavior.map.head, t.body.translation().x(),
+                                           t.body.translation().y(), t.heading_rad, measured);
     EXPECT_LT((ode.translation() - ours.translation()).norm(), 0.01) << head.pan_rad;
     const double angle = Eigen::AngleAxisd(ode.linear().transpose() * ours.linear()).angle();
     EXPECT_LT(angle, 2.0 * M_PI / 180) << head.pan_rad;

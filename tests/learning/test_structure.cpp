@@ -42,7 +42,7 @@ class Toy final : public Env {
     std::mt19937_64 rng(42);
     for (int r = 0; r < base.rule_count(); ++r)
       best_.push_back(static_cast<int>(rng() % 6));  // a move, never STOP ...
-    best_[static_cast<size_t>(goal())] = kStop;     // ... but at the goal
+    best_[static_cast<size_t>(goal())] = kStop;      // ... but at the goal
   }
   const char* name() const override { return "toy"; }
   bool thread_safe() const override { return true; }
@@ -65,10 +65,9 @@ class Toy final : public Env {
     const double dx = s.ball_x_m - s.x_m, dy = s.ball_y_m - s.y_m;
     const double phi = std::atan2(dy, dx);
     const double gx = sc.world.field.length_m / 2 - s.x_m, gy = -s.y_m;
-    const double in[3] = {
-        behaviors::wrap_angle(phi - s.heading_rad) * kDeg,
-        ball_px_at(sc.camera, sc.world.ball.radius_m, std::hypot(dx, dy)),
-        behaviors::wrap_angle(std::atan2(gy, gx) - phi) * kDeg};
+    const double in[3] = {behaviors::wrap_angle(phi - s.heading_rad) * kDeg,
+                          ball_px_at(sc.camera, sc.world.ball.radius_m, std::hypot(dx, dy)),
+                          behaviors::wrap_angle(std::atan2(gy, gx) - phi) * kDeg};
     std::vector<int> c(3);
     for (size_t i = 0; i < 3; ++i) {
       const fuzzy::InputVariable& v = base_.inputs[i];

@@ -66,8 +66,7 @@ class ApproachBall {
   class Chooser {
    public:
     virtual ~Chooser() = default;
-    virtual int choose(const FlcInputs& in, const Flc::Result& firing,
-                       const Flc& flc) noexcept = 0;
+    virtual int choose(const FlcInputs& in, const Flc::Result& firing, const Flc& flc) noexcept = 0;
   };
   void set_chooser(Chooser* chooser) noexcept { chooser_ = chooser; }
 

@@ -87,7 +87,7 @@ sim::Pose camera_in_field(const Stance& stance, const behaviors::HeadGeometry& g
                           double y_m, double heading_rad, const behaviors::HeadAngles& head);
 
 struct StepEnvParams {
-  int ticks_per_step = 6;      // behaviour ticks per step (6: 64 ms; a camera frame each)
+  int ticks_per_step = 6;       // behaviour ticks per step (6: 64 ms; a camera frame each)
   double body_height_m = 0.11;  // body centre above the ground (measure_stance)
   double body_pitch_rad = 0;    // + nose down (measure_stance)
   // A ball closer to the body centre than this, ahead of it, is pushed along (the body's
@@ -99,8 +99,8 @@ struct StepEnvParams {
 class StepEnv final : public Env {
  public:
   /// Throws std::invalid_argument for invalid params or a config that does not validate.
-  StepEnv(const sim::Scenario& scenario, const StepModel& model,
-          const runtime::RobotConfig& config, const StepEnvParams& params);
+  StepEnv(const sim::Scenario& scenario, const StepModel& model, const runtime::RobotConfig& config,
+          const StepEnvParams& params);
   const char* name() const override { return "step"; }
   bool thread_safe() const override { return true; }
   TrialResult run(const behaviors::ApproachBall& approach, const Start& start,

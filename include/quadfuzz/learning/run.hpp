@@ -40,7 +40,7 @@ struct LearnConfig {
   FuzzyQParams fql;
   GaParams ga;
   Encoding encoding = Encoding::kDirect;
-  int fitness_starts = 12;     // trials per GA fitness
+  int fitness_starts = 12;  // trials per GA fitness
   // New fitness starts every generation (a fixed handful can be learned by heart, but
   // fitness then varies with the starts from one generation to the next) or one set.
   bool fresh_fitness_starts = false;
@@ -59,8 +59,8 @@ struct GenerationRow {
   std::string stage;  // "structure" or "params"
   int generation = 0, total = 0;
   double best = 0, mean = 0;
-  int rejected = 0;        // GA: moves the validity check undid
-  double elapsed_s = 0;    // wall time in this stage so far (over resumes)
+  int rejected = 0;      // GA: moves the validity check undid
+  double elapsed_s = 0;  // wall time in this stage so far (over resumes)
 };
 
 class LearningRun {

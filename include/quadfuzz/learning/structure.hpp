@@ -68,9 +68,9 @@ struct GridBackupParams {
 class GridBackup {
  public:
   struct State {
-    int next = 0;                        // cells learned so far (over all sweeps)
-    std::vector<int> consequents;        // per rule: an index into the singletons
-    std::vector<double> q;               // rule-major, num_rules x num_outputs
+    int next = 0;                  // cells learned so far (over all sweeps)
+    std::vector<int> consequents;  // per rule: an index into the singletons
+    std::vector<double> q;         // rule-major, num_rules x num_outputs
   };
   /// `base`: the FLC whose sets define the grid and whose rules are the starting table.
   GridBackup(const Env& env, const fuzzy::FlcSpec& base, const PayoffParams& payoff,
@@ -105,7 +105,7 @@ class GridBackup {
 
 struct FuzzyQParams {
   int episodes = 3000;
-  double gamma = 0.99, lambda = 0.7;  // near 1: the payoff counts every step alike
+  double gamma = 0.99, lambda = 0.7;           // near 1: the payoff counts every step alike
   double learning_rate = 0.02;                 // eta, per unit of payoff
   double epsilon = 0.3, epsilon_final = 0.02;  // exploration, decayed linearly over the run
   double initial_q = 0;
