@@ -34,6 +34,18 @@ struct Sources {
   std::string scenario, env, step_model;
 };
 
+// FNV-1a of a file's bytes, hex: enough to notice that an input changed between a run's
+// start and its resumption.
+std::string content_hash(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (char c; f.get(c);)
+    h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 std::unique_ptr<learning::Env> make_env(const Sources& s, const sim::Scenario& sc) {
   const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
   const runtime::RobotConfig cfg = robot_config_or_exit(kProgram, sc);
@@ -188,12 +200,24 @@ void add_learn_command(CLI::App& app) {
     if (!o->resume.empty()) {
       std::ifstream f(command_path);
       if (!f) fail_and_exit(kProgram, {command_path.string() + ": cannot open for reading"});
+      const std::string where = command_path.string() + ": ";
       try {
         const nlohmann::json j = nlohmann::json::parse(f);
         src = {j.at("scenario").get<std::string>(), j.at("env").get<std::string>(),
                j.at("step_model").get<std::string>()};
+        if (src.env != "step" && src.env != "ode")
+          fail_and_exit(kProgram,
+                        {where + "env: expected \"step\" or \"ode\", got \"" + src.env + "\""});
+        // The run continues only in the environment it was started in.
+        if (j.at("scenario_hash").get<std::string>() != content_hash(src.scenario))
+          fail_and_exit(kProgram, {where + "scenario_hash: " + src.scenario +
+                                   " has changed since the run started"});
+        if (src.env == "step" &&
+            j.at("step_model_hash").get<std::string>() != content_hash(src.step_model))
+          fail_and_exit(kProgram, {where + "step_model_hash: " + src.step_model +
+                                   " has changed since the run started"});
       } catch (const nlohmann::json::exception& e) {
-        fail_and_exit(kProgram, {command_path.string() + ": " + e.what()});
+        fail_and_exit(kProgram, {where + e.what()});
       }
     }
     const sim::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
@@ -213,15 +237,24 @@ void add_learn_command(CLI::App& app) {
         const std::string& flc_path = o->flc;
         auto fll = fuzzy::read_fll_file(flc_path);
         if (!fll.spec) fail_and_exit(kProgram, fll.errors);
-        run.emplace(learning::LearningRun::start(*env, *fll.spec, sc.task.payoff, cfg, dir));
+        // command.json first: a folder with a checkpoint always has it.
+        if (fs::exists(fs::path(dir) / "checkpoint.json"))
+          fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with "
+                                         "--resume, or choose another folder)"});
+        fs::create_directories(dir);
         const nlohmann::json j = {{"scenario", fs::absolute(src.scenario).string()},
+                                  {"scenario_hash", content_hash(src.scenario)},
                                   {"env", src.env},
                                   {"step_model", fs::absolute(src.step_model).string()},
+                                  {"step_model_hash", content_hash(src.step_model)},
                                   {"flc", fs::absolute(flc_path).string()}};
         learning::write_file_atomically(command_path.string(), j.dump(2) + "\n");
+        run.emplace(learning::LearningRun::start(*env, *fll.spec, sc.task.payoff, cfg, dir));
       } else {
         run.emplace(learning::LearningRun::resume(*env, sc.task.payoff, dir, o->cfg.threads));
       }
+    } catch (const CLI::Error&) {
+      throw;  // already reported
     } catch (const std::exception& e) {
       fail_and_exit(kProgram, {e.what()});
     }

@@ -162,6 +162,12 @@ void Ga::restore(const GaState& s) {
         throw std::invalid_argument("GA state: gene " + std::to_string(i) + " = " +
                                     std::to_string(g[i]) + " outside its bounds");
   }
+  for (size_t k = 0; k < s.population.size(); ++k)
+    if (!genome_.valid(s.population[k]))
+      throw std::invalid_argument("GA state: individual " + std::to_string(k) +
+                                  " is not a valid FLC");
+  if (s.best.size() == genome_.size() && !genome_.valid(s.best))
+    throw std::invalid_argument("GA state: the best individual is not a valid FLC");
   if (s.best.size() != genome_.size())
     throw std::invalid_argument("GA state: the best individual has " +
                                 std::to_string(s.best.size()) + " genes: expected " +

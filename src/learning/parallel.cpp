@@ -32,8 +32,11 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& fn) 
     }
   };
   std::vector<std::thread> pool;
-  for (int k = 1; k < t; ++k)
-    pool.emplace_back(work);
+  try {
+    for (int k = 1; k < t; ++k)
+      pool.emplace_back(work);
+  } catch (...) {  // no more threads: the ones started finish the work with this one
+  }
   work();
   for (std::thread& th : pool)
     th.join();

@@ -263,6 +263,17 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     if (j.at("env").get<std::string>() != env.name())
       throw std::runtime_error(path + ": env: the run was made in \"" +
                                j.at("env").get<std::string>() + "\", not \"" + env.name() + "\"");
+    const json& w = j.at("payoff");
+    const double saved[] = {w.at("w1").get<double>(), w.at("w2").get<double>(),
+                            w.at("w3").get<double>(), w.at("w4").get<double>(),
+                            w.at("w5").get<double>(), w.at("A").get<double>(),
+                            w.at("B").get<double>(),  w.at("C").get<double>()};
+    const double given[] = {payoff.w1, payoff.w2, payoff.w3, payoff.w4,
+                            payoff.w5, payoff.A,  payoff.B,  payoff.C};
+    if (!std::equal(std::begin(saved), std::end(saved), std::begin(given)))
+      throw std::runtime_error(path +
+                               ": payoff: the run was started with other payoff weights "
+                               "than the scenario's [payoff] now holds");
     const LearnConfig c = config_from_json(j.at("config"), threads.value_or(0));
     LearningRun r(env, payoff, c,
                   spec_from_fll(j.at("initial_fll").get<std::string>(), path + ": initial_fll"),
@@ -294,6 +305,10 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
       } else {
         throw std::runtime_error(path + ": stage: \"structure\" in a params-only run");
       }
+      if (r.impl_->grid ? r.impl_->grid->done() : r.impl_->fql->done())
+        throw std::runtime_error(path +
+                                 ": structure: the stage is complete, but the checkpoint "
+                                 "is of stage \"structure\"");
     } else if (stage == "params" || stage == "done") {
       r.impl_->grid.reset();
       r.impl_->fql.reset();
@@ -315,6 +330,12 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
         throw std::runtime_error(path + ": ga: expected in stage \"" + stage + "\"");
       }
       r.impl_->stage = stage == "done" ? Stage::kDone : Stage::kParams;
+      if (r.impl_->ga && r.impl_->ga->done() != (stage == "done"))
+        throw std::runtime_error(path +
+                                 ": ga.generation: " + std::to_string(r.impl_->ga->generation()) +
+                                 " does not fit stage \"" + stage + "\"");
+      if (stage == "done" && r.impl_->ga && !r.impl_->result)
+        throw std::runtime_error(path + ": result_fll: expected once the GA is done");
     } else {
       throw std::runtime_error(path + ": stage: expected \"structure\", \"params\" or \"done\"");
     }
@@ -384,6 +405,8 @@ void LearningRun::checkpoint() const {
   j["version"] = kCheckpointVersion;
   j["env"] = env_->name();
   j["config"] = to_json(config_);
+  j["payoff"] = {{"w1", payoff_.w1}, {"w2", payoff_.w2}, {"w3", payoff_.w3}, {"w4", payoff_.w4},
+                 {"w5", payoff_.w5}, {"A", payoff_.A},   {"B", payoff_.B},   {"C", payoff_.C}};
   j["initial_fll"] = fuzzy::write_fll(initial_);
   j["stage"] = stage_name(impl_->stage);
   j["wall_s"] = {wall_[0], wall_[1]};

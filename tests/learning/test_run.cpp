@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "quadfuzz/fuzzy/fll.hpp"
@@ -150,6 +151,93 @@ TEST(LearningRun, AStartedFolderIsNotOverwrittenAndABadCheckpointIsNamed) {
 
 // Every learner runs on either environment: the same run, tiny, in ODE (one trial at a
 // time: OdeEnv is not thread-safe, so the run uses one thread whatever it is given).
+// A checkpoint edited into something this code never writes is refused with its name and
+// the field, before anything runs.
+TEST(LearningRun, AnInconsistentCheckpointIsRefused) {
+  const Rig g = rig();
+  const std::string d = fresh_dir("inconsistent");
+  LearnConfig c = small(1);
+  c.stages = LearnConfig::Stages::kParams;
+  LearningRun a = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, c, d);
+  a.run(nullptr, 2);
+  const std::string path = d + "/checkpoint.json";
+  const nlohmann::json good = nlohmann::json::parse(read(path));
+  auto refused = [&](const nlohmann::json& bad, const PayoffParams& payoff,
+                     const std::string& expected) {
+    std::ofstream(path) << bad.dump();
+    try {
+      LearningRun::resume(*g.env, payoff, d);
+      ADD_FAILURE() << "accepted; expected: " << expected;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json bad = good;
+  bad["stage"] = "done";  // the GA has run 2 of 5 generations
+  refused(bad, g.scenario.task.payoff, "does not fit stage \"done\"");
+  bad = good;
+  bad["ga"]["generation"] = c.ga.generations;
+  bad["stage"] = "done";  // done, but no result
+  refused(bad, g.scenario.task.payoff, "result_fll");
+  bad = good;
+  std::swap(bad["ga"]["population"][0][0], bad["ga"]["population"][0][3]);  // d before a
+  refused(bad, g.scenario.task.payoff, "GA state: individual 0 is not a valid FLC");
+  bad = good;
+  bad["ga"]["rng"] = "twelve";
+  refused(bad, g.scenario.task.payoff, "rng");
+  bad = good;
+  bad["config"]["encoding"] = "gray";
+  refused(bad, g.scenario.task.payoff, "config");
+  PayoffParams other = g.scenario.task.payoff;
+  other.w5 += 1;
+  refused(good, other, "payoff");
+  std::ofstream(path) << good.dump();
+  LearningRun b = LearningRun::resume(*g.env, g.scenario.task.payoff, d);
+  b.run(nullptr);
+  EXPECT_TRUE(b.done());
+}
+
+// Fuzzy Q-learning as the structure stage: stopped after a batch and resumed, it ends where
+// the uninterrupted run ends.
+TEST(LearningRun, AResumedFuzzyQRunEndsWhereTheUninterruptedOneEnds) {
+  const Rig g = rig();
+  LearnConfig c = small(2);
+  c.stages = LearnConfig::Stages::kStructure;
+  c.method = LearnConfig::Method::kFuzzyQ;
+  c.fql.episodes = 60;
+  c.fql.batch = 20;
+  const std::string whole = fresh_dir("fql_whole"), cut = fresh_dir("fql_cut");
+  LearningRun a = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, c, whole);
+  a.run(nullptr);
+  ASSERT_TRUE(a.done());
+  ASSERT_EQ(a.history().size(), 3u);
+  {
+    LearningRun b = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, c, cut);
+    b.run(nullptr, 1);
+  }
+  LearningRun b = LearningRun::resume(*g.env, g.scenario.task.payoff, cut);
+  b.run(nullptr);
+  EXPECT_EQ(rows(a), rows(b));
+  EXPECT_EQ(read(whole + "/structure.fll"), read(cut + "/structure.fll"));
+}
+
+// Grid backup in the step model: the same table for 1 and 3 threads (each trial's noise
+// comes from its own seed, whatever thread runs it).
+TEST(GridBackup, InTheStepModelTheThreadCountDoesNotChangeTheTable) {
+  const Rig g = rig();
+  GridBackupParams one, three;
+  one.starts_per_cell = three.starts_per_cell = 3;
+  one.threads = 1;
+  three.threads = 3;
+  GridBackup a(*g.env, g.hand, g.scenario.task.payoff, one);
+  GridBackup b(*g.env, g.hand, g.scenario.task.payoff, three);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(a.step(), b.step());
+  EXPECT_EQ(a.state().q, b.state().q);
+  EXPECT_EQ(a.state().consequents, b.state().consequents);
+}
+
 TEST(LearningRun, RunsInTheOdeEnvironmentToo) {
   const Rig g = rig();
   auto robot = sim::load_robot(g.scenario.model_path);

@@ -11,8 +11,10 @@
 //               action is the centre of area of the picks, Q = sum phi_i q(i, a_i),
 //               V = sum phi_i max_j q(i, j), delta = r + gamma V' - Q, and every q moves by
 //               eta delta e(i, j) with replacing eligibility traces decayed by gamma lambda.
-//               Rewards split the payoff (eq. 5) over the trial: w1 s - w2 per step, the
-//               final terms (and w2 A) at its end, so an episode's rewards sum to its payoff.
+//               Rewards follow the payoff (eq. 5): w1 s - w2 per ApproachBall decision
+//               after the first, the final terms (and w2 A) at the trial's end. The learner
+//               sees only ApproachBall's decisions, so steps spent looking for the ball
+//               (and the first decision) count in the payoff but not in its rewards.
 // Both run trials in any Env; both are deterministic for a seed whatever the thread count,
 // and both save their state (for checkpoints) and continue from it.
 #pragma once
@@ -54,7 +56,8 @@ struct GridBackupParams {
   int starts_per_cell = 32;  // trials per command in a cell
   int sweeps = 2;            // passes over the grid (a later pass sees every rule learned)
   // A command replaces a rule's consequent only if its mean payoff is higher by more than
-  // this many standard errors of the paired differences (0: the best mean always wins).
+  // this many standard errors of the paired differences (0, or a single trial per command,
+  // which gives no error estimate: the best mean always wins).
   double min_advantage_se = 1.0;
   // Where a cell's trials start: false, in states the cell dominates (the paper's); true,
   // anywhere on the field (the same starts for every cell of a sweep), so that a command
@@ -80,7 +83,8 @@ class GridBackup {
   bool done() const { return next_ >= total(); }
   /// The cells in the order they are learned (rule indices).
   const std::vector<int>& order() const { return order_; }
-  /// Learns the next cell; returns the best and the mean payoff over its commands.
+  /// Learns the next cell; returns the mean payoff of the command kept and the mean over
+  /// all its commands.
   std::pair<double, double> step();
   /// The current table as an FLC.
   fuzzy::FlcSpec spec() const;
