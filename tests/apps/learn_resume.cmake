@@ -58,3 +58,11 @@ execute_process(COMMAND ${PLOT} ${WORK}/whole ${WORK}/plots RESULT_VARIABLE rc E
 if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/plots/fitness.png OR NOT EXISTS ${WORK}/plots/membership.png)
   message(FATAL_ERROR "tools/plot-learning failed (${rc}): ${err}")
 endif()
+# A run resumes only against the inputs it started with.
+file(READ ${WORK}/cut/command.json cmd)
+string(REGEX REPLACE "\"scenario_hash\": \"[0-9a-f]*\"" "\"scenario_hash\": \"0000000000000000\"" cmd "${cmd}")
+file(WRITE ${WORK}/cut/command.json "${cmd}")
+execute_process(COMMAND ${QUADFUZZ} learn --resume ${WORK}/cut RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "scenario_hash: .*approach.toml has changed since the run started")
+  message(FATAL_ERROR "a changed scenario was not noticed (${rc}): ${err}")
+endif()
