@@ -1,9 +1,7 @@
 #include "setup.hpp"
 
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
@@ -47,11 +45,7 @@ std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
                                                  const sim::RobotDescription& robot,
                                                  const runtime::RobotConfig& cfg,
                                                  const std::string& step_model) {
-  std::ifstream f(step_model);
-  if (!f) fail_and_exit(program, {step_model + ": cannot open for reading"});
-  std::stringstream ss;
-  ss << f.rdbuf();
-  auto m = learning::StepModel::from_toml(ss.str(), step_model);
+  auto m = learning::StepModel::load(step_model);
   if (!m.model) fail_and_exit(program, m.errors);
   learning::StepEnvParams p;
   const learning::Stance st = learning::measure_stance(sc, robot, cfg);

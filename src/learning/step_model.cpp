@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 namespace quadfuzz::learning {
@@ -98,6 +99,14 @@ std::string StepModel::to_toml() const {
       o << "]\n";
     }
   return o.str();
+}
+
+StepModelLoad StepModel::load(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) return {std::nullopt, {path + ": cannot open for reading"}};
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return from_toml(ss.str(), path);
 }
 
 StepModelLoad StepModel::from_toml(const std::string& text, const std::string& source) {

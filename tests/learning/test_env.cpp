@@ -29,10 +29,7 @@ Rig rig() {
   EXPECT_TRUE(s.scenario) << (s.errors.empty() ? "" : s.errors[0]);
   auto r = sim::load_robot(s.scenario->model_path);
   EXPECT_TRUE(r.robot);
-  std::ifstream f(QF_SOURCE_DIR "/config/step_model.toml");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  auto m = StepModel::from_toml(ss.str(), "step_model.toml");
+  auto m = StepModel::load(QF_SOURCE_DIR "/config/step_model.toml");
   EXPECT_TRUE(m.model);
   auto fll = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");  // hand-crafted
   EXPECT_TRUE(fll.spec);

@@ -27,10 +27,7 @@ struct Rig {
 Rig rig() {
   auto s = sim::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
   EXPECT_TRUE(s.scenario);
-  std::ifstream f(QF_SOURCE_DIR "/config/step_model.toml");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  auto m = StepModel::from_toml(ss.str(), "step_model.toml");
+  auto m = StepModel::load(QF_SOURCE_DIR "/config/step_model.toml");
   EXPECT_TRUE(m.model);
   auto fll = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");
   EXPECT_TRUE(fll.spec);

@@ -131,3 +131,17 @@ TEST(StepModel, BadFilesNameTheLineAndWhatWasExpected) {
 
 }  // namespace
 }  // namespace quadfuzz::learning
+
+namespace quadfuzz::learning {
+namespace {
+
+TEST(StepModel, LoadNamesAFileItCannotRead) {
+  const StepModelLoad r = StepModel::load("/no/such/step_model.toml");
+  EXPECT_FALSE(r.model);
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0], "/no/such/step_model.toml: cannot open for reading");
+  EXPECT_TRUE(StepModel::load(QF_SOURCE_DIR "/config/step_model.toml").model);
+}
+
+}  // namespace
+}  // namespace quadfuzz::learning

@@ -46,6 +46,8 @@ class StepModel {
   std::string to_toml() const;
   /// Parses and checks a saved model; errors name the line and what was expected.
   static StepModelLoad from_toml(const std::string& text, const std::string& source);
+  /// Reads and parses a model file; an unreadable file is an error naming it.
+  static StepModelLoad load(const std::string& path);
 
  private:
   struct Acc {
