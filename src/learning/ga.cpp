@@ -82,7 +82,11 @@ fuzzy::FlcSpec MembershipGenome::decode(const Genes& genes) const {
       for (double& p : pts) {
         const double u = i < genes.size() ? genes[i] : 0.0;
         ++i;
-        p = encoding_ == Encoding::kDirect ? u : prev + std::clamp(u, 0.0, 1.0) * (v.max - prev);
+        // prev + u (max - prev) can round past max (then the next point would fall back
+        // below it): each point is kept within [prev, max].
+        p = encoding_ == Encoding::kDirect
+                ? u
+                : std::clamp(prev + std::clamp(u, 0.0, 1.0) * (v.max - prev), prev, v.max);
         prev = p;
       }
       s.shape = {pts[0], pts[1], pts[2], pts[3]};

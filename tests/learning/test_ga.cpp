@@ -121,6 +121,23 @@ TEST(MembershipGenome, OrderedGenomesAreAllValidDirectOnesMostlyNot) {
   }
 }
 
+// The non-uniform mutation reaches its bounds exactly (r = 0), so ordered genes of exactly
+// 0 and 1 occur; prev + 1 * (max - prev) can round past max. Every mix of bounds and
+// interior values must still decode to a valid FLC.
+TEST(MembershipGenome, OrderedGenomesAtTheirBoundsAreValid) {
+  const fuzzy::FlcSpec s = shipped();
+  const MembershipGenome g(s, Encoding::kOrdered);
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 5000; ++k) {
+    Genes x(g.size());
+    for (double& v : x) {
+      const double u = uniform01(rng);
+      v = u < 0.3 ? 0.0 : u < 0.6 ? 1.0 : uniform01(rng);
+    }
+    ASSERT_TRUE(g.valid(x)) << k;
+  }
+}
+
 // Toy fitness: minus the squared distance of the memberships from a target FLC.
 double distance_fitness(const fuzzy::FlcSpec& x, const fuzzy::FlcSpec& target) {
   double d = 0;
