@@ -43,8 +43,8 @@ struct Reader {
     const std::string name = (section.empty() ? "" : section + ".") + key;
     if (!v || !std::isfinite(*v) || *v < lo || *v > hi) {
       std::ostringstream os;
-      os << where(*n) << ": " << name << ": expected a number in [" << lo << ", " << hi << "] "
-         << unit;
+      os << where(*n) << ": " << name << ": expected a number in [" << lo << ", " << hi << "]"
+         << (unit[0] ? " " : "") << unit;
       errors.push_back(os.str());
       return;
     }

@@ -46,11 +46,28 @@ TEST(Scenario, ErrorsNameTheLineAndTheKey) {
             "s.toml:2: physics.solver: expected \"quickstep\" or \"dantzig\"");
   EXPECT_EQ(first(parse("[physics]\nquickstep_iterations = 2.5\n")),
             "s.toml:2: physics.quickstep_iterations: expected an integer in [1, 1000]");
+  EXPECT_EQ(first(parse("[payoff]\nw1 = 0.5\nw4 = -1\n")),
+            "s.toml:3: payoff.w4: expected a number in [0, 1e+06]");
+  EXPECT_EQ(first(parse("[payoff]\nC = 180\n")),
+            "s.toml:2: payoff.C: unknown key (expected one of w1, w2, w3, w4, w5, A_steps, B_deg, "
+            "C_deg)");
   const auto syntax = parse("seconds = 2\n[ball\nx_mm = 1\n");
   ASSERT_FALSE(syntax.scenario);
   EXPECT_EQ(first(syntax).rfind("s.toml:2: ", 0), 0u) << first(syntax);
   EXPECT_EQ(first(load_scenario("/nonexistent.toml", "")),
             "/nonexistent.toml: cannot open for reading");
+}
+
+TEST(Scenario, ThePayoffsWeightsAreRead) {
+  const auto r = parse("[payoff]\nw1 = 0.02\nw5 = 3\nA_steps = 120\nC_deg = 170\n");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  const PayoffSpec& p = r.scenario->task.payoff;
+  EXPECT_EQ(p.w1, 0.02);
+  EXPECT_EQ(p.w2, PayoffSpec{}.w2);  // not given: the default
+  EXPECT_EQ(p.w5, 3);
+  EXPECT_EQ(p.A, 120);
+  EXPECT_EQ(p.C, 170);
+  EXPECT_TRUE(p.validate().empty());
 }
 
 }  // namespace
