@@ -264,20 +264,21 @@ void add_learn_command(CLI::App& app) {
     } catch (const std::runtime_error& e) {
       fail_and_exit(kProgram, {e.what()});
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    auto stage_t0 = std::chrono::steady_clock::now(), generation_t0 = stage_t0;
     int generations = 0;
     std::string last_stage;
     try {
       run->run(
           [&](const learning::GenerationRow& r) {
-            if (r.stage != last_stage) {
+            const auto now = std::chrono::steady_clock::now();
+            if (r.stage != last_stage) {  // the time left is of this stage's generations
               generations = 0;
               last_stage = r.stage;
+              stage_t0 = generation_t0;
             }
             ++generations;
-            progress->report(
-                r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                generations);
+            generation_t0 = now;
+            progress->report(r, std::chrono::duration<double>(now - stage_t0).count(), generations);
           },
           o->stop_after);
     } catch (const std::exception& e) {
@@ -294,6 +295,7 @@ void add_learn_command(CLI::App& app) {
                                   {"structure_wall_s", run->structure_wall_s()},
                                   {"params_wall_s", run->params_wall_s()},
                                   {"params_generations_to_95", g95_params},
+                                  {"selected_validation_payoff", run->selected_payoff()},
                                   {"final_best",
                                    run->history().empty() ? 0.0 : run->history().back().best}}
                        .dump(2)
