@@ -1,10 +1,11 @@
 #include "quadfuzz/learning/step_model.hpp"
 
-#include <toml++/toml.h>
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+
+#include "quadfuzz/sim/toml_text.hpp"
 
 namespace quadfuzz::learning {
 namespace {
@@ -111,17 +112,10 @@ StepModelLoad StepModel::load(const std::string& path) {
 
 StepModelLoad StepModel::from_toml(const std::string& text, const std::string& source) {
   StepModelLoad out;
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    out.errors.push_back(source + ":" + std::to_string(e.source().begin.line) + ": " +
-                         std::string(e.description()));
-    return out;
-  }
-  auto where = [&](const toml::node& n) {
-    return source + ":" + std::to_string(n.source().begin.line) + ": ";
-  };
+  const std::optional<toml::table> parsed = sim::parse_toml(text, source, out.errors);
+  if (!parsed) return out;
+  const toml::table& root = *parsed;
+  auto where = [&](const toml::node& n) { return sim::toml_where(source, n) + ": "; };
   StepModel m;
   if (const toml::node* n = root.get("min_pair_count")) {
     const auto v = n->value<int64_t>();

@@ -1,10 +1,11 @@
 #include "quadfuzz/sim/scenario.hpp"
 
-#include <toml++/toml.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "quadfuzz/sim/toml_text.hpp"
 
 namespace quadfuzz::sim {
 namespace {
@@ -13,9 +14,7 @@ struct Reader {
   std::string source;
   std::vector<std::string> errors;
 
-  std::string where(const toml::node& n) const {
-    return source + ":" + std::to_string(n.source().begin.line);
-  }
+  std::string where(const toml::node& n) const { return toml_where(source, n); }
 
   // Every key of `table` must be one of `known`.
   void only(const toml::table& table, const std::string& section,
@@ -109,14 +108,9 @@ const char* to_string(TaskSpec::Kind k) {
 ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
                             const std::string& base_dir, const std::string& default_model) {
   ScenarioLoad out;
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    out.errors.push_back(source + ":" + std::to_string(e.source().begin.line) + ": " +
-                         std::string(e.description()));
-    return out;
-  }
+  const std::optional<toml::table> parsed = parse_toml(text, source, out.errors);
+  if (!parsed) return out;
+  const toml::table& root = *parsed;
   Reader r;
   r.source = source;
   Scenario s;
