@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
+#include "errors.hpp"
 
 #include "quadfuzz/behaviors/attacker.hpp"
 #include "quadfuzz/gait/gait_params.hpp"
@@ -150,12 +151,7 @@ StepEnv::StepEnv(const sim::Scenario& scenario, const StepModel& model,
   std::vector<std::string> e = p_.validate();
   for (const std::string& s : config_.validate())
     e.push_back("robot config: " + s);
-  if (!e.empty()) {
-    std::string all;
-    for (const std::string& s : e)
-      all += (all.empty() ? "" : "; ") + s;
-    throw std::invalid_argument(all);
-  }
+  throw_if_any(e);
   gait::WalkEngine walk(config_.motion.model, config_.motion.gait);
   homes_ = walk.homes();
 }

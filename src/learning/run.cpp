@@ -10,8 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "errors.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
-#include "quadfuzz/learning/parallel.hpp"
 
 namespace quadfuzz::learning {
 namespace {
@@ -107,12 +107,7 @@ double number_or(const json& j, double fallback) {
 
 fuzzy::FlcSpec spec_from_fll(const std::string& text, const std::string& where) {
   fuzzy::FllResult r = fuzzy::parse_fll(text, where);
-  if (!r.spec) {
-    std::string all;
-    for (const auto& e : r.errors)
-      all += (all.empty() ? "" : "; ") + e;
-    throw std::invalid_argument(all);
-  }
+  throw_if_any(r.errors);
   return *r.spec;
 }
 
@@ -197,12 +192,7 @@ LearningRun::LearningRun(const Env& env, const PayoffParams& payoff, const Learn
   std::vector<std::string> e = config_.validate();
   for (auto& s : payoff_.validate())
     e.push_back(s);
-  if (!e.empty()) {
-    std::string all;
-    for (const auto& s : e)
-      all += (all.empty() ? "" : "; ") + s;
-    throw std::invalid_argument(all);
-  }
+  throw_if_any(e);
   approach_of(initial_);
   const sim::FieldSpec& field = env.scenario().world.field;
   impl_->validation = random_trials(field, config_.validation_starts, derive(config_.seed, 1));
@@ -367,15 +357,11 @@ void LearningRun::select_result() {
   for (const Genes& g : m.ga->population())
     if (std::find(candidates.begin(), candidates.end(), g) == candidates.end())
       candidates.push_back(g);
-  const TrialSet& v = m.validation;
-  const size_t k = v.starts.size();
   std::vector<behaviors::ApproachBall> flcs;
   for (const Genes& g : candidates)
     flcs.push_back(approach_of(m.genome->decode(g)));
-  std::vector<double> pay(candidates.size() * k);
-  parallel_for(pay.size(), env_->thread_safe() ? config_.threads : 1, [&](size_t j) {
-    pay[j] = payoff(payoff_, env_->run(flcs[j / k], v.starts[j % k], v.seeds[j % k]).outcome);
-  });
+  const size_t k = m.validation.starts.size();
+  const std::vector<double> pay = payoffs(*env_, flcs, m.validation, payoff_, config_.threads);
   size_t best = 0;
   double best_mean = -HUGE_VAL;
   for (size_t c = 0; c < candidates.size(); ++c) {
@@ -494,14 +480,9 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
                                             derive(config_.seed, set));
       const Env& env = *env_;
       const PayoffParams& pay = payoff_;
+      // The GA spreads its individuals over the threads; each one's trials run in turn.
       const GenerationStats st = m.ga->step([&](const fuzzy::FlcSpec& spec, int) {
-        std::vector<std::string> errors;
-        auto a = behaviors::ApproachBall::build(spec, &errors);
-        if (!a) throw std::invalid_argument("GA: an individual is not a valid FLC");
-        double sum = 0;
-        for (size_t i = 0; i < trials.starts.size(); ++i)
-          sum += payoff(pay, env.run(*a, trials.starts[i], trials.seeds[i]).outcome);
-        return sum / static_cast<double>(trials.starts.size());
+        return evaluate(env, spec, trials, pay, 1).mean_payoff;
       });
       row.generation = st.generation;
       row.best = st.best;

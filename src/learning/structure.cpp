@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "errors.hpp"
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/learning/ga.hpp"
 #include "quadfuzz/learning/parallel.hpp"
@@ -24,14 +25,6 @@ uint64_t mix(uint64_t x) {
 }
 uint64_t seed_of(uint64_t seed, uint64_t a, uint64_t b = 0, uint64_t c = 0) {
   return mix(mix(mix(mix(seed) ^ a) ^ b) ^ c);
-}
-
-void throw_if(const std::vector<std::string>& errors) {
-  if (errors.empty()) return;
-  std::string all;
-  for (const std::string& e : errors)
-    all += (all.empty() ? "" : "; ") + e;
-  throw std::invalid_argument(all);
 }
 
 // Where the approach FLC's inputs are plausible starts: theta within the head's reach of
@@ -54,9 +47,21 @@ behaviors::ApproachBall approach_of(const fuzzy::FlcSpec& flc) {
   auto a = behaviors::ApproachBall::build(flc, &errors);
   if (!a) {
     if (errors.empty()) errors.push_back("approach-ball FLC: cannot be built");
-    throw_if(errors);
+    throw_if_any(errors);
   }
   return *a;
+}
+
+std::vector<double> payoffs(const Env& env, const std::vector<behaviors::ApproachBall>& flcs,
+                            const TrialSet& trials, const PayoffParams& payoff_params,
+                            int threads) {
+  const size_t k = trials.starts.size();
+  std::vector<double> pay(flcs.size() * k);
+  parallel_for(pay.size(), env.thread_safe() ? threads : 1, [&](size_t j) {
+    pay[j] = payoff(payoff_params,
+                    env.run(flcs[j / k], trials.starts[j % k], trials.seeds[j % k]).outcome);
+  });
+  return pay;
 }
 
 Evaluation evaluate(const Env& env, const fuzzy::FlcSpec& flc, const TrialSet& trials,
@@ -101,8 +106,8 @@ std::vector<std::string> GridBackupParams::validate() const {
 GridBackup::GridBackup(const Env& env, const fuzzy::FlcSpec& base, const PayoffParams& payoff,
                        const GridBackupParams& params)
     : env_(env), base_(base), payoff_(payoff), p_(params), consequent_(base.rules), q_(base) {
-  throw_if(p_.validate());
-  throw_if(payoff_.validate());
+  throw_if_any(p_.validate());
+  throw_if_any(payoff_.validate());
   approach_of(base);  // the shape the behaviour needs (three inputs, command names)
   // Nearest the ball first: the sets of s in descending order of their centre, then theta
   // and alpha by how far their centre is from straight ahead.
@@ -197,11 +202,7 @@ std::pair<double, double> GridBackup::step() {
     s.rules[static_cast<size_t>(rule)] = m;
     candidates.push_back(approach_of(s));
   }
-  std::vector<double> pay(static_cast<size_t>(actions) * k);
-  parallel_for(pay.size(), env_.thread_safe() ? p_.threads : 1, [&](size_t j) {
-    const size_t m = j / k, i = j % k;
-    pay[j] = payoff(payoff_, env_.run(candidates[m], trials.starts[i], trials.seeds[i]).outcome);
-  });
+  const std::vector<double> pay = payoffs(env_, candidates, trials, payoff_, p_.threads);
   std::vector<double> mean(static_cast<size_t>(actions), 0.0);
   double sum = 0;
   for (int m = 0; m < actions; ++m) {
@@ -291,8 +292,8 @@ std::vector<std::string> FuzzyQParams::validate() const {
 FuzzyQ::FuzzyQ(const Env& env, const fuzzy::FlcSpec& base, const PayoffParams& payoff,
                const FuzzyQParams& params)
     : env_(env), payoff_(payoff), p_(params), q_(base, params.initial_q), rng_(params.seed) {
-  throw_if(p_.validate());
-  throw_if(payoff_.validate());
+  throw_if_any(p_.validate());
+  throw_if_any(payoff_.validate());
   approach_of(base);
   trace_.assign(static_cast<size_t>(q_.num_rules() * q_.num_actions()), 0.0);
 }

@@ -49,6 +49,10 @@ struct Evaluation {
 /// environment allows it.
 Evaluation evaluate(const Env& env, const fuzzy::FlcSpec& flc, const TrialSet& trials,
                     const PayoffParams& payoff, int threads);
+/// The payoff of every FLC on every trial of the set, FLC-major (flc * trials + trial); in
+/// parallel (threads, 0: every core) if the environment allows it.
+std::vector<double> payoffs(const Env& env, const std::vector<behaviors::ApproachBall>& flcs,
+                            const TrialSet& trials, const PayoffParams& payoff, int threads);
 /// Builds the approach behaviour or throws std::invalid_argument with the FLC's errors.
 behaviors::ApproachBall approach_of(const fuzzy::FlcSpec& flc);
 
