@@ -92,6 +92,7 @@ struct World::Impl {
   dBodyID ball = nullptr;
   dGeomID ball_geom = nullptr;
   bool ball_on_ground = false;  // this step's collision found a ball-ground contact
+  bool scored = false;          // the ball has been in the goal since the last reset
   std::deque<Tag> tags;         // the geoms' data pointers point here (a deque never moves them)
   const WorldSpec* spec = nullptr;
 
@@ -147,6 +148,12 @@ struct World::Impl {
     }
   }
 };
+
+bool ball_in_goal(const FieldSpec& f, double r, const Vec3& ball) noexcept {
+  const double line = f.length_m / 2;
+  return ball.x() - r > line && ball.x() < line + f.goal_depth_m &&
+         std::fabs(ball.y()) < f.goal_width_m / 2 && ball.z() < f.goal_height_m;
+}
 
 int physics_steps_per_tick(double step_s, double tick_s) {
   const long n = std::lround(tick_s / step_s);
@@ -325,6 +332,7 @@ void World::reset(const RobotPose2D& robot, const std::array<double, 15>& joints
   dBodySetPosition(m.ball, ball.x(), ball.y(), spec_.ball.radius_m + 0.0002);
   dBodySetLinearVel(m.ball, 0, 0, 0);
   dBodySetAngularVel(m.ball, 0, 0, 0);
+  m.scored = false;
   utime_ = 0;
   dJointGroupEmpty(m.contacts);
   dRandSetSeed(static_cast<unsigned long>(spec_.seed));
@@ -363,6 +371,10 @@ void World::step() {
   else
     dWorldQuickStep(m.world, spec_.physics.step_s);
   dJointGroupEmpty(m.contacts);
+  if (!m.scored) {
+    const dReal* p = dBodyGetPosition(m.ball);
+    m.scored = ball_in_goal(spec_.field, spec_.ball.radius_m, Vec3(p[0], p[1], p[2]));
+  }
   utime_ += static_cast<int64_t>(std::llround(spec_.physics.step_s * 1e6));
 }
 
@@ -426,10 +438,7 @@ Truth World::truth() const {
     const dReal* v = dBodyGetLinearVel(m.ball);
     t.ball = Vec3(p[0], p[1], p[2]);
     t.ball_velocity = Vec3(v[0], v[1], v[2]);
-    const FieldSpec& f = spec_.field;
-    const double r = spec_.ball.radius_m;
-    t.scored = t.ball.x() > f.length_m / 2 + r && std::fabs(t.ball.y()) < f.goal_width_m / 2 &&
-               t.ball.z() < f.goal_height_m;
+    t.scored = m.scored || ball_in_goal(spec_.field, spec_.ball.radius_m, t.ball);
   }
   return t;
 }

@@ -231,6 +231,30 @@ TEST(World, RunsAreBitIdenticalForTheSameSeed) {
   }
 }
 
+// A goal is the whole ball over the goal line, between the posts, in front of the back wall
+// and under the crossbar.
+TEST(GoalTest, InsideOnTheLineAtThePostBesideBehindAndAbove) {
+  for (const char* preset : {"legged2005", "legged2004"}) {
+    const FieldSpec f = *FieldSpec::preset_named(preset);
+    const double r = BallSpec{}.radius_m, line = f.length_m / 2, half_w = f.goal_width_m / 2;
+    auto in = [&](double x, double y, double z = 0.042) { return ball_in_goal(f, r, {x, y, z}); };
+    EXPECT_TRUE(in(line + r + 0.01, 0.0)) << preset;                   // just wholly over
+    EXPECT_TRUE(in(line + f.goal_depth_m - r, half_w - r)) << preset;  // deep in a corner
+    EXPECT_FALSE(in(line + r - 0.001, 0.0)) << preset;                 // touching the line
+    EXPECT_FALSE(in(line, 0.0)) << preset;                             // on it
+    // Against a post from inside (centre within the posts) and from outside.
+    EXPECT_TRUE(in(line + r + 0.01, half_w - f.post_radius_m - r)) << preset;
+    EXPECT_FALSE(in(line + r + 0.01, half_w + f.post_radius_m + r)) << preset;
+    EXPECT_FALSE(in(line + 0.1, -(half_w + 0.1))) << preset;  // beside the goal
+    // Behind the back wall: the ball of `sim --seed 6` went round the post to (3085.6,
+    // 399.95) mm, within the posts' y but behind the goal.
+    EXPECT_FALSE(in(line + f.goal_depth_m + r, 0.0)) << preset;
+    EXPECT_FALSE(in(3.0856, 0.39995)) << preset;
+    EXPECT_FALSE(in(line + 0.1, 0.0, f.goal_height_m + r)) << preset;  // on the roof
+    EXPECT_FALSE(in(-(line + r + 0.01), 0.0)) << preset;               // the own goal
+  }
+}
+
 TEST(World, ScoringNeedsTheBallWhollyOverTheLineBetweenThePosts) {
   const RobotDescription r = robot();
   World w(r, WorldSpec{});
@@ -241,6 +265,29 @@ TEST(World, ScoringNeedsTheBallWhollyOverTheLineBetweenThePosts) {
   w.reset({0, 0, 0}, walk.stance_pose(), {half + rad - 0.01, 0.1, 0});  // on the line
   EXPECT_FALSE(w.truth().scored);
   w.reset({0, 0, 0}, walk.stance_pose(), {half + 0.1, 0.5, 0});  // beside the post
+  EXPECT_FALSE(w.truth().scored);
+  w.reset({0, 0, 0}, walk.stance_pose(), {half + w.spec().field.goal_depth_m + 0.1, 0.0, 0});
+  EXPECT_FALSE(w.truth().scored);  // behind the goal
+}
+
+// A ball that was in the goal stays a goal when it rolls out again (off the back wall, or
+// kicked out here); reset() starts afresh.
+TEST(World, AGoalStandsWhenTheBallLeavesTheGoalAgain) {
+  const RobotDescription r = robot();
+  World w(r, WorldSpec{});
+  const gait::WalkEngine walk(gait::RobotModel{}, gait::GaitParams{});
+  const FieldSpec& f = w.spec().field;
+  w.reset({0, 0, 0}, walk.stance_pose(), {f.length_m / 2 + 0.15, 0.0, 0});
+  w.set_targets(walk.stance_pose());
+  w.step();
+  ASSERT_TRUE(w.truth().scored);
+  w.kick_ball(Vec3(-1.5, 0, 0));
+  for (int k = 0; k < 100; ++k)
+    w.step();
+  const Truth t = w.truth();
+  EXPECT_LT(t.ball.x(), f.length_m / 2 - 0.1);  // back on the field
+  EXPECT_TRUE(t.scored);
+  w.reset({0, 0, 0}, walk.stance_pose(), t.ball);
   EXPECT_FALSE(w.truth().scored);
 }
 

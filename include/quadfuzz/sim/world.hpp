@@ -65,6 +65,13 @@ struct WorldSpec {
 /// the step does not divide the tick (the controller would run at the wrong rate).
 int physics_steps_per_tick(double step_s, double tick_s);
 
+/// A goal for the attacking side (+x): the whole ball is over the goal line
+/// (x - r > length / 2) and inside the goal -- between the posts (|y| < goal width / 2),
+/// in front of the back wall (x < length / 2 + depth) and under the crossbar (z < height).
+/// A ball behind the goal, beside it or on top of it is not in it, wherever it crossed the
+/// line. The goal's walls are solid, so a ball inside it came in through its mouth.
+bool ball_in_goal(const FieldSpec& field, double ball_radius_m, const Vec3& ball) noexcept;
+
 struct RobotPose2D {
   double x_m = 0, y_m = 0, heading_rad = 0;
 };
@@ -74,7 +81,8 @@ struct Truth {
   Pose body = Pose::Identity();  // body frame in the field frame
   double heading_rad = 0, roll_rad = 0, pitch_rad = 0;
   Vec3 ball = Vec3::Zero(), ball_velocity = Vec3::Zero();
-  bool fell = false, scored = false;
+  bool fell = false;
+  bool scored = false;  // the ball has been in the goal (ball_in_goal) since the last reset
 };
 
 struct JointState {
