@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "quadfuzz/learning/diagnosis.hpp"
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
@@ -105,6 +106,7 @@ void add_eval_command(CLI::App& app) {
     nlohmann::json runs = nlohmann::json::array();
     double payoff_sum = 0, n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
     int falls = 0, scored = 0;
+    std::array<int, learning::kNumRunClasses> classes{};
     for (size_t i = 0; i < starts.size(); ++i) {
       sim::Scenario sc = base;
       const Start& s = starts[i];
@@ -122,6 +124,9 @@ void add_eval_command(CLI::App& app) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         r.success = t.success;
         r.arrived = t.arrived;
+        r.fell = t.fell;
+        r.last_record.state = t.final_state;
+        r.start.ball = sc.ball;
         r.steps = t.steps;
         r.sim_time_s = t.sim_time_s;
         r.final = {t.final_dist_m, t.final_theta_rad, t.final_alpha_rad};
@@ -140,6 +145,35 @@ void add_eval_command(CLI::App& app) {
         }
       }
       const double pay = learning::payoff(base.task.payoff, trial.outcome);
+      nlohmann::json why;  // the failure taxonomy (ODE: the per-step samples say why)
+      {
+        const learning::Diagnosis d = learning::diagnose(r, sc);
+        ++classes[static_cast<size_t>(d.run_class)];
+        why = {{"class", learning::to_string(d.run_class)}};
+        if (!step_env) {
+          nlohmann::json in_state, commands;
+          for (int k = 0; k < behaviors::kNumStates; ++k)
+            in_state[behaviors::to_string(static_cast<behaviors::State>(k))] =
+                d.steps_in_state[static_cast<size_t>(k)];
+          for (int c = 0; c < gait::kNumStepCommands; ++c)
+            commands[gait::to_string(static_cast<gait::StepCommand>(c))] =
+                d.commands[static_cast<size_t>(c)];
+          why.update(
+              {{"final_state", behaviors::to_string(r.samples.empty() ? r.last_record.state
+                                                                      : r.samples.back().state)},
+               {"steps_in_state", in_state},
+               {"transitions", d.transitions},
+               {"ball_lost", d.ball_lost},
+               {"ball_moved_mm", d.ball_moved_m * 1e3},
+               {"pushed_mm", d.pushed_m * 1e3},
+               {"reversals", d.reversals},
+               {"lost_at_mm", d.lost_at_m < 0 ? -1.0 : d.lost_at_m * 1e3},
+               {"steps_in_success", d.steps_in_success},
+               {"passed_success", d.passed_success},
+               {"closest_mm", d.closest_m * 1e3},
+               {"commands", commands}});
+        }
+      }
       payoff_sum += pay;
       n_ok += r.success;
       steps += r.steps;
@@ -165,9 +199,19 @@ void add_eval_command(CLI::App& app) {
                       {"final_y_mm", r.end.body.translation().y() * 1e3},
                       {"final_heading_deg", r.end.heading_rad * 180 / M_PI},
                       {"final_ball_x_mm", r.end.ball.x() * 1e3},
-                      {"final_ball_y_mm", r.end.ball.y() * 1e3}});
+                      {"final_ball_y_mm", r.end.ball.y() * 1e3},
+                      {"diagnosis", why}});
     }
     const double n = static_cast<double>(starts.size());
+    nlohmann::json by_class;
+    std::string class_line;
+    for (int c = 0; c < learning::kNumRunClasses; ++c) {
+      const auto k = static_cast<learning::RunClass>(c);
+      by_class[learning::to_string(k)] = classes[static_cast<size_t>(c)];
+      if (classes[static_cast<size_t>(c)] > 0)
+        class_line += std::string(class_line.empty() ? "" : ", ") + learning::to_string(k) + " " +
+                      std::to_string(classes[static_cast<size_t>(c)]);
+    }
     const nlohmann::json agg = {{"starts", starts.size()},
                                 {"success_rate", n_ok / n},
                                 {"mean_steps", steps / n},
@@ -177,6 +221,7 @@ void add_eval_command(CLI::App& app) {
                                 {"mean_payoff", payoff_sum / n},
                                 {"falls", falls},
                                 {"scored", scored},
+                                {"classes", by_class},
                                 {"solver_messages", sim::World::solver_messages()},
                                 {"wall_time_s", wall}};
     if (o->json) {
@@ -193,7 +238,8 @@ void add_eval_command(CLI::App& app) {
                 << ": success " << agg["success_rate"].get<double>() * 100 << " % of "
                 << starts.size() << " starts, mean steps " << steps / n << ", mean final distance "
                 << dist / n << " mm, |theta| " << theta / n << " deg, |alpha| " << alpha / n
-                << " deg, " << falls << " falls, mean payoff " << payoff_sum / n << "\n";
+                << " deg, " << falls << " falls, mean payoff " << payoff_sum / n
+                << "; runs by class: " << class_line << "\n";
     }
   });
 }

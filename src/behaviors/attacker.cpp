@@ -125,7 +125,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     if (next != state_) enter(next, in.utime);
     DecisionRecord& r = record_;
     r.utime = in.utime;
-    r.flc = flc_inputs(map_);
+    r.flc = flc_inputs(map_, p_.unknown_goal_alpha_deg);
     r.flc_used = false;
     r.rule_fired = false;
     r.flc_output = 0;
@@ -138,7 +138,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         d = look_.decide(map_, seconds(in.utime - entered_utime_));
         break;
       case State::kApproachBall: {
-        d = approach_.decide(map_);
+        d = approach_.decide(flc_inputs(map_, p_.unknown_goal_alpha_deg));
         const auto& res = approach_.last();
         r.flc_used = true;
         r.rule_fired = res.ok();

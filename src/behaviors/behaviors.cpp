@@ -19,10 +19,11 @@ double wrap_angle(double a) noexcept {
   return a <= -M_PI ? a + 2 * M_PI : a;
 }
 
-FlcInputs flc_inputs(const LocalMap& map) noexcept {
+FlcInputs flc_inputs(const LocalMap& map, double unknown_goal_alpha_deg) noexcept {
   FlcInputs in;
   in.theta_deg = map.ball().bearing_rad() * kDeg;
   in.ball_px = map.ball_px();
+  in.alpha_deg = unknown_goal_alpha_deg;
   if (map.goal().known)
     in.alpha_deg = wrap_angle(map.goal().bearing_rad() - map.ball().bearing_rad()) * kDeg;
   return in;

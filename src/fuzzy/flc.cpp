@@ -129,6 +129,7 @@ std::optional<Flc<S, N, K>> Flc<S, N, K>::build(const FlcSpec& spec,
     f.midpoint_goes_up_[static_cast<size_t>(m)] = hi < lo;
   }
   f.conjunction_ = spec.conjunction;
+  f.decoding_ = spec.decoding;
   f.clamp_ = spec.clamp_inputs;
   return f;
 }
@@ -241,8 +242,24 @@ bool Flc<S, N, K>::infer_impl(const Inputs& x, Result& out) const noexcept {
   out.num_fired = fired;
   out.status = InferenceStatus::kOk;
   out.strength_sum = Ops::sum(sum_w);
-  out.output = Ops::ratio(sum_wc, sum_w);
-  out.command = nearest_output(out.output);
+  if (decoding_ == Decoding::kStrongestRule) {
+    // The cell of every input's strongest set: min and product are monotone in each
+    // membership, so no rule fires stronger than this one (min_i max_k mu_ik, or the
+    // product of the maxima). Of an input's equal strongest sets the first wins.
+    int strongest = 0;
+#pragma GCC unroll 8
+    for (size_t i = 0; i < static_cast<size_t>(N); ++i) {
+      int best = 0;
+      for (int j = 1; j < act.count[i]; ++j)
+        if (act.mu[i][static_cast<size_t>(best)] < act.mu[i][static_cast<size_t>(j)]) best = j;
+      strongest += act.offset[i][static_cast<size_t>(best)];
+    }
+    out.command = consequent_[static_cast<size_t>(strongest)];
+    out.output = singleton_[static_cast<size_t>(out.command)];
+  } else {
+    out.output = Ops::ratio(sum_wc, sum_w);
+    out.command = nearest_output(out.output);
+  }
   return true;
 }
 

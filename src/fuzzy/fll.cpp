@@ -163,7 +163,13 @@ struct Parser {
         } else if (key == "disjunction" || key == "implication") {
           // Unused: rules use only `and`, and singleton outputs are not implicated.
         } else if (key == "activation") {
-          expect(value == "General", "General");
+          if (value == "General")
+            spec.decoding = Decoding::kCentreOfArea;
+          else if (!words.empty() && words[0] == "Highest" &&
+                   (words.size() == 1 || (words.size() == 2 && words[1] == "1")))
+            spec.decoding = Decoding::kStrongestRule;
+          else
+            expect(false, "General (centre of area) or Highest 1 (the strongest rule's command)");
         } else if (key == "rule") {
           rules_text.emplace_back(line, value);
         } else {
@@ -478,7 +484,8 @@ std::string write_fll(const FlcSpec& spec) {
      << (spec.conjunction == Conjunction::kMinimum ? "Minimum" : "AlgebraicProduct") << "\n"
      << "  disjunction: none\n"
      << "  implication: none\n"
-     << "  activation: General\n";
+     << "  activation: " << (spec.decoding == Decoding::kStrongestRule ? "Highest 1" : "General")
+     << "\n";
   for (int r = 0; r < spec.rule_count(); ++r) {
     const auto cell = spec.rule_cell(r);
     os << "  rule: if ";

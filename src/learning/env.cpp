@@ -251,6 +251,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
   end.ball = sim::Vec3(ball.x(), ball.y(), radius);
   end.utime = std::llround(static_cast<double>(ticks) * dt * 1e6);
   res.sim_time_s = static_cast<double>(end.utime) * 1e-6;
+  res.final_state = attacker.state();
   finish(res, sc, end);
   return res;
 }
@@ -275,6 +276,7 @@ TrialResult trial_result(const runtime::RunResult& r, const sim::Scenario& sc) {
   for (const runtime::StepSample& s : r.samples)
     res.outcome.sum_ball_px += s.ball_px;
   res.sim_time_s = r.sim_time_s;
+  res.final_state = r.samples.empty() ? r.last_record.state : r.samples.back().state;
   finish(res, sc, r.end);
   return res;
 }

@@ -49,6 +49,7 @@ RobotConfig config_for(const sim::Scenario& s) {
   c.behavior.map.focal_px = s.camera.focal_px;
   c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
   c.behavior.map.goal_width_m = s.world.field.goal_width_m;
+  c.behavior.unknown_goal_alpha_deg = s.task.unknown_goal_alpha_rad * 180 / M_PI;
   c.delay_steps = s.task.delay_steps;
   return c;
 }

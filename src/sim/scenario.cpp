@@ -214,7 +214,7 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   if (const toml::table* t = r.section(root, "task")) {
     r.only(*t, "task",
            {"kind", "max_steps", "flc", "delay_steps", "success_dist_mm", "success_theta_deg",
-            "success_alpha_deg"});
+            "success_alpha_deg", "unknown_goal_alpha_deg"});
     TaskSpec& k = s.task;
     if (const toml::node* n = t->get("kind")) {
       const auto v = n->value<std::string>();
@@ -247,6 +247,9 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
     k.success_dist_m = dist / 1e3;
     k.success_theta_rad = th * M_PI / 180;
     k.success_alpha_rad = al * M_PI / 180;
+    double unknown = k.unknown_goal_alpha_rad * 180 / M_PI;
+    r.number(*t, "task", "unknown_goal_alpha_deg", unknown, -180, 180, "deg");
+    k.unknown_goal_alpha_rad = unknown * M_PI / 180;
   }
   if (const toml::table* t = r.section(root, "payoff")) {
     r.only(*t, "payoff", {"w1", "w2", "w3", "w4", "w5", "A_steps", "B_deg", "C_deg"});

@@ -202,6 +202,134 @@ TEST(FuzzyliteOracle, RandomValidParameterSets) {
   EXPECT_GT(total.none, 100);  // gaps between sets exercise "no rule fired"
 }
 
+// The strongest-rule form (Decoding::kStrongestRule, FLL `activation: Highest 1`) against
+// fuzzylite on kSamples inputs, as compare() draws them: fuzzylite's own Highest-1 engine
+// from the same FLL, and a General-activation copy whose rules' activation degrees give
+// the strongest strength. The double engine's command is the consequent of the cell of
+// every input's strongest set (fuzzylite's memberships, the first of equals), a rule of
+// the strongest strength (to 1e-12); where that strength is reached by one rule only,
+// fuzzylite's output is that command's singleton (to 1e-12). float and Fixed take the same
+// command unless an input's two strongest memberships lie within their rounding.
+struct StrongestCounts {
+  int fired = 0, unique = 0, tied = 0, near_crossover = 0;
+};
+
+void compare_strongest(FlcSpec spec, uint64_t seed, StrongestCounts* counts) {
+  spec.decoding = Decoding::kStrongestRule;
+  Oracle highest(spec);  // activation: Highest 1
+  FlcSpec general_spec = spec;
+  general_spec.decoding = Decoding::kCentreOfArea;
+  Oracle general(general_spec);
+  fl::RuleBlock* rules = general.engine->getRuleBlock(0);
+  ASSERT_EQ(static_cast<int>(rules->numberOfRules()), spec.rule_count());
+  auto d = ApproachFlc<double>::build(spec, nullptr);
+  auto f = ApproachFlc<float>::build(spec, nullptr);
+  auto q = ApproachFlc<Fixed>::build(spec, nullptr);
+  ASSERT_TRUE(d && f && q);
+  std::mt19937_64 rng(seed);
+  std::array<std::uniform_real_distribution<double>, 3> dist;
+  double x_max = 0;
+  for (size_t i = 0; i < 3; ++i) {
+    const auto& in = spec.inputs[i];
+    const double pad = 0.2 * (in.max - in.min);
+    dist[i] = std::uniform_real_distribution<double>(in.min - pad, in.max + pad);
+    x_max = std::max({x_max, std::fabs(in.min - pad), std::fabs(in.max + pad)});
+  }
+  const double dmu =
+      std::max(tolerance<float>(spec, x_max).dalpha, tolerance<Fixed>(spec, x_max).dalpha);
+  ApproachFlc<double>::Result rd;
+  ApproachFlc<float>::Result rf;
+  ApproachFlc<Fixed>::Result rq;
+  for (int n = 0; n < kSamples; ++n) {
+    std::array<double, 3> x{};
+    for (size_t i = 0; i < 3; ++i)
+      x[i] = dist[i](rng);
+    if (n % 2 == 1) {  // on a vertex of one input
+      const size_t i = static_cast<size_t>(n / 2) % 3;
+      const auto& t = spec.inputs[i].sets[static_cast<size_t>(n / 6) % 3].shape;
+      const double v[4] = {t.a, t.b, t.c, t.d};
+      x[i] = v[(n / 18) % 4];
+    }
+    const double expected = highest.infer(x);
+    general.infer(x);
+    d->infer_double(x, rd);
+    ASSERT_EQ(rd.ok(), !std::isnan(expected)) << x[0] << ", " << x[1] << ", " << x[2];
+    if (!rd.ok()) continue;
+    ++counts->fired;
+    // The cell of every input's strongest set, from fuzzylite's memberships.
+    std::vector<int> cell(3);
+    bool near_crossover = false;
+    for (size_t i = 0; i < 3; ++i) {
+      fl::InputVariable* v = general.engine->getInputVariable(i);
+      const double xi = v->getValue();  // after lock-range
+      double best = -1, second = -1;
+      for (size_t k = 0; k < v->numberOfTerms(); ++k) {
+        const double mu = v->getTerm(k)->membership(xi);
+        if (mu > best) {
+          second = best;
+          best = mu;
+          cell[i] = static_cast<int>(k);
+        } else {
+          second = std::max(second, mu);
+        }
+      }
+      near_crossover = near_crossover || best - second <= 2 * dmu;
+    }
+    const int rule = spec.rule_index(cell);
+    ASSERT_EQ(rd.command, spec.rules[static_cast<size_t>(rule)])
+        << x[0] << ", " << x[1] << ", " << x[2];
+    ASSERT_EQ(rd.output, spec.outputs[static_cast<size_t>(rd.command)].value);
+    double top = 0;
+    int at_top = 0;
+    for (size_t r = 0; r < rules->numberOfRules(); ++r)
+      top = std::max(top, rules->getRule(r)->getActivationDegree());
+    for (size_t r = 0; r < rules->numberOfRules(); ++r)
+      at_top += rules->getRule(r)->getActivationDegree() == top;
+    ASSERT_NEAR(rules->getRule(static_cast<size_t>(rule))->getActivationDegree(), top, 1e-12)
+        << "the chosen rule is not a strongest one at " << x[0] << ", " << x[1] << ", " << x[2];
+    ASSERT_NEAR(rd.strength(rule), top, 1e-12);
+    if (at_top == 1) {
+      ++counts->unique;
+      // fuzzylite's weighted average of the one rule (w c / w) may round by an ulp.
+      ASSERT_NEAR(rd.output, expected, 1e-12) << x[0] << ", " << x[1] << ", " << x[2];
+    } else {
+      ++counts->tied;
+    }
+    f->infer_double(x, rf);
+    q->infer_double(x, rq);
+    if (near_crossover) {
+      ++counts->near_crossover;
+      continue;
+    }
+    ASSERT_TRUE(rf.ok() && rq.ok());
+    ASSERT_EQ(rf.command, rd.command) << "float at " << x[0] << ", " << x[1] << ", " << x[2];
+    ASSERT_EQ(rq.command, rd.command) << "fixed at " << x[0] << ", " << x[1] << ", " << x[2];
+  }
+}
+
+TEST(FuzzyliteOracle, StrongestRuleShippedFormAndRandomSets) {
+  auto r = read_fll_file(std::string(QF_SOURCE_DIR) + "/config/approach_strongest.fll");
+  ASSERT_TRUE(r.spec) << (r.errors.empty() ? "" : r.errors[0]);
+  StrongestCounts c;
+  compare_strongest(*r.spec, 4, &c);
+  EXPECT_EQ(c.fired, kSamples);  // clamped and covering its ranges
+  std::mt19937_64 rng(20261216);
+  for (int k = 0; k < 8; ++k) {
+    FlcSpec spec;
+    do {
+      spec = test::random_spec(rng, /*clamp=*/k % 2 == 0);
+    } while (!validate(spec).empty());
+    SCOPED_TRACE("random spec " + std::to_string(k));
+    compare_strongest(spec, 200 + static_cast<uint64_t>(k), &c);
+    if (HasFatalFailure()) return;
+  }
+  // Both kinds of sample occur: one strongest rule, and several equally strong (min ties
+  // two rules whenever a shared input's membership is the smallest).
+  EXPECT_GT(c.unique, kSamples);
+  EXPECT_GT(c.tied, 100);
+  EXPECT_LT(c.near_crossover, c.fired / 10);
+}
+
 TEST(FuzzyliteOracle, HandSpecThroughFll) {
   Counts c;
   compare(test::hand_spec(), 3, &c);

@@ -37,6 +37,7 @@ TEST(Fll, RoundTripIsIdentity) {
   std::vector<FlcSpec> specs = {test::hand_spec()};
   while (specs.size() < 20) {
     FlcSpec s = test::random_spec(rng, specs.size() % 2 == 0);
+    if (specs.size() % 3 == 0) s.decoding = Decoding::kStrongestRule;  // `activation: Highest 1`
     if (validate(s).empty()) specs.push_back(s);
   }
   for (const auto& spec : specs) {
@@ -56,6 +57,7 @@ TEST(Fll, RoundTripIsIdentity) {
       b->infer_double(x, rb);
       ASSERT_EQ(ra.status, rb.status);
       ASSERT_EQ(ra.output, rb.output);
+      ASSERT_EQ(ra.command, rb.command);
     }
   }
 }
@@ -96,6 +98,17 @@ TEST(Fll, EachMalformedFileGivesItsExpectedError) {
     EXPECT_TRUE(found) << c.file << ": expected '" << prefix << "..." << c.reason << "', got"
                        << all;
   }
+}
+
+TEST(Fll, TheStrongestRuleFormLoads) {
+  auto r = read_fll_file(std::string(QF_SOURCE_DIR) + "/config/approach_strongest.fll");
+  ASSERT_TRUE(r.errors.empty()) << r.errors[0];
+  ASSERT_TRUE(r.spec);
+  EXPECT_EQ(r.spec->decoding, Decoding::kStrongestRule);
+  EXPECT_EQ(r.spec->outputs.size(), 9u);  // every one-step command, the side steps too
+  EXPECT_EQ(r.spec->rule_count(), 27);
+  EXPECT_NE(write_fll(*r.spec).find("activation: Highest 1\n"), std::string::npos);
+  EXPECT_EQ(*parse_fll(write_fll(*r.spec), "again").spec, *r.spec);
 }
 
 TEST(Fll, UnreadableFileIsNamed) {

@@ -29,14 +29,16 @@ enum class Task : uint8_t { kAttack, kApproach };
 
 struct AttackerParams {
   Task task = Task::kAttack;
-  double dt_s = 0.008;            // controller tick
-  double ball_lost_s = 1.5;       // map ball older than this: back to LookForBall
-  double ball_found_s = 0.1;      // LookForBall ends when the ball was seen this recently
-  double near_m = 0.40;           // enter AlignToGoal / Kick within this distance ...
-  double far_m = 0.65;            // ... and leave them beyond this one (hysteresis)
-  double facing_ball_deg = 20;    // |theta| within this to align or kick
-  double aligned_deg = 25;        // |alpha| within this: aligned, kick; beyond: align
-  int kick_steps = 8;             // steps of a fast-walk kick
+  double dt_s = 0.008;          // controller tick
+  double ball_lost_s = 1.5;     // map ball older than this: back to LookForBall
+  double ball_found_s = 0.1;    // LookForBall ends when the ball was seen this recently
+  double near_m = 0.40;         // enter AlignToGoal / Kick within this distance ...
+  double far_m = 0.65;          // ... and leave them beyond this one (hysteresis)
+  double facing_ball_deg = 20;  // |theta| within this to align or kick
+  double aligned_deg = 25;      // |alpha| within this: aligned, kick; beyond: align
+  int kick_steps = 8;           // steps of a fast-walk kick
+  // The FLC's alpha while the map has no goal (flc_inputs): 0, the paper's; 180: behind.
+  double unknown_goal_alpha_deg = 0;
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
   // Goal glances near the ball.
   double glance_within_m = 0.6;    // glance when the ball is this close ...

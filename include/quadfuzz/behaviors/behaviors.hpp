@@ -23,11 +23,13 @@ struct Decision {
 /// The FLC's inputs in its own units: s1 = theta (deg, ball direction relative to the
 /// body, which equals the head pan while the head tracks the ball), s2 = ball size (px),
 /// s3 = alpha (deg, goal direction relative to the head, i.e. to the ball direction).
-/// alpha is 0 while the goal is unknown (the ball alone is approached).
+/// While the map knows no goal, alpha is `unknown_goal_alpha_deg`: 0 in the paper's form
+/// (the ball alone is approached -- and a STOP at the ball may face any way), 180 to make
+/// an FLC treat an unseen goal as behind it (go round the ball until it is seen).
 struct FlcInputs {
   double theta_deg = 0, ball_px = 0, alpha_deg = 0;
 };
-FlcInputs flc_inputs(const LocalMap& map) noexcept;
+FlcInputs flc_inputs(const LocalMap& map, double unknown_goal_alpha_deg = 0) noexcept;
 /// Angle wrapped to (-pi, pi].
 double wrap_angle(double a) noexcept;
 

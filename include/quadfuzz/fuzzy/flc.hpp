@@ -1,6 +1,7 @@
 // The fuzzy logic controller (DESIGN.md §1): N inputs x up to K trapezoid sets each, a
 // complete rule table, Mamdani min (or algebraic product) firing, centre of area over
-// singleton outputs, o = sum(alpha_i c_i) / sum(alpha_i).
+// singleton outputs, o = sum(alpha_i c_i) / sum(alpha_i) -- or the strongest rule's
+// command (Decoding in spec.hpp).
 //
 // Scalar-generic: explicitly instantiated for double, float and Fixed (Q16.16) in
 // src/fuzzy/flc.cpp for the shapes in kSupportedShapes. Storage is fixed-size (sized by
@@ -37,7 +38,7 @@ template <class S, int MaxRules>
 struct Inference {
   InferenceStatus status = InferenceStatus::kNoRuleFired;
   S output{};        // crisp output; zero unless status == kOk
-  int command = -1;  // index of the singleton nearest to output; -1 unless kOk
+  int command = -1;  // the command (an output singleton's index, see Decoding); -1 unless kOk
   S strength_sum{};  // sum of the firing strengths
   int num_fired = 0;
   std::array<uint16_t, MaxRules> fired_rule{};
@@ -89,6 +90,7 @@ class Flc {
   int num_sets(int input) const noexcept { return n_sets_[static_cast<size_t>(input)]; }
   int num_rules() const noexcept { return n_rules_; }
   int num_outputs() const noexcept { return n_outputs_; }
+  Decoding decoding() const noexcept { return decoding_; }
   S singleton(int m) const noexcept { return singleton_[static_cast<size_t>(m)]; }
   int consequent(int rule) const noexcept { return consequent_[static_cast<size_t>(rule)]; }
   /// Index of the singleton nearest to o: the one whose cell, bounded by the midpoints
@@ -123,6 +125,7 @@ class Flc {
   int n_rules_ = 0;
   int n_outputs_ = 0;
   Conjunction conjunction_ = Conjunction::kMinimum;
+  Decoding decoding_ = Decoding::kCentreOfArea;
   bool clamp_ = false;
 };
 

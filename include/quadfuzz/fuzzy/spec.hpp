@@ -49,6 +49,21 @@ struct Singleton {
 
 enum class Conjunction : uint8_t { kMinimum, kProduct };
 
+/// How the fired rules become one command.
+///   kCentreOfArea   the paper's eq. (4): o = sum(alpha_i c_i) / sum(alpha_i), and the
+///                   command is the singleton nearest to o (singletons on one axis: the
+///                   average of LT and RT is MF). FLL `activation: General`.
+///   kStrongestRule  the consequent of the rule that fires strongest (Mamdani max
+///                   aggregation over each command's rules, then the command of the largest
+///                   membership): the rule at every input's strongest set (of an input's
+///                   equal strongest sets, the first), which no other rule outfires under
+///                   min or product. The crisp output is that command's singleton, whose
+///                   value then only names it. FLL `activation: Highest 1` (fuzzylite's: only
+///                   the strongest rule fires; where several fire equally it may take
+///                   another of them). The decision is piecewise constant: a crisp table
+///                   over the sets' crossover points, which the GA moves.
+enum class Decoding : uint8_t { kCentreOfArea, kStrongestRule };
+
 struct FlcSpec {
   std::string name;  // engine name
   std::vector<InputVariable> inputs;
@@ -58,6 +73,7 @@ struct FlcSpec {
   /// rules[i] = index into outputs of rule i; size = product of the inputs' set counts.
   std::vector<int> rules;
   Conjunction conjunction = Conjunction::kMinimum;
+  Decoding decoding = Decoding::kCentreOfArea;
   bool clamp_inputs = false;  // clamp each input to its variable's range before evaluation
   friend bool operator==(const FlcSpec&, const FlcSpec&) = default;
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "quadfuzz/behaviors/attacker.hpp"
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/learning/step_model.hpp"
@@ -42,6 +43,7 @@ struct TrialResult {
   bool arrived = false;  // the FLC said STOP at the ball
   bool fell = false;
   bool success = false;  // the scenario's approach criteria on the final state
+  behaviors::State final_state = behaviors::State::kLookForBall;  // the FSM's, at the end
   double final_dist_m = 0, final_theta_rad = 0, final_alpha_rad = 0;
   // Where it ended (field frame) and the time it took (simulated).
   double final_x_m = 0, final_y_m = 0, final_heading_rad = 0, final_ball_x_m = 0,

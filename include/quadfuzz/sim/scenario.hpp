@@ -13,7 +13,8 @@
 //   [camera]  rate_hz, focal_px, ball_px_sigma_rel, bearing_sigma_rad, ball_dropout, ...
 //   [task]    kind = "attack" | "approach" | "walk",  max_steps = 150,
 //             flc = "approach_ball.fll" (relative to the file), delay_steps = 1,
-//             success_dist_mm, success_theta_deg, success_alpha_deg (approach)
+//             success_dist_mm, success_theta_deg, success_alpha_deg (approach),
+//             unknown_goal_alpha_deg (the FLC's alpha before the goal is seen; 0)
 //   [payoff]  w1, w2, w3, w4, w5, A_steps, B_deg, C_deg (learning's eq. 5)
 #pragma once
 
@@ -49,6 +50,10 @@ struct TaskSpec {
   // goal behind it: distance body centre -> ball centre, |theta|, |alpha| (DESIGN.md §1).
   double success_dist_m = 0.30;
   double success_theta_rad = 20 * M_PI / 180, success_alpha_rad = 20 * M_PI / 180;
+  // The approach FLC's alpha input while the robot has not seen the goal: 0 (the paper's
+  // convention: the ball alone is approached) or, e.g., 180 (an unseen goal counts as
+  // behind: the FLC goes round the ball until it sees it).
+  double unknown_goal_alpha_rad = 0;
   PayoffSpec payoff;  // [payoff] w1 .. w5, A_steps, B_deg, C_deg
 };
 const char* to_string(TaskSpec::Kind k);

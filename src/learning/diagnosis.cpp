@@ -1,0 +1,127 @@
+#include "quadfuzz/learning/diagnosis.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace quadfuzz::learning {
+namespace {
+
+using gait::StepCommand;
+
+// The command that undoes c (turns, arcs and side steps; forward and backward).
+StepCommand opposite(StepCommand c) noexcept {
+  switch (c) {
+    case StepCommand::kMoveForward:
+      return StepCommand::kBackward;
+    case StepCommand::kBackward:
+      return StepCommand::kMoveForward;
+    case StepCommand::kLeftForward:
+      return StepCommand::kRightForward;
+    case StepCommand::kRightForward:
+      return StepCommand::kLeftForward;
+    case StepCommand::kTurnLeft:
+      return StepCommand::kTurnRight;
+    case StepCommand::kTurnRight:
+      return StepCommand::kTurnLeft;
+    case StepCommand::kSideLeft:
+      return StepCommand::kSideRight;
+    case StepCommand::kSideRight:
+      return StepCommand::kSideLeft;
+    case StepCommand::kStop:
+      break;
+  }
+  return StepCommand::kStop;
+}
+
+// Within this of the ball, the ball's motion is the robot's doing (a push or a knock).
+constexpr double kPushReachM = 0.30;
+// A ball pushed farther than this: a "far" ending is the push's.
+constexpr double kFarPushM = 0.5;
+
+}  // namespace
+
+const char* to_string(RunClass c) noexcept {
+  switch (c) {
+    case RunClass::kSuccess:
+      return "success";
+    case RunClass::kFell:
+      return "fell";
+    case RunClass::kLostBall:
+      return "lost_ball";
+    case RunClass::kFar:
+      return "far";
+    case RunClass::kFarPushed:
+      return "far_pushed";
+    case RunClass::kNotFacing:
+      return "not_facing";
+    case RunClass::kWrongSide:
+      return "wrong_side";
+    case RunClass::kOutOfSteps:
+      return "out_of_steps";
+  }
+  return "?";
+}
+
+bool in_success_region(const sim::TaskSpec& task, const runtime::FinalState& s) noexcept {
+  return s.dist_m <= task.success_dist_m && std::fabs(s.theta_rad) <= task.success_theta_rad &&
+         std::fabs(s.alpha_rad) <= task.success_alpha_rad;
+}
+
+runtime::FinalState state_at(const runtime::StepSample& s, const sim::FieldSpec& field) noexcept {
+  sim::Truth t;
+  t.body.translation() = sim::Vec3(s.x_m, s.y_m, 0);
+  t.heading_rad = s.heading_rad;
+  t.ball = sim::Vec3(s.ball_x_m, s.ball_y_m, 0);
+  return runtime::final_state(t, field);
+}
+
+Diagnosis diagnose(const runtime::RunResult& run, const sim::Scenario& sc) {
+  Diagnosis d;
+  const sim::TaskSpec& task = sc.task;
+  const bool approach = task.kind == sim::TaskSpec::Kind::kApproach;
+  d.ball_moved_m = (run.end.ball - run.start.ball).head<2>().norm();
+  d.closest_m = run.final.dist_m;
+  bool found = false;
+  for (size_t i = 0; i < run.samples.size(); ++i) {
+    const runtime::StepSample& s = run.samples[i];
+    ++d.steps_in_state[static_cast<size_t>(s.state)];
+    d.commands[static_cast<size_t>(s.command)] += gait::is_valid(s.command) ? 1 : 0;
+    const runtime::FinalState st = state_at(s, sc.world.field);
+    d.closest_m = std::min(d.closest_m, st.dist_m);
+    const bool inside = in_success_region(task, st);
+    d.steps_in_success += inside;
+    if (i == 0) continue;
+    const runtime::StepSample& p = run.samples[i - 1];
+    if (s.state != p.state) ++d.transitions;
+    if (s.state == behaviors::State::kLookForBall && p.state != behaviors::State::kLookForBall &&
+        found) {
+      ++d.ball_lost;
+      d.lost_at_m = state_at(p, sc.world.field).dist_m;
+    }
+    if (s.state != behaviors::State::kLookForBall) found = true;
+    if (s.command != StepCommand::kStop && s.command == opposite(p.command)) ++d.reversals;
+    if (state_at(p, sc.world.field).dist_m < kPushReachM)
+      d.pushed_m += std::hypot(s.ball_x_m - p.ball_x_m, s.ball_y_m - p.ball_y_m);
+  }
+  const bool ended_inside = in_success_region(task, run.final);
+  d.passed_success = d.steps_in_success > 0 && !ended_inside;
+  const behaviors::State last_state =
+      run.samples.empty() ? run.last_record.state : run.samples.back().state;
+  if (approach ? run.success : run.scored)
+    d.run_class = RunClass::kSuccess;
+  else if (run.fell)
+    d.run_class = RunClass::kFell;
+  else if (last_state == behaviors::State::kLookForBall)
+    d.run_class = RunClass::kLostBall;
+  else if (run.final.dist_m > task.success_dist_m)
+    d.run_class = d.pushed_m > kFarPushM ? RunClass::kFarPushed : RunClass::kFar;
+  else if (std::fabs(run.final.theta_rad) > task.success_theta_rad)
+    d.run_class = RunClass::kNotFacing;
+  else if (std::fabs(run.final.alpha_rad) > task.success_alpha_rad)
+    d.run_class = RunClass::kWrongSide;
+  else
+    d.run_class = RunClass::kOutOfSteps;  // attack: in position, but no goal in time
+  return d;
+}
+
+}  // namespace quadfuzz::learning
