@@ -253,14 +253,18 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     if (j.at("env").get<std::string>() != env.name())
       throw std::runtime_error(path + ": env: the run was made in \"" +
                                j.at("env").get<std::string>() + "\", not \"" + env.name() + "\"");
+    // A checkpoint from before the success form has only eq. (5)'s numbers: the others
+    // were the defaults then.
     const json& w = j.at("payoff");
-    const double saved[] = {w.at("w1").get<double>(), w.at("w2").get<double>(),
-                            w.at("w3").get<double>(), w.at("w4").get<double>(),
-                            w.at("w5").get<double>(), w.at("A").get<double>(),
-                            w.at("B").get<double>(),  w.at("C").get<double>()};
-    const double given[] = {payoff.w1, payoff.w2, payoff.w3, payoff.w4,
-                            payoff.w5, payoff.A,  payoff.B,  payoff.C};
-    if (!std::equal(std::begin(saved), std::end(saved), std::begin(given)))
+    bool same = true;
+    const auto defaults = PayoffParams{}.fields();
+    const auto given = payoff.fields();
+    for (size_t k = 0; k < given.size(); ++k) {
+      const std::string& name = given[k].first;
+      const double saved = w.contains(name) ? w.at(name).get<double>() : defaults[k].second;
+      same = same && saved == given[k].second;
+    }
+    if (!same)
       throw std::runtime_error(path +
                                ": payoff: the run was started with other payoff weights "
                                "than the scenario's [payoff] now holds");
@@ -391,8 +395,8 @@ void LearningRun::checkpoint() const {
   j["version"] = kCheckpointVersion;
   j["env"] = env_->name();
   j["config"] = to_json(config_);
-  j["payoff"] = {{"w1", payoff_.w1}, {"w2", payoff_.w2}, {"w3", payoff_.w3}, {"w4", payoff_.w4},
-                 {"w5", payoff_.w5}, {"A", payoff_.A},   {"B", payoff_.B},   {"C", payoff_.C}};
+  for (const auto& [name, value] : payoff_.fields())
+    j["payoff"][name] = value;
   j["initial_fll"] = fuzzy::write_fll(initial_);
   j["stage"] = stage_name(impl_->stage);
   j["wall_s"] = {wall_[0], wall_[1]};

@@ -315,7 +315,7 @@ int FuzzyQ::choose(const behaviors::FlcInputs& in, const behaviors::ApproachBall
     for (int i = 0; i < f.num_fired; ++i)
       v += f.fired_strength[static_cast<size_t>(i)] / sum *
            q_.max_q(f.fired_rule[static_cast<size_t>(i)]);
-    update(payoff_.w1 * in.ball_px - payoff_.w2 + p_.gamma * v - previous_q_);
+    update(step_reward(payoff_, in.ball_px) + p_.gamma * v - previous_q_);
   }
   const double decay = p_.gamma * p_.lambda;
   for (double& e : trace_)
@@ -348,11 +348,7 @@ double FuzzyQ::episode(const Start& start, uint64_t seed) {
   have_previous_ = false;
   const TrialResult r = env_.run(approach, start, seed);
   if (have_previous_) {
-    const PayoffParams& w = payoff_;
-    const double final = w.w2 * w.A + w.w3 * (w.B - std::fabs(r.outcome.final_theta_deg)) +
-                         w.w4 * (w.C - std::fabs(r.outcome.final_alpha_deg)) +
-                         w.w5 * r.outcome.final_ball_px;
-    update(final - previous_q_);
+    update(final_reward(payoff_, r.outcome) - previous_q_);
   }
   have_previous_ = false;
   return payoff(payoff_, r.outcome);

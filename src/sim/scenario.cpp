@@ -77,14 +77,46 @@ struct Reader {
 
 }  // namespace
 
+std::vector<std::pair<std::string, double>> PayoffSpec::fields() const {
+  return {{"form", form == Form::kSuccess ? 1.0 : 0.0},
+          {"w1", w1},
+          {"w2", w2},
+          {"w3", w3},
+          {"w4", w4},
+          {"w5", w5},
+          {"A", A},
+          {"B", B},
+          {"C", C},
+          {"bonus", bonus},
+          {"w_early", w_early},
+          {"w_dist", w_dist},
+          {"w_theta", w_theta},
+          {"w_alpha", w_alpha}};
+}
+
+const char* to_string(PayoffSpec::Form f) {
+  return f == PayoffSpec::Form::kSuccess ? "success" : "paper";
+}
+
 std::vector<std::string> PayoffSpec::validate() const {
   std::vector<std::string> errors;
   const struct {
     const char* name;
     double value;
     bool positive;  // else non-negative
-  } fields[] = {{"w1", w1, false}, {"w2", w2, false}, {"w3", w3, false}, {"w4", w4, false},
-                {"w5", w5, false}, {"A", A, true},    {"B", B, true},    {"C", C, true}};
+  } fields[] = {{"w1", w1, false},
+                {"w2", w2, false},
+                {"w3", w3, false},
+                {"w4", w4, false},
+                {"w5", w5, false},
+                {"A", A, true},
+                {"B", B, true},
+                {"C", C, true},
+                {"bonus", bonus, false},
+                {"w_early", w_early, false},
+                {"w_dist", w_dist, false},
+                {"w_theta", w_theta, false},
+                {"w_alpha", w_alpha, false}};
   for (const auto& f : fields) {
     if (!std::isfinite(f.value) || f.value < 0 || (f.positive && f.value == 0))
       errors.push_back(std::string("payoff.") + f.name + ": expected a finite number " +
@@ -252,8 +284,19 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
     k.unknown_goal_alpha_rad = unknown * M_PI / 180;
   }
   if (const toml::table* t = r.section(root, "payoff")) {
-    r.only(*t, "payoff", {"w1", "w2", "w3", "w4", "w5", "A_steps", "B_deg", "C_deg"});
+    r.only(*t, "payoff",
+           {"form", "w1", "w2", "w3", "w4", "w5", "A_steps", "B_deg", "C_deg", "bonus", "w_early",
+            "w_dist", "w_theta", "w_alpha"});
     PayoffSpec& p = s.task.payoff;
+    if (const toml::node* n = t->get("form")) {
+      const auto v = n->value<std::string>();
+      if (v && *v == "paper")
+        p.form = PayoffSpec::Form::kPaper;
+      else if (v && *v == "success")
+        p.form = PayoffSpec::Form::kSuccess;
+      else
+        r.errors.push_back(r.where(*n) + ": payoff.form: expected \"paper\" or \"success\"");
+    }
     r.number(*t, "payoff", "w1", p.w1, 0, 1e6, "");
     r.number(*t, "payoff", "w2", p.w2, 0, 1e6, "");
     r.number(*t, "payoff", "w3", p.w3, 0, 1e6, "");
@@ -262,6 +305,11 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
     r.number(*t, "payoff", "A_steps", p.A, 1, 1e6, "steps");
     r.number(*t, "payoff", "B_deg", p.B, 1e-3, 360, "deg");
     r.number(*t, "payoff", "C_deg", p.C, 1e-3, 360, "deg");
+    r.number(*t, "payoff", "bonus", p.bonus, 0, 1e6, "");
+    r.number(*t, "payoff", "w_early", p.w_early, 0, 1e6, "");
+    r.number(*t, "payoff", "w_dist", p.w_dist, 0, 1e6, "");
+    r.number(*t, "payoff", "w_theta", p.w_theta, 0, 1e6, "");
+    r.number(*t, "payoff", "w_alpha", p.w_alpha, 0, 1e6, "");
   }
   out.errors = std::move(r.errors);
   if (out.errors.empty()) out.scenario = std::move(s);

@@ -38,6 +38,58 @@ TEST(Payoff, HandCases) {
   EXPECT_DOUBLE_EQ(payoff(p, worst), 2 * (100 - 150));
 }
 
+// The success form: a bonus and the steps saved for a trial within the success test, the
+// excesses over it for any other; eq. (5)'s terms play no part.
+TEST(Payoff, TheSuccessFormScoresTheSuccessTest) {
+  PayoffParams p;
+  p.form = PayoffParams::Form::kSuccess;
+  p.A = 100;
+  p.bonus = 100;
+  p.w_early = 0.5;
+  p.w_dist = 10;
+  p.w_theta = 5;
+  p.w_alpha = 5;
+  TrialOutcome ok;
+  ok.success = true;
+  ok.steps = 60;
+  ok.sum_ball_px = 1e4;  // the paper's terms do not count
+  ok.final_alpha_deg = 20;
+  EXPECT_DOUBLE_EQ(payoff(p, ok), 100 + 0.5 * 40);
+  TrialOutcome miss;
+  miss.steps = 80;
+  miss.dist_excess_mm = 250;   // 10 per 100 mm: 25
+  miss.theta_excess_deg = 4;   // 5 per 10 deg: 2
+  miss.alpha_excess_deg = 60;  // 5 per 10 deg: 30
+  EXPECT_DOUBLE_EQ(payoff(p, miss), -(25 + 2 + 30));
+  TrialOutcome near = miss;
+  near.alpha_excess_deg = 10;
+  EXPECT_GT(payoff(p, near), payoff(p, miss));  // closer to the test is better
+  EXPECT_GT(payoff(p, ok), 0.0);
+  EXPECT_LE(payoff(p, near), 0.0);
+  // Step and final rewards add up to the payoff: nothing per step in this form.
+  EXPECT_EQ(step_reward(p, 40), 0.0);
+  EXPECT_DOUBLE_EQ(final_reward(p, miss), payoff(p, miss));
+}
+
+TEST(Payoff, StepAndFinalRewardsAddUpToEquationFive) {
+  PayoffParams p;
+  p.w1 = 0.5;
+  p.w2 = 2;
+  p.w5 = 3;
+  const double px[] = {10, 20, 35};
+  TrialOutcome o;
+  o.steps = 3;
+  o.final_theta_deg = 12;
+  o.final_alpha_deg = -40;
+  o.final_ball_px = 35;
+  double sum = 0;
+  for (double s : px) {
+    o.sum_ball_px += s;
+    sum += step_reward(p, s);
+  }
+  EXPECT_DOUBLE_EQ(sum + final_reward(p, o), payoff(p, o));
+}
+
 TEST(Payoff, ParamsValidateNamesTheField) {
   EXPECT_TRUE(PayoffParams{}.validate().empty());
   PayoffParams p;

@@ -49,8 +49,14 @@ TEST(Scenario, ErrorsNameTheLineAndTheKey) {
   EXPECT_EQ(first(parse("[payoff]\nw1 = 0.5\nw4 = -1\n")),
             "s.toml:3: payoff.w4: expected a number in [0, 1e+06]");
   EXPECT_EQ(first(parse("[payoff]\nC = 180\n")),
-            "s.toml:2: payoff.C: unknown key (expected one of w1, w2, w3, w4, w5, A_steps, B_deg, "
-            "C_deg)");
+            "s.toml:2: payoff.C: unknown key (expected one of form, w1, w2, w3, w4, w5, A_steps, "
+            "B_deg, C_deg, bonus, w_early, w_dist, w_theta, w_alpha)");
+  EXPECT_EQ(first(parse("[payoff]\nform = \"eq5\"\n")),
+            "s.toml:2: payoff.form: expected \"paper\" or \"success\"");
+  EXPECT_EQ(first(parse("[payoff]\nform = \"success\"\nw_alpha = -2\n")),
+            "s.toml:3: payoff.w_alpha: expected a number in [0, 1e+06]");
+  EXPECT_EQ(first(parse("[task]\nunknown_goal_alpha_deg = 270\n")),
+            "s.toml:2: task.unknown_goal_alpha_deg: expected a number in [-180, 180] deg");
   const auto syntax = parse("seconds = 2\n[ball\nx_mm = 1\n");
   ASSERT_FALSE(syntax.scenario);
   EXPECT_EQ(first(syntax).rfind("s.toml:2: ", 0), 0u) << first(syntax);
@@ -67,7 +73,25 @@ TEST(Scenario, ThePayoffsWeightsAreRead) {
   EXPECT_EQ(p.w5, 3);
   EXPECT_EQ(p.A, 120);
   EXPECT_EQ(p.C, 170);
+  EXPECT_EQ(p.form, PayoffSpec::Form::kPaper);  // not given: eq. (5)
   EXPECT_TRUE(p.validate().empty());
+}
+
+TEST(Scenario, TheSuccessPayoffAndTheUnknownGoalsAlphaAreRead) {
+  const auto r = parse(
+      "[task]\nunknown_goal_alpha_deg = 180\n[payoff]\nform = \"success\"\nbonus = 50\n"
+      "w_early = 1\nw_dist = 2\nw_theta = 3\nw_alpha = 4\n");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  const PayoffSpec& p = r.scenario->task.payoff;
+  EXPECT_EQ(p.form, PayoffSpec::Form::kSuccess);
+  EXPECT_STREQ(to_string(p.form), "success");
+  EXPECT_EQ(p.bonus, 50);
+  EXPECT_EQ(p.w_early, 1);
+  EXPECT_EQ(p.w_dist, 2);
+  EXPECT_EQ(p.w_theta, 3);
+  EXPECT_EQ(p.w_alpha, 4);
+  EXPECT_DOUBLE_EQ(r.scenario->task.unknown_goal_alpha_rad, M_PI);
+  EXPECT_EQ(PayoffSpec{}.fields().size(), 14u);  // every number a checkpoint compares
 }
 
 }  // namespace

@@ -18,14 +18,14 @@ namespace quadfuzz::learning {
 
 /// The primary class of a run, the first that applies in this order.
 enum class RunClass : uint8_t {
-  kSuccess,       // approach: ended within the success test; attack: scored
-  kFell,          // the body fell
-  kLostBall,      // ended in LookForBall: the ball was out of sight and memory
-  kFar,           // ended farther from the ball than the success distance
-  kFarPushed,     // ... and the robot had pushed the ball far away (pushed_m > 0.5 m)
-  kNotFacing,     // near the ball, but |theta| beyond the success test
-  kWrongSide,     // near and facing the ball, but not behind it: |alpha| beyond the test
-  kOutOfSteps,    // attack only: the step budget ran out with none of the above
+  kSuccess,     // approach: ended within the success test; attack: scored
+  kFell,        // the body fell
+  kLostBall,    // ended in LookForBall: the ball was out of sight and memory
+  kFar,         // ended farther from the ball than the success distance
+  kFarPushed,   // ... and the robot had pushed the ball far away (pushed_m > 0.5 m)
+  kNotFacing,   // near the ball, but |theta| beyond the success test
+  kWrongSide,   // near and facing the ball, but not behind it: |alpha| beyond the test
+  kOutOfSteps,  // attack only: the step budget ran out with none of the above
 };
 inline constexpr int kNumRunClasses = 8;
 const char* to_string(RunClass c) noexcept;
@@ -33,15 +33,15 @@ const char* to_string(RunClass c) noexcept;
 struct Diagnosis {
   RunClass run_class = RunClass::kSuccess;
   std::array<int, behaviors::kNumStates> steps_in_state{};
-  int transitions = 0;           // FSM state changes over the run
-  int ball_lost = 0;             // returns to LookForBall after the ball was first found
-  double ball_moved_m = 0;       // the ball's start to end, m
-  double pushed_m = 0;           // the ball's path while the robot was within 0.3 m of it
-  int reversals = 0;             // a command followed at the next step by its opposite
-  double lost_at_m = -1;         // the body's distance to the ball at the last loss (-1: none)
-  int steps_in_success = 0;      // steps that began inside the success region
-  bool passed_success = false;   // was inside the success region at some step, ended outside
-  double closest_m = 0;          // the closest the body came to the ball
+  int transitions = 0;          // FSM state changes over the run
+  int ball_lost = 0;            // returns to LookForBall after the ball was first found
+  double ball_moved_m = 0;      // the ball's start to end, m
+  double pushed_m = 0;          // the ball's path while the robot was within 0.3 m of it
+  int reversals = 0;            // a command followed at the next step by its opposite
+  double lost_at_m = -1;        // the body's distance to the ball at the last loss (-1: none)
+  int steps_in_success = 0;     // steps that began inside the success region
+  bool passed_success = false;  // was inside the success region at some step, ended outside
+  double closest_m = 0;         // the closest the body came to the ball
   std::array<int, gait::kNumStepCommands> commands{};  // how often each command was decided
 };
 

@@ -1,8 +1,13 @@
-// The payoff of one trial, eq. (5) of the paper (DESIGN.md §1):
-//   r = w1 * sum_steps s + w2 * (A - l) + w3 * (B - |theta_l|) + w4 * (C - |alpha_l|) + w5 * s_l
-// s: the ball's size in the image at each step (px; the FLC's second input, a proxy of
-// closeness), l: the steps used, theta_l, alpha_l (deg) and s_l: the final state. Bigger is
-// better: a trial that keeps the ball large, ends early, and ends facing ball and goal.
+// The payoff of one trial, in one of two forms (sim::PayoffSpec says which and why):
+//   paper    eq. (5) of the paper:
+//            r = w1 sum_steps s + w2 (A - l) + w3 (B - |theta_l|) + w4 (C - |alpha_l|) + w5 s_l
+//            s: the ball's size in the image at each step (px; the FLC's second input, a
+//            proxy of closeness), l: the steps used, theta_l, alpha_l (deg) and s_l: the
+//            final state. A trial that keeps the ball large, ends early, and ends facing
+//            ball and goal.
+//   success  the task's success test: a bonus and the steps saved for a trial that passes
+//            it, and for one that does not, how far outside it it ended.
+// Bigger is better in both.
 #pragma once
 
 #include "quadfuzz/sim/scenario.hpp"
@@ -17,8 +22,17 @@ struct TrialOutcome {
   double sum_ball_px = 0;  // sum over the steps of the ball's size in the image, px
   int steps = 0;           // l
   double final_theta_deg = 0, final_alpha_deg = 0, final_ball_px = 0;
+  // The success test on the final state: passed, and by how much each part missed it.
+  bool success = false;
+  double dist_excess_mm = 0, theta_excess_deg = 0, alpha_excess_deg = 0;
 };
 
 double payoff(const PayoffParams& p, const TrialOutcome& o) noexcept;
+
+/// The payoff split into what each step earns and what the end adds, for learners that
+/// credit steps (fuzzy Q-learning): payoff = sum over the steps of step_reward(s) +
+/// final_reward(outcome).
+double step_reward(const PayoffParams& p, double ball_px) noexcept;
+double final_reward(const PayoffParams& p, const TrialOutcome& o) noexcept;
 
 }  // namespace quadfuzz::learning

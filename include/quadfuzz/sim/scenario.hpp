@@ -15,11 +15,13 @@
 //             flc = "approach_ball.fll" (relative to the file), delay_steps = 1,
 //             success_dist_mm, success_theta_deg, success_alpha_deg (approach),
 //             unknown_goal_alpha_deg (the FLC's alpha before the goal is seen; 0)
-//   [payoff]  w1, w2, w3, w4, w5, A_steps, B_deg, C_deg (learning's eq. 5)
+//   [payoff]  form = "paper" | "success"; paper: w1, w2, w3, w4, w5, A_steps, B_deg, C_deg
+//             (eq. 5); success: bonus, w_early, w_dist, w_theta, w_alpha (and A_steps)
 #pragma once
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "quadfuzz/sim/camera.hpp"
@@ -27,17 +29,32 @@
 
 namespace quadfuzz::sim {
 
-/// The weights and constants of the learners' payoff, eq. (5) (DESIGN.md §1; learning
-/// interprets them, the simulator does not):
-///   r = w1 sum_steps s + w2 (A - l) + w3 (B - |theta_l|) + w4 (C - |alpha_l|) + w5 s_l
+/// The weights and constants of the learners' payoff (learning interprets them, the
+/// simulator does not). Two forms:
+///   paper    eq. (5): r = w1 sum_steps s + w2 (A - l) + w3 (B - |theta_l|)
+///                         + w4 (C - |alpha_l|) + w5 s_l
+///   success  what the task's success test asks:
+///            r = [success] (bonus + w_early (A - l))
+///                - w_dist (d_l - D)+ / 100 mm - w_theta (|theta_l| - T)+ / 10 deg
+///                - w_alpha (|alpha_l| - Al)+ / 10 deg
+///            with D, T, Al the success test's distance and angles and (x)+ = max(x, 0):
+///            a successful trial scores the bonus and the steps it saved; any other is
+///            scored by how far it ended outside the test, each excess on its own scale.
 struct PayoffSpec {
+  enum class Form : uint8_t { kPaper, kSuccess };
+  Form form = Form::kPaper;
   double w1 = 0.01, w2 = 1.0, w3 = 1.0, w4 = 1.0, w5 = 1.0;
-  double A = 100;  // steps: the budget the step term counts down from
+  double A = 100;  // steps: the budget the step term counts down from (both forms)
   double B = 90;   // deg: |theta| at which the theta term is zero
   double C = 180;  // deg: |alpha| at which the alpha term is zero
+  double bonus = 100, w_early = 0.5, w_dist = 10, w_theta = 5, w_alpha = 5;
   /// Every broken condition (empty: valid): finite values, non-negative weights, A, B, C > 0.
   std::vector<std::string> validate() const;
+  /// Every number with its name in the scenario file (form as 0 paper / 1 success): what a
+  /// checkpoint records and compares.
+  std::vector<std::pair<std::string, double>> fields() const;
 };
+const char* to_string(PayoffSpec::Form f);
 
 /// What the controller is to do in the scenario, and when a run has succeeded. Plain data:
 /// the runners interpret it (the simulator itself does not).
@@ -54,7 +71,7 @@ struct TaskSpec {
   // convention: the ball alone is approached) or, e.g., 180 (an unseen goal counts as
   // behind: the FLC goes round the ball until it sees it).
   double unknown_goal_alpha_rad = 0;
-  PayoffSpec payoff;  // [payoff] w1 .. w5, A_steps, B_deg, C_deg
+  PayoffSpec payoff;  // [payoff]
 };
 const char* to_string(TaskSpec::Kind k);
 
