@@ -229,6 +229,7 @@ void add_eval_command(CLI::App& app) {
                                   {"env", o->env},
                                   {"task", sim::to_string(base.task.kind)},
                                   {"flc", flc_path},
+                                  {"payoff_form", sim::to_string(base.task.payoff.form)},
                                   {"runs", runs},
                                   {"aggregate", agg}}
                        .dump(2)

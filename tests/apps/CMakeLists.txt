@@ -50,6 +50,11 @@ add_test(NAME cli.eval_bad_starts
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/approach.toml;--starts;${here}/bad_starts.csv"
                  -DEXIT=2 "-DSTDERR_HAS=bad_starts.csv:3: expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm" -P ${cmp})
 set_tests_properties(cli.sim_step_must_divide_the_tick cli.eval_bad_starts PROPERTIES LABELS cli)
+# The improved form's scenario and its learned FLC run, and eval names each run's class.
+add_test(NAME cli.eval_reports_the_failure_classes
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/approach_strongest.toml;--starts;${here}/two_starts.csv;--env;step"
+                 "-DSTDOUT_HAS=; runs by class: " -P ${cmp})
+set_tests_properties(cli.eval_reports_the_failure_classes PROPERTIES LABELS cli)
 add_test(NAME cli.identify_writes_a_model
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;identify;--steps;12;--json" -P ${cmp})
 add_test(NAME cli.identify_bad_step

@@ -1,5 +1,6 @@
 # cmake -P: run CMD (a ;-list) with INPUT on stdin; compare stdout with EXPECTED (if given)
-# and the exit code with EXIT (default 0); STDERR_HAS: a substring stderr must contain.
+# and the exit code with EXIT (default 0); STDERR_HAS / STDOUT_HAS: a substring stderr /
+# stdout must contain.
 if(NOT DEFINED EXIT)
   set(EXIT 0)
 endif()
@@ -22,5 +23,11 @@ if(DEFINED STDERR_HAS)
   string(FIND "${err}" "${STDERR_HAS}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "stderr lacks '${STDERR_HAS}':\n${err}")
+  endif()
+endif()
+if(DEFINED STDOUT_HAS)
+  string(FIND "${out}" "${STDOUT_HAS}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "stdout lacks '${STDOUT_HAS}':\n${out}")
   endif()
 endif()

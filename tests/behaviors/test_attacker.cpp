@@ -217,6 +217,33 @@ TEST(Attacker, ApproachTaskEndsWhenTheFlcStopsAtTheBall) {
   EXPECT_TRUE(r.attacker.record().done);
 }
 
+// Before the goal has been seen, the FLC's alpha is the configured one: 0 in the paper's
+// form, where the hand FLC stops at the ball facing who knows where; 180 ("behind") keeps
+// it from stopping until the goal is seen.
+TEST(Attacker, AnUnseenGoalsAlphaIsTheConfiguredOne) {
+  EXPECT_EQ(flc_inputs(LocalMap{}).alpha_deg, 0.0);
+  EXPECT_EQ(flc_inputs(LocalMap{}, 180).alpha_deg, 180.0);
+  for (const double unknown : {0.0, 180.0}) {
+    AttackerParams p;
+    p.task = Task::kApproach;
+    p.unknown_goal_alpha_deg = unknown;
+    Rig r(p);
+    r.step(kNearBall);  // no goal in view, ever
+    r.step(kNearBall);
+    const AttackerOutput o = r.step(kNearBall);
+    ASSERT_EQ(r.attacker.state(), State::kApproachBall) << unknown;
+    EXPECT_FALSE(r.attacker.map().goal().known) << unknown;
+    EXPECT_EQ(r.attacker.record().flc.alpha_deg, unknown);
+    if (unknown == 0) {
+      EXPECT_EQ(o.command, StepCommand::kStop);  // "aligned": done, with no goal seen
+      EXPECT_TRUE(r.attacker.record().done);
+    } else {
+      EXPECT_NE(o.command, StepCommand::kStop);  // alpha Left (180): not done yet
+      EXPECT_FALSE(r.attacker.record().done);
+    }
+  }
+}
+
 TEST(Attacker, GlancesAtTheGoalNearTheBallAndReturns) {
   Rig r;
   bool looked_up = false, back_on_ball = false;
