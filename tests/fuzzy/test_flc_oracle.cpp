@@ -103,38 +103,51 @@ struct Counts {
   int fired = 0, none = 0, pattern_edge = 0;
 };
 
-// Compares every engine with fuzzylite on kSamples inputs drawn over each range widened by
-// 20 % on both sides (out-of-range values and clamping are exercised).
-void compare(const FlcSpec& spec, uint64_t seed, Counts* counts) {
-  Oracle oracle(spec);
-  auto d = ApproachFlc<double>::build(spec, nullptr);
-  auto f = ApproachFlc<float>::build(spec, nullptr);
-  auto q = ApproachFlc<Fixed>::build(spec, nullptr);
-  ASSERT_TRUE(d && f && q);
-  std::mt19937_64 rng(seed);
+// kSamples inputs drawn over each range widened by 20 % on both sides (out-of-range values
+// and clamping are exercised); half of them sit exactly on a vertex of one input (the
+// breakpoints).
+struct Sampler {
+  const FlcSpec& spec;
+  std::mt19937_64 rng;
   std::array<std::uniform_real_distribution<double>, 3> dist;
-  double x_max = 0;
-  for (size_t i = 0; i < 3; ++i) {
-    const auto& in = spec.inputs[i];
-    const double pad = 0.2 * (in.max - in.min);
-    dist[i] = std::uniform_real_distribution<double>(in.min - pad, in.max + pad);
-    x_max = std::max({x_max, std::fabs(in.min - pad), std::fabs(in.max + pad)});
+  double x_max = 0;  // the largest magnitude drawn
+  Sampler(const FlcSpec& s, uint64_t seed) : spec(s), rng(seed) {
+    for (size_t i = 0; i < 3; ++i) {
+      const auto& in = spec.inputs[i];
+      const double pad = 0.2 * (in.max - in.min);
+      dist[i] = std::uniform_real_distribution<double>(in.min - pad, in.max + pad);
+      x_max = std::max({x_max, std::fabs(in.min - pad), std::fabs(in.max + pad)});
+    }
   }
-  const Tolerance tf = tolerance<float>(spec, x_max), tq = tolerance<Fixed>(spec, x_max);
-  ApproachFlc<double>::Result rd;
-  ApproachFlc<float>::Result rf;
-  ApproachFlc<Fixed>::Result rq;
-  for (int n = 0; n < kSamples; ++n) {
+  std::array<double, 3> operator()(int n) {
     std::array<double, 3> x{};
     for (size_t i = 0; i < 3; ++i)
       x[i] = dist[i](rng);
-    // Half of the samples sit exactly on a vertex of one input: the breakpoints.
     if (n % 2 == 1) {
       const size_t i = static_cast<size_t>(n / 2) % 3;
       const auto& t = spec.inputs[i].sets[static_cast<size_t>(n / 6) % 3].shape;
       const double v[4] = {t.a, t.b, t.c, t.d};
       x[i] = v[(n / 18) % 4];
     }
+    return x;
+  }
+};
+
+// Compares every engine with fuzzylite on the Sampler's inputs.
+void compare(const FlcSpec& spec, uint64_t seed, Counts* counts) {
+  Oracle oracle(spec);
+  auto d = ApproachFlc<double>::build(spec, nullptr);
+  auto f = ApproachFlc<float>::build(spec, nullptr);
+  auto q = ApproachFlc<Fixed>::build(spec, nullptr);
+  ASSERT_TRUE(d && f && q);
+  Sampler sample(spec, seed);
+  const double x_max = sample.x_max;
+  const Tolerance tf = tolerance<float>(spec, x_max), tq = tolerance<Fixed>(spec, x_max);
+  ApproachFlc<double>::Result rd;
+  ApproachFlc<float>::Result rf;
+  ApproachFlc<Fixed>::Result rq;
+  for (int n = 0; n < kSamples; ++n) {
+    const std::array<double, 3> x = sample(n);
     const double expected = oracle.infer(x);
     d->infer_double(x, rd);
     ASSERT_EQ(rd.ok(), !std::isnan(expected))
@@ -203,7 +216,7 @@ TEST(FuzzyliteOracle, RandomValidParameterSets) {
 }
 
 // The strongest-rule form (Decoding::kStrongestRule, FLL `activation: Highest 1`) against
-// fuzzylite on kSamples inputs, as compare() draws them: fuzzylite's own Highest-1 engine
+// fuzzylite on the Sampler's inputs: fuzzylite's own Highest-1 engine
 // from the same FLL, and a General-activation copy whose rules' activation degrees give
 // the strongest strength. The double engine's command is the consequent of the cell of
 // every input's strongest set (fuzzylite's memberships, the first of equals), a rule of
@@ -226,30 +239,15 @@ void compare_strongest(FlcSpec spec, uint64_t seed, StrongestCounts* counts) {
   auto f = ApproachFlc<float>::build(spec, nullptr);
   auto q = ApproachFlc<Fixed>::build(spec, nullptr);
   ASSERT_TRUE(d && f && q);
-  std::mt19937_64 rng(seed);
-  std::array<std::uniform_real_distribution<double>, 3> dist;
-  double x_max = 0;
-  for (size_t i = 0; i < 3; ++i) {
-    const auto& in = spec.inputs[i];
-    const double pad = 0.2 * (in.max - in.min);
-    dist[i] = std::uniform_real_distribution<double>(in.min - pad, in.max + pad);
-    x_max = std::max({x_max, std::fabs(in.min - pad), std::fabs(in.max + pad)});
-  }
+  Sampler sample(spec, seed);
+  const double x_max = sample.x_max;
   const double dmu =
       std::max(tolerance<float>(spec, x_max).dalpha, tolerance<Fixed>(spec, x_max).dalpha);
   ApproachFlc<double>::Result rd;
   ApproachFlc<float>::Result rf;
   ApproachFlc<Fixed>::Result rq;
   for (int n = 0; n < kSamples; ++n) {
-    std::array<double, 3> x{};
-    for (size_t i = 0; i < 3; ++i)
-      x[i] = dist[i](rng);
-    if (n % 2 == 1) {  // on a vertex of one input
-      const size_t i = static_cast<size_t>(n / 2) % 3;
-      const auto& t = spec.inputs[i].sets[static_cast<size_t>(n / 6) % 3].shape;
-      const double v[4] = {t.a, t.b, t.c, t.d};
-      x[i] = v[(n / 18) % 4];
-    }
+    const std::array<double, 3> x = sample(n);
     const double expected = highest.infer(x);
     general.infer(x);
     d->infer_double(x, rd);
