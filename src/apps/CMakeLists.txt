@@ -22,7 +22,7 @@ endif()
 
 if(NOT QF_CORE_ONLY)
 add_executable(quadfuzz main.cpp flc_command.cpp motion_command.cpp sim_command.cpp setup.cpp robot_setup.cpp
-                        eval_command.cpp identify_command.cpp learn_command.cpp)
+                        eval_command.cpp workers.cpp identify_command.cpp learn_command.cpp)
 target_compile_definitions(quadfuzz PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(quadfuzz PRIVATE quadfuzz::fuzzy quadfuzz::runtime_lcm quadfuzz::lockstep quadfuzz::learning CLI11::CLI11
                                        nlohmann_json::nlohmann_json)

@@ -10,9 +10,11 @@
 
 #include "quadfuzz/learning/diagnosis.hpp"
 #include "quadfuzz/learning/env.hpp"
+#include "quadfuzz/learning/parallel.hpp"
 #include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "setup.hpp"
+#include "workers.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -68,6 +70,7 @@ void add_eval_command(CLI::App& app) {
                                        step_model = QF_SOURCE_DIR "/config/step_model.toml";
     uint64_t seed = 1;
     bool json = false;
+    int workers = 1;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -91,7 +94,12 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--step-model", o->step_model, "the step model for --env step (TOML)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--json", o->json, "print JSON (otherwise a summary line)");
+  cmd->add_option("--workers", o->workers,
+                  "worker processes (one ODE world each; 0: one per core); the results are the "
+                  "same for any count")
+      ->check(CLI::Range(0, 1024));
   cmd->callback([o, flc_opt, seed_opt] {
+    if (o->workers == 0) o->workers = learning::thread_count(0);
     const sim::Scenario base = load_scenario_or_exit("quadfuzz eval", o->scenario);
     const std::vector<Start> starts = read_starts(o->starts);
     check_step_or_exit("quadfuzz eval", base, o->scenario);
@@ -103,11 +111,10 @@ void add_eval_command(CLI::App& app) {
     std::unique_ptr<learning::StepEnv> step_env;
     if (o->env == "step")
       step_env = make_step_env("quadfuzz eval", base, robot, cfg, o->step_model);
-    nlohmann::json runs = nlohmann::json::array();
-    double payoff_sum = 0, n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
-    int falls = 0, scored = 0;
-    std::array<int, learning::kNumRunClasses> classes{};
-    for (size_t i = 0; i < starts.size(); ++i) {
+    // One start's run as its JSON record; depends on i alone (its start and seed), so the
+    // records are the same whatever the number of worker processes.
+    auto run_one = [&](size_t i) -> nlohmann::json {
+      const uint64_t solver_before = sim::World::solver_messages();
       sim::Scenario sc = base;
       const Start& s = starts[i];
       sc.robot = {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180};
@@ -140,15 +147,13 @@ void add_eval_command(CLI::App& app) {
           r = runtime::run_lockstep(sc, robot, cfg, flc, opt);
           trial = learning::trial_result(r, sc);
         } catch (const std::runtime_error& e) {
-          std::cerr << "quadfuzz eval: start " << i + 1 << ": " << e.what() << "\n";
-          throw CLI::RuntimeError(3);
+          throw std::runtime_error("start " + std::to_string(i + 1) + ": " + e.what());
         }
       }
       const double pay = learning::payoff(base.task.payoff, trial.outcome);
       nlohmann::json why;  // the failure taxonomy (ODE: the per-step samples say why)
       {
         const learning::Diagnosis d = learning::diagnose(r, sc);
-        ++classes[static_cast<size_t>(d.run_class)];
         why = {{"class", learning::to_string(d.run_class)}};
         if (!step_env) {
           nlohmann::json in_state, commands;
@@ -174,33 +179,55 @@ void add_eval_command(CLI::App& app) {
                {"commands", commands}});
         }
       }
-      payoff_sum += pay;
-      n_ok += r.success;
-      steps += r.steps;
-      dist += r.final.dist_m * 1e3;
-      theta += std::fabs(r.final.theta_rad) * 180 / M_PI;
-      alpha += std::fabs(r.final.alpha_rad) * 180 / M_PI;
-      falls += r.fell;
-      scored += r.scored;
-      wall += r.wall_time_s;
-      runs.push_back({{"start", i + 1},
-                      {"seed", sc.world.seed},
-                      {"success", r.success},
-                      {"payoff", pay},
-                      {"scored", r.scored},
-                      {"arrived", r.arrived},
-                      {"fell", r.fell},
-                      {"steps", r.steps},
-                      {"sim_time_s", r.sim_time_s},
-                      {"final_dist_mm", r.final.dist_m * 1e3},
-                      {"final_theta_deg", r.final.theta_rad * 180 / M_PI},
-                      {"final_alpha_deg", r.final.alpha_rad * 180 / M_PI},
-                      {"final_x_mm", r.end.body.translation().x() * 1e3},
-                      {"final_y_mm", r.end.body.translation().y() * 1e3},
-                      {"final_heading_deg", r.end.heading_rad * 180 / M_PI},
-                      {"final_ball_x_mm", r.end.ball.x() * 1e3},
-                      {"final_ball_y_mm", r.end.ball.y() * 1e3},
-                      {"diagnosis", why}});
+      return nlohmann::json{{"start", i + 1},
+                            {"seed", sc.world.seed},
+                            {"success", r.success},
+                            {"payoff", pay},
+                            {"scored", r.scored},
+                            {"arrived", r.arrived},
+                            {"fell", r.fell},
+                            {"steps", r.steps},
+                            {"sim_time_s", r.sim_time_s},
+                            {"final_dist_mm", r.final.dist_m * 1e3},
+                            {"final_theta_deg", r.final.theta_rad * 180 / M_PI},
+                            {"final_alpha_deg", r.final.alpha_rad * 180 / M_PI},
+                            {"final_x_mm", r.end.body.translation().x() * 1e3},
+                            {"final_y_mm", r.end.body.translation().y() * 1e3},
+                            {"final_heading_deg", r.end.heading_rad * 180 / M_PI},
+                            {"final_ball_x_mm", r.end.ball.x() * 1e3},
+                            {"final_ball_y_mm", r.end.ball.y() * 1e3},
+                            {"wall_time_s", r.wall_time_s},
+                            {"solver_messages", sim::World::solver_messages() - solver_before},
+                            {"diagnosis", why}};
+    };
+    std::vector<nlohmann::json> records;
+    try {
+      records = run_in_workers(starts.size(), o->workers, run_one);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "quadfuzz eval: " << e.what() << "\n";
+      throw CLI::RuntimeError(3);
+    }
+    nlohmann::json runs = nlohmann::json::array();
+    double payoff_sum = 0, n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
+    int falls = 0, scored = 0;
+    uint64_t solver_messages = 0;
+    std::array<int, learning::kNumRunClasses> classes{};
+    for (nlohmann::json& run : records) {
+      payoff_sum += run["payoff"].get<double>();
+      n_ok += run["success"].get<bool>();
+      steps += run["steps"].get<int>();
+      dist += run["final_dist_mm"].get<double>();
+      theta += std::fabs(run["final_theta_deg"].get<double>());
+      alpha += std::fabs(run["final_alpha_deg"].get<double>());
+      falls += run["fell"].get<bool>();
+      scored += run["scored"].get<bool>();
+      wall += run["wall_time_s"].get<double>();
+      solver_messages += run["solver_messages"].get<uint64_t>();
+      const std::string cls = run["diagnosis"]["class"].get<std::string>();
+      for (int c = 0; c < learning::kNumRunClasses; ++c)
+        if (cls == learning::to_string(static_cast<learning::RunClass>(c)))
+          ++classes[static_cast<size_t>(c)];
+      runs.push_back(std::move(run));
     }
     const double n = static_cast<double>(starts.size());
     nlohmann::json by_class;
@@ -222,7 +249,8 @@ void add_eval_command(CLI::App& app) {
                                 {"falls", falls},
                                 {"scored", scored},
                                 {"classes", by_class},
-                                {"solver_messages", sim::World::solver_messages()},
+                                {"solver_messages", solver_messages},
+                                {"workers", o->workers},
                                 {"wall_time_s", wall}};
     if (o->json) {
       std::cout << nlohmann::json{{"scenario", base.name},

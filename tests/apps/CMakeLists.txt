@@ -52,9 +52,14 @@ add_test(NAME cli.eval_bad_starts
 set_tests_properties(cli.sim_step_must_divide_the_tick cli.eval_bad_starts PROPERTIES LABELS cli)
 # The improved form's scenario and its learned FLC run, and eval names each run's class.
 add_test(NAME cli.eval_reports_the_failure_classes
-         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/approach_strongest.toml;--starts;${here}/two_starts.csv;--env;step"
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/approach_strongest.toml;--starts;${here}/three_starts.csv;--env;step"
                  "-DSTDOUT_HAS=; runs by class: " -P ${cmp})
-set_tests_properties(cli.eval_reports_the_failure_classes PROPERTIES LABELS cli)
+add_test(NAME cli.eval_same_results_whatever_the_worker_count
+         COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/config/approach_strongest.toml
+                 -DSTARTS=${here}/three_starts.csv -P ${here}/eval_workers.cmake)
+set_tests_properties(cli.eval_reports_the_failure_classes
+                     cli.eval_same_results_whatever_the_worker_count PROPERTIES LABELS cli)
 add_test(NAME cli.identify_writes_a_model
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;identify;--steps;12;--json" -P ${cmp})
 add_test(NAME cli.identify_bad_step

@@ -1,0 +1,160 @@
+#include "workers.hpp"
+
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace quadfuzz::apps {
+namespace {
+
+bool write_all(int fd, const std::string& s) {
+  size_t done = 0;
+  while (done < s.size()) {
+    const ssize_t w = ::write(fd, s.data() + done, s.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    done += static_cast<size_t>(w);
+  }
+  return true;
+}
+
+// A worker: its share of the indices, one line each ({"i", "r"} or {"i", "error"}); never
+// returns (no static destructors or atexit handlers of the parent run in it).
+[[noreturn]] void work(int fd, size_t n, size_t first, size_t stride,
+                       const std::function<nlohmann::json(size_t)>& fn) {
+  int status = 0;
+  for (size_t i = first; i < n; i += stride) {
+    nlohmann::json line = {{"i", i}};
+    try {
+      line["r"] = fn(i);
+    } catch (const std::exception& e) {
+      line["error"] = e.what();
+      status = 1;
+    }
+    if (!write_all(fd, line.dump() + "\n")) _exit(2);
+    if (status != 0) break;
+  }
+  ::close(fd);
+  _exit(status);
+}
+
+}  // namespace
+
+std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
+                                           const std::function<nlohmann::json(size_t)>& fn) {
+  std::vector<nlohmann::json> out(n);
+  if (workers <= 1 || n <= 1) {
+    for (size_t i = 0; i < n; ++i)
+      out[i] = fn(i);
+    return out;
+  }
+  const size_t k = std::min(static_cast<size_t>(workers), n);
+  struct Worker {
+    pid_t pid = -1;
+    int fd = -1;
+    std::string buffer;
+  };
+  std::vector<Worker> ws(k);
+  std::string failure;  // set-up failures
+  for (size_t w = 0; w < k; ++w) {
+    int fds[2];
+    if (::pipe(fds) != 0) {
+      failure = std::string("cannot make a pipe: ") + std::strerror(errno);
+      break;
+    }
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::close(fds[0]);
+      for (size_t v = 0; v < w; ++v)
+        ::close(ws[v].fd);
+      work(fds[1], n, w, k, fn);
+    }
+    ::close(fds[1]);
+    if (pid < 0) {
+      ::close(fds[0]);
+      failure = std::string("cannot start a worker: ") + std::strerror(errno);
+      break;
+    }
+    ws[w].pid = pid;
+    ws[w].fd = fds[0];
+  }
+  std::vector<bool> have(n, false);
+  std::map<size_t, std::string> errors;  // index -> message
+  auto take = [&](const std::string& text) {
+    nlohmann::json line = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (!line.is_object() || !line.contains("i") || !line["i"].is_number_unsigned()) {
+      errors[n] = "a worker sent a malformed record";
+      return;
+    }
+    const size_t i = line["i"].get<size_t>();
+    if (i >= n) return;
+    if (line.contains("error")) {
+      errors[i] = line["error"].is_string() ? line["error"].get<std::string>() : "error";
+    } else if (line.contains("r")) {
+      out[i] = std::move(line["r"]);
+      have[i] = true;
+    }
+  };
+  for (;;) {
+    std::vector<pollfd> fds;
+    std::vector<size_t> of;
+    for (size_t w = 0; w < k; ++w)
+      if (ws[w].fd >= 0) {
+        fds.push_back({ws[w].fd, POLLIN, 0});
+        of.push_back(w);
+      }
+    if (fds.empty()) break;
+    if (::poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      failure = std::string("poll: ") + std::strerror(errno);
+      for (size_t w : of) {
+        ::close(ws[w].fd);
+        ws[w].fd = -1;
+      }
+      break;
+    }
+    for (size_t j = 0; j < fds.size(); ++j) {
+      if (fds[j].revents == 0) continue;
+      Worker& w = ws[of[j]];
+      char chunk[65536];
+      const ssize_t got = ::read(w.fd, chunk, sizeof chunk);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) {
+        ::close(w.fd);
+        w.fd = -1;
+        continue;
+      }
+      w.buffer.append(chunk, static_cast<size_t>(got));
+      for (size_t nl; (nl = w.buffer.find('\n')) != std::string::npos;) {
+        take(w.buffer.substr(0, nl));
+        w.buffer.erase(0, nl + 1);
+      }
+    }
+  }
+  for (size_t w = 0; w < k; ++w) {
+    if (ws[w].pid < 0) continue;
+    int status = 0;
+    while (::waitpid(ws[w].pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFSIGNALED(status) && failure.empty())
+      failure = "worker " + std::to_string(w + 1) + " died (signal " +
+                std::to_string(WTERMSIG(status)) + ")";
+  }
+  if (!errors.empty()) {
+    const auto& [i, message] = *errors.begin();
+    throw std::runtime_error(i < n ? message : message + " (index unknown)");
+  }
+  if (!failure.empty()) throw std::runtime_error(failure);
+  for (size_t i = 0; i < n; ++i)
+    if (!have[i]) throw std::runtime_error("run " + std::to_string(i + 1) + ": no result from its worker");
+  return out;
+}
+
+}  // namespace quadfuzz::apps
