@@ -153,7 +153,8 @@ std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
   }
   if (!failure.empty()) throw std::runtime_error(failure);
   for (size_t i = 0; i < n; ++i)
-    if (!have[i]) throw std::runtime_error("run " + std::to_string(i + 1) + ": no result from its worker");
+    if (!have[i])
+      throw std::runtime_error("run " + std::to_string(i + 1) + ": no result from its worker");
   return out;
 }
 
