@@ -163,20 +163,18 @@ void add_eval_command(CLI::App& app) {
           for (int c = 0; c < gait::kNumStepCommands; ++c)
             commands[gait::to_string(static_cast<gait::StepCommand>(c))] =
                 d.commands[static_cast<size_t>(c)];
-          why.update(
-              {{"final_state", behaviors::to_string(r.samples.empty() ? r.last_record.state
-                                                                      : r.samples.back().state)},
-               {"steps_in_state", in_state},
-               {"transitions", d.transitions},
-               {"ball_lost", d.ball_lost},
-               {"ball_moved_mm", d.ball_moved_m * 1e3},
-               {"pushed_mm", d.pushed_m * 1e3},
-               {"reversals", d.reversals},
-               {"lost_at_mm", d.lost_at_m < 0 ? -1.0 : d.lost_at_m * 1e3},
-               {"steps_in_success", d.steps_in_success},
-               {"passed_success", d.passed_success},
-               {"closest_mm", d.closest_m * 1e3},
-               {"commands", commands}});
+          why.update({{"final_state", behaviors::to_string(trial.final_state)},
+                      {"steps_in_state", in_state},
+                      {"transitions", d.transitions},
+                      {"ball_lost", d.ball_lost},
+                      {"ball_moved_mm", d.ball_moved_m * 1e3},
+                      {"pushed_mm", d.pushed_m * 1e3},
+                      {"reversals", d.reversals},
+                      {"lost_at_mm", d.lost_at_m < 0 ? -1.0 : d.lost_at_m * 1e3},
+                      {"steps_in_success", d.steps_in_success},
+                      {"passed_success", d.passed_success},
+                      {"closest_mm", d.closest_m * 1e3},
+                      {"commands", commands}});
         }
       }
       return nlohmann::json{{"start", i + 1},
@@ -211,7 +209,9 @@ void add_eval_command(CLI::App& app) {
     double payoff_sum = 0, n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
     int falls = 0, scored = 0;
     uint64_t solver_messages = 0;
-    std::array<int, learning::kNumRunClasses> classes{};
+    nlohmann::json by_class;  // every class, in the taxonomy's order
+    for (int c = 0; c < learning::kNumRunClasses; ++c)
+      by_class[learning::to_string(static_cast<learning::RunClass>(c))] = 0;
     for (nlohmann::json& run : records) {
       payoff_sum += run["payoff"].get<double>();
       n_ok += run["success"].get<bool>();
@@ -223,21 +223,16 @@ void add_eval_command(CLI::App& app) {
       scored += run["scored"].get<bool>();
       wall += run["wall_time_s"].get<double>();
       solver_messages += run["solver_messages"].get<uint64_t>();
-      const std::string cls = run["diagnosis"]["class"].get<std::string>();
-      for (int c = 0; c < learning::kNumRunClasses; ++c)
-        if (cls == learning::to_string(static_cast<learning::RunClass>(c)))
-          ++classes[static_cast<size_t>(c)];
+      nlohmann::json& count = by_class[run["diagnosis"]["class"].get<std::string>()];
+      count = count.get<int>() + 1;
       runs.push_back(std::move(run));
     }
     const double n = static_cast<double>(starts.size());
-    nlohmann::json by_class;
     std::string class_line;
     for (int c = 0; c < learning::kNumRunClasses; ++c) {
-      const auto k = static_cast<learning::RunClass>(c);
-      by_class[learning::to_string(k)] = classes[static_cast<size_t>(c)];
-      if (classes[static_cast<size_t>(c)] > 0)
-        class_line += std::string(class_line.empty() ? "" : ", ") + learning::to_string(k) + " " +
-                      std::to_string(classes[static_cast<size_t>(c)]);
+      const char* name = learning::to_string(static_cast<learning::RunClass>(c));
+      if (const int k = by_class[name].get<int>(); k > 0)
+        class_line += std::string(class_line.empty() ? "" : ", ") + name + " " + std::to_string(k);
     }
     const nlohmann::json agg = {{"starts", starts.size()},
                                 {"success_rate", n_ok / n},

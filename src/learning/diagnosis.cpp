@@ -62,11 +62,6 @@ const char* to_string(RunClass c) noexcept {
   return "?";
 }
 
-bool in_success_region(const sim::TaskSpec& task, const runtime::FinalState& s) noexcept {
-  return s.dist_m <= task.success_dist_m && std::fabs(s.theta_rad) <= task.success_theta_rad &&
-         std::fabs(s.alpha_rad) <= task.success_alpha_rad;
-}
-
 runtime::FinalState state_at(const runtime::StepSample& s, const sim::FieldSpec& field) noexcept {
   sim::Truth t;
   t.body.translation() = sim::Vec3(s.x_m, s.y_m, 0);
@@ -82,31 +77,31 @@ Diagnosis diagnose(const runtime::RunResult& run, const sim::Scenario& sc) {
   d.ball_moved_m = (run.end.ball - run.start.ball).head<2>().norm();
   d.closest_m = run.final.dist_m;
   bool found = false;
+  double previous_dist_m = 0;  // the body's distance to the ball at the previous step
   for (size_t i = 0; i < run.samples.size(); ++i) {
     const runtime::StepSample& s = run.samples[i];
     ++d.steps_in_state[static_cast<size_t>(s.state)];
-    d.commands[static_cast<size_t>(s.command)] += gait::is_valid(s.command) ? 1 : 0;
+    if (gait::is_valid(s.command)) ++d.commands[static_cast<size_t>(s.command)];
     const runtime::FinalState st = state_at(s, sc.world.field);
     d.closest_m = std::min(d.closest_m, st.dist_m);
-    const bool inside = in_success_region(task, st);
-    d.steps_in_success += inside;
-    if (i == 0) continue;
-    const runtime::StepSample& p = run.samples[i - 1];
-    if (s.state != p.state) ++d.transitions;
-    if (s.state == behaviors::State::kLookForBall && p.state != behaviors::State::kLookForBall &&
-        found) {
-      ++d.ball_lost;
-      d.lost_at_m = state_at(p, sc.world.field).dist_m;
+    d.steps_in_success += runtime::in_success_region(task, st);
+    if (i > 0) {
+      const runtime::StepSample& p = run.samples[i - 1];
+      if (s.state != p.state) ++d.transitions;
+      if (s.state == behaviors::State::kLookForBall && p.state != behaviors::State::kLookForBall &&
+          found) {
+        ++d.ball_lost;
+        d.lost_at_m = previous_dist_m;
+      }
+      if (s.command != StepCommand::kStop && s.command == opposite(p.command)) ++d.reversals;
+      if (previous_dist_m < kPushReachM)
+        d.pushed_m += std::hypot(s.ball_x_m - p.ball_x_m, s.ball_y_m - p.ball_y_m);
     }
     if (s.state != behaviors::State::kLookForBall) found = true;
-    if (s.command != StepCommand::kStop && s.command == opposite(p.command)) ++d.reversals;
-    if (state_at(p, sc.world.field).dist_m < kPushReachM)
-      d.pushed_m += std::hypot(s.ball_x_m - p.ball_x_m, s.ball_y_m - p.ball_y_m);
+    previous_dist_m = st.dist_m;
   }
-  const bool ended_inside = in_success_region(task, run.final);
-  d.passed_success = d.steps_in_success > 0 && !ended_inside;
-  const behaviors::State last_state =
-      run.samples.empty() ? run.last_record.state : run.samples.back().state;
+  d.passed_success = d.steps_in_success > 0 && !runtime::in_success_region(task, run.final);
+  const behaviors::State last_state = run.last_record.state;  // the FSM's at its last decision
   if (approach ? run.success : run.scored)
     d.run_class = RunClass::kSuccess;
   else if (run.fell)

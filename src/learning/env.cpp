@@ -21,13 +21,6 @@ namespace {
 
 constexpr double kDeg = 180 / M_PI;
 
-// Approach criteria of the scenario on a final state (as runtime::run_lockstep decides).
-bool approach_success(const sim::TaskSpec& task, const runtime::FinalState& f, bool fell) {
-  return !fell && f.dist_m <= task.success_dist_m &&
-         std::fabs(f.theta_rad) <= task.success_theta_rad &&
-         std::fabs(f.alpha_rad) <= task.success_alpha_rad;
-}
-
 void finish(TrialResult& r, const sim::Scenario& sc, const sim::Truth& end) {
   const runtime::FinalState f = runtime::final_state(end, sc.world.field);
   r.final_x_m = end.body.translation().x();
@@ -38,7 +31,7 @@ void finish(TrialResult& r, const sim::Scenario& sc, const sim::Truth& end) {
   r.final_dist_m = f.dist_m;
   r.final_theta_rad = f.theta_rad;
   r.final_alpha_rad = f.alpha_rad;
-  r.success = approach_success(sc.task, f, r.fell);
+  r.success = !r.fell && runtime::in_success_region(sc.task, f);  // as run_lockstep decides
   r.outcome.steps = r.steps;
   r.outcome.final_theta_deg = f.theta_rad * kDeg;
   r.outcome.final_alpha_deg = f.alpha_rad * kDeg;
@@ -283,7 +276,7 @@ TrialResult trial_result(const runtime::RunResult& r, const sim::Scenario& sc) {
   for (const runtime::StepSample& s : r.samples)
     res.outcome.sum_ball_px += s.ball_px;
   res.sim_time_s = r.sim_time_s;
-  res.final_state = r.samples.empty() ? r.last_record.state : r.samples.back().state;
+  res.final_state = r.last_record.state;  // the FSM's at its last decision
   finish(res, sc, r.end);
   return res;
 }

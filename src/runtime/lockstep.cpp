@@ -32,6 +32,11 @@ FinalState final_state(const sim::Truth& t, const sim::FieldSpec& field) {
           behaviors::wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - ball_dir)};
 }
 
+bool in_success_region(const sim::TaskSpec& task, const FinalState& s) noexcept {
+  return s.dist_m <= task.success_dist_m && std::fabs(s.theta_rad) <= task.success_theta_rad &&
+         std::fabs(s.alpha_rad) <= task.success_alpha_rad;
+}
+
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t) {
   heading.update(t.heading_rad);
   r.fell = r.fell || t.fell;
@@ -156,9 +161,7 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
       res.success = res.scored;
       break;
     case sim::TaskSpec::Kind::kApproach:
-      res.success = !res.fell && res.final.dist_m <= task.success_dist_m &&
-                    std::fabs(res.final.theta_rad) <= task.success_theta_rad &&
-                    std::fabs(res.final.alpha_rad) <= task.success_alpha_rad;
+      res.success = !res.fell && in_success_region(task, res.final);
       break;
   }
   return res;

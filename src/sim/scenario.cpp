@@ -100,27 +100,12 @@ const char* to_string(PayoffSpec::Form f) {
 
 std::vector<std::string> PayoffSpec::validate() const {
   std::vector<std::string> errors;
-  const struct {
-    const char* name;
-    double value;
-    bool positive;  // else non-negative
-  } fields[] = {{"w1", w1, false},
-                {"w2", w2, false},
-                {"w3", w3, false},
-                {"w4", w4, false},
-                {"w5", w5, false},
-                {"A", A, true},
-                {"B", B, true},
-                {"C", C, true},
-                {"bonus", bonus, false},
-                {"w_early", w_early, false},
-                {"w_dist", w_dist, false},
-                {"w_theta", w_theta, false},
-                {"w_alpha", w_alpha, false}};
-  for (const auto& f : fields) {
-    if (!std::isfinite(f.value) || f.value < 0 || (f.positive && f.value == 0))
-      errors.push_back(std::string("payoff.") + f.name + ": expected a finite number " +
-                       (f.positive ? "> 0" : ">= 0") + ", got " + std::to_string(f.value));
+  for (const auto& [name, value] : fields()) {
+    if (name == "form") continue;
+    const bool positive = name == "A" || name == "B" || name == "C";  // else non-negative
+    if (!std::isfinite(value) || value < 0 || (positive && value == 0))
+      errors.push_back("payoff." + name + ": expected a finite number " +
+                       (positive ? "> 0" : ">= 0") + ", got " + std::to_string(value));
   }
   return errors;
 }

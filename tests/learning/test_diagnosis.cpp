@@ -43,8 +43,9 @@ runtime::RunResult finish(std::vector<runtime::StepSample> samples, const sim::S
   r.start.ball = sim::Vec3(a.ball_x_m, a.ball_y_m, 0);
   r.end.ball = sim::Vec3(z.ball_x_m, z.ball_y_m, 0);
   r.final = state_at(z, sc.world.field);
-  r.success = in_success_region(sc.task, r.final);
+  r.success = runtime::in_success_region(sc.task, r.final);
   r.steps = static_cast<int>(r.samples.size());
+  r.last_record.state = z.state;  // the FSM's record of its last decision
   return r;
 }
 

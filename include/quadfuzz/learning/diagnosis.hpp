@@ -45,10 +45,6 @@ struct Diagnosis {
   std::array<int, gait::kNumStepCommands> commands{};  // how often each command was decided
 };
 
-/// The scenario's success test (approach) on a state: distance body centre -> ball,
-/// ball direction relative to the heading, goal direction relative to the ball's.
-bool in_success_region(const sim::TaskSpec& task, const runtime::FinalState& s) noexcept;
-
 /// The state relative to ball and goal at one recorded step (as runtime::final_state).
 runtime::FinalState state_at(const runtime::StepSample& s, const sim::FieldSpec& field) noexcept;
 

@@ -40,6 +40,9 @@ struct FinalState {
   double dist_m = 0, theta_rad = 0, alpha_rad = 0;
 };
 FinalState final_state(const sim::Truth& t, const sim::FieldSpec& field);
+/// The approach task's success test on a state: within the success distance, |theta| and
+/// |alpha| of the scenario's task (a fall is the caller's to rule out).
+bool in_success_region(const sim::TaskSpec& task, const FinalState& s) noexcept;
 
 /// Accumulates a heading across the ±pi wrap.
 class HeadingUnwrap {
