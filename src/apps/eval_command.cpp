@@ -100,7 +100,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0, 1024));
   cmd->callback([o, flc_opt, seed_opt] {
     if (o->workers == 0) o->workers = learning::thread_count(0);
-    const sim::Scenario base = load_scenario_or_exit("quadfuzz eval", o->scenario);
+    const scenario::Scenario base = load_scenario_or_exit("quadfuzz eval", o->scenario);
     const std::vector<Start> starts = read_starts(o->starts);
     check_step_or_exit("quadfuzz eval", base, o->scenario);
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz eval", base.model_path);
@@ -115,7 +115,7 @@ void add_eval_command(CLI::App& app) {
     // records are the same whatever the number of worker processes.
     auto run_one = [&](size_t i) -> nlohmann::json {
       const uint64_t solver_before = sim::World::solver_messages();
-      sim::Scenario sc = base;
+      scenario::Scenario sc = base;
       const Start& s = starts[i];
       sc.robot = {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180};
       sc.ball = sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0);
@@ -250,9 +250,9 @@ void add_eval_command(CLI::App& app) {
     if (o->json) {
       std::cout << nlohmann::json{{"scenario", base.name},
                                   {"env", o->env},
-                                  {"task", sim::to_string(base.task.kind)},
+                                  {"task", scenario::to_string(base.task.kind)},
                                   {"flc", flc_path},
-                                  {"payoff_form", sim::to_string(base.task.payoff.form)},
+                                  {"payoff_form", scenario::to_string(base.task.payoff.form)},
                                   {"runs", runs},
                                   {"aggregate", agg}}
                        .dump(2)

@@ -33,7 +33,7 @@ void add_identify_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "write the model here (TOML; default: stdout)");
   cmd->add_flag("--json", o->json, "print a JSON summary (per-command means, mm and deg)");
   cmd->callback([o] {
-    const sim::Scenario sc = load_scenario_or_exit("quadfuzz identify", o->scenario);
+    const scenario::Scenario sc = load_scenario_or_exit("quadfuzz identify", o->scenario);
     check_step_or_exit("quadfuzz identify", sc, o->scenario);
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz identify", sc.model_path);
     const learning::IdentifyResult r = learning::identify(sc, robot, o->id);

@@ -46,7 +46,7 @@ std::string content_hash(const std::string& path) {
   return buf;
 }
 
-std::unique_ptr<learning::Env> make_env(const Sources& s, const sim::Scenario& sc) {
+std::unique_ptr<learning::Env> make_env(const Sources& s, const scenario::Scenario& sc) {
   const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
   const runtime::RobotConfig cfg = robot_config_or_exit(kProgram, sc);
   if (s.env == "ode") return std::make_unique<learning::OdeEnv>(sc, robot, cfg);
@@ -220,9 +220,9 @@ void add_learn_command(CLI::App& app) {
         fail_and_exit(kProgram, {where + e.what()});
       }
     }
-    const sim::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
+    const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
     check_step_or_exit(kProgram, sc, src.scenario);
-    if (sc.task.kind != sim::TaskSpec::Kind::kApproach)
+    if (sc.task.kind != scenario::TaskSpec::Kind::kApproach)
       fail_and_exit(kProgram, {src.scenario + ": task.kind: expected \"approach\" (learning "
                                               "learns the approach-ball FLC)"});
     const std::unique_ptr<learning::Env> env = make_env(src, sc);

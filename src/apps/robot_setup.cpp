@@ -29,7 +29,6 @@ behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::
 runtime::RobotConfig robot_config_or_exit(const std::string& program, behaviors::Task task,
                                           int delay_steps, const behaviors::LocalMapParams& map) {
   runtime::RobotConfig c;
-  c.behavior.dt_s = c.motion.gait.tick_s;
   c.behavior.task = task;
   c.behavior.map = map;
   c.delay_steps = delay_steps;

@@ -8,8 +8,8 @@
 
 namespace quadfuzz::apps {
 
-sim::Scenario load_scenario_or_exit(const std::string& program, const std::string& path) {
-  auto r = sim::load_scenario(path, kDefaultModel);
+scenario::Scenario load_scenario_or_exit(const std::string& program, const std::string& path) {
+  auto r = scenario::load_scenario(path, kDefaultModel);
   if (!r.scenario) fail_and_exit(program, r.errors);
   return *r.scenario;
 }
@@ -20,12 +20,12 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
   return *r.robot;
 }
 
-std::string flc_path_for(const std::string& given, const sim::Scenario& s) {
+std::string flc_path_for(const std::string& given, const scenario::Scenario& s) {
   if (!given.empty()) return given;
   return s.task.flc_path.empty() ? kDefaultFlc : s.task.flc_path;
 }
 
-void check_step_or_exit(const std::string& program, const sim::Scenario& s,
+void check_step_or_exit(const std::string& program, const scenario::Scenario& s,
                         const std::string& source) {
   try {
     sim::physics_steps_per_tick(s.world.physics.step_s, gait::GaitParams{}.tick_s);
@@ -34,14 +34,14 @@ void check_step_or_exit(const std::string& program, const sim::Scenario& s,
   }
 }
 
-runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim::Scenario& s) {
+runtime::RobotConfig robot_config_or_exit(const std::string& program, const scenario::Scenario& s) {
   const runtime::RobotConfig c = runtime::config_for(s);
   if (const auto errors = c.validate(); !errors.empty()) fail_and_exit(program, errors);
   return c;
 }
 
 std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
-                                                 const sim::Scenario& sc,
+                                                 const scenario::Scenario& sc,
                                                  const sim::RobotDescription& robot,
                                                  const runtime::RobotConfig& cfg,
                                                  const std::string& step_model) {

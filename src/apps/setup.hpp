@@ -8,7 +8,7 @@
 #include <string>
 
 #include "quadfuzz/learning/env.hpp"
-#include "quadfuzz/sim/scenario.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
 #include "robot_setup.hpp"
 
 namespace quadfuzz::apps {
@@ -16,20 +16,20 @@ namespace quadfuzz::apps {
 inline const std::string kDefaultModel = QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf";
 
 /// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
-sim::Scenario load_scenario_or_exit(const std::string& program, const std::string& path);
+scenario::Scenario load_scenario_or_exit(const std::string& program, const std::string& path);
 sim::RobotDescription load_robot_or_exit(const std::string& program, const std::string& urdf);
 /// The FLC a run uses: the one given on the command line, else the scenario's, else the
 /// shipped config/approach_learned.fll (learned; config/approach_ball.fll is the hand-made one).
-std::string flc_path_for(const std::string& given, const sim::Scenario& s);
+std::string flc_path_for(const std::string& given, const scenario::Scenario& s);
 /// Checks that the scenario's physics step divides the controller's tick.
-void check_step_or_exit(const std::string& program, const sim::Scenario& s,
+void check_step_or_exit(const std::string& program, const scenario::Scenario& s,
                         const std::string& source);
 /// The controller for a scenario's task (attack or approach; the actuation delay).
-runtime::RobotConfig robot_config_or_exit(const std::string& program, const sim::Scenario& s);
+runtime::RobotConfig robot_config_or_exit(const std::string& program, const scenario::Scenario& s);
 /// The learners' step-model environment for a scenario: the model read from its TOML file,
 /// the camera's height and pitch measured standing in the scenario's ODE world.
 std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
-                                                 const sim::Scenario& sc,
+                                                 const scenario::Scenario& sc,
                                                  const sim::RobotDescription& robot,
                                                  const runtime::RobotConfig& cfg,
                                                  const std::string& step_model);

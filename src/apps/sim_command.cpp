@@ -17,8 +17,8 @@
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
 #include "quadfuzz/sim/camera.hpp"
-#include "quadfuzz/sim/scenario.hpp"
 #include "quadfuzz/sim/world.hpp"
 #include "setup.hpp"
 
@@ -72,7 +72,7 @@ void write_samples(const std::string& path, const runtime::RunResult& r) {
 
 // The standalone simulator node of the distributed mode: paced by the wall clock, one
 // controller tick of physics per tick period; sensors out, joint targets in.
-runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDescription& robot,
+runtime::RunResult run_distributed(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                                    const std::string& url, const std::string& log_path,
                                    TargetsIn& targets_in) {
   lcm_t* bus = lcm_create(url.c_str());
@@ -128,7 +128,8 @@ runtime::RunResult run_distributed(const sim::Scenario& sc, const sim::RobotDesc
             return;
           }
         }
-        if (k >= steps || (sc.task.kind == sim::TaskSpec::Kind::kAttack && res.scored)) stop = true;
+        if (k >= steps || (sc.task.kind == scenario::TaskSpec::Kind::kAttack && res.scored))
+          stop = true;
       },
       stop);
   if (diverged)
@@ -215,7 +216,7 @@ void add_sim_command(CLI::App& app) {
       }
       fixed = static_cast<gait::StepCommand>(code);
     }
-    sim::Scenario sc;
+    scenario::Scenario sc;
     if (scenario_opt->count() > 0) {
       sc = load_scenario_or_exit("quadfuzz sim", o->scenario);
     } else {
@@ -225,9 +226,9 @@ void add_sim_command(CLI::App& app) {
       sc.ball = {o->ball_x_mm / 1000, o->ball_y_mm / 1000, 0};
       sc.seconds = o->seconds;
       sc.world.seed = o->seed;
-      sc.task.kind = sim::TaskSpec::Kind::kAttack;
+      sc.task.kind = scenario::TaskSpec::Kind::kAttack;
     }
-    if (fixed) sc.task.kind = sim::TaskSpec::Kind::kWalk;
+    if (fixed) sc.task.kind = scenario::TaskSpec::Kind::kWalk;
     if (seconds_opt->count() > 0) sc.seconds = o->seconds;
     if (seed_opt->count() > 0) sc.world.seed = o->seed;
     if (delay_opt->count() > 0) sc.task.delay_steps = o->delay_steps;
@@ -261,7 +262,7 @@ void add_sim_command(CLI::App& app) {
     const double fwd =
         d.x() * std::cos(res.start.heading_rad) + d.y() * std::sin(res.start.heading_rad);
     const std::string mode = distributed ? "distributed" : "lockstep";
-    const std::string task = sim::to_string(sc.task.kind);
+    const std::string task = scenario::to_string(sc.task.kind);
     nlohmann::json j = {
         {"command", distributed ? "" : o->command},
         {"task", task},

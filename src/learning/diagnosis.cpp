@@ -70,10 +70,10 @@ runtime::FinalState state_at(const runtime::StepSample& s, const sim::FieldSpec&
   return runtime::final_state(t, field);
 }
 
-Diagnosis diagnose(const runtime::RunResult& run, const sim::Scenario& sc) {
+Diagnosis diagnose(const runtime::RunResult& run, const scenario::Scenario& sc) {
   Diagnosis d;
-  const sim::TaskSpec& task = sc.task;
-  const bool approach = task.kind == sim::TaskSpec::Kind::kApproach;
+  const scenario::TaskSpec& task = sc.task;
+  const bool approach = task.kind == scenario::TaskSpec::Kind::kApproach;
   d.ball_moved_m = (run.end.ball - run.start.ball).head<2>().norm();
   d.closest_m = run.final.dist_m;
   bool found = false;

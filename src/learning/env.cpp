@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kDeg = 180 / M_PI;
 
-void finish(TrialResult& r, const sim::Scenario& sc, const sim::Truth& end) {
+void finish(TrialResult& r, const scenario::Scenario& sc, const sim::Truth& end) {
   const runtime::FinalState f = runtime::final_state(end, sc.world.field);
   r.final_x_m = end.body.translation().x();
   r.final_y_m = end.body.translation().y();
@@ -86,15 +86,15 @@ double ball_px_at(const sim::CameraSpec& camera, double ball_radius_m, double di
   return camera.focal_px * 2 * ball_radius_m / std::fmax(distance_m, ball_radius_m);
 }
 
-sim::Scenario at_start(const sim::Scenario& scenario, const Start& s, uint64_t seed) {
-  sim::Scenario sc = scenario;
+scenario::Scenario at_start(const scenario::Scenario& scenario, const Start& s, uint64_t seed) {
+  scenario::Scenario sc = scenario;
   sc.robot = {s.x_m, s.y_m, s.heading_rad};
   sc.ball = sim::Vec3(s.ball_x_m, s.ball_y_m, 0);
   sc.world.seed = seed;
   return sc;
 }
 
-Stance measure_stance(const sim::Scenario& sc, const sim::RobotDescription& robot,
+Stance measure_stance(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                       const runtime::RobotConfig& config, double settle_s) {
   runtime::MotionNode node(config.motion);
   sim::World world(robot, sc.world);
@@ -145,7 +145,7 @@ std::vector<std::string> StepEnvParams::validate() const {
   return e;
 }
 
-StepEnv::StepEnv(const sim::Scenario& scenario, const StepModel& model,
+StepEnv::StepEnv(const scenario::Scenario& scenario, const StepModel& model,
                  const runtime::RobotConfig& config, const StepEnvParams& params)
     : Env(scenario), model_(model), config_(config), p_(params) {
   std::vector<std::string> e = p_.validate();
@@ -159,12 +159,11 @@ StepEnv::StepEnv(const sim::Scenario& scenario, const StepModel& model,
 TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& st,
                          uint64_t seed) const {
   using gait::StepCommand;
-  const sim::Scenario& sc = scenario_;
+  const scenario::Scenario& sc = scenario_;
   const gait::GaitParams& gp = config_.motion.gait;
   const int tps = p_.ticks_per_step;
   const double dt = gp.cycle_s() / tps;
-  behaviors::AttackerParams ap = config_.behavior;
-  ap.dt_s = dt;
+  const behaviors::AttackerParams& ap = config_.behavior;
   behaviors::Attacker attacker(ap, approach);
   runtime::ActuationDelay delay(config_.delay_steps);
   std::mt19937_64 rng(seed);
@@ -256,7 +255,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
   return res;
 }
 
-OdeEnv::OdeEnv(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+OdeEnv::OdeEnv(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
                const runtime::RobotConfig& config)
     : Env(scenario), robot_(robot), config_(config) {}
 
@@ -264,11 +263,11 @@ TrialResult OdeEnv::run(const behaviors::ApproachBall& approach, const Start& st
                         uint64_t seed) const {
   runtime::RunOptions opt;
   opt.record_samples = true;
-  const sim::Scenario sc = at_start(scenario_, st, seed);
+  const scenario::Scenario sc = at_start(scenario_, st, seed);
   return trial_result(runtime::run_lockstep(sc, robot_, config_, approach, opt), sc);
 }
 
-TrialResult trial_result(const runtime::RunResult& r, const sim::Scenario& sc) {
+TrialResult trial_result(const runtime::RunResult& r, const scenario::Scenario& sc) {
   TrialResult res;
   res.steps = r.steps;
   res.arrived = r.arrived;

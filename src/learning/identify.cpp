@@ -27,7 +27,7 @@ Eigen::Vector3d displacement(const Pose2& a, const Pose2& b) {
 
 }  // namespace
 
-IdentifyResult identify(const sim::Scenario& sc, const sim::RobotDescription& robot,
+IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                         const IdentifyOptions& o) {
   if (o.steps < 1 || o.steps_per_run < 1 || o.settle_cycles < 0)
     throw std::invalid_argument("identify: steps and steps_per_run must be >= 1");

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "quadfuzz/sim/toml_text.hpp"
+#include "quadfuzz/config/toml_reader.hpp"
 
 namespace quadfuzz::learning {
 namespace {
@@ -112,10 +112,10 @@ StepModelLoad StepModel::load(const std::string& path) {
 
 StepModelLoad StepModel::from_toml(const std::string& text, const std::string& source) {
   StepModelLoad out;
-  const std::optional<toml::table> parsed = sim::parse_toml(text, source, out.errors);
+  const std::optional<toml::table> parsed = config::parse_toml(text, source, out.errors);
   if (!parsed) return out;
   const toml::table& root = *parsed;
-  auto where = [&](const toml::node& n) { return sim::toml_where(source, n) + ": "; };
+  auto where = [&](const toml::node& n) { return config::toml_where(source, n) + ": "; };
   StepModel m;
   if (const toml::node* n = root.get("min_pair_count")) {
     const auto v = n->value<int64_t>();

@@ -130,7 +130,7 @@ GridBackup::GridBackup(const Env& env, const fuzzy::FlcSpec& base, const PayoffP
 
 TrialSet GridBackup::cell_trials(int rule, int sweep) const {
   const std::vector<int> cell = base_.rule_cell(rule);
-  const sim::Scenario& sc = env_.scenario();
+  const scenario::Scenario& sc = env_.scenario();
   const sim::FieldSpec& field = sc.world.field;
   std::mt19937_64 rng(
       seed_of(p_.seed, 1, static_cast<uint64_t>(rule), static_cast<uint64_t>(sweep)));

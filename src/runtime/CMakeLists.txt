@@ -14,4 +14,4 @@ if(QF_CORE_ONLY)
 endif()
 # The lockstep runtime: the ODE world and the robot controller in one process.
 qf_add_module(lockstep SOURCES lockstep.cpp sim_messages.cpp
-              DEPS quadfuzz::runtime_lcm quadfuzz::sim quadfuzz::behaviors)
+              DEPS quadfuzz::runtime_lcm quadfuzz::sim quadfuzz::scenario quadfuzz::behaviors)

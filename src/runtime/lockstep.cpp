@@ -32,7 +32,7 @@ FinalState final_state(const sim::Truth& t, const sim::FieldSpec& field) {
           behaviors::wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - ball_dir)};
 }
 
-bool in_success_region(const sim::TaskSpec& task, const FinalState& s) noexcept {
+bool in_success_region(const scenario::TaskSpec& task, const FinalState& s) noexcept {
   return s.dist_m <= task.success_dist_m && std::fabs(s.theta_rad) <= task.success_theta_rad &&
          std::fabs(s.alpha_rad) <= task.success_alpha_rad;
 }
@@ -46,20 +46,20 @@ void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t) {
     r.first_motion_s = static_cast<double>(t.utime) * 1e-6;
 }
 
-RobotConfig config_for(const sim::Scenario& s) {
-  RobotConfig c;
-  c.behavior.dt_s = c.motion.gait.tick_s;
-  c.behavior.task = s.task.kind == sim::TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
-                                                                  : behaviors::Task::kAttack;
+RobotConfig config_for(const scenario::Scenario& s, const RobotConfig& base) {
+  RobotConfig c = base;
+  c.behavior.task = s.task.kind == scenario::TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
+                                                                       : behaviors::Task::kAttack;
   c.behavior.map.focal_px = s.camera.focal_px;
   c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
   c.behavior.map.goal_width_m = s.world.field.goal_width_m;
-  c.behavior.unknown_goal_alpha_deg = s.task.unknown_goal_alpha_rad * 180 / M_PI;
+  if (s.task.unknown_goal_alpha_rad)
+    c.behavior.unknown_goal_alpha_deg = *s.task.unknown_goal_alpha_rad * 180 / M_PI;
   c.delay_steps = s.task.delay_steps;
   return c;
 }
 
-RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& robot,
+RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                        const RobotConfig& config, const behaviors::ApproachBall& approach,
                        const RunOptions& opt) {
   LogPublisher log(opt.log_path, nullptr);
@@ -73,7 +73,7 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
   const int per_tick = sim::physics_steps_per_tick(step, config.motion.gait.tick_s);
   const int truth_every = truth_every_steps(step);
   const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / step));
-  const sim::TaskSpec& task = sc.task;
+  const scenario::TaskSpec& task = sc.task;
   RunResult res;
   res.start = world->truth();
   HeadingUnwrap heading(res.start.heading_rad);
@@ -139,9 +139,9 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
       throw std::runtime_error("the simulation diverged at " +
                                std::to_string(static_cast<double>(world->utime()) * 1e-6) + " s");
     if (opt.stop_at_end) {
-      const bool ended = (task.kind == sim::TaskSpec::Kind::kAttack && res.scored) ||
-                         (task.kind == sim::TaskSpec::Kind::kApproach && res.arrived) ||
-                         (task.kind != sim::TaskSpec::Kind::kWalk && res.fell);
+      const bool ended = (task.kind == scenario::TaskSpec::Kind::kAttack && res.scored) ||
+                         (task.kind == scenario::TaskSpec::Kind::kApproach && res.arrived) ||
+                         (task.kind != scenario::TaskSpec::Kind::kWalk && res.fell);
       over = ended;
     }
   }
@@ -154,13 +154,13 @@ RunResult run_lockstep(const sim::Scenario& sc, const sim::RobotDescription& rob
   res.motion = ctl->motion().counters();
   res.last_record = ctl->attacker().record();
   switch (task.kind) {
-    case sim::TaskSpec::Kind::kWalk:
+    case scenario::TaskSpec::Kind::kWalk:
       res.success = !res.fell;
       break;
-    case sim::TaskSpec::Kind::kAttack:
+    case scenario::TaskSpec::Kind::kAttack:
       res.success = res.scored;
       break;
-    case sim::TaskSpec::Kind::kApproach:
+    case scenario::TaskSpec::Kind::kApproach:
       res.success = !res.fell && in_success_region(task, res.final);
       break;
   }

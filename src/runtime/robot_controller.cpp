@@ -9,9 +9,6 @@ std::vector<std::string> RobotConfig::validate() const {
   if (delay_steps < 0 || delay_steps > ActuationDelay::kMaxSteps)
     e.push_back("delay_steps: expected 0.." + std::to_string(ActuationDelay::kMaxSteps));
   if (settle_cycles < 0) e.push_back("settle_cycles: expected >= 0");
-  if (std::fabs(behavior.dt_s - motion.gait.tick_s) > 1e-12)
-    e.push_back("behavior.dt_s: expected the gait's tick (" + std::to_string(motion.gait.tick_s) +
-                " s)");
   return e;
 }
 

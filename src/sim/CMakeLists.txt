@@ -4,5 +4,5 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(QF_ODE REQUIRED IMPORTED_TARGET GLOBAL ode)
 find_package(urdfdom REQUIRED)
-qf_add_module(sim SOURCES robot_description.cpp world.cpp camera.cpp scenario.cpp toml_text.cpp
+qf_add_module(sim SOURCES robot_description.cpp world.cpp camera.cpp
               DEPS Eigen3::Eigen PkgConfig::QF_ODE PRIVATE_DEPS urdfdom::urdfdom_model)

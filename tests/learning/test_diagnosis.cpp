@@ -11,9 +11,9 @@ namespace {
 using behaviors::State;
 using gait::StepCommand;
 
-sim::Scenario approach_scenario() {
-  sim::Scenario sc;
-  sc.task.kind = sim::TaskSpec::Kind::kApproach;
+scenario::Scenario approach_scenario() {
+  scenario::Scenario sc;
+  sc.task.kind = scenario::TaskSpec::Kind::kApproach;
   sc.task.success_dist_m = 0.45;
   sc.task.success_theta_rad = 20 * M_PI / 180;
   sc.task.success_alpha_rad = 25 * M_PI / 180;
@@ -35,7 +35,7 @@ runtime::StepSample sample(double x, double y, double heading, double bx, double
 
 // Ends the run at its last sample (truth = the last sample) and fills the result as the
 // lockstep runner would.
-runtime::RunResult finish(std::vector<runtime::StepSample> samples, const sim::Scenario& sc) {
+runtime::RunResult finish(std::vector<runtime::StepSample> samples, const scenario::Scenario& sc) {
   runtime::RunResult r;
   r.samples = std::move(samples);
   const runtime::StepSample& a = r.samples.front();
@@ -50,7 +50,7 @@ runtime::RunResult finish(std::vector<runtime::StepSample> samples, const sim::S
 }
 
 TEST(Diagnosis, BehindTheBallFacingTheGoalIsASuccess) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const runtime::RunResult r =
       finish({sample(0, 0, 0, 1, 0, State::kLookForBall, StepCommand::kStop),
               sample(0.3, 0, 0, 1, 0, State::kApproachBall, StepCommand::kMoveForward),
@@ -69,7 +69,7 @@ TEST(Diagnosis, BehindTheBallFacingTheGoalIsASuccess) {
 }
 
 TEST(Diagnosis, NearAndFacingButOnTheGoalsSideIsTheWrongSide) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   // In front of the ball, between it and the goal, looking back at it: alpha = 180 deg.
   const runtime::RunResult r =
       finish({sample(1.6, 0, M_PI, 1, 0, State::kApproachBall, StepCommand::kTurnLeft),
@@ -81,14 +81,14 @@ TEST(Diagnosis, NearAndFacingButOnTheGoalsSideIsTheWrongSide) {
 }
 
 TEST(Diagnosis, NearButLookingAwayIsNotFacing) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const runtime::RunResult r =
       finish({sample(0.7, 0, M_PI / 2, 1, 0, State::kApproachBall, StepCommand::kTurnRight)}, sc);
   EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kNotFacing);
 }
 
 TEST(Diagnosis, TheBallOutOfSightAtTheEndIsALostBall) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const runtime::RunResult r =
       finish({sample(0, 0, 0, 1, 0, State::kLookForBall, StepCommand::kStop),
               sample(0.2, 0, 0, 1, 0, State::kApproachBall, StepCommand::kMoveForward),
@@ -101,7 +101,7 @@ TEST(Diagnosis, TheBallOutOfSightAtTheEndIsALostBall) {
 }
 
 TEST(Diagnosis, FarIsPushedWhenTheRobotWalkedTheBallAway) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   std::vector<runtime::StepSample> pushing, chasing;
   for (int k = 0; k <= 10; ++k) {
     // The ball 0.2 m ahead of the chest all the way (pushed), ending 0.6 m ahead.
@@ -120,7 +120,7 @@ TEST(Diagnosis, FarIsPushedWhenTheRobotWalkedTheBallAway) {
 }
 
 TEST(Diagnosis, PassingThroughTheGoalPositionWithoutStoppingThereIsCounted) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const runtime::RunResult r =
       finish({sample(0.6, 0, 0, 1, 0, State::kApproachBall, StepCommand::kMoveForward),
               sample(0.9, 0, 0, 1.1, 0, State::kApproachBall, StepCommand::kMoveForward),
@@ -133,13 +133,13 @@ TEST(Diagnosis, PassingThroughTheGoalPositionWithoutStoppingThereIsCounted) {
 }
 
 TEST(Diagnosis, AFallComesFirstAndTheAttackIsJudgedByTheGoal) {
-  sim::Scenario sc = approach_scenario();
+  scenario::Scenario sc = approach_scenario();
   runtime::RunResult r =
       finish({sample(0.6, 0, 0, 1, 0, State::kApproachBall, StepCommand::kStop)}, sc);
   r.fell = true;
   r.success = false;
   EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kFell);
-  sc.task.kind = sim::TaskSpec::Kind::kAttack;
+  sc.task.kind = scenario::TaskSpec::Kind::kAttack;
   r.fell = false;
   EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kOutOfSteps);  // in position, no goal
   r.scored = true;

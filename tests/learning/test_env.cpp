@@ -17,7 +17,7 @@ namespace quadfuzz::learning {
 namespace {
 
 struct Rig {
-  sim::Scenario scenario;
+  scenario::Scenario scenario;
   sim::RobotDescription robot;
   runtime::RobotConfig config;
   StepModel model;
@@ -25,7 +25,7 @@ struct Rig {
 };
 
 Rig rig() {
-  auto s = sim::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
   EXPECT_TRUE(s.scenario) << (s.errors.empty() ? "" : s.errors[0]);
   auto r = sim::load_robot(s.scenario->model_path);
   EXPECT_TRUE(r.robot);

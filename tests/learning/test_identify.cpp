@@ -13,12 +13,12 @@ namespace {
 using gait::StepCommand;
 
 struct Rig {
-  sim::Scenario scenario;
+  scenario::Scenario scenario;
   sim::RobotDescription robot;
 };
 
 Rig rig() {
-  auto s = sim::load_scenario(QF_SOURCE_DIR "/config/walk.toml", "");
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/walk.toml", "");
   EXPECT_TRUE(s.scenario) << (s.errors.empty() ? "" : s.errors[0]);
   auto r = sim::load_robot(s.scenario->model_path);
   EXPECT_TRUE(r.robot);
@@ -61,7 +61,7 @@ TEST(Identify, RejectsBadOptions) {
   IdentifyOptions o;
   o.steps = 0;
   EXPECT_THROW(identify(g.scenario, g.robot, o), std::invalid_argument);
-  sim::Scenario s = g.scenario;
+  scenario::Scenario s = g.scenario;
   s.world.physics.step_s = 0.003;
   EXPECT_THROW(identify(s, g.robot, IdentifyOptions{}), std::runtime_error);
 }

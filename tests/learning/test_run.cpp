@@ -19,13 +19,13 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Rig {
-  sim::Scenario scenario;
+  scenario::Scenario scenario;
   std::unique_ptr<StepEnv> env;
   fuzzy::FlcSpec hand;
 };
 
 Rig rig() {
-  auto s = sim::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
   EXPECT_TRUE(s.scenario);
   auto m = StepModel::load(QF_SOURCE_DIR "/config/step_model.toml");
   EXPECT_TRUE(m.model);
@@ -239,7 +239,7 @@ TEST(LearningRun, RunsInTheOdeEnvironmentToo) {
   const Rig g = rig();
   auto robot = sim::load_robot(g.scenario.model_path);
   ASSERT_TRUE(robot.robot);
-  sim::Scenario sc = g.scenario;
+  scenario::Scenario sc = g.scenario;
   sc.task.max_steps = 12;
   const OdeEnv ode(sc, *robot.robot, runtime::config_for(sc));
   LearnConfig c;

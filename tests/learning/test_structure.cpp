@@ -23,8 +23,8 @@ fuzzy::FlcSpec hand() {
   return *r.spec;
 }
 
-sim::Scenario approach_scenario() {
-  auto s = sim::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
+scenario::Scenario approach_scenario() {
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
   EXPECT_TRUE(s.scenario);
   return *s.scenario;
 }
@@ -38,7 +38,7 @@ constexpr int kStop = 6;
 
 class Toy final : public Env {
  public:
-  Toy(const sim::Scenario& sc, const fuzzy::FlcSpec& base) : Env(sc), base_(base) {
+  Toy(const scenario::Scenario& sc, const fuzzy::FlcSpec& base) : Env(sc), base_(base) {
     std::mt19937_64 rng(42);
     for (int r = 0; r < base.rule_count(); ++r)
       best_.push_back(static_cast<int>(rng() % 6));  // a move, never STOP ...
@@ -61,7 +61,7 @@ class Toy final : public Env {
   }
   // The cell a start lies in: the inputs from the geometry, each to its strongest set.
   std::vector<int> cell_of(const Start& s) const {
-    const sim::Scenario& sc = scenario();
+    const scenario::Scenario& sc = scenario();
     const double dx = s.ball_x_m - s.x_m, dy = s.ball_y_m - s.y_m;
     const double phi = std::atan2(dy, dx);
     const double gx = sc.world.field.length_m / 2 - s.x_m, gy = -s.y_m;
@@ -142,7 +142,7 @@ fuzzy::FlcSpec all_stop(fuzzy::FlcSpec s) {
 }
 
 TEST(GridBackup, LearnsFromTheCellNearestTheBallOutward) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const Toy toy(sc, hand());
   const GridBackup g(toy, hand(), kToyPayoff, {});
   ASSERT_EQ(g.order().size(), 27u);
@@ -156,7 +156,7 @@ TEST(GridBackup, LearnsFromTheCellNearestTheBallOutward) {
 }
 
 TEST(GridBackup, ACellsStartsLieInThatCell) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const Toy toy(sc, hand());
   GridBackupParams p;
   p.starts_per_cell = 12;
@@ -173,7 +173,7 @@ TEST(GridBackup, ACellsStartsLieInThatCell) {
 }
 
 TEST(GridBackup, RecoversTheToysRuleTableFromAllStop) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const Toy toy(sc, hand());
   GridBackupParams p;
   p.starts_per_cell = 2;
@@ -189,7 +189,7 @@ TEST(GridBackup, RecoversTheToysRuleTableFromAllStop) {
 }
 
 TEST(GridBackup, SameResultWhateverTheThreadCountAndAfterARestore) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const Toy toy(sc, hand());
   GridBackupParams one, three;
   one.threads = 1;
@@ -215,7 +215,7 @@ TEST(GridBackup, SameResultWhateverTheThreadCountAndAfterARestore) {
 }
 
 TEST(FuzzyQ, RecoversTheToysRuleTable) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const Toy toy(sc, hand());
   FuzzyQParams p;
   p.episodes = 20000;
@@ -237,7 +237,7 @@ TEST(FuzzyQ, RecoversTheToysRuleTable) {
 }
 
 TEST(FuzzyQ, ARestoredLearnerContinuesExactly) {
-  const sim::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = approach_scenario();
   const Toy toy(sc, hand());
   FuzzyQParams p;
   p.episodes = 600;

@@ -14,7 +14,7 @@ namespace quadfuzz::runtime {
 namespace {
 
 struct Rig {
-  sim::Scenario scenario;
+  scenario::Scenario scenario;
   sim::RobotDescription robot;
   RobotConfig config;
   behaviors::ApproachBall flc;
@@ -22,7 +22,7 @@ struct Rig {
 
 // The scenario with its own FLC, or with `flc` (a file in config/).
 Rig load(const std::string& name, const std::string& flc = "") {
-  auto s = sim::load_scenario(QF_SOURCE_DIR "/config/" + name, "");
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/" + name, "");
   EXPECT_TRUE(s.scenario) << (s.errors.empty() ? "" : s.errors[0]);
   auto r = sim::load_robot(s.scenario->model_path);
   EXPECT_TRUE(r.robot);
@@ -32,14 +32,14 @@ Rig load(const std::string& name, const std::string& flc = "") {
   auto a = behaviors::ApproachBall::build(*f.spec, nullptr);
   EXPECT_TRUE(a);
   RobotConfig c;
-  c.behavior.task = s.scenario->task.kind == sim::TaskSpec::Kind::kApproach
+  c.behavior.task = s.scenario->task.kind == scenario::TaskSpec::Kind::kApproach
                         ? behaviors::Task::kApproach
                         : behaviors::Task::kAttack;
   c.delay_steps = s.scenario->task.delay_steps;
   return {*s.scenario, *r.robot, c, *a};
 }
 
-double start_distance(const sim::Scenario& s) {
+double start_distance(const scenario::Scenario& s) {
   return std::hypot(s.ball.x() - s.robot.x_m, s.ball.y() - s.robot.y_m);
 }
 

@@ -66,14 +66,14 @@ TEST(RobotController, BehavioursLookForTheBallWhenNothingIsSeenAndTicksDoNotAllo
   EXPECT_EQ(ctl.attacker().record().command, gait::StepCommand::kTurnLeft);  // after a sweep
 }
 
-TEST(RobotConfig, RejectsABadDelayAndATickMismatch) {
+TEST(RobotConfig, RejectsABadDelayAndABadSettle) {
   RobotConfig c;
   c.delay_steps = 9;
-  c.behavior.dt_s = 0.002;
+  c.settle_cycles = -1;
   const auto e = c.validate();
   ASSERT_EQ(e.size(), 2u);
   EXPECT_NE(e[0].find("delay_steps"), std::string::npos);
-  EXPECT_NE(e[1].find("behavior.dt_s"), std::string::npos);
+  EXPECT_NE(e[1].find("settle_cycles"), std::string::npos);
 }
 
 }  // namespace

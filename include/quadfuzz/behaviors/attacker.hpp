@@ -29,7 +29,6 @@ enum class Task : uint8_t { kAttack, kApproach };
 
 struct AttackerParams {
   Task task = Task::kAttack;
-  double dt_s = 0.008;          // controller tick
   double ball_lost_s = 1.5;     // map ball older than this: back to LookForBall
   double ball_found_s = 0.1;    // LookForBall ends when the ball was seen this recently
   double near_m = 0.40;         // enter AlignToGoal / Kick within this distance ...

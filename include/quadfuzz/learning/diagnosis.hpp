@@ -12,7 +12,7 @@
 #include "quadfuzz/behaviors/attacker.hpp"
 #include "quadfuzz/gait/types.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
-#include "quadfuzz/sim/scenario.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
 
 namespace quadfuzz::learning {
 
@@ -50,6 +50,6 @@ runtime::FinalState state_at(const runtime::StepSample& s, const sim::FieldSpec&
 
 /// The run's class and counters. Needs the run's samples for the counters (without them,
 /// the class alone is right).
-Diagnosis diagnose(const runtime::RunResult& run, const sim::Scenario& scenario);
+Diagnosis diagnose(const runtime::RunResult& run, const scenario::Scenario& scenario);
 
 }  // namespace quadfuzz::learning

@@ -22,8 +22,8 @@
 #include "quadfuzz/learning/step_model.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/robot_controller.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
-#include "quadfuzz/sim/scenario.hpp"
 
 namespace quadfuzz::learning {
 
@@ -53,7 +53,7 @@ struct TrialResult {
 
 /// A lockstep run's result as a trial's (what OdeEnv returns): s from the recorded steps
 /// (the run needs RunOptions::record_samples), the final state from its ground truth.
-TrialResult trial_result(const runtime::RunResult& run, const sim::Scenario& scenario);
+TrialResult trial_result(const runtime::RunResult& run, const scenario::Scenario& scenario);
 
 /// The pinhole size of the ball at a distance (the final s of the payoff), px.
 double ball_px_at(const sim::CameraSpec& camera, double ball_radius_m, double distance_m);
@@ -68,11 +68,11 @@ class Env {
   /// `start`, its noise drawn from `seed`. Deterministic for (approach, start, seed).
   virtual TrialResult run(const behaviors::ApproachBall& approach, const Start& start,
                           uint64_t seed) const = 0;
-  const sim::Scenario& scenario() const { return scenario_; }
+  const scenario::Scenario& scenario() const { return scenario_; }
 
  protected:
-  explicit Env(const sim::Scenario& scenario) : scenario_(scenario) {}
-  sim::Scenario scenario_;
+  explicit Env(const scenario::Scenario& scenario) : scenario_(scenario) {}
+  scenario::Scenario scenario_;
 };
 
 /// The body's height above the ground and its pitch (sim::Truth's: + nose down) standing
@@ -80,7 +80,7 @@ class Env {
 struct Stance {
   double height_m = 0, pitch_rad = 0;
 };
-Stance measure_stance(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+Stance measure_stance(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
                       const runtime::RobotConfig& config, double settle_s = 0.5);
 
 /// The camera in the field frame for a body at (x, y, heading) standing as `stance`, with
@@ -101,8 +101,8 @@ struct StepEnvParams {
 class StepEnv final : public Env {
  public:
   /// Throws std::invalid_argument for invalid params or a config that does not validate.
-  StepEnv(const sim::Scenario& scenario, const StepModel& model, const runtime::RobotConfig& config,
-          const StepEnvParams& params);
+  StepEnv(const scenario::Scenario& scenario, const StepModel& model,
+          const runtime::RobotConfig& config, const StepEnvParams& params);
   const char* name() const override { return "step"; }
   bool thread_safe() const override { return true; }
   TrialResult run(const behaviors::ApproachBall& approach, const Start& start,
@@ -118,7 +118,7 @@ class StepEnv final : public Env {
 
 class OdeEnv final : public Env {
  public:
-  OdeEnv(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+  OdeEnv(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
          const runtime::RobotConfig& config);
   const char* name() const override { return "ode"; }
   bool thread_safe() const override { return false; }
@@ -132,6 +132,6 @@ class OdeEnv final : public Env {
 };
 
 /// The scenario with the robot and ball at `start` and the world's seed `seed`.
-sim::Scenario at_start(const sim::Scenario& scenario, const Start& start, uint64_t seed);
+scenario::Scenario at_start(const scenario::Scenario& scenario, const Start& start, uint64_t seed);
 
 }  // namespace quadfuzz::learning

@@ -8,8 +8,8 @@
 #include <cstdint>
 
 #include "quadfuzz/learning/step_model.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
-#include "quadfuzz/sim/scenario.hpp"
 
 namespace quadfuzz::learning {
 
@@ -29,7 +29,7 @@ struct IdentifyResult {
 
 /// Throws std::invalid_argument for options out of range, std::runtime_error (from
 /// sim::physics_steps_per_tick) for a physics step that does not divide the gait's tick.
-IdentifyResult identify(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+IdentifyResult identify(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
                         const IdentifyOptions& options);
 
 }  // namespace quadfuzz::learning

@@ -1,4 +1,4 @@
-// The payoff of one trial, in one of two forms (sim::PayoffSpec says which and why):
+// The payoff of one trial, in one of two forms (scenario::PayoffSpec says which and why):
 //   paper    eq. (5) of the paper:
 //            r = w1 sum_steps s + w2 (A - l) + w3 (B - |theta_l|) + w4 (C - |alpha_l|) + w5 s_l
 //            s: the ball's size in the image at each step (px; the FLC's second input, a
@@ -10,12 +10,12 @@
 // Bigger is better in both.
 #pragma once
 
-#include "quadfuzz/sim/scenario.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
 
 namespace quadfuzz::learning {
 
 /// The weights and constants, from the scenario's [payoff] section.
-using PayoffParams = sim::PayoffSpec;
+using PayoffParams = scenario::PayoffSpec;
 
 /// What a trial leaves for the payoff.
 struct TrialOutcome {

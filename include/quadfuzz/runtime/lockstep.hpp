@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "quadfuzz/runtime/robot_controller.hpp"
-#include "quadfuzz/sim/scenario.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
 #include "quadfuzz/sim/world.hpp"
 
 namespace quadfuzz::runtime {
@@ -42,7 +42,7 @@ struct FinalState {
 FinalState final_state(const sim::Truth& t, const sim::FieldSpec& field);
 /// The approach task's success test on a state: within the success distance, |theta| and
 /// |alpha| of the scenario's task (a fall is the caller's to rule out).
-bool in_success_region(const sim::TaskSpec& task, const FinalState& s) noexcept;
+bool in_success_region(const scenario::TaskSpec& task, const FinalState& s) noexcept;
 
 /// Accumulates a heading across the ±pi wrap.
 class HeadingUnwrap {
@@ -80,15 +80,17 @@ struct RunResult {
 /// first motion of 5 mm): shared by the lockstep and the distributed simulator loops.
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 
-/// The controller for a scenario's task: the attack or the approach, the scenario's
-/// actuation delay, the local map's ball, goal and focal length from the scenario. Check
-/// it with RobotConfig::validate().
-RobotConfig config_for(const sim::Scenario& scenario);
+/// The controller for a scenario's task, on `base` (the defaults or a robot configuration
+/// file's, config::load_robot_config): the attack or the approach, the scenario's actuation
+/// delay, the local map's ball, goal and focal length from the scenario's world, and the
+/// scenario's alpha for an unseen goal when it gives one. Check it with
+/// RobotConfig::validate().
+RobotConfig config_for(const scenario::Scenario& scenario, const RobotConfig& base = {});
 
 /// Runs `scenario` with the controller until its time, its step budget or (with
 /// stop_at_end) the end of its task. Throws std::runtime_error if the log cannot be
 /// opened or the simulation diverges (with the time).
-RunResult run_lockstep(const sim::Scenario& scenario, const sim::RobotDescription& robot,
+RunResult run_lockstep(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
                        const RobotConfig& config, const behaviors::ApproachBall& approach,
                        const RunOptions& options);
 

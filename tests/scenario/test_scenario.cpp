@@ -1,9 +1,9 @@
 // Scenario files: the shipped one loads; bad ones name the file, the line and the key.
 #include <gtest/gtest.h>
 
-#include "quadfuzz/sim/scenario.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
 
-namespace quadfuzz::sim {
+namespace quadfuzz::scenario {
 namespace {
 
 ScenarioLoad parse(const std::string& text) {
@@ -64,6 +64,32 @@ TEST(Scenario, ErrorsNameTheLineAndTheKey) {
             "/nonexistent.toml: cannot open for reading");
 }
 
+TEST(Scenario, EveryBadKeyIsReportedNotOnlyTheFirst) {
+  const auto r = parse("[camera]\nrate_hz = 0\nfocal = 3\n[task]\nkind = \"dribble\"\n");
+  ASSERT_FALSE(r.scenario);
+  ASSERT_EQ(r.errors.size(), 3u);
+  EXPECT_EQ(r.errors[0].rfind("s.toml:3: camera.focal: unknown key", 0), 0u) << r.errors[0];
+  EXPECT_EQ(r.errors[1], "s.toml:2: camera.rate_hz: expected a number in [1, 1000] Hz");
+  EXPECT_EQ(r.errors[2], "s.toml:5: task.kind: expected \"walk\", \"attack\" or \"approach\"");
+  EXPECT_EQ(parse("camera = 3\n").errors.at(0), "s.toml:1: camera: expected a table ([camera])");
+}
+
+TEST(Scenario, FileUnitsBecomeTheCodesUnits) {
+  const auto r = parse(
+      "[robot]\nx_mm = -1500\nheading_deg = 90\n[ball]\ny_mm = 250\n[camera]\nhfov_deg = 60\n"
+      "[task]\nsuccess_dist_mm = 450\nsuccess_theta_deg = 30\n");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  const Scenario& s = *r.scenario;
+  EXPECT_DOUBLE_EQ(s.robot.x_m, -1.5);
+  EXPECT_DOUBLE_EQ(s.robot.heading_rad, M_PI / 2);
+  EXPECT_DOUBLE_EQ(s.ball.y(), 0.25);
+  EXPECT_DOUBLE_EQ(s.ball.x(), 1.0);  // not given: the default
+  EXPECT_DOUBLE_EQ(s.camera.hfov_rad, M_PI / 3);
+  EXPECT_DOUBLE_EQ(s.task.success_dist_m, 0.45);
+  EXPECT_DOUBLE_EQ(s.task.success_theta_rad, M_PI / 6);
+  EXPECT_FALSE(s.task.unknown_goal_alpha_rad);  // not given: the robot configuration's
+}
+
 TEST(Scenario, ThePayoffsWeightsAreRead) {
   const auto r = parse("[payoff]\nw1 = 0.02\nw5 = 3\nA_steps = 120\nC_deg = 170\n");
   ASSERT_TRUE(r.scenario) << r.errors[0];
@@ -90,9 +116,10 @@ TEST(Scenario, TheSuccessPayoffAndTheUnknownGoalsAlphaAreRead) {
   EXPECT_EQ(p.w_dist, 2);
   EXPECT_EQ(p.w_theta, 3);
   EXPECT_EQ(p.w_alpha, 4);
-  EXPECT_DOUBLE_EQ(r.scenario->task.unknown_goal_alpha_rad, M_PI);
+  ASSERT_TRUE(r.scenario->task.unknown_goal_alpha_rad);
+  EXPECT_DOUBLE_EQ(*r.scenario->task.unknown_goal_alpha_rad, M_PI);
   EXPECT_EQ(PayoffSpec{}.fields().size(), 14u);  // every number a checkpoint compares
 }
 
 }  // namespace
-}  // namespace quadfuzz::sim
+}  // namespace quadfuzz::scenario

@@ -1,7 +1,10 @@
 // A scenario file (TOML): the pitch, the physics, the ball, the camera's noise, the robot's
-// and the ball's start, the seed and the duration -- every simulator parameter in one file.
-// Host side. Errors name the file, the line and the key, and what was expected; unknown
-// keys are errors too (a typo must not silently fall back to a default).
+// and the ball's start, the seed and the duration -- every simulator parameter in one file
+// -- and the task run in it, with its success test and the learners' payoff. Host side:
+// the simulator keeps the world's and the camera's specs (sim/world.hpp, sim/camera.hpp);
+// the task and the payoff are read here and interpreted by the runners and the learners.
+// Errors name the file, the line and the key, and what was expected; unknown keys are
+// errors too (a typo must not silently fall back to a default).
 //
 //   seconds = 20.0                  # simulated time, s
 //   seed = 1
@@ -14,7 +17,8 @@
 //   [task]    kind = "attack" | "approach" | "walk",  max_steps = 150,
 //             flc = "approach_ball.fll" (relative to the file), delay_steps = 1,
 //             success_dist_mm, success_theta_deg, success_alpha_deg (approach),
-//             unknown_goal_alpha_deg (the FLC's alpha before the goal is seen; 0)
+//             unknown_goal_alpha_deg (the FLC's alpha before the goal is seen; absent:
+//             the robot configuration's, 0 by default)
 //   [payoff]  form = "paper" | "success"; paper: w1, w2, w3, w4, w5, A_steps, B_deg, C_deg
 //             (eq. 5); success: bonus, w_early, w_dist, w_theta, w_alpha (and A_steps)
 #pragma once
@@ -27,7 +31,7 @@
 #include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/world.hpp"
 
-namespace quadfuzz::sim {
+namespace quadfuzz::scenario {
 
 /// The weights and constants of the learners' payoff (learning interprets them, the
 /// simulator does not). Two forms:
@@ -64,13 +68,15 @@ struct TaskSpec {
   std::string flc_path;  // the approach-ball FLC (resolved); empty: none given
   int delay_steps = 1;   // the one-step actuation delay
   // kApproach succeeds when the run ends this close to the ball, facing it, and with the
-  // goal behind it: distance body centre -> ball centre, |theta|, |alpha| (DESIGN.md §1).
+  // goal behind it: distance body centre -> ball centre, |theta|, |alpha|
+  // (docs/architecture.md, "Units and frames").
   double success_dist_m = 0.30;
   double success_theta_rad = 20 * M_PI / 180, success_alpha_rad = 20 * M_PI / 180;
   // The approach FLC's alpha input while the robot has not seen the goal: 0 (the paper's
   // convention: the ball alone is approached) or, e.g., 180 (an unseen goal counts as
-  // behind: the FLC goes round the ball until it sees it).
-  double unknown_goal_alpha_rad = 0;
+  // behind: the FLC goes round the ball until it sees it). Unset: the robot
+  // configuration's (behaviors::AttackerParams::unknown_goal_alpha_deg).
+  std::optional<double> unknown_goal_alpha_rad;
   PayoffSpec payoff;  // [payoff]
 };
 const char* to_string(TaskSpec::Kind k);
@@ -78,10 +84,10 @@ const char* to_string(TaskSpec::Kind k);
 struct Scenario {
   std::string name;        // the file's stem
   std::string model_path;  // resolved
-  WorldSpec world;
-  CameraSpec camera;
-  RobotPose2D robot;  // field frame, SI
-  Vec3 ball = Vec3(1, 0, 0);
+  sim::WorldSpec world;
+  sim::CameraSpec camera;
+  sim::RobotPose2D robot;  // field frame, SI
+  sim::Vec3 ball = sim::Vec3(1, 0, 0);
   double seconds = 10;
   TaskSpec task;
 };
@@ -96,4 +102,4 @@ ScenarioLoad load_scenario(const std::string& path, const std::string& default_m
 ScenarioLoad parse_scenario(const std::string& toml_text, const std::string& source,
                             const std::string& base_dir, const std::string& default_model);
 
-}  // namespace quadfuzz::sim
+}  // namespace quadfuzz::scenario

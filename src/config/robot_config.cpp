@@ -1,0 +1,107 @@
+#include "quadfuzz/config/robot_config.hpp"
+
+#include "quadfuzz/config/toml_reader.hpp"
+
+namespace quadfuzz::config {
+namespace {
+
+// Every key of the robot's file, each written once, bound to the field it fills. Units are
+// the code's (the key names them).
+Schema robot_schema(runtime::RobotConfig& c) {
+  behaviors::AttackerParams& a = c.behavior;
+  behaviors::HeadParams& h = a.head;
+  behaviors::LocalMapParams& m = a.map;
+  behaviors::HeadGeometry& g = a.map.head;
+  Schema root;
+  root.integer("settle_cycles", c.settle_cycles, 0, 100)
+      .table("attacker",
+             Schema()
+                 .number("ball_lost_s", a.ball_lost_s, 0, 60, "s")
+                 .number("ball_found_s", a.ball_found_s, 0, 60, "s")
+                 .number("near_m", a.near_m, 0, 10, "m")
+                 .number("far_m", a.far_m, 0, 10, "m")
+                 .number("facing_ball_deg", a.facing_ball_deg, 0, 180, "deg")
+                 .number("aligned_deg", a.aligned_deg, 0, 180, "deg")
+                 .integer("kick_steps", a.kick_steps, 1, 100)
+                 .number("unknown_goal_alpha_deg", a.unknown_goal_alpha_deg, -180, 180, "deg")
+                 .number("vision_timeout_s", a.vision_timeout_s, 0, 60, "s")
+                 .number("glance_within_m", a.glance_within_m, 0, 10, "m")
+                 .number("glance_goal_age_s", a.glance_goal_age_s, 0, 600, "s")
+                 .number("glance_max_s", a.glance_max_s, 0, 60, "s")
+                 .number("glance_min_s", a.glance_min_s, 0, 60, "s")
+                 .number("glance_search_s", a.glance_search_s, 0, 60, "s"))
+      .table("look_for_ball",
+             Schema()
+                 .number("scan_before_turn_s", a.look.scan_before_turn_s, 0, 60, "s")
+                 .number("too_close_m", a.look.too_close_m, 0, 10, "m"))
+      .table("align_to_goal", Schema()
+                                  .number("face_ball_deg", a.align.face_ball_deg, 0, 180, "deg")
+                                  .number("close_in_m", a.align.close_in_m, 0, 10, "m")
+                                  .number("back_off_m", a.align.back_off_m, 0, 10, "m"))
+      .table("kick", Schema().number("steer_deg", a.kick.steer_deg, 0, 180, "deg"))
+      .table("head", Schema()
+                         .number("scan_period_s", h.scan_period_s, 0.1, 60, "s")
+                         .number("scan_pan_rad", h.scan_pan_rad, 0, 3.2, "rad")
+                         .number("scan_tilt_near_rad", h.scan_tilt_near_rad, -3.2, 3.2, "rad")
+                         .number("scan_tilt_far_rad", h.scan_tilt_far_rad, -3.2, 3.2, "rad")
+                         .number("max_rate_rad_s", h.max_rate_rad_s, 0.01, 100, "rad/s")
+                         .number("min_tilt_rad", h.min_tilt_rad, -3.2, 3.2, "rad")
+                         .number("max_tilt_rad", h.max_tilt_rad, -3.2, 3.2, "rad")
+                         .number("max_pan_rad", h.max_pan_rad, 0, 3.2, "rad"))
+      .table("map", Schema()
+                        .number("ball_diameter_m", m.ball_diameter_m, 0.001, 1, "m")
+                        .number("goal_width_m", m.goal_width_m, 0.01, 10, "m")
+                        .number("focal_px", m.focal_px, 1, 1e4, "px")
+                        .number("ball_gain", m.ball_gain, 0, 1)
+                        .number("goal_gain", m.goal_gain, 0, 1)
+                        .number("ball_forget_s", m.ball_forget_s, 0, 600, "s")
+                        .number("goal_forget_s", m.goal_forget_s, 0, 600, "s")
+                        .number("ball_z_m", m.ball_z_m, -1, 1, "m"))
+      .table("head_geometry", Schema()
+                                  .number("neck_x_m", g.neck_x_m, -1, 1, "m")
+                                  .number("neck_z_m", g.neck_z_m, -1, 1, "m")
+                                  .number("pan_z_m", g.pan_z_m, -1, 1, "m")
+                                  .number("camera_x_m", g.camera_x_m, -1, 1, "m")
+                                  .number("camera_z_m", g.camera_z_m, -1, 1, "m"));
+  return root;
+}
+
+// What one key's range cannot say: pairs that must be ordered.
+void check_pairs(const runtime::RobotConfig& c, const std::string& source,
+                 std::vector<std::string>& errors) {
+  const behaviors::AttackerParams& a = c.behavior;
+  auto below = [&](const char* lo_name, double lo, const char* hi_name, double hi) {
+    if (!(lo < hi))
+      errors.push_back(source + ": " + lo_name + " (" + std::to_string(lo) + ") must be below " +
+                       hi_name + " (" + std::to_string(hi) + ")");
+  };
+  below("attacker.near_m", a.near_m, "attacker.far_m", a.far_m);
+  below("attacker.glance_min_s", a.glance_min_s, "attacker.glance_max_s", a.glance_max_s);
+  below("align_to_goal.back_off_m", a.align.back_off_m, "align_to_goal.close_in_m",
+        a.align.close_in_m);
+  below("head.min_tilt_rad", a.head.min_tilt_rad, "head.max_tilt_rad", a.head.max_tilt_rad);
+}
+
+}  // namespace
+
+RobotConfigLoad parse_robot_config(const std::string& text, const std::string& source,
+                                   const runtime::RobotConfig& base) {
+  runtime::RobotConfig c = base;
+  RobotConfigLoad out;
+  out.errors = read_toml(text, source, robot_schema(c));
+  if (out.errors.empty()) check_pairs(c, source, out.errors);
+  if (out.errors.empty())
+    for (const std::string& e : c.validate())
+      out.errors.push_back(source + ": " + e);
+  if (out.errors.empty()) out.config = c;
+  return out;
+}
+
+RobotConfigLoad load_robot_config(const std::string& path, const runtime::RobotConfig& base) {
+  RobotConfigLoad out;
+  if (const auto text = read_text_file(path, out.errors))
+    return parse_robot_config(*text, path, base);
+  return out;
+}
+
+}  // namespace quadfuzz::config

@@ -1,0 +1,174 @@
+#include "quadfuzz/scenario/scenario.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "quadfuzz/config/toml_reader.hpp"
+
+namespace quadfuzz::scenario {
+
+std::vector<std::pair<std::string, double>> PayoffSpec::fields() const {
+  return {{"form", form == Form::kSuccess ? 1.0 : 0.0},
+          {"w1", w1},
+          {"w2", w2},
+          {"w3", w3},
+          {"w4", w4},
+          {"w5", w5},
+          {"A", A},
+          {"B", B},
+          {"C", C},
+          {"bonus", bonus},
+          {"w_early", w_early},
+          {"w_dist", w_dist},
+          {"w_theta", w_theta},
+          {"w_alpha", w_alpha}};
+}
+
+const char* to_string(PayoffSpec::Form f) {
+  return f == PayoffSpec::Form::kSuccess ? "success" : "paper";
+}
+
+std::vector<std::string> PayoffSpec::validate() const {
+  std::vector<std::string> errors;
+  for (const auto& [name, value] : fields()) {
+    if (name == "form") continue;
+    const bool positive = name == "A" || name == "B" || name == "C";  // else non-negative
+    if (!std::isfinite(value) || value < 0 || (positive && value == 0))
+      errors.push_back("payoff." + name + ": expected a finite number " +
+                       (positive ? "> 0" : ">= 0") + ", got " + std::to_string(value));
+  }
+  return errors;
+}
+
+const char* to_string(TaskSpec::Kind k) {
+  switch (k) {
+    case TaskSpec::Kind::kWalk:
+      return "walk";
+    case TaskSpec::Kind::kAttack:
+      return "attack";
+    case TaskSpec::Kind::kApproach:
+      return "approach";
+  }
+  return "?";
+}
+
+namespace {
+
+using config::Schema;
+constexpr double kMm = 1e-3;  // the file's mm to the code's m
+
+// Every key of a scenario file, each written once, bound to the field it fills.
+Schema scenario_schema(Scenario& s, const std::string& base_dir) {
+  sim::PhysicsSpec& p = s.world.physics;
+  sim::BallSpec& b = s.world.ball;
+  sim::CameraSpec& c = s.camera;
+  TaskSpec& k = s.task;
+  PayoffSpec& w = s.task.payoff;
+  using Solver = sim::PhysicsSpec::Solver;
+  Schema root;
+  root.number("seconds", s.seconds, 1e-3, 3600, "s")
+      .integer("seed", s.world.seed, 0, INT64_MAX)
+      .path("model", s.model_path, base_dir)
+      .table("field",
+             Schema().custom(
+                 "preset",
+                 [&s](const toml::node& n, const std::string& name, config::ReadContext& ctx) {
+                   const auto text = n.value<std::string>();
+                   const auto preset = text ? sim::FieldSpec::preset_named(*text) : std::nullopt;
+                   if (preset)
+                     s.world.field = *preset;
+                   else
+                     ctx.error(n, name, "expected \"legged2004\" or \"legged2005\"");
+                 }))
+      .table("robot", Schema()
+                          .number("x_mm", s.robot.x_m, -1e4, 1e4, "mm", kMm)
+                          .number("y_mm", s.robot.y_m, -1e4, 1e4, "mm", kMm)
+                          .degrees("heading_deg", s.robot.heading_rad, -360, 360))
+      .table("ball", Schema()
+                         .number("x_mm", s.ball.x(), -1e4, 1e4, "mm", kMm)
+                         .number("y_mm", s.ball.y(), -1e4, 1e4, "mm", kMm)
+                         .number("radius_m", b.radius_m, 0.01, 0.5, "m")
+                         .number("mass_kg", b.mass_kg, 0.001, 5, "kg")
+                         .number("ground_friction", b.ground_friction, 0, 10)
+                         .number("rolling_friction", b.rolling_friction, 0, 1, "m")
+                         .number("bounce", b.bounce, 0, 1)
+                         .number("robot_friction", b.robot_friction, 0, 10))
+      .table("physics",
+             Schema()
+                 .choice("solver", p.solver,
+                         {{"quickstep", Solver::kQuickStep}, {"dantzig", Solver::kDantzig}})
+                 .number("step_s", p.step_s, 1e-5, 0.02, "s")
+                 .integer("quickstep_iterations", p.quickstep_iterations, 1, 1000)
+                 .number("erp", p.erp, 0, 1)
+                 .number("cfm", p.cfm, 0, 1)
+                 .number("gravity_m_s2", p.gravity_m_s2, 0, 100, "m/s^2")
+                 .number("paw_friction", p.paw_friction, 0, 10)
+                 .number("body_friction", p.body_friction, 0, 10)
+                 .number("contact_erp", p.contact_erp, 0, 1)
+                 .number("contact_cfm", p.contact_cfm, 0, 1)
+                 .number("servo_gain_1_s", p.servo_gain_1_s, 0, 1e4, "1/s"))
+      .table("camera", Schema()
+                           .number("focal_px", c.focal_px, 1, 1e4, "px")
+                           .degrees("hfov_deg", c.hfov_rad, 1, 179)
+                           .degrees("vfov_deg", c.vfov_rad, 1, 179)
+                           .number("rate_hz", c.rate_hz, 1, 1000, "Hz")
+                           .number("min_ball_px", c.min_ball_px, 0, 1000, "px")
+                           .number("ball_px_sigma_rel", c.ball_px_sigma_rel, 0, 1)
+                           .number("bearing_sigma_rad", c.bearing_sigma_rad, 0, 1, "rad")
+                           .number("goal_bearing_sigma_rad", c.goal_bearing_sigma_rad, 0, 1, "rad")
+                           .number("ball_dropout", c.ball_dropout, 0, 1, "(probability)")
+                           .number("goal_dropout", c.goal_dropout, 0, 1, "(probability)"))
+      .table("task", Schema()
+                         .choice("kind", k.kind,
+                                 {{"walk", TaskSpec::Kind::kWalk},
+                                  {"attack", TaskSpec::Kind::kAttack},
+                                  {"approach", TaskSpec::Kind::kApproach}})
+                         .integer("max_steps", k.max_steps, 0, 100000)
+                         .path("flc", k.flc_path, base_dir)
+                         .integer("delay_steps", k.delay_steps, 0, 8)
+                         .number("success_dist_mm", k.success_dist_m, 0, 1e4, "mm", kMm)
+                         .degrees("success_theta_deg", k.success_theta_rad, 0, 180)
+                         .degrees("success_alpha_deg", k.success_alpha_rad, 0, 180)
+                         .degrees("unknown_goal_alpha_deg", k.unknown_goal_alpha_rad, -180, 180))
+      .table("payoff", Schema()
+                           .choice("form", w.form,
+                                   {{"paper", PayoffSpec::Form::kPaper},
+                                    {"success", PayoffSpec::Form::kSuccess}})
+                           .number("w1", w.w1, 0, 1e6)
+                           .number("w2", w.w2, 0, 1e6)
+                           .number("w3", w.w3, 0, 1e6)
+                           .number("w4", w.w4, 0, 1e6)
+                           .number("w5", w.w5, 0, 1e6)
+                           .number("A_steps", w.A, 1, 1e6, "steps")
+                           .number("B_deg", w.B, 1e-3, 360, "deg")
+                           .number("C_deg", w.C, 1e-3, 360, "deg")
+                           .number("bonus", w.bonus, 0, 1e6)
+                           .number("w_early", w.w_early, 0, 1e6)
+                           .number("w_dist", w.w_dist, 0, 1e6)
+                           .number("w_theta", w.w_theta, 0, 1e6)
+                           .number("w_alpha", w.w_alpha, 0, 1e6));
+  return root;
+}
+
+}  // namespace
+
+ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
+                            const std::string& base_dir, const std::string& default_model) {
+  Scenario s;
+  s.name = std::filesystem::path(source).stem().string();
+  s.model_path = default_model;
+  ScenarioLoad out;
+  out.errors = config::read_toml(text, source, scenario_schema(s, base_dir));
+  if (out.errors.empty()) out.scenario = std::move(s);
+  return out;
+}
+
+ScenarioLoad load_scenario(const std::string& path, const std::string& default_model) {
+  ScenarioLoad out;
+  if (const auto text = config::read_text_file(path, out.errors))
+    return parse_scenario(*text, path, std::filesystem::path(path).parent_path().string(),
+                          default_model);
+  return out;
+}
+
+}  // namespace quadfuzz::scenario
