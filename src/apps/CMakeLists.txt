@@ -4,7 +4,7 @@ if(NOT QF_CORE_ONLY)
 add_executable(quadfuzz main.cpp flc_command.cpp motion_command.cpp sim_command.cpp setup.cpp robot_setup.cpp
                         eval_command.cpp workers.cpp identify_command.cpp learn_command.cpp)
 target_compile_definitions(quadfuzz PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(quadfuzz PRIVATE quadfuzz::fuzzy quadfuzz::runtime_lcm quadfuzz::lockstep quadfuzz::learning CLI11::CLI11
+target_link_libraries(quadfuzz PRIVATE quadfuzz::fuzzy quadfuzz::runtime_lcm quadfuzz::lockstep quadfuzz::learning quadfuzz::config CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 qf_warnings(quadfuzz)
 install(TARGETS quadfuzz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -13,7 +13,11 @@ endif()
 # The on-robot controller program: behaviours + gait on LCM.
 add_executable(quadfuzz-robot robot_main.cpp robot_setup.cpp)
 target_compile_definitions(quadfuzz-robot PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(quadfuzz-robot PRIVATE quadfuzz::runtime_lcm CLI11::CLI11
+target_link_libraries(quadfuzz-robot PRIVATE quadfuzz::runtime_lcm quadfuzz::config CLI11::CLI11
                                              nlohmann_json::nlohmann_json)
+if(NOT QF_CORE_ONLY)  # on the host it also reads scenario files (--scenario)
+  target_link_libraries(quadfuzz-robot PRIVATE quadfuzz::scenario)
+  target_compile_definitions(quadfuzz-robot PRIVATE QF_ROBOT_READS_SCENARIOS)
+endif()
 qf_warnings(quadfuzz-robot)
 install(TARGETS quadfuzz-robot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

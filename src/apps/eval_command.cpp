@@ -66,8 +66,8 @@ std::vector<Start> read_starts(const std::string& path) {
 
 void add_eval_command(CLI::App& app) {
   struct Options {
-    std::string scenario, flc, starts, env = "ode",
-                                       step_model = QF_SOURCE_DIR "/config/step_model.toml";
+    std::string scenario, flc, starts, robot_config,
+        env = "ode", step_model = QF_SOURCE_DIR "/config/step_model.toml";
     uint64_t seed = 1;
     bool json = false;
     int workers = 1;
@@ -84,6 +84,7 @@ void add_eval_command(CLI::App& app) {
   auto* flc_opt = cmd->add_option("--flc", o->flc,
                                   "approach-ball FLC (FLL); default: the "
                                   "scenario's");
+  add_robot_config_option(*cmd, o->robot_config);
   cmd->add_option("--starts", o->starts, "CSV: x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm")
       ->required();
   auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)");
@@ -106,7 +107,8 @@ void add_eval_command(CLI::App& app) {
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz eval", base.model_path);
     const std::string flc_path = flc_path_for(o->flc, base);
     const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz eval", flc_path);
-    const runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz eval", base);
+    const runtime::RobotConfig cfg = robot_config_or_exit(
+        "quadfuzz eval", base, load_robot_config_or_exit("quadfuzz eval", o->robot_config));
     const uint64_t seed0 = seed_opt->count() > 0 ? o->seed : base.world.seed;
     std::unique_ptr<learning::StepEnv> step_env;
     if (o->env == "step")

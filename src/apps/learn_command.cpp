@@ -32,6 +32,7 @@ const char* const kProgram = "quadfuzz learn";
 // DIR/command.json so that --resume rebuilds the same environment).
 struct Sources {
   std::string scenario, env, step_model;
+  std::string robot_config;  // empty: the defaults in code
 };
 
 // FNV-1a of a file's bytes, hex: enough to notice that an input changed between a run's
@@ -48,7 +49,8 @@ std::string content_hash(const std::string& path) {
 
 std::unique_ptr<learning::Env> make_env(const Sources& s, const scenario::Scenario& sc) {
   const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
-  const runtime::RobotConfig cfg = robot_config_or_exit(kProgram, sc);
+  const runtime::RobotConfig cfg =
+      robot_config_or_exit(kProgram, sc, load_robot_config_or_exit(kProgram, s.robot_config));
   if (s.env == "ode") return std::make_unique<learning::OdeEnv>(sc, robot, cfg);
   return make_step_env(kProgram, sc, robot, cfg, s.step_model);
 }
@@ -107,7 +109,7 @@ void add_learn_command(CLI::App& app) {
     std::string stages = "all", out, resume, flc = QF_SOURCE_DIR "/config/approach_ball.fll",
                 method = "grid", encoding = "direct", grid_starts = "field";
     Sources src{QF_SOURCE_DIR "/config/approach.toml", "step",
-                QF_SOURCE_DIR "/config/step_model.toml"};
+                QF_SOURCE_DIR "/config/step_model.toml", ""};
     std::string lcm_url = channels::kDefaultLcmUrl, log;
     learning::LearnConfig cfg;
     bool json = false, no_progress = false;
@@ -125,6 +127,7 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--scenario", o->src.scenario,
                   "scenario file (TOML): field, camera noise, delay, step budget, [payoff]")
       ->check(CLI::ExistingFile);
+  add_robot_config_option(*cmd, o->src.robot_config);
   cmd->add_option("--env", o->src.env, "step (the identified step model) | ode")
       ->check(CLI::IsMember({"step", "ode"}));
   cmd->add_option("--step-model", o->src.step_model, "the step model (TOML)")
@@ -204,13 +207,17 @@ void add_learn_command(CLI::App& app) {
       try {
         const nlohmann::json j = nlohmann::json::parse(f);
         src = {j.at("scenario").get<std::string>(), j.at("env").get<std::string>(),
-               j.at("step_model").get<std::string>()};
+               j.at("step_model").get<std::string>(), j.value("robot_config", std::string())};
         if (src.env != "step" && src.env != "ode")
           fail_and_exit(kProgram,
                         {where + "env: expected \"step\" or \"ode\", got \"" + src.env + "\""});
         // The run continues only in the environment it was started in.
         if (j.at("scenario_hash").get<std::string>() != content_hash(src.scenario))
           fail_and_exit(kProgram, {where + "scenario_hash: " + src.scenario +
+                                   " has changed since the run started"});
+        if (!src.robot_config.empty() &&
+            j.at("robot_config_hash").get<std::string>() != content_hash(src.robot_config))
+          fail_and_exit(kProgram, {where + "robot_config_hash: " + src.robot_config +
                                    " has changed since the run started"});
         if (src.env == "step" &&
             j.at("step_model_hash").get<std::string>() != content_hash(src.step_model))
@@ -242,12 +249,17 @@ void add_learn_command(CLI::App& app) {
           fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with "
                                          "--resume, or choose another folder)"});
         fs::create_directories(dir);
-        const nlohmann::json j = {{"scenario", fs::absolute(src.scenario).string()},
-                                  {"scenario_hash", content_hash(src.scenario)},
-                                  {"env", src.env},
-                                  {"step_model", fs::absolute(src.step_model).string()},
-                                  {"step_model_hash", content_hash(src.step_model)},
-                                  {"flc", fs::absolute(flc_path).string()}};
+        const nlohmann::json j = {
+            {"scenario", fs::absolute(src.scenario).string()},
+            {"scenario_hash", content_hash(src.scenario)},
+            {"env", src.env},
+            {"step_model", fs::absolute(src.step_model).string()},
+            {"step_model_hash", content_hash(src.step_model)},
+            {"robot_config",
+             src.robot_config.empty() ? std::string() : fs::absolute(src.robot_config).string()},
+            {"robot_config_hash",
+             src.robot_config.empty() ? std::string() : content_hash(src.robot_config)},
+            {"flc", fs::absolute(flc_path).string()}};
         learning::write_file_atomically(command_path.string(), j.dump(2) + "\n");
         run.emplace(learning::LearningRun::start(*env, *fll.spec, sc.task.payoff, cfg, dir));
       } else {

@@ -14,6 +14,9 @@
 #include "quadfuzz/runtime/messages.hpp"
 #include "quadfuzz/runtime/robot_controller.hpp"
 #include "robot_setup.hpp"
+#ifdef QF_ROBOT_READS_SCENARIOS
+#include "quadfuzz/scenario/scenario.hpp"
+#endif
 
 namespace {
 
@@ -29,23 +32,47 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quadfuzz-robot: the robot controller (behaviours + gait) on LCM. Consumes vision_t; "
       "publishes step_command_t, joint_targets_t and behavior_t; paced in real time."};
-  std::string url = channels::kDefaultLcmUrl, flc = apps::kDefaultFlc, task = "attack";
+  std::string url = channels::kDefaultLcmUrl, flc = apps::kDefaultFlc, task = "attack", config_path;
   double seconds = 0;
   int delay_steps = 1;
   app.add_option("--lcm-url", url, "LCM URL (default: this host only, TTL 0)");
-  app.add_option("--flc", flc, "approach-ball FLC (FLL)")->check(CLI::ExistingFile);
-  app.add_option("--task", task, "attack (score) or approach (reach the ball facing the goal)")
-      ->check(CLI::IsMember({"attack", "approach"}));
-  app.add_option("--delay-steps", delay_steps, "actuation delay, steps")
-      ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
+  auto* flc_opt = app.add_option("--flc", flc, "approach-ball FLC (FLL)")->check(CLI::ExistingFile);
+  auto* task_opt =
+      app.add_option("--task", task, "attack (score) or approach (reach the ball facing the goal)")
+          ->check(CLI::IsMember({"attack", "approach"}));
+  auto* delay_opt = app.add_option("--delay-steps", delay_steps, "actuation delay, steps")
+                        ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
+  apps::add_robot_config_option(app, config_path);
+#ifdef QF_ROBOT_READS_SCENARIOS
+  std::string scenario_path;
+  app.add_option("--scenario", scenario_path,
+                 "take the task, the delay, the FLC and the world's facts (ball diameter, goal "
+                 "width, focal length) from a scenario file, as `quadfuzz sim` does; --task, "
+                 "--delay-steps and --flc given on the command line override it (host build)")
+      ->check(CLI::ExistingFile);
+#endif
   app.add_option("--seconds", seconds, "stop after this long (0: run until a signal)")
       ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
+    runtime::RobotConfig base = apps::load_robot_config_or_exit("quadfuzz-robot", config_path);
+#ifdef QF_ROBOT_READS_SCENARIOS
+    if (!scenario_path.empty()) {
+      const auto r = scenario::load_scenario(scenario_path, "");
+      if (!r.scenario) apps::fail_and_exit("quadfuzz-robot", r.errors);
+      base = scenario::controller_config(*r.scenario, base);
+      if (task_opt->count() == 0) task = scenario::to_string(r.scenario->task.kind);
+      if (delay_opt->count() == 0) delay_steps = r.scenario->task.delay_steps;
+      if (flc_opt->count() == 0 && !r.scenario->task.flc_path.empty())
+        flc = r.scenario->task.flc_path;
+    }
+#else
+    (void)task_opt, (void)delay_opt, (void)flc_opt;
+#endif
     const runtime::RobotConfig cfg = apps::robot_config_or_exit(
         "quadfuzz-robot",
         task == "approach" ? behaviors::Task::kApproach : behaviors::Task::kAttack, delay_steps,
-        behaviors::LocalMapParams{});
+        base);
     const behaviors::ApproachBall approach = apps::load_flc_or_exit("quadfuzz-robot", flc);
     runtime::LcmRobotTransport transport(url);
     if (!transport.good()) {

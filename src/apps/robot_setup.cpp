@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "quadfuzz/config/robot_config.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
 
 namespace quadfuzz::apps {
@@ -26,14 +27,27 @@ behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::
   return *a;
 }
 
+runtime::RobotConfig load_robot_config_or_exit(const std::string& program,
+                                               const std::string& path) {
+  if (path.empty()) return {};
+  config::RobotConfigLoad r = config::load_robot_config(path);
+  if (!r.config) fail_and_exit(program, r.errors);
+  return *r.config;
+}
+
 runtime::RobotConfig robot_config_or_exit(const std::string& program, behaviors::Task task,
-                                          int delay_steps, const behaviors::LocalMapParams& map) {
-  runtime::RobotConfig c;
+                                          int delay_steps, runtime::RobotConfig c) {
   c.behavior.task = task;
-  c.behavior.map = map;
   c.delay_steps = delay_steps;
   if (const auto errors = c.validate(); !errors.empty()) fail_and_exit(program, errors);
   return c;
+}
+
+void add_robot_config_option(CLI::App& app, std::string& path) {
+  app.add_option("--config", path,
+                 "the controller's parameters (TOML; config/robot.toml lists every key at its "
+                 "default); default: the defaults in code")
+      ->check(CLI::ExistingFile);
 }
 
 }  // namespace quadfuzz::apps

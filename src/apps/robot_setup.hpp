@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/runtime/robot_controller.hpp"
 
@@ -22,8 +24,14 @@ inline const std::string kDefaultFlc = QF_SOURCE_DIR "/config/approach_learned.f
 
 /// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
 behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll);
-/// The controller for a task with the given actuation delay and camera/map facts.
+/// The controller's parameters: a robot configuration file's (config/robot.toml) on the
+/// defaults in code, or the defaults alone if `path` is empty.
+runtime::RobotConfig load_robot_config_or_exit(const std::string& program, const std::string& path);
+/// `base` for a task with the given actuation delay, checked.
 runtime::RobotConfig robot_config_or_exit(const std::string& program, behaviors::Task task,
-                                          int delay_steps, const behaviors::LocalMapParams& map);
+                                          int delay_steps, runtime::RobotConfig base);
+
+/// The --config option every program that runs the controller has.
+void add_robot_config_option(CLI::App& app, std::string& path);
 
 }  // namespace quadfuzz::apps

@@ -34,8 +34,9 @@ void check_step_or_exit(const std::string& program, const scenario::Scenario& s,
   }
 }
 
-runtime::RobotConfig robot_config_or_exit(const std::string& program, const scenario::Scenario& s) {
-  const runtime::RobotConfig c = runtime::config_for(s);
+runtime::RobotConfig robot_config_or_exit(const std::string& program, const scenario::Scenario& s,
+                                          const runtime::RobotConfig& base) {
+  const runtime::RobotConfig c = scenario::controller_config(s, base);
   if (const auto errors = c.validate(); !errors.empty()) fail_and_exit(program, errors);
   return c;
 }

@@ -24,8 +24,10 @@ std::string flc_path_for(const std::string& given, const scenario::Scenario& s);
 /// Checks that the scenario's physics step divides the controller's tick.
 void check_step_or_exit(const std::string& program, const scenario::Scenario& s,
                         const std::string& source);
-/// The controller for a scenario's task (attack or approach; the actuation delay).
-runtime::RobotConfig robot_config_or_exit(const std::string& program, const scenario::Scenario& s);
+/// The controller for a scenario's task (attack or approach; the actuation delay; the
+/// world's facts) on `base` (load_robot_config_or_exit), checked.
+runtime::RobotConfig robot_config_or_exit(const std::string& program, const scenario::Scenario& s,
+                                          const runtime::RobotConfig& base);
 /// The learners' step-model environment for a scenario: the model read from its TOML file,
 /// the camera's height and pitch measured standing in the scenario's ODE world.
 std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,

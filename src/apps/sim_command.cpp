@@ -149,7 +149,7 @@ void add_sim_command(CLI::App& app) {
   struct Options {
     std::string model = kDefaultModel;
     std::string field = "legged2005";
-    std::string command, flc;
+    std::string command, flc, robot_config;
     std::string log, scenario, lcm_url, samples;
     double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
     uint64_t seed = 1;
@@ -177,6 +177,7 @@ void add_sim_command(CLI::App& app) {
   auto* flc_opt = cmd->add_option("--flc", o->flc,
                                   "approach-ball FLC (FLL) for the behaviours; default: the "
                                   "scenario's, else config/approach_learned.fll");
+  add_robot_config_option(*cmd, o->robot_config);
   auto* seconds_opt =
       cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(CLI::PositiveNumber);
   cmd->add_option("--x-mm", o->x_mm, "robot start x, mm");
@@ -201,6 +202,7 @@ void add_sim_command(CLI::App& app) {
       "(from quadfuzz-robot or `quadfuzz motion`); instead of --command");
   url_opt->excludes("--command");
   url_opt->excludes(flc_opt);
+  url_opt->excludes("--config");
   for (auto* start :
        {"--x-mm", "--y-mm", "--heading-deg", "--ball-x-mm", "--ball-y-mm", "--model", "--field"})
     cmd->get_option(start)->excludes(scenario_opt);
@@ -241,7 +243,8 @@ void add_sim_command(CLI::App& app) {
       if (distributed) {
         res = run_distributed(sc, robot, o->lcm_url, o->log, targets_in);
       } else {
-        runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz sim", sc);
+        runtime::RobotConfig cfg = robot_config_or_exit(
+            "quadfuzz sim", sc, load_robot_config_or_exit("quadfuzz sim", o->robot_config));
         cfg.fixed_command = fixed;
         flc_path = flc_path_for(o->flc, sc);
         const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);

@@ -97,6 +97,11 @@ RobotConfigLoad parse_robot_config(const std::string& text, const std::string& s
   return out;
 }
 
+std::vector<std::string> robot_config_keys() {
+  runtime::RobotConfig c;
+  return robot_schema(c).keys();
+}
+
 RobotConfigLoad load_robot_config(const std::string& path, const runtime::RobotConfig& base) {
   RobotConfigLoad out;
   if (const auto text = read_text_file(path, out.errors))

@@ -111,17 +111,30 @@ Schema& Schema::path(const char* key, std::string& out, const std::string& base_
 }
 
 Schema& Schema::table(const char* key, Schema sub) {
-  return custom(
-      key, [sub = std::move(sub)](const toml::node& n, const std::string& name, ReadContext& c) {
-        if (const toml::table* t = n.as_table())
-          sub.read(*t, name, c);
-        else
-          c.error(n, name, "expected a table ([" + name + "])");
-      });
+  std::vector<std::string> sub_keys = sub.keys();
+  custom(key, [sub = std::move(sub)](const toml::node& n, const std::string& name, ReadContext& c) {
+    if (const toml::table* t = n.as_table())
+      sub.read(*t, name, c);
+    else
+      c.error(n, name, "expected a table ([" + name + "])");
+  });
+  entries_.back().sub_keys = std::move(sub_keys);
+  return *this;
+}
+
+std::vector<std::string> Schema::keys(const std::string& prefix) const {
+  const std::string dotted = prefix.empty() ? "" : prefix + ".";
+  std::vector<std::string> out;
+  for (const Entry& e : entries_) {
+    out.push_back(dotted + e.key);
+    for (const std::string& k : e.sub_keys)
+      out.push_back(dotted + e.key + "." + k);
+  }
+  return out;
 }
 
 Schema& Schema::custom(const char* key, Reader read) {
-  entries_.push_back({key, std::move(read)});
+  entries_.push_back({key, std::move(read), {}});
   return *this;
 }
 

@@ -46,19 +46,6 @@ void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t) {
     r.first_motion_s = static_cast<double>(t.utime) * 1e-6;
 }
 
-RobotConfig config_for(const scenario::Scenario& s, const RobotConfig& base) {
-  RobotConfig c = base;
-  c.behavior.task = s.task.kind == scenario::TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
-                                                                       : behaviors::Task::kAttack;
-  c.behavior.map.focal_px = s.camera.focal_px;
-  c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
-  c.behavior.map.goal_width_m = s.world.field.goal_width_m;
-  if (s.task.unknown_goal_alpha_rad)
-    c.behavior.unknown_goal_alpha_deg = *s.task.unknown_goal_alpha_rad * 180 / M_PI;
-  c.delay_steps = s.task.delay_steps;
-  return c;
-}
-
 RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                        const RobotConfig& config, const behaviors::ApproachBall& approach,
                        const RunOptions& opt) {

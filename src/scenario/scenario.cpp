@@ -163,6 +163,19 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   return out;
 }
 
+runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotConfig& base) {
+  runtime::RobotConfig c = base;
+  c.behavior.task = s.task.kind == TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
+                                                             : behaviors::Task::kAttack;
+  c.behavior.map.focal_px = s.camera.focal_px;
+  c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
+  c.behavior.map.goal_width_m = s.world.field.goal_width_m;
+  if (s.task.unknown_goal_alpha_rad)
+    c.behavior.unknown_goal_alpha_deg = *s.task.unknown_goal_alpha_rad * 180 / M_PI;
+  c.delay_steps = s.task.delay_steps;
+  return c;
+}
+
 ScenarioLoad load_scenario(const std::string& path, const std::string& default_model) {
   ScenarioLoad out;
   if (const auto text = config::read_text_file(path, out.errors))

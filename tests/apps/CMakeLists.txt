@@ -78,3 +78,18 @@ add_test(NAME cli.learn_needs_an_approach_scenario
                  -DEXIT=2 "-DSTDERR_HAS=attacker.toml: task.kind: expected \"approach\"" -P ${cmp})
 set_tests_properties(cli.learn_resumes_to_the_same_result cli.learn_resume_without_a_run
                      cli.learn_needs_an_approach_scenario PROPERTIES LABELS cli)
+
+# The controller's parameters from a file (config/robot.toml).
+add_test(NAME cli.robot_config_reaches_the_controller
+         COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/config/approach_strongest.toml
+                 -DSTARTS=${here}/three_starts.csv -DSHIPPED=${PROJECT_SOURCE_DIR}/config/robot.toml
+                 -DCHANGED=${here}/slow_head.toml -P ${here}/robot_config.cmake)
+add_test(NAME cli.sim_bad_robot_config
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--config;${here}/bad_robot.toml;--seconds;1"
+                 -DEXIT=2 "-DSTDERR_HAS=bad_robot.toml:3: attacker.near_m: expected a number in [0, 10] m" -P ${cmp})
+add_test(NAME cli.robot_bad_robot_config
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz-robot>;--config;${here}/bad_robot.toml;--lcm-url;memq://;--seconds;1"
+                 -DEXIT=2 "-DSTDERR_HAS=quadfuzz-robot: ${here}/bad_robot.toml:3: attacker.near_m: expected" -P ${cmp})
+set_tests_properties(cli.robot_config_reaches_the_controller cli.sim_bad_robot_config
+                     cli.robot_bad_robot_config PROPERTIES LABELS cli)

@@ -35,7 +35,7 @@ Rig rig() {
   EXPECT_TRUE(fll.spec);
   auto a = behaviors::ApproachBall::build(*fll.spec, nullptr);
   EXPECT_TRUE(a);
-  return {*s.scenario, *r.robot, runtime::config_for(*s.scenario), *m.model, *a};
+  return {*s.scenario, *r.robot, scenario::controller_config(*s.scenario), *m.model, *a};
 }
 
 // The step model's camera is ODE's camera: standing, with the head at a few angles, the

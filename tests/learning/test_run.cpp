@@ -32,7 +32,7 @@ Rig rig() {
   auto fll = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");
   EXPECT_TRUE(fll.spec);
   return {*s.scenario,
-          std::make_unique<StepEnv>(*s.scenario, *m.model, runtime::config_for(*s.scenario),
+          std::make_unique<StepEnv>(*s.scenario, *m.model, scenario::controller_config(*s.scenario),
                                     StepEnvParams{}),
           *fll.spec};
 }
@@ -241,7 +241,7 @@ TEST(LearningRun, RunsInTheOdeEnvironmentToo) {
   ASSERT_TRUE(robot.robot);
   scenario::Scenario sc = g.scenario;
   sc.task.max_steps = 12;
-  const OdeEnv ode(sc, *robot.robot, runtime::config_for(sc));
+  const OdeEnv ode(sc, *robot.robot, scenario::controller_config(sc));
   LearnConfig c;
   c.stages = LearnConfig::Stages::kParams;
   c.ga.population = 2;

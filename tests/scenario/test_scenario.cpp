@@ -121,5 +121,27 @@ TEST(Scenario, TheSuccessPayoffAndTheUnknownGoalsAlphaAreRead) {
   EXPECT_EQ(PayoffSpec{}.fields().size(), 14u);  // every number a checkpoint compares
 }
 
+TEST(Scenario, TheControllerTakesTheWorldsFactsAndKeepsTheRest) {
+  const auto r = parse(
+      "[ball]\nradius_m = 0.05\n[camera]\nfocal_px = 200\n[task]\nkind = \"approach\"\n"
+      "delay_steps = 2\n");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  runtime::RobotConfig base;
+  base.behavior.near_m = 0.3;                 // a robot configuration's
+  base.behavior.map.focal_px = 100;           // overruled by the simulated camera
+  base.behavior.unknown_goal_alpha_deg = 90;  // the scenario gives none: kept
+  const runtime::RobotConfig c = controller_config(*r.scenario, base);
+  EXPECT_EQ(c.behavior.task, behaviors::Task::kApproach);
+  EXPECT_EQ(c.delay_steps, 2);
+  EXPECT_DOUBLE_EQ(c.behavior.map.focal_px, 200);
+  EXPECT_DOUBLE_EQ(c.behavior.map.ball_diameter_m, 0.1);
+  EXPECT_DOUBLE_EQ(c.behavior.map.goal_width_m, r.scenario->world.field.goal_width_m);
+  EXPECT_DOUBLE_EQ(c.behavior.near_m, 0.3);
+  EXPECT_DOUBLE_EQ(c.behavior.unknown_goal_alpha_deg, 90);
+  const auto given = parse("[task]\nunknown_goal_alpha_deg = 180\n");
+  ASSERT_TRUE(given.scenario);
+  EXPECT_DOUBLE_EQ(controller_config(*given.scenario, base).behavior.unknown_goal_alpha_deg, 180);
+}
+
 }  // namespace
 }  // namespace quadfuzz::scenario

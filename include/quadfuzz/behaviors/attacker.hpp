@@ -50,6 +50,7 @@ struct AttackerParams {
   Kick::Params kick;
   HeadParams head;
   LocalMapParams map;
+  friend bool operator==(const AttackerParams&, const AttackerParams&) = default;
 };
 
 struct Transition {

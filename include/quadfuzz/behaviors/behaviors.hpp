@@ -39,6 +39,7 @@ double wrap_angle(double a) noexcept;
 struct LookForBallParams {
   double scan_before_turn_s = 4.0;  // one head sweep
   double too_close_m = 0.35;        // lost this close: under the camera -- back off while scanning
+  friend bool operator==(const LookForBallParams&, const LookForBallParams&) = default;
 };
 class LookForBall {
  public:
@@ -98,6 +99,7 @@ struct AlignToGoalParams {
   double face_ball_deg = 20;  // turn to the ball first when it is further off than this
   double close_in_m = 0.45;   // walk in when the ball is further than this
   double back_off_m = 0.30;   // step back when it is closer than this (out of sight below)
+  friend bool operator==(const AlignToGoalParams&, const AlignToGoalParams&) = default;
 };
 class AlignToGoal {
  public:
@@ -112,6 +114,7 @@ class AlignToGoal {
 /// Kick: a fast-walk kick -- full speed into the ball, steering to keep it centred.
 struct KickParams {
   double steer_deg = 12;  // steer (LF/RF) when the ball is further off centre
+  friend bool operator==(const KickParams&, const KickParams&) = default;
 };
 class Kick {
  public:

@@ -19,6 +19,7 @@ struct HeadParams {
   double max_rate_rad_s = 1.5;  // slew limit: faster head swings (4 rad/s) tip the robot in ODE
   double min_tilt_rad = -1.35, max_tilt_rad = 0.05;  // the joints' ranges (DESIGN.md §6)
   double max_pan_rad = 1.6;
+  friend bool operator==(const HeadParams&, const HeadParams&) = default;
 };
 
 class HeadController {

@@ -20,6 +20,7 @@ struct LocalMapParams {
   double goal_forget_s = 20.0;  // older than this: the goal is unknown
   double ball_z_m = -0.07;      // the ball's centre below the body centre: prior, m
   HeadGeometry head;
+  friend bool operator==(const LocalMapParams&, const LocalMapParams&) = default;
 };
 
 /// One remembered object, body frame (+x forward, +y left; from the body centre), m.

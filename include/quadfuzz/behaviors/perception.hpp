@@ -43,6 +43,7 @@ struct HeadGeometry {
   double neck_x_m = 0.09, neck_z_m = 0.05;      // tilt axis from the body centre
   double pan_z_m = 0.06;                        // pan axis above the tilt axis
   double camera_x_m = 0.07, camera_z_m = 0.02;  // camera from the nod axis
+  friend bool operator==(const HeadGeometry&, const HeadGeometry&) = default;
 };
 
 struct Point3 {

@@ -7,7 +7,7 @@
 // naming the file, the line and the key.
 //
 // In simulation the world's facts win over the file's: the scenario's camera focal length,
-// ball diameter and goal width replace [map]'s (runtime::config_for), and a scenario's
+// ball diameter and goal width replace [map]'s (scenario::controller_config), and a scenario's
 // task.unknown_goal_alpha_deg, when it gives one, replaces [attacker]'s.
 #pragma once
 
@@ -28,5 +28,7 @@ struct RobotConfigLoad {
 RobotConfigLoad parse_robot_config(const std::string& text, const std::string& source,
                                    const runtime::RobotConfig& base = {});
 RobotConfigLoad load_robot_config(const std::string& path, const runtime::RobotConfig& base = {});
+/// Every key a robot configuration file may hold, dotted ("attacker.near_m").
+std::vector<std::string> robot_config_keys();
 
 }  // namespace quadfuzz::config

@@ -86,11 +86,14 @@ class Schema {
 
   /// Reads `t` (its dotted name `prefix`, empty at the root) into the bound fields.
   void read(const toml::table& t, const std::string& prefix, ReadContext& c) const;
+  /// Every key's dotted name, the tables' own keys included ("camera.focal_px").
+  std::vector<std::string> keys(const std::string& prefix = "") const;
 
  private:
   struct Entry {
     std::string key;
     Reader read;
+    std::vector<std::string> sub_keys;  // a table's: its keys, dotted from the table
   };
   std::vector<Entry> entries_;
 };

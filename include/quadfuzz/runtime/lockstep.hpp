@@ -80,13 +80,6 @@ struct RunResult {
 /// first motion of 5 mm): shared by the lockstep and the distributed simulator loops.
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 
-/// The controller for a scenario's task, on `base` (the defaults or a robot configuration
-/// file's, config::load_robot_config): the attack or the approach, the scenario's actuation
-/// delay, the local map's ball, goal and focal length from the scenario's world, and the
-/// scenario's alpha for an unseen goal when it gives one. Check it with
-/// RobotConfig::validate().
-RobotConfig config_for(const scenario::Scenario& scenario, const RobotConfig& base = {});
-
 /// Runs `scenario` with the controller until its time, its step budget or (with
 /// stop_at_end) the end of its task. Throws std::runtime_error if the log cannot be
 /// opened or the simulation diverges (with the time).

@@ -28,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include "quadfuzz/runtime/robot_controller.hpp"
 #include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/world.hpp"
 
@@ -101,5 +102,12 @@ struct ScenarioLoad {
 ScenarioLoad load_scenario(const std::string& path, const std::string& default_model);
 ScenarioLoad parse_scenario(const std::string& toml_text, const std::string& source,
                             const std::string& base_dir, const std::string& default_model);
+
+/// The controller for a scenario's task, on `base` (the defaults, or a robot configuration
+/// file's: config::load_robot_config): the attack or the approach, the scenario's actuation
+/// delay, the local map's ball diameter, goal width and focal length from the scenario's
+/// world (the simulated world is what it is), and the scenario's alpha for an unseen goal
+/// when it gives one. Check it with RobotConfig::validate().
+runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotConfig& base = {});
 
 }  // namespace quadfuzz::scenario
