@@ -1,48 +1,23 @@
 #include "sim_command.hpp"
 
 #include <lcm/lcm.h>
-#include <poll.h>
 
-#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <quadfuzz/lcmtypes/channels.hpp>
-#include <quadfuzz/lcmtypes/validate.hpp>
 #include <vector>
 
 #include "quadfuzz/runtime/actuation_delay.hpp"
-#include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
-#include "quadfuzz/runtime/sim_messages.hpp"
+#include "quadfuzz/runtime/sim_node.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
-#include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/world.hpp"
 #include "setup.hpp"
 
 namespace quadfuzz::apps {
 namespace {
-
-// The distributed mode's input: the newest valid joint_targets_t from the bus.
-struct TargetsIn {
-  bool fresh = false;
-  int received = 0, rejected = 0;
-  std::array<double, 15> position_rad{};
-  static void on(const lcm_recv_buf_t* rbuf, const char*, void* self) {
-    auto* t = static_cast<TargetsIn*>(self);
-    joint_targets_t m{};
-    if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
-      ++t->rejected;
-      return;
-    }
-    ++t->received;
-    for (size_t j = 0; j < 15; ++j)
-      t->position_rad[j] = m.position_rad[j];
-    t->fresh = true;
-  }
-};
 
 int command_code(const std::string& name) {
   for (int c = 0; c < gait::kNumStepCommands; ++c)
@@ -68,79 +43,6 @@ void write_samples(const std::string& path, const runtime::RunResult& r) {
       << (s.map_ball_known ? std::to_string(s.map_ball_bearing_rad * 180 / M_PI) : "") << ','
       << (s.map_goal_known ? std::to_string(s.map_goal_bearing_rad * 180 / M_PI) : "") << ','
       << s.ball_px << '\n';
-}
-
-// The standalone simulator node of the distributed mode: paced by the wall clock, one
-// controller tick of physics per tick period; sensors out, joint targets in.
-runtime::RunResult run_distributed(const scenario::Scenario& sc, const sim::RobotDescription& robot,
-                                   const std::string& url, const std::string& log_path,
-                                   TargetsIn& targets_in) {
-  lcm_t* bus = lcm_create(url.c_str());
-  if (!bus) {
-    std::cerr << "quadfuzz sim: cannot open LCM at '" << url
-              << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
-    throw CLI::RuntimeError(2);
-  }
-  std::unique_ptr<lcm_t, decltype(&lcm_destroy)> bus_owner(bus, &lcm_destroy);
-  lcm_subscribe(bus, channels::kJointTargets, &TargetsIn::on, &targets_in);
-  runtime::LogPublisher out(log_path, bus);
-  const sim::WorldSpec& spec = sc.world;
-  const gait::GaitParams gait;
-  auto world = std::make_unique<sim::World>(robot, spec);
-  sim::Camera camera(sc.camera, spec.seed ^ 0x9e3779b97f4a7c15ull);
-  world->reset(sc.robot, gait::WalkEngine(gait::RobotModel{}, gait).stance_pose(), sc.ball);
-  const int per_tick = sim::physics_steps_per_tick(spec.physics.step_s, gait.tick_s);
-  const int truth_every = runtime::truth_every_steps(spec.physics.step_s);
-  const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / spec.physics.step_s));
-  runtime::RunResult res;
-  res.start = world->truth();
-  runtime::HeadingUnwrap heading(res.start.heading_rad);
-  runtime::FixedRateLoop loop(static_cast<int64_t>(std::llround(gait.tick_s * 1e9)));
-  std::atomic<bool> stop{false};
-  const int fd = lcm_get_fileno(bus);
-  int64_t k = 0;
-  bool diverged = false;
-  const auto t0 = std::chrono::steady_clock::now();
-  loop.run(
-      [&](uint64_t) {
-        pollfd p{fd, POLLIN, 0};
-        while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN))
-          lcm_handle(bus);
-        if (targets_in.fresh) {
-          world->set_targets(targets_in.position_rad);
-          targets_in.fresh = false;
-        }
-        for (int i = 0; i < per_tick && k < steps; ++i, ++k) {
-          const int64_t now = world->utime();
-          if (i == 0)
-            out.publish(channels::kJointState, runtime::joint_state_message(now, world->joints()));
-          if (now >= camera.frame_utime(res.vision_frames)) {
-            out.publish(channels::kVision,
-                        runtime::capture_vision(camera, *world, res.vision_frames++));
-          }
-          world->step();
-          const sim::Truth t = world->truth();
-          runtime::track_truth(res, heading, t);
-          if (k % truth_every == 0) out.publish(channels::kTruth, runtime::truth_message(t));
-          if (world->diverged()) {
-            diverged = true;  // reported after the loop (the loop's body must not throw)
-            stop = true;
-            return;
-          }
-        }
-        if (k >= steps || (sc.task.kind == scenario::TaskSpec::Kind::kAttack && res.scored))
-          stop = true;
-      },
-      stop);
-  if (diverged)
-    throw std::runtime_error("the simulation diverged at " +
-                             std::to_string(static_cast<double>(world->utime()) * 1e-6) + " s");
-  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.end = world->truth();
-  res.sim_time_s = static_cast<double>(world->utime()) * 1e-6;
-  res.heading_change_rad = heading.change_rad();
-  res.final = runtime::final_state(res.end, spec.field);
-  return res;
 }
 
 }  // namespace
@@ -237,11 +139,18 @@ void add_sim_command(CLI::App& app) {
     check_step_or_exit("quadfuzz sim", sc, o->scenario);
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz sim", sc.model_path);
     runtime::RunResult res;
-    TargetsIn targets_in;
+    runtime::SimNodeCounters node;
     std::string flc_path;
     try {
       if (distributed) {
-        res = run_distributed(sc, robot, o->lcm_url, o->log, targets_in);
+        lcm_t* bus = lcm_create(o->lcm_url.c_str());
+        if (!bus) {
+          std::cerr << "quadfuzz sim: cannot open LCM at '" << o->lcm_url
+                    << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
+          throw CLI::RuntimeError(2);
+        }
+        std::unique_ptr<lcm_t, decltype(&lcm_destroy)> owner(bus, &lcm_destroy);
+        res = runtime::run_sim_node(sc, robot, bus, o->log, node);
       } else {
         runtime::RobotConfig cfg = robot_config_or_exit(
             "quadfuzz sim", sc, load_robot_config_or_exit("quadfuzz sim", o->robot_config));
@@ -298,18 +207,19 @@ void add_sim_command(CLI::App& app) {
         {"seed", sc.world.seed},
         {"scenario", sc.name},
         {"mode", mode},
-        {"targets_received", targets_in.received},
-        {"targets_rejected", targets_in.rejected}};
+        {"targets_received", node.targets_received},
+        {"targets_rejected", node.targets_rejected}};
     if (o->json) {
       std::cout << j.dump(2) << "\n";
-    } else if (fixed || distributed) {
-      std::cout << "quadfuzz sim: " << (distributed ? "distributed" : o->command) << " for "
-                << res.sim_time_s << " s: forward " << j["forward_speed_mm_s"].get<double>()
-                << " mm/s, heading drift " << j["heading_drift_deg"].get<double>() << " deg, "
+    } else if (fixed) {
+      std::cout << "quadfuzz sim: " << o->command << " for " << res.sim_time_s << " s: forward "
+                << j["forward_speed_mm_s"].get<double>() << " mm/s, heading drift "
+                << j["heading_drift_deg"].get<double>() << " deg, "
                 << (res.fell ? "fell" : "upright") << ", real-time factor "
                 << j["real_time_factor"].get<double>() << "\n";
     } else {
-      std::cout << "quadfuzz sim: " << (sc.name.empty() ? task : sc.name) << ": "
+      std::cout << "quadfuzz sim: " << (sc.name.empty() ? task : sc.name)
+                << (distributed ? " (distributed)" : "") << ": "
                 << (res.scored ? "SCORED" : (res.success ? "success" : "no success")) << " after "
                 << res.steps << " steps, " << res.sim_time_s << " s simulated (" << res.wall_time_s
                 << " s wall)" << (res.fell ? ", the robot fell" : "")

@@ -31,6 +31,12 @@ bool finite(double x) {
 
 }  // namespace
 
+Odometry odometry_over(const gait::BodyVelocity& v, double dt_s) noexcept {
+  const double dth = v.yaw_rad_s * dt_s;
+  const double c = std::cos(dth / 2), s = std::sin(dth / 2);
+  return {(c * v.vx_m_s - s * v.vy_m_s) * dt_s, (s * v.vx_m_s + c * v.vy_m_s) * dt_s, dth};
+}
+
 bool is_valid(const VisionFrame& v) noexcept {
   if (!finite(v.head.tilt_rad) || !finite(v.head.pan_rad) || !finite(v.head.nod_rad)) return false;
   if (v.ball_seen && (!finite(v.ball_px) || v.ball_px < kMinBallPx || !finite(v.ball.bearing_rad) ||

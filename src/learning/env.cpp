@@ -13,6 +13,7 @@
 #include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
+#include "quadfuzz/runtime/sim_messages.hpp"
 #include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/world.hpp"
 
@@ -167,7 +168,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
   behaviors::Attacker attacker(ap, approach);
   runtime::ActuationDelay delay(config_.delay_steps);
   std::mt19937_64 rng(seed);
-  sim::Camera camera(sc.camera, seed ^ 0x9e3779b97f4a7c15ull);
+  sim::Camera camera(sc.camera, sim::Camera::seed_for(seed));
   const behaviors::HeadGeometry& geom = ap.map.head;
   const double radius = sc.world.ball.radius_m;
 
@@ -191,27 +192,13 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
     behaviors::AttackerInput in;
     in.utime = utime;
     in.decide = decide;
-    const double dth = velocity.yaw_rad_s * dt;
-    const double c = std::cos(dth / 2), s = std::sin(dth / 2);
-    in.odometry = {(c * velocity.vx_m_s - s * velocity.vy_m_s) * dt,
-                   (s * velocity.vx_m_s + c * velocity.vy_m_s) * dt, dth};
+    in.odometry = behaviors::odometry_over(velocity, dt);
     if (utime >= camera.frame_utime(frames)) {
       const sim::Pose cam =
           camera_in_field({p_.body_height_m, p_.body_pitch_rad}, geom, x, y, heading, head);
       const sim::VisionReading v =
           camera.observe(cam, sim::Vec3(ball.x(), ball.y(), radius), radius, sc.world.field, utime);
-      behaviors::VisionFrame f;
-      f.utime = v.utime;
-      f.frame = static_cast<int32_t>(frames);
-      f.ball_seen = v.ball_seen;
-      f.ball_px = v.ball_px;
-      f.ball = {v.ball_bearing_rad, v.ball_elevation_rad};
-      f.head = head;
-      f.goal_seen = v.goal_seen;
-      f.goal_bearing_rad = v.goal_bearing_rad;
-      f.goal_width_px = v.goal_width_px;
-      in.vision = f;
-      ++frames;
+      in.vision = runtime::vision_frame(v, head, frames++);
     }
     const behaviors::AttackerOutput out = attacker.step(in);
     if (decide) {

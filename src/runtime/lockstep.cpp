@@ -12,6 +12,7 @@
 
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/runtime/messages.hpp"
+#include "quadfuzz/runtime/sim_body.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
 #include "quadfuzz/sim/camera.hpp"
 
@@ -46,111 +47,139 @@ void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t) {
     r.first_motion_s = static_cast<double>(t.utime) * 1e-6;
 }
 
+void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
+  switch (task.kind) {
+    case scenario::TaskSpec::Kind::kWalk:
+      r.success = !r.fell;
+      break;
+    case scenario::TaskSpec::Kind::kAttack:
+      r.success = r.scored;
+      break;
+    case scenario::TaskSpec::Kind::kApproach:
+      r.success = !r.fell && in_success_region(task, r.final);
+      break;
+  }
+}
+
+bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept {
+  using Kind = scenario::TaskSpec::Kind;
+  return (task.kind == Kind::kAttack && scored) || (task.kind == Kind::kApproach && arrived) ||
+         (task.kind != Kind::kWalk && fell);
+}
+
+namespace {
+
+// The lockstep runner's side of the body: the controller in this process, every message
+// into the log.
+class LockstepDriver {
+ public:
+  LockstepDriver(const scenario::Scenario& sc, const RobotConfig& config,
+                 const behaviors::ApproachBall& approach, const RunOptions& opt)
+      : task_(sc.task),
+        config_(config),
+        opt_(opt),
+        log_(opt.log_path, nullptr),
+        ctl_(std::make_unique<RobotController>(config, approach)) {}
+
+  const RobotController& controller() const { return *ctl_; }
+  std::vector<StepSample>& samples() { return samples_; }
+  bool arrived() const { return arrived_; }
+  void attach(const SimBody& body) { body_ = &body; }
+
+  void vision(const vision_t& m) {
+    log_.publish(channels::kVision, m);
+    pending_ = from_message(m);
+  }
+
+  TickTargets targets(const joint_state_t& js, gait::JointArray& targets) {
+    const int64_t now = js.utime;
+    log_.publish(channels::kJointState, js);
+    if (task_.max_steps > 0 && ctl_->decisions() >= task_.max_steps &&
+        ctl_->ticks() % config_.motion.gait.cycle_ticks == 0)
+      return TickTargets::kEnd;  // the budget is spent: end at the next step boundary
+    RobotInput in;
+    in.utime = now;
+    in.vision = pending_;
+    pending_.reset();
+    const RobotOutput out = ctl_->step(in);
+    targets = out.motion.walk.joints;
+    log_.publish(channels::kStepCommand, to_message(out.sent));
+    log_.publish(channels::kJointTargets, to_message(now, out.sent.seq, out.motion.walk));
+    if (out.decided && !config_.fixed_command) {
+      const behaviors::DecisionRecord& r = ctl_->attacker().record();
+      log_.publish(channels::kBehavior, to_message(r, 0));
+      arrived_ = arrived_ || r.done;
+    }
+    if (out.decided && opt_.record_samples) record(js, now, out.decided_command);
+    return TickTargets::kSet;
+  }
+
+  void truth(const truth_t& m) { log_.publish(channels::kTruth, m); }
+
+  bool ended(const RunResult& r) const {
+    return opt_.stop_at_end && task_over(task_, r.scored, arrived_, r.fell);
+  }
+
+ private:
+  void record(const joint_state_t& js, int64_t now, gait::StepCommand command) {
+    const sim::Truth t = body_->world().truth();
+    StepSample s;
+    s.utime = now;
+    s.step = ctl_->decisions();
+    s.x_m = t.body.translation().x();
+    s.y_m = t.body.translation().y();
+    s.heading_rad = body_->result().start.heading_rad + body_->heading_change_rad();
+    s.ball_x_m = t.ball.x();
+    s.ball_y_m = t.ball.y();
+    s.pan_rad = js.position_rad[gait::kHeadPan];
+    s.tilt_rad = js.position_rad[gait::kHeadTilt];
+    s.state = ctl_->attacker().state();
+    s.command = command;
+    const behaviors::LocalMap& map = ctl_->attacker().map();
+    s.map_ball_known = map.ball().known;
+    s.map_goal_known = map.goal().known;
+    s.map_ball_dist_m = map.ball().distance_m();
+    s.map_ball_bearing_rad = map.ball().bearing_rad();
+    s.map_goal_bearing_rad = map.goal().bearing_rad();
+    s.ball_px = map.ball_px();
+    samples_.push_back(s);
+  }
+
+  const scenario::TaskSpec& task_;
+  const RobotConfig& config_;
+  const RunOptions& opt_;
+  LogPublisher log_;
+  std::unique_ptr<RobotController> ctl_;
+  const SimBody* body_ = nullptr;
+  std::optional<behaviors::VisionFrame> pending_;
+  std::vector<StepSample> samples_;
+  bool arrived_ = false;
+};
+
+}  // namespace
+
 RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                        const RobotConfig& config, const behaviors::ApproachBall& approach,
                        const RunOptions& opt) {
-  LogPublisher log(opt.log_path, nullptr);
-  const sim::WorldSpec& spec = sc.world;
-  auto world = std::make_unique<sim::World>(robot, spec);
-  auto ctl = std::make_unique<RobotController>(config, approach);
-  sim::Camera camera(sc.camera, spec.seed ^ 0x9e3779b97f4a7c15ull);
-  world->reset(sc.robot, ctl->motion().walk().stance_pose(), sc.ball);
-
-  const double step = spec.physics.step_s;
-  const int per_tick = sim::physics_steps_per_tick(step, config.motion.gait.tick_s);
-  const int truth_every = truth_every_steps(step);
-  const int64_t steps = static_cast<int64_t>(std::llround(sc.seconds / step));
-  const scenario::TaskSpec& task = sc.task;
-  RunResult res;
-  res.start = world->truth();
-  HeadingUnwrap heading(res.start.heading_rad);
-  std::optional<behaviors::VisionFrame> pending;
+  LockstepDriver driver(sc, config, approach, opt);
+  SimBody body(sc, robot, driver.controller().motion().walk().stance_pose(),
+               config.motion.gait.tick_s);
+  driver.attach(body);
   const auto t0 = std::chrono::steady_clock::now();
-  bool over = false;
-  for (int64_t k = 0; k < steps && !over; ++k) {
-    const int64_t now = world->utime();
-    if (now >= camera.frame_utime(res.vision_frames)) {
-      const vision_t vm = capture_vision(camera, *world, res.vision_frames);
-      log.publish(channels::kVision, vm);
-      pending = from_message(vm);
-      ++res.vision_frames;
-    }
-    if (k % per_tick == 0) {
-      const sim::JointState js = world->joints();
-      log.publish(channels::kJointState, joint_state_message(now, js));
-      if (task.max_steps > 0 && ctl->decisions() >= task.max_steps &&
-          ctl->ticks() % config.motion.gait.cycle_ticks == 0)
-        break;  // the budget is spent: end at the next step boundary
-      RobotInput in;
-      in.utime = now;
-      in.vision = pending;
-      pending.reset();
-      const RobotOutput out = ctl->step(in);
-      world->set_targets(out.motion.walk.joints);
-      log.publish(channels::kStepCommand, to_message(out.sent));
-      log.publish(channels::kJointTargets, to_message(now, out.sent.seq, out.motion.walk));
-      if (out.decided && !config.fixed_command) {
-        const behaviors::DecisionRecord& r = ctl->attacker().record();
-        log.publish(channels::kBehavior, to_message(r, 0));
-        res.arrived = res.arrived || r.done;
-      }
-      if (out.decided && opt.record_samples) {
-        const sim::Truth t = world->truth();
-        StepSample s;
-        s.utime = now;
-        s.step = ctl->decisions();
-        s.x_m = t.body.translation().x();
-        s.y_m = t.body.translation().y();
-        s.heading_rad = res.start.heading_rad + heading.change_rad();
-        s.ball_x_m = t.ball.x();
-        s.ball_y_m = t.ball.y();
-        s.pan_rad = js.position_rad[gait::kHeadPan];
-        s.tilt_rad = js.position_rad[gait::kHeadTilt];
-        s.state = ctl->attacker().state();
-        s.command = out.decided_command;
-        const behaviors::LocalMap& map = ctl->attacker().map();
-        s.map_ball_known = map.ball().known;
-        s.map_goal_known = map.goal().known;
-        s.map_ball_dist_m = map.ball().distance_m();
-        s.map_ball_bearing_rad = map.ball().bearing_rad();
-        s.map_goal_bearing_rad = map.goal().bearing_rad();
-        s.ball_px = map.ball_px();
-        res.samples.push_back(s);
-      }
-    }
-    world->step();
-    const sim::Truth t = world->truth();
-    track_truth(res, heading, t);
-    if (k % truth_every == 0) log.publish(channels::kTruth, truth_message(t));
-    if (world->diverged())
-      throw std::runtime_error("the simulation diverged at " +
-                               std::to_string(static_cast<double>(world->utime()) * 1e-6) + " s");
-    if (opt.stop_at_end) {
-      const bool ended = (task.kind == scenario::TaskSpec::Kind::kAttack && res.scored) ||
-                         (task.kind == scenario::TaskSpec::Kind::kApproach && res.arrived) ||
-                         (task.kind != scenario::TaskSpec::Kind::kWalk && res.fell);
-      over = ended;
-    }
+  while (body.tick(driver)) {
   }
+  if (body.diverged())
+    throw std::runtime_error("the simulation diverged at " +
+                             std::to_string(static_cast<double>(body.world().utime()) * 1e-6) +
+                             " s");
+  RunResult res = body.finish();
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.end = world->truth();
-  res.sim_time_s = static_cast<double>(world->utime()) * 1e-6;
-  res.steps = ctl->decisions();
-  res.heading_change_rad = heading.change_rad();
-  res.final = final_state(res.end, spec.field);
-  res.motion = ctl->motion().counters();
-  res.last_record = ctl->attacker().record();
-  switch (task.kind) {
-    case scenario::TaskSpec::Kind::kWalk:
-      res.success = !res.fell;
-      break;
-    case scenario::TaskSpec::Kind::kAttack:
-      res.success = res.scored;
-      break;
-    case scenario::TaskSpec::Kind::kApproach:
-      res.success = !res.fell && in_success_region(task, res.final);
-      break;
-  }
+  res.arrived = driver.arrived();
+  res.steps = driver.controller().decisions();
+  res.samples = std::move(driver.samples());
+  res.motion = driver.controller().motion().counters();
+  res.last_record = driver.controller().attacker().record();
+  judge(res, sc.task);
   return res;
 }
 

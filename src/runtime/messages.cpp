@@ -16,6 +16,23 @@ behaviors::VisionFrame from_message(const vision_t& m) noexcept {
   return v;
 }
 
+vision_t to_message(const behaviors::VisionFrame& v) noexcept {
+  vision_t m{};
+  m.utime = v.utime;
+  m.frame = v.frame;
+  m.ball_seen = v.ball_seen;
+  m.ball_px = v.ball_px;
+  m.ball_bearing_rad = v.ball.bearing_rad;
+  m.ball_elevation_rad = v.ball.elevation_rad;
+  m.head_tilt_rad = v.head.tilt_rad;
+  m.head_pan_rad = v.head.pan_rad;
+  m.head_nod_rad = v.head.nod_rad;
+  m.goal_seen = v.goal_seen;
+  m.goal_bearing_rad = v.goal_bearing_rad;
+  m.goal_width_px = v.goal_width_px;
+  return m;
+}
+
 behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) noexcept {
   behavior_t m{};
   m.utime = r.utime;

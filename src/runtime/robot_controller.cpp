@@ -26,10 +26,7 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   ai.utime = in.utime;
   ai.vision = in.vision;
   // Odometry from what the gait executed: the commanded body velocity over one tick.
-  const double dth = velocity_.yaw_rad_s * dt;
-  const double c = std::cos(dth / 2), s = std::sin(dth / 2);
-  ai.odometry = {(c * velocity_.vx_m_s - s * velocity_.vy_m_s) * dt,
-                 (s * velocity_.vx_m_s + c * velocity_.vy_m_s) * dt, dth};
+  ai.odometry = behaviors::odometry_over(velocity_, dt);
   ai.decide = tick_ >= static_cast<int64_t>(config_.settle_cycles) * cycle && tick_ % cycle == 0;
   const behaviors::AttackerOutput ao = attacker_.step(ai);
 

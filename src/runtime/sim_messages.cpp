@@ -5,24 +5,32 @@
 #include <stdexcept>
 
 #include "quadfuzz/gait/types.hpp"
+#include "quadfuzz/runtime/messages.hpp"
 
 namespace quadfuzz::runtime {
 
+behaviors::VisionFrame vision_frame(const sim::VisionReading& v, const behaviors::HeadAngles& head,
+                                    int64_t frame) noexcept {
+  behaviors::VisionFrame f;
+  f.utime = v.utime;
+  f.frame = static_cast<int32_t>(frame);
+  f.ball_seen = v.ball_seen;
+  f.ball_px = v.ball_px;
+  f.ball = {v.ball_bearing_rad, v.ball_elevation_rad};
+  f.head = head;
+  f.goal_seen = v.goal_seen;
+  f.goal_bearing_rad = v.goal_bearing_rad;
+  f.goal_width_px = v.goal_width_px;
+  return f;
+}
+
+behaviors::HeadAngles head_angles(const sim::JointState& js) noexcept {
+  return {js.position_rad[gait::kHeadTilt], js.position_rad[gait::kHeadPan],
+          js.position_rad[gait::kHeadNod]};
+}
+
 vision_t vision_message(const sim::VisionReading& v, const sim::JointState& js, int64_t frame) {
-  vision_t m{};
-  m.utime = v.utime;
-  m.frame = static_cast<int32_t>(frame);
-  m.ball_seen = v.ball_seen;
-  m.ball_px = v.ball_px;
-  m.ball_bearing_rad = v.ball_bearing_rad;
-  m.ball_elevation_rad = v.ball_elevation_rad;
-  m.head_tilt_rad = js.position_rad[gait::kHeadTilt];
-  m.head_pan_rad = js.position_rad[gait::kHeadPan];
-  m.head_nod_rad = js.position_rad[gait::kHeadNod];
-  m.goal_seen = v.goal_seen;
-  m.goal_bearing_rad = v.goal_bearing_rad;
-  m.goal_width_px = v.goal_width_px;
-  return m;
+  return to_message(vision_frame(v, head_angles(js), frame));
 }
 
 vision_t capture_vision(sim::Camera& camera, const sim::World& world, int64_t frame) {

@@ -45,3 +45,5 @@ qf_add_process_test(distributed_sim_and_robot test_distributed_robot.cpp)
 # The lockstep runtime: the ODE world and the whole controller (behaviours + gait).
 qf_add_test(test_lockstep SOURCES test_lockstep.cpp DEPS quadfuzz::lockstep LABELS runtime)
 target_compile_definitions(test_lockstep PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+qf_add_test(test_sim_body SOURCES test_sim_body.cpp DEPS quadfuzz::lockstep LABELS runtime)
+target_compile_definitions(test_sim_body PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,8 @@
 
 #include <cstdint>
 
+#include "quadfuzz/gait/types.hpp"
+
 namespace quadfuzz::behaviors {
 
 struct HeadAngles {
@@ -37,6 +39,10 @@ struct VisionFrame {
 struct Odometry {
   double dx_m = 0, dy_m = 0, dtheta_rad = 0;
 };
+
+/// The body's motion over dt_s at a constant body velocity (the gait's commanded one: the
+/// robot's odometry), integrated at the interval's middle heading.
+Odometry odometry_over(const gait::BodyVelocity& v, double dt_s) noexcept;
 
 /// The head chain's offsets (defaults: models/quadfuzz_ers7.urdf), body frame at zero, m.
 struct HeadGeometry {

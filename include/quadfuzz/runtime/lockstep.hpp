@@ -77,8 +77,13 @@ struct RunResult {
 };
 
 /// Folds one physics step's ground truth into a run's result (heading, falls, goals, the
-/// first motion of 5 mm): shared by the lockstep and the distributed simulator loops.
+/// first motion of 5 mm): the simulated body's (runtime/sim_body.hpp).
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
+/// The task's verdict on a finished run: walk: did not fall; attack: scored; approach: did
+/// not fall and ended in the success region. Sets r.success.
+void judge(RunResult& r, const scenario::TaskSpec& task) noexcept;
+/// The task is over: scored (attack), arrived (approach) or fell (either).
+bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept;
 
 /// Runs `scenario` with the controller until its time, its step budget or (with
 /// stop_at_end) the end of its task. Throws std::runtime_error if the log cannot be

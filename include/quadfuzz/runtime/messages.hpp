@@ -14,6 +14,7 @@
 namespace quadfuzz::runtime {
 
 behaviors::VisionFrame from_message(const vision_t& m) noexcept;
+vision_t to_message(const behaviors::VisionFrame& v) noexcept;
 behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) noexcept;
 joint_targets_t to_message(int64_t utime, int32_t seq, const gait::WalkOutput& w) noexcept;
 step_command_t to_message(const StepCommandIn& c) noexcept;

@@ -11,11 +11,19 @@
 #include <string>
 #include <vector>
 
+#include "quadfuzz/behaviors/perception.hpp"
 #include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/world.hpp"
 
 namespace quadfuzz::runtime {
 
+/// A camera reading as the controller receives it: the frame number and the head's angles
+/// at the exposure added. The one conversion: vision_message() is its image on the wire,
+/// and the learners' step-model environment hands it to the controller directly.
+behaviors::VisionFrame vision_frame(const sim::VisionReading& v, const behaviors::HeadAngles& head,
+                                    int64_t frame) noexcept;
+/// The head's measured angles in a joint state.
+behaviors::HeadAngles head_angles(const sim::JointState& js) noexcept;
 vision_t vision_message(const sim::VisionReading& v, const sim::JointState& js, int64_t frame);
 /// One exposure of the world's camera now (noise drawn from `camera`), as vision_t.
 vision_t capture_vision(sim::Camera& camera, const sim::World& world, int64_t frame);

@@ -42,6 +42,9 @@ VisionReading observe_exact(const CameraSpec& cam, const Pose& camera_in_field, 
 /// A camera with its own random stream: observe() adds noise and dropouts to the exact view.
 class Camera {
  public:
+  /// The camera's stream for a run of `run_seed` (the world's seed, or a trial's): its own,
+  /// apart from the physics' and the learners' streams of the same seed.
+  static uint64_t seed_for(uint64_t run_seed) { return run_seed ^ 0x9e3779b97f4a7c15ull; }
   Camera(const CameraSpec& spec, uint64_t seed) : spec_(spec), rng_(seed) {}
   VisionReading observe(const Pose& camera_in_field, const Vec3& ball, double ball_radius_m,
                         const FieldSpec& field, int64_t utime);

@@ -1,0 +1,88 @@
+// The simulated robot as a controller sees it: joint targets in; vision_t, joint_state_t and
+// truth_t out. One object owns the ODE world and the camera and advances them a controller
+// tick at a time, in one order for every runtime -- per physics step: the exposure due now,
+// at the tick's first step the joint state and then the tick's targets, the physics step,
+// the ground truth folded into the run's result and published on its cadence, the
+// divergence check. The lockstep runner (the controller in the same process, the
+// simulator is the clock) and the distributed simulator node (targets from the bus, paced
+// by the wall clock) both drive it, so the two cannot drift apart. Host side.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "quadfuzz/gait/types.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
+#include "quadfuzz/runtime/sim_messages.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
+#include "quadfuzz/sim/camera.hpp"
+#include "quadfuzz/sim/world.hpp"
+
+namespace quadfuzz::runtime {
+
+/// What a tick's driver answers at the tick's start.
+enum class TickTargets : uint8_t {
+  kKeep,  // keep the targets the servos have
+  kSet,   // the driver wrote new ones
+  kEnd,   // end the run here, before this tick's physics
+};
+
+class SimBody {
+ public:
+  /// The scenario's world with the robot at its start in `stance`, the camera on its seed.
+  SimBody(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
+          const gait::JointArray& stance, double tick_s);
+
+  /// Advances one controller tick. `Driver` has
+  ///   void vision(const vision_t&)           an exposure (before the step it precedes)
+  ///   TickTargets targets(const joint_state_t&, gait::JointArray& targets)
+  ///                                          at the tick's start, after the joint state
+  ///   void truth(const truth_t&)             ground truth on its cadence (about 100 Hz)
+  ///   bool ended(const RunResult&)           after each physics step: the task is over
+  /// Returns false when the run is over: the scenario's time is up, the driver ended it, or
+  /// the simulation diverged (diverged() tells).
+  template <class Driver>
+  bool tick(Driver& d) {
+    for (int i = 0; i < per_tick_; ++i) {
+      if (k_ >= steps_) return false;
+      const int64_t now = world_->utime();
+      if (now >= camera_.frame_utime(result_.vision_frames))
+        d.vision(capture_vision(camera_, *world_, result_.vision_frames++));
+      if (i == 0) {
+        const TickTargets t = d.targets(joint_state_message(now, world_->joints()), targets_);
+        if (t == TickTargets::kEnd) return false;
+        if (t == TickTargets::kSet) world_->set_targets(targets_);
+      }
+      const bool truth_due = step();
+      if (truth_due) d.truth(truth_message(truth_));
+      if (world_->diverged()) return false;
+      if (d.ended(result_)) return false;
+    }
+    return k_ < steps_;
+  }
+
+  bool diverged() const { return world_->diverged(); }
+  /// The run so far (start, falls, goals, first motion, frames); `finish` completes it.
+  const RunResult& result() const { return result_; }
+  /// The result with the end state: the final truth, times, heading change, final state.
+  RunResult finish() const;
+  const sim::World& world() const { return *world_; }
+  double heading_change_rad() const { return heading_.change_rad(); }
+  int physics_steps_per_tick() const { return per_tick_; }
+
+ private:
+  bool step();  // one physics step; true when truth_t is due
+
+  sim::FieldSpec field_;
+  std::unique_ptr<sim::World> world_;
+  sim::Camera camera_;
+  int per_tick_, truth_every_;
+  int64_t steps_, k_ = 0;
+  gait::JointArray targets_{};
+  sim::Truth truth_;
+  RunResult result_;
+  HeadingUnwrap heading_;
+};
+
+}  // namespace quadfuzz::runtime

@@ -1,0 +1,40 @@
+#include "quadfuzz/runtime/sim_body.hpp"
+
+#include <cmath>
+
+#include "quadfuzz/runtime/sim_messages.hpp"
+
+namespace quadfuzz::runtime {
+
+SimBody::SimBody(const scenario::Scenario& sc, const sim::RobotDescription& robot,
+                 const gait::JointArray& stance, double tick_s)
+    : field_(sc.world.field),
+      world_(std::make_unique<sim::World>(robot, sc.world)),
+      camera_(sc.camera, sim::Camera::seed_for(sc.world.seed)),
+      per_tick_(sim::physics_steps_per_tick(sc.world.physics.step_s, tick_s)),
+      truth_every_(truth_every_steps(sc.world.physics.step_s)),
+      steps_(static_cast<int64_t>(std::llround(sc.seconds / sc.world.physics.step_s))),
+      heading_(0) {
+  world_->reset(sc.robot, stance, sc.ball);
+  targets_ = stance;
+  result_.start = truth_ = world_->truth();
+  heading_ = HeadingUnwrap(result_.start.heading_rad);
+}
+
+bool SimBody::step() {
+  world_->step();
+  truth_ = world_->truth();
+  track_truth(result_, heading_, truth_);
+  return k_++ % truth_every_ == 0;
+}
+
+RunResult SimBody::finish() const {
+  RunResult r = result_;
+  r.end = world_->truth();
+  r.sim_time_s = static_cast<double>(world_->utime()) * 1e-6;
+  r.heading_change_rad = heading_.change_rad();
+  r.final = final_state(r.end, field_);
+  return r;
+}
+
+}  // namespace quadfuzz::runtime
