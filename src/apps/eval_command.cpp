@@ -67,7 +67,7 @@ std::vector<Start> read_starts(const std::string& path) {
 void add_eval_command(CLI::App& app) {
   struct Options {
     std::string scenario, flc, starts, robot_config,
-        env = "ode", step_model = QF_SOURCE_DIR "/config/step_model.toml";
+        env = "ode", step_model = data_path("config/step_model.toml");
     uint64_t seed = 1;
     bool json = false;
     int workers = 1;

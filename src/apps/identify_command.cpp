@@ -14,7 +14,7 @@ namespace quadfuzz::apps {
 
 void add_identify_command(CLI::App& app) {
   struct Options {
-    std::string scenario = QF_SOURCE_DIR "/config/walk.toml", out;
+    std::string scenario = data_path("config/walk.toml"), out;
     learning::IdentifyOptions id;
     bool json = false;
   };

@@ -106,10 +106,9 @@ class Progress {
 
 void add_learn_command(CLI::App& app) {
   struct Options {
-    std::string stages = "all", out, resume, flc = QF_SOURCE_DIR "/config/approach_ball.fll",
+    std::string stages = "all", out, resume, flc = data_path("config/approach_ball.fll"),
                 method = "grid", encoding = "direct", grid_starts = "field";
-    Sources src{QF_SOURCE_DIR "/config/approach.toml", "step",
-                QF_SOURCE_DIR "/config/step_model.toml", ""};
+    Sources src{data_path("config/approach.toml"), "step", data_path("config/step_model.toml"), ""};
     std::string lcm_url = channels::kDefaultLcmUrl, log;
     learning::LearnConfig cfg;
     bool json = false, no_progress = false;

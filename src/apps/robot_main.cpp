@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quadfuzz-robot: the robot controller (behaviours + gait) on LCM. Consumes vision_t; "
       "publishes step_command_t, joint_targets_t and behavior_t; paced in real time."};
-  std::string url = channels::kDefaultLcmUrl, flc = apps::kDefaultFlc, task = "attack", config_path;
+  std::string url = channels::kDefaultLcmUrl, flc = apps::default_flc(), task = "attack",
+              config_path;
   double seconds = 0;
   int delay_steps = 1;
   app.add_option("--lcm-url", url, "LCM URL (default: this host only, TTL 0)");

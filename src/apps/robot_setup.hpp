@@ -11,13 +11,14 @@
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/runtime/robot_controller.hpp"
 
-#ifndef QF_SOURCE_DIR
-#error "QF_SOURCE_DIR must name the source tree (for the default model and FLC)"
-#endif
+#include "data_dir.hpp"
 
 namespace quadfuzz::apps {
 
-inline const std::string kDefaultFlc = QF_SOURCE_DIR "/config/approach_learned.fll";
+/// The FLC a run uses when none is given: the shipped, learned one.
+inline std::string default_flc() {
+  return data_path("config/approach_learned.fll");
+}
 
 /// Prints each error as "<program>: error" to stderr and throws CLI::RuntimeError(2).
 [[noreturn]] void fail_and_exit(const std::string& program, const std::vector<std::string>& errors);

@@ -9,7 +9,7 @@
 namespace quadfuzz::apps {
 
 scenario::Scenario load_scenario_or_exit(const std::string& program, const std::string& path) {
-  auto r = scenario::load_scenario(path, kDefaultModel);
+  auto r = scenario::load_scenario(path, default_model());
   if (!r.scenario) fail_and_exit(program, r.errors);
   return *r.scenario;
 }
@@ -22,7 +22,7 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
 
 std::string flc_path_for(const std::string& given, const scenario::Scenario& s) {
   if (!given.empty()) return given;
-  return s.task.flc_path.empty() ? kDefaultFlc : s.task.flc_path;
+  return s.task.flc_path.empty() ? default_flc() : s.task.flc_path;
 }
 
 void check_step_or_exit(const std::string& program, const scenario::Scenario& s,

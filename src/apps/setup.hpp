@@ -13,7 +13,9 @@
 
 namespace quadfuzz::apps {
 
-inline const std::string kDefaultModel = QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf";
+inline std::string default_model() {
+  return data_path("models/quadfuzz_ers7.urdf");
+}
 
 /// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
 scenario::Scenario load_scenario_or_exit(const std::string& program, const std::string& path);

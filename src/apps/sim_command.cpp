@@ -49,7 +49,7 @@ void write_samples(const std::string& path, const runtime::RunResult& r) {
 
 void add_sim_command(CLI::App& app) {
   struct Options {
-    std::string model = kDefaultModel;
+    std::string model = default_model();
     std::string field = "legged2005";
     std::string command, flc, robot_config;
     std::string log, scenario, lcm_url, samples;
