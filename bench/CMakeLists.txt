@@ -1,4 +1,4 @@
-# Google Benchmark programs (DESIGN.md §9: benchmarks, not timed tests).
+# Google Benchmark programs (docs/architecture.md §11: benchmarks, not timed tests).
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)  # the baseline, bench only

@@ -20,7 +20,7 @@ endfunction()
 
 # qf_add_module(<name> [CORE] SOURCES ... [DEPS ...] [PRIVATE_DEPS ...])
 # CORE: an on-robot library; with QF_CORE_NO_EXCEPTIONS it compiles without exceptions and
-# RTTI (it uses neither: DESIGN.md §7).
+# RTTI (it uses neither: docs/architecture.md §8).
 function(qf_add_module name)
   cmake_parse_arguments(ARG "CORE" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(quadfuzz_${name} STATIC ${ARG_SOURCES})

@@ -28,7 +28,7 @@ TEST(Camera, PixelDiameterFollowsThePinholeModel) {
     EXPECT_NEAR(r.ball_px, c.focal_px * 2 * kR / d, 1e-12) << d;
     EXPECT_NEAR(r.ball_bearing_rad, 0, 1e-12);
   }
-  // DESIGN.md's figures: about 54 px at 0.3 m, 16 at 1 m, 3 at 5.4 m.
+  // docs/architecture.md §7's figures: about 54 px at 0.3 m, 16 at 1 m, 3 at 5.4 m.
   EXPECT_NEAR(observe_exact(c, camera_at(0, 0, 0), Vec3(0.3, 0, 0.2), kR, f).ball_px, 54, 0.5);
   EXPECT_NEAR(observe_exact(c, camera_at(0, 0, 0), Vec3(1.0, 0, 0.2), kR, f).ball_px, 16, 0.5);
   EXPECT_NEAR(observe_exact(c, camera_at(0, 0, 0), Vec3(5.4, 0, 0.2), kR, f).ball_px, 3, 0.5);

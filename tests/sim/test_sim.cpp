@@ -37,7 +37,7 @@ TEST(Urdf, LoadsWithThePlausibleMassAndTheFifteenJoints) {
     EXPECT_EQ(r.joints[k].name, kJointNames[k]);
   ASSERT_NE(r.frame("camera"), nullptr);
   EXPECT_EQ(r.links[static_cast<size_t>(r.frame("camera")->link)].name, "head");
-  // The joint limits are the gait model's (DESIGN.md §6).
+  // The joint limits are the gait model's (docs/architecture.md §7).
   const gait::RobotModel model;
   for (int k = 0; k < 15; ++k) {
     EXPECT_NEAR(r.joints[static_cast<size_t>(k)].lower_rad, model.limit(k).min_rad, 1e-6) << k;

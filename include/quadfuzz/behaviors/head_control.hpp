@@ -17,7 +17,7 @@ struct HeadParams {
   double scan_pan_rad = 1.45;  // sweep amplitude (the pan joint stops at 1.62)
   double scan_tilt_near_rad = -1.1, scan_tilt_far_rad = -0.2;  // alternate sweeps
   double max_rate_rad_s = 1.5;  // slew limit: faster head swings (4 rad/s) tip the robot in ODE
-  double min_tilt_rad = -1.35, max_tilt_rad = 0.05;  // the joints' ranges (DESIGN.md §6)
+  double min_tilt_rad = -1.35, max_tilt_rad = 0.05;  // the joints' ranges (docs/architecture.md §7)
   double max_pan_rad = 1.6;
   friend bool operator==(const HeadParams&, const HeadParams&) = default;
 };

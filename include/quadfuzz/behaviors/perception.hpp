@@ -1,4 +1,4 @@
-// What the behaviour layer perceives (DESIGN.md §3, §5): one camera exposure as vision_t
+// What the behaviour layer perceives (docs/architecture.md §3, §6): one camera exposure as vision_t
 // reports it, in SI units, and the head geometry that turns camera-frame directions into
 // body-frame ones. Angles positive to the left / up (AIBO convention).
 //

@@ -1,4 +1,4 @@
-// The fuzzy logic controller (DESIGN.md §1): N inputs x up to K trapezoid sets each, a
+// The fuzzy logic controller (docs/architecture.md §1): N inputs x up to K trapezoid sets each, a
 // complete rule table, Mamdani min (or algebraic product) firing, centre of area over
 // singleton outputs, o = sum(alpha_i c_i) / sum(alpha_i) -- or the strongest rule's
 // command (Decoding in spec.hpp).

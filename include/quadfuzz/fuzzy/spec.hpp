@@ -2,7 +2,7 @@
 // learners edit. Values are doubles in the FLC's own units (deg, px); an Flc<Scalar, ...>
 // is built from a spec that passes validate().
 //
-// Shape (DESIGN.md §1): N input variables, each with a range and trapezoid sets
+// Shape (docs/architecture.md §1): N input variables, each with a range and trapezoid sets
 // (a, b, c, d), a <= b <= c <= d; a complete rule table with one consequent per cell
 // (row-major: the last input varies fastest); singleton outputs, one per command.
 #pragma once

@@ -1,4 +1,4 @@
-// The ERS-7-like robot's geometry and joint limits (DESIGN.md §6), as data with defaults.
+// The ERS-7-like robot's geometry and joint limits (docs/architecture.md §7), as data with defaults.
 //
 // Body frame: origin at the body centre at shoulder height, +x forward, +y left, +z up.
 // Each leg has its own frame at its shoulder, mirrored so that every leg is the same
@@ -9,7 +9,7 @@
 // Joint sign conventions (the values in joint arrays):
 //   J1 rotator  positive swings the paw forward (body +x) for every leg. In the leg frame
 //               a hind leg's J1 is the mirror image, so its limits mirror the front's:
-//               front -120..+135 deg, hind -135..+120 deg (DESIGN.md §6).
+//               front -120..+135 deg, hind -135..+120 deg (docs/architecture.md §7).
 //   J2 abductor positive swings the paw outward.
 //   J3 knee     positive folds the lower leg toward local -x: front knees fold backward,
 //               hind knees forward.

@@ -1,4 +1,4 @@
-// The walking layer's tick (DESIGN.md §3): command -> gait parameters -> pattern generator ->
+// The walking layer's tick (docs/architecture.md §3): command -> gait parameters -> pattern generator ->
 // four paw trajectories -> inverse kinematics -> clipping -> joint targets. One object, one
 // step(in) -> out; noexcept, no heap, no I/O: the same object the lockstep simulation and
 // the fixed-rate motion node call.

@@ -1,4 +1,4 @@
-// LCM channel names: the one place each is written (DESIGN.md §4).
+// LCM channel names: the one place each is written (docs/architecture.md §5).
 #pragma once
 
 namespace quadfuzz::channels {

@@ -1,4 +1,4 @@
-// Checked decoding of quadfuzz messages (DESIGN.md §8).
+// Checked decoding of quadfuzz messages (docs/architecture.md §9).
 //
 // LCM's generated decode() rejects a wrong type fingerprint and a buffer too
 // short for the fields, but a corrupted payload still decodes into garbage

@@ -1,4 +1,4 @@
-// The learners' environments (issue 7): one trial of the approach-ball task -- the attacker
+// The learners' environments: one trial of the approach-ball task -- the attacker
 // FSM with a given FLC, from a start, with a noise seed -- and what it leaves for the payoff.
 // Two implementations of one interface, so that every learner runs on either:
 //   StepEnv  the paper's simulator: the same field, ball, camera model and noise, the same

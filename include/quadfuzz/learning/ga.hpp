@@ -1,4 +1,4 @@
-// Parameter learning (DESIGN.md §1): a real-valued genetic algorithm over the FLC's
+// Parameter learning (docs/architecture.md §1): a real-valued genetic algorithm over the FLC's
 // membership quadruples. Fitness-proportional reproduction, one-point crossover (p_c),
 // Michalewicz's non-uniform mutation (p_m per gene, Delta(t, y) = y (1 - r^((1 - t/T)^b))),
 // optional elitism, and two encodings:

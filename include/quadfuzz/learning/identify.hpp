@@ -1,4 +1,4 @@
-// Step-model identification (issue 7): the ODE robot executes random one-step commands, one
+// Step-model identification: the ODE robot executes random one-step commands, one
 // per gait cycle, and every executed step's body displacement (in the body frame at the
 // step's start) goes into a StepModel under (previous command, command). The robot walks
 // from the scenario's start and is put back there every `steps_per_run` steps (so it stays

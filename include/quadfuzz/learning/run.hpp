@@ -1,4 +1,4 @@
-// A learning run (issue 7): structure learning, then parameter learning, in one
+// A learning run: structure learning, then parameter learning, in one
 // environment, with a checkpoint after every generation.
 //
 // The run lives in a folder:

@@ -1,4 +1,4 @@
-// The identified step model (DESIGN.md §1: "robot motion identified from executing each
+// The identified step model (docs/architecture.md §1: "robot motion identified from executing each
 // walking command"): for every one-step command, and for every command that preceded it,
 // the mean and covariance of the body's displacement over one step (dx, dy in metres and
 // dtheta in radians, in the body frame at the step's start). Learned policies run on it

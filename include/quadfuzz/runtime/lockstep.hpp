@@ -1,4 +1,4 @@
-// The lockstep runtime (DESIGN.md §3): one process, the simulator is the clock. The ODE
+// The lockstep runtime (docs/architecture.md §4): one process, the simulator is the clock. The ODE
 // world, the camera and the robot controller advance together -- physics every step,
 // the controller every tick, the camera at its frame rate -- and every message is
 // written to an LCM log (lcm-logplayer replays it; lcm-spy reads it). Deterministic for a
@@ -33,7 +33,7 @@ struct StepSample {
   double ball_px = 0;  // the FLC's s2
 };
 
-/// The final state relative to ball and goal, from ground truth (DESIGN.md §1's θ and α):
+/// The final state relative to ball and goal, from ground truth (docs/architecture.md §6's θ and α):
 /// distance body centre -> ball centre, ball direction relative to the heading, and the
 /// goal's direction relative to the ball's.
 struct FinalState {

@@ -1,4 +1,4 @@
-// The robot's controller as one object (DESIGN.md §3): behaviours (the attacker FSM) decide
+// The robot's controller as one object (docs/architecture.md §3): behaviours (the attacker FSM) decide
 // one one-step command per step, the actuation delay holds it back, and the motion node
 // turns the executed command and the head targets into joint targets every tick. Both
 // runtimes call step() once per controller tick: the lockstep runner (the simulator is

@@ -70,7 +70,7 @@ struct TaskSpec {
   int delay_steps = 1;   // the one-step actuation delay
   // kApproach succeeds when the run ends this close to the ball, facing it, and with the
   // goal behind it: distance body centre -> ball centre, |theta|, |alpha|
-  // (docs/architecture.md, "Units and frames").
+  // (docs/architecture.md §6).
   double success_dist_m = 0.30;
   double success_theta_rad = 20 * M_PI / 180, success_alpha_rad = 20 * M_PI / 180;
   // The approach FLC's alpha input while the robot has not seen the goal: 0 (the paper's

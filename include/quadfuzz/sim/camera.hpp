@@ -1,4 +1,4 @@
-// The robot's camera (DESIGN.md §6): a pinhole model of the ERS-7's 208 x 160 px camera
+// The robot's camera (docs/architecture.md §7): a pinhole model of the ERS-7's 208 x 160 px camera
 // (56.9 x 45.2 deg field of view, f ~ 192 px) at 30 frames/s, with Gaussian noise on every
 // reading and random dropouts. Pure geometry on poses: the world supplies the camera pose
 // and the ball; the same model serves the step-model environment of the learners.

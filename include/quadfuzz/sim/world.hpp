@@ -1,4 +1,4 @@
-// The simulated body and its world (DESIGN.md §3, §6): an ODE world built from a
+// The simulated body and its world (docs/architecture.md §4, §7): an ODE world built from a
 // RobotDescription, a pitch with goals (and walls on legged2004), the ball, position servos
 // on the 15 joints. Joint targets in, joint state and ground truth out. Units SI; field
 // frame: origin at the centre spot, +x toward the opponent goal, +y left, +z up.
