@@ -1,6 +1,5 @@
 #include "flc_command.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +7,7 @@
 #include <string>
 #include <variant>
 
+#include "csv.hpp"
 #include "quadfuzz/fuzzy/flc.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
 
@@ -43,33 +43,6 @@ bool dispatch(const FlcSpec& spec, Run& run) {
   return false;
 }
 
-bool parse_double(std::string_view s, double& out) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  if (s == "nan" || s == "NaN" || s == "-nan") return out = std::nan(""), true;
-  if (s == "inf" || s == "+inf" || s == "Inf") return out = HUGE_VAL, true;
-  if (s == "-inf" || s == "-Inf") return out = -HUGE_VAL, true;
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && p == s.data() + s.size() && !s.empty();
-}
-
-// Splits a CSV row into numbers; false if a field is not a number.
-bool parse_row(const std::string& line, std::vector<double>& values) {
-  values.clear();
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    double v = 0;
-    if (!parse_double(std::string_view(line).substr(start, comma - start), v)) return false;
-    values.push_back(v);
-    if (comma == std::string::npos) return true;
-    start = comma + 1;
-  }
-}
-
 struct EvalRun {
   bool failed = false;
   int exit_code = 0;
@@ -86,7 +59,7 @@ struct EvalRun {
       ++line_no;
       if (!line.empty() && line.back() == '\r') line.pop_back();
       if (line.empty() || line[0] == '#') continue;
-      if (!parse_row(line, values)) {
+      if (!parse_csv_row(line, values)) {
         if (first_data_line) {  // a header row
           first_data_line = false;
           continue;

@@ -102,19 +102,164 @@ class Progress {
   std::unique_ptr<runtime::LogPublisher> pub_;
 };
 
+struct LearnOptions {
+  std::string stages = "all", out, resume, flc = data_path("config/approach_ball.fll"),
+              method = "grid", encoding = "direct", grid_starts = "field";
+  Sources src{data_path("config/approach.toml"), "step", data_path("config/step_model.toml"), ""};
+  std::string lcm_url = channels::kDefaultLcmUrl, log;
+  learning::LearnConfig cfg;
+  bool json = false, no_progress = false;
+  int stop_after = -1;
+};
+
+// The sources a run in `dir` was started with (DIR/command.json), checked against the files
+// as they are now: the run continues only in the environment it was started in.
+Sources read_command_json(const fs::path& command_path) {
+  std::ifstream f(command_path);
+  if (!f) fail_and_exit(kProgram, {command_path.string() + ": cannot open for reading"});
+  const std::string where = command_path.string() + ": ";
+  Sources src;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(f);
+    src = {j.at("scenario").get<std::string>(), j.at("env").get<std::string>(),
+           j.at("step_model").get<std::string>(), j.value("robot_config", std::string())};
+    if (src.env != "step" && src.env != "ode")
+      fail_and_exit(kProgram,
+                    {where + "env: expected \"step\" or \"ode\", got \"" + src.env + "\""});
+    if (j.at("scenario_hash").get<std::string>() != content_hash(src.scenario))
+      fail_and_exit(kProgram, {where + "scenario_hash: " + src.scenario +
+                               " has changed since the run started"});
+    if (!src.robot_config.empty() &&
+        j.at("robot_config_hash").get<std::string>() != content_hash(src.robot_config))
+      fail_and_exit(kProgram, {where + "robot_config_hash: " + src.robot_config +
+                               " has changed since the run started"});
+    if (src.env == "step" &&
+        j.at("step_model_hash").get<std::string>() != content_hash(src.step_model))
+      fail_and_exit(kProgram, {where + "step_model_hash: " + src.step_model +
+                               " has changed since the run started"});
+  } catch (const nlohmann::json::exception& e) {
+    fail_and_exit(kProgram, {where + e.what()});
+  }
+  return src;
+}
+
+nlohmann::json command_json(const Sources& src, const std::string& flc_path) {
+  const auto absolute = [](const std::string& p) {
+    return p.empty() ? std::string() : fs::absolute(p).string();
+  };
+  return {{"scenario", absolute(src.scenario)},
+          {"scenario_hash", content_hash(src.scenario)},
+          {"env", src.env},
+          {"step_model", absolute(src.step_model)},
+          {"step_model_hash", content_hash(src.step_model)},
+          {"robot_config", absolute(src.robot_config)},
+          {"robot_config_hash",
+           src.robot_config.empty() ? std::string() : content_hash(src.robot_config)},
+          {"flc", absolute(flc_path)}};
+}
+
+// A new run in `dir` (command.json first: a folder with a checkpoint always has it), or the
+// run in it resumed.
+learning::LearningRun start_or_resume(const LearnOptions& o, const std::string& dir,
+                                      const Sources& src, const learning::Env& env,
+                                      const scenario::Scenario& sc) {
+  try {
+    if (!o.resume.empty())
+      return learning::LearningRun::resume(env, sc.task.payoff, dir, o.cfg.threads);
+    learning::LearnConfig cfg = o.cfg;
+    cfg.stages = *learning::stages_named(o.stages);
+    cfg.method = *learning::method_named(o.method);
+    cfg.encoding = *learning::encoding_named(o.encoding);
+    cfg.grid.field_starts = o.grid_starts == "field";
+    auto fll = fuzzy::read_fll_file(o.flc);
+    if (!fll.spec) fail_and_exit(kProgram, fll.errors);
+    if (fs::exists(fs::path(dir) / "checkpoint.json"))
+      fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with "
+                                     "--resume, or choose another folder)"});
+    fs::create_directories(dir);
+    learning::write_file_atomically((fs::path(dir) / "command.json").string(),
+                                    command_json(src, o.flc).dump(2) + "\n");
+    return learning::LearningRun::start(env, *fll.spec, sc.task.payoff, cfg, dir);
+  } catch (const CLI::Error&) {
+    throw;  // already reported
+  } catch (const std::exception& e) {
+    fail_and_exit(kProgram, {e.what()});
+  }
+}
+
+void report(const LearnOptions& o, const std::string& dir, const learning::Env& env,
+            const learning::LearningRun& run) {
+  const int g95_params = learning::generations_to_fraction(run.history(), "params", 0.95);
+  if (o.json) {
+    std::cout << nlohmann::json{{"dir", dir},
+                                {"env", env.name()},
+                                {"stage", run.stage()},
+                                {"done", run.done()},
+                                {"generations_run", run.history().size()},
+                                {"structure_wall_s", run.structure_wall_s()},
+                                {"params_wall_s", run.params_wall_s()},
+                                {"params_generations_to_95", g95_params},
+                                {"selected_validation_payoff", run.selected_payoff()},
+                                {"final_best",
+                                 run.history().empty() ? 0.0 : run.history().back().best}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << kProgram << ": " << (run.done() ? "done" : "stopped") << " in " << dir << " ("
+              << env.name() << " env): structure " << run.structure_wall_s() << " s, params "
+              << run.params_wall_s() << " s"
+              << (run.done() ? "; learned FLC: " + (fs::path(dir) / "learned.fll").string()
+                             : std::string("; continue with --resume ") + dir)
+              << "\n";
+  }
+}
+
+void run_learn(const LearnOptions& o) {
+  if (o.resume.empty() == o.out.empty())
+    fail_and_exit(kProgram, {"give either --out DIR (a new run) or --resume DIR"});
+  const std::string dir = o.resume.empty() ? o.out : o.resume;
+  const Sources src = o.resume.empty() ? o.src : read_command_json(fs::path(dir) / "command.json");
+  const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
+  check_step_or_exit(kProgram, sc, src.scenario);
+  if (sc.task.kind != scenario::TaskSpec::Kind::kApproach)
+    fail_and_exit(kProgram, {src.scenario + ": task.kind: expected \"approach\" (learning "
+                                            "learns the approach-ball FLC)"});
+  const std::unique_ptr<learning::Env> env = make_env(src, sc);
+  learning::LearningRun run = start_or_resume(o, dir, src, *env, sc);
+  std::optional<Progress> progress;
+  try {
+    progress.emplace(o.lcm_url, o.log, !o.no_progress);
+  } catch (const std::runtime_error& e) {
+    fail_and_exit(kProgram, {e.what()});
+  }
+  auto stage_t0 = std::chrono::steady_clock::now(), generation_t0 = stage_t0;
+  int generations = 0;
+  std::string last_stage;
+  try {
+    run.run(
+        [&](const learning::GenerationRow& r) {
+          const auto now = std::chrono::steady_clock::now();
+          if (r.stage != last_stage) {  // the time left is of this stage's generations
+            generations = 0;
+            last_stage = r.stage;
+            stage_t0 = generation_t0;
+          }
+          ++generations;
+          generation_t0 = now;
+          progress->report(r, std::chrono::duration<double>(now - stage_t0).count(), generations);
+        },
+        o.stop_after);
+  } catch (const std::exception& e) {
+    fail_and_exit(kProgram,
+                  {std::string("stopped (the last checkpoint stays in ") + dir + "): " + e.what()});
+  }
+  report(o, dir, *env, run);
+}
+
 }  // namespace
 
 void add_learn_command(CLI::App& app) {
-  struct Options {
-    std::string stages = "all", out, resume, flc = data_path("config/approach_ball.fll"),
-                method = "grid", encoding = "direct", grid_starts = "field";
-    Sources src{data_path("config/approach.toml"), "step", data_path("config/step_model.toml"), ""};
-    std::string lcm_url = channels::kDefaultLcmUrl, log;
-    learning::LearnConfig cfg;
-    bool json = false, no_progress = false;
-    int stop_after = -1;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<LearnOptions>();
   auto* cmd = app.add_subcommand(
       "learn",
       "Learn the approach-ball FLC: its rule table (structure: grid backup updating or fuzzy "
@@ -193,133 +338,7 @@ void add_learn_command(CLI::App& app) {
       ->check(CLI::Range(1, 1'000'000));
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar on the terminal");
   cmd->add_flag("--json", o->json, "print a JSON summary at the end");
-  cmd->callback([o] {
-    if (o->resume.empty() == o->out.empty())
-      fail_and_exit(kProgram, {"give either --out DIR (a new run) or --resume DIR"});
-    const std::string dir = o->resume.empty() ? o->out : o->resume;
-    Sources src = o->src;
-    const fs::path command_path = fs::path(dir) / "command.json";
-    if (!o->resume.empty()) {
-      std::ifstream f(command_path);
-      if (!f) fail_and_exit(kProgram, {command_path.string() + ": cannot open for reading"});
-      const std::string where = command_path.string() + ": ";
-      try {
-        const nlohmann::json j = nlohmann::json::parse(f);
-        src = {j.at("scenario").get<std::string>(), j.at("env").get<std::string>(),
-               j.at("step_model").get<std::string>(), j.value("robot_config", std::string())};
-        if (src.env != "step" && src.env != "ode")
-          fail_and_exit(kProgram,
-                        {where + "env: expected \"step\" or \"ode\", got \"" + src.env + "\""});
-        // The run continues only in the environment it was started in.
-        if (j.at("scenario_hash").get<std::string>() != content_hash(src.scenario))
-          fail_and_exit(kProgram, {where + "scenario_hash: " + src.scenario +
-                                   " has changed since the run started"});
-        if (!src.robot_config.empty() &&
-            j.at("robot_config_hash").get<std::string>() != content_hash(src.robot_config))
-          fail_and_exit(kProgram, {where + "robot_config_hash: " + src.robot_config +
-                                   " has changed since the run started"});
-        if (src.env == "step" &&
-            j.at("step_model_hash").get<std::string>() != content_hash(src.step_model))
-          fail_and_exit(kProgram, {where + "step_model_hash: " + src.step_model +
-                                   " has changed since the run started"});
-      } catch (const nlohmann::json::exception& e) {
-        fail_and_exit(kProgram, {where + e.what()});
-      }
-    }
-    const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
-    check_step_or_exit(kProgram, sc, src.scenario);
-    if (sc.task.kind != scenario::TaskSpec::Kind::kApproach)
-      fail_and_exit(kProgram, {src.scenario + ": task.kind: expected \"approach\" (learning "
-                                              "learns the approach-ball FLC)"});
-    const std::unique_ptr<learning::Env> env = make_env(src, sc);
-    std::optional<learning::LearningRun> run;
-    try {
-      if (o->resume.empty()) {
-        learning::LearnConfig cfg = o->cfg;
-        cfg.stages = *learning::stages_named(o->stages);
-        cfg.method = *learning::method_named(o->method);
-        cfg.encoding = *learning::encoding_named(o->encoding);
-        cfg.grid.field_starts = o->grid_starts == "field";
-        const std::string& flc_path = o->flc;
-        auto fll = fuzzy::read_fll_file(flc_path);
-        if (!fll.spec) fail_and_exit(kProgram, fll.errors);
-        // command.json first: a folder with a checkpoint always has it.
-        if (fs::exists(fs::path(dir) / "checkpoint.json"))
-          fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with "
-                                         "--resume, or choose another folder)"});
-        fs::create_directories(dir);
-        const nlohmann::json j = {
-            {"scenario", fs::absolute(src.scenario).string()},
-            {"scenario_hash", content_hash(src.scenario)},
-            {"env", src.env},
-            {"step_model", fs::absolute(src.step_model).string()},
-            {"step_model_hash", content_hash(src.step_model)},
-            {"robot_config",
-             src.robot_config.empty() ? std::string() : fs::absolute(src.robot_config).string()},
-            {"robot_config_hash",
-             src.robot_config.empty() ? std::string() : content_hash(src.robot_config)},
-            {"flc", fs::absolute(flc_path).string()}};
-        learning::write_file_atomically(command_path.string(), j.dump(2) + "\n");
-        run.emplace(learning::LearningRun::start(*env, *fll.spec, sc.task.payoff, cfg, dir));
-      } else {
-        run.emplace(learning::LearningRun::resume(*env, sc.task.payoff, dir, o->cfg.threads));
-      }
-    } catch (const CLI::Error&) {
-      throw;  // already reported
-    } catch (const std::exception& e) {
-      fail_and_exit(kProgram, {e.what()});
-    }
-    std::optional<Progress> progress;
-    try {
-      progress.emplace(o->lcm_url, o->log, !o->no_progress);
-    } catch (const std::runtime_error& e) {
-      fail_and_exit(kProgram, {e.what()});
-    }
-    auto stage_t0 = std::chrono::steady_clock::now(), generation_t0 = stage_t0;
-    int generations = 0;
-    std::string last_stage;
-    try {
-      run->run(
-          [&](const learning::GenerationRow& r) {
-            const auto now = std::chrono::steady_clock::now();
-            if (r.stage != last_stage) {  // the time left is of this stage's generations
-              generations = 0;
-              last_stage = r.stage;
-              stage_t0 = generation_t0;
-            }
-            ++generations;
-            generation_t0 = now;
-            progress->report(r, std::chrono::duration<double>(now - stage_t0).count(), generations);
-          },
-          o->stop_after);
-    } catch (const std::exception& e) {
-      fail_and_exit(kProgram, {std::string("stopped (the last checkpoint stays in ") + dir +
-                               "): " + e.what()});
-    }
-    const int g95_params = learning::generations_to_fraction(run->history(), "params", 0.95);
-    if (o->json) {
-      std::cout << nlohmann::json{{"dir", dir},
-                                  {"env", env->name()},
-                                  {"stage", run->stage()},
-                                  {"done", run->done()},
-                                  {"generations_run", run->history().size()},
-                                  {"structure_wall_s", run->structure_wall_s()},
-                                  {"params_wall_s", run->params_wall_s()},
-                                  {"params_generations_to_95", g95_params},
-                                  {"selected_validation_payoff", run->selected_payoff()},
-                                  {"final_best",
-                                   run->history().empty() ? 0.0 : run->history().back().best}}
-                       .dump(2)
-                << "\n";
-    } else {
-      std::cout << kProgram << ": " << (run->done() ? "done" : "stopped") << " in " << dir << " ("
-                << env->name() << " env): structure " << run->structure_wall_s() << " s, params "
-                << run->params_wall_s() << " s"
-                << (run->done() ? "; learned FLC: " + (fs::path(dir) / "learned.fll").string()
-                                : std::string("; continue with --resume ") + dir)
-                << "\n";
-    }
-  });
+  cmd->callback([o] { run_learn(*o); });
 }
 
 }  // namespace quadfuzz::apps

@@ -25,6 +25,25 @@ void on_signal(int) {
   g_stop.store(true);
 }
 
+// The counters and timing printed when the program ends.
+nlohmann::json summary(const quadfuzz::runtime::TimingStats& s,
+                       const quadfuzz::runtime::RobotController& ctl,
+                       const quadfuzz::runtime::LcmRobotTransport& transport) {
+  const auto& r = ctl.attacker().record();
+  return {{"ticks", s.ticks},
+          {"overruns", s.overruns},
+          {"runtime_p99_us", s.runtime.percentile(0.99) / 1e3},
+          {"runtime_max_us", s.runtime.max_ns() / 1e3},
+          {"decisions", ctl.decisions()},
+          {"state", quadfuzz::behaviors::to_string(ctl.attacker().state())},
+          {"transitions", ctl.attacker().num_transitions()},
+          {"frames_received", transport.frames_received()},
+          {"bad_messages", transport.bad_messages()},
+          {"published", transport.published()},
+          {"stale_vision_decisions", r.stale_vision},
+          {"no_rule_fired", r.no_rule_fired}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -109,20 +128,7 @@ int main(int argc, char** argv) {
         },
         g_stop, max_ticks);
     transport.stop();
-    const auto& s = loop.stats();
-    const auto& r = ctl->attacker().record();
-    nlohmann::json j = {{"ticks", s.ticks},
-                        {"overruns", s.overruns},
-                        {"runtime_p99_us", s.runtime.percentile(0.99) / 1e3},
-                        {"runtime_max_us", s.runtime.max_ns() / 1e3},
-                        {"decisions", ctl->decisions()},
-                        {"state", behaviors::to_string(ctl->attacker().state())},
-                        {"transitions", ctl->attacker().num_transitions()},
-                        {"frames_received", transport.frames_received()},
-                        {"bad_messages", transport.bad_messages()},
-                        {"published", transport.published()},
-                        {"stale_vision_decisions", r.stale_vision},
-                        {"no_rule_fired", r.no_rule_fired}};
+    const nlohmann::json j = summary(loop.stats(), *ctl, transport);
     std::cout << j.dump(2) << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {

@@ -45,20 +45,159 @@ void write_samples(const std::string& path, const runtime::RunResult& r) {
       << s.ball_px << '\n';
 }
 
+struct SimOptions {
+  std::string model = default_model();
+  std::string field = "legged2005";
+  std::string command, flc, robot_config;
+  std::string log, scenario, lcm_url, samples;
+  double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
+  uint64_t seed = 1;
+  int delay_steps = 1;
+  bool json = false;
+  // Which were given on the command line (they override the scenario's).
+  bool scenario_given = false, seconds_given = false, seed_given = false, delay_given = false;
+  bool distributed = false;
+};
+
+// The fixed command of --command, if any.
+std::optional<gait::StepCommand> fixed_command(const SimOptions& o) {
+  if (o.command.empty()) return std::nullopt;
+  const int code = command_code(o.command);
+  if (code < 0) {
+    std::cerr << "quadfuzz sim: --command '" << o.command
+              << "': expected one of MF LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT\n";
+    throw CLI::RuntimeError(2);
+  }
+  return static_cast<gait::StepCommand>(code);
+}
+
+// The scenario file's, or one made of the start options; the command line's overrides.
+scenario::Scenario scenario_for(const SimOptions& o, bool fixed) {
+  scenario::Scenario sc;
+  if (o.scenario_given) {
+    sc = load_scenario_or_exit("quadfuzz sim", o.scenario);
+  } else {
+    sc.model_path = o.model;
+    sc.world.field = *sim::FieldSpec::preset_named(o.field);
+    sc.robot = {o.x_mm / 1000, o.y_mm / 1000, o.heading_deg * M_PI / 180};
+    sc.ball = {o.ball_x_mm / 1000, o.ball_y_mm / 1000, 0};
+    sc.seconds = o.seconds;
+    sc.world.seed = o.seed;
+    sc.task.kind = scenario::TaskSpec::Kind::kAttack;
+  }
+  if (fixed) sc.task.kind = scenario::TaskSpec::Kind::kWalk;
+  if (o.seconds_given) sc.seconds = o.seconds;
+  if (o.seed_given) sc.world.seed = o.seed;
+  if (o.delay_given) sc.task.delay_steps = o.delay_steps;
+  return sc;
+}
+
+runtime::RunResult run_distributed(const SimOptions& o, const scenario::Scenario& sc,
+                                   const sim::RobotDescription& robot,
+                                   runtime::SimNodeCounters& node) {
+  lcm_t* bus = lcm_create(o.lcm_url.c_str());
+  if (!bus) {
+    std::cerr << "quadfuzz sim: cannot open LCM at '" << o.lcm_url
+              << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
+    throw CLI::RuntimeError(2);
+  }
+  std::unique_ptr<lcm_t, decltype(&lcm_destroy)> owner(bus, &lcm_destroy);
+  return runtime::run_sim_node(sc, robot, bus, o.log, node);
+}
+
+nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
+                            const runtime::RunResult& res, const std::string& flc_path,
+                            const runtime::SimNodeCounters& node) {
+  const Eigen::Vector3d d = res.end.body.translation() - res.start.body.translation();
+  // Forward speed: displacement along the start heading.
+  const double fwd =
+      d.x() * std::cos(res.start.heading_rad) + d.y() * std::sin(res.start.heading_rad);
+  return {{"command", o.distributed ? "" : o.command},
+          {"task", scenario::to_string(sc.task.kind)},
+          {"flc", flc_path},
+          {"sim_time_s", res.sim_time_s},
+          {"wall_time_s", res.wall_time_s},
+          {"real_time_factor", res.sim_time_s / res.wall_time_s},
+          {"steps", res.steps},
+          {"fell", res.fell},
+          {"scored", res.scored},
+          {"arrived", res.arrived},
+          {"success", res.success},
+          {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
+          {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
+          {"final_x_mm", res.end.body.translation().x() * 1000},
+          {"final_y_mm", res.end.body.translation().y() * 1000},
+          {"final_heading_deg", res.end.heading_rad * 180 / M_PI},
+          {"final_ball_x_mm", res.end.ball.x() * 1000},
+          {"final_ball_y_mm", res.end.ball.y() * 1000},
+          {"final_dist_mm", res.final.dist_m * 1000},
+          {"final_theta_deg", res.final.theta_rad * 180 / M_PI},
+          {"final_alpha_deg", res.final.alpha_rad * 180 / M_PI},
+          {"vision_frames", res.vision_frames},
+          {"delay_steps", sc.task.delay_steps},
+          {"first_motion_s", res.first_motion_s},
+          {"physics_step_s", sc.world.physics.step_s},
+          {"physics_solver",
+           sc.world.physics.solver == sim::PhysicsSpec::Solver::kDantzig ? "dantzig" : "quickstep"},
+          {"solver_messages", sim::World::solver_messages()},
+          {"seed", sc.world.seed},
+          {"scenario", sc.name},
+          {"mode", o.distributed ? "distributed" : "lockstep"},
+          {"targets_received", node.targets_received},
+          {"targets_rejected", node.targets_rejected}};
+}
+
+void run_sim(const SimOptions& o) {
+  const std::optional<gait::StepCommand> fixed = fixed_command(o);
+  const scenario::Scenario sc = scenario_for(o, fixed.has_value());
+  check_step_or_exit("quadfuzz sim", sc, o.scenario);
+  const sim::RobotDescription robot = load_robot_or_exit("quadfuzz sim", sc.model_path);
+  runtime::RunResult res;
+  runtime::SimNodeCounters node;
+  std::string flc_path;
+  try {
+    if (o.distributed) {
+      res = run_distributed(o, sc, robot, node);
+    } else {
+      runtime::RobotConfig cfg = robot_config_or_exit(
+          "quadfuzz sim", sc, load_robot_config_or_exit("quadfuzz sim", o.robot_config));
+      cfg.fixed_command = fixed;
+      flc_path = flc_path_for(o.flc, sc);
+      const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
+      runtime::RunOptions ro;
+      ro.log_path = o.log;
+      ro.record_samples = !o.samples.empty();
+      res = runtime::run_lockstep(sc, robot, cfg, flc, ro);
+    }
+  } catch (const CLI::Error&) {
+    throw;  // already reported (bad input: exit 2)
+  } catch (const std::runtime_error& e) {
+    std::cerr << "quadfuzz sim: " << e.what() << "\n";
+    throw CLI::RuntimeError(3);
+  }
+  if (!o.samples.empty()) write_samples(o.samples, res);
+  const nlohmann::json j = summary_json(o, sc, res, flc_path, node);
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else if (fixed) {
+    std::cout << "quadfuzz sim: " << o.command << " for " << res.sim_time_s << " s: forward "
+              << j["forward_speed_mm_s"].get<double>() << " mm/s, heading drift "
+              << j["heading_drift_deg"].get<double>() << " deg, " << (res.fell ? "fell" : "upright")
+              << ", real-time factor " << j["real_time_factor"].get<double>() << "\n";
+  } else {
+    std::cout << "quadfuzz sim: " << (sc.name.empty() ? j["task"].get<std::string>() : sc.name)
+              << (o.distributed ? " (distributed)" : "") << ": "
+              << (res.scored ? "SCORED" : (res.success ? "success" : "no success")) << " after "
+              << res.steps << " steps, " << res.sim_time_s << " s simulated (" << res.wall_time_s
+              << " s wall)" << (res.fell ? ", the robot fell" : "")
+              << "; final distance to the ball " << j["final_dist_mm"].get<double>() << " mm\n";
+  }
+}
+
 }  // namespace
 
 void add_sim_command(CLI::App& app) {
-  struct Options {
-    std::string model = default_model();
-    std::string field = "legged2005";
-    std::string command, flc, robot_config;
-    std::string log, scenario, lcm_url, samples;
-    double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
-    uint64_t seed = 1;
-    int delay_steps = 1;
-    bool json = false;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<SimOptions>();
   auto* cmd = app.add_subcommand(
       "sim",
       "Run the ODE-simulated robot headless. By default in lockstep with the controller (the "
@@ -108,123 +247,13 @@ void add_sim_command(CLI::App& app) {
   for (auto* start :
        {"--x-mm", "--y-mm", "--heading-deg", "--ball-x-mm", "--ball-y-mm", "--model", "--field"})
     cmd->get_option(start)->excludes(scenario_opt);
-  cmd->callback([o, scenario_opt, seconds_opt, seed_opt, url_opt, delay_opt, flc_opt] {
-    const bool distributed = url_opt->count() > 0;
-    std::optional<gait::StepCommand> fixed;
-    if (!o->command.empty()) {
-      const int code = command_code(o->command);
-      if (code < 0) {
-        std::cerr << "quadfuzz sim: --command '" << o->command
-                  << "': expected one of MF LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT\n";
-        throw CLI::RuntimeError(2);
-      }
-      fixed = static_cast<gait::StepCommand>(code);
-    }
-    scenario::Scenario sc;
-    if (scenario_opt->count() > 0) {
-      sc = load_scenario_or_exit("quadfuzz sim", o->scenario);
-    } else {
-      sc.model_path = o->model;
-      sc.world.field = *sim::FieldSpec::preset_named(o->field);
-      sc.robot = {o->x_mm / 1000, o->y_mm / 1000, o->heading_deg * M_PI / 180};
-      sc.ball = {o->ball_x_mm / 1000, o->ball_y_mm / 1000, 0};
-      sc.seconds = o->seconds;
-      sc.world.seed = o->seed;
-      sc.task.kind = scenario::TaskSpec::Kind::kAttack;
-    }
-    if (fixed) sc.task.kind = scenario::TaskSpec::Kind::kWalk;
-    if (seconds_opt->count() > 0) sc.seconds = o->seconds;
-    if (seed_opt->count() > 0) sc.world.seed = o->seed;
-    if (delay_opt->count() > 0) sc.task.delay_steps = o->delay_steps;
-    check_step_or_exit("quadfuzz sim", sc, o->scenario);
-    const sim::RobotDescription robot = load_robot_or_exit("quadfuzz sim", sc.model_path);
-    runtime::RunResult res;
-    runtime::SimNodeCounters node;
-    std::string flc_path;
-    try {
-      if (distributed) {
-        lcm_t* bus = lcm_create(o->lcm_url.c_str());
-        if (!bus) {
-          std::cerr << "quadfuzz sim: cannot open LCM at '" << o->lcm_url
-                    << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
-          throw CLI::RuntimeError(2);
-        }
-        std::unique_ptr<lcm_t, decltype(&lcm_destroy)> owner(bus, &lcm_destroy);
-        res = runtime::run_sim_node(sc, robot, bus, o->log, node);
-      } else {
-        runtime::RobotConfig cfg = robot_config_or_exit(
-            "quadfuzz sim", sc, load_robot_config_or_exit("quadfuzz sim", o->robot_config));
-        cfg.fixed_command = fixed;
-        flc_path = flc_path_for(o->flc, sc);
-        const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
-        runtime::RunOptions ro;
-        ro.log_path = o->log;
-        ro.record_samples = !o->samples.empty();
-        res = runtime::run_lockstep(sc, robot, cfg, flc, ro);
-      }
-    } catch (const CLI::Error&) {
-      throw;  // already reported (bad input: exit 2)
-    } catch (const std::runtime_error& e) {
-      std::cerr << "quadfuzz sim: " << e.what() << "\n";
-      throw CLI::RuntimeError(3);
-    }
-    if (!o->samples.empty()) write_samples(o->samples, res);
-    const Eigen::Vector3d d = res.end.body.translation() - res.start.body.translation();
-    // Forward speed: displacement along the start heading.
-    const double fwd =
-        d.x() * std::cos(res.start.heading_rad) + d.y() * std::sin(res.start.heading_rad);
-    const std::string mode = distributed ? "distributed" : "lockstep";
-    const std::string task = scenario::to_string(sc.task.kind);
-    nlohmann::json j = {
-        {"command", distributed ? "" : o->command},
-        {"task", task},
-        {"flc", flc_path},
-        {"sim_time_s", res.sim_time_s},
-        {"wall_time_s", res.wall_time_s},
-        {"real_time_factor", res.sim_time_s / res.wall_time_s},
-        {"steps", res.steps},
-        {"fell", res.fell},
-        {"scored", res.scored},
-        {"arrived", res.arrived},
-        {"success", res.success},
-        {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
-        {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
-        {"final_x_mm", res.end.body.translation().x() * 1000},
-        {"final_y_mm", res.end.body.translation().y() * 1000},
-        {"final_heading_deg", res.end.heading_rad * 180 / M_PI},
-        {"final_ball_x_mm", res.end.ball.x() * 1000},
-        {"final_ball_y_mm", res.end.ball.y() * 1000},
-        {"final_dist_mm", res.final.dist_m * 1000},
-        {"final_theta_deg", res.final.theta_rad * 180 / M_PI},
-        {"final_alpha_deg", res.final.alpha_rad * 180 / M_PI},
-        {"vision_frames", res.vision_frames},
-        {"delay_steps", sc.task.delay_steps},
-        {"first_motion_s", res.first_motion_s},
-        {"physics_step_s", sc.world.physics.step_s},
-        {"physics_solver",
-         sc.world.physics.solver == sim::PhysicsSpec::Solver::kDantzig ? "dantzig" : "quickstep"},
-        {"solver_messages", sim::World::solver_messages()},
-        {"seed", sc.world.seed},
-        {"scenario", sc.name},
-        {"mode", mode},
-        {"targets_received", node.targets_received},
-        {"targets_rejected", node.targets_rejected}};
-    if (o->json) {
-      std::cout << j.dump(2) << "\n";
-    } else if (fixed) {
-      std::cout << "quadfuzz sim: " << o->command << " for " << res.sim_time_s << " s: forward "
-                << j["forward_speed_mm_s"].get<double>() << " mm/s, heading drift "
-                << j["heading_drift_deg"].get<double>() << " deg, "
-                << (res.fell ? "fell" : "upright") << ", real-time factor "
-                << j["real_time_factor"].get<double>() << "\n";
-    } else {
-      std::cout << "quadfuzz sim: " << (sc.name.empty() ? task : sc.name)
-                << (distributed ? " (distributed)" : "") << ": "
-                << (res.scored ? "SCORED" : (res.success ? "success" : "no success")) << " after "
-                << res.steps << " steps, " << res.sim_time_s << " s simulated (" << res.wall_time_s
-                << " s wall)" << (res.fell ? ", the robot fell" : "")
-                << "; final distance to the ball " << j["final_dist_mm"].get<double>() << " mm\n";
-    }
+  cmd->callback([o, scenario_opt, seconds_opt, seed_opt, url_opt, delay_opt] {
+    o->scenario_given = scenario_opt->count() > 0;
+    o->seconds_given = seconds_opt->count() > 0;
+    o->seed_given = seed_opt->count() > 0;
+    o->delay_given = delay_opt->count() > 0;
+    o->distributed = url_opt->count() > 0;
+    run_sim(*o);
   });
 }
 

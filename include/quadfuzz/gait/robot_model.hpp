@@ -1,4 +1,5 @@
-// The ERS-7-like robot's geometry and joint limits (docs/architecture.md §7), as data with defaults.
+// The ERS-7-like robot's geometry and joint limits (docs/architecture.md §7), as data with
+// defaults.
 //
 // Body frame: origin at the body centre at shoulder height, +x forward, +y left, +z up.
 // Each leg has its own frame at its shoulder, mirrored so that every leg is the same

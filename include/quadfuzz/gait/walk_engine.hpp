@@ -1,7 +1,7 @@
-// The walking layer's tick (docs/architecture.md §3): command -> gait parameters -> pattern generator ->
-// four paw trajectories -> inverse kinematics -> clipping -> joint targets. One object, one
-// step(in) -> out; noexcept, no heap, no I/O: the same object the lockstep simulation and
-// the fixed-rate motion node call.
+// The walking layer's tick (docs/architecture.md §3): command -> gait parameters -> pattern
+// generator -> four paw trajectories -> inverse kinematics -> clipping -> joint targets. One
+// object, one step(in) -> out; noexcept, no heap, no I/O: the same object the lockstep simulation
+// and the fixed-rate motion node call.
 //
 // Commands take effect at phase boundaries: each leg latches the commanded stroke when it
 // lifts off (its swing then leads to the new stance), and the body velocity moves toward

@@ -1,6 +1,6 @@
-// Files that are never seen half-written (docs/architecture.md §9: checkpoints are written atomically):
-// the text goes to a temporary file beside the target, is fsync'ed, and replaces the target
-// by a rename; the folder is fsync'ed so that the rename itself survives a crash.
+// Files that are never seen half-written (docs/architecture.md §9: checkpoints are written
+// atomically): the text goes to a temporary file beside the target, is fsync'ed, and replaces the
+// target by a rename; the folder is fsync'ed so that the rename itself survives a crash.
 #pragma once
 
 #include <string>

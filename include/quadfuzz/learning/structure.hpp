@@ -1,4 +1,5 @@
-// Structure learning (docs/architecture.md §1, eq. 6): the rule table's consequents, by two methods.
+// Structure learning (docs/architecture.md §1, eq. 6): the rule table's consequents, by two
+// methods.
 //   GridBackup  the paper's backup updating: the grid cells (one per rule: a set of each
 //               input) in order from the one nearest the ball (s Large, theta and alpha
 //               Zero) outward; in each, trials start from states the cell dominates, every

@@ -33,9 +33,9 @@ struct StepSample {
   double ball_px = 0;  // the FLC's s2
 };
 
-/// The final state relative to ball and goal, from ground truth (docs/architecture.md §6's θ and α):
-/// distance body centre -> ball centre, ball direction relative to the heading, and the
-/// goal's direction relative to the ball's.
+/// The final state relative to ball and goal, from ground truth (docs/architecture.md §6's θ and
+/// α): distance body centre -> ball centre, ball direction relative to the heading, and the goal's
+/// direction relative to the ball's.
 struct FinalState {
   double dist_m = 0, theta_rad = 0, alpha_rad = 0;
 };

@@ -1,5 +1,5 @@
-// The robot's controller as one object (docs/architecture.md §3): behaviours (the attacker FSM) decide
-// one one-step command per step, the actuation delay holds it back, and the motion node
+// The robot's controller as one object (docs/architecture.md §3): behaviours (the attacker FSM)
+// decide one one-step command per step, the actuation delay holds it back, and the motion node
 // turns the executed command and the head targets into joint targets every tick. Both
 // runtimes call step() once per controller tick: the lockstep runner (the simulator is
 // the clock) and quadfuzz-robot (paced by the fixed-rate loop, on LCM). noexcept, no heap.
