@@ -47,28 +47,22 @@ bool write_all(int fd, const std::string& s) {
 
 }  // namespace
 
-std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
-                                           const std::function<nlohmann::json(size_t)>& fn) {
-  std::vector<nlohmann::json> out(n);
-  if (workers <= 1 || n <= 1) {
-    for (size_t i = 0; i < n; ++i)
-      out[i] = fn(i);
-    return out;
-  }
-  const size_t k = std::min(static_cast<size_t>(workers), n);
-  struct Worker {
-    pid_t pid = -1;
-    int fd = -1;
-    std::string buffer;
-  };
-  std::vector<Worker> ws(k);
-  std::string failure;  // set-up failures
+namespace {
+
+struct Worker {
+  pid_t pid = -1;
+  int fd = -1;
+  std::string buffer;
+};
+
+// Forks k workers, each writing its records to a pipe; on a failure the workers started so
+// far stay in `ws` (their pid and fd) and the failure is returned.
+std::string start_workers(std::vector<Worker>& ws, size_t n,
+                          const std::function<nlohmann::json(size_t)>& fn) {
+  const size_t k = ws.size();
   for (size_t w = 0; w < k; ++w) {
     int fds[2];
-    if (::pipe(fds) != 0) {
-      failure = std::string("cannot make a pipe: ") + std::strerror(errno);
-      break;
-    }
+    if (::pipe(fds) != 0) return std::string("cannot make a pipe: ") + std::strerror(errno);
     const pid_t pid = ::fork();
     if (pid == 0) {
       ::close(fds[0]);
@@ -79,15 +73,23 @@ std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
     ::close(fds[1]);
     if (pid < 0) {
       ::close(fds[0]);
-      failure = std::string("cannot start a worker: ") + std::strerror(errno);
-      break;
+      return std::string("cannot start a worker: ") + std::strerror(errno);
     }
     ws[w].pid = pid;
     ws[w].fd = fds[0];
   }
-  std::vector<bool> have(n, false);
-  std::map<size_t, std::string> errors;  // index -> message
-  auto take = [&](const std::string& text) {
+  return "";
+}
+
+// The records as they arrive, by index; errors by index (n: a record without one).
+struct Collected {
+  explicit Collected(size_t n) : out(n), have(n, false), n(n) {}
+  std::vector<nlohmann::json> out;
+  std::vector<bool> have;
+  std::map<size_t, std::string> errors;
+  size_t n;
+
+  void take(const std::string& text) {
     nlohmann::json line = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (!line.is_object() || !line.contains("i") || !line["i"].is_number_unsigned()) {
       errors[n] = "a worker sent a malformed record";
@@ -101,24 +103,27 @@ std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
       out[i] = std::move(line["r"]);
       have[i] = true;
     }
-  };
+  }
+};
+
+// Reads every worker's pipe to its end; a poll failure closes them all and is returned.
+std::string read_workers(std::vector<Worker>& ws, Collected& c) {
   for (;;) {
     std::vector<pollfd> fds;
     std::vector<size_t> of;
-    for (size_t w = 0; w < k; ++w)
+    for (size_t w = 0; w < ws.size(); ++w)
       if (ws[w].fd >= 0) {
         fds.push_back({ws[w].fd, POLLIN, 0});
         of.push_back(w);
       }
-    if (fds.empty()) break;
+    if (fds.empty()) return "";
     if (::poll(fds.data(), fds.size(), -1) < 0) {
       if (errno == EINTR) continue;
-      failure = std::string("poll: ") + std::strerror(errno);
       for (size_t w : of) {
         ::close(ws[w].fd);
         ws[w].fd = -1;
       }
-      break;
+      return std::string("poll: ") + std::strerror(errno);
     }
     for (size_t j = 0; j < fds.size(); ++j) {
       if (fds[j].revents == 0) continue;
@@ -133,12 +138,17 @@ std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
       }
       w.buffer.append(chunk, static_cast<size_t>(got));
       for (size_t nl; (nl = w.buffer.find('\n')) != std::string::npos;) {
-        take(w.buffer.substr(0, nl));
+        c.take(w.buffer.substr(0, nl));
         w.buffer.erase(0, nl + 1);
       }
     }
   }
-  for (size_t w = 0; w < k; ++w) {
+}
+
+// Waits for every worker; the first one killed by a signal, if any.
+std::string reap_workers(const std::vector<Worker>& ws) {
+  std::string failure;
+  for (size_t w = 0; w < ws.size(); ++w) {
     if (ws[w].pid < 0) continue;
     int status = 0;
     while (::waitpid(ws[w].pid, &status, 0) < 0 && errno == EINTR) {
@@ -147,15 +157,35 @@ std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
       failure = "worker " + std::to_string(w + 1) + " died (signal " +
                 std::to_string(WTERMSIG(status)) + ")";
   }
-  if (!errors.empty()) {
-    const auto& [i, message] = *errors.begin();
+  return failure;
+}
+
+}  // namespace
+
+std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
+                                           const std::function<nlohmann::json(size_t)>& fn) {
+  if (workers <= 1 || n <= 1) {
+    std::vector<nlohmann::json> out(n);
+    for (size_t i = 0; i < n; ++i)
+      out[i] = fn(i);
+    return out;
+  }
+  std::vector<Worker> ws(std::min(static_cast<size_t>(workers), n));
+  std::string failure = start_workers(ws, n, fn);
+  Collected c(n);
+  const std::string read_failure = read_workers(ws, c);
+  if (failure.empty()) failure = read_failure;
+  const std::string reaped = reap_workers(ws);
+  if (failure.empty()) failure = reaped;
+  if (!c.errors.empty()) {
+    const auto& [i, message] = *c.errors.begin();
     throw std::runtime_error(i < n ? message : message + " (index unknown)");
   }
   if (!failure.empty()) throw std::runtime_error(failure);
   for (size_t i = 0; i < n; ++i)
-    if (!have[i])
+    if (!c.have[i])
       throw std::runtime_error("run " + std::to_string(i + 1) + ": no result from its worker");
-  return out;
+  return std::move(c.out);
 }
 
 }  // namespace quadfuzz::apps

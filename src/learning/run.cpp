@@ -236,6 +236,32 @@ LearningRun LearningRun::start(const Env& env, const fuzzy::FlcSpec& initial,
   return r;
 }
 
+namespace {
+
+// The checkpoint's payoff numbers against the scenario's now. A checkpoint from before the
+// success form has only eq. (5)'s numbers: the others were the defaults then.
+bool same_payoff(const json& saved, const PayoffParams& payoff) {
+  const auto defaults = PayoffParams{}.fields();
+  const auto given = payoff.fields();
+  for (size_t k = 0; k < given.size(); ++k) {
+    const std::string& name = given[k].first;
+    const double v = saved.contains(name) ? saved.at(name).get<double>() : defaults[k].second;
+    if (v != given[k].second) return false;
+  }
+  return true;
+}
+
+std::vector<GenerationRow> history_from_json(const json& rows) {
+  std::vector<GenerationRow> out;
+  for (const json& h : rows)
+    out.push_back({h.at("stage").get<std::string>(), h.at("generation").get<int>(),
+                   h.at("total").get<int>(), h.at("best").get<double>(), h.at("mean").get<double>(),
+                   h.at("rejected").get<int>(), h.at("elapsed_s").get<double>()});
+  return out;
+}
+
+}  // namespace
+
 LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, const std::string& dir,
                                 std::optional<int> threads) {
   const std::string path = (fs::path(dir) / "checkpoint.json").string();
@@ -253,18 +279,7 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     if (j.at("env").get<std::string>() != env.name())
       throw std::runtime_error(path + ": env: the run was made in \"" +
                                j.at("env").get<std::string>() + "\", not \"" + env.name() + "\"");
-    // A checkpoint from before the success form has only eq. (5)'s numbers: the others
-    // were the defaults then.
-    const json& w = j.at("payoff");
-    bool same = true;
-    const auto defaults = PayoffParams{}.fields();
-    const auto given = payoff.fields();
-    for (size_t k = 0; k < given.size(); ++k) {
-      const std::string& name = given[k].first;
-      const double saved = w.contains(name) ? w.at(name).get<double>() : defaults[k].second;
-      same = same && saved == given[k].second;
-    }
-    if (!same)
+    if (!same_payoff(j.at("payoff"), payoff))
       throw std::runtime_error(path +
                                ": payoff: the run was started with other payoff weights "
                                "than the scenario's [payoff] now holds");
@@ -272,11 +287,7 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     LearningRun r(env, payoff, c,
                   spec_from_fll(j.at("initial_fll").get<std::string>(), path + ": initial_fll"),
                   dir);
-    for (const json& h : j.at("history"))
-      r.history_.push_back({h.at("stage").get<std::string>(), h.at("generation").get<int>(),
-                            h.at("total").get<int>(), h.at("best").get<double>(),
-                            h.at("mean").get<double>(), h.at("rejected").get<int>(),
-                            h.at("elapsed_s").get<double>()});
+    r.history_ = history_from_json(j.at("history"));
     r.wall_[0] = j.at("wall_s").at(0).get<double>();
     r.wall_[1] = j.at("wall_s").at(1).get<double>();
     const std::string stage = j.at("stage").get<std::string>();

@@ -101,6 +101,12 @@ struct World::Impl {
     return &tags.back();
   }
 
+  // The constructor's parts: the pitch (ground, goals, walls), the robot (a body per link,
+  // a hinge per joint) and the ball.
+  void add_pitch(const FieldSpec& f);
+  void add_robot(const RobotDescription& robot);
+  void add_ball(const BallSpec& b);
+
   static void near(void* data, dGeomID a, dGeomID b) {
     auto* self = static_cast<Impl*>(data);
     if (dGeomIsSpace(a) || dGeomIsSpace(b)) {
@@ -164,23 +170,8 @@ int physics_steps_per_tick(double step_s, double tick_s) {
   return static_cast<int>(n);
 }
 
-World::World(const RobotDescription& robot, const WorldSpec& spec)
-    : impl_(std::make_unique<Impl>()), robot_(robot), spec_(spec) {
-  ensure_ode();
-  Impl& m = *impl_;
-  m.spec = &spec_;
-  m.world = dWorldCreate();
-  dWorldSetGravity(m.world, 0, 0, -spec_.physics.gravity_m_s2);
-  dWorldSetERP(m.world, spec_.physics.erp);
-  dWorldSetCFM(m.world, spec_.physics.cfm);
-  dWorldSetQuickStepNumIterations(m.world, spec_.physics.quickstep_iterations);
-  dWorldSetContactSurfaceLayer(m.world, 0.0005);
-  m.static_space = dSimpleSpaceCreate(nullptr);
-  m.robot_space = dSimpleSpaceCreate(nullptr);
-  m.contacts = dJointGroupCreate(0);
-
-  // The pitch: ground, goals, walls.
-  const FieldSpec& f = spec_.field;
+void World::Impl::add_pitch(const FieldSpec& f) {
+  Impl& m = *this;
   dGeomID ground = dCreatePlane(m.static_space, 0, 0, 1, 0);
   dGeomSetData(ground, m.tag(Tag::kGround));
   auto box = [&](double x, double y, double z, double sx, double sy, double sz) {
@@ -213,13 +204,16 @@ World::World(const RobotDescription& robot, const WorldSpec& spec)
       for (double sy : {-1.0, 1.0})
         box(side * (hx + t / 2), sy * (f.goal_width_m / 2 + seg / 2), h / 2, t, seg, h);
   }
+}
 
+void World::Impl::add_robot(const RobotDescription& robot) {
+  Impl& m = *this;
   // The robot: one body per link at its zero pose, geoms offset from the COM.
-  const size_t n = robot_.links.size();
+  const size_t n = robot.links.size();
   m.bodies.resize(n);
   m.com_in_link.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const LinkInfo& l = robot_.links[i];
+    const LinkInfo& l = robot.links[i];
     dBodyID b = dBodyCreate(m.world);
     Pose com = Pose::Identity();
     com.translation() = l.com;
@@ -254,9 +248,9 @@ World::World(const RobotDescription& robot, const WorldSpec& spec)
     }
     m.bodies[i] = b;
   }
-  for (size_t k = 0; k < robot_.joints.size(); ++k) {
-    const JointInfo& j = robot_.joints[k];
-    const Pose jw = robot_.links[static_cast<size_t>(j.parent)].world_at_zero * j.origin;
+  for (size_t k = 0; k < robot.joints.size(); ++k) {
+    const JointInfo& j = robot.joints[k];
+    const Pose jw = robot.links[static_cast<size_t>(j.parent)].world_at_zero * j.origin;
     const Vec3 axis = jw.linear() * j.axis;
     dJointID h = dJointCreateHinge(m.world, nullptr);
     // (child, parent): the hinge angle is then the child's rotation about the URDF axis.
@@ -273,14 +267,38 @@ World::World(const RobotDescription& robot, const WorldSpec& spec)
     m.effort[k] = j.effort_nm;
     m.vmax[k] = j.velocity_rad_s;
   }
+}
+
+void World::Impl::add_ball(const BallSpec& b) {
+  Impl& m = *this;
   // The ball: in no space; step() collides it with the pitch and with the robot.
   m.ball = dBodyCreate(m.world);
   dMass bm;
-  dMassSetSphereTotal(&bm, spec_.ball.mass_kg, spec_.ball.radius_m);
+  dMassSetSphereTotal(&bm, b.mass_kg, b.radius_m);
   dBodySetMass(m.ball, &bm);
-  m.ball_geom = dCreateSphere(nullptr, spec_.ball.radius_m);
+  m.ball_geom = dCreateSphere(nullptr, b.radius_m);
   dGeomSetBody(m.ball_geom, m.ball);
   dGeomSetData(m.ball_geom, m.tag(Tag::kBall));
+}
+
+World::World(const RobotDescription& robot, const WorldSpec& spec)
+    : impl_(std::make_unique<Impl>()), robot_(robot), spec_(spec) {
+  ensure_ode();
+  Impl& m = *impl_;
+  m.spec = &spec_;
+  m.world = dWorldCreate();
+  dWorldSetGravity(m.world, 0, 0, -spec_.physics.gravity_m_s2);
+  dWorldSetERP(m.world, spec_.physics.erp);
+  dWorldSetCFM(m.world, spec_.physics.cfm);
+  dWorldSetQuickStepNumIterations(m.world, spec_.physics.quickstep_iterations);
+  dWorldSetContactSurfaceLayer(m.world, 0.0005);
+  m.static_space = dSimpleSpaceCreate(nullptr);
+  m.robot_space = dSimpleSpaceCreate(nullptr);
+  m.contacts = dJointGroupCreate(0);
+
+  m.add_pitch(spec_.field);
+  m.add_robot(robot_);
+  m.add_ball(spec_.ball);
   dRandSetSeed(static_cast<unsigned long>(spec_.seed));
 }
 
