@@ -145,7 +145,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         r.flc_output = res.ok() ? res.output : 0.0;
         r.num_fired = res.num_fired;
         for (int i = 0; i < res.num_fired; ++i)
-          r.rule_strength[res.fired_rule[static_cast<size_t>(i)] % 27] =
+          r.rule_strength[res.fired_rule[static_cast<size_t>(i)] % ApproachBall::Flc::kMaxRules] =
               res.fired_strength[static_cast<size_t>(i)];
         r.done = p_.task == Task::kApproach && res.ok() && d.command == StepCommand::kStop;
         break;

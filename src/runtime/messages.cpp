@@ -1,5 +1,8 @@
 #include "quadfuzz/runtime/messages.hpp"
 
+#include <iterator>
+#include <tuple>
+
 namespace quadfuzz::runtime {
 
 behaviors::VisionFrame from_message(const vision_t& m) noexcept {
@@ -46,7 +49,10 @@ behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) 
   m.rule_fired = r.flc_used && r.rule_fired;
   m.flc_output = r.flc_used ? r.flc_output : 0.0;
   m.num_fired = static_cast<int16_t>(r.flc_used ? r.num_fired : 0);
-  for (size_t i = 0; i < 27; ++i)
+  static_assert(
+      std::size(behavior_t{}.rule_strength) == std::tuple_size_v<decltype(r.rule_strength)>,
+      "behavior_t carries one strength per rule of the approach FLC");
+  for (size_t i = 0; i < r.rule_strength.size(); ++i)
     m.rule_strength[i] = r.flc_used ? r.rule_strength[i] : 0.0;
   m.command = static_cast<int8_t>(r.command);
   m.nan_inputs = r.nan_inputs;
@@ -60,7 +66,8 @@ joint_targets_t to_message(int64_t utime, int32_t seq, const gait::WalkOutput& w
   joint_targets_t m{};
   m.utime = utime;
   m.seq = seq;
-  for (size_t j = 0; j < 15; ++j)
+  static_assert(std::size(joint_targets_t{}.position_rad) == gait::kNumJoints);
+  for (size_t j = 0; j < w.joints.size(); ++j)
     m.position_rad[j] = w.joints[j];
   m.clipped = w.clipped;
   return m;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 #include "quadfuzz/gait/types.hpp"
@@ -43,7 +44,9 @@ vision_t capture_vision(sim::Camera& camera, const sim::World& world, int64_t fr
 joint_state_t joint_state_message(int64_t utime, const sim::JointState& js) {
   joint_state_t m{};
   m.utime = utime;
-  for (size_t j = 0; j < 15; ++j) {
+  static_assert(std::size(joint_state_t{}.position_rad) == sim::kNumJoints &&
+                sim::kNumJoints == gait::kNumJoints);
+  for (size_t j = 0; j < sim::kNumJoints; ++j) {
     m.position_rad[j] = js.position_rad[j];
     m.velocity_rad_s[j] = js.velocity_rad_s[j];
   }

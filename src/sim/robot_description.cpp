@@ -23,7 +23,7 @@ struct Builder {
   RobotDescription robot;
   std::map<std::string, int> link_index;    // urdf link -> merged link index
   std::map<std::string, Pose> link_offset;  // urdf link frame in its merged link's frame
-  std::array<bool, 15> have_joint{};
+  std::array<bool, kNumJoints> have_joint{};
 
   void error(const std::string& what) { errors.push_back(source + ": " + what); }
 

@@ -84,11 +84,11 @@ struct World::Impl {
   dJointGroupID contacts = nullptr;
   std::vector<dBodyID> bodies;    // one per link
   std::vector<Pose> com_in_link;  // body (COM) frame in the link frame
-  std::array<dJointID, 15> hinges{};
-  std::array<double, 15> targets{};
-  std::array<double, 15> target_rate{};  // feed-forward: the targets' rate of change, rad/s
+  std::array<dJointID, kNumJoints> hinges{};
+  JointArray targets{};
+  JointArray target_rate{};  // feed-forward: the targets' rate of change, rad/s
   int64_t last_target_utime = -1;
-  std::array<double, 15> lo{}, hi{}, effort{}, vmax{};
+  JointArray lo{}, hi{}, effort{}, vmax{};
   dBodyID ball = nullptr;
   dGeomID ball_geom = nullptr;
   bool ball_on_ground = false;  // this step's collision found a ball-ground contact
@@ -311,8 +311,7 @@ World::~World() {
   dWorldDestroy(impl_->world);
 }
 
-void World::reset(const RobotPose2D& robot, const std::array<double, 15>& joints,
-                  const Vec3& ball) {
+void World::reset(const RobotPose2D& robot, const JointArray& joints, const Vec3& ball) {
   Impl& m = *impl_;
   // Forward kinematics of the links at `joints` (links are in depth-first order: a joint's
   // child always comes after its parent).
@@ -356,7 +355,7 @@ void World::reset(const RobotPose2D& robot, const std::array<double, 15>& joints
   dRandSetSeed(static_cast<unsigned long>(spec_.seed));
 }
 
-void World::set_targets(const std::array<double, 15>& t) {
+void World::set_targets(const JointArray& t) {
   Impl& m = *impl_;
   const double dt = m.last_target_utime >= 0 ? (utime_ - m.last_target_utime) * 1e-6 : 0.0;
   for (size_t k = 0; k < t.size(); ++k) {

@@ -69,7 +69,7 @@ struct DecisionRecord {
   bool rule_fired = false;
   double flc_output = 0;
   int num_fired = 0;
-  std::array<double, 27> rule_strength{};
+  std::array<double, ApproachBall::Flc::kMaxRules> rule_strength{};
   gait::StepCommand command = gait::StepCommand::kStop;
   HeadMode head = HeadMode::kScan;
   bool done = false;  // Task::kApproach: arrived (the FLC said STOP at the ball)

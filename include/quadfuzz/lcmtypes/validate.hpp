@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 
 #include <quadfuzz/behavior_t.hpp>
 #include <quadfuzz/joint_state_t.hpp>
@@ -116,7 +117,8 @@ inline ValidationError validate(const behavior_t& m) noexcept {
     return "behavior_t.state_time_s: expected finite >= 0 s";
   if (!is_bool(m.rule_fired)) return "behavior_t.rule_fired: expected a boolean";
   if (!finite(m.flc_output)) return "behavior_t.flc_output: expected a finite value";
-  if (m.num_fired < 0 || m.num_fired > 27) return "behavior_t.num_fired: expected 0..27";
+  if (m.num_fired < 0 || m.num_fired > static_cast<int>(std::size(m.rule_strength)))
+    return "behavior_t.num_fired: expected 0..27 (one per rule)";
   for (double s : m.rule_strength)
     if (!finite(s) || s < 0 || s > 1) return "behavior_t.rule_strength: expected values in [0, 1]";
   if (m.command < 0 || m.command >= step_command_t::NUM_COMMANDS)

@@ -46,16 +46,22 @@ struct NamedFrame {
   Pose in_link = Pose::Identity();
 };
 
-/// The 15 revolute joints in the project's joint order (joint_targets_t): lf_j1..lf_j3,
-/// rf_*, lh_*, rh_*, head_tilt, head_pan, head_nod.
-inline constexpr std::array<const char*, 15> kJointNames = {
+/// The robot's revolute joints (the controller's gait::kNumJoints; the runtime checks that
+/// they agree).
+inline constexpr size_t kNumJoints = 15;
+/// One number per joint, in the project's joint order.
+using JointArray = std::array<double, kNumJoints>;
+
+/// The joints in the project's joint order (joint_targets_t): lf_j1..lf_j3, rf_*, lh_*,
+/// rh_*, head_tilt, head_pan, head_nod.
+inline constexpr std::array<const char*, kNumJoints> kJointNames = {
     "lf_j1", "lf_j2", "lf_j3", "rf_j1", "rf_j2",     "rf_j3",    "lh_j1",   "lh_j2",
     "lh_j3", "rh_j1", "rh_j2", "rh_j3", "head_tilt", "head_pan", "head_nod"};
 
 struct RobotDescription {
   std::string name;
-  std::vector<LinkInfo> links;       // links[0] is the root
-  std::array<JointInfo, 15> joints;  // project order
+  std::vector<LinkInfo> links;               // links[0] is the root
+  std::array<JointInfo, kNumJoints> joints;  // project order
   std::vector<NamedFrame> frames;
   const NamedFrame* frame(const std::string& name) const;
   double total_mass_kg() const;

@@ -86,8 +86,8 @@ struct Truth {
 };
 
 struct JointState {
-  std::array<double, 15> position_rad{};
-  std::array<double, 15> velocity_rad_s{};
+  JointArray position_rad{};
+  JointArray velocity_rad_s{};
 };
 
 class World {
@@ -100,10 +100,10 @@ class World {
 
   /// Places the robot (all joints at `joints`, paws on the ground) and the ball; zero
   /// velocities. The body height is found from the lowest collision shape.
-  void reset(const RobotPose2D& robot, const std::array<double, 15>& joints, const Vec3& ball);
+  void reset(const RobotPose2D& robot, const JointArray& joints, const Vec3& ball);
 
   /// Servo targets for the following steps (clamped to the joint limits).
-  void set_targets(const std::array<double, 15>& targets_rad);
+  void set_targets(const JointArray& targets_rad);
   /// One physics step of spec.physics.step_s.
   void step();
   /// Sets the ball rolling (without slipping) at `velocity_m_s`, as a kick would.
