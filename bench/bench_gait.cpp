@@ -29,7 +29,8 @@ void BM_MotionNodeTick(benchmark::State& state) {
   for (auto _ : state) {
     runtime::MotionInput in;
     in.utime = t += 8000;
-    if (seq % 15 == 0) in.command = runtime::StepCommandIn{t, seq, static_cast<int8_t>(seq % 9)};
+    if (seq % 15 == 0)
+      in.command = runtime::StepCommandIn{t, seq, static_cast<gait::StepCommand>(seq % 9)};
     ++seq;
     const runtime::MotionOutput o = node.step(in);
     benchmark::DoNotOptimize(o.walk.joints[0]);

@@ -106,7 +106,7 @@ Stance measure_stance(const scenario::Scenario& sc, const sim::RobotDescription&
   for (int k = 0; k < ticks; ++k) {
     runtime::MotionInput in;
     in.utime = world.utime();
-    in.command = runtime::StepCommandIn{in.utime, k, static_cast<int8_t>(gait::StepCommand::kStop)};
+    in.command = runtime::StepCommandIn{in.utime, k, gait::StepCommand::kStop};
     world.set_targets(node.step(in).walk.joints);
     for (int i = 0; i < per_tick; ++i)
       world.step();

@@ -58,8 +58,7 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
       for (int tick = 0; tick < mc.gait.cycle_ticks && !fell; ++tick) {
         runtime::MotionInput in;
         in.utime = world.utime();
-        in.command = runtime::StepCommandIn{in.utime, static_cast<int32_t>(seq++),
-                                            static_cast<int8_t>(command)};
+        in.command = runtime::StepCommandIn{in.utime, static_cast<int32_t>(seq++), command};
         world.set_targets(node.step(in).walk.joints);
         for (int k = 0; k < per_tick; ++k)
           world.step();

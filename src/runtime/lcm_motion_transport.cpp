@@ -31,7 +31,7 @@ void LcmMotionTransport::on_command(const lcm_recv_buf_t* rbuf, const char*, voi
     return;
   }
   t->received_.fetch_add(1, std::memory_order_relaxed);
-  if (!t->commands_.write(StepCommandIn{m.utime, m.seq, m.command}))
+  if (!t->commands_.write(StepCommandIn{m.utime, m.seq, static_cast<gait::StepCommand>(m.command)}))
     t->superseded_.fetch_add(1, std::memory_order_relaxed);
 }
 

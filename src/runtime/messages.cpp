@@ -77,7 +77,7 @@ step_command_t to_message(const StepCommandIn& c) noexcept {
   step_command_t m{};
   m.utime = c.utime;
   m.seq = c.seq;
-  m.command = c.command;
+  m.command = static_cast<int8_t>(c.command);
   return m;
 }
 

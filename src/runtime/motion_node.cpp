@@ -31,7 +31,7 @@ MotionOutput MotionNode::step(const MotionInput& in) noexcept {
       if (restart) ++counters_.restarts;
       if (!restart && ahead > 1) counters_.lost += static_cast<uint32_t>(ahead - 1);
       last_seq_ = c.seq;
-      const auto code = static_cast<gait::StepCommand>(c.command);
+      const gait::StepCommand code = c.command;
       if (gait::is_valid(code)) {
         command_ = code;
         ++counters_.commands;

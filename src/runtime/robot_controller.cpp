@@ -41,7 +41,7 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   ++tick_;
   // The executing command is sent every tick, each message with the next sequence number
   // (the motion node's watchdog and loss counters see a steady stream).
-  out.sent = StepCommandIn{in.utime, static_cast<int32_t>(seq_++), static_cast<int8_t>(executing_)};
+  out.sent = StepCommandIn{in.utime, static_cast<int32_t>(seq_++), executing_};
   MotionInput mi;
   mi.utime = in.utime;
   mi.command = out.sent;

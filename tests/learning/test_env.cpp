@@ -56,7 +56,7 @@ TEST(StepEnv, ItsCameraSitsWhereTheOdeRobotsCameraIs) {
     for (int k = 0; k < 125; ++k) {  // 1 s standing with the head there
       runtime::MotionInput in;
       in.utime = world.utime();
-      in.command = runtime::StepCommandIn{in.utime, k, 6};
+      in.command = runtime::StepCommandIn{in.utime, k, gait::StepCommand::kStop};
       in.head_rad = {head.tilt_rad, head.pan_rad, head.nod_rad};
       world.set_targets(node.step(in).walk.joints);
       for (int i = 0; i < per_tick; ++i)

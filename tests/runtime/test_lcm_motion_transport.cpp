@@ -48,7 +48,7 @@ TEST(LcmMotionTransport, CommandsInTargetsOutBadMessagesCounted) {
     }
     ASSERT_TRUE(have);
     EXPECT_EQ(got.seq, 7);
-    EXPECT_EQ(got.command, step_command_t::LT);
+    EXPECT_EQ(static_cast<int8_t>(got.command), step_command_t::LT);
     while (transport.bad_messages() == 0 && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     EXPECT_EQ(transport.bad_messages(), 1u);

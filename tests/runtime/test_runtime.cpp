@@ -102,7 +102,7 @@ MotionInput at(int64_t utime_us) {
 
 MotionInput with_command(int64_t utime_us, int32_t seq, int8_t code) {
   MotionInput in = at(utime_us);
-  in.command = StepCommandIn{utime_us, seq, code};
+  in.command = StepCommandIn{utime_us, seq, static_cast<gait::StepCommand>(code)};
   return in;
 }
 

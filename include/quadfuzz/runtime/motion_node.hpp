@@ -26,7 +26,7 @@ struct MotionConfig {
 struct StepCommandIn {
   int64_t utime = 0;  // when it was decided, us
   int32_t seq = 0;
-  int8_t command = 0;  // step_command_t code
+  gait::StepCommand command = gait::StepCommand::kStop;  // the wire's code only in the adapter
 };
 
 struct MotionInput {
