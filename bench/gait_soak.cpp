@@ -94,8 +94,8 @@ int main(int argc, char** argv) {
         t += std::clamp(want_tilt - t, -m, m);
         runtime::MotionInput in;
         in.utime = w.utime();
-        in.command =
-            runtime::StepCommandIn{in.utime, static_cast<int32_t>(tick), static_cast<int8_t>(cmd)};
+        in.command = runtime::StepCommandIn{in.utime, static_cast<int32_t>(tick),
+                                            static_cast<gait::StepCommand>(cmd)};
         in.head_rad = {t, pan, 0};
         w.set_targets(node.step(in).walk.joints);
       }
