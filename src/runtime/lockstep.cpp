@@ -168,12 +168,7 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
   const auto t0 = std::chrono::steady_clock::now();
   while (body.tick(driver)) {
   }
-  if (body.diverged())
-    throw std::runtime_error("the simulation diverged at " +
-                             std::to_string(static_cast<double>(body.world().utime()) * 1e-6) +
-                             " s");
-  RunResult res = body.finish();
-  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RunResult res = body.finish(t0);
   res.arrived = driver.arrived();
   res.steps = driver.controller().decisions();
   res.samples = std::move(driver.samples());

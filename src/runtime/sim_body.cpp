@@ -1,6 +1,7 @@
 #include "quadfuzz/runtime/sim_body.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "quadfuzz/runtime/sim_messages.hpp"
 
@@ -28,8 +29,12 @@ bool SimBody::step() {
   return k_++ % truth_every_ == 0;
 }
 
-RunResult SimBody::finish() const {
+RunResult SimBody::finish(std::chrono::steady_clock::time_point started) const {
+  if (world_->diverged())
+    throw std::runtime_error("the simulation diverged at " +
+                             std::to_string(static_cast<double>(world_->utime()) * 1e-6) + " s");
   RunResult r = result_;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   r.end = world_->truth();
   r.sim_time_s = static_cast<double>(world_->utime()) * 1e-6;
   r.heading_change_rad = heading_.change_rad();

@@ -87,12 +87,7 @@ RunResult run_sim_node(const scenario::Scenario& sc, const sim::RobotDescription
   const auto t0 = std::chrono::steady_clock::now();
   loop.run([&](uint64_t) { stop = !body.tick(driver); }, stop);
   counters = driver.counters();
-  if (body.diverged())
-    throw std::runtime_error("the simulation diverged at " +
-                             std::to_string(static_cast<double>(body.world().utime()) * 1e-6) +
-                             " s");
-  RunResult res = body.finish();
-  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RunResult res = body.finish(t0);
   res.steps = static_cast<int32_t>(counters.decisions);
   judge(res, sc.task);
   return res;

@@ -101,7 +101,7 @@ TEST(SimBody, TheDistributedNodeSeesWhatTheLockstepRunSaw) {
     driver.drain();
     EXPECT_EQ(driver.counters().targets_received, static_cast<int64_t>(targets.size()));
     EXPECT_EQ(driver.counters().targets_rejected, 0);
-    const RunResult node = body.finish();
+    const RunResult node = body.finish(std::chrono::steady_clock::now());
     EXPECT_EQ(node.vision_frames, lockstep.vision_frames);
     EXPECT_EQ(node.end.body.translation(), lockstep.end.body.translation());
   }

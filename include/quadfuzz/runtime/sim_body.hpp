@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 
@@ -65,8 +66,10 @@ class SimBody {
   bool diverged() const { return world_->diverged(); }
   /// The run so far (start, falls, goals, first motion, frames); `finish` completes it.
   const RunResult& result() const { return result_; }
-  /// The result with the end state: the final truth, times, heading change, final state.
-  RunResult finish() const;
+  /// The result with the end state: the final truth, the simulated time and the wall time
+  /// since `started`, the heading change, the final state. Throws std::runtime_error (with
+  /// the time) if the simulation diverged.
+  RunResult finish(std::chrono::steady_clock::time_point started) const;
   const sim::World& world() const { return *world_; }
   double heading_change_rad() const { return heading_.change_rad(); }
   int physics_steps_per_tick() const { return per_tick_; }
