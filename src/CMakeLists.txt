@@ -1,5 +1,6 @@
 # The core (on-robot) libraries first; the simulator and the host programs only in the host
 # build (QF_CORE_ONLY off).
+add_subdirectory(core)
 add_subdirectory(fuzzy)
 add_subdirectory(gait)
 add_subdirectory(behaviors)

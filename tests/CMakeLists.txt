@@ -7,6 +7,7 @@ add_library(qf_alloc_counter STATIC support/alloc_counter.cpp)  # counts heap al
 qf_warnings(qf_alloc_counter)
 
 add_subdirectory(lcmtypes)
+add_subdirectory(core)
 add_subdirectory(fuzzy)
 add_subdirectory(gait)
 add_subdirectory(behaviors)

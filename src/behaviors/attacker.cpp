@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "quadfuzz/core/check.hpp"
+
 namespace quadfuzz::behaviors {
 namespace {
 
@@ -144,9 +146,11 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         r.rule_fired = res.ok();
         r.flc_output = res.ok() ? res.output : 0.0;
         r.num_fired = res.num_fired;
-        for (int i = 0; i < res.num_fired; ++i)
-          r.rule_strength[res.fired_rule[static_cast<size_t>(i)] % ApproachBall::Flc::kMaxRules] =
-              res.fired_strength[static_cast<size_t>(i)];
+        for (int i = 0; i < res.num_fired; ++i) {
+          const size_t rule = res.fired_rule[static_cast<size_t>(i)];
+          QF_DEMAND(rule < r.rule_strength.size());
+          r.rule_strength[rule] = res.fired_strength[static_cast<size_t>(i)];
+        }
         r.done = p_.task == Task::kApproach && res.ok() && d.command == StepCommand::kStop;
         break;
       }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "quadfuzz/core/check.hpp"
+
 namespace quadfuzz::fuzzy {
 
 const char* to_string(InferenceStatus s) noexcept {
@@ -232,6 +234,8 @@ bool Flc<S, N, K>::infer_impl(const Inputs& x, Result& out) const noexcept {
     if constexpr (C == Conjunction::kProduct) {
       if (!(alpha > Ops::zero())) return;  // a product can round (or underflow) to zero
     }
+    QF_ASSERT(rule >= 0 && rule < kMaxRules && fired < kMaxRules);
+    QF_ASSERT(consequent_[static_cast<size_t>(rule)] < kMaxOutputs);
     Ops::accumulate(sum_w, sum_wc, alpha, singleton_[consequent_[static_cast<size_t>(rule)]]);
     out.fired_rule[static_cast<size_t>(fired)] = static_cast<uint16_t>(rule);
     out.fired_strength[static_cast<size_t>(fired)] = alpha;

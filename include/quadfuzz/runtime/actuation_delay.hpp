@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 
+#include "quadfuzz/core/check.hpp"
 #include "quadfuzz/gait/types.hpp"
 
 namespace quadfuzz::runtime {
@@ -22,6 +23,7 @@ class ActuationDelay {
   /// Takes this step's decision; returns the command to execute this step.
   gait::StepCommand push(gait::StepCommand decided) noexcept {
     if (steps_ == 0) return decided;
+    QF_ASSERT(head_ >= 0 && head_ < steps_);
     const gait::StepCommand due = queue_[static_cast<size_t>(head_)];
     queue_[static_cast<size_t>(head_)] = decided;
     head_ = (head_ + 1) % steps_;
