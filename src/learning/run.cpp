@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "checkpoint.hpp"
 #include "errors.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
 
@@ -18,8 +19,6 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-constexpr int kCheckpointVersion = 1;
 
 enum class Stage { kStructure = 0, kParams = 1, kDone = 2 };
 const char* stage_name(Stage s) {
@@ -31,78 +30,6 @@ uint64_t derive(uint64_t seed, uint64_t k) {
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
   return x ^ (x >> 31);
-}
-
-json to_json(const LearnConfig& c) {
-  return {{"stages", to_string(c.stages)},
-          {"method", to_string(c.method)},
-          {"grid",
-           {{"starts_per_cell", c.grid.starts_per_cell},
-            {"sweeps", c.grid.sweeps},
-            {"min_advantage_se", c.grid.min_advantage_se},
-            {"field_starts", c.grid.field_starts}}},
-          {"fql",
-           {{"episodes", c.fql.episodes},
-            {"gamma", c.fql.gamma},
-            {"lambda", c.fql.lambda},
-            {"learning_rate", c.fql.learning_rate},
-            {"epsilon", c.fql.epsilon},
-            {"epsilon_final", c.fql.epsilon_final},
-            {"initial_q", c.fql.initial_q},
-            {"batch", c.fql.batch}}},
-          {"ga",
-           {{"population", c.ga.population},
-            {"generations", c.ga.generations},
-            {"p_crossover", c.ga.p_crossover},
-            {"p_mutation", c.ga.p_mutation},
-            {"b", c.ga.b},
-            {"elitism", c.ga.elitism}}},
-          {"encoding", to_string(c.encoding)},
-          {"fitness_starts", c.fitness_starts},
-          {"fresh_fitness_starts", c.fresh_fitness_starts},
-          {"validation_starts", c.validation_starts},
-          {"seed", c.seed}};
-}
-
-LearnConfig config_from_json(const json& j, int threads) {
-  LearnConfig c;
-  c.stages = stages_named(j.at("stages").get<std::string>()).value();
-  c.method = method_named(j.at("method").get<std::string>()).value();
-  c.grid.starts_per_cell = j.at("grid").at("starts_per_cell").get<int>();
-  c.grid.sweeps = j.at("grid").at("sweeps").get<int>();
-  c.grid.min_advantage_se = j.at("grid").at("min_advantage_se").get<double>();
-  c.grid.field_starts = j.at("grid").at("field_starts").get<bool>();
-  const json& f = j.at("fql");
-  c.fql.episodes = f.at("episodes").get<int>();
-  c.fql.gamma = f.at("gamma").get<double>();
-  c.fql.lambda = f.at("lambda").get<double>();
-  c.fql.learning_rate = f.at("learning_rate").get<double>();
-  c.fql.epsilon = f.at("epsilon").get<double>();
-  c.fql.epsilon_final = f.at("epsilon_final").get<double>();
-  c.fql.initial_q = f.at("initial_q").get<double>();
-  c.fql.batch = f.at("batch").get<int>();
-  const json& g = j.at("ga");
-  c.ga.population = g.at("population").get<int>();
-  c.ga.generations = g.at("generations").get<int>();
-  c.ga.p_crossover = g.at("p_crossover").get<double>();
-  c.ga.p_mutation = g.at("p_mutation").get<double>();
-  c.ga.b = g.at("b").get<double>();
-  c.ga.elitism = g.at("elitism").get<bool>();
-  c.encoding = encoding_named(j.at("encoding").get<std::string>()).value();
-  c.fitness_starts = j.at("fitness_starts").get<int>();
-  c.fresh_fitness_starts = j.at("fresh_fitness_starts").get<bool>();
-  c.validation_starts = j.at("validation_starts").get<int>();
-  c.seed = j.at("seed").get<uint64_t>();
-  c.threads = threads;
-  return c;
-}
-
-// A finite double or null (JSON has no infinity).
-json number(double v) {
-  return std::isfinite(v) ? json(v) : json(nullptr);
-}
-double number_or(const json& j, double fallback) {
-  return j.is_null() ? fallback : j.get<double>();
 }
 
 fuzzy::FlcSpec spec_from_fll(const std::string& text, const std::string& where) {
@@ -236,32 +163,6 @@ LearningRun LearningRun::start(const Env& env, const fuzzy::FlcSpec& initial,
   return r;
 }
 
-namespace {
-
-// The checkpoint's payoff numbers against the scenario's now. A checkpoint from before the
-// success form has only eq. (5)'s numbers: the others were the defaults then.
-bool same_payoff(const json& saved, const PayoffParams& payoff) {
-  const auto defaults = PayoffParams{}.fields();
-  const auto given = payoff.fields();
-  for (size_t k = 0; k < given.size(); ++k) {
-    const std::string& name = given[k].first;
-    const double v = saved.contains(name) ? saved.at(name).get<double>() : defaults[k].second;
-    if (v != given[k].second) return false;
-  }
-  return true;
-}
-
-std::vector<GenerationRow> history_from_json(const json& rows) {
-  std::vector<GenerationRow> out;
-  for (const json& h : rows)
-    out.push_back({h.at("stage").get<std::string>(), h.at("generation").get<int>(),
-                   h.at("total").get<int>(), h.at("best").get<double>(), h.at("mean").get<double>(),
-                   h.at("rejected").get<int>(), h.at("elapsed_s").get<double>()});
-  return out;
-}
-
-}  // namespace
-
 LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, const std::string& dir,
                                 std::optional<int> threads) {
   const std::string path = (fs::path(dir) / "checkpoint.json").string();
@@ -287,7 +188,7 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     LearningRun r(env, payoff, c,
                   spec_from_fll(j.at("initial_fll").get<std::string>(), path + ": initial_fll"),
                   dir);
-    r.history_ = history_from_json(j.at("history"));
+    j.at("history").get_to(r.history_);
     r.wall_[0] = j.at("wall_s").at(0).get<double>();
     r.wall_[1] = j.at("wall_s").at(1).get<double>();
     const std::string stage = j.at("stage").get<std::string>();
@@ -301,12 +202,9 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     if (stage == "structure") {
       const json& s = j.at("structure");
       if (r.impl_->grid) {
-        r.impl_->grid->restore({s.at("next").get<int>(),
-                                s.at("consequents").get<std::vector<int>>(),
-                                s.at("q").get<std::vector<double>>()});
+        r.impl_->grid->restore(grid_state_from_json(s));
       } else if (r.impl_->fql) {
-        r.impl_->fql->restore({s.at("episodes").get<int>(), s.at("q").get<std::vector<double>>(),
-                               s.at("rng").get<std::string>()});
+        r.impl_->fql->restore(fql_state_from_json(s));
       } else {
         throw std::runtime_error(path + ": stage: \"structure\" in a params-only run");
       }
@@ -323,14 +221,7 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
             throw std::runtime_error(path + ": structure_fll: expected after the structure stage");
           r.begin_params(*r.impl_->structure_result);
         }
-        const json& g = j.at("ga");
-        GaState st;
-        st.generation = g.at("generation").get<int>();
-        st.population = g.at("population").get<std::vector<Genes>>();
-        st.best = g.at("best").get<Genes>();
-        st.best_fitness = number_or(g.at("best_fitness"), -HUGE_VAL);
-        st.rng = g.at("rng").get<std::string>();
-        r.impl_->ga->restore(st);
+        r.impl_->ga->restore(ga_state_from_json(j.at("ga")));
       } else if (stage == "params" || !r.impl_->structure_result) {
         throw std::runtime_error(path + ": ga: expected in stage \"" + stage + "\"");
       }
@@ -405,9 +296,8 @@ void LearningRun::checkpoint() const {
   json j;
   j["version"] = kCheckpointVersion;
   j["env"] = env_->name();
-  j["config"] = to_json(config_);
-  for (const auto& [name, value] : payoff_.fields())
-    j["payoff"][name] = value;
+  j["config"] = config_to_json(config_);
+  j["payoff"] = payoff_to_json(payoff_);
   j["initial_fll"] = fuzzy::write_fll(initial_);
   j["stage"] = stage_name(impl_->stage);
   j["wall_s"] = {wall_[0], wall_[1]};
@@ -417,33 +307,13 @@ void LearningRun::checkpoint() const {
     j["result_validation_payoff"] = selected_payoff_;
   }
   if (impl_->stage == Stage::kStructure) {
-    if (impl_->grid) {
-      const GridBackup::State s = impl_->grid->state();
-      j["structure"] = {
-          {"method", "grid"}, {"next", s.next}, {"consequents", s.consequents}, {"q", s.q}};
-    } else if (impl_->fql) {
-      const FuzzyQ::State s = impl_->fql->state();
-      j["structure"] = {{"method", "fql"}, {"episodes", s.episodes}, {"q", s.q}, {"rng", s.rng}};
-    }
+    if (impl_->grid)
+      j["structure"] = grid_state_to_json(impl_->grid->state());
+    else if (impl_->fql)
+      j["structure"] = fql_state_to_json(impl_->fql->state());
   }
-  if (impl_->ga) {
-    const GaState s = impl_->ga->state();
-    j["ga"] = {{"generation", s.generation},
-               {"population", s.population},
-               {"best", s.best},
-               {"best_fitness", number(s.best_fitness)},
-               {"rng", s.rng}};
-  }
-  json h = json::array();
-  for (const GenerationRow& r : history_)
-    h.push_back({{"stage", r.stage},
-                 {"generation", r.generation},
-                 {"total", r.total},
-                 {"best", r.best},
-                 {"mean", r.mean},
-                 {"rejected", r.rejected},
-                 {"elapsed_s", r.elapsed_s}});
-  j["history"] = h;
+  if (impl_->ga) j["ga"] = ga_state_to_json(impl_->ga->state());
+  j["history"] = history_;
   write_file_atomically((fs::path(dir_) / "checkpoint.json").string(), j.dump(1));
   write_file_atomically((fs::path(dir_) / "fitness.csv").string(), csv_of(history_));
 }
