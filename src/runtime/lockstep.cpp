@@ -1,20 +1,16 @@
 #include "quadfuzz/runtime/lockstep.hpp"
 
-#include <lcm/lcm.h>
-
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <quadfuzz/joint_state_t.hpp>
 #include <quadfuzz/lcmtypes/channels.hpp>
 #include <quadfuzz/truth_t.hpp>
-#include <stdexcept>
 
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/runtime/messages.hpp"
 #include "quadfuzz/runtime/sim_body.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
-#include "quadfuzz/sim/camera.hpp"
 
 namespace quadfuzz::runtime {
 

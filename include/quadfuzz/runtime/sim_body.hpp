@@ -42,7 +42,7 @@ class SimBody {
   ///   void truth(const truth_t&)             ground truth on its cadence (about 100 Hz)
   ///   bool ended(const RunResult&)           after each physics step: the task is over
   /// Returns false when the run is over: the scenario's time is up, the driver ended it, or
-  /// the simulation diverged (diverged() tells).
+  /// the simulation diverged (finish() then throws).
   template <class Driver>
   bool tick(Driver& d) {
     for (int i = 0; i < per_tick_; ++i) {
@@ -63,7 +63,6 @@ class SimBody {
     return k_ < steps_;
   }
 
-  bool diverged() const { return world_->diverged(); }
   /// The run so far (start, falls, goals, first motion, frames); `finish` completes it.
   const RunResult& result() const { return result_; }
   /// The result with the end state: the final truth, the simulated time and the wall time
@@ -72,7 +71,6 @@ class SimBody {
   RunResult finish(std::chrono::steady_clock::time_point started) const;
   const sim::World& world() const { return *world_; }
   double heading_change_rad() const { return heading_.change_rad(); }
-  int physics_steps_per_tick() const { return per_tick_; }
 
  private:
   bool step();  // one physics step; true when truth_t is due
