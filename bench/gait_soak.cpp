@@ -32,7 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--urdf", urdf)->check(CLI::ExistingFile);
   gait::GaitParams gp;
   app.add_option("--stance-height", gp.stance_height_m, "gait parameter, m");
-  app.add_option("--home-dx", gp.home_dx_m, "gait parameter, m");
+  app.add_option_function<double>(
+      "--home-dx", [&gp](double v) { gp.home_dx_front_m = gp.home_dx_hind_m = v; },
+      "gait parameter (front and hind paws), m");
   app.add_option("--home-dy", gp.home_dy_m, "gait parameter, m");
   app.add_option("--step-height", gp.step_height_m, "gait parameter, m");
   app.add_option("--duty", gp.duty, "gait parameter");

@@ -54,7 +54,7 @@ std::vector<Start> read_starts(const std::string& path) {
 }
 
 struct EvalOptions {
-  std::string scenario, flc, starts, robot_config, env = "ode",
+  std::string scenario, flc, starts, robot_config, gait, env = "ode",
                                                    step_model = data_path("config/step_model.toml");
   uint64_t seed = 1;
   bool seed_given = false;
@@ -185,8 +185,9 @@ void run_eval(const EvalOptions& o) {
   const sim::RobotDescription robot = load_robot_or_exit(program, base.model_path);
   const std::string flc_path = flc_path_for(o.flc, base);
   const behaviors::ApproachBall flc = load_flc_or_exit(program, flc_path);
-  const runtime::RobotConfig cfg =
-      robot_config_or_exit(program, base, load_robot_config_or_exit(program, o.robot_config));
+  runtime::RobotConfig given = load_robot_config_or_exit(program, o.robot_config);
+  given.motion.gait = load_gait_or_exit(program, o.gait);
+  const runtime::RobotConfig cfg = robot_config_or_exit(program, base, given);
   const uint64_t seed0 = o.seed_given ? o.seed : base.world.seed;
   std::unique_ptr<learning::StepEnv> step_env;
   if (o.env == "step") step_env = make_step_env(program, base, robot, cfg, o.step_model);
@@ -267,6 +268,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--flc", o->flc, "approach-ball FLC (FLL); default: the scenario's");
   add_robot_config_option(*cmd, o->robot_config);
+  add_gait_option(*cmd, o->gait);
   cmd->add_option("--starts", o->starts, "CSV: x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm")
       ->required();
   auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)");

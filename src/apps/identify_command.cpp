@@ -14,7 +14,7 @@ namespace quadfuzz::apps {
 
 void add_identify_command(CLI::App& app) {
   struct Options {
-    std::string scenario = data_path("config/walk.toml"), out;
+    std::string scenario = data_path("config/walk.toml"), out, gait;
     learning::IdentifyOptions id;
     bool json = false;
   };
@@ -30,18 +30,23 @@ void add_identify_command(CLI::App& app) {
   cmd->add_option("--steps-per-run", o->id.steps_per_run, "back to the start after this many")
       ->check(CLI::Range(1, 100'000));
   cmd->add_option("--seed", o->id.seed, "seed of the command sequence and the physics");
+  add_gait_option(*cmd, o->gait);
   cmd->add_option("--out", o->out, "write the model here (TOML; default: stdout)");
   cmd->add_flag("--json", o->json, "print a JSON summary (per-command means, mm and deg)");
   cmd->callback([o] {
     const scenario::Scenario sc = load_scenario_or_exit("quadfuzz identify", o->scenario);
     check_step_or_exit("quadfuzz identify", sc, o->scenario);
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz identify", sc.model_path);
+    o->id.gait = load_gait_or_exit("quadfuzz identify", o->gait);
+    if (const auto e = gait::WalkEngine::check(gait::RobotModel{}, o->id.gait); !e.empty())
+      fail_and_exit("quadfuzz identify", e);
     const learning::IdentifyResult r = learning::identify(sc, robot, o->id);
     const std::string toml = "# written by: quadfuzz identify --scenario " +
                              std::filesystem::path(o->scenario).filename().string() + " --steps " +
                              std::to_string(o->id.steps) + " --steps-per-run " +
                              std::to_string(o->id.steps_per_run) + " --seed " +
-                             std::to_string(o->id.seed) + " (" + std::to_string(r.falls) +
+                             std::to_string(o->id.seed) +
+                             (o->gait.empty() ? std::string() : " --gait " + std::filesystem::path(o->gait).filename().string()) + " (" + std::to_string(r.falls) +
                              " falls)\n" + r.model.to_toml();
     if (o->out.empty()) {
       if (!o->json) std::cout << toml;

@@ -33,6 +33,7 @@ const char* const kProgram = "quadfuzz learn";
 struct Sources {
   std::string scenario, env, step_model;
   std::string robot_config;  // empty: the defaults in code
+  std::string gait;          // empty: the compiled defaults
 };
 
 // FNV-1a of a file's bytes, hex: enough to notice that an input changed between a run's
@@ -49,8 +50,9 @@ std::string content_hash(const std::string& path) {
 
 std::unique_ptr<learning::Env> make_env(const Sources& s, const scenario::Scenario& sc) {
   const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
-  const runtime::RobotConfig cfg =
-      robot_config_or_exit(kProgram, sc, load_robot_config_or_exit(kProgram, s.robot_config));
+  runtime::RobotConfig given = load_robot_config_or_exit(kProgram, s.robot_config);
+  given.motion.gait = load_gait_or_exit(kProgram, s.gait);
+  const runtime::RobotConfig cfg = robot_config_or_exit(kProgram, sc, given);
   if (s.env == "ode") return std::make_unique<learning::OdeEnv>(sc, robot, cfg);
   return make_step_env(kProgram, sc, robot, cfg, s.step_model);
 }
@@ -105,7 +107,8 @@ class Progress {
 struct LearnOptions {
   std::string stages = "all", out, resume, flc = data_path("config/approach_ball.fll"),
               method = "grid", encoding = "direct", grid_starts = "field";
-  Sources src{data_path("config/approach.toml"), "step", data_path("config/step_model.toml"), ""};
+  Sources src{data_path("config/approach.toml"), "step", data_path("config/step_model.toml"), "",
+              ""};
   std::string lcm_url = channels::kDefaultLcmUrl, log;
   learning::LearnConfig cfg;
   bool json = false, no_progress = false;
@@ -122,7 +125,8 @@ Sources read_command_json(const fs::path& command_path) {
   try {
     const nlohmann::json j = nlohmann::json::parse(f);
     src = {j.at("scenario").get<std::string>(), j.at("env").get<std::string>(),
-           j.at("step_model").get<std::string>(), j.value("robot_config", std::string())};
+           j.at("step_model").get<std::string>(), j.value("robot_config", std::string()),
+           j.value("gait", std::string())};
     if (src.env != "step" && src.env != "ode")
       fail_and_exit(kProgram,
                     {where + "env: expected \"step\" or \"ode\", got \"" + src.env + "\""});
@@ -133,6 +137,9 @@ Sources read_command_json(const fs::path& command_path) {
         j.at("robot_config_hash").get<std::string>() != content_hash(src.robot_config))
       fail_and_exit(kProgram, {where + "robot_config_hash: " + src.robot_config +
                                " has changed since the run started"});
+    if (!src.gait.empty() && j.at("gait_hash").get<std::string>() != content_hash(src.gait))
+      fail_and_exit(kProgram,
+                    {where + "gait_hash: " + src.gait + " has changed since the run started"});
     if (src.env == "step" &&
         j.at("step_model_hash").get<std::string>() != content_hash(src.step_model))
       fail_and_exit(kProgram, {where + "step_model_hash: " + src.step_model +
@@ -155,6 +162,8 @@ nlohmann::json command_json(const Sources& src, const std::string& flc_path) {
           {"robot_config", absolute(src.robot_config)},
           {"robot_config_hash",
            src.robot_config.empty() ? std::string() : content_hash(src.robot_config)},
+          {"gait", absolute(src.gait)},
+          {"gait_hash", src.gait.empty() ? std::string() : content_hash(src.gait)},
           {"flc", absolute(flc_path)}};
 }
 
@@ -272,6 +281,7 @@ void add_learn_command(CLI::App& app) {
                   "scenario file (TOML): field, camera noise, delay, step budget, [payoff]")
       ->check(CLI::ExistingFile);
   add_robot_config_option(*cmd, o->src.robot_config);
+  add_gait_option(*cmd, o->src.gait);
   cmd->add_option("--env", o->src.env, "step (the identified step model) | ode")
       ->check(CLI::IsMember({"step", "ode"}));
   cmd->add_option("--step-model", o->src.step_model, "the step model (TOML)")

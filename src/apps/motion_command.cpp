@@ -16,6 +16,7 @@
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/lcm_motion_transport.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
+#include "robot_setup.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -46,7 +47,7 @@ nlohmann::json timing_json(const runtime::TimingStats& s) {
 
 void add_motion_command(CLI::App& app) {
   struct Options {
-    std::string url = channels::kDefaultLcmUrl;
+    std::string url = channels::kDefaultLcmUrl, gait;
     double rate_hz = 125, seconds = 0, timeout_s = 0.5;
     bool realtime = false;
   };
@@ -63,14 +64,16 @@ void add_motion_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--timeout-s", o->timeout_s, "watchdog: no command for this long stops the robot")
       ->check(CLI::PositiveNumber);
+  add_gait_option(*cmd, o->gait);
   cmd->add_flag("--realtime", o->realtime,
                 "run the loop at SCHED_FIFO priority 80 with memory locked (root or "
                 "CAP_SYS_NICE + CAP_IPC_LOCK); the LCM I/O thread stays at normal priority");
   cmd->callback([o] {
     runtime::MotionConfig cfg;
+    cfg.gait = load_gait_or_exit("quadfuzz motion", o->gait);
+    // Keep the gait's cycle duration at either rate.
+    cfg.gait.cycle_ticks = static_cast<int>(cfg.gait.cycle_s() * o->rate_hz + 0.5);
     cfg.gait.tick_s = 1.0 / o->rate_hz;
-    // Keep the default cycle's duration at either rate.
-    cfg.gait.cycle_ticks = static_cast<int>(gait::GaitParams{}.cycle_s() * o->rate_hz + 0.5);
     cfg.command_timeout_us = static_cast<int64_t>(o->timeout_s * 1e6);
     if (const auto errors = cfg.validate(); !errors.empty()) {
       for (const auto& e : errors)

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
       "quadfuzz-robot: the robot controller (behaviours + gait) on LCM. Consumes vision_t; "
       "publishes step_command_t, joint_targets_t and behavior_t; paced in real time."};
   std::string url = channels::kDefaultLcmUrl, flc = apps::default_flc(), task = "attack",
-              config_path;
+              config_path, gait_path;
   double seconds = 0;
   int delay_steps = 1;
   app.add_option("--lcm-url", url, "LCM URL (default: this host only, TTL 0)");
@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   auto* delay_opt = app.add_option("--delay-steps", delay_steps, "actuation delay, steps")
                         ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
   apps::add_robot_config_option(app, config_path);
+  apps::add_gait_option(app, gait_path);
 #ifdef QF_ROBOT_READS_SCENARIOS
   std::string scenario_path;
   app.add_option("--scenario", scenario_path,
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     runtime::RobotConfig base = apps::load_robot_config_or_exit("quadfuzz-robot", config_path);
+    base.motion.gait = apps::load_gait_or_exit("quadfuzz-robot", gait_path);
 #ifdef QF_ROBOT_READS_SCENARIOS
     if (!scenario_path.empty()) {
       const auto r = scenario::load_scenario(scenario_path, "");

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "quadfuzz/config/gait_config.hpp"
 #include "quadfuzz/config/robot_config.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
 
@@ -35,6 +36,13 @@ runtime::RobotConfig load_robot_config_or_exit(const std::string& program,
   return *r.config;
 }
 
+gait::GaitParams load_gait_or_exit(const std::string& program, const std::string& path) {
+  if (path.empty()) return {};
+  config::GaitLoad r = config::load_gait_params(path);
+  if (!r.params) fail_and_exit(program, r.errors);
+  return *r.params;
+}
+
 runtime::RobotConfig robot_config_or_exit(const std::string& program, behaviors::Task task,
                                           int delay_steps, runtime::RobotConfig c) {
   c.behavior.task = task;
@@ -47,6 +55,13 @@ void add_robot_config_option(CLI::App& app, std::string& path) {
   app.add_option("--config", path,
                  "the controller's parameters (TOML; config/robot.toml lists every key at its "
                  "default); default: the defaults in code")
+      ->check(CLI::ExistingFile);
+}
+
+void add_gait_option(CLI::App& app, std::string& path) {
+  app.add_option("--gait", path,
+                 "the gait's parameters (TOML; config/gait.toml is the shipped gait and lists "
+                 "every key); default: the compiled defaults")
       ->check(CLI::ExistingFile);
 }
 

@@ -28,11 +28,17 @@ behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::
 /// The controller's parameters: a robot configuration file's (config/robot.toml) on the
 /// defaults in code, or the defaults alone if `path` is empty.
 runtime::RobotConfig load_robot_config_or_exit(const std::string& program, const std::string& path);
+/// The gait's parameters: a gait file's (config/gait.toml) on the compiled defaults, or the
+/// defaults alone if `path` is empty. Reachability is checked where a model meets them
+/// (runtime::MotionConfig::validate).
+gait::GaitParams load_gait_or_exit(const std::string& program, const std::string& path);
 /// `base` for a task with the given actuation delay, checked.
 runtime::RobotConfig robot_config_or_exit(const std::string& program, behaviors::Task task,
                                           int delay_steps, runtime::RobotConfig base);
 
 /// The --config option every program that runs the controller has.
 void add_robot_config_option(CLI::App& app, std::string& path);
+/// The --gait option of every program that walks.
+void add_gait_option(CLI::App& app, std::string& path);
 
 }  // namespace quadfuzz::apps

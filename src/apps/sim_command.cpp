@@ -48,7 +48,7 @@ void write_samples(const std::string& path, const runtime::RunResult& r) {
 struct SimOptions {
   std::string model = default_model();
   std::string field = "legged2005";
-  std::string command, flc, robot_config;
+  std::string command, flc, robot_config, gait;
   std::string log, scenario, lcm_url, samples;
   double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
   uint64_t seed = 1;
@@ -94,7 +94,7 @@ scenario::Scenario scenario_for(const SimOptions& o, bool fixed) {
 
 runtime::RunResult run_distributed(const SimOptions& o, const scenario::Scenario& sc,
                                    const sim::RobotDescription& robot,
-                                   runtime::SimNodeCounters& node) {
+                                   const gait::GaitParams& gait, runtime::SimNodeCounters& node) {
   lcm_t* bus = lcm_create(o.lcm_url.c_str());
   if (!bus) {
     std::cerr << "quadfuzz sim: cannot open LCM at '" << o.lcm_url
@@ -102,7 +102,7 @@ runtime::RunResult run_distributed(const SimOptions& o, const scenario::Scenario
     throw CLI::RuntimeError(2);
   }
   std::unique_ptr<lcm_t, decltype(&lcm_destroy)> owner(bus, &lcm_destroy);
-  return runtime::run_sim_node(sc, robot, bus, o.log, node);
+  return runtime::run_sim_node(sc, robot, gait, bus, o.log, node);
 }
 
 nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
@@ -125,6 +125,8 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
           {"success", res.success},
           {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
           {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
+          {"steady_forward_speed_mm_s", res.steady_forward_m_s * 1000},
+          {"steady_turn_rate_deg_s", res.steady_turn_rad_s * 180 / M_PI},
           {"final_x_mm", res.end.body.translation().x() * 1000},
           {"final_y_mm", res.end.body.translation().y() * 1000},
           {"final_heading_deg", res.end.heading_rad * 180 / M_PI},
@@ -157,10 +159,11 @@ void run_sim(const SimOptions& o) {
   std::string flc_path;
   try {
     if (o.distributed) {
-      res = run_distributed(o, sc, robot, node);
+      res = run_distributed(o, sc, robot, load_gait_or_exit("quadfuzz sim", o.gait), node);
     } else {
-      runtime::RobotConfig cfg = robot_config_or_exit(
-          "quadfuzz sim", sc, load_robot_config_or_exit("quadfuzz sim", o.robot_config));
+      runtime::RobotConfig base = load_robot_config_or_exit("quadfuzz sim", o.robot_config);
+      base.motion.gait = load_gait_or_exit("quadfuzz sim", o.gait);
+      runtime::RobotConfig cfg = robot_config_or_exit("quadfuzz sim", sc, base);
       cfg.fixed_command = fixed;
       flc_path = flc_path_for(o.flc, sc);
       const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
@@ -219,6 +222,7 @@ void add_sim_command(CLI::App& app) {
                                   "approach-ball FLC (FLL) for the behaviours; default: the "
                                   "scenario's, else config/approach_learned.fll");
   add_robot_config_option(*cmd, o->robot_config);
+  add_gait_option(*cmd, o->gait);
   auto* seconds_opt =
       cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(CLI::PositiveNumber);
   cmd->add_option("--x-mm", o->x_mm, "robot start x, mm");

@@ -23,7 +23,12 @@ std::vector<std::string> GaitParams::validate() const {
   if (pattern == GaitPattern::kWalk && !(duty >= 0.75))
     e.push_back("gait.duty: the walk pattern needs duty >= 0.75 (three legs on the ground)");
   positive(stance_height_m, "stance_height_m", "m");
-  if (!std::isfinite(home_dx_m)) e.push_back("gait.home_dx_m: expected a finite value (m)");
+  if (!(std::isfinite(body_tilt_rad) && std::fabs(body_tilt_rad) < 0.5))
+    e.push_back("gait.body_tilt_rad: expected a finite value within +-0.5 rad");
+  if (!std::isfinite(home_dx_front_m))
+    e.push_back("gait.home_dx_front_m: expected a finite value (m)");
+  if (!std::isfinite(home_dx_hind_m))
+    e.push_back("gait.home_dx_hind_m: expected a finite value (m)");
   if (!std::isfinite(home_dy_m)) e.push_back("gait.home_dy_m: expected a finite value (m)");
   non_negative(step_height_m, "step_height_m", "m");
   non_negative(forward_m_s, "forward_m_s", "m/s");

@@ -28,7 +28,8 @@ std::vector<std::string> WalkEngine::check(const RobotModel& model, const GaitPa
     if (!r.ok())
       errors.push_back(
           std::string("gait: the stance of leg ") + std::to_string(index(l)) +
-          " (stance_height_m, home_dx_m, home_dy_m) is unreachable: " + to_string(r.status));
+          " (stance_height_m, body_tilt_rad, home_dx_*_m, home_dy_m) is unreachable: " +
+          to_string(r.status));
   }
   return errors;
 }
@@ -43,8 +44,11 @@ WalkEngine::WalkEngine(const RobotModel& model, const GaitParams& params) noexce
   for (Leg l : kAllLegs) {
     const Vec3 s = model_.shoulder(l);
     const double out = is_left(l) ? params_.home_dy_m : -params_.home_dy_m;
-    const double fwd = params_.home_dx_m;
-    home_[static_cast<size_t>(index(l))] = Vec3(s.x() + fwd, s.y() + out, -params_.stance_height_m);
+    const double fwd = is_front(l) ? params_.home_dx_front_m : params_.home_dx_hind_m;
+    // The ground as the tilted body sees it: z = -stance_height + x tan(tilt).
+    const double x = s.x() + fwd;
+    home_[static_cast<size_t>(index(l))] =
+        Vec3(x, s.y() + out, -params_.stance_height_m + x * std::tan(params_.body_tilt_rad));
   }
   for (Leg l : kAllLegs) {
     current_[static_cast<size_t>(index(l))] = locus_for(l, BodyVelocity{}, false);
@@ -59,6 +63,7 @@ LocusParams WalkEngine::locus_for(Leg l, const BodyVelocity& v, bool lift) const
   LocusParams p;
   p.home = home_[static_cast<size_t>(index(l))];
   p.stroke = stroke_for(v, p.home, params_.stance_s());
+  p.stroke.z() = p.stroke.x() * std::tan(params_.body_tilt_rad);  // along the ground
   p.step_height_m = lift ? params_.step_height_m : 0.0;
   p.duty = params_.duty;
   return p;

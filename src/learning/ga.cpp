@@ -113,44 +113,30 @@ std::vector<std::string> GaParams::validate() const {
   return e;
 }
 
-Ga::Ga(const GaParams& p, const MembershipGenome& genome, const fuzzy::FlcSpec& start)
-    : p_(p), genome_(genome), rng_(p.seed) {
-  const Genes first = genome_.encode(start);
-  population_.push_back(first);
+RealGa::RealGa(const GaParams& p, GeneSpace space, const Genes& start)
+    : p_(p), space_(std::move(space)), rng_(p.seed) {
+  population_.push_back(start);
   while (static_cast<int>(population_.size()) < p_.population) {
-    // Every gene mutated as at t = 0, one at a time; kDirect keeps a move only if the FLC
-    // stays valid (moving all genes at once breaks some set's order almost surely).
-    Genes g = first;
+    // Every gene mutated as at t = 0, one at a time; a move is kept only if the genome stays
+    // valid (moving all genes at once breaks some FLC set's order almost surely).
+    Genes g = start;
     for (size_t i = 0; i < g.size(); ++i) {
       const double old = g[i];
-      g[i] = non_uniform_mutation(old, genome_.lo(i), genome_.hi(i), 0, 1, p_.b, rng_);
-      if (!genome_.valid(g)) g[i] = old;
+      g[i] = non_uniform_mutation(old, space_.lo[i], space_.hi[i], 0, 1, p_.b, rng_);
+      if (!space_.ok(g)) g[i] = old;
     }
     population_.push_back(g);
   }
-  best_ = first;
+  best_ = start;
 }
 
-std::vector<double> Ga::evaluate(const Fitness& fitness) const {
-  const size_t n = population_.size();
-  std::vector<double> f(n);
-  parallel_for(n, p_.threads,
-               [&](size_t i) { f[i] = fitness(genome_.decode(population_[i]), generation_); });
-  for (size_t i = 0; i < n; ++i)
-    if (!std::isfinite(f[i]))
-      throw std::invalid_argument("GA fitness of individual " + std::to_string(i) +
-                                  " in generation " + std::to_string(generation_) +
-                                  " is not finite (" + std::to_string(f[i]) + ")");
-  return f;
-}
-
-GaState Ga::state() const {
+GaState RealGa::state() const {
   std::ostringstream rng;
   rng << rng_;
   return {generation_, population_, best_, best_fitness_, rng.str()};
 }
 
-void Ga::restore(const GaState& s) {
+void RealGa::restore(const GaState& s) {
   if (s.generation < 0 || s.generation > p_.generations)
     throw std::invalid_argument("GA state: generation " + std::to_string(s.generation) +
                                 ": expected 0.." + std::to_string(p_.generations));
@@ -158,24 +144,24 @@ void Ga::restore(const GaState& s) {
     throw std::invalid_argument("GA state: population of " + std::to_string(s.population.size()) +
                                 ": expected " + std::to_string(p_.population));
   for (const Genes& g : s.population) {
-    if (g.size() != genome_.size())
+    if (g.size() != space_.size())
       throw std::invalid_argument("GA state: an individual of " + std::to_string(g.size()) +
-                                  " genes: expected " + std::to_string(genome_.size()));
+                                  " genes: expected " + std::to_string(space_.size()));
     for (size_t i = 0; i < g.size(); ++i)
-      if (!(g[i] >= genome_.lo(i) && g[i] <= genome_.hi(i)))
+      if (!(g[i] >= space_.lo[i] && g[i] <= space_.hi[i]))
         throw std::invalid_argument("GA state: gene " + std::to_string(i) + " = " +
                                     std::to_string(g[i]) + " outside its bounds");
   }
   for (size_t k = 0; k < s.population.size(); ++k)
-    if (!genome_.valid(s.population[k]))
+    if (!space_.ok(s.population[k]))
       throw std::invalid_argument("GA state: individual " + std::to_string(k) +
-                                  " is not a valid FLC");
-  if (s.best.size() == genome_.size() && !genome_.valid(s.best))
-    throw std::invalid_argument("GA state: the best individual is not a valid FLC");
-  if (s.best.size() != genome_.size())
+                                  " is not a valid " + space_.what);
+  if (s.best.size() == space_.size() && !space_.ok(s.best))
+    throw std::invalid_argument("GA state: the best individual is not a valid " + space_.what);
+  if (s.best.size() != space_.size())
     throw std::invalid_argument("GA state: the best individual has " +
                                 std::to_string(s.best.size()) + " genes: expected " +
-                                std::to_string(genome_.size()));
+                                std::to_string(space_.size()));
   std::istringstream in(s.rng);
   std::mt19937_64 rng;
   in >> rng;
@@ -187,9 +173,17 @@ void Ga::restore(const GaState& s) {
   best_fitness_ = s.best_fitness;
 }
 
-GenerationStats Ga::step(const Fitness& fitness) {
-  const std::vector<double> f = evaluate(fitness);
+GenerationStats RealGa::step(const BatchFitness& fitness) {
   const size_t n = population_.size();
+  const std::vector<double> f = fitness(population_, generation_);
+  if (f.size() != n)
+    throw std::invalid_argument("GA fitness: " + std::to_string(f.size()) + " values for " +
+                                std::to_string(n) + " individuals");
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(f[i]))
+      throw std::invalid_argument("GA fitness of individual " + std::to_string(i) +
+                                  " in generation " + std::to_string(generation_) +
+                                  " is not finite (" + std::to_string(f[i]) + ")");
   GenerationStats st;
   st.generation = generation_;
   const auto best_it = std::max_element(f.begin(), f.end());
@@ -218,7 +212,7 @@ GenerationStats Ga::step(const Fitness& fitness) {
         1 + static_cast<size_t>(uniform01(rng_) * static_cast<double>(next[i].size() - 1));
     Genes x = next[i], y = next[i + 1];
     one_point_crossover(x, y, point);
-    if (genome_.valid(x) && genome_.valid(y)) {
+    if (space_.ok(x) && space_.ok(y)) {
       next[i] = std::move(x);
       next[i + 1] = std::move(y);
     } else {
@@ -230,9 +224,9 @@ GenerationStats Ga::step(const Fitness& fitness) {
     for (size_t k = 0; k < g.size(); ++k) {
       if (uniform01(rng_) >= p_.p_mutation) continue;
       const double old = g[k];
-      g[k] = non_uniform_mutation(old, genome_.lo(k), genome_.hi(k), generation_, p_.generations,
+      g[k] = non_uniform_mutation(old, space_.lo[k], space_.hi[k], generation_, p_.generations,
                                   p_.b, rng_);
-      if (!genome_.valid(g)) {
+      if (!space_.ok(g)) {
         g[k] = old;
         ++st.rejected;
       }
@@ -241,6 +235,33 @@ GenerationStats Ga::step(const Fitness& fitness) {
   population_ = std::move(next);
   ++generation_;
   return st;
+}
+
+namespace {
+
+GeneSpace space_of(const MembershipGenome& genome) {
+  GeneSpace s;
+  for (size_t i = 0; i < genome.size(); ++i) {
+    s.lo.push_back(genome.lo(i));
+    s.hi.push_back(genome.hi(i));
+  }
+  s.valid = [genome](const Genes& g) { return genome.valid(g); };
+  s.what = "FLC";
+  return s;
+}
+
+}  // namespace
+
+Ga::Ga(const GaParams& p, const MembershipGenome& genome, const fuzzy::FlcSpec& start)
+    : threads_(p.threads), genome_(genome), ga_(p, space_of(genome), genome.encode(start)) {}
+
+GenerationStats Ga::step(const Fitness& fitness) {
+  return ga_.step([&](const std::vector<Genes>& population, int generation) {
+    std::vector<double> f(population.size());
+    parallel_for(population.size(), threads_,
+                 [&](size_t i) { f[i] = fitness(genome_.decode(population[i]), generation); });
+    return f;
+  });
 }
 
 }  // namespace quadfuzz::learning

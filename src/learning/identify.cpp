@@ -32,6 +32,8 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
   if (o.steps < 1 || o.steps_per_run < 1 || o.settle_cycles < 0)
     throw std::invalid_argument("identify: steps and steps_per_run must be >= 1");
   runtime::MotionConfig mc;
+  mc.gait = o.gait;
+  if (const auto e = mc.validate(); !e.empty()) throw std::invalid_argument("identify: " + e[0]);
   const int per_tick = sim::physics_steps_per_tick(sc.world.physics.step_s, mc.gait.tick_s);
   sim::WorldSpec ws = sc.world;
   ws.seed = o.seed;

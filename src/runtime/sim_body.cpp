@@ -15,7 +15,8 @@ SimBody::SimBody(const scenario::Scenario& sc, const sim::RobotDescription& robo
       per_tick_(sim::physics_steps_per_tick(sc.world.physics.step_s, tick_s)),
       truth_every_(truth_every_steps(sc.world.physics.step_s)),
       steps_(static_cast<int64_t>(std::llround(sc.seconds / sc.world.physics.step_s))),
-      heading_(0) {
+      heading_(0),
+      steady_from_(steps_ / 2) {
   world_->reset(sc.robot, stance, sc.ball);
   targets_ = stance;
   result_.start = truth_ = world_->truth();
@@ -23,9 +24,17 @@ SimBody::SimBody(const scenario::Scenario& sc, const sim::RobotDescription& robo
 }
 
 bool SimBody::step() {
+  const Eigen::Vector3d before = truth_.body.translation();
   world_->step();
   truth_ = world_->truth();
   track_truth(result_, heading_, truth_);
+  if (k_ == steady_from_) {
+    steady_heading0_ = heading_.change_rad();
+    steady_utime0_ = world_->utime();
+  } else if (k_ > steady_from_) {
+    const Eigen::Vector3d d = truth_.body.translation() - before;
+    steady_path_m_ += d.x() * std::cos(truth_.heading_rad) + d.y() * std::sin(truth_.heading_rad);
+  }
   return k_++ % truth_every_ == 0;
 }
 
@@ -38,6 +47,11 @@ RunResult SimBody::finish(std::chrono::steady_clock::time_point started) const {
   r.end = world_->truth();
   r.sim_time_s = static_cast<double>(world_->utime()) * 1e-6;
   r.heading_change_rad = heading_.change_rad();
+  const double steady_s = static_cast<double>(world_->utime() - steady_utime0_) * 1e-6;
+  if (k_ > steady_from_ + 1 && steady_s > 0) {
+    r.steady_forward_m_s = steady_path_m_ / steady_s;
+    r.steady_turn_rad_s = (r.heading_change_rad - steady_heading0_) / steady_s;
+  }
   r.final = final_state(r.end, field_);
   return r;
 }

@@ -76,11 +76,11 @@ bool SimNodeDriver::ended(const RunResult& r) const {
   return task_.kind == scenario::TaskSpec::Kind::kAttack && r.scored;
 }
 
-RunResult run_sim_node(const scenario::Scenario& sc, const sim::RobotDescription& robot, lcm_t* bus,
-                       const std::string& log_path, SimNodeCounters& counters) {
+RunResult run_sim_node(const scenario::Scenario& sc, const sim::RobotDescription& robot,
+                       const gait::GaitParams& gait, lcm_t* bus, const std::string& log_path,
+                       SimNodeCounters& counters) {
   LogPublisher out(log_path, bus);
   SimNodeDriver driver(bus, out, sc.task);
-  const gait::GaitParams gait;
   SimBody body(sc, robot, gait::WalkEngine(gait::RobotModel{}, gait).stance_pose(), gait.tick_s);
   FixedRateLoop loop(static_cast<int64_t>(std::llround(gait.tick_s * 1e9)));
   std::atomic<bool> stop{false};

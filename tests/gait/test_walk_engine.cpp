@@ -182,7 +182,7 @@ TEST(WalkEngine, UnreachablePlanIsRejectedAndTheLastSafeTargetsHeld) {
   const auto errors = WalkEngine::check(RobotModel{}, tall);
   ASSERT_EQ(errors.size(), 4u);
   EXPECT_EQ(errors[0],
-            "gait: the stance of leg 0 (stance_height_m, home_dx_m, home_dy_m) is "
+            "gait: the stance of leg 0 (stance_height_m, body_tilt_rad, home_dx_*_m, home_dy_m) is "
             "unreachable: out of reach");
   WalkEngine t(RobotModel{}, tall);
   const WalkOutput o = t.step(cmd(StepCommand::kStop));

@@ -14,11 +14,17 @@ struct GaitParams {
   int cycle_ticks = 48;   // one gait cycle, ticks (48 x 8 ms = 0.384 s)
   GaitPattern pattern = GaitPattern::kTrot;
   double duty = 0.5;               // share of the cycle on the ground
-  double stance_height_m = 0.105;  // paw centre below the shoulders in stance
-  // Paw neutral point: x offset from the shoulder (+ forward). Forward of the shoulders the
-  // support sits under the centre of mass, which the head moves forward: in ODE the trot
-  // falls within seconds with 0 and walks steadily with 15 mm.
-  double home_dx_m = 0.015;
+  // Stance: the paws' neutral points below and beside the shoulders.
+  double stance_height_m = 0.105;  // ground below the shoulders' mid-point (body centre), m
+  // Body tilt, nose down positive: the front shoulders sit lower than the hind ones by
+  // 2 shoulder_x tan(tilt), and the paws' strokes follow the ground, which the tilted body
+  // sees rising toward the front.
+  double body_tilt_rad = 0.0;
+  // Paw neutral point: x offset from the shoulder (+ forward), front and hind legs. Forward of
+  // the shoulders the support sits under the centre of mass, which the head moves forward: in
+  // ODE the trot falls within seconds with 0 and walks steadily with 15 mm.
+  double home_dx_front_m = 0.015;
+  double home_dx_hind_m = 0.015;
   double home_dy_m = 0.012;      // paw neutral point: outward offset from the shoulder
   double step_height_m = 0.012;  // paw lift during swing
 
@@ -38,6 +44,7 @@ struct GaitParams {
 
   double cycle_s() const { return tick_s * cycle_ticks; }
   double stance_s() const { return cycle_s() * duty; }
+  friend bool operator==(const GaitParams&, const GaitParams&) = default;
   /// Every broken condition, naming the field and what was expected (empty: valid).
   std::vector<std::string> validate() const;
 };

@@ -71,12 +71,6 @@ struct GaParams {
   std::vector<std::string> validate() const;
 };
 
-/// Fitness of one FLC in generation `generation` (bigger is better). Called from several
-/// threads at once; must be thread-safe and return a finite value (else step() throws
-/// std::invalid_argument); an exception it throws is rethrown by step() after every thread
-/// has stopped.
-using Fitness = std::function<double(const fuzzy::FlcSpec&, int generation)>;
-
 struct GenerationStats {
   int generation = 0;
   double best = 0, mean = 0;  // of this generation's population
@@ -92,6 +86,64 @@ struct GaState {
   std::string rng;  // the generator's state as std::mt19937_64's operator<< writes it
 };
 
+/// What the genes may be: each gene within [lo, hi], and a check of the whole genome (a
+/// crossover or a mutation that breaks it is undone; empty: every genome within the bounds
+/// is valid). `what` names a genome in errors ("FLC", "gait").
+struct GeneSpace {
+  std::vector<double> lo, hi;
+  std::function<bool(const Genes&)> valid;
+  std::string what = "genome";
+  size_t size() const { return lo.size(); }
+  bool ok(const Genes& g) const { return !valid || valid(g); }
+};
+
+/// Fitness of a whole generation (bigger is better), one value per individual, in order.
+/// Each value must depend only on its genes and the generation (then results are the same
+/// however the work is spread: threads, worker processes, MPI ranks).
+using BatchFitness =
+    std::function<std::vector<double>(const std::vector<Genes>& population, int generation)>;
+
+/// The GA over any real-valued genome: fitness-proportional reproduction, one-point
+/// crossover, non-uniform mutation, optional elitism (GaParams; its `threads` is the
+/// caller's to use).
+class RealGa {
+ public:
+  /// Individual 0 is `start`; the others are `start` with every gene mutated as at t = 0,
+  /// one at a time (a move that breaks the genome is not made).
+  RealGa(const GaParams& p, GeneSpace space, const Genes& start);
+  /// Evaluates the current population, then breeds the next one. Returns the stats of the
+  /// evaluated generation. Throws what the fitness throws, or std::invalid_argument for a
+  /// fitness that is not finite or of the wrong size; the population is then unchanged.
+  GenerationStats step(const BatchFitness& fitness);
+  bool done() const { return generation_ >= p_.generations; }
+  int generation() const { return generation_; }
+  const std::vector<Genes>& population() const { return population_; }
+  const Genes& best() const { return best_; }
+  double best_fitness() const { return best_fitness_; }
+  const GeneSpace& space() const { return space_; }
+  GaState state() const;
+  /// Continues from a saved state of a GA with the same params and space; throws
+  /// std::invalid_argument (naming the field) for a state that does not fit them.
+  void restore(const GaState& state);
+
+ private:
+  GaParams p_;
+  GeneSpace space_;
+  std::mt19937_64 rng_;
+  std::vector<Genes> population_;
+  int generation_ = 0;
+  Genes best_;
+  double best_fitness_ = -HUGE_VAL;
+};
+
+/// Fitness of one FLC in generation `generation` (bigger is better). Called from several
+/// threads at once; must be thread-safe and return a finite value (else step() throws
+/// std::invalid_argument); an exception it throws is rethrown by step() after every thread
+/// has stopped.
+using Fitness = std::function<double(const fuzzy::FlcSpec&, int generation)>;
+
+/// The GA over an FLC's membership functions: RealGa on a MembershipGenome, the fitness of
+/// each individual evaluated on GaParams::threads threads.
 class Ga {
  public:
   /// Individual 0 is `start`; the others are `start` with every gene mutated as at t = 0
@@ -101,27 +153,22 @@ class Ga {
   /// evaluated generation. Throws what the fitness throws, or std::invalid_argument for a
   /// fitness that is not finite; the population is then unchanged.
   GenerationStats step(const Fitness& fitness);
-  bool done() const { return generation_ >= p_.generations; }
-  int generation() const { return generation_; }
-  const std::vector<Genes>& population() const { return population_; }
+  bool done() const { return ga_.done(); }
+  int generation() const { return ga_.generation(); }
+  const std::vector<Genes>& population() const { return ga_.population(); }
   /// The best individual evaluated so far, and its fitness.
-  const Genes& best() const { return best_; }
-  double best_fitness() const { return best_fitness_; }
+  const Genes& best() const { return ga_.best(); }
+  double best_fitness() const { return ga_.best_fitness(); }
   const MembershipGenome& genome() const { return genome_; }
-  GaState state() const;
+  GaState state() const { return ga_.state(); }
   /// Continues from a saved state of a GA with the same params and genome; throws
   /// std::invalid_argument (naming the field) for a state that does not fit them.
-  void restore(const GaState& state);
+  void restore(const GaState& state) { ga_.restore(state); }
 
  private:
-  std::vector<double> evaluate(const Fitness& fitness) const;
-  GaParams p_;
+  int threads_;
   MembershipGenome genome_;
-  std::mt19937_64 rng_;
-  std::vector<Genes> population_;
-  int generation_ = 0;
-  Genes best_;
-  double best_fitness_ = -HUGE_VAL;
+  RealGa ga_;
 };
 
 }  // namespace quadfuzz::learning

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "quadfuzz/gait/gait_params.hpp"
 #include "quadfuzz/learning/step_model.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
@@ -18,6 +19,7 @@ struct IdentifyOptions {
   int steps_per_run = 100;  // back to the start after this many
   int settle_cycles = 2;    // STOP cycles after each (re)start, not recorded
   uint64_t seed = 1;        // the command sequence (and the physics' seed)
+  gait::GaitParams gait;    // the gait the model is of
 };
 
 struct IdentifyResult {

@@ -84,6 +84,10 @@ class SimBody {
   sim::Truth truth_;
   RunResult result_;
   HeadingUnwrap heading_;
+  // The steady half: from step steady_from_ on, the path along the heading.
+  int64_t steady_from_;
+  double steady_path_m_ = 0, steady_heading0_ = 0;
+  int64_t steady_utime0_ = 0;
 };
 
 }  // namespace quadfuzz::runtime

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <string>
 
+#include "quadfuzz/gait/gait_params.hpp"
 #include "quadfuzz/gait/types.hpp"
 #include "quadfuzz/runtime/sim_body.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
@@ -54,9 +55,10 @@ class SimNodeDriver {
 };
 
 /// Runs the node for the scenario's time (or until an attacking robot scores), paced in real
-/// time. Throws std::runtime_error if the simulation diverges (with the time) or the log
-/// cannot be opened.
+/// time; the robot starts in the stance of `gait` (the controller's gait). Throws
+/// std::runtime_error if the simulation diverges (with the time) or the log cannot be opened.
 RunResult run_sim_node(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
-                       lcm_t* bus, const std::string& log_path, SimNodeCounters& counters);
+                       const gait::GaitParams& gait, lcm_t* bus, const std::string& log_path,
+                       SimNodeCounters& counters);
 
 }  // namespace quadfuzz::runtime
