@@ -37,6 +37,8 @@ if(NOT QF_CORE_ONLY)
   add_subdirectory(sim)
   add_subdirectory(scenario)
   add_subdirectory(learning)
+  add_subdirectory(trials)
+  set(QF_HAVE_MPI ${QF_HAVE_MPI} PARENT_SCOPE)
 endif()
 if(QF_WITH_LCM)
   add_subdirectory(apps)  # the on-robot build: quadfuzz-robot only

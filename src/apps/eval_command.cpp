@@ -16,7 +16,7 @@
 #include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "setup.hpp"
-#include "workers.hpp"
+#include "quadfuzz/trials/trials.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -59,7 +59,8 @@ struct EvalOptions {
   uint64_t seed = 1;
   bool seed_given = false;
   bool json = false;
-  int workers = 1;
+  int workers = 0;  // 0: one per core
+  bool mpi = false;
 };
 
 // A step-model trial in the lockstep runner's terms (what the records and the taxonomy read).
@@ -132,7 +133,7 @@ nlohmann::json run_record(size_t i, const scenario::Scenario& sc, const runtime:
 }
 
 // The aggregate of the records, and the classes as one line for the summary.
-nlohmann::json aggregate(const std::vector<nlohmann::json>& records, int workers,
+nlohmann::json aggregate(const std::vector<nlohmann::json>& records, const trials::Runner& runner,
                          std::string& class_line) {
   double payoff_sum = 0, n_ok = 0, steps = 0, dist = 0, theta = 0, alpha = 0, wall = 0;
   int falls = 0, scored = 0;
@@ -172,13 +173,19 @@ nlohmann::json aggregate(const std::vector<nlohmann::json>& records, int workers
           {"scored", scored},
           {"classes", by_class},
           {"solver_messages", solver_messages},
-          {"workers", workers},
+          {"workers", runner.parallelism()},
+          {"trials_in", runner.describe()},
           {"wall_time_s", wall}};
 }
 
 void run_eval(const EvalOptions& o) {
   const char* const program = "quadfuzz eval";
-  const int workers = o.workers == 0 ? learning::thread_count(0) : o.workers;
+  std::unique_ptr<trials::Runner> runner;
+  try {
+    runner = trials::make_runner({o.workers, o.mpi});
+  } catch (const std::runtime_error& e) {
+    fail_and_exit(program, {e.what()});
+  }
   const scenario::Scenario base = load_scenario_or_exit(program, o.scenario);
   const std::vector<Start> starts = read_starts(o.starts);
   check_step_or_exit(program, base, o.scenario);
@@ -225,13 +232,14 @@ void run_eval(const EvalOptions& o) {
   };
   std::vector<nlohmann::json> records;
   try {
-    records = run_in_workers(starts.size(), workers, run_one);
+    records = runner->run(starts.size(), run_one);
   } catch (const std::runtime_error& e) {
     std::cerr << program << ": " << e.what() << "\n";
     throw CLI::RuntimeError(3);
   }
   std::string class_line;
-  const nlohmann::json agg = aggregate(records, workers, class_line);
+  const nlohmann::json agg = aggregate(records, *runner, class_line);
+  if (!runner->leader()) return;  // under MPI the leader reports
   if (o.json) {
     std::cout << nlohmann::json{{"scenario", base.name},
                                 {"env", o.env},
@@ -280,9 +288,13 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("--json", o->json, "print JSON (otherwise a summary line)");
   cmd->add_option("--workers", o->workers,
-                  "worker processes (one ODE world each; 0: one per core); the results are the "
+                  "worker processes (one ODE world each; default 0: one per core); the results are the "
                   "same for any count")
       ->check(CLI::Range(0, 1024));
+  cmd->add_flag("--mpi", o->mpi,
+                "run the starts across the ranks of an MPI job (mpirun -n N quadfuzz eval ... "
+                "--mpi; --workers then counts worker processes per rank, default 1); the "
+                "results are the same for any rank count");
   cmd->callback([o, seed_opt] {
     o->seed_given = seed_opt->count() > 0;
     run_eval(*o);

@@ -1,4 +1,4 @@
-#include "workers.hpp"
+#include "quadfuzz/trials/trials.hpp"
 
 #include <poll.h>
 #include <sys/wait.h>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace quadfuzz::apps {
+namespace quadfuzz::trials {
 namespace {
 
 bool write_all(int fd, const std::string& s) {
@@ -27,8 +27,7 @@ bool write_all(int fd, const std::string& s) {
 
 // A worker: its share of the indices, one line each ({"i", "r"} or {"i", "error"}); never
 // returns (no static destructors or atexit handlers of the parent run in it).
-[[noreturn]] void work(int fd, size_t n, size_t first, size_t stride,
-                       const std::function<nlohmann::json(size_t)>& fn) {
+[[noreturn]] void work(int fd, size_t n, size_t first, size_t stride, const Trial& fn) {
   int status = 0;
   for (size_t i = first; i < n; i += stride) {
     nlohmann::json line = {{"i", i}};
@@ -57,8 +56,7 @@ struct Worker {
 
 // Forks k workers, each writing its records to a pipe; on a failure the workers started so
 // far stay in `ws` (their pid and fd) and the failure is returned.
-std::string start_workers(std::vector<Worker>& ws, size_t n,
-                          const std::function<nlohmann::json(size_t)>& fn) {
+std::string start_workers(std::vector<Worker>& ws, size_t n, const Trial& fn) {
   const size_t k = ws.size();
   for (size_t w = 0; w < k; ++w) {
     int fds[2];
@@ -145,25 +143,38 @@ std::string read_workers(std::vector<Worker>& ws, Collected& c) {
   }
 }
 
-// Waits for every worker; the first one killed by a signal, if any.
-std::string reap_workers(const std::vector<Worker>& ws) {
+// Waits for every worker; the first one that died (killed by a signal, or exited without
+// reporting an error), with the trial it was running: its first index without a record.
+std::string reap_workers(const std::vector<Worker>& ws, const Collected& c) {
   std::string failure;
   for (size_t w = 0; w < ws.size(); ++w) {
     if (ws[w].pid < 0) continue;
     int status = 0;
     while (::waitpid(ws[w].pid, &status, 0) < 0 && errno == EINTR) {
     }
-    if (WIFSIGNALED(status) && failure.empty())
-      failure = "worker " + std::to_string(w + 1) + " died (signal " +
-                std::to_string(WTERMSIG(status)) + ")";
+    const bool died = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 1);
+    if (!died || !failure.empty()) continue;
+    failure = "worker " + std::to_string(w + 1) +
+              (WIFSIGNALED(status) ? " died (signal " + std::to_string(WTERMSIG(status)) + ")"
+                                   : " exited with status " + std::to_string(WEXITSTATUS(status)));
+    for (size_t i = w; i < c.n; i += ws.size())
+      if (!c.have[i]) {
+        failure += " running trial " + std::to_string(i) + " (run " + std::to_string(i + 1) + ")";
+        break;
+      }
   }
   return failure;
 }
 
 }  // namespace
 
-std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
-                                           const std::function<nlohmann::json(size_t)>& fn) {
+int worker_count(int workers) {
+  if (workers > 0) return workers;
+  const long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
+  return cores > 0 ? static_cast<int>(cores) : 1;
+}
+
+std::vector<nlohmann::json> run_in_workers(size_t n, int workers, const Trial& fn) {
   if (workers <= 1 || n <= 1) {
     std::vector<nlohmann::json> out(n);
     for (size_t i = 0; i < n; ++i)
@@ -175,7 +186,7 @@ std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
   Collected c(n);
   const std::string read_failure = read_workers(ws, c);
   if (failure.empty()) failure = read_failure;
-  const std::string reaped = reap_workers(ws);
+  const std::string reaped = reap_workers(ws, c);
   if (failure.empty()) failure = reaped;
   if (!c.errors.empty()) {
     const auto& [i, message] = *c.errors.begin();
@@ -188,4 +199,4 @@ std::vector<nlohmann::json> run_in_workers(size_t n, int workers,
   return std::move(c.out);
 }
 
-}  // namespace quadfuzz::apps
+}  // namespace quadfuzz::trials
