@@ -6,6 +6,7 @@
 #include "flc_command.hpp"
 #include "identify_command.hpp"
 #include "learn_command.hpp"
+#include "learn_gait_command.hpp"
 #include "motion_command.hpp"
 #include "sim_command.hpp"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   quadfuzz::apps::add_eval_command(app);
   quadfuzz::apps::add_identify_command(app);
   quadfuzz::apps::add_learn_command(app);
+  quadfuzz::apps::add_learn_gait_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

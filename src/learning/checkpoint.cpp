@@ -1,6 +1,7 @@
 #include "checkpoint.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace quadfuzz::learning {
 
@@ -69,6 +70,16 @@ json fql_state_to_json(const FuzzyQ::State& s) {
 FuzzyQ::State fql_state_from_json(const json& j) {
   return {j.at("episodes").get<int>(), j.at("q").get<std::vector<double>>(),
           j.at("rng").get<std::string>()};
+}
+
+std::string fitness_csv(const std::vector<GenerationRow>& rows) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "stage,generation,best,mean,rejected,elapsed_s\n";
+  for (const GenerationRow& r : rows)
+    o << r.stage << "," << r.generation << "," << r.best << "," << r.mean << "," << r.rejected
+      << "," << r.elapsed_s << "\n";
+  return o.str();
 }
 
 json ga_state_to_json(const GaState& s) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "quadfuzz/learning/ga.hpp"
@@ -44,6 +45,9 @@ GridBackup::State grid_state_from_json(const nlohmann::json& j);
 nlohmann::json fql_state_to_json(const FuzzyQ::State& s);
 FuzzyQ::State fql_state_from_json(const nlohmann::json& j);
 /// best_fitness is null while no individual has one (JSON has no infinity).
+/// A run's history as DIR/fitness.csv: stage, generation, best, mean, rejected, elapsed_s.
+std::string fitness_csv(const std::vector<GenerationRow>& rows);
+
 nlohmann::json ga_state_to_json(const GaState& s);
 GaState ga_state_from_json(const nlohmann::json& j);
 

@@ -38,15 +38,6 @@ fuzzy::FlcSpec spec_from_fll(const std::string& text, const std::string& where) 
   return *r.spec;
 }
 
-std::string csv_of(const std::vector<GenerationRow>& rows) {
-  std::ostringstream o;
-  o.precision(10);
-  o << "stage,generation,best,mean,rejected,elapsed_s\n";
-  for (const GenerationRow& r : rows)
-    o << r.stage << "," << r.generation << "," << r.best << "," << r.mean << "," << r.rejected
-      << "," << r.elapsed_s << "\n";
-  return o.str();
-}
 
 }  // namespace
 
@@ -315,7 +306,7 @@ void LearningRun::checkpoint() const {
   if (impl_->ga) j["ga"] = ga_state_to_json(impl_->ga->state());
   j["history"] = history_;
   write_file_atomically((fs::path(dir_) / "checkpoint.json").string(), j.dump(1));
-  write_file_atomically((fs::path(dir_) / "fitness.csv").string(), csv_of(history_));
+  write_file_atomically((fs::path(dir_) / "fitness.csv").string(), fitness_csv(history_));
 }
 
 void LearningRun::run(const std::function<void(const GenerationRow&)>& on_generation,

@@ -89,6 +89,7 @@ struct World::Impl {
   JointArray target_rate{};  // feed-forward: the targets' rate of change, rad/s
   int64_t last_target_utime = -1;
   JointArray lo{}, hi{}, effort{}, vmax{};
+  uint64_t saturations = 0;  // servo commands cut to vmax
   dBodyID ball = nullptr;
   dGeomID ball_geom = nullptr;
   bool ball_on_ground = false;  // this step's collision found a ball-ground contact
@@ -311,6 +312,10 @@ World::~World() {
   dWorldDestroy(impl_->world);
 }
 
+uint64_t World::servo_saturations() const {
+  return impl_->saturations;
+}
+
 void World::reset(const RobotPose2D& robot, const JointArray& joints, const Vec3& ball) {
   Impl& m = *impl_;
   // Forward kinematics of the links at `joints` (links are in depth-first order: a joint's
@@ -373,7 +378,9 @@ void World::step() {
   const double gain = spec_.physics.servo_gain_1_s;
   for (size_t k = 0; k < m.hinges.size(); ++k) {
     const double err = m.targets[k] - dJointGetHingeAngle(m.hinges[k]);
-    const double v = std::clamp(m.target_rate[k] + gain * err, -m.vmax[k], m.vmax[k]);
+    const double wanted = m.target_rate[k] + gain * err;
+    const double v = std::clamp(wanted, -m.vmax[k], m.vmax[k]);
+    if (v != wanted) ++m.saturations;
     dJointSetHingeParam(m.hinges[k], dParamVel, v);
     dJointSetHingeParam(m.hinges[k], dParamFMax, m.effort[k]);
   }

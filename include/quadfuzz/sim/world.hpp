@@ -115,6 +115,9 @@ class World {
   static std::string last_solver_message();
 
   int64_t utime() const { return utime_; }
+  /// Servo commands the joints' speed limit (the URDF's velocity) cut short, summed over
+  /// joints and physics steps since the world was built: how often the servos saturate.
+  uint64_t servo_saturations() const;
   JointState joints() const;
   Truth truth() const;
   /// A named frame (e.g. "camera") in the field frame.
