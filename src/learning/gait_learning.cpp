@@ -99,6 +99,7 @@ nlohmann::json GaitTrialResult::to_json() const {
           {"speed_m_s", speed_m_s},
           {"drift_deg_per_m", drift_deg_per_m},
           {"tilt_rms_rad", tilt_rms_rad},
+          {"mean_pitch_rad", mean_pitch_rad},
           {"saturation", saturation},
           {"fitness", fitness}};
 }
@@ -109,6 +110,7 @@ GaitTrialResult GaitTrialResult::from_json(const nlohmann::json& j) {
   r.speed_m_s = j.at("speed_m_s").get<double>();
   r.drift_deg_per_m = j.at("drift_deg_per_m").get<double>();
   r.tilt_rms_rad = j.at("tilt_rms_rad").get<double>();
+  r.mean_pitch_rad = j.at("mean_pitch_rad").get<double>();
   r.saturation = j.at("saturation").get<double>();
   r.fitness = j.at("fitness").get<double>();
   return r;
@@ -180,7 +182,8 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
   const int per_tick = sim::physics_steps_per_tick(ws.physics.step_s, p.tick_s);
   const auto ticks = static_cast<int64_t>(f.seconds / p.tick_s);
   const int64_t window = driver.mf_from_tick() + (ticks - driver.mf_from_tick()) / 2;
-  double path = 0, tilt2 = 0, heading0 = 0, unwrapped = 0, last_heading = 0;
+  double path = 0, unwrapped = 0, last_heading = 0;
+  double roll = 0, roll2 = 0, pitch = 0, pitch2 = 0;
   int64_t samples = 0;
   uint64_t saturated0 = 0;
   for (int64_t tick = 0; tick < ticks; ++tick) {
@@ -188,7 +191,6 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
     if (tick == window) {
       saturated0 = w.servo_saturations();
       last_heading = w.truth().heading_rad;
-      heading0 = unwrapped = 0;
     }
     for (int s = 0; s < per_tick; ++s) {
       const sim::Vec3 before = w.truth().body.translation();
@@ -206,14 +208,24 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
       path += d.x() * std::cos(t.heading_rad) + d.y() * std::sin(t.heading_rad);
       unwrapped += std::remainder(t.heading_rad - last_heading, 2 * M_PI);
       last_heading = t.heading_rad;
-      tilt2 += t.roll_rad * t.roll_rad + t.pitch_rad * t.pitch_rad;
+      roll += t.roll_rad;
+      roll2 += t.roll_rad * t.roll_rad;
+      pitch += t.pitch_rad;
+      pitch2 += t.pitch_rad * t.pitch_rad;
       ++samples;
     }
   }
   const double window_s = static_cast<double>(ticks - window) * p.tick_s;
   r.speed_m_s = path / window_s;
-  r.drift_deg_per_m = std::fabs(unwrapped - heading0) * 180 / M_PI / std::max(path, 0.05);
-  r.tilt_rms_rad = samples > 0 ? std::sqrt(tilt2 / static_cast<double>(samples)) : 0;
+  r.drift_deg_per_m = std::fabs(unwrapped) * 180 / M_PI / std::max(path, 0.05);
+  if (samples > 0) {
+    // Sway (roll and pitch about their means) and a lean to one side; the mean pitch is the
+    // gait's design (stance.body_tilt_rad and the legs' lengths), not a fault.
+    const double n = static_cast<double>(samples), mr = roll / n, mp = pitch / n;
+    r.tilt_rms_rad = std::sqrt(std::max(0.0, roll2 / n - mr * mr) +
+                               std::max(0.0, pitch2 / n - mp * mp) + mr * mr);
+    r.mean_pitch_rad = mp;
+  }
   r.saturation = samples > 0 ? static_cast<double>(w.servo_saturations() - saturated0) /
                                    (static_cast<double>(samples) * sim::kNumJoints)
                              : 0;

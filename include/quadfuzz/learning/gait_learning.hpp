@@ -12,8 +12,8 @@
 // A trial is one ODE run of a gait from a seed: a few seconds of random one-step commands
 // with the head swept (mixed trials) or the head held at a drawn tilt, then MF; it scores the
 // forward speed along the heading over the second half of the MF time, less penalties for
-// heading drift beyond a few degrees per metre, body tilt (RMS roll and pitch beyond a few
-// degrees), servo saturation and a fall. A genome's fitness is the mean over its trials; a
+// heading drift beyond a few degrees per metre, body tilt (sway in roll and pitch and a lean
+// to one side, RMS, beyond a few degrees), servo saturation and a fall. A genome's fitness is the mean over its trials; a
 // trial depends on its genes and its index alone, so a batch can run anywhere (trials/).
 #pragma once
 
@@ -61,7 +61,7 @@ struct GaitFitnessParams {
   int trials = 4;           // per genome: even indices held head, odd mixed
   uint64_t seed = 1;        // trial k draws from seed + k
   double drift_free_deg_per_m = 3, drift_weight = 10;  // mm/s lost per deg/m beyond
-  double tilt_free_rad = 0.06, tilt_weight = 2000;     // mm/s lost per rad RMS beyond
+  double tilt_free_rad = 0.05, tilt_weight = 2000;     // mm/s lost per rad RMS beyond
   double saturation_weight = 300;                      // mm/s lost per saturated share
   double fall_fitness = -500;                          // a trial that falls scores this
   std::vector<std::string> validate() const;
@@ -71,7 +71,8 @@ struct GaitTrialResult {
   bool fell = false;
   double speed_m_s = 0;        // along the heading, over the second half of the MF time
   double drift_deg_per_m = 0;  // heading change over that distance
-  double tilt_rms_rad = 0;     // RMS of roll and pitch over it
+  double tilt_rms_rad = 0;     // over it: RMS of the sway (roll, pitch) and the mean roll
+  double mean_pitch_rad = 0;   // the body's mean pitch over it (nose down positive)
   double saturation = 0;       // share of servo commands cut to the speed limit
   double fitness = 0;
   nlohmann::json to_json() const;
