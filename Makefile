@@ -25,7 +25,7 @@ test: build
 OUT ?= out
 run: build
 	mkdir -p $(OUT)
-	build/$(PRESET)/bin/quadfuzz sim --scenario config/attacker.toml --config config/robot.toml --log $(OUT)/attacker.lcm \
+	build/$(PRESET)/bin/quadfuzz sim --scenario config/attacker.toml --config config/robot.toml --gait config/gait.toml --log $(OUT)/attacker.lcm \
 	  --samples $(OUT)/attacker_steps.csv
 	tools/plot-run $(OUT)/attacker_steps.csv $(OUT)
 

@@ -148,6 +148,8 @@ void add_learn_gait_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--seconds", o->cfg.fitness.seconds, "simulated time per trial, s")
       ->check(CLI::Range(1.0, 600.0));
+  cmd->add_option("--mixed-seconds", o->cfg.fitness.mixed_s,
+                  "mixed trials: random commands for this long before MF, s");
   cmd->add_option("--population", o->cfg.ga.population, "GA population")->check(CLI::Range(2, 100000));
   cmd->add_option("--generations", o->cfg.ga.generations, "GA generations")->check(CLI::Range(1, 100000));
   cmd->add_option("--pc", o->cfg.ga.p_crossover, "GA crossover probability")->check(CLI::Range(0.0, 1.0));
