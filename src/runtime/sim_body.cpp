@@ -33,7 +33,9 @@ bool SimBody::step() {
     steady_utime0_ = world_->utime();
   } else if (k_ > steady_from_) {
     const Eigen::Vector3d d = truth_.body.translation() - before;
-    steady_path_m_ += d.x() * std::cos(truth_.heading_rad) + d.y() * std::sin(truth_.heading_rad);
+    const double c = std::cos(truth_.heading_rad), s = std::sin(truth_.heading_rad);
+    steady_path_m_ += d.x() * c + d.y() * s;
+    steady_side_m_ += -d.x() * s + d.y() * c;
   }
   return k_++ % truth_every_ == 0;
 }
@@ -50,6 +52,7 @@ RunResult SimBody::finish(std::chrono::steady_clock::time_point started) const {
   const double steady_s = static_cast<double>(world_->utime() - steady_utime0_) * 1e-6;
   if (k_ > steady_from_ + 1 && steady_s > 0) {
     r.steady_forward_m_s = steady_path_m_ / steady_s;
+    r.steady_sideways_m_s = steady_side_m_ / steady_s;
     r.steady_turn_rad_s = (r.heading_change_rad - steady_heading0_) / steady_s;
   }
   r.final = final_state(r.end, field_);

@@ -107,6 +107,27 @@ TEST(Lockstep, WithTheHandCraftedFlcTheAttackerPassesThroughAllFourStates) {
         << behaviors::to_string(static_cast<behaviors::State>(k));
 }
 
+TEST(Lockstep, TheSteadyHalfMeasuresTheWalkWithoutItsStart) {
+  Rig s = load("walk.toml", "approach_learned.fll");  // the FLC goes unused
+  s.scenario.seconds = 6;
+  s.scenario.task.kind = scenario::TaskSpec::Kind::kWalk;
+  s.config.fixed_command = gait::StepCommand::kMoveForward;
+  const RunResult mf = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  const double mean = (mf.end.body.translation().x() - mf.start.body.translation().x()) /
+                      mf.sim_time_s;
+  // The stand and the blending up to speed dilute the whole run's mean, not the last half's.
+  EXPECT_GT(mf.steady_forward_m_s, mean + 0.01);
+  EXPECT_GT(mf.steady_forward_m_s, 0.12);
+  EXPECT_LT(std::fabs(mf.steady_sideways_m_s), 0.03);
+  s.config.fixed_command = gait::StepCommand::kTurnLeft;
+  const RunResult lt = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  EXPECT_GT(lt.steady_turn_rad_s, 0.5);  // about 64 deg/s
+  EXPECT_LT(std::fabs(lt.steady_forward_m_s), 0.05);
+  s.config.fixed_command = gait::StepCommand::kSideRight;
+  const RunResult sr = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  EXPECT_LT(sr.steady_sideways_m_s, -0.04);  // about -74 mm/s
+}
+
 TEST(Lockstep, RunsAreBitIdenticalForASeedAndDifferForAnother) {
   Rig s = load("attacker.toml");
   s.scenario.seconds = 6;

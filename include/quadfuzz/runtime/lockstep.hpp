@@ -69,9 +69,9 @@ struct RunResult {
   sim::Truth start, end;
   double heading_change_rad = 0;
   // Over the second half of the scenario's time (what the run had of it): the mean speed
-  // along the heading (the path's increments projected on the heading of each) and the mean
-  // yaw rate, so that a walk's speed is not diluted by its start.
-  double steady_forward_m_s = 0, steady_turn_rad_s = 0;
+  // along the heading and to its left (the path's increments projected on the heading of
+  // each) and the mean yaw rate, so that a walk's speed is not diluted by its start.
+  double steady_forward_m_s = 0, steady_sideways_m_s = 0, steady_turn_rad_s = 0;
   double first_motion_s = -1;  // when the body first moved 5 mm (more than its sway in stance)
   int64_t vision_frames = 0;
   FinalState final;

@@ -86,7 +86,7 @@ class SimBody {
   HeadingUnwrap heading_;
   // The steady half: from step steady_from_ on, the path along the heading.
   int64_t steady_from_;
-  double steady_path_m_ = 0, steady_heading0_ = 0;
+  double steady_path_m_ = 0, steady_side_m_ = 0, steady_heading0_ = 0;
   int64_t steady_utime0_ = 0;
 };
 
