@@ -25,6 +25,6 @@ qf_warnings(gait_tick_loop)
 # A long soak of the ODE trot under random commands (falls per seed); not a timed test.
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(gait_soak gait_soak.cpp)
-target_link_libraries(gait_soak PRIVATE quadfuzz::sim quadfuzz::runtime CLI11::CLI11)
+target_link_libraries(gait_soak PRIVATE quadfuzz::sim quadfuzz::runtime quadfuzz::config CLI11::CLI11)
 target_compile_definitions(gait_soak PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 qf_warnings(gait_soak)

@@ -3,7 +3,7 @@
 // counts falls. The walking tests run single commands for seconds; this is the long run.
 //
 //   gait_soak [--seeds N] [--seconds S] [--first-cmd C] [--last-cmd C] [--tilt RAD]
-//             [--head-rate RAD_S] [--urdf FILE]
+//             [--head-rate RAD_S] [--urdf FILE] [--gait FILE | --stance-height M ...]
 //
 // Findings (docs/benchmarks.md): with QuickStep at 1 ms and the paws' friction at 1.0, MF with
 // the head held at tilt -0.3 rad fell in 10 of 10 seeds within 30 s; with the shipped physics
@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <random>
 
+#include "quadfuzz/config/gait_config.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "quadfuzz/sim/world.hpp"
 
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--head-rate", head_rate, "head sweep slew rate, rad/s (0: held)");
   app.add_option("--urdf", urdf)->check(CLI::ExistingFile);
   gait::GaitParams gp;
+  std::string gait_file;
+  auto* gait_opt = app.add_option("--gait", gait_file, "gait file (TOML, config/gait.toml's keys)")
+                       ->check(CLI::ExistingFile);
   app.add_option("--stance-height", gp.stance_height_m, "gait parameter, m");
   app.add_option_function<double>(
       "--home-dx", [&gp](double v) { gp.home_dx_front_m = gp.home_dx_hind_m = v; },
@@ -51,7 +55,19 @@ int main(int argc, char** argv) {
   app.add_option("--contact-cfm", phys.contact_cfm, "physics parameter");
   app.add_option("--contact-erp", phys.contact_erp, "physics parameter");
   app.add_option("--paw-friction", phys.paw_friction, "physics parameter");
+  for (const char* o : {"--stance-height", "--home-dx", "--home-dy", "--step-height", "--duty",
+                        "--cycle-ticks"})
+    app.get_option(o)->excludes(gait_opt);
   CLI11_PARSE(app, argc, argv);
+  if (!gait_file.empty()) {
+    const config::GaitLoad g = config::load_gait_params(gait_file);
+    if (!g.params) {
+      for (const auto& e : g.errors)
+        std::fprintf(stderr, "gait_soak: %s\n", e.c_str());
+      return 2;
+    }
+    gp = *g.params;
+  }
   if (last < first) last = first;
   phys.solver = solver == "dantzig" ? sim::PhysicsSpec::Solver::kDantzig
                                     : sim::PhysicsSpec::Solver::kQuickStep;
