@@ -30,7 +30,9 @@ Schema gait_schema(gait::GaitParams& p) {
                              .number("sideways_m_s", p.sideways_m_s, 0, 2, "m/s")
                              .number("turn_rad_s", p.turn_rad_s, 0, 10, "rad/s")
                              .number("arc_forward_m_s", p.arc_forward_m_s, 0, 2, "m/s")
-                             .number("arc_turn_rad_s", p.arc_turn_rad_s, 0, 10, "rad/s"))
+                             .number("arc_turn_rad_s", p.arc_turn_rad_s, 0, 10, "rad/s")
+                             .number("forward_trim_rad_s", p.forward_trim_rad_s, -0.5, 0.5,
+                                     "rad/s"))
       .table("limits", Schema()
                            .number("max_vx_m_s", p.max_vx_m_s, 0, 2, "m/s")
                            .number("max_vy_m_s", p.max_vy_m_s, 0, 2, "m/s")
@@ -98,6 +100,8 @@ std::string gait_params_toml(const gait::GaitParams& p, const std::string& heade
     << "turn_rad_s = " << shortest(p.turn_rad_s) << "  # LT, RT on the spot\n"
     << "arc_forward_m_s = " << shortest(p.arc_forward_m_s) << "  # LF, RF\n"
     << "arc_turn_rad_s = " << shortest(p.arc_turn_rad_s) << "\n"
+    << "forward_trim_rad_s = " << shortest(p.forward_trim_rad_s)
+    << "  # MF's yaw rate: cancels the trot's heading drift\n"
     << "\n[limits]  # of any velocity, then of the longest paw stroke over one stance\n"
     << "max_vx_m_s = " << shortest(p.max_vx_m_s) << "\n"
     << "max_vy_m_s = " << shortest(p.max_vy_m_s) << "\n"

@@ -18,6 +18,10 @@ std::vector<std::string> GaitParams::validate() const {
   positive(tick_s, "tick_s", "s");
   if (cycle_ticks < 4) e.push_back("gait.cycle_ticks: expected >= 4 ticks");
   if (!(duty > 0 && duty < 1)) e.push_back("gait.duty: expected 0 < duty < 1");
+  // A stance of whole ticks: the paw lifts off on the tick its stance ends.
+  if (cycle_ticks >= 4 && duty > 0 && duty < 1 &&
+      std::fabs(duty * cycle_ticks - std::round(duty * cycle_ticks)) > 1e-9)
+    e.push_back("gait.duty: duty x cycle_ticks must be a whole number of ticks (the stance)");
   // A walk moves one leg at a time: with a quarter-cycle offset between legs it needs at
   // least three on the ground, i.e. a duty of at least 0.75.
   if (pattern == GaitPattern::kWalk && !(duty >= 0.75))
@@ -37,6 +41,8 @@ std::vector<std::string> GaitParams::validate() const {
   non_negative(turn_rad_s, "turn_rad_s", "rad/s");
   non_negative(arc_forward_m_s, "arc_forward_m_s", "m/s");
   non_negative(arc_turn_rad_s, "arc_turn_rad_s", "rad/s");
+  if (!(std::isfinite(forward_trim_rad_s) && std::fabs(forward_trim_rad_s) <= 0.5))
+    e.push_back("gait.forward_trim_rad_s: expected a finite value within +-0.5 rad/s");
   positive(max_vx_m_s, "max_vx_m_s", "m/s");
   positive(max_vy_m_s, "max_vy_m_s", "m/s");
   positive(max_yaw_rad_s, "max_yaw_rad_s", "rad/s");
@@ -49,7 +55,7 @@ std::vector<std::string> GaitParams::validate() const {
 BodyVelocity command_velocity(const GaitParams& p, StepCommand c) noexcept {
   switch (c) {
     case StepCommand::kMoveForward:
-      return {p.forward_m_s, 0, 0};
+      return {p.forward_m_s, 0, p.forward_trim_rad_s};
     case StepCommand::kLeftForward:
       return {p.arc_forward_m_s, 0, p.arc_turn_rad_s};
     case StepCommand::kRightForward:

@@ -59,12 +59,29 @@ gait::GaitParams GaitGenome::decode(const Genes& g) const {
     else
       p.cycle_ticks = 4 * static_cast<int>(std::lround(g[i] / 4));
   }
+  // A stance of whole ticks (GaitParams::validate).
+  p.duty = std::round(p.duty * p.cycle_ticks) / p.cycle_ticks;
   p.max_vx_m_s = std::max(p.max_vx_m_s, p.forward_m_s);
   return p;
 }
 
+bool walks_within_servo_limits(const gait::GaitParams& p) {
+  for (int c = 0; c < gait::kNumStepCommands; ++c) {
+    gait::WalkEngine w(gait::RobotModel{}, p);
+    gait::WalkInput in;
+    in.command = static_cast<gait::StepCommand>(c);
+    for (int t = 0; t < 8 * p.cycle_ticks; ++t) {
+      const gait::WalkOutput o = w.step(in);
+      if (o.plan_rejected || o.clipped > 0) return false;
+    }
+  }
+  return true;
+}
+
 bool GaitGenome::valid(const Genes& g) const {
-  return g.size() == size() && gait::WalkEngine::check(gait::RobotModel{}, decode(g)).empty();
+  if (g.size() != size()) return false;
+  const gait::GaitParams p = decode(g);
+  return gait::WalkEngine::check(gait::RobotModel{}, p).empty() && walks_within_servo_limits(p);
 }
 
 GeneSpace GaitGenome::space() const {
@@ -185,9 +202,11 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
   double path = 0, unwrapped = 0, last_heading = 0;
   double roll = 0, roll2 = 0, pitch = 0, pitch2 = 0;
   int64_t samples = 0;
-  uint64_t saturated0 = 0;
+  uint64_t saturated0 = 0, clipped = 0;
   for (int64_t tick = 0; tick < ticks; ++tick) {
-    w.set_targets(node.step(driver.input(tick, w.utime())).walk.joints);
+    const runtime::MotionOutput out = node.step(driver.input(tick, w.utime()));
+    w.set_targets(out.walk.joints);
+    if (tick >= window) clipped += static_cast<uint64_t>(out.walk.clipped);
     if (tick == window) {
       saturated0 = w.servo_saturations();
       last_heading = w.truth().heading_rad;
@@ -226,8 +245,10 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
                                std::max(0.0, pitch2 / n - mp * mp) + mr * mr);
     r.mean_pitch_rad = mp;
   }
-  r.saturation = samples > 0 ? static_cast<double>(w.servo_saturations() - saturated0) /
-                                   (static_cast<double>(samples) * sim::kNumJoints)
+  const double joint_ticks = static_cast<double>(ticks - window) * sim::kNumJoints;
+  r.saturation = samples > 0 ? static_cast<double>(clipped) / joint_ticks +
+                                   static_cast<double>(w.servo_saturations() - saturated0) /
+                                       (static_cast<double>(samples) * sim::kNumJoints)
                              : 0;
   r.fitness = r.speed_m_s * 1000 -
               f.drift_weight * std::max(0.0, r.drift_deg_per_m - f.drift_free_deg_per_m) -

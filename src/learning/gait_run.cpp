@@ -13,7 +13,7 @@ namespace quadfuzz::gait {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GaitParams, tick_s, cycle_ticks, pattern, duty, stance_height_m,
                                    body_tilt_rad, home_dx_front_m, home_dx_hind_m, home_dy_m,
                                    step_height_m, forward_m_s, backward_m_s, sideways_m_s,
-                                   turn_rad_s, arc_forward_m_s, arc_turn_rad_s, max_vx_m_s,
+                                   turn_rad_s, arc_forward_m_s, arc_turn_rad_s, forward_trim_rad_s, max_vx_m_s,
                                    max_vy_m_s, max_yaw_rad_s, max_stroke_m, max_dv_m_s,
                                    max_dyaw_rad_s)
 }  // namespace quadfuzz::gait
@@ -178,10 +178,20 @@ void GaitRun::run(const GaitBatchFitness& fitness,
                   const std::function<void(const GenerationRow&)>& on_generation,
                   int stop_after) {
   const BatchFitness genes_fitness = [&](const std::vector<Genes>& population, int generation) {
+    // A genome that breaks the gait's checks (a policy gradient's probe can) is not tried:
+    // it scores as a fall.
     std::vector<gait::GaitParams> gaits;
-    for (const Genes& g : population)
-      gaits.push_back(genome_.decode(g));
-    return fitness(gaits, generation);
+    std::vector<size_t> tried;
+    for (size_t i = 0; i < population.size(); ++i)
+      if (genome_.valid(population[i])) {
+        gaits.push_back(genome_.decode(population[i]));
+        tried.push_back(i);
+      }
+    const std::vector<double> f = fitness(gaits, generation);
+    std::vector<double> all(population.size(), cfg_.fitness.fall_fitness);
+    for (size_t k = 0; k < tried.size() && k < f.size(); ++k)
+      all[tried[k]] = f[k];
+    return all;
   };
   const int total = ga_ ? cfg_.ga.generations : cfg_.pg.iterations;
   for (int k = 0; !done() && (stop_after < 0 || k < stop_after); ++k) {

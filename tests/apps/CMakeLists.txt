@@ -93,3 +93,15 @@ add_test(NAME cli.robot_bad_robot_config
                  -DEXIT=2 "-DSTDERR_HAS=quadfuzz-robot: ${here}/bad_robot.toml:3: attacker.near_m: expected" -P ${cmp})
 set_tests_properties(cli.robot_config_reaches_the_controller cli.sim_bad_robot_config
                      cli.robot_bad_robot_config PROPERTIES LABELS cli)
+# A bad gait file is named by line and key, in every program that walks.
+add_test(NAME cli.sim_bad_gait
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;MF;--gait;${here}/bad_gait.toml;--seconds;1"
+                 -DEXIT=2 "-DSTDERR_HAS=bad_gait.toml:3: stance.height: unknown key" -P ${cmp})
+add_test(NAME cli.robot_bad_gait
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz-robot>;--gait;${here}/bad_gait.toml;--lcm-url;memq://;--seconds;1"
+                 -DEXIT=2 "-DSTDERR_HAS=bad_gait.toml:4: stance.step_height_m: expected a number in [0, 0.2] m" -P ${cmp})
+add_test(NAME cli.sim_the_learned_gait_runs
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;MF;--gait;${PROJECT_SOURCE_DIR}/config/gait_learned.toml;--seconds;2;--json"
+                 "-DSTDOUT_HAS=\"fell\": false" -P ${cmp})
+set_tests_properties(cli.sim_bad_gait cli.robot_bad_gait cli.sim_the_learned_gait_runs
+                     PROPERTIES LABELS cli)

@@ -33,7 +33,7 @@ TEST(GaitConfig, AFileChangesWhatItNamesOnTheBase) {
   gait::GaitParams base;
   base.turn_rad_s = 1.5;
   const GaitLoad r = parse_gait_params(
-      "cycle_ticks = 40\n[stance]\nfront_dx_m = 0.02\nbody_tilt_rad = 0.05\n"
+      "cycle_ticks = 40\nduty = 0.5\n[stance]\nfront_dx_m = 0.02\nbody_tilt_rad = 0.05\n"
       "[commands]\nforward_m_s = 0.3\n",
       "g.toml", base);
   ASSERT_TRUE(r.params) << r.errors.at(0);
@@ -48,7 +48,8 @@ TEST(GaitConfig, AFileChangesWhatItNamesOnTheBase) {
 TEST(GaitConfig, WhatTheWriterWritesReadsBackExactly) {
   gait::GaitParams p;
   p.cycle_ticks = 44;
-  p.duty = 0.4567891234567891;
+  p.duty = 21.0 / 44;  // a stance of 21 ticks, in a number with no short decimal
+  p.forward_trim_rad_s = -0.0123;
   p.home_dx_hind_m = -0.00123456789;
   p.forward_m_s = 1.0 / 3.0;
   p.max_stroke_m = 0.1;
@@ -70,6 +71,8 @@ TEST(GaitConfig, BadFilesAreNamedByLineAndKey) {
   EXPECT_EQ(first("tick_s = 0.01\n").rfind("g.toml:1: tick_s: unknown key", 0), 0u);
   EXPECT_EQ(first("duty = 1.5\n"), "g.toml:1: duty: expected a number in [0, 1]");
   EXPECT_EQ(first("duty = 1.0\n"), "g.toml: gait.duty: expected 0 < duty < 1");
+  EXPECT_EQ(first("cycle_ticks = 48\nduty = 0.45\n"),
+            "g.toml: gait.duty: duty x cycle_ticks must be a whole number of ticks (the stance)");
   EXPECT_EQ(first("pattern = \"gallop\"\n"), "g.toml:1: pattern: expected \"trot\" or \"walk\"");
   EXPECT_EQ(first("cycle_ticks = 2\n"), "g.toml:1: cycle_ticks: expected an integer in [4, 1000]");
   EXPECT_EQ(first("[limits]\nmax_stroke_m = \"far\"\n"),

@@ -40,7 +40,11 @@ TEST(PatternGenerator, WalkIsAQuarterCycleApartInLateralSequence) {
 }
 
 TEST(Blend, MovesAlongTheStraightLineWithinThePerCycleLimits) {
-  const GaitParams p;
+  GaitParams p;  // with the hand-tuned trot's blending and arcs (config/gait.toml)
+  p.max_dv_m_s = 0.12;
+  p.max_dyaw_rad_s = 1.0;
+  p.arc_forward_m_s = 0.14;
+  p.arc_turn_rad_s = 0.6;
   const BodyVelocity mf{0.20, 0, 0}, lt{0, 0, 1.2};
   const BodyVelocity v = blend_toward(p, mf, lt);
   // The binding limit is the speed change (0.12 of 0.20): 60 % of the way, every component.

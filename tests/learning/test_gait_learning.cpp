@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "quadfuzz/config/gait_config.hpp"
 #include "quadfuzz/learning/gait_learning.hpp"
 #include "quadfuzz/learning/gait_run.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
@@ -13,24 +14,47 @@
 namespace quadfuzz::learning {
 namespace {
 
+// The hand-tuned trot (config/gait.toml, the defaults), the learning's start.
+gait::GaitParams hand_gait() {
+  const config::GaitLoad g = config::load_gait_params(QF_SOURCE_DIR "/config/gait.toml");
+  EXPECT_TRUE(g.params) << (g.errors.empty() ? "" : g.errors[0]);
+  return g.params.value_or(gait::GaitParams{});
+}
+
 TEST(GaitGenome, EncodesAndDecodesTheGaitsParameters) {
-  const gait::GaitParams defaults;
+  const gait::GaitParams defaults = hand_gait();
   const GaitGenome genome(defaults);
   EXPECT_EQ(genome.size(), 11u);
   const Genes g = genome.encode(defaults);
   EXPECT_TRUE(genome.valid(g));
   EXPECT_EQ(genome.decode(g), defaults);
   Genes h = g;
-  h[0] = 45.9;   // cycle_ticks: to a multiple of 4
-  h[8] = 0.45;   // forward_m_s beyond the velocity limit: the limit follows
+  h[0] = 45.9;  // cycle_ticks: to a multiple of 4
+  h[1] = 0.51;  // duty: to whole ticks of stance, 22 of 44
+  h[8] = 0.45;  // forward_m_s beyond the velocity limit: the limit follows
   const gait::GaitParams p = genome.decode(h);
   EXPECT_EQ(p.cycle_ticks, 44);
+  EXPECT_DOUBLE_EQ(p.duty, 0.5);
   EXPECT_DOUBLE_EQ(p.forward_m_s, 0.45);
   EXPECT_DOUBLE_EQ(p.max_vx_m_s, 0.45);
   EXPECT_DOUBLE_EQ(p.turn_rad_s, defaults.turn_rad_s);  // no gene: the base's
   Genes wrong = g;
   wrong.pop_back();
   EXPECT_FALSE(genome.valid(wrong));
+}
+
+TEST(GaitGenome, AGaitMustPlanItsJointsWithinTheServoLimits) {
+  const gait::GaitParams hand = hand_gait();
+  EXPECT_TRUE(walks_within_servo_limits(hand));
+  gait::GaitParams fast = hand;  // about 500 mm/s in a 40-tick cycle: the knees cannot follow
+  fast.cycle_ticks = 40;
+  fast.duty = 0.475;
+  fast.forward_m_s = fast.max_vx_m_s = 0.5;
+  fast.max_stroke_m = 0.1;
+  EXPECT_TRUE(fast.validate().empty());
+  EXPECT_FALSE(walks_within_servo_limits(fast));
+  const GaitGenome genome(hand);
+  EXPECT_FALSE(genome.valid(genome.encode(fast)));
 }
 
 // A smooth function of the genes with its peak at known genes.
@@ -105,12 +129,12 @@ struct Ode {
   sim::RobotDescription robot;
 };
 
-TEST(GaitTrial, TheDefaultTrotWalksUprightAndATrialRepeatsExactly) {
+TEST(GaitTrial, TheHandTunedTrotWalksUprightAndATrialRepeatsExactly) {
   const Ode ode;
   GaitFitnessParams f;
   f.seconds = 4;
   f.mixed_s = 1.6;
-  const gait::GaitParams p;
+  const gait::GaitParams p = hand_gait();
   const GaitTrialResult held = run_gait_trial(ode.robot, ode.ws, p, f, 0);
   EXPECT_FALSE(held.fell);
   EXPECT_GT(held.speed_m_s, 0.12);  // about 155 mm/s steady (docs/benchmarks.md)
@@ -136,8 +160,10 @@ TEST(GaitRun, AResumedRunEndsAsAnUninterruptedOne) {
   // A cheap fitness of the parameters alone: the closer to 0.33 m/s and 0.1 m, the better.
   const GaitBatchFitness f = [](const std::vector<gait::GaitParams>& gaits, int) {
     std::vector<double> v;
-    for (const auto& g : gaits)
+    for (const auto& g : gaits) {
+      EXPECT_TRUE(walks_within_servo_limits(g));  // an invalid probe is never tried
       v.push_back(-std::fabs(g.forward_m_s - 0.33) - std::fabs(g.stance_height_m - 0.1));
+    }
     return v;
   };
   for (const auto method : {GaitLearnConfig::Method::kGa, GaitLearnConfig::Method::kPolicyGradient}) {
@@ -148,9 +174,9 @@ TEST(GaitRun, AResumedRunEndsAsAnUninterruptedOne) {
     cfg.pg.iterations = 5;
     const std::string straight = (root / "straight").string(), split = (root / "split").string();
     fs::remove_all(root);
-    GaitRun a = GaitRun::start(gait::GaitParams{}, cfg, straight, true);
+    GaitRun a = GaitRun::start(hand_gait(), cfg, straight, true);
     a.run(f, nullptr);
-    GaitRun b = GaitRun::start(gait::GaitParams{}, cfg, split, true);
+    GaitRun b = GaitRun::start(hand_gait(), cfg, split, true);
     b.run(f, nullptr, 2);
     EXPECT_FALSE(b.done());
     GaitRun c = GaitRun::resume(split, true);

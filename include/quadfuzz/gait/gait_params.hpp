@@ -9,6 +9,9 @@
 
 namespace quadfuzz::gait {
 
+// The defaults are the hand-tuned trot the behaviours and the learned FLCs were made with
+// (config/gait.toml); config/gait_learned.toml is the learned, faster gait (quadfuzz learn-gait;
+// docs/learning.md, "A learned walk").
 struct GaitParams {
   double tick_s = 0.008;  // control period (125 Hz: the AIBO's 8 ms joint frame)
   int cycle_ticks = 48;   // one gait cycle, ticks (48 x 8 ms = 0.384 s)
@@ -35,6 +38,8 @@ struct GaitParams {
   double turn_rad_s = 1.2;        // LT / RT, on the spot
   double arc_forward_m_s = 0.14;  // LF / RF forward speed
   double arc_turn_rad_s = 0.6;    // LF / RF yaw rate
+  // MF's yaw rate: a calibration that cancels the trot's own heading drift (0: none).
+  double forward_trim_rad_s = 0.0;
 
   // Limits of the omnidirectional velocity.
   double max_vx_m_s = 0.30, max_vy_m_s = 0.15, max_yaw_rad_s = 2.0;

@@ -6,15 +6,19 @@
 //
 // A genome is a subset of gait::GaitParams (cycle, duty, stance, lift, forward command,
 // stroke limit, blending), each gene within bounds a small quadruped can mean; a genome is
-// valid when the gait passes GaitParams::validate and every paw's stance is reachable. The
-// joint limits, efforts and speeds are the URDF's: no gene touches them.
+// valid when the gait passes GaitParams::validate, every paw's stance is reachable and every
+// one-step command, held, plans joint targets within the joints' limits and speed limits
+// (the controller's clipper never acts). The joint limits, efforts and speeds are the
+// URDF's: no gene touches them.
 //
 // A trial is one ODE run of a gait from a seed: a few seconds of random one-step commands
 // with the head swept (mixed trials) or the head held at a drawn tilt, then MF; it scores the
 // forward speed along the heading over the second half of the MF time, less penalties for
 // heading drift beyond a few degrees per metre, body tilt (sway in roll and pitch and a lean
-// to one side, RMS, beyond a few degrees), servo saturation and a fall. A genome's fitness is the mean over its trials; a
-// trial depends on its genes and its index alone, so a batch can run anywhere (trials/).
+// to one side, RMS, beyond a few degrees), saturation (joint targets the controller's clipper
+// cut, servo commands the simulated servos cut to their speed limit) and a fall. A genome's
+// fitness is the mean over its trials; a trial depends on its genes and its index alone, so a
+// batch can run anywhere (trials/).
 #pragma once
 
 #include <cstdint>
@@ -43,8 +47,8 @@ class GaitGenome {
   const std::vector<GaitGene>& genes() const { return genes_; }
   /// p's values as genes, each clamped into its bounds.
   Genes encode(const gait::GaitParams& p) const;
-  /// base with the genes' values (cycle_ticks rounded to a multiple of 4; the velocity limit
-  /// raised to the forward command where it is below it).
+  /// base with the genes' values (cycle_ticks rounded to a multiple of 4, the duty to whole
+  /// ticks of stance; the velocity limit raised to the forward command where it is below it).
   gait::GaitParams decode(const Genes& g) const;
   bool valid(const Genes& g) const;
   GeneSpace space() const;
@@ -62,7 +66,7 @@ struct GaitFitnessParams {
   uint64_t seed = 1;        // trial k draws from seed + k
   double drift_free_deg_per_m = 3, drift_weight = 10;  // mm/s lost per deg/m beyond
   double tilt_free_rad = 0.05, tilt_weight = 2000;     // mm/s lost per rad RMS beyond
-  double saturation_weight = 300;                      // mm/s lost per saturated share
+  double saturation_weight = 3000;                     // mm/s lost per saturated share
   double fall_fitness = -500;                          // a trial that falls scores this
   std::vector<std::string> validate() const;
 };
@@ -73,11 +77,15 @@ struct GaitTrialResult {
   double drift_deg_per_m = 0;  // heading change over that distance
   double tilt_rms_rad = 0;     // over it: RMS of the sway (roll, pitch) and the mean roll
   double mean_pitch_rad = 0;   // the body's mean pitch over it (nose down positive)
-  double saturation = 0;       // share of servo commands cut to the speed limit
+  double saturation = 0;       // share of joint targets clipped and servo commands cut
   double fitness = 0;
   nlohmann::json to_json() const;
   static GaitTrialResult from_json(const nlohmann::json& j);
 };
+
+/// Every one-step command, held for 8 cycles from a stand, plans joint targets that the
+/// clipper leaves as they are (within the joints' limits and speed limits).
+bool walks_within_servo_limits(const gait::GaitParams& p);
 
 /// Trial `k` (0 .. trials - 1) of gait `p` in the world `ws` (its field, physics; the seed is
 /// the trial's). Throws std::runtime_error if the simulation diverges.
