@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
   app.add_option("--contact-cfm", phys.contact_cfm, "physics parameter");
   app.add_option("--contact-erp", phys.contact_erp, "physics parameter");
   app.add_option("--paw-friction", phys.paw_friction, "physics parameter");
-  for (const char* o : {"--stance-height", "--home-dx", "--home-dy", "--step-height", "--duty",
-                        "--cycle-ticks"})
+  for (const char* o :
+       {"--stance-height", "--home-dx", "--home-dy", "--step-height", "--duty", "--cycle-ticks"})
     app.get_option(o)->excludes(gait_opt);
   CLI11_PARSE(app, argc, argv);
   if (!gait_file.empty()) {

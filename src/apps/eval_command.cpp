@@ -15,8 +15,8 @@
 #include "quadfuzz/learning/parallel.hpp"
 #include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
-#include "setup.hpp"
 #include "quadfuzz/trials/trials.hpp"
+#include "setup.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -54,8 +54,8 @@ std::vector<Start> read_starts(const std::string& path) {
 }
 
 struct EvalOptions {
-  std::string scenario, flc, starts, robot_config, gait, env = "ode",
-                                                   step_model = data_path("config/step_model.toml");
+  std::string scenario, flc, starts, robot_config, gait,
+      env = "ode", step_model = data_path("config/step_model.toml");
   uint64_t seed = 1;
   bool seed_given = false;
   bool json = false;
@@ -287,9 +287,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--step-model", o->step_model, "the step model for --env step (TOML)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--json", o->json, "print JSON (otherwise a summary line)");
-  cmd->add_option("--workers", o->workers,
-                  "worker processes (one ODE world each; default 0: one per core); the results are the "
-                  "same for any count")
+  cmd->add_option(
+         "--workers", o->workers,
+         "worker processes (one ODE world each; default 0: one per core); the results are the "
+         "same for any count")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--mpi", o->mpi,
                 "run the starts across the ranks of an MPI job (mpirun -n N quadfuzz eval ... "

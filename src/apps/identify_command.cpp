@@ -41,13 +41,14 @@ void add_identify_command(CLI::App& app) {
     if (const auto e = gait::WalkEngine::check(gait::RobotModel{}, o->id.gait); !e.empty())
       fail_and_exit("quadfuzz identify", e);
     const learning::IdentifyResult r = learning::identify(sc, robot, o->id);
-    const std::string toml = "# written by: quadfuzz identify --scenario " +
-                             std::filesystem::path(o->scenario).filename().string() + " --steps " +
-                             std::to_string(o->id.steps) + " --steps-per-run " +
-                             std::to_string(o->id.steps_per_run) + " --seed " +
-                             std::to_string(o->id.seed) +
-                             (o->gait.empty() ? std::string() : " --gait " + std::filesystem::path(o->gait).filename().string()) + " (" + std::to_string(r.falls) +
-                             " falls)\n" + r.model.to_toml();
+    const std::string toml =
+        "# written by: quadfuzz identify --scenario " +
+        std::filesystem::path(o->scenario).filename().string() + " --steps " +
+        std::to_string(o->id.steps) + " --steps-per-run " + std::to_string(o->id.steps_per_run) +
+        " --seed " + std::to_string(o->id.seed) +
+        (o->gait.empty() ? std::string()
+                         : " --gait " + std::filesystem::path(o->gait).filename().string()) +
+        " (" + std::to_string(r.falls) + " falls)\n" + r.model.to_toml();
     if (o->out.empty()) {
       if (!o->json) std::cout << toml;
     } else {

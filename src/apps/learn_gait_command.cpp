@@ -94,11 +94,12 @@ void run_learn_gait(const LearnGaitOptions& o) {
   learning::GaitRun run = start_or_resume(o, dir, runner->leader());
   const bool bar = runner->leader() && !o.no_progress && ::isatty(2);
   try {
-    run.run(batch_fitness(*runner, robot, sc.world, run.config().fitness),
-            [&](const learning::GenerationRow& r) {
-              if (bar) progress_bar(r);
-            },
-            o.stop_after);
+    run.run(
+        batch_fitness(*runner, robot, sc.world, run.config().fitness),
+        [&](const learning::GenerationRow& r) {
+          if (bar) progress_bar(r);
+        },
+        o.stop_after);
   } catch (const std::exception& e) {
     fail_and_exit(kProgram,
                   {std::string("stopped (the last checkpoint stays in ") + dir + "): " + e.what()});
@@ -113,7 +114,8 @@ void run_learn_gait(const LearnGaitOptions& o) {
                                 {"best_fitness", run.best_fitness()},
                                 {"learned_gait", learned},
                                 {"trials_in", runner->describe()},
-                                {"wall_s", run.history().empty() ? 0.0 : run.history().back().elapsed_s}}
+                                {"wall_s",
+                                 run.history().empty() ? 0.0 : run.history().back().elapsed_s}}
                      .dump(2)
               << "\n";
   } else {
@@ -135,11 +137,13 @@ void add_learn_gait_command(CLI::App& app) {
       "policy gradient. A checkpoint after every generation; --resume continues a stopped run "
       "to the same result. DIR/learned_gait.toml is the best gait so far.");
   cmd->add_option("--out", o->out, "folder of a new run");
-  cmd->add_option("--resume", o->resume, "continue the run in this folder")->check(CLI::ExistingDirectory);
+  cmd->add_option("--resume", o->resume, "continue the run in this folder")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--method", o->method, "ga | pg (policy gradient)")
       ->check(CLI::IsMember({"ga", "pg"}));
   add_gait_option(*cmd, o->gait);
-  cmd->get_option("--gait")->description("the gait to start from (TOML); default: the compiled defaults");
+  cmd->get_option("--gait")->description(
+      "the gait to start from (TOML); default: the compiled defaults");
   cmd->add_option("--scenario", o->scenario, "the world (pitch, physics, model) of the trials")
       ->check(CLI::ExistingFile);
   cmd->add_option("--seed", o->cfg.seed, "the optimiser's seed");
@@ -150,14 +154,20 @@ void add_learn_gait_command(CLI::App& app) {
       ->check(CLI::Range(1.0, 600.0));
   cmd->add_option("--mixed-seconds", o->cfg.fitness.mixed_s,
                   "mixed trials: random commands for this long before MF, s");
-  cmd->add_option("--population", o->cfg.ga.population, "GA population")->check(CLI::Range(2, 100000));
-  cmd->add_option("--generations", o->cfg.ga.generations, "GA generations")->check(CLI::Range(1, 100000));
-  cmd->add_option("--pc", o->cfg.ga.p_crossover, "GA crossover probability")->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--pm", o->cfg.ga.p_mutation, "GA mutation probability per gene")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--population", o->cfg.ga.population, "GA population")
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--generations", o->cfg.ga.generations, "GA generations")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--pc", o->cfg.ga.p_crossover, "GA crossover probability")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--pm", o->cfg.ga.p_mutation, "GA mutation probability per gene")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--b", o->cfg.ga.b, "GA non-uniform mutation's b")->check(CLI::PositiveNumber);
   cmd->add_flag("--elitism", o->cfg.ga.elitism, "GA: the best individual survives");
-  cmd->add_option("--policies", o->cfg.pg.policies, "PG: policies per iteration")->check(CLI::Range(2, 100000));
-  cmd->add_option("--iterations", o->cfg.pg.iterations, "PG: iterations")->check(CLI::Range(1, 100000));
+  cmd->add_option("--policies", o->cfg.pg.policies, "PG: policies per iteration")
+      ->check(CLI::Range(2, 100000));
+  cmd->add_option("--iterations", o->cfg.pg.iterations, "PG: iterations")
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--eps", o->cfg.pg.eps, "PG: perturbation, share of each gene's range");
   cmd->add_option("--step", o->cfg.pg.step, "PG: step length, share of the ranges");
   cmd->add_option("--workers", o->runner.workers,
@@ -166,7 +176,8 @@ void add_learn_gait_command(CLI::App& app) {
   cmd->add_flag("--mpi", o->runner.mpi,
                 "spread the trials over the ranks of an MPI job (mpirun -n N quadfuzz learn-gait "
                 "... --mpi); the result is the same for any rank or worker count");
-  cmd->add_option("--stop-after", o->stop_after, "stop after this many generations (then --resume)");
+  cmd->add_option("--stop-after", o->stop_after,
+                  "stop after this many generations (then --resume)");
   cmd->add_flag("--json", o->json, "print a JSON summary");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar on a terminal");
   cmd->callback([o] { run_learn_gait(*o); });

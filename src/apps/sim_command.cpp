@@ -93,8 +93,8 @@ scenario::Scenario scenario_for(const SimOptions& o, bool fixed) {
 }
 
 runtime::RunResult run_distributed(const SimOptions& o, const scenario::Scenario& sc,
-                                   const sim::RobotDescription& robot,
-                                   const gait::GaitParams& gait, runtime::SimNodeCounters& node) {
+                                   const sim::RobotDescription& robot, const gait::GaitParams& gait,
+                                   runtime::SimNodeCounters& node) {
   lcm_t* bus = lcm_create(o.lcm_url.c_str());
   if (!bus) {
     std::cerr << "quadfuzz sim: cannot open LCM at '" << o.lcm_url

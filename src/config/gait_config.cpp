@@ -24,15 +24,15 @@ Schema gait_schema(gait::GaitParams& p) {
                            .number("hind_dx_m", p.home_dx_hind_m, -0.2, 0.2, "m")
                            .number("dy_m", p.home_dy_m, -0.2, 0.2, "m")
                            .number("step_height_m", p.step_height_m, 0, 0.2, "m"))
-      .table("commands", Schema()
-                             .number("forward_m_s", p.forward_m_s, 0, 2, "m/s")
-                             .number("backward_m_s", p.backward_m_s, 0, 2, "m/s")
-                             .number("sideways_m_s", p.sideways_m_s, 0, 2, "m/s")
-                             .number("turn_rad_s", p.turn_rad_s, 0, 10, "rad/s")
-                             .number("arc_forward_m_s", p.arc_forward_m_s, 0, 2, "m/s")
-                             .number("arc_turn_rad_s", p.arc_turn_rad_s, 0, 10, "rad/s")
-                             .number("forward_trim_rad_s", p.forward_trim_rad_s, -0.5, 0.5,
-                                     "rad/s"))
+      .table("commands",
+             Schema()
+                 .number("forward_m_s", p.forward_m_s, 0, 2, "m/s")
+                 .number("backward_m_s", p.backward_m_s, 0, 2, "m/s")
+                 .number("sideways_m_s", p.sideways_m_s, 0, 2, "m/s")
+                 .number("turn_rad_s", p.turn_rad_s, 0, 10, "rad/s")
+                 .number("arc_forward_m_s", p.arc_forward_m_s, 0, 2, "m/s")
+                 .number("arc_turn_rad_s", p.arc_turn_rad_s, 0, 10, "rad/s")
+                 .number("forward_trim_rad_s", p.forward_trim_rad_s, -0.5, 0.5, "rad/s"))
       .table("limits", Schema()
                            .number("max_vx_m_s", p.max_vx_m_s, 0, 2, "m/s")
                            .number("max_vy_m_s", p.max_vy_m_s, 0, 2, "m/s")
@@ -69,7 +69,8 @@ GaitLoad parse_gait_params(const std::string& text, const std::string& source,
 
 GaitLoad load_gait_params(const std::string& path, const gait::GaitParams& base) {
   GaitLoad out;
-  if (const auto text = read_text_file(path, out.errors)) return parse_gait_params(*text, path, base);
+  if (const auto text = read_text_file(path, out.errors))
+    return parse_gait_params(*text, path, base);
   return out;
 }
 
@@ -89,7 +90,8 @@ std::string gait_params_toml(const gait::GaitParams& p, const std::string& heade
     << "\n[stance]\n"
     << "height_m = " << shortest(p.stance_height_m) << "  # ground below the body centre\n"
     << "body_tilt_rad = " << shortest(p.body_tilt_rad) << "  # nose down positive\n"
-    << "front_dx_m = " << shortest(p.home_dx_front_m) << "  # paw neutral point ahead of the shoulder\n"
+    << "front_dx_m = " << shortest(p.home_dx_front_m)
+    << "  # paw neutral point ahead of the shoulder\n"
     << "hind_dx_m = " << shortest(p.home_dx_hind_m) << "\n"
     << "dy_m = " << shortest(p.home_dy_m) << "  # outward of the shoulder\n"
     << "step_height_m = " << shortest(p.step_height_m) << "  # paw lift in swing\n"

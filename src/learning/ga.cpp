@@ -154,8 +154,8 @@ void RealGa::restore(const GaState& s) {
   }
   for (size_t k = 0; k < s.population.size(); ++k)
     if (!space_.ok(s.population[k]))
-      throw std::invalid_argument("GA state: individual " + std::to_string(k) +
-                                  " is not a valid " + space_.what);
+      throw std::invalid_argument("GA state: individual " + std::to_string(k) + " is not a valid " +
+                                  space_.what);
   if (s.best.size() == space_.size() && !space_.ok(s.best))
     throw std::invalid_argument("GA state: the best individual is not a valid " + space_.what);
   if (s.best.size() != space_.size())

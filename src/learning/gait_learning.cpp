@@ -101,8 +101,8 @@ std::vector<std::string> GaitFitnessParams::validate() const {
   if (!(mixed_s >= 0 && mixed_s < seconds))
     e.push_back("fitness.mixed_s: expected 0 <= s < fitness.seconds");
   if (trials < 1) e.push_back("fitness.trials: expected at least 1");
-  for (double w : {drift_free_deg_per_m, drift_weight, tilt_free_rad, tilt_weight,
-                   saturation_weight})
+  for (double w :
+       {drift_free_deg_per_m, drift_weight, tilt_free_rad, tilt_weight, saturation_weight})
     if (!(std::isfinite(w) && w >= 0)) {
       e.push_back("fitness: penalty bounds and weights must be finite and >= 0");
       break;
@@ -152,8 +152,7 @@ class TrialDriver {
     in.utime = utime;
     if (tick % cycle_ == 0) {
       auto c = gait::StepCommand::kMoveForward;
-      if (tick < mixed_ticks_)
-        c = static_cast<gait::StepCommand>(rng_() % gait::kNumStepCommands);
+      if (tick < mixed_ticks_) c = static_cast<gait::StepCommand>(rng_() % gait::kNumStepCommands);
       in.command = runtime::StepCommandIn{utime, seq_++, c};
     }
     if (mixed_) {  // swept: a new target every 100 ticks, slewed at 1.5 rad/s
@@ -317,8 +316,10 @@ GenerationStats PolicyGradient::step(const BatchFitness& fitness) {
     for (size_t j = 0; j < n; ++j)
       moved[j] = std::clamp(moved[j] + p_.step * a[j] / norm * (space_.hi[j] - space_.lo[j]),
                             space_.lo[j], space_.hi[j]);
-    if (space_.ok(moved)) point_ = std::move(moved);
-    else ++st.rejected;  // the move breaks the genome: stay
+    if (space_.ok(moved))
+      point_ = std::move(moved);
+    else
+      ++st.rejected;  // the move breaks the genome: stay
   }
   ++iteration_;
   return st;
@@ -332,9 +333,8 @@ PolicyGradientState PolicyGradient::state() const {
 
 void PolicyGradient::restore(const PolicyGradientState& s) {
   if (s.iteration < 0 || s.iteration > p_.iterations)
-    throw std::invalid_argument("policy gradient state: iteration " +
-                                std::to_string(s.iteration) + ": expected 0.." +
-                                std::to_string(p_.iterations));
+    throw std::invalid_argument("policy gradient state: iteration " + std::to_string(s.iteration) +
+                                ": expected 0.." + std::to_string(p_.iterations));
   if (s.point.size() != space_.size() || s.best.size() != space_.size())
     throw std::invalid_argument("policy gradient state: point or best: expected " +
                                 std::to_string(space_.size()) + " genes");

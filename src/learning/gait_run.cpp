@@ -13,8 +13,8 @@ namespace quadfuzz::gait {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GaitParams, tick_s, cycle_ticks, pattern, duty, stance_height_m,
                                    body_tilt_rad, home_dx_front_m, home_dx_hind_m, home_dy_m,
                                    step_height_m, forward_m_s, backward_m_s, sideways_m_s,
-                                   turn_rad_s, arc_forward_m_s, arc_turn_rad_s, forward_trim_rad_s, max_vx_m_s,
-                                   max_vy_m_s, max_yaw_rad_s, max_stroke_m, max_dv_m_s,
+                                   turn_rad_s, arc_forward_m_s, arc_turn_rad_s, forward_trim_rad_s,
+                                   max_vx_m_s, max_vy_m_s, max_yaw_rad_s, max_stroke_m, max_dv_m_s,
                                    max_dyaw_rad_s)
 }  // namespace quadfuzz::gait
 
@@ -138,7 +138,8 @@ void GaitRun::checkpoint() const {
                   {"pg", cfg_.pg},
                   {"fitness", cfg_.fitness},
                   {"base", genome_.base()},
-                  {"genes", [&] {
+                  {"genes",
+                   [&] {
                      json g = json::array();
                      for (const GaitGene& x : genome_.genes())
                        g.push_back({{"name", x.name}, {"lo", x.lo}, {"hi", x.hi}});
@@ -149,9 +150,9 @@ void GaitRun::checkpoint() const {
                   {"elapsed_s", elapsed_s_}};
   write_file_atomically((fs::path(dir_) / "checkpoint.json").string(), j.dump(1) + "\n");
   write_file_atomically((fs::path(dir_) / "fitness.csv").string(), fitness_csv(history_));
-  std::string header = "The best gait of `quadfuzz learn-gait` (" + std::string(to_string(cfg_.method)) +
-                       ") in " + dir_ + " after " + std::to_string(history_.size()) +
-                       " generations";
+  std::string header = "The best gait of `quadfuzz learn-gait` (" +
+                       std::string(to_string(cfg_.method)) + ") in " + dir_ + " after " +
+                       std::to_string(history_.size()) + " generations";
   if (std::isfinite(best_fitness())) header += ": fitness " + std::to_string(best_fitness());
   write_file_atomically((fs::path(dir_) / "learned_gait.toml").string(),
                         config::gait_params_toml(best(), header + "."));
@@ -175,8 +176,7 @@ const std::string& GaitRun::stage() const {
 }
 
 void GaitRun::run(const GaitBatchFitness& fitness,
-                  const std::function<void(const GenerationRow&)>& on_generation,
-                  int stop_after) {
+                  const std::function<void(const GenerationRow&)>& on_generation, int stop_after) {
   const BatchFitness genes_fitness = [&](const std::vector<Genes>& population, int generation) {
     // A genome that breaks the gait's checks (a policy gradient's probe can) is not tried:
     // it scores as a fall.

@@ -38,7 +38,6 @@ fuzzy::FlcSpec spec_from_fll(const std::string& text, const std::string& where) 
   return *r.spec;
 }
 
-
 }  // namespace
 
 const char* to_string(LearnConfig::Stages s) {

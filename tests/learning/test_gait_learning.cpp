@@ -166,7 +166,8 @@ TEST(GaitRun, AResumedRunEndsAsAnUninterruptedOne) {
     }
     return v;
   };
-  for (const auto method : {GaitLearnConfig::Method::kGa, GaitLearnConfig::Method::kPolicyGradient}) {
+  for (const auto method :
+       {GaitLearnConfig::Method::kGa, GaitLearnConfig::Method::kPolicyGradient}) {
     GaitLearnConfig cfg;
     cfg.method = method;
     cfg.ga.population = 6;

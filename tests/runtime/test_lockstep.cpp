@@ -113,8 +113,8 @@ TEST(Lockstep, TheSteadyHalfMeasuresTheWalkWithoutItsStart) {
   s.scenario.task.kind = scenario::TaskSpec::Kind::kWalk;
   s.config.fixed_command = gait::StepCommand::kMoveForward;
   const RunResult mf = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
-  const double mean = (mf.end.body.translation().x() - mf.start.body.translation().x()) /
-                      mf.sim_time_s;
+  const double mean =
+      (mf.end.body.translation().x() - mf.start.body.translation().x()) / mf.sim_time_s;
   // The stand and the blending up to speed dilute the whole run's mean, not the last half's.
   EXPECT_GT(mf.steady_forward_m_s, mean + 0.01);
   EXPECT_GT(mf.steady_forward_m_s, 0.12);

@@ -2,8 +2,8 @@
 // that throws, and a worker that dies, are named with their trial and nothing is dropped.
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <unistd.h>
+#include <csignal>
 
 #include "quadfuzz/trials/trials.hpp"
 

@@ -16,7 +16,7 @@ struct GaitParams {
   double tick_s = 0.008;  // control period (125 Hz: the AIBO's 8 ms joint frame)
   int cycle_ticks = 48;   // one gait cycle, ticks (48 x 8 ms = 0.384 s)
   GaitPattern pattern = GaitPattern::kTrot;
-  double duty = 0.5;               // share of the cycle on the ground
+  double duty = 0.5;  // share of the cycle on the ground
   // Stance: the paws' neutral points below and beside the shoulders.
   double stance_height_m = 0.105;  // ground below the shoulders' mid-point (body centre), m
   // Body tilt, nose down positive: the front shoulders sit lower than the hind ones by

@@ -60,10 +60,10 @@ class GaitGenome {
 };
 
 struct GaitFitnessParams {
-  double seconds = 8;       // per trial
-  double mixed_s = 2.4;     // mixed trials: random commands for this long before MF
-  int trials = 4;           // per genome: even indices held head, odd mixed
-  uint64_t seed = 1;        // trial k draws from seed + k
+  double seconds = 8;    // per trial
+  double mixed_s = 2.4;  // mixed trials: random commands for this long before MF
+  int trials = 4;        // per genome: even indices held head, odd mixed
+  uint64_t seed = 1;     // trial k draws from seed + k
   double drift_free_deg_per_m = 3, drift_weight = 10;  // mm/s lost per deg/m beyond
   double tilt_free_rad = 0.05, tilt_weight = 2000;     // mm/s lost per rad RMS beyond
   double saturation_weight = 3000;                     // mm/s lost per saturated share

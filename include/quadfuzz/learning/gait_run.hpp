@@ -32,8 +32,8 @@ const char* to_string(GaitLearnConfig::Method m);
 std::optional<GaitLearnConfig::Method> gait_method_named(const std::string& name);
 
 /// The fitness of each genome of a batch (in order), given the decoded gaits.
-using GaitBatchFitness = std::function<std::vector<double>(
-    const std::vector<gait::GaitParams>& gaits, int generation)>;
+using GaitBatchFitness =
+    std::function<std::vector<double>(const std::vector<gait::GaitParams>& gaits, int generation)>;
 
 class GaitRun {
  public:
@@ -46,8 +46,8 @@ class GaitRun {
 
   /// Generations until the end (or `stop_after` of them, if >= 0), a checkpoint after each;
   /// on_generation(row) after each checkpoint.
-  void run(const GaitBatchFitness& fitness, const std::function<void(const GenerationRow&)>& on_generation,
-           int stop_after = -1);
+  void run(const GaitBatchFitness& fitness,
+           const std::function<void(const GenerationRow&)>& on_generation, int stop_after = -1);
   bool done() const;
   const GaitLearnConfig& config() const { return cfg_; }
   const GaitGenome& genome() const { return genome_; }
