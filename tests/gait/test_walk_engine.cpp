@@ -105,6 +105,32 @@ TEST(WalkEngine, StrideEqualsSpeedTimesStanceTime) {
   EXPECT_NEAR(start.y() - end.y(), 0, 1e-12);
 }
 
+// A tilted body (nose down) stands its paws on the ground it sees rising toward the front,
+// front and hind paws at their own neutral points, and strokes along that ground.
+TEST(WalkEngine, ATiltedBodyStandsAndStrokesAlongTheGround) {
+  GaitParams p;
+  p.body_tilt_rad = 0.05;
+  p.home_dx_front_m = 0.02;
+  p.home_dx_hind_m = -0.01;
+  ASSERT_TRUE(WalkEngine::check(RobotModel{}, p).empty());
+  WalkEngine w(RobotModel{}, p);
+  const RobotModel m;
+  const Vec3 lf = w.homes()[index(Leg::kLeftFront)], lh = w.homes()[index(Leg::kLeftHind)];
+  EXPECT_NEAR(lf.x(), m.shoulder_x_m + 0.02, 1e-12);
+  EXPECT_NEAR(lh.x(), -m.shoulder_x_m - 0.01, 1e-12);
+  EXPECT_NEAR(lf.z(), -p.stance_height_m + lf.x() * std::tan(0.05), 1e-12);
+  EXPECT_NEAR(lh.z(), -p.stance_height_m + lh.x() * std::tan(0.05), 1e-12);
+  for (int t = 0; t < 10 * p.cycle_ticks; ++t)
+    w.step(cmd(StepCommand::kMoveForward));
+  while (w.pattern().leg_tick(Leg::kLeftFront) != 0)
+    w.step(cmd(StepCommand::kMoveForward));
+  const Vec3 a = w.paw(Leg::kLeftFront).position;
+  w.step(cmd(StepCommand::kMoveForward));
+  const Vec3 b = w.paw(Leg::kLeftFront).position;
+  EXPECT_LT(b.x(), a.x());                                               // backward under the body
+  EXPECT_NEAR((b.z() - a.z()) / (b.x() - a.x()), std::tan(0.05), 1e-9);  // along the ground
+}
+
 // Turning on the spot, each paw's stance path (from the engine, tick by tick) is a chord
 // perpendicular to its position about the body centre, swept clockwise relative to the body
 // (the body turns counter-clockwise over it).
