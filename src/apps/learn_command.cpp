@@ -87,14 +87,7 @@ class Progress {
     if (pub_) pub_->publish(channels::kLearning, m);
     if (bar_) {
       const int left = r.total - r.generation - 1;
-      const double eta = session_generations > 0 ? session_s / session_generations * left : 0;
-      const int width = 24;
-      const int filled = r.total > 0 ? width * (r.generation + 1) / r.total : width;
-      std::fprintf(stderr, "\r%-9s [%-*s] %4d/%-4d best %8.2f mean %8.2f  %5.0f s, %4.0f s left ",
-                   r.stage.c_str(), width, std::string(static_cast<size_t>(filled), '#').c_str(),
-                   r.generation + 1, r.total, r.best, r.mean, r.elapsed_s, eta);
-      if (left == 0) std::fputc('\n', stderr);
-      std::fflush(stderr);
+      print_progress_bar(r, session_generations > 0 ? session_s / session_generations * left : 0);
     }
   }
 

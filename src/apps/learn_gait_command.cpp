@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -50,18 +49,6 @@ learning::GaitBatchFitness batch_fitness(trials::Runner& runner, const sim::Robo
   };
 }
 
-void progress_bar(const learning::GenerationRow& r) {
-  const int width = 24;
-  const int filled = r.total > 0 ? width * (r.generation + 1) / r.total : width;
-  const double per = r.elapsed_s / (r.generation + 1);
-  std::fprintf(stderr, "\r%-8s [%-*s] %4d/%-4d best %8.2f mean %8.2f  %6.0f s, %6.0f s left ",
-               r.stage.c_str(), width, std::string(static_cast<size_t>(filled), '#').c_str(),
-               r.generation + 1, r.total, r.best, r.mean, r.elapsed_s,
-               per * (r.total - r.generation - 1));
-  if (r.generation + 1 == r.total) std::fputc('\n', stderr);
-  std::fflush(stderr);
-}
-
 learning::GaitRun start_or_resume(const LearnGaitOptions& o, const std::string& dir, bool leader) {
   try {
     if (!o.resume.empty()) return learning::GaitRun::resume(dir, leader);
@@ -97,7 +84,9 @@ void run_learn_gait(const LearnGaitOptions& o) {
     run.run(
         batch_fitness(*runner, robot, sc.world, run.config().fitness),
         [&](const learning::GenerationRow& r) {
-          if (bar) progress_bar(r);
+          // The run's mean time per generation so far (elapsed_s counts every session).
+          if (bar)
+            print_progress_bar(r, r.elapsed_s / (r.generation + 1) * (r.total - r.generation - 1));
         },
         o.stop_after);
   } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 #include "setup.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 
 #include "quadfuzz/runtime/lockstep.hpp"
@@ -53,6 +54,16 @@ std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
   p.body_height_m = st.height_m;
   p.body_pitch_rad = st.pitch_rad;
   return std::make_unique<learning::StepEnv>(sc, *m.model, cfg, p);
+}
+
+void print_progress_bar(const learning::GenerationRow& r, double seconds_left) {
+  const int width = 24;
+  const int filled = r.total > 0 ? width * (r.generation + 1) / r.total : width;
+  std::fprintf(stderr, "\r%-9s [%-*s] %4d/%-4d best %8.2f mean %8.2f  %5.0f s, %4.0f s left ",
+               r.stage.c_str(), width, std::string(static_cast<size_t>(filled), '#').c_str(),
+               r.generation + 1, r.total, r.best, r.mean, r.elapsed_s, seconds_left);
+  if (r.generation + 1 >= r.total) std::fputc('\n', stderr);
+  std::fflush(stderr);
 }
 
 }  // namespace quadfuzz::apps

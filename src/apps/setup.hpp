@@ -8,6 +8,7 @@
 #include <string>
 
 #include "quadfuzz/learning/env.hpp"
+#include "quadfuzz/learning/run.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
 #include "robot_setup.hpp"
 
@@ -37,5 +38,9 @@ std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
                                                  const sim::RobotDescription& robot,
                                                  const runtime::RobotConfig& cfg,
                                                  const std::string& step_model);
+
+/// A learner's progress bar on stderr, rewritten in place: the stage, the generations done,
+/// this one's best and mean, the time so far and `seconds_left`; a newline after the last.
+void print_progress_bar(const learning::GenerationRow& row, double seconds_left);
 
 }  // namespace quadfuzz::apps

@@ -13,6 +13,20 @@ double uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
+std::string rng_text(const std::mt19937_64& rng) {
+  std::ostringstream out;
+  out << rng;
+  return out.str();
+}
+
+std::mt19937_64 rng_from_text(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  std::mt19937_64 rng;
+  in >> rng;
+  if (!in) throw std::invalid_argument(what + ": rng: not a saved std::mt19937_64 state");
+  return rng;
+}
+
 double non_uniform_mutation(double y, double lo, double hi, int t, int T, double b,
                             std::mt19937_64& rng) {
   const bool up = (rng() >> 63) != 0;
@@ -131,9 +145,7 @@ RealGa::RealGa(const GaParams& p, GeneSpace space, const Genes& start)
 }
 
 GaState RealGa::state() const {
-  std::ostringstream rng;
-  rng << rng_;
-  return {generation_, population_, best_, best_fitness_, rng.str()};
+  return {generation_, population_, best_, best_fitness_, rng_text(rng_)};
 }
 
 void RealGa::restore(const GaState& s) {
@@ -162,11 +174,7 @@ void RealGa::restore(const GaState& s) {
     throw std::invalid_argument("GA state: the best individual has " +
                                 std::to_string(s.best.size()) + " genes: expected " +
                                 std::to_string(space_.size()));
-  std::istringstream in(s.rng);
-  std::mt19937_64 rng;
-  in >> rng;
-  if (!in) throw std::invalid_argument("GA state: rng: not a saved std::mt19937_64 state");
-  rng_ = rng;
+  rng_ = rng_from_text(s.rng, "GA state");
   generation_ = s.generation;
   population_ = s.population;
   best_ = s.best;

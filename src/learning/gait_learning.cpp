@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
 
 #include "quadfuzz/gait/walk_engine.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 
 namespace quadfuzz::learning {
@@ -198,7 +198,8 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
   const int per_tick = sim::physics_steps_per_tick(ws.physics.step_s, p.tick_s);
   const auto ticks = static_cast<int64_t>(f.seconds / p.tick_s);
   const int64_t window = driver.mf_from_tick() + (ticks - driver.mf_from_tick()) / 2;
-  double path = 0, unwrapped = 0, last_heading = 0;
+  double path = 0;
+  runtime::HeadingUnwrap heading(0);
   double roll = 0, roll2 = 0, pitch = 0, pitch2 = 0;
   int64_t samples = 0;
   uint64_t saturated0 = 0, clipped = 0;
@@ -208,7 +209,7 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
     if (tick >= window) clipped += static_cast<uint64_t>(out.walk.clipped);
     if (tick == window) {
       saturated0 = w.servo_saturations();
-      last_heading = w.truth().heading_rad;
+      heading = runtime::HeadingUnwrap(w.truth().heading_rad);
     }
     for (int s = 0; s < per_tick; ++s) {
       const sim::Vec3 before = w.truth().body.translation();
@@ -224,8 +225,7 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
       if (tick < window) continue;
       const sim::Vec3 d = t.body.translation() - before;
       path += d.x() * std::cos(t.heading_rad) + d.y() * std::sin(t.heading_rad);
-      unwrapped += std::remainder(t.heading_rad - last_heading, 2 * M_PI);
-      last_heading = t.heading_rad;
+      heading.update(t.heading_rad);
       roll += t.roll_rad;
       roll2 += t.roll_rad * t.roll_rad;
       pitch += t.pitch_rad;
@@ -235,7 +235,7 @@ GaitTrialResult run_gait_trial(const sim::RobotDescription& robot, const sim::Wo
   }
   const double window_s = static_cast<double>(ticks - window) * p.tick_s;
   r.speed_m_s = path / window_s;
-  r.drift_deg_per_m = std::fabs(unwrapped) * 180 / M_PI / std::max(path, 0.05);
+  r.drift_deg_per_m = std::fabs(heading.change_rad()) * 180 / M_PI / std::max(path, 0.05);
   if (samples > 0) {
     // Sway (roll and pitch about their means) and a lean to one side; the mean pitch is the
     // gait's design (stance.body_tilt_rad and the legs' lengths), not a fault.
@@ -326,9 +326,7 @@ GenerationStats PolicyGradient::step(const BatchFitness& fitness) {
 }
 
 PolicyGradientState PolicyGradient::state() const {
-  std::ostringstream rng;
-  rng << rng_;
-  return {iteration_, point_, best_, best_fitness_, rng.str()};
+  return {iteration_, point_, best_, best_fitness_, rng_text(rng_)};
 }
 
 void PolicyGradient::restore(const PolicyGradientState& s) {
@@ -338,11 +336,7 @@ void PolicyGradient::restore(const PolicyGradientState& s) {
   if (s.point.size() != space_.size() || s.best.size() != space_.size())
     throw std::invalid_argument("policy gradient state: point or best: expected " +
                                 std::to_string(space_.size()) + " genes");
-  std::istringstream in(s.rng);
-  std::mt19937_64 rng;
-  in >> rng;
-  if (!in) throw std::invalid_argument("policy gradient state: rng: not a saved generator state");
-  rng_ = rng;
+  rng_ = rng_from_text(s.rng, "policy gradient state");
   iteration_ = s.iteration;
   point_ = s.point;
   best_ = s.best;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
 
 #include "errors.hpp"
@@ -375,9 +374,7 @@ FuzzyQ::State FuzzyQ::state() const {
   for (int r = 0; r < q_.num_rules(); ++r)
     for (int a = 0; a < q_.num_actions(); ++a)
       s.q.push_back(q_.q(r, a));
-  std::ostringstream rng;
-  rng << rng_;
-  s.rng = rng.str();
+  s.rng = rng_text(rng_);
   return s;
 }
 
@@ -388,11 +385,7 @@ void FuzzyQ::restore(const State& s) {
                                 std::to_string(p_.episodes));
   if (s.q.size() != n)
     throw std::invalid_argument("fuzzy Q state: expected " + std::to_string(n) + " q-values");
-  std::istringstream in(s.rng);
-  std::mt19937_64 rng;
-  in >> rng;
-  if (!in) throw std::invalid_argument("fuzzy Q state: rng: not a saved std::mt19937_64 state");
-  rng_ = rng;
+  rng_ = rng_from_text(s.rng, "fuzzy Q state");
   episodes_ = s.episodes;
   for (size_t i = 0; i < n; ++i)
     q_.q(static_cast<int>(i) / q_.num_actions(), static_cast<int>(i) % q_.num_actions()) = s.q[i];

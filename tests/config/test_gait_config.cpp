@@ -59,6 +59,13 @@ TEST(GaitConfig, WhatTheWriterWritesReadsBackExactly) {
   const GaitLoad r = parse_gait_params(text, "written.toml");
   ASSERT_TRUE(r.params) << r.errors.at(0);
   EXPECT_EQ(*r.params, p);
+  // ... and names every key the reader knows (a key the writer forgot would read back as the
+  // default in silence).
+  std::vector<std::string> errors;
+  const auto root = parse_toml(text, "written.toml", errors);
+  ASSERT_TRUE(root);
+  for (const std::string& k : gait_param_keys())
+    EXPECT_TRUE(root->at_path(k)) << k << " is not written";
 }
 
 TEST(GaitConfig, BadFilesAreNamedByLineAndKey) {

@@ -29,6 +29,12 @@ using Genes = std::vector<double>;
 /// Uniform in [0, 1) from 53 random bits: the same sequence on every platform.
 double uniform01(std::mt19937_64& rng);
 
+/// A generator's state as text (what a learner's checkpoint keeps), and the generator back
+/// from it: std::invalid_argument "<what>: rng: not a saved std::mt19937_64 state" if the
+/// text is not one.
+std::string rng_text(const std::mt19937_64& rng);
+std::mt19937_64 rng_from_text(const std::string& text, const std::string& what);
+
 /// y moved toward hi or lo (a fair coin) by Delta(t, distance): stays within [lo, hi];
 /// the expected step shrinks as t approaches T (0 at t = T).
 double non_uniform_mutation(double y, double lo, double hi, int t, int T, double b,
