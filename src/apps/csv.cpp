@@ -1,6 +1,7 @@
 #include "csv.hpp"
 
 #include <charconv>
+#include <cctype>
 #include <cmath>
 
 namespace quadfuzz::apps {
@@ -26,6 +27,27 @@ bool parse_csv_row(const std::string& line, std::vector<double>& values) {
     double v = 0;
     if (!parse_number(std::string_view(line).substr(start, comma - start), v)) return false;
     values.push_back(v);
+    if (comma == std::string::npos) return true;
+    start = comma + 1;
+  }
+}
+
+bool is_header_row(const std::string& line) {
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    std::string_view f = std::string_view(line).substr(start, comma - start);
+    while (!f.empty() && (f.front() == ' ' || f.front() == '\t'))
+      f.remove_prefix(1);
+    while (!f.empty() && (f.back() == ' ' || f.back() == '\t' || f.back() == '\r'))
+      f.remove_suffix(1);
+    double unused = 0;
+    if (f.empty() || parse_number(f, unused)) return false;
+    if (!(std::isalpha(static_cast<unsigned char>(f.front())) || f.front() == '_')) return false;
+    for (const char c : f)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' ||
+            c == ' '))
+        return false;
     if (comma == std::string::npos) return true;
     start = comma + 1;
   }

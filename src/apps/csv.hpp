@@ -15,4 +15,9 @@ bool parse_number(std::string_view s, double& out);
 /// Every comma-separated field of `line` as a number; false if one is not a number.
 bool parse_csv_row(const std::string& line, std::vector<double>& values);
 
+/// A header row: every field a name (a letter or '_' first, then letters, digits, '_', '.',
+/// '-' or blanks) and none a number. A row that is neither numbers nor names ("1e400,16,20",
+/// "0,,0") is an error for the caller to report, never a header to skip.
+bool is_header_row(const std::string& line);
+
 }  // namespace quadfuzz::apps

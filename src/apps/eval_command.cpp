@@ -16,7 +16,9 @@
 #include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/trials/trials.hpp"
+#include "quadfuzz/core/text_file.hpp"
 #include "setup.hpp"
+#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -26,17 +28,21 @@ struct Start {
 };
 
 // x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm per row; a header row and '#' comments allowed.
-std::vector<Start> read_starts(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) {
-    std::cerr << "quadfuzz eval: " << path << ": cannot open for reading\n";
+std::vector<Start> read_starts(const std::string& path, const sim::WorldSpec& world) {
+  std::string text;
+  if (const std::string e = core::read_text_file(path, core::kMaxDataBytes, text); !e.empty()) {
+    std::cerr << "quadfuzz eval: " << e << "\n";
     throw CLI::RuntimeError(2);
   }
+  std::istringstream f(text);
   std::vector<Start> out;
   std::string line;
   std::vector<double> v;
+  bool first_row = true;
   for (int n = 1; std::getline(f, line); ++n) {
-    if (line.empty() || line[0] == '#' || line.rfind("x_mm", 0) == 0) continue;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (std::exchange(first_row, false) && is_header_row(line)) continue;
     const bool ok = parse_csv_row(line, v) && v.size() == 5 &&
                     std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
     if (!ok) {
@@ -44,7 +50,16 @@ std::vector<Start> read_starts(const std::string& path) {
                 << ": expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm\n";
       throw CLI::RuntimeError(2);
     }
-    out.push_back({v[0], v[1], v[2], v[3], v[4]});
+    const Start s{v[0], v[1], v[2], v[3], v[4]};
+    // On the pitch, clear of the goals: a start ODE cannot take is named here, before any
+    // run (a run that throws would cost the batch).
+    const std::vector<std::string> problems = sim::start_problems(
+        world, {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180},
+        sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0));
+    for (const std::string& e : problems)
+      std::cerr << "quadfuzz eval: " << path << ":" << n << ": " << e << "\n";
+    if (!problems.empty()) throw CLI::RuntimeError(2);
+    out.push_back(s);
   }
   if (out.empty()) {
     std::cerr << "quadfuzz eval: " << path << ": no starts\n";
@@ -187,7 +202,7 @@ void run_eval(const EvalOptions& o) {
     fail_and_exit(program, {e.what()});
   }
   const scenario::Scenario base = load_scenario_or_exit(program, o.scenario);
-  const std::vector<Start> starts = read_starts(o.starts);
+  const std::vector<Start> starts = read_starts(o.starts, base.world);
   check_step_or_exit(program, base, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(program, base.model_path);
   const std::string flc_path = flc_path_for(o.flc, base);
@@ -279,7 +294,7 @@ void add_eval_command(CLI::App& app) {
   add_gait_option(*cmd, o->gait);
   cmd->add_option("--starts", o->starts, "CSV: x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm")
       ->required();
-  auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)");
+  auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)")->check(seed_number());
   cmd->add_option("--env", o->env,
                   "ode (the lockstep simulation) | step (the learners' step-model environment: "
                   "the same behaviours, camera and delay, the body moved by the step model)")
@@ -291,7 +306,7 @@ void add_eval_command(CLI::App& app) {
          "--workers", o->workers,
          "worker processes (one ODE world each; default 0: one per core); the results are the "
          "same for any count")
-      ->check(CLI::Range(0, 1024));
+      ->check(number_in(0, 1024));
   cmd->add_flag("--mpi", o->mpi,
                 "run the starts across the ranks of an MPI job (mpirun -n N quadfuzz eval ... "
                 "--mpi; --workers then counts worker processes per rank, default 1); the "

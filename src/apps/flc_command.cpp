@@ -10,6 +10,7 @@
 #include "csv.hpp"
 #include "quadfuzz/fuzzy/flc.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/core/text_file.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -57,10 +58,11 @@ struct EvalRun {
     bool first_data_line = true;
     while (std::getline(std::cin, line)) {
       ++line_no;
+      if (line_no == 1) line.erase(0, line.size() - core::without_bom(line).size());
       if (!line.empty() && line.back() == '\r') line.pop_back();
       if (line.empty() || line[0] == '#') continue;
       if (!parse_csv_row(line, values)) {
-        if (first_data_line) {  // a header row
+        if (first_data_line && is_header_row(line)) {  // names, not numbers
           first_data_line = false;
           continue;
         }
@@ -100,6 +102,28 @@ struct CheckRun {
   template <class Engine>
   void operator()(const Engine&) {}
 };
+
+// Output commands whose singletons differ in the FLL but are one value in scalar type S
+// (Q16.16's step is 1/65536): the engine could not tell them apart. Each as "A = x and
+// B = y are both z in <name>".
+template <class S>
+std::vector<std::string> merged_singletons(const FlcSpec& spec, const char* name) {
+  std::vector<std::string> out;
+  using Ops = fuzzy::ScalarOps<S>;
+  for (size_t i = 0; i < spec.outputs.size(); ++i)
+    for (size_t j = i + 1; j < spec.outputs.size(); ++j) {
+      const auto& a = spec.outputs[i];
+      const auto& b = spec.outputs[j];
+      const double va = Ops::to_double(Ops::from_double(a.value));
+      if (a.value != b.value && va == Ops::to_double(Ops::from_double(b.value))) {
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "%s = %.17g and %s = %.17g are both %.17g in %s",
+                      a.name.c_str(), a.value, b.name.c_str(), b.value, va, name);
+        out.push_back(buf);
+      }
+    }
+  return out;
+}
 
 std::optional<FlcSpec> load(const std::string& path) {
   auto r = fuzzy::read_fll_file(path);
@@ -163,6 +187,13 @@ void add_flc_command(CLI::App& app) {
         throw CLI::RuntimeError(2);
       }
     }
+    std::vector<std::string> merged = merged_singletons<float>(*spec, "float");
+    for (std::string& m : merged_singletons<Fixed>(*spec, "Q16.16"))
+      merged.push_back(std::move(m));
+    for (const std::string& m : merged)
+      std::cerr << *check_fll << ": output " << spec->output_name << ": " << m
+                << ": distinct commands must stay distinct in every scalar type\n";
+    if (!merged.empty()) throw CLI::RuntimeError(2);
     std::printf("%s: ok: engine '%s', %zu inputs, %d rules, %zu singletons, %s, %s inputs\n",
                 check_fll->c_str(), spec->name.c_str(), spec->inputs.size(), spec->rule_count(),
                 spec->outputs.size(),

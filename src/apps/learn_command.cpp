@@ -21,6 +21,7 @@
 #include "quadfuzz/runtime/sim_messages.hpp"
 #include "robot_setup.hpp"
 #include "setup.hpp"
+#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -286,59 +287,59 @@ void add_learn_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "the run's folder (checkpoint, CSV, FLL files)");
   cmd->add_option("--resume", o->resume, "continue the run in this folder");
-  cmd->add_option("--seed", o->cfg.seed, "the run's seed (starts, noise, exploration, GA)");
+  cmd->add_option("--seed", o->cfg.seed, "the run's seed (starts, noise, exploration, GA)")->check(seed_number());
   cmd->add_option("--method", o->method, "structure learning: grid | fql")
       ->check(CLI::IsMember({"grid", "fql"}));
   cmd->add_option("--starts-per-cell", o->cfg.grid.starts_per_cell, "grid: trials per command")
-      ->check(CLI::Range(1, 10000));
+      ->check(number_in(1, 10000));
   cmd->add_option("--sweeps", o->cfg.grid.sweeps, "grid: passes over the cells")
-      ->check(CLI::Range(1, 100));
+      ->check(number_in(1, 100));
   cmd->add_option("--min-advantage-se", o->cfg.grid.min_advantage_se,
                   "grid: a command replaces a consequent if better by more than this many "
                   "standard errors")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(number_in(0.0, 100.0));
   cmd->add_option("--grid-starts", o->grid_starts,
                   "grid: where a cell's trials start: field (anywhere: judged by the whole "
                   "task) | cell (in states the cell dominates, the paper's)")
       ->check(CLI::IsMember({"field", "cell"}));
   cmd->add_option("--episodes", o->cfg.fql.episodes, "fql: episodes")
-      ->check(CLI::Range(1, 10'000'000));
+      ->check(number_in(1, 10'000'000));
   cmd->add_option("--fql-initial-q", o->cfg.fql.initial_q,
                   "fql: every q-value's start (above every payoff: optimistic exploration)");
   cmd->add_option("--fql-learning-rate", o->cfg.fql.learning_rate, "fql: eta")
-      ->check(CLI::Range(1e-9, 1.0));
+      ->check(number_in(1e-9, 1.0));
   cmd->add_option("--fql-epsilon", o->cfg.fql.epsilon,
                   "fql: exploration at the start (decays linearly to --fql-epsilon-final)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_in(0.0, 1.0));
   cmd->add_option("--fql-epsilon-final", o->cfg.fql.epsilon_final, "fql: exploration at the end")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_in(0.0, 1.0));
   cmd->add_option("--population", o->cfg.ga.population, "GA population")
-      ->check(CLI::Range(2, 100000));
+      ->check(number_in(2, 100000));
   cmd->add_option("--generations", o->cfg.ga.generations, "GA generations")
-      ->check(CLI::Range(1, 1'000'000));
+      ->check(number_in(1, 1'000'000));
   cmd->add_option("--p-crossover", o->cfg.ga.p_crossover, "GA one-point crossover probability")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_in(0.0, 1.0));
   cmd->add_option("--p-mutation", o->cfg.ga.p_mutation, "GA non-uniform mutation probability")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--b", o->cfg.ga.b, "GA non-uniform mutation's b")->check(CLI::PositiveNumber);
+      ->check(number_in(0.0, 1.0));
+  cmd->add_option("--b", o->cfg.ga.b, "GA non-uniform mutation's b")->check(positive_number());
   cmd->add_option("--encoding", o->encoding,
                   "direct (invalid FLCs rejected, the paper's) | ordered (every genome valid)")
       ->check(CLI::IsMember({"direct", "ordered"}));
   cmd->add_flag("--elitism", o->cfg.ga.elitism, "GA: keep the best individual");
   cmd->add_option("--fitness-starts", o->cfg.fitness_starts, "trials per GA fitness")
-      ->check(CLI::Range(1, 100000));
+      ->check(number_in(1, 100000));
   cmd->add_flag("--fresh-fitness-starts", o->cfg.fresh_fitness_starts,
                 "GA: new fitness starts every generation (default: one set for the run)");
   cmd->add_option("--validation-starts", o->cfg.validation_starts,
                   "trials of the structure stage's validation")
-      ->check(CLI::Range(1, 100000));
+      ->check(number_in(1, 100000));
   cmd->add_option("--threads", o->cfg.threads, "threads (0: every core)")
-      ->check(CLI::Range(0, 1024));
+      ->check(number_in(0, 1024));
   cmd->add_option("--lcm-url", o->lcm_url, "publish learning_t here (none: do not)");
   cmd->add_option("--log", o->log, "also write the learning_t messages to this LCM log");
   cmd->add_option("--stop-after", o->stop_after,
                   "stop after this many generations (the run stays resumable)")
-      ->check(CLI::Range(1, 1'000'000));
+      ->check(number_in(1, 1'000'000));
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar on the terminal");
   cmd->add_flag("--json", o->json, "print a JSON summary at the end");
   cmd->callback([o] { run_learn(*o); });

@@ -10,6 +10,7 @@
 #include "quadfuzz/learning/gait_run.hpp"
 #include "quadfuzz/trials/trials.hpp"
 #include "setup.hpp"
+#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -135,33 +136,33 @@ void add_learn_gait_command(CLI::App& app) {
       "the gait to start from (TOML); default: the compiled defaults");
   cmd->add_option("--scenario", o->scenario, "the world (pitch, physics, model) of the trials")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--seed", o->cfg.seed, "the optimiser's seed");
-  cmd->add_option("--trial-seed", o->cfg.fitness.seed, "trial k uses seed S + k");
+  cmd->add_option("--seed", o->cfg.seed, "the optimiser's seed")->check(seed_number());
+  cmd->add_option("--trial-seed", o->cfg.fitness.seed, "trial k uses seed S + k")->check(seed_number());
   cmd->add_option("--trials", o->cfg.fitness.trials, "trials per gait (odd ones mixed)")
-      ->check(CLI::Range(1, 1000));
+      ->check(number_in(1, 1000));
   cmd->add_option("--seconds", o->cfg.fitness.seconds, "simulated time per trial, s")
-      ->check(CLI::Range(1.0, 600.0));
+      ->check(number_in(1.0, 600.0));
   cmd->add_option("--mixed-seconds", o->cfg.fitness.mixed_s,
                   "mixed trials: random commands for this long before MF, s");
   cmd->add_option("--population", o->cfg.ga.population, "GA population")
-      ->check(CLI::Range(2, 100000));
+      ->check(number_in(2, 100000));
   cmd->add_option("--generations", o->cfg.ga.generations, "GA generations")
-      ->check(CLI::Range(1, 100000));
+      ->check(number_in(1, 100000));
   cmd->add_option("--pc", o->cfg.ga.p_crossover, "GA crossover probability")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_in(0.0, 1.0));
   cmd->add_option("--pm", o->cfg.ga.p_mutation, "GA mutation probability per gene")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--b", o->cfg.ga.b, "GA non-uniform mutation's b")->check(CLI::PositiveNumber);
+      ->check(number_in(0.0, 1.0));
+  cmd->add_option("--b", o->cfg.ga.b, "GA non-uniform mutation's b")->check(positive_number());
   cmd->add_flag("--elitism", o->cfg.ga.elitism, "GA: the best individual survives");
   cmd->add_option("--policies", o->cfg.pg.policies, "PG: policies per iteration")
-      ->check(CLI::Range(2, 100000));
+      ->check(number_in(2, 100000));
   cmd->add_option("--iterations", o->cfg.pg.iterations, "PG: iterations")
-      ->check(CLI::Range(1, 100000));
+      ->check(number_in(1, 100000));
   cmd->add_option("--eps", o->cfg.pg.eps, "PG: perturbation, share of each gene's range");
   cmd->add_option("--step", o->cfg.pg.step, "PG: step length, share of the ranges");
   cmd->add_option("--workers", o->runner.workers,
                   "worker processes (default 0: one per core; under --mpi: per rank, default 1)")
-      ->check(CLI::Range(0, 1024));
+      ->check(number_in(0, 1024));
   cmd->add_flag("--mpi", o->runner.mpi,
                 "spread the trials over the ranks of an MPI job (mpirun -n N quadfuzz learn-gait "
                 "... --mpi); the result is the same for any rank or worker count");

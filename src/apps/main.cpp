@@ -2,6 +2,7 @@
 // px); the field frame has its origin at the centre spot, +x toward the opponent goal.
 #include <CLI/CLI.hpp>
 
+#include "cli_checks.hpp"
 #include "eval_command.hpp"
 #include "flc_command.hpp"
 #include "identify_command.hpp"
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
   quadfuzz::apps::add_identify_command(app);
   quadfuzz::apps::add_learn_command(app);
   quadfuzz::apps::add_learn_gait_command(app);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return quadfuzz::apps::exit_status(app, e);
+  }
   return 0;
 }

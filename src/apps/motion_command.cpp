@@ -17,6 +17,7 @@
 #include "quadfuzz/runtime/lcm_motion_transport.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "robot_setup.hpp"
+#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -61,9 +62,9 @@ void add_motion_command(CLI::App& app) {
   cmd->add_option("--rate-hz", o->rate_hz, "control rate: 125 (the AIBO's 8 ms frame) or 500")
       ->check(CLI::IsMember({125.0, 500.0}));
   cmd->add_option("--seconds", o->seconds, "stop after this long (0: run until a signal)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_option("--timeout-s", o->timeout_s, "watchdog: no command for this long stops the robot")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   add_gait_option(*cmd, o->gait);
   cmd->add_flag("--realtime", o->realtime,
                 "run the loop at SCHED_FIFO priority 80 with memory locked (root or "

@@ -14,6 +14,7 @@
 #include "quadfuzz/runtime/messages.hpp"
 #include "quadfuzz/runtime/robot_controller.hpp"
 #include "robot_setup.hpp"
+#include "cli_checks.hpp"
 #ifdef QF_ROBOT_READS_SCENARIOS
 #include "quadfuzz/scenario/scenario.hpp"
 #endif
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
       app.add_option("--task", task, "attack (score) or approach (reach the ball facing the goal)")
           ->check(CLI::IsMember({"attack", "approach"}));
   auto* delay_opt = app.add_option("--delay-steps", delay_steps, "actuation delay, steps")
-                        ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
+                        ->check(apps::number_in(0, runtime::ActuationDelay::kMaxSteps));
   apps::add_robot_config_option(app, config_path);
   apps::add_gait_option(app, gait_path);
 #ifdef QF_ROBOT_READS_SCENARIOS
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
 #endif
   app.add_option("--seconds", seconds, "stop after this long (0: run until a signal)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(apps::non_negative_number());
   try {
     app.parse(argc, argv);
     runtime::RobotConfig base = apps::load_robot_config_or_exit("quadfuzz-robot", config_path);
@@ -134,6 +135,6 @@ int main(int argc, char** argv) {
     std::cout << j.dump(2) << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return apps::exit_status(app, e);
   }
 }

@@ -15,6 +15,7 @@
 #include "quadfuzz/scenario/scenario.hpp"
 #include "quadfuzz/sim/world.hpp"
 #include "setup.hpp"
+#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -89,6 +90,13 @@ scenario::Scenario scenario_for(const SimOptions& o, bool fixed) {
   if (o.seconds_given) sc.seconds = o.seconds;
   if (o.seed_given) sc.world.seed = o.seed;
   if (o.delay_given) sc.task.delay_steps = o.delay_steps;
+  if (!o.scenario_given)
+    if (const auto p = sim::start_problems(sc.world, sc.robot, sc.ball); !p.empty()) {
+      for (const auto& e : p)
+        std::cerr << "quadfuzz sim: --x-mm/--y-mm/--heading-deg/--ball-x-mm/--ball-y-mm: " << e
+                  << "\n";
+      throw CLI::RuntimeError(2);
+    }
   return sc;
 }
 
@@ -225,13 +233,16 @@ void add_sim_command(CLI::App& app) {
   add_robot_config_option(*cmd, o->robot_config);
   add_gait_option(*cmd, o->gait);
   auto* seconds_opt =
-      cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(CLI::PositiveNumber);
-  cmd->add_option("--x-mm", o->x_mm, "robot start x, mm");
-  cmd->add_option("--y-mm", o->y_mm, "robot start y, mm");
-  cmd->add_option("--heading-deg", o->heading_deg, "robot start heading, deg");
-  cmd->add_option("--ball-x-mm", o->ball_x_mm, "ball start x, mm");
-  cmd->add_option("--ball-y-mm", o->ball_y_mm, "ball start y, mm");
-  auto* seed_opt = cmd->add_option("--seed", o->seed, "seed of the physics and the camera noise");
+      cmd->add_option("--seconds", o->seconds, "simulated time, s")->check(number_in(1e-3, 3600));
+  // The same ranges as the scenario file's keys; on the pitch is checked with the start.
+  cmd->add_option("--x-mm", o->x_mm, "robot start x, mm")->check(number_in(-1e4, 1e4));
+  cmd->add_option("--y-mm", o->y_mm, "robot start y, mm")->check(number_in(-1e4, 1e4));
+  cmd->add_option("--heading-deg", o->heading_deg, "robot start heading, deg")
+      ->check(number_in(-360, 360));
+  cmd->add_option("--ball-x-mm", o->ball_x_mm, "ball start x, mm")->check(number_in(-1e4, 1e4));
+  cmd->add_option("--ball-y-mm", o->ball_y_mm, "ball start y, mm")->check(number_in(-1e4, 1e4));
+  auto* seed_opt = cmd->add_option("--seed", o->seed, "seed of the physics and the camera noise")
+                       ->check(seed_number());
   cmd->add_option("--log", o->log, "write an LCM log (lcm-logplayer replays it)");
   cmd->add_option("--samples", o->samples,
                   "write the robot's state at every step as CSV (mm, deg; for plots)");
@@ -239,7 +250,7 @@ void add_sim_command(CLI::App& app) {
       cmd->add_option("--delay-steps", o->delay_steps,
                       "actuation delay: a decision (one per gait cycle) executes this many steps "
                       "later")
-          ->check(CLI::Range(0, runtime::ActuationDelay::kMaxSteps));
+          ->check(number_in(0, runtime::ActuationDelay::kMaxSteps));
   cmd->add_flag("--json", o->json, "print a JSON summary");
   auto* url_opt = cmd->add_option(
       "--lcm-url", o->lcm_url,

@@ -1,4 +1,5 @@
 #include "quadfuzz/config/toml_reader.hpp"
+#include "quadfuzz/core/text_file.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -24,14 +25,12 @@ std::string toml_where(const std::string& source, const toml::node& n) {
 
 std::optional<std::string> read_text_file(const std::string& path,
                                           std::vector<std::string>& errors) {
-  std::ifstream f(path);
-  if (!f) {
-    errors.push_back(path + ": cannot open for reading");
+  std::string text;
+  if (std::string e = core::read_text_file(path, core::kMaxConfigBytes, text); !e.empty()) {
+    errors.push_back(std::move(e));
     return std::nullopt;
   }
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return text;
 }
 
 void ReadContext::error(const toml::node& n, const std::string& name, const std::string& what) {

@@ -1,4 +1,5 @@
 #include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/core/text_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -433,7 +434,7 @@ struct Parser {
 FllResult parse_fll(std::string_view text, const std::string& source) {
   Parser p;
   p.source = source;
-  p.parse(text);
+  p.parse(core::without_bom(text));
   if (p.errors.empty()) p.check();
   FllResult r;
   r.errors = std::move(p.errors);
@@ -442,11 +443,10 @@ FllResult parse_fll(std::string_view text, const std::string& source) {
 }
 
 FllResult read_fll_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return {std::nullopt, {path + ": cannot open for reading"}};
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_fll(ss.str(), path);
+  std::string text;
+  if (std::string e = core::read_text_file(path, core::kMaxConfigBytes, text); !e.empty())
+    return {std::nullopt, {std::move(e)}};
+  return parse_fll(text, path);
 }
 
 std::string write_fll(const FlcSpec& spec) {

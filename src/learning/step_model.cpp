@@ -103,11 +103,10 @@ std::string StepModel::to_toml() const {
 }
 
 StepModelLoad StepModel::load(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) return {std::nullopt, {path + ": cannot open for reading"}};
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return from_toml(ss.str(), path);
+  StepModelLoad out;
+  const std::optional<std::string> text = config::read_text_file(path, out.errors);
+  if (!text) return out;
+  return from_toml(*text, path);
 }
 
 StepModelLoad StepModel::from_toml(const std::string& text, const std::string& source) {

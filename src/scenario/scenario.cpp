@@ -159,6 +159,9 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   s.model_path = default_model;
   ScenarioLoad out;
   out.errors = config::read_toml(text, source, scenario_schema(s, base_dir));
+  if (out.errors.empty())  // the keys are each in range; are the robot and the ball on the pitch?
+    for (const std::string& e : sim::start_problems(s.world, s.robot, s.ball))
+      out.errors.push_back(source + ": " + e);
   if (out.errors.empty()) out.scenario = std::move(s);
   return out;
 }

@@ -1,6 +1,10 @@
 #include "quadfuzz/sim/robot_description.hpp"
+#include "quadfuzz/core/text_file.hpp"
 
 #include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -17,6 +21,10 @@ Pose to_pose(const urdf::Pose& p) {
   return out;
 }
 
+// A robot a few decimetres across: any offset beyond this is a typo, and ODE asserts (aborts)
+// on the non-finite rotations and contacts such numbers make.
+constexpr double kMaxExtentM = 10;
+
 struct Builder {
   std::string source;
   std::vector<std::string> errors;
@@ -27,26 +35,43 @@ struct Builder {
 
   void error(const std::string& what) { errors.push_back(source + ": " + what); }
 
+  // The pose of `what`, checked: finite, within kMaxExtentM of its parent.
+  Pose pose(const urdf::Pose& p, const std::string& what) {
+    const Vec3 xyz(p.position.x, p.position.y, p.position.z);
+    const Eigen::Vector4d q(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w);
+    if (!xyz.allFinite() || !q.allFinite() || xyz.cwiseAbs().maxCoeff() > kMaxExtentM) {
+      error(what + ": origin must be finite and within " + std::to_string(int(kMaxExtentM)) +
+            " m (xyz " + std::to_string(xyz.x()) + " " + std::to_string(xyz.y()) + " " +
+            std::to_string(xyz.z()) + ")");
+      return Pose::Identity();
+    }
+    return to_pose(p);
+  }
+
+  // A size: finite, > 0 and at most kMaxExtentM.
+  bool size_ok(double v) { return v > 0 && v <= kMaxExtentM; }
+
   void add_geometry(LinkInfo& into, const urdf::Link& link, const Pose& offset) {
     std::vector<urdf::CollisionSharedPtr> cols = link.collision_array;
     if (cols.empty() && link.collision) cols.push_back(link.collision);
     for (const auto& c : cols) {
       if (!c || !c->geometry) continue;
       Shape s;
-      s.origin = offset * to_pose(c->origin);
+      s.origin = offset * pose(c->origin, "link '" + link.name + "' collision");
       switch (c->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto* b = static_cast<const urdf::Box*>(c->geometry.get());
           s.kind = Shape::Kind::kBox;
           s.box_size = Vec3(b->dim.x, b->dim.y, b->dim.z);
-          if (!(s.box_size.minCoeff() > 0))
-            error("link '" + link.name + "': box sizes must be > 0");
+          if (!(size_ok(s.box_size.x()) && size_ok(s.box_size.y()) && size_ok(s.box_size.z())))
+            error("link '" + link.name + "': box sizes must be > 0 and <= 10 m");
           break;
         }
         case urdf::Geometry::SPHERE: {
           s.kind = Shape::Kind::kSphere;
           s.radius = static_cast<const urdf::Sphere*>(c->geometry.get())->radius;
-          if (!(s.radius > 0)) error("link '" + link.name + "': sphere radius must be > 0");
+          if (!size_ok(s.radius))
+            error("link '" + link.name + "': sphere radius must be > 0 and <= 10 m");
           break;
         }
         case urdf::Geometry::CYLINDER: {
@@ -54,8 +79,8 @@ struct Builder {
           s.kind = Shape::Kind::kCylinder;
           s.radius = cy->radius;
           s.length = cy->length;
-          if (!(s.radius > 0 && s.length > 0))
-            error("link '" + link.name + "': cylinder radius and length must be > 0");
+          if (!(size_ok(s.radius) && size_ok(s.length)))
+            error("link '" + link.name + "': cylinder radius and length must be > 0 and <= 10 m");
           break;
         }
         default:
@@ -72,13 +97,28 @@ struct Builder {
   void add_mass(LinkInfo& into, const urdf::Link& link, const Pose& offset) {
     if (!link.inertial) return;
     const auto& in = *link.inertial;
-    if (!(in.mass >= 0)) {
-      error("link '" + link.name + "': mass must be >= 0");
+    if (!(in.mass >= 0 && in.mass <= 1e3)) {
+      error("link '" + link.name + "': mass must be >= 0 and <= 1000 kg");
       return;
     }
-    const Pose com_pose = offset * to_pose(in.origin);
+    const Pose com_pose = offset * pose(in.origin, "link '" + link.name + "' inertial");
     Eigen::Matrix3d I;
     I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (in.mass > 0) {
+      // A body's inertia is symmetric positive definite and its principal moments obey the
+      // triangle inequality; ODE aborts on one that is not.
+      bool ok = I.allFinite();
+      if (ok) {
+        const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+        ok = p.minCoeff() > 0 && p(0) + p(1) >= p(2) * (1 - 1e-9);
+      }
+      if (!ok) {
+        error("link '" + link.name +
+              "': inertia must be positive definite (principal moments > 0, each at most the "
+              "sum of the other two) for a mass > 0");
+        return;
+      }
+    }
     const Eigen::Matrix3d R = com_pose.linear();
     const Eigen::Matrix3d I_rot = R * I * R.transpose();
     const Vec3 c = com_pose.translation();
@@ -114,7 +154,7 @@ struct Builder {
       for (const auto& cl : link.child_links)
         if (cl->name == j->child_link_name) child = cl.get();
       if (!child) continue;
-      const Pose jo = to_pose(j->parent_to_joint_origin_transform);
+      const Pose jo = pose(j->parent_to_joint_origin_transform, "joint '" + j->name + "'");
       if (j->type == urdf::Joint::FIXED) {
         visit(*child, self, offset * jo, world * jo);
         continue;
@@ -139,8 +179,8 @@ struct Builder {
       ji.parent = self;
       ji.origin = offset * jo;  // in the merged parent link's frame
       ji.axis = Vec3(j->axis.x, j->axis.y, j->axis.z);
-      if (ji.axis.norm() < 1e-9) {
-        error("joint '" + j->name + "': axis must not be zero");
+      if (!ji.axis.allFinite() || ji.axis.norm() < 1e-9) {
+        error("joint '" + j->name + "': axis must be finite and not zero");
         continue;
       }
       ji.axis.normalize();
@@ -148,9 +188,11 @@ struct Builder {
       ji.upper_rad = j->limits->upper;
       ji.effort_nm = j->limits->effort;
       ji.velocity_rad_s = j->limits->velocity;
-      if (!(ji.lower_rad < ji.upper_rad))
-        error("joint '" + j->name + "': limit lower < upper expected");
-      if (!(ji.effort_nm > 0) || !(ji.velocity_rad_s > 0))
+      if (!(ji.lower_rad < ji.upper_rad) || !std::isfinite(ji.lower_rad) ||
+          !std::isfinite(ji.upper_rad))
+        error("joint '" + j->name + "': finite limits with lower < upper expected");
+      if (!(ji.effort_nm > 0 && std::isfinite(ji.effort_nm)) ||
+          !(ji.velocity_rad_s > 0 && std::isfinite(ji.velocity_rad_s)))
         error("joint '" + j->name + "': limit effort and velocity must be > 0 (the servo's)");
       const int child_index = static_cast<int>(robot.links.size());
       ji.child = child_index;
@@ -202,11 +244,10 @@ RobotLoad load_robot_from_string(const std::string& xml, const std::string& sour
 }
 
 RobotLoad load_robot(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) return {std::nullopt, {path + ": cannot open for reading"}};
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return load_robot_from_string(ss.str(), path);
+  std::string text;
+  if (std::string e = core::read_text_file(path, core::kMaxDataBytes, text); !e.empty())
+    return {std::nullopt, {std::move(e)}};
+  return load_robot_from_string(text, path);
 }
 
 }  // namespace quadfuzz::sim

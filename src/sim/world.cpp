@@ -171,21 +171,27 @@ int physics_steps_per_tick(double step_s, double tick_s) {
   return static_cast<int>(n);
 }
 
-void World::Impl::add_pitch(const FieldSpec& f) {
-  Impl& m = *this;
-  dGeomID ground = dCreatePlane(m.static_space, 0, 0, 1, 0);
-  dGeomSetData(ground, m.tag(Tag::kGround));
+namespace {
+
+// The pitch's fixed geometry: the goals' posts (vertical cylinders), side walls, back walls
+// and roofs, and the walls round a legged2004 pitch (boxes). One list, used to build the
+// world and to check that a start is clear of it.
+struct PitchShape {
+  bool cylinder = false;
+  Vec3 centre;
+  Vec3 size;  // a box's sizes; a cylinder's (radius, radius, length)
+};
+
+std::vector<PitchShape> pitch_shapes(const FieldSpec& f) {
+  std::vector<PitchShape> out;
   auto box = [&](double x, double y, double z, double sx, double sy, double sz) {
-    dGeomID g = dCreateBox(m.static_space, sx, sy, sz);
-    dGeomSetPosition(g, x, y, z);
-    dGeomSetData(g, m.tag(Tag::kStatic));
+    out.push_back({false, Vec3(x, y, z), Vec3(sx, sy, sz)});
   };
   for (double side : {-1.0, 1.0}) {
     const double gx = side * f.length_m / 2;
     for (double py : {-f.goal_width_m / 2, f.goal_width_m / 2}) {
-      dGeomID post = dCreateCylinder(m.static_space, f.post_radius_m, f.goal_height_m);
-      dGeomSetPosition(post, gx + side * f.post_radius_m, py, f.goal_height_m / 2);
-      dGeomSetData(post, m.tag(Tag::kStatic));
+      out.push_back({true, Vec3(gx + side * f.post_radius_m, py, f.goal_height_m / 2),
+                     Vec3(f.post_radius_m, f.post_radius_m, f.goal_height_m)});
       // goal box side walls
       box(gx + side * f.goal_depth_m / 2, py, f.goal_height_m / 2, f.goal_depth_m, 0.01,
           f.goal_height_m);
@@ -204,6 +210,88 @@ void World::Impl::add_pitch(const FieldSpec& f) {
     for (double side : {-1.0, 1.0})
       for (double sy : {-1.0, 1.0})
         box(side * (hx + t / 2), sy * (f.goal_width_m / 2 + seg / 2), h / 2, t, seg, h);
+  }
+  return out;
+}
+
+// Distance from `p` to the shape's surface (0 inside it).
+double distance_to(const PitchShape& s, const Vec3& p) {
+  const Vec3 d = p - s.centre;
+  if (s.cylinder) {
+    const double radial = std::max(0.0, std::hypot(d.x(), d.y()) - s.size.x());
+    const double axial = std::max(0.0, std::fabs(d.z()) - s.size.z() / 2);
+    return std::hypot(radial, axial);
+  }
+  return (d.cwiseAbs() - s.size / 2).cwiseMax(0.0).norm();
+}
+
+std::string mm(double x_m, double y_m) {
+  auto one = [](double m) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, std::fabs(m) < 1e3 ? "%.1f" : "%.3g", m * 1e3);
+    return std::string(buf);
+  };
+  return "(" + one(x_m) + ", " + one(y_m) + ") mm";
+}
+
+// What ODE cannot simulate (carpet = false) or, besides, what is off the pitch.
+std::vector<std::string> problems(const WorldSpec& w, const RobotPose2D& robot, const Vec3& ball,
+                                  bool on_pitch) {
+  std::vector<std::string> out;
+  const FieldSpec& f = w.field;
+  // The carpet: the lines plus kCarpetMarginM, or inside the walls where there are some.
+  const double margin = f.walls ? f.wall_margin_m : kCarpetMarginM;
+  const double hx = f.length_m / 2 + margin, hy = f.width_m / 2 + margin;
+  auto on_carpet = [&](double x, double y, double clearance) {
+    return std::fabs(x) <= hx - clearance && std::fabs(y) <= hy - clearance;
+  };
+  const std::string carpet = "the carpet is |x| <= " + std::to_string(int(hx * 1e3)) +
+                             " mm, |y| <= " + std::to_string(int(hy * 1e3)) + " mm";
+  // Out of the way (a walk without a ball parks it far off): fine for ODE up to a kilometre.
+  auto bounded = [&](double x, double y) { return std::fabs(x) <= 1e3 && std::fabs(y) <= 1e3; };
+  if (!(std::isfinite(robot.x_m) && std::isfinite(robot.y_m) && std::isfinite(robot.heading_rad) &&
+        std::fabs(robot.heading_rad) <= 1e3 && bounded(robot.x_m, robot.y_m)))
+    out.push_back("robot: the start pose must be finite and within 1 km");
+  else if (on_pitch && !(std::fabs(robot.heading_rad) <= 2 * M_PI + 1e-9))
+    out.push_back("robot: the start heading must be within +-360 deg");
+  else if (on_pitch && !on_carpet(robot.x_m, robot.y_m, 0))
+    out.push_back("robot: start " + mm(robot.x_m, robot.y_m) + " is off the pitch (" + carpet +
+                  ")");
+  const double r = w.ball.radius_m;
+  if (!ball.allFinite() || !bounded(ball.x(), ball.y()) || std::fabs(ball.z()) > 1e3) {
+    out.push_back("ball: the start must be finite and within 1 km");
+    return out;
+  }
+  if (on_pitch && !on_carpet(ball.x(), ball.y(), f.walls ? r : 0))
+    out.push_back("ball: start " + mm(ball.x(), ball.y()) + " is off the pitch (" + carpet + ")");
+  const Vec3 centre(ball.x(), ball.y(), r);  // it is dropped onto the ground
+  for (const PitchShape& s : pitch_shapes(f))
+    if (distance_to(s, centre) < r) {
+      out.push_back("ball: start " + mm(ball.x(), ball.y()) + " overlaps a goal " +
+                    (s.cylinder ? "post" : "wall") + " at " + mm(s.centre.x(), s.centre.y()) +
+                    " (the ball's radius is " + std::to_string(int(std::lround(r * 1e3))) +
+                    " mm)");
+      break;
+    }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> start_problems(const WorldSpec& w, const RobotPose2D& robot,
+                                        const Vec3& ball) {
+  return problems(w, robot, ball, true);
+}
+
+void World::Impl::add_pitch(const FieldSpec& f) {
+  Impl& m = *this;
+  dGeomID ground = dCreatePlane(m.static_space, 0, 0, 1, 0);
+  dGeomSetData(ground, m.tag(Tag::kGround));
+  for (const PitchShape& s : pitch_shapes(f)) {
+    dGeomID g = s.cylinder ? dCreateCylinder(m.static_space, s.size.x(), s.size.z())
+                           : dCreateBox(m.static_space, s.size.x(), s.size.y(), s.size.z());
+    dGeomSetPosition(g, s.centre.x(), s.centre.y(), s.centre.z());
+    dGeomSetData(g, m.tag(Tag::kStatic));
   }
 }
 
@@ -317,6 +405,8 @@ uint64_t World::servo_saturations() const {
 }
 
 void World::reset(const RobotPose2D& robot, const JointArray& joints, const Vec3& ball) {
+  if (const std::vector<std::string> p = problems(spec_, robot, ball, false); !p.empty())
+    throw std::runtime_error(p.front());
   Impl& m = *impl_;
   // Forward kinematics of the links at `joints` (links are in depth-first order: a joint's
   // child always comes after its parent).

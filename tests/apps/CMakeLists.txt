@@ -105,3 +105,45 @@ add_test(NAME cli.sim_the_learned_gait_runs
                  "-DSTDOUT_HAS=\"fell\": false" -P ${cmp})
 set_tests_properties(cli.sim_bad_gait cli.robot_bad_gait cli.sim_the_learned_gait_runs
                      PROPERTIES LABELS cli)
+
+# Hostile inputs (issue: reliability): each is refused with exit 2 and a message naming the
+# option, file or line -- never an abort, a silent default, a dropped row or a wrapped number.
+set(hostile "${here}/hostile")
+set(sim_cmd "$<TARGET_FILE:quadfuzz>;sim;--seconds;1")
+set(hostile_tests "")
+function(qf_hostile name expect cmd)  # cmd: the command line, a ;-list; then -DINPUT=...
+  add_test(NAME cli.hostile.${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${ARGN} -DEXIT=2 "-DSTDERR_HAS=${expect}" -P ${cmp})
+  set_tests_properties(cli.hostile.${name} PROPERTIES LABELS "cli;fault")
+endfunction()
+qf_hostile(sim_x_nan "--x-mm: expected a finite number, got 'nan'" "${sim_cmd};--x-mm;nan")
+qf_hostile(sim_heading_inf "--heading-deg: expected a finite number, got 'inf'" "${sim_cmd};--heading-deg;inf")
+qf_hostile(sim_x_huge "--x-mm: expected a number in [-10000, 10000], got 1e300" "${sim_cmd};--x-mm;1e300")
+qf_hostile(sim_seconds_nan "--seconds: expected a finite number, got 'nan'" "${sim_cmd};--seconds;nan")
+qf_hostile(sim_seconds_beyond_the_file_cap "--seconds: expected a number in [0.001, 3600], got 1e9" "${sim_cmd};--seconds;1e9")
+qf_hostile(sim_seed_negative "--seed: expected a whole number in [0, 9223372036854775807], got '-1'" "${sim_cmd};--seed;-1")
+qf_hostile(sim_off_pitch "robot: start (5000.0, 0.0) mm is off the pitch" "${sim_cmd};--x-mm;5000")
+qf_hostile(sim_ball_on_a_post "ball: start (2720.0, 400.0) mm overlaps a goal post" "${sim_cmd};--ball-x-mm;2720;--ball-y-mm;400")
+qf_hostile(scenario_off_pitch "scenario_off_pitch.toml: robot: start (9000.0, 0.0) mm is off the pitch"
+           "${sim_cmd};--scenario;${hostile}/scenario_off_pitch.toml")
+set(eval_cmd "$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/approach.toml;--env;step;--starts")
+qf_hostile(eval_start_off_pitch "starts_off_pitch.csv:3: robot: start (50000.0, 0.0) mm is off the pitch"
+           "${eval_cmd};${hostile}/starts_off_pitch.csv")
+qf_hostile(eval_start_huge "starts_huge.csv:2: robot: the start pose must be finite and within 1 km"
+           "${eval_cmd};${hostile}/starts_huge.csv")
+qf_hostile(eval_ball_on_a_post "starts_ball_on_post.csv:2: ball: start (2720.0, 400.0) mm overlaps a goal post"
+           "${eval_cmd};${hostile}/starts_ball_on_post.csv")
+qf_hostile(flc_check_endless_input "/dev/zero: larger than 1048576 bytes" "$<TARGET_FILE:quadfuzz>;flc;check;--fll;/dev/zero")
+qf_hostile(flc_eval_unparseable_first_row "stdin:1: expected 3 comma-separated numbers, got '1e400,16,20'" "$<TARGET_FILE:quadfuzz>;flc;eval;--fll;${hand}" -DINPUT=${hostile}/flc_eval_unparseable_first_row.csv)
+qf_hostile(flc_eval_empty_field_first_row "stdin:1: expected 3 comma-separated numbers, got '0,,0'" "$<TARGET_FILE:quadfuzz>;flc;eval;--fll;${hand}" -DINPUT=${hostile}/flc_eval_empty_field_first_row.csv)
+qf_hostile(flc_check_singletons_merged_in_fixed_point
+           "merged_singletons.fll: output command: MF = 0 and LF = 9.9999999999999995e-07 are both 0 in Q16.16"
+           "$<TARGET_FILE:quadfuzz>;flc;check;--fll;${hostile}/merged_singletons.fll")
+# A UTF-8 byte-order mark is accepted everywhere (toml++ accepts it in TOML).
+add_test(NAME cli.hostile.flc_check_bom COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;flc;check;--fll;${hostile}/bom.fll" -P ${cmp})
+add_test(NAME cli.hostile.flc_eval_bom_header
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;flc;eval;--fll;${hand}" -DINPUT=${hostile}/flc_eval_bom_header.csv
+                 "-DSTDOUT_HAS=0" -P ${cmp})
+add_test(NAME cli.hostile.eval_starts_bom_crlf
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${eval_cmd};${hostile}/starts_bom_crlf.csv;--json" "-DSTDOUT_HAS=\"starts\": 1" -P ${cmp})
+set_tests_properties(cli.hostile.flc_check_bom cli.hostile.flc_eval_bom_header cli.hostile.eval_starts_bom_crlf
+                     PROPERTIES LABELS "cli;fault")

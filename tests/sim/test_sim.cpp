@@ -327,6 +327,54 @@ TEST(World, AKickedBallRollsOutAgainstItsRollingResistance) {
   }
 }
 
+// Starts ODE cannot take, or that lie off the pitch, are named; a world refuses the first
+// kind with an exception instead of aborting in ODE's assertions.
+TEST(World, StartsOffThePitchOrInsideAPostAreNamed) {
+  WorldSpec spec;  // legged2005: lines at 2700 / 1800 mm, carpet 300 mm beyond
+  const RobotPose2D home{-1.0, 0, 0};
+  EXPECT_TRUE(start_problems(spec, home, Vec3(0.5, 0, 0)).empty());
+  EXPECT_TRUE(start_problems(spec, {2.99, 2.09, 0}, Vec3(-2.99, -2.09, 0)).empty());
+  auto first = [&](const RobotPose2D& r, const Vec3& b) {
+    const auto p = start_problems(spec, r, b);
+    return p.empty() ? std::string() : p.front();
+  };
+  EXPECT_EQ(first({3.01, 0, 0}, Vec3(0.5, 0, 0)),
+            "robot: start (3010.0, 0.0) mm is off the pitch (the carpet is |x| <= 3000 mm, |y| "
+            "<= 2100 mm)");
+  EXPECT_EQ(first({std::nan(""), 0, 0}, Vec3(0.5, 0, 0)),
+            "robot: the start pose must be finite and within 1 km");
+  EXPECT_EQ(first({0, 0, 7}, Vec3(0.5, 0, 0)), "robot: the start heading must be within +-360 deg");
+  EXPECT_EQ(first(home, Vec3(0.5, 50, 0)),
+            "ball: start (500.0, 50000.0) mm is off the pitch (the carpet is |x| <= 3000 mm, |y| <= "
+            "2100 mm)");
+  // The post at (2720, 400) mm, radius 20 mm; the ball's radius 42 mm.
+  EXPECT_EQ(first(home, Vec3(2.72, 0.4, 0)),
+            "ball: start (2720.0, 400.0) mm overlaps a goal post at (2720.0, 400.0) mm (the ball's "
+            "radius is 42 mm)");
+  EXPECT_NE(first(home, Vec3(2.72, 0.4 - 0.061, 0)), "");
+  EXPECT_EQ(first(home, Vec3(2.72, 0.4 - 0.063, 0)), "");   // just clear of it
+  EXPECT_EQ(first(home, Vec3(2.85, 0.0, 0)), "");           // inside the goal, clear of its walls
+  EXPECT_NE(first(home, Vec3(2.85, 0.39, 0)).find("overlaps a goal wall"), std::string::npos);
+  // legged2004: inside the walls, the ball clear of them by its radius.
+  spec.field = *FieldSpec::preset_named("legged2004");
+  const double hy = spec.field.width_m / 2 + spec.field.wall_margin_m;
+  EXPECT_EQ(first(home, Vec3(0, hy - 0.05, 0)), "");
+  EXPECT_NE(first(home, Vec3(0, hy - 0.03, 0)).find("off the pitch"), std::string::npos);
+
+  // The world: a ball parked far off (walks without a ball) is fine; a post is not.
+  const RobotDescription r = robot();
+  World w(r, WorldSpec{});
+  JointArray stance{};
+  EXPECT_NO_THROW(w.reset(home, stance, Vec3(50, 50, 0)));
+  try {
+    w.reset(home, stance, Vec3(2.72, 0.4, 0));
+    ADD_FAILURE() << "a ball inside a post was placed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("overlaps a goal post"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(w.reset({std::nan(""), 0, 0}, stance, Vec3(0.5, 0, 0)), std::runtime_error);
+}
+
 TEST(World, FieldPresets) {
   const auto f4 = FieldSpec::preset_named("legged2004");
   ASSERT_TRUE(f4);
@@ -368,6 +416,49 @@ TEST(Urdf, BrokenFilesNameTheElement) {
   EXPECT_FALSE(r.robot);
   EXPECT_TRUE(has(r, "broken.urdf: not a valid URDF"));
   EXPECT_TRUE(has(load_robot("/nonexistent.urdf"), "/nonexistent.urdf: cannot open for reading"));
+}
+
+// Numbers ODE would abort on (dMassCheck, dxNormalize4) are errors naming the element.
+TEST(Urdf, InertiasAndOriginsOdeCannotTakeAreErrors) {
+  const std::string good = read(kUrdf);
+  auto broken = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const size_t at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+    return load_robot_from_string(s, "broken.urdf");
+  };
+  auto says = [](const RobotLoad& r, const std::string& text) {
+    EXPECT_FALSE(r.robot);
+    for (const auto& e : r.errors)
+      if (e.find(text) != std::string::npos) return true;
+    return false;
+  };
+  const std::string body_inertia =
+      "<inertia ixx=\"1.156e-03\" ixy=\"0\" ixz=\"0\" iyy=\"2.900e-03\" iyz=\"0\" "
+      "izz=\"3.256e-03\"/>";
+  const std::string pd = "broken.urdf: link 'body': inertia must be positive definite";
+  for (const char* bad : {
+           "<inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>",
+           "<inertia ixx=\"-1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"2.9e-3\" iyz=\"0\" "
+           "izz=\"3.2e-3\"/>",
+           // symmetric with positive diagonal, yet indefinite
+           "<inertia ixx=\"1e-3\" ixy=\"5e-3\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
+           "izz=\"1e-3\"/>",
+           // positive definite, but one moment exceeds the sum of the other two
+           "<inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
+           "izz=\"3e-3\"/>",
+           "<inertia ixx=\"nan\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
+           "izz=\"1e-3\"/>"})
+    EXPECT_TRUE(says(broken(body_inertia, bad), pd)) << bad;
+  EXPECT_TRUE(says(broken("<origin xyz=\"0.065 0.0625 0\" rpy=\"0 0 0\"/>",
+                          "<origin xyz=\"1e300 0.0625 0\" rpy=\"0 0 0\"/>"),
+                   "broken.urdf: joint 'lf_j1': origin must be finite and within 10 m"));
+  EXPECT_TRUE(says(broken("<origin xyz=\"0.065 0.0625 0\" rpy=\"0 0 0\"/>",
+                          "<origin xyz=\"0.065 0.0625 0\" rpy=\"inf 0 0\"/>"),
+                   "broken.urdf: not a valid URDF"));  // urdfdom's own check
+  EXPECT_TRUE(says(broken("<mass value=\"0.7500\"/>", "<mass value=\"1e300\"/>"),
+                   "link 'body': mass must be >= 0 and <= 1000 kg"));
 }
 
 }  // namespace

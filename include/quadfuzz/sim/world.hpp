@@ -76,6 +76,16 @@ struct RobotPose2D {
   double x_m = 0, y_m = 0, heading_rad = 0;
 };
 
+/// How far beyond the lines a pitch without walls is carpeted (starts may lie there).
+inline constexpr double kCarpetMarginM = 0.3;
+
+/// Why the robot and the ball cannot start at `robot` and `ball` (empty: they can), each
+/// "robot: ..." or "ball: ...": finite, on the carpet (the lines plus kCarpetMarginM, or
+/// inside the walls), the ball clear of the goals' posts and walls (ODE aborts on a ball
+/// started inside a post).
+std::vector<std::string> start_problems(const WorldSpec& w, const RobotPose2D& robot,
+                                        const Vec3& ball);
+
 struct Truth {
   int64_t utime = 0;
   Pose body = Pose::Identity();  // body frame in the field frame
@@ -99,7 +109,9 @@ class World {
   World& operator=(const World&) = delete;
 
   /// Places the robot (all joints at `joints`, paws on the ground) and the ball; zero
-  /// velocities. The body height is found from the lowest collision shape.
+  /// velocities. The body height is found from the lowest collision shape. Throws
+  /// std::runtime_error if ODE cannot simulate the start: not finite, beyond 1 km (a ball
+  /// parked out of the way is fine), or the ball inside a goal's post or wall.
   void reset(const RobotPose2D& robot, const JointArray& joints, const Vec3& ball);
 
   /// Servo targets for the following steps (clamped to the joint limits).
