@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace quadfuzz::apps {
 
@@ -54,8 +55,8 @@ inline CLI::Validator non_negative_number() {
 inline CLI::Validator seed_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        const std::string bad = "expected a whole number in [0, 9223372036854775807], got '" +
-                                text + "'";
+        const std::string bad =
+            "expected a whole number in [0, 9223372036854775807], got '" + text + "'";
         if (text.empty() || text.size() > 19) return bad;
         for (const char c : text)
           if (c < '0' || c > '9') return bad;
@@ -63,6 +64,33 @@ inline CLI::Validator seed_number() {
         return {};
       },
       "SEED");
+}
+
+/// With `anchor` (say --resume) given, every other option of `cmd` given but those in
+/// `allowed` is refused by name: a resumed run keeps the settings its checkpoint holds, and
+/// an option that would be ignored must not be taken in silence. Throws
+/// CLI::ValidationError naming them.
+inline void refuse_beside(const CLI::App& cmd, const std::string& anchor,
+                          const std::vector<std::string>& allowed) {
+  const CLI::Option* a = cmd.get_option_no_throw(anchor);
+  if (a == nullptr || a->count() == 0) return;
+  std::string refused;
+  for (const CLI::Option* opt : cmd.get_options()) {
+    const std::string name = opt->get_name();
+    if (opt == a || opt->count() == 0 || name == "--help") continue;
+    bool ok = false;
+    for (const std::string& n : allowed)
+      ok = ok || n == name;
+    if (!ok) refused += (refused.empty() ? "" : ", ") + name;
+  }
+  if (refused.empty()) return;
+  std::string keep;
+  for (const std::string& n : allowed)
+    keep += (keep.empty() ? "" : ", ") + n;
+  throw CLI::ValidationError(refused, "not with " + anchor +
+                                          ": the run keeps the settings it started with (its "
+                                          "checkpoint and command.json); only " +
+                                          keep + " may be given beside " + anchor);
 }
 
 /// The exit status for a CLI11 error: the project's own (CLI::RuntimeError(2): bad input,

@@ -1,7 +1,7 @@
 #include "csv.hpp"
 
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 
 namespace quadfuzz::apps {

@@ -9,16 +9,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "csv.hpp"
+#include "quadfuzz/core/text_file.hpp"
 #include "quadfuzz/learning/diagnosis.hpp"
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/learning/parallel.hpp"
 #include "quadfuzz/learning/payoff.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/trials/trials.hpp"
-#include "quadfuzz/core/text_file.hpp"
 #include "setup.hpp"
-#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -53,9 +53,9 @@ std::vector<Start> read_starts(const std::string& path, const sim::WorldSpec& wo
     const Start s{v[0], v[1], v[2], v[3], v[4]};
     // On the pitch, clear of the goals: a start ODE cannot take is named here, before any
     // run (a run that throws would cost the batch).
-    const std::vector<std::string> problems = sim::start_problems(
-        world, {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180},
-        sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0));
+    const std::vector<std::string> problems =
+        sim::start_problems(world, {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180},
+                            sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0));
     for (const std::string& e : problems)
       std::cerr << "quadfuzz eval: " << path << ":" << n << ": " << e << "\n";
     if (!problems.empty()) throw CLI::RuntimeError(2);
@@ -294,7 +294,8 @@ void add_eval_command(CLI::App& app) {
   add_gait_option(*cmd, o->gait);
   cmd->add_option("--starts", o->starts, "CSV: x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm")
       ->required();
-  auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)")->check(seed_number());
+  auto* seed_opt = cmd->add_option("--seed", o->seed, "base seed (default: the scenario's)")
+                       ->check(seed_number());
   cmd->add_option("--env", o->env,
                   "ode (the lockstep simulation) | step (the learners' step-model environment: "
                   "the same behaviours, camera and delay, the body moved by the step model)")

@@ -8,9 +8,9 @@
 #include <variant>
 
 #include "csv.hpp"
+#include "quadfuzz/core/text_file.hpp"
 #include "quadfuzz/fuzzy/flc.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
-#include "quadfuzz/core/text_file.hpp"
 
 namespace quadfuzz::apps {
 namespace {

@@ -6,10 +6,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "quadfuzz/learning/atomic_file.hpp"
-#include "quadfuzz/learning/identify.hpp"
-#include "setup.hpp"
 #include "cli_checks.hpp"
+#include "quadfuzz/learning/identify.hpp"
+#include "quadfuzz/learning/run_files.hpp"
+#include "setup.hpp"
 
 namespace quadfuzz::apps {
 
@@ -30,7 +30,8 @@ void add_identify_command(CLI::App& app) {
   cmd->add_option("--steps", o->id.steps, "steps to record")->check(number_in(1, 10'000'000));
   cmd->add_option("--steps-per-run", o->id.steps_per_run, "back to the start after this many")
       ->check(number_in(1, 100'000));
-  cmd->add_option("--seed", o->id.seed, "seed of the command sequence and the physics")->check(seed_number());
+  cmd->add_option("--seed", o->id.seed, "seed of the command sequence and the physics")
+      ->check(seed_number());
   add_gait_option(*cmd, o->gait);
   cmd->add_option("--out", o->out, "write the model here (TOML; default: stdout)");
   cmd->add_flag("--json", o->json, "print a JSON summary (per-command means, mm and deg)");

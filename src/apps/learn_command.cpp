@@ -15,13 +15,14 @@
 #include <quadfuzz/learning_t.hpp>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/learning/run.hpp"
+#include "quadfuzz/learning/run_files.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
 #include "robot_setup.hpp"
 #include "setup.hpp"
-#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -167,8 +168,13 @@ learning::LearningRun start_or_resume(const LearnOptions& o, const std::string& 
                                       const Sources& src, const learning::Env& env,
                                       const scenario::Scenario& sc) {
   try {
-    if (!o.resume.empty())
-      return learning::LearningRun::resume(env, sc.task.payoff, dir, o.cfg.threads);
+    if (!o.resume.empty()) {
+      learning::LearningRun run =
+          learning::LearningRun::resume(env, sc.task.payoff, dir, o.cfg.threads);
+      if (!run.resume_warning().empty())
+        std::cerr << kProgram << ": warning: " << run.resume_warning() << "\n";
+      return run;
+    }
     learning::LearnConfig cfg = o.cfg;
     cfg.stages = *learning::stages_named(o.stages);
     cfg.method = *learning::method_named(o.method);
@@ -176,10 +182,9 @@ learning::LearningRun start_or_resume(const LearnOptions& o, const std::string& 
     cfg.grid.field_starts = o.grid_starts == "field";
     auto fll = fuzzy::read_fll_file(o.flc);
     if (!fll.spec) fail_and_exit(kProgram, fll.errors);
-    if (fs::exists(fs::path(dir) / "checkpoint.json"))
+    if (learning::has_checkpoint(dir))
       fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with "
                                      "--resume, or choose another folder)"});
-    fs::create_directories(dir);
     learning::write_file_atomically((fs::path(dir) / "command.json").string(),
                                     command_json(src, o.flc).dump(2) + "\n");
     return learning::LearningRun::start(env, *fll.spec, sc.task.payoff, cfg, dir);
@@ -221,6 +226,14 @@ void run_learn(const LearnOptions& o) {
   if (o.resume.empty() == o.out.empty())
     fail_and_exit(kProgram, {"give either --out DIR (a new run) or --resume DIR"});
   const std::string dir = o.resume.empty() ? o.out : o.resume;
+  // One run per folder: the lock is held until the program ends.
+  std::optional<learning::RunLock> lock;
+  try {
+    if (o.resume.empty()) fs::create_directories(dir);
+    if (fs::is_directory(dir)) lock.emplace(dir);  // else: no run to resume, said below
+  } catch (const std::exception& e) {
+    fail_and_exit(kProgram, {e.what()});
+  }
   const Sources src = o.resume.empty() ? o.src : read_command_json(fs::path(dir) / "command.json");
   const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
   check_step_or_exit(kProgram, sc, src.scenario);
@@ -287,7 +300,8 @@ void add_learn_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "the run's folder (checkpoint, CSV, FLL files)");
   cmd->add_option("--resume", o->resume, "continue the run in this folder");
-  cmd->add_option("--seed", o->cfg.seed, "the run's seed (starts, noise, exploration, GA)")->check(seed_number());
+  cmd->add_option("--seed", o->cfg.seed, "the run's seed (starts, noise, exploration, GA)")
+      ->check(seed_number());
   cmd->add_option("--method", o->method, "structure learning: grid | fql")
       ->check(CLI::IsMember({"grid", "fql"}));
   cmd->add_option("--starts-per-cell", o->cfg.grid.starts_per_cell, "grid: trials per command")
@@ -305,7 +319,8 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--episodes", o->cfg.fql.episodes, "fql: episodes")
       ->check(number_in(1, 10'000'000));
   cmd->add_option("--fql-initial-q", o->cfg.fql.initial_q,
-                  "fql: every q-value's start (above every payoff: optimistic exploration)");
+                  "fql: every q-value's start (above every payoff: optimistic exploration)")
+      ->check(number_in(-1e6, 1e6));
   cmd->add_option("--fql-learning-rate", o->cfg.fql.learning_rate, "fql: eta")
       ->check(number_in(1e-9, 1.0));
   cmd->add_option("--fql-epsilon", o->cfg.fql.epsilon,
@@ -342,7 +357,11 @@ void add_learn_command(CLI::App& app) {
       ->check(number_in(1, 1'000'000));
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar on the terminal");
   cmd->add_flag("--json", o->json, "print a JSON summary at the end");
-  cmd->callback([o] { run_learn(*o); });
+  cmd->callback([o, cmd] {
+    refuse_beside(*cmd, "--resume",
+                  {"--threads", "--lcm-url", "--log", "--stop-after", "--no-progress", "--json"});
+    run_learn(*o);
+  });
 }
 
 }  // namespace quadfuzz::apps

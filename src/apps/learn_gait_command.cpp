@@ -7,10 +7,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "quadfuzz/learning/gait_run.hpp"
+#include "quadfuzz/learning/run_files.hpp"
 #include "quadfuzz/trials/trials.hpp"
 #include "setup.hpp"
-#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {
@@ -52,8 +53,13 @@ learning::GaitBatchFitness batch_fitness(trials::Runner& runner, const sim::Robo
 
 learning::GaitRun start_or_resume(const LearnGaitOptions& o, const std::string& dir, bool leader) {
   try {
-    if (!o.resume.empty()) return learning::GaitRun::resume(dir, leader);
-    if (fs::exists(fs::path(dir) / "checkpoint.json"))
+    if (!o.resume.empty()) {
+      learning::GaitRun run = learning::GaitRun::resume(dir, leader);
+      if (leader && !run.resume_warning().empty())
+        std::cerr << kProgram << ": warning: " << run.resume_warning() << "\n";
+      return run;
+    }
+    if (learning::has_checkpoint(dir))
       fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with --resume, "
                                      "or choose another folder)"});
     learning::GaitLearnConfig cfg = o.cfg;
@@ -79,6 +85,14 @@ void run_learn_gait(const LearnGaitOptions& o) {
   const scenario::Scenario sc = load_scenario_or_exit(kProgram, o.scenario);
   check_step_or_exit(kProgram, sc, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
+  // One run per folder (the leader writes it): the lock is held until the program ends.
+  std::optional<learning::RunLock> lock;
+  if (runner->leader()) try {
+      if (o.resume.empty()) fs::create_directories(dir);
+      if (fs::is_directory(dir)) lock.emplace(dir);  // else: no run to resume, said below
+    } catch (const std::exception& e) {
+      fail_and_exit(kProgram, {e.what()});
+    }
   learning::GaitRun run = start_or_resume(o, dir, runner->leader());
   const bool bar = runner->leader() && !o.no_progress && ::isatty(2);
   try {
@@ -137,13 +151,15 @@ void add_learn_gait_command(CLI::App& app) {
   cmd->add_option("--scenario", o->scenario, "the world (pitch, physics, model) of the trials")
       ->check(CLI::ExistingFile);
   cmd->add_option("--seed", o->cfg.seed, "the optimiser's seed")->check(seed_number());
-  cmd->add_option("--trial-seed", o->cfg.fitness.seed, "trial k uses seed S + k")->check(seed_number());
+  cmd->add_option("--trial-seed", o->cfg.fitness.seed, "trial k uses seed S + k")
+      ->check(seed_number());
   cmd->add_option("--trials", o->cfg.fitness.trials, "trials per gait (odd ones mixed)")
       ->check(number_in(1, 1000));
   cmd->add_option("--seconds", o->cfg.fitness.seconds, "simulated time per trial, s")
       ->check(number_in(1.0, 600.0));
   cmd->add_option("--mixed-seconds", o->cfg.fitness.mixed_s,
-                  "mixed trials: random commands for this long before MF, s");
+                  "mixed trials: random commands for this long before MF, s")
+      ->check(number_in(0.0, 600.0));
   cmd->add_option("--population", o->cfg.ga.population, "GA population")
       ->check(number_in(2, 100000));
   cmd->add_option("--generations", o->cfg.ga.generations, "GA generations")
@@ -158,8 +174,10 @@ void add_learn_gait_command(CLI::App& app) {
       ->check(number_in(2, 100000));
   cmd->add_option("--iterations", o->cfg.pg.iterations, "PG: iterations")
       ->check(number_in(1, 100000));
-  cmd->add_option("--eps", o->cfg.pg.eps, "PG: perturbation, share of each gene's range");
-  cmd->add_option("--step", o->cfg.pg.step, "PG: step length, share of the ranges");
+  cmd->add_option("--eps", o->cfg.pg.eps, "PG: perturbation, share of each gene's range")
+      ->check(number_in(1e-9, 1.0));
+  cmd->add_option("--step", o->cfg.pg.step, "PG: step length, share of the ranges")
+      ->check(number_in(1e-9, 1.0));
   cmd->add_option("--workers", o->runner.workers,
                   "worker processes (default 0: one per core; under --mpi: per rank, default 1)")
       ->check(number_in(0, 1024));
@@ -170,7 +188,11 @@ void add_learn_gait_command(CLI::App& app) {
                   "stop after this many generations (then --resume)");
   cmd->add_flag("--json", o->json, "print a JSON summary");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bar on a terminal");
-  cmd->callback([o] { run_learn_gait(*o); });
+  cmd->callback([o, cmd] {
+    refuse_beside(*cmd, "--resume",
+                  {"--workers", "--mpi", "--stop-after", "--json", "--no-progress"});
+    run_learn_gait(*o);
+  });
 }
 
 }  // namespace quadfuzz::apps

@@ -13,11 +13,11 @@
 #include <nlohmann/json.hpp>
 #include <quadfuzz/lcmtypes/channels.hpp>
 
+#include "cli_checks.hpp"
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/lcm_motion_transport.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "robot_setup.hpp"
-#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {

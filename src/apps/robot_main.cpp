@@ -9,12 +9,12 @@
 #include <nlohmann/json.hpp>
 #include <quadfuzz/lcmtypes/channels.hpp>
 
+#include "cli_checks.hpp"
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/lcm_robot_transport.hpp"
 #include "quadfuzz/runtime/messages.hpp"
 #include "quadfuzz/runtime/robot_controller.hpp"
 #include "robot_setup.hpp"
-#include "cli_checks.hpp"
 #ifdef QF_ROBOT_READS_SCENARIOS
 #include "quadfuzz/scenario/scenario.hpp"
 #endif

@@ -9,13 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/sim_node.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
 #include "quadfuzz/sim/world.hpp"
 #include "setup.hpp"
-#include "cli_checks.hpp"
 
 namespace quadfuzz::apps {
 namespace {

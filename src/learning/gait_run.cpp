@@ -7,7 +7,7 @@
 
 #include "checkpoint.hpp"
 #include "quadfuzz/config/gait_config.hpp"
-#include "quadfuzz/learning/atomic_file.hpp"
+#include "quadfuzz/learning/run_files.hpp"
 
 namespace quadfuzz::gait {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GaitParams, tick_s, cycle_ticks, pattern, duty, stance_height_m,
@@ -83,11 +83,10 @@ GaitRun GaitRun::start(const gait::GaitParams& base, const GaitLearnConfig& cfg,
 }
 
 GaitRun GaitRun::resume(const std::string& dir, bool writer) {
-  const std::string path = (fs::path(dir) / "checkpoint.json").string();
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for reading");
+  const CheckpointFile file = read_checkpoint(dir);
+  const std::string& path = file.path;
   try {
-    const json j = json::parse(f);
+    const json& j = file.json;
     if (j.at("version").get<int>() != kGaitCheckpointVersion)
       throw std::runtime_error(path + ": version: expected " +
                                std::to_string(kGaitCheckpointVersion));
@@ -110,6 +109,7 @@ GaitRun GaitRun::resume(const std::string& dir, bool writer) {
     }
     j.at("history").get_to(r.history_);
     r.elapsed_s_ = j.at("elapsed_s").get<double>();
+    r.resume_warning_ = file.warning;
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
@@ -148,7 +148,7 @@ void GaitRun::checkpoint() const {
                   {"state", state},
                   {"history", history_},
                   {"elapsed_s", elapsed_s_}};
-  write_file_atomically((fs::path(dir_) / "checkpoint.json").string(), j.dump(1) + "\n");
+  write_checkpoint(dir_, j);
   write_file_atomically((fs::path(dir_) / "fitness.csv").string(), fitness_csv(history_));
   std::string header = "The best gait of `quadfuzz learn-gait` (" +
                        std::string(to_string(cfg_.method)) + ") in " + dir_ + " after " +

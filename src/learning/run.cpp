@@ -143,7 +143,7 @@ LearningRun LearningRun::start(const Env& env, const fuzzy::FlcSpec& initial,
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the folder: " + ec.message());
-  if (fs::exists(fs::path(dir) / "checkpoint.json"))
+  if (has_checkpoint(dir))
     throw std::runtime_error(dir +
                              ": holds a checkpoint already (continue it with --resume, or "
                              "choose another folder)");
@@ -155,15 +155,9 @@ LearningRun LearningRun::start(const Env& env, const fuzzy::FlcSpec& initial,
 
 LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, const std::string& dir,
                                 std::optional<int> threads) {
-  const std::string path = (fs::path(dir) / "checkpoint.json").string();
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for reading");
-  json j;
-  try {
-    j = json::parse(f);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": not a checkpoint (" + e.what() + ")");
-  }
+  CheckpointFile file = read_checkpoint(dir);
+  const std::string& path = file.path;
+  json& j = file.json;
   try {
     if (j.at("version").get<int>() != kCheckpointVersion)
       throw std::runtime_error(path + ": version: expected " + std::to_string(kCheckpointVersion));
@@ -225,6 +219,15 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     } else {
       throw std::runtime_error(path + ": stage: expected \"structure\", \"params\" or \"done\"");
     }
+    r.resume_warning_ = file.warning;
+    // The files the checkpoint implies, again: a folder missing one is whole after a resume.
+    if (r.impl_->structure_result)
+      write_file_atomically((fs::path(dir) / "structure.fll").string(),
+                            fuzzy::write_fll(*r.impl_->structure_result));
+    if (r.impl_->stage == Stage::kDone)
+      write_file_atomically((fs::path(dir) / "learned.fll").string(),
+                            fuzzy::write_fll(r.current()));
+    write_file_atomically((fs::path(dir) / "fitness.csv").string(), fitness_csv(r.history_));
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
@@ -304,7 +307,7 @@ void LearningRun::checkpoint() const {
   }
   if (impl_->ga) j["ga"] = ga_state_to_json(impl_->ga->state());
   j["history"] = history_;
-  write_file_atomically((fs::path(dir_) / "checkpoint.json").string(), j.dump(1));
+  write_checkpoint(dir_, std::move(j));
   write_file_atomically((fs::path(dir_) / "fitness.csv").string(), fitness_csv(history_));
 }
 

@@ -269,8 +269,7 @@ std::vector<std::string> problems(const WorldSpec& w, const RobotPose2D& robot, 
     if (distance_to(s, centre) < r) {
       out.push_back("ball: start " + mm(ball.x(), ball.y()) + " overlaps a goal " +
                     (s.cylinder ? "post" : "wall") + " at " + mm(s.centre.x(), s.centre.y()) +
-                    " (the ball's radius is " + std::to_string(int(std::lround(r * 1e3))) +
-                    " mm)");
+                    " (the ball's radius is " + std::to_string(int(std::lround(r * 1e3))) + " mm)");
       break;
     }
   return out;

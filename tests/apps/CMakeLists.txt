@@ -147,3 +147,12 @@ add_test(NAME cli.hostile.eval_starts_bom_crlf
          COMMAND ${CMAKE_COMMAND} "-DCMD=${eval_cmd};${hostile}/starts_bom_crlf.csv;--json" "-DSTDOUT_HAS=\"starts\": 1" -P ${cmp})
 set_tests_properties(cli.hostile.flc_check_bom cli.hostile.flc_eval_bom_header cli.hostile.eval_starts_bom_crlf
                      PROPERTIES LABELS "cli;fault")
+
+# Kill and resume: a learning run SIGKILLed at 20 or more random moments ends with the same
+# learned.fll, structure.fll and fitness.csv as one uninterrupted run; a resume with
+# run-shaping options is refused by name; a second run into a used folder too.
+add_test(NAME cli.learn_killed_20_times_resumes_to_the_same_result
+         COMMAND "${PROJECT_SOURCE_DIR}/tools/kill-resume" $<TARGET_FILE:quadfuzz> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume --kills 20)
+set_tests_properties(cli.learn_killed_20_times_resumes_to_the_same_result PROPERTIES LABELS "cli;fault" TIMEOUT 300)
+qf_hostile(learn_resume_with_other_settings "--population: not with --resume: the run keeps the settings it started with"
+           "$<TARGET_FILE:quadfuzz>;learn;--resume;${CMAKE_CURRENT_BINARY_DIR}/no_such_run;--population;8")

@@ -2,15 +2,18 @@
 // uninterrupted run ends; the thread count does not change a result; a corrupt checkpoint
 // is refused with its name and the field.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/learning/run.hpp"
+#include "quadfuzz/learning/run_files.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 
 namespace quadfuzz::learning {
@@ -132,7 +135,8 @@ TEST(LearningRun, AStartedFolderIsNotOverwrittenAndABadCheckpointIsNamed) {
   const std::vector<std::pair<std::string, std::string>> corruptions = {
       {"{", "checkpoint.json: not a checkpoint"},
       {text.substr(0, text.size() / 2), "checkpoint.json: not a checkpoint"},
-      {R"({"version": 7})", "version: expected 1"},
+      {R"({"version": 7})", "checkpoint.json: not a checkpoint (no checksum)"},
+      {signed_checkpoint(nlohmann::json{{"version", 7}}).dump(), "version: expected 1"},
   };
   for (const auto& [bad, expected] : corruptions) {
     std::ofstream(path) << bad;
@@ -144,6 +148,87 @@ TEST(LearningRun, AStartedFolderIsNotOverwrittenAndABadCheckpointIsNamed) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
   }
+}
+
+// A checkpoint damaged after it was written -- one digit of the GA's RNG state flipped, the
+// file cut short, a history row dropped: valid JSON each but the first -- fails its checksum;
+// the resume names it, takes the previous checkpoint and ends where the uninterrupted run
+// ends. With both damaged, both are named and nothing runs. A missing structure.fll is
+// written again.
+TEST(LearningRun, ADamagedCheckpointIsNamedAndThePreviousOneUsed) {
+  const Rig g = rig();
+  LearnConfig c = small(1);
+  c.stages = LearnConfig::Stages::kParams;
+  const std::string whole = fresh_dir("damaged_whole");
+  LearningRun a = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, c, whole);
+  a.run(nullptr);
+  ASSERT_TRUE(a.done());
+  const std::string d = fresh_dir("damaged");
+  const std::string path = d + "/checkpoint.json", prev = d + "/checkpoint.prev.json";
+  auto damaged = [&](const std::function<std::string(std::string)>& damage) {
+    fs::remove_all(d);
+    LearningRun b = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, c, d);
+    b.run(nullptr, 2);
+    ASSERT_TRUE(fs::exists(prev));
+    const std::string text = read(path);
+    std::ofstream(path, std::ios::trunc) << damage(text);
+    LearningRun r = LearningRun::resume(*g.env, g.scenario.task.payoff, d);
+    EXPECT_NE(r.resume_warning().find(path), std::string::npos) << r.resume_warning();
+    EXPECT_NE(r.resume_warning().find("using the previous checkpoint, " + prev), std::string::npos)
+        << r.resume_warning();
+    EXPECT_EQ(r.history().size(), 1u);  // the previous one: after the first generation
+    r.run(nullptr);
+    ASSERT_TRUE(r.done());
+    EXPECT_EQ(rows(a), rows(r));
+    EXPECT_EQ(read(whole + "/learned.fll"), read(d + "/learned.fll"));
+  };
+  damaged([](std::string t) {  // a digit of the RNG state
+    const size_t at = t.find_first_of("0123456789", t.find("\"rng\""));
+    t[at] = t[at] == '1' ? '2' : '1';
+    return t;
+  });
+  damaged([](std::string t) { return t.substr(0, t.size() * 2 / 3); });
+  damaged([](std::string t) {  // the last history row, as a hand edit would drop it
+    nlohmann::json j = nlohmann::json::parse(t);
+    j["history"].erase(j["history"].size() - 1);
+    return j.dump(1);
+  });
+  // Both damaged: both named.
+  std::ofstream(path, std::ios::trunc) << "{";
+  std::ofstream(prev, std::ios::trunc) << "{}";
+  try {
+    LearningRun::resume(*g.env, g.scenario.task.payoff, d);
+    ADD_FAILURE() << "resumed from two damaged checkpoints";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path + ": not a checkpoint (truncated or not JSON"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find(prev + ": not a checkpoint (no checksum)"), std::string::npos) << what;
+  }
+  // A resume writes the files the checkpoint implies again.
+  fs::remove(whole + "/learned.fll");
+  LearningRun::resume(*g.env, g.scenario.task.payoff, whole);
+  EXPECT_TRUE(fs::exists(whole + "/learned.fll"));
+}
+
+// One run per folder: a second lock on it is refused, naming the holder; the lock goes with
+// its holder.
+TEST(RunLock, ASecondRunIntoOneFolderIsRefused) {
+  const std::string d = fresh_dir("locked");
+  fs::create_directories(d);
+  {
+    RunLock first(d);
+    try {
+      RunLock second(d);
+      ADD_FAILURE() << "two locks on one folder";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(d + ": another run is using this folder (pid " +
+                                           std::to_string(::getpid())),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_NO_THROW(RunLock again(d));
 }
 
 // Every learner runs on either environment: the same run, tiny, in ODE (one trial at a
@@ -161,7 +246,7 @@ TEST(LearningRun, AnInconsistentCheckpointIsRefused) {
   const nlohmann::json good = nlohmann::json::parse(read(path));
   auto refused = [&](const nlohmann::json& bad, const PayoffParams& payoff,
                      const std::string& expected) {
-    std::ofstream(path) << bad.dump();
+    std::ofstream(path) << signed_checkpoint(bad).dump();  // an edit made to pass the checksum
     try {
       LearningRun::resume(*g.env, payoff, d);
       ADD_FAILURE() << "accepted; expected: " << expected;

@@ -344,16 +344,17 @@ TEST(World, StartsOffThePitchOrInsideAPostAreNamed) {
   EXPECT_EQ(first({std::nan(""), 0, 0}, Vec3(0.5, 0, 0)),
             "robot: the start pose must be finite and within 1 km");
   EXPECT_EQ(first({0, 0, 7}, Vec3(0.5, 0, 0)), "robot: the start heading must be within +-360 deg");
-  EXPECT_EQ(first(home, Vec3(0.5, 50, 0)),
-            "ball: start (500.0, 50000.0) mm is off the pitch (the carpet is |x| <= 3000 mm, |y| <= "
-            "2100 mm)");
+  EXPECT_EQ(
+      first(home, Vec3(0.5, 50, 0)),
+      "ball: start (500.0, 50000.0) mm is off the pitch (the carpet is |x| <= 3000 mm, |y| <= "
+      "2100 mm)");
   // The post at (2720, 400) mm, radius 20 mm; the ball's radius 42 mm.
   EXPECT_EQ(first(home, Vec3(2.72, 0.4, 0)),
             "ball: start (2720.0, 400.0) mm overlaps a goal post at (2720.0, 400.0) mm (the ball's "
             "radius is 42 mm)");
   EXPECT_NE(first(home, Vec3(2.72, 0.4 - 0.061, 0)), "");
-  EXPECT_EQ(first(home, Vec3(2.72, 0.4 - 0.063, 0)), "");   // just clear of it
-  EXPECT_EQ(first(home, Vec3(2.85, 0.0, 0)), "");           // inside the goal, clear of its walls
+  EXPECT_EQ(first(home, Vec3(2.72, 0.4 - 0.063, 0)), "");  // just clear of it
+  EXPECT_EQ(first(home, Vec3(2.85, 0.0, 0)), "");          // inside the goal, clear of its walls
   EXPECT_NE(first(home, Vec3(2.85, 0.39, 0)).find("overlaps a goal wall"), std::string::npos);
   // legged2004: inside the walls, the ball clear of them by its radius.
   spec.field = *FieldSpec::preset_named("legged2004");
@@ -438,18 +439,17 @@ TEST(Urdf, InertiasAndOriginsOdeCannotTakeAreErrors) {
       "<inertia ixx=\"1.156e-03\" ixy=\"0\" ixz=\"0\" iyy=\"2.900e-03\" iyz=\"0\" "
       "izz=\"3.256e-03\"/>";
   const std::string pd = "broken.urdf: link 'body': inertia must be positive definite";
-  for (const char* bad : {
-           "<inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>",
-           "<inertia ixx=\"-1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"2.9e-3\" iyz=\"0\" "
-           "izz=\"3.2e-3\"/>",
-           // symmetric with positive diagonal, yet indefinite
-           "<inertia ixx=\"1e-3\" ixy=\"5e-3\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
-           "izz=\"1e-3\"/>",
-           // positive definite, but one moment exceeds the sum of the other two
-           "<inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
-           "izz=\"3e-3\"/>",
-           "<inertia ixx=\"nan\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
-           "izz=\"1e-3\"/>"})
+  for (const char* bad : {"<inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>",
+                          "<inertia ixx=\"-1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"2.9e-3\" iyz=\"0\" "
+                          "izz=\"3.2e-3\"/>",
+                          // symmetric with positive diagonal, yet indefinite
+                          "<inertia ixx=\"1e-3\" ixy=\"5e-3\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
+                          "izz=\"1e-3\"/>",
+                          // positive definite, but one moment exceeds the sum of the other two
+                          "<inertia ixx=\"1e-3\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
+                          "izz=\"3e-3\"/>",
+                          "<inertia ixx=\"nan\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
+                          "izz=\"1e-3\"/>"})
     EXPECT_TRUE(says(broken(body_inertia, bad), pd)) << bad;
   EXPECT_TRUE(says(broken("<origin xyz=\"0.065 0.0625 0\" rpy=\"0 0 0\"/>",
                           "<origin xyz=\"1e300 0.0625 0\" rpy=\"0 0 0\"/>"),

@@ -11,8 +11,8 @@
 namespace quadfuzz::core {
 
 /// Caps for the project's files: far above any real one, far below the memory.
-inline constexpr size_t kMaxConfigBytes = 1u << 20;       // FLL, TOML: 1 MiB
-inline constexpr size_t kMaxDataBytes = 16u << 20;        // a URDF, a starts table: 16 MiB
+inline constexpr size_t kMaxConfigBytes = 1u << 20;        // FLL, TOML: 1 MiB
+inline constexpr size_t kMaxDataBytes = 16u << 20;         // a URDF, a starts table: 16 MiB
 inline constexpr size_t kMaxCheckpointBytes = 256u << 20;  // a learning checkpoint: 256 MiB
 
 /// Reads `path` into `text` (its BOM removed). Returns "" on success, else the error as

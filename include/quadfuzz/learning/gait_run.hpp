@@ -40,8 +40,9 @@ class GaitRun {
   /// A new run from `base` in `dir` (writer: the folder is written).
   static GaitRun start(const gait::GaitParams& base, const GaitLearnConfig& cfg,
                        const std::string& dir, bool writer);
-  /// The run in `dir` as its checkpoint left it. Throws std::runtime_error naming the file
-  /// and the field for a checkpoint that cannot be read.
+  /// The run in `dir` as its newest good checkpoint left it (run_files.hpp:
+  /// read_checkpoint). Throws std::runtime_error naming the file and the field for a
+  /// checkpoint that cannot be read.
   static GaitRun resume(const std::string& dir, bool writer);
 
   /// Generations until the end (or `stop_after` of them, if >= 0), a checkpoint after each;
@@ -55,6 +56,8 @@ class GaitRun {
   double best_fitness() const;
   const std::vector<GenerationRow>& history() const { return history_; }
   const std::string& stage() const;
+  /// Set by resume(): why the newest checkpoint was not used (the previous one was).
+  const std::string& resume_warning() const { return resume_warning_; }
 
  private:
   GaitRun(const gait::GaitParams& base, const GaitLearnConfig& cfg, std::string dir, bool writer);
@@ -67,6 +70,7 @@ class GaitRun {
   std::optional<PolicyGradient> pg_;
   std::vector<GenerationRow> history_;
   double elapsed_s_ = 0;
+  std::string resume_warning_;
 };
 
 }  // namespace quadfuzz::learning

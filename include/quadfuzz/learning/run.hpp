@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "quadfuzz/fuzzy/spec.hpp"
-#include "quadfuzz/learning/atomic_file.hpp"
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/learning/ga.hpp"
+#include "quadfuzz/learning/run_files.hpp"
 #include "quadfuzz/learning/structure.hpp"
 
 namespace quadfuzz::learning {
@@ -71,7 +71,9 @@ class LearningRun {
                            const PayoffParams& payoff, const LearnConfig& config,
                            const std::string& dir);
   /// Continues the run saved in `dir` with its own configuration (only the thread count
-  /// may change). Errors name the checkpoint and the field.
+  /// may change), from its newest good checkpoint (run_files.hpp: read_checkpoint), and
+  /// writes the files the checkpoint implies (structure.fll, learned.fll, fitness.csv) again
+  /// where one is missing. Errors name the checkpoint and the field.
   static LearningRun resume(const Env& env, const PayoffParams& payoff, const std::string& dir,
                             std::optional<int> threads = std::nullopt);
 
@@ -91,6 +93,8 @@ class LearningRun {
   /// After the GA: the validation payoff of the individual kept (the best on the validation
   /// set of the final population, the best-so-far and the GA's starting individual).
   double selected_payoff() const { return selected_payoff_; }
+  /// Set by resume(): why the newest checkpoint was not used (the previous one was).
+  const std::string& resume_warning() const { return resume_warning_; }
   ~LearningRun();
   LearningRun(LearningRun&&) noexcept;
 
@@ -110,6 +114,7 @@ class LearningRun {
   std::vector<GenerationRow> history_;
   double wall_[2] = {0, 0};
   double selected_payoff_ = 0;
+  std::string resume_warning_;
 };
 
 /// The first generation of `stage` whose mean reaches `fraction` of the stage's final best
