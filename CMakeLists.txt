@@ -10,6 +10,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(QF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(QF_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
 option(QF_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(QF_SANITIZE_THREAD "Build with ThreadSanitizer (the tsan preset; not with QF_SANITIZE)" OFF)
+if(QF_SANITIZE AND QF_SANITIZE_THREAD)
+  message(FATAL_ERROR "QF_SANITIZE and QF_SANITIZE_THREAD exclude each other")
+endif()
+# The libFuzzer targets of tests/fuzz (clang only; meant beside QF_SANITIZE: the asan preset).
+option(QF_FUZZ "Build the libFuzzer targets and their ctest runs (label fuzz)" OFF)
+if(QF_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "QF_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+endif()
 # The on-robot build (the cross presets): only what runs on the robot -- fuzzy, gait,
 # behaviors, the LCM-free runtime, the message types' encoding -- and their tests; no
 # simulator, no host programs, no host-only test oracles.

@@ -4,11 +4,14 @@
 #               write its LCM log and plots to out/
 #   make cross  the on-robot targets (mipsel, armhf, aarch64, big-endian mips): cross-build the
 #               core and quadfuzz-robot, run their tests under qemu-user, footprint report
-# Other targets: deps, build, asan, format, clean.
+#   make asan   AddressSanitizer + UndefinedBehaviorSanitizer build (clang) and every test, the
+#               libFuzzer targets' short runs included (ctest label fuzz)
+#   make tsan   ThreadSanitizer build of the threaded parts and their tests (label tsan)
+# Other targets: deps, build, format, clean.
 
 PRESET ?= default
 
-.PHONY: all deps build test run asan cross format clean
+.PHONY: all deps build test run asan tsan cross format clean
 
 all: build
 
@@ -31,6 +34,9 @@ run: build
 
 asan: deps
 	cmake --workflow --preset asan
+
+tsan: deps
+	cmake --workflow --preset tsan
 
 # preset:triplet; LCM for quadfuzz-robot comes from Debian's packages of the target
 # (tools/fetch-target-lcm; exit 3: Debian has none, as for mips, and the core is built alone).

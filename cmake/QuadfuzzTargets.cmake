@@ -7,10 +7,18 @@ set(QF_WARNINGS -Wall -Wextra -Werror)
 # a*b+c on ARM and MIPS by default).
 add_compile_options(-ffp-contract=off)
 
+set(QF_SANITIZER_LINK "")
 if(QF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  set(QF_SANITIZER_LINK -fsanitize=address,undefined)
+elseif(QF_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  set(QF_SANITIZER_LINK -fsanitize=thread)
+endif()
+add_link_options(${QF_SANITIZER_LINK})
+if(QF_FUZZ)  # coverage for libFuzzer in all of the project's code; main() only in the targets
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # qf_warnings(<target>): the project's own code compiles warning-free.
@@ -36,8 +44,8 @@ function(qf_add_module name)
   if(ARG_CORE AND QF_CORE_NO_EXCEPTIONS)
     target_compile_options(quadfuzz_${name} PRIVATE -fno-exceptions -fno-rtti)
   endif()
-  if(QF_SANITIZE)  # instrumented archives need the sanitizer runtimes wherever they are linked
-    target_link_options(quadfuzz_${name} INTERFACE -fsanitize=address,undefined)
+  if(QF_SANITIZER_LINK)  # instrumented archives need the sanitizer runtimes wherever linked
+    target_link_options(quadfuzz_${name} INTERFACE ${QF_SANITIZER_LINK})
   endif()
   install(TARGETS quadfuzz_${name} EXPORT quadfuzzTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

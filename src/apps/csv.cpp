@@ -1,8 +1,11 @@
 #include "csv.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <sstream>
+#include <utility>
 
 namespace quadfuzz::apps {
 
@@ -51,6 +54,36 @@ bool is_header_row(const std::string& line) {
     if (comma == std::string::npos) return true;
     start = comma + 1;
   }
+}
+
+StartsLoad parse_starts(const std::string& text, const std::string& source,
+                        const sim::WorldSpec& world) {
+  StartsLoad out;
+  std::istringstream f(text);
+  std::string line;
+  std::vector<double> v;
+  bool first_row = true;
+  for (int n = 1; std::getline(f, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (std::exchange(first_row, false) && is_header_row(line)) continue;
+    const std::string where = source + ":" + std::to_string(n) + ": ";
+    const bool ok = parse_csv_row(line, v) && v.size() == 5 &&
+                    std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
+    if (!ok) {
+      out.errors.push_back(where + "expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm");
+      continue;
+    }
+    const Start s{v[0], v[1], v[2], v[3], v[4]};
+    const std::vector<std::string> problems =
+        sim::start_problems(world, {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180},
+                            sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0));
+    for (const std::string& e : problems)
+      out.errors.push_back(where + e);
+    if (problems.empty()) out.starts.push_back(s);
+  }
+  if (out.starts.empty() && out.errors.empty()) out.errors.push_back(source + ": no starts");
+  return out;
 }
 
 }  // namespace quadfuzz::apps

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "quadfuzz/sim/world.hpp"
+
 namespace quadfuzz::apps {
 
 /// One number, surrounding blanks allowed; "nan", "inf" and "-inf" too (the caller decides
@@ -19,5 +21,21 @@ bool parse_csv_row(const std::string& line, std::vector<double>& values);
 /// '-' or blanks) and none a number. A row that is neither numbers nor names ("1e400,16,20",
 /// "0,,0") is an error for the caller to report, never a header to skip.
 bool is_header_row(const std::string& line);
+
+/// One row of a starts file (`quadfuzz eval --starts`), in the file's units.
+struct Start {
+  double x_mm, y_mm, heading_deg, ball_x_mm, ball_y_mm;
+};
+
+struct StartsLoad {
+  std::vector<Start> starts;
+  std::vector<std::string> errors;  // "SOURCE:LINE: ..."; none: every row is a start
+};
+
+/// A starts file's text: x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm per row; '#' comments,
+/// blank lines and a header row allowed, CRLF too. Every row must be 5 finite numbers and a
+/// start `world` can take (sim::start_problems); a file without a row is an error.
+StartsLoad parse_starts(const std::string& text, const std::string& source,
+                        const sim::WorldSpec& world);
 
 }  // namespace quadfuzz::apps

@@ -23,49 +23,19 @@
 namespace quadfuzz::apps {
 namespace {
 
-struct Start {
-  double x_mm, y_mm, heading_deg, ball_x_mm, ball_y_mm;
-};
-
-// x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm per row; a header row and '#' comments allowed.
+// The starts file, every row checked (on the pitch, clear of the goals: a start ODE cannot
+// take is named here, before any run, where a run that throws would cost the batch).
 std::vector<Start> read_starts(const std::string& path, const sim::WorldSpec& world) {
   std::string text;
   if (const std::string e = core::read_text_file(path, core::kMaxDataBytes, text); !e.empty()) {
     std::cerr << "quadfuzz eval: " << e << "\n";
     throw CLI::RuntimeError(2);
   }
-  std::istringstream f(text);
-  std::vector<Start> out;
-  std::string line;
-  std::vector<double> v;
-  bool first_row = true;
-  for (int n = 1; std::getline(f, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (std::exchange(first_row, false) && is_header_row(line)) continue;
-    const bool ok = parse_csv_row(line, v) && v.size() == 5 &&
-                    std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
-    if (!ok) {
-      std::cerr << "quadfuzz eval: " << path << ":" << n
-                << ": expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm\n";
-      throw CLI::RuntimeError(2);
-    }
-    const Start s{v[0], v[1], v[2], v[3], v[4]};
-    // On the pitch, clear of the goals: a start ODE cannot take is named here, before any
-    // run (a run that throws would cost the batch).
-    const std::vector<std::string> problems =
-        sim::start_problems(world, {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180},
-                            sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0));
-    for (const std::string& e : problems)
-      std::cerr << "quadfuzz eval: " << path << ":" << n << ": " << e << "\n";
-    if (!problems.empty()) throw CLI::RuntimeError(2);
-    out.push_back(s);
-  }
-  if (out.empty()) {
-    std::cerr << "quadfuzz eval: " << path << ": no starts\n";
-    throw CLI::RuntimeError(2);
-  }
-  return out;
+  StartsLoad load = parse_starts(text, path, world);
+  for (const std::string& e : load.errors)
+    std::cerr << "quadfuzz eval: " << e << "\n";
+  if (!load.errors.empty()) throw CLI::RuntimeError(2);
+  return std::move(load.starts);
 }
 
 struct EvalOptions {

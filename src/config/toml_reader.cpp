@@ -2,14 +2,103 @@
 #include "quadfuzz/core/text_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace quadfuzz::config {
 
+namespace {
+
+bool bare_key_char(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+}  // namespace
+
+std::string toml_text_problem(const std::string& text, const std::string& source) {
+  enum class In { kCode, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral } in = In::kCode;
+  int line = 1;
+  bool line_start = true;  // only blanks so far on this line (outside strings)
+  char buf[160];
+  auto at = [&](const char* what, unsigned char c) {
+    std::snprintf(buf, sizeof buf, ":%d: byte 0x%02X: %s", line, c, what);
+    return source + buf;
+  };
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') continue;  // CRLF
+    if (c == '\n') {
+      if (in == In::kBasic || in == In::kLiteral)
+        return source + ":" + std::to_string(line) + ": a single-line string is not closed";
+      if (in == In::kComment) in = In::kCode;
+      ++line;
+      line_start = true;
+      continue;
+    }
+    if ((c < 0x20 && c != '\t') || c == 0x7F)
+      return at("a control character (TOML allows only tab, CR LF and LF)", c);
+    switch (in) {
+      case In::kCode:
+        if (c >= 0x80)
+          return at("not ASCII outside a string or a comment (the keys and values of quadfuzz's "
+                    "TOML files are ASCII)",
+                    c);
+        if (c == '#') {
+          in = In::kComment;
+        } else if (c == '"') {
+          in = text.compare(i, 3, "\"\"\"") == 0 ? (i += 2, In::kMultiBasic) : In::kBasic;
+        } else if (c == '\'') {
+          in = text.compare(i, 3, "'''") == 0 ? (i += 2, In::kMultiLiteral) : In::kLiteral;
+        } else if (c == '[' && line_start) {  // a table header: a key must follow
+          size_t k = i + 1;
+          if (k < text.size() && text[k] == '[') ++k;
+          while (k < text.size() && (text[k] == ' ' || text[k] == '\t'))
+            ++k;
+          if (k >= text.size() || !(bare_key_char(text[k]) || text[k] == '"' || text[k] == '\''))
+            return source + ":" + std::to_string(line) + ": a table header needs a key after '['";
+        }
+        if (c != ' ' && c != '\t') line_start = false;
+        break;
+      case In::kComment:
+        break;
+      case In::kBasic:
+      case In::kMultiBasic:
+        if (c == '\\' && i + 1 < text.size() && text[i + 1] != '\n' && text[i + 1] != '\r') {
+          ++i;  // an escaped character (its validity is the parser's to judge)
+        } else if (c == '"') {
+          if (in == In::kBasic)
+            in = In::kCode;
+          else if (text.compare(i, 3, "\"\"\"") == 0)
+            in = (i += 2, In::kCode);
+        }
+        break;
+      case In::kLiteral:
+      case In::kMultiLiteral:
+        if (c == '\'') {
+          if (in == In::kLiteral)
+            in = In::kCode;
+          else if (text.compare(i, 3, "'''") == 0)
+            in = (i += 2, In::kCode);
+        }
+        break;
+    }
+  }
+  return {};
+}
+
 std::optional<toml::table> parse_toml(const std::string& text, const std::string& source,
                                       std::vector<std::string>& errors) {
+  // toml++ 3.3 (Debian 12) asserts, or reaches __builtin_unreachable (undefined behaviour
+  // in a release build), on some malformed texts the fuzzer found (tests/fuzz/corpus):
+  // those are refused here first.
+  if (std::string p = toml_text_problem(std::string(core::without_bom(text)), source);
+      !p.empty()) {
+    errors.push_back(std::move(p));
+    return std::nullopt;
+  }
   try {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {

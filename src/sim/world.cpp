@@ -89,6 +89,8 @@ struct World::Impl {
   JointArray target_rate{};  // feed-forward: the targets' rate of change, rad/s
   int64_t last_target_utime = -1;
   JointArray lo{}, hi{}, effort{}, vmax{};
+  std::array<ServoFault, kNumJoints> fault{};  // kNone
+  JointArray fault_strength{};
   uint64_t saturations = 0;  // servo commands cut to vmax
   dBodyID ball = nullptr;
   dGeomID ball_geom = nullptr;
@@ -462,16 +464,31 @@ void World::set_targets(const JointArray& t) {
   m.last_target_utime = utime_;
 }
 
+void World::set_servo_fault(int joint, ServoFault fault, double strength) {
+  if (joint < 0 || static_cast<size_t>(joint) >= kNumJoints)
+    throw std::invalid_argument("set_servo_fault: joint " + std::to_string(joint) +
+                                " is not one of the robot's 15");
+  impl_->fault[static_cast<size_t>(joint)] = fault;
+  impl_->fault_strength[static_cast<size_t>(joint)] = std::clamp(strength, 0.0, 1.0);
+}
+
 void World::step() {
   Impl& m = *impl_;
   const double gain = spec_.physics.servo_gain_1_s;
   for (size_t k = 0; k < m.hinges.size(); ++k) {
     const double err = m.targets[k] - dJointGetHingeAngle(m.hinges[k]);
     const double wanted = m.target_rate[k] + gain * err;
-    const double v = std::clamp(wanted, -m.vmax[k], m.vmax[k]);
+    double v = std::clamp(wanted, -m.vmax[k], m.vmax[k]);
     if (v != wanted) ++m.saturations;
+    double fmax = m.effort[k];
+    switch (m.fault[k]) {
+      case ServoFault::kNone: break;
+      case ServoFault::kWeak: fmax *= m.fault_strength[k]; break;
+      case ServoFault::kStuck: v = 0; break;
+      case ServoFault::kDead: fmax = 0; break;
+    }
     dJointSetHingeParam(m.hinges[k], dParamVel, v);
-    dJointSetHingeParam(m.hinges[k], dParamFMax, m.effort[k]);
+    dJointSetHingeParam(m.hinges[k], dParamFMax, fmax);
   }
   m.ball_on_ground = false;
   dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space),

@@ -24,5 +24,5 @@ add_test(NAME lcm_bus.memq COMMAND test_lcm_bus --gtest_filter=Memq*)
 add_test(NAME lcm_bus.udpm
          COMMAND "${PROJECT_SOURCE_DIR}/tools/with-multicast-route" $<TARGET_FILE:test_lcm_bus>
                  --gtest_filter=Udpm*)
-set_tests_properties(lcm_bus.memq lcm_bus.udpm PROPERTIES LABELS lcmtypes TIMEOUT 60)
+set_tests_properties(lcm_bus.memq lcm_bus.udpm PROPERTIES LABELS "lcmtypes;tsan" TIMEOUT 60)
 set_tests_properties(lcm_bus.udpm PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -1,5 +1,7 @@
+# Label tsan: the tests of threads (the triple buffer, the fixed-rate loop, the LCM
+# transports, the distributed processes) that the tsan preset runs under ThreadSanitizer.
 qf_add_test(test_runtime SOURCES test_runtime.cpp DEPS quadfuzz::runtime qf_alloc_counter
-            LABELS runtime)
+            LABELS runtime tsan)
 qf_add_test(test_robot_controller SOURCES test_robot_controller.cpp
             DEPS quadfuzz::runtime qf_alloc_counter LABELS runtime)
 target_compile_definitions(test_robot_controller PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -16,7 +18,7 @@ if(QF_CORE_ONLY)
   return()
 endif()
 qf_add_test(test_runtime_lcm SOURCES test_lcm_motion_transport.cpp DEPS quadfuzz::runtime_lcm
-            LABELS runtime)
+            LABELS runtime tsan)
 
 # Tests that run the `quadfuzz` program as processes on udpm (in a network namespace with a
 # multicast route if the host has none; see tools/with-multicast-route).
@@ -33,7 +35,7 @@ function(qf_add_process_test name source)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   add_test(NAME runtime.${name}
            COMMAND "${PROJECT_SOURCE_DIR}/tools/with-multicast-route" $<TARGET_FILE:${name}>)
-  set_tests_properties(runtime.${name} PROPERTIES LABELS runtime TIMEOUT 60
+  set_tests_properties(runtime.${name} PROPERTIES LABELS "runtime;tsan" TIMEOUT 120
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 # the motion node alone; the simulator and the motion node together (distributed mode)

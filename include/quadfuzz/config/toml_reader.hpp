@@ -24,6 +24,12 @@ namespace quadfuzz::config {
 std::optional<toml::table> parse_toml(const std::string& text, const std::string& source,
                                       std::vector<std::string>& errors);
 
+/// Why `text` is refused before toml++ sees it ("SOURCE:LINE: ..."; empty: it is not): a
+/// control character other than tab and line ends, a non-ASCII byte outside a string or a
+/// comment, a table header without a key, a single-line string left open. toml++ 3.3
+/// mis-handles these (an assertion, or undefined behaviour in a release build).
+std::string toml_text_problem(const std::string& text, const std::string& source);
+
 /// "SOURCE:LINE" of a node.
 std::string toml_where(const std::string& source, const toml::node& n);
 

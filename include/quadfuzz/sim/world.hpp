@@ -116,6 +116,11 @@ class World {
 
   /// Servo targets for the following steps (clamped to the joint limits).
   void set_targets(const JointArray& targets_rad);
+  /// A servo fault from now on (fault injection, scenario [faults]): kWeak scales the
+  /// joint's torque (effort) by `strength`; kStuck holds the joint where it is with full
+  /// torque, whatever the targets; kDead gives it no torque at all (limp); kNone heals it.
+  enum class ServoFault : uint8_t { kNone, kWeak, kStuck, kDead };
+  void set_servo_fault(int joint, ServoFault fault, double strength = 1.0);
   /// One physics step of spec.physics.step_s.
   void step();
   /// Sets the ball rolling (without slipping) at `velocity_m_s`, as a kick would.

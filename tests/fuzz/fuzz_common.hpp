@@ -1,0 +1,26 @@
+// Shared by the libFuzzer targets (tests/fuzz/CMakeLists.txt): the input as text, and a
+// property check that crashes the run -- libFuzzer keeps the input that broke it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace quadfuzz::fuzz {
+
+inline std::string text(const uint8_t* data, size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+// A broken property is a finding: say which and abort (libFuzzer saves the input).
+#define QF_FUZZ_REQUIRE(cond)                                                       \
+  do {                                                                              \
+    if (!(cond)) {                                                                  \
+      std::fprintf(stderr, "%s:%d: property broken: %s\n", __FILE__, __LINE__, #cond); \
+      std::abort();                                                                 \
+    }                                                                               \
+  } while (0)
+
+}  // namespace quadfuzz::fuzz

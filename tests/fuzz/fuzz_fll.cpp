@@ -1,0 +1,19 @@
+// The FLL reader: any text is an FLC spec that validates or a list of errors, each naming
+// the source; a spec it accepts writes back to FLL that reads to the same spec.
+#include "fuzz_common.hpp"
+#include "quadfuzz/fuzzy/fll.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace quadfuzz;
+  const fuzzy::FllResult r = fuzzy::parse_fll(fuzz::text(data, size), "fuzz.fll");
+  QF_FUZZ_REQUIRE(r.spec.has_value() == r.errors.empty());
+  for (const std::string& e : r.errors)
+    QF_FUZZ_REQUIRE(e.rfind("fuzz.fll", 0) == 0);
+  if (r.spec) {
+    QF_FUZZ_REQUIRE(fuzzy::validate(*r.spec).empty());
+    const fuzzy::FllResult again = fuzzy::parse_fll(fuzzy::write_fll(*r.spec), "again.fll");
+    QF_FUZZ_REQUIRE(again.spec.has_value());
+    QF_FUZZ_REQUIRE(*again.spec == *r.spec);
+  }
+  return 0;
+}
