@@ -155,7 +155,15 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
           {"scenario", sc.name},
           {"mode", o.distributed ? "distributed" : "lockstep"},
           {"targets_received", node.targets_received},
-          {"targets_rejected", node.targets_rejected}};
+          {"targets_rejected", node.targets_rejected},
+          {"faults",
+           {{"vision_dropped", res.faults.vision_dropped},
+            {"vision_burst_dropped", res.faults.vision_burst_dropped},
+            {"vision_duplicated", res.faults.vision_duplicated},
+            {"vision_delayed", res.faults.vision_delayed},
+            {"false_balls", res.faults.false_balls},
+            {"silent_ticks", res.faults.silent_ticks},
+            {"servo_failed", res.faults.servo_failed}}}};
 }
 
 void run_sim(const SimOptions& o) {

@@ -43,9 +43,10 @@ std::string toml_text_problem(const std::string& text, const std::string& source
     switch (in) {
       case In::kCode:
         if (c >= 0x80)
-          return at("not ASCII outside a string or a comment (the keys and values of quadfuzz's "
-                    "TOML files are ASCII)",
-                    c);
+          return at(
+              "not ASCII outside a string or a comment (the keys and values of quadfuzz's "
+              "TOML files are ASCII)",
+              c);
         if (c == '#') {
           in = In::kComment;
         } else if (c == '"') {
@@ -94,8 +95,7 @@ std::optional<toml::table> parse_toml(const std::string& text, const std::string
   // toml++ 3.3 (Debian 12) asserts, or reaches __builtin_unreachable (undefined behaviour
   // in a release build), on some malformed texts the fuzzer found (tests/fuzz/corpus):
   // those are refused here first.
-  if (std::string p = toml_text_problem(std::string(core::without_bom(text)), source);
-      !p.empty()) {
+  if (std::string p = toml_text_problem(std::string(core::without_bom(text)), source); !p.empty()) {
     errors.push_back(std::move(p));
     return std::nullopt;
   }

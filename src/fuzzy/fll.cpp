@@ -452,7 +452,7 @@ FllResult read_fll_file(const std::string& path) {
 std::string write_fll(const FlcSpec& spec) {
   std::ostringstream os;
   const auto n = [](double v) { return format_number(v); };
-  os << "Engine: " << spec.name << "\n";
+  if (!spec.name.empty()) os << "Engine: " << spec.name << "\n";  // optional; never nameless
   for (const auto& in : spec.inputs) {
     os << "InputVariable: " << in.name << "\n"
        << "  enabled: true\n"

@@ -13,5 +13,5 @@ if(QF_CORE_ONLY)
   return()  # the lockstep runtime needs the simulator
 endif()
 # The lockstep runtime: the ODE world and the robot controller in one process.
-qf_add_module(lockstep SOURCES lockstep.cpp sim_body.cpp sim_node.cpp sim_messages.cpp
+qf_add_module(lockstep SOURCES lockstep.cpp sim_body.cpp sim_node.cpp sim_messages.cpp faults.cpp
               DEPS quadfuzz::runtime_lcm quadfuzz::sim quadfuzz::scenario quadfuzz::behaviors)

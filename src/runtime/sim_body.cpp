@@ -12,6 +12,7 @@ SimBody::SimBody(const scenario::Scenario& sc, const sim::RobotDescription& robo
     : field_(sc.world.field),
       world_(std::make_unique<sim::World>(robot, sc.world)),
       camera_(sc.camera, sim::Camera::seed_for(sc.world.seed)),
+      faults_(sc.faults, sc.world.seed),
       per_tick_(sim::physics_steps_per_tick(sc.world.physics.step_s, tick_s)),
       truth_every_(truth_every_steps(sc.world.physics.step_s)),
       steps_(static_cast<int64_t>(std::llround(sc.seconds / sc.world.physics.step_s))),
@@ -56,6 +57,7 @@ RunResult SimBody::finish(std::chrono::steady_clock::time_point started) const {
     r.steady_turn_rad_s = (r.heading_change_rad - steady_heading0_) / steady_s;
   }
   r.final = final_state(r.end, field_);
+  r.faults = faults_.counters();
   return r;
 }
 

@@ -64,6 +64,7 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
   sim::CameraSpec& c = s.camera;
   TaskSpec& k = s.task;
   PayoffSpec& w = s.task.payoff;
+  FaultSpec& f = s.faults;
   using Solver = sim::PhysicsSpec::Solver;
   Schema root;
   root.number("seconds", s.seconds, 1e-3, 3600, "s")
@@ -146,7 +147,36 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                            .number("w_early", w.w_early, 0, 1e6)
                            .number("w_dist", w.w_dist, 0, 1e6)
                            .number("w_theta", w.w_theta, 0, 1e6)
-                           .number("w_alpha", w.w_alpha, 0, 1e6));
+                           .number("w_alpha", w.w_alpha, 0, 1e6))
+      .table(
+          "faults",
+          Schema()
+              .integer("seed", f.seed, 0, INT64_MAX)
+              .number("vision_drop", f.vision_drop, 0, 1, "(probability)")
+              .number("vision_duplicate", f.vision_duplicate, 0, 1, "(probability)")
+              .number("vision_delay", f.vision_delay, 0, 1, "(probability)")
+              .number("false_ball", f.false_ball, 0, 1, "(probability)")
+              .number("vision_burst_every_s", f.vision_burst_every_s, 0, 3600, "s")
+              .number("vision_burst_s", f.vision_burst_s, 0, 3600, "s")
+              .custom("servo_joint",
+                      [&f](const toml::node& n, const std::string& name, config::ReadContext& ctx) {
+                        const auto v = n.value<std::string>();
+                        for (const char* j : sim::kJointNames)
+                          if (v && *v == j) {
+                            f.servo_joint = *v;
+                            return;
+                          }
+                        ctx.error(n, name, "expected a joint of the URDF (lf_j1 .. head_nod)");
+                      })
+              .choice("servo", f.servo,
+                      {{"none", FaultSpec::Servo::kNone},
+                       {"weak", FaultSpec::Servo::kWeak},
+                       {"stuck", FaultSpec::Servo::kStuck},
+                       {"dead", FaultSpec::Servo::kDead}})
+              .number("servo_strength", f.servo_strength, 0, 1)
+              .number("servo_from_s", f.servo_from_s, 0, 3600, "s")
+              .number("controller_silent_from_s", f.controller_silent_from_s, 0, 3600, "s")
+              .number("controller_silent_s", f.controller_silent_s, 0, 3600, "s"));
   return root;
 }
 
@@ -162,6 +192,9 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   if (out.errors.empty())  // the keys are each in range; are the robot and the ball on the pitch?
     for (const std::string& e : sim::start_problems(s.world, s.robot, s.ball))
       out.errors.push_back(source + ": " + e);
+  if (out.errors.empty() &&
+      (s.faults.servo == FaultSpec::Servo::kNone) != s.faults.servo_joint.empty())
+    out.errors.push_back(source + ": faults.servo_joint and faults.servo: give both or neither");
   if (out.errors.empty()) out.scenario = std::move(s);
   return out;
 }

@@ -482,10 +482,17 @@ void World::step() {
     if (v != wanted) ++m.saturations;
     double fmax = m.effort[k];
     switch (m.fault[k]) {
-      case ServoFault::kNone: break;
-      case ServoFault::kWeak: fmax *= m.fault_strength[k]; break;
-      case ServoFault::kStuck: v = 0; break;
-      case ServoFault::kDead: fmax = 0; break;
+      case ServoFault::kNone:
+        break;
+      case ServoFault::kWeak:
+        fmax *= m.fault_strength[k];
+        break;
+      case ServoFault::kStuck:
+        v = 0;
+        break;
+      case ServoFault::kDead:
+        fmax = 0;
+        break;
     }
     dJointSetHingeParam(m.hinges[k], dParamVel, v);
     dJointSetHingeParam(m.hinges[k], dParamFMax, fmax);

@@ -27,18 +27,17 @@ struct Rig {
   scenario::Scenario scenario;
   std::unique_ptr<learning::StepEnv> env;
   Rig() {
-    dir = (fs::temp_directory_path() / ("qf_fuzz_checkpoint_" + std::to_string(::getpid())))
-              .string();
+    dir =
+        (fs::temp_directory_path() / ("qf_fuzz_checkpoint_" + std::to_string(::getpid()))).string();
     fs::create_directories(dir);
     const std::string src = QF_SOURCE_DIR;
-    auto sc = scenario::load_scenario(src + "/config/approach.toml",
-                                      src + "/models/quadfuzz_ers7.urdf");
+    auto sc =
+        scenario::load_scenario(src + "/config/approach.toml", src + "/models/quadfuzz_ers7.urdf");
     auto model = learning::StepModel::load(src + "/config/step_model.toml");
     if (!sc.scenario || !model.model) std::abort();
     scenario = *sc.scenario;
-    env = std::make_unique<learning::StepEnv>(scenario, *model.model,
-                                              scenario::controller_config(scenario),
-                                              learning::StepEnvParams{});
+    env = std::make_unique<learning::StepEnv>(
+        scenario, *model.model, scenario::controller_config(scenario), learning::StepEnvParams{});
   }
   ~Rig() { fs::remove_all(dir); }
 };

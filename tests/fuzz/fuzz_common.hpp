@@ -15,12 +15,12 @@ inline std::string text(const uint8_t* data, size_t size) {
 }
 
 // A broken property is a finding: say which and abort (libFuzzer saves the input).
-#define QF_FUZZ_REQUIRE(cond)                                                       \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
+#define QF_FUZZ_REQUIRE(cond)                                                          \
+  do {                                                                                 \
+    if (!(cond)) {                                                                     \
       std::fprintf(stderr, "%s:%d: property broken: %s\n", __FILE__, __LINE__, #cond); \
-      std::abort();                                                                 \
-    }                                                                               \
+      std::abort();                                                                    \
+    }                                                                                  \
   } while (0)
 
 }  // namespace quadfuzz::fuzz

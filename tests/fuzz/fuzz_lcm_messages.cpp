@@ -38,13 +38,27 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
   const bool fp = (data[0] & 0x80) == 0;
   switch ((data[0] & 0x7f) % 7) {
-    case 0: one<vision_t>(data + 1, size - 1, fp); break;
-    case 1: one<step_command_t>(data + 1, size - 1, fp); break;
-    case 2: one<joint_targets_t>(data + 1, size - 1, fp); break;
-    case 3: one<joint_state_t>(data + 1, size - 1, fp); break;
-    case 4: one<truth_t>(data + 1, size - 1, fp); break;
-    case 5: one<behavior_t>(data + 1, size - 1, fp); break;
-    default: one<learning_t>(data + 1, size - 1, fp); break;
+    case 0:
+      one<vision_t>(data + 1, size - 1, fp);
+      break;
+    case 1:
+      one<step_command_t>(data + 1, size - 1, fp);
+      break;
+    case 2:
+      one<joint_targets_t>(data + 1, size - 1, fp);
+      break;
+    case 3:
+      one<joint_state_t>(data + 1, size - 1, fp);
+      break;
+    case 4:
+      one<truth_t>(data + 1, size - 1, fp);
+      break;
+    case 5:
+      one<behavior_t>(data + 1, size - 1, fp);
+      break;
+    default:
+      one<learning_t>(data + 1, size - 1, fp);
+      break;
   }
   return 0;
 }

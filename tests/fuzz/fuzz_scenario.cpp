@@ -11,8 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const std::string& e : r.errors)
     QF_FUZZ_REQUIRE(e.rfind("fuzz.toml", 0) == 0);
   if (r.scenario) {
-    QF_FUZZ_REQUIRE(sim::start_problems(r.scenario->world, r.scenario->robot, r.scenario->ball)
-                        .empty());
+    QF_FUZZ_REQUIRE(
+        sim::start_problems(r.scenario->world, r.scenario->robot, r.scenario->ball).empty());
     QF_FUZZ_REQUIRE(r.scenario->task.payoff.validate().empty());
   }
   return 0;

@@ -81,6 +81,18 @@ std::vector<Malformed> malformed_cases() {
   return cases;
 }
 
+// Found by fuzzing (tests/fuzz/corpus/fuzz_fll): a file without its optional Engine: line
+// was accepted but written back as "Engine: " with no name, which the reader refuses.
+TEST(Fll, ANamelessEngineWritesBackToAFileThatReads) {
+  FlcSpec spec = test::hand_spec();
+  spec.name.clear();
+  const std::string text = write_fll(spec);
+  EXPECT_EQ(text.find("Engine:"), std::string::npos);
+  const auto back = parse_fll(text, "nameless");
+  ASSERT_TRUE(back.spec) << back.errors[0];
+  EXPECT_EQ(*back.spec, spec);
+}
+
 TEST(Fll, EachMalformedFileGivesItsExpectedError) {
   const auto cases = malformed_cases();
   ASSERT_GE(cases.size(), 15u);

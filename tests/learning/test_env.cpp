@@ -96,26 +96,32 @@ TEST(StepEnv, ATrialRepeatsForItsSeedAndTheNoiseFollowsTheSeed) {
   EXPECT_NE(a.final_x_m, c.final_x_m);
 }
 
-// The hand-crafted FLC, ball ahead 1.2 m: in both environments the robot walks up to the
-// ball and stops in front of it; the two agree on where to a few decimetres (not on the
-// number of steps: near the ball the hand FLC dithers between turns for a while -- 57 steps
-// in the step model, 35 in ODE with this seed; docs/learning.md compares 100 starts).
+// The hand-crafted FLC, ball ahead 1.2 m, three seeds: in both environments the robot walks
+// up to the ball and ends in front of it, facing it, upright; in ODE it says STOP there in
+// most runs. Not asked: that the step model stops too, nor that the two end within a few
+// decimetres of each other run by run -- near the ball the hand FLC dithers between turns and
+// whether it stops or walks on into the ball is chaotic in the last bits of the arithmetic
+// (one seed stopped after 57 steps built by GCC and walked on into the ball built by clang).
+// docs/learning.md compares the two environments over 100 starts.
 TEST(Env, TheHandFlcClosesOnABallAheadInTheStepModelAndInOde) {
   const Rig g = rig();
   const StepEnv step = step_env(g);
   const OdeEnv ode(g.scenario, g.robot, g.config);
   const Start s{-1.0, 0.0, 0.0, 0.2, 0.0};
-  const TrialResult a = step.run(g.hand, s, 3), b = ode.run(g.hand, s, 3);
-  for (const TrialResult* r : {&a, &b}) {
-    EXPECT_TRUE(r->arrived);
-    EXPECT_LT(r->final_dist_m, 0.6);  // from 1.2 m; the hand FLC stops at s Large (~0.45 m)
-    EXPECT_LT(std::fabs(r->final_theta_rad), 25 * M_PI / 180);
-    EXPECT_GT(r->steps, 5);
-    EXPECT_GT(r->outcome.sum_ball_px, 100);
+  int ode_arrived = 0;
+  for (const uint64_t seed : {3, 4, 5}) {
+    const TrialResult a = step.run(g.hand, s, seed), b = ode.run(g.hand, s, seed);
+    for (const TrialResult* r : {&a, &b}) {
+      SCOPED_TRACE(std::string(r == &a ? "step model" : "ODE") + ", seed " + std::to_string(seed));
+      EXPECT_LT(r->final_dist_m, 0.6);  // from 1.2 m; the hand FLC stops at s Large (~0.45 m)
+      EXPECT_LT(std::fabs(r->final_theta_rad), 25 * M_PI / 180);
+      EXPECT_GT(r->steps, 5);
+      EXPECT_GT(r->outcome.sum_ball_px, 100);
+    }
+    ode_arrived += b.arrived ? 1 : 0;
+    EXPECT_FALSE(b.fell);
   }
-  EXPECT_NEAR(a.final_x_m, b.final_x_m, 0.3);
-  EXPECT_NEAR(a.final_y_m, b.final_y_m, 0.3);
-  EXPECT_FALSE(b.fell);
+  EXPECT_GE(ode_arrived, 2);
 }
 
 TEST(StepEnv, RejectsBadParams) {

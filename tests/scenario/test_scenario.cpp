@@ -121,6 +121,32 @@ TEST(Scenario, TheSuccessPayoffAndTheUnknownGoalsAlphaAreRead) {
   EXPECT_EQ(PayoffSpec{}.fields().size(), 14u);  // every number a checkpoint compares
 }
 
+TEST(Scenario, TheFaultsAreReadAndAServoFaultNamesItsJoint) {
+  const ScenarioLoad r = parse(
+      "[faults]\nseed = 4\nvision_drop = 0.2\nvision_burst_every_s = 5\nvision_burst_s = 1\n"
+      "false_ball = 0.01\nservo_joint = \"lf_j3\"\nservo = \"stuck\"\nservo_from_s = 2\n"
+      "controller_silent_from_s = 5\ncontroller_silent_s = 3\n");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  const FaultSpec& f = r.scenario->faults;
+  EXPECT_EQ(f.seed, 4u);
+  EXPECT_DOUBLE_EQ(f.vision_drop, 0.2);
+  EXPECT_DOUBLE_EQ(f.vision_burst_s, 1);
+  EXPECT_EQ(f.servo, FaultSpec::Servo::kStuck);
+  EXPECT_EQ(f.servo_joint, "lf_j3");
+  EXPECT_TRUE(f.any());
+  EXPECT_FALSE(parse("").scenario->faults.any());
+  auto first = [&](const std::string& text) {
+    const ScenarioLoad b = parse(text);
+    return b.errors.empty() ? std::string() : b.errors.front();
+  };
+  EXPECT_EQ(first("[faults]\nservo_joint = \"lf_knee\"\nservo = \"dead\"\n"),
+            "s.toml:2: faults.servo_joint: expected a joint of the URDF (lf_j1 .. head_nod)");
+  EXPECT_EQ(first("[faults]\nservo = \"dead\"\n"),
+            "s.toml: faults.servo_joint and faults.servo: give both or neither");
+  EXPECT_EQ(first("[faults]\nvision_drop = 1.5\n"),
+            "s.toml:2: faults.vision_drop: expected a number in [0, 1] (probability)");
+}
+
 TEST(Scenario, TheControllerTakesTheWorldsFactsAndKeepsTheRest) {
   const auto r = parse(
       "[ball]\nradius_m = 0.05\n[camera]\nfocal_px = 200\n[task]\nkind = \"approach\"\n"

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "quadfuzz/runtime/faults.hpp"
 #include "quadfuzz/runtime/robot_controller.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
 #include "quadfuzz/sim/world.hpp"
@@ -78,6 +79,7 @@ struct RunResult {
   std::vector<StepSample> samples;
   MotionCounters motion;
   behaviors::DecisionRecord last_record;
+  FaultCounters faults;  // what the scenario's [faults] did
 };
 
 /// Folds one physics step's ground truth into a run's result (heading, falls, goals, the

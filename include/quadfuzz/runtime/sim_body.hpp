@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "quadfuzz/gait/types.hpp"
+#include "quadfuzz/runtime/faults.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
@@ -35,7 +36,8 @@ class SimBody {
   SimBody(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
           const gait::JointArray& stance, double tick_s);
 
-  /// Advances one controller tick. `Driver` has
+  /// Advances one controller tick, through the scenario's faults (runtime/faults.hpp).
+  /// `Driver` has
   ///   void vision(const vision_t&)           an exposure (before the step it precedes)
   ///   TickTargets targets(const joint_state_t&, gait::JointArray& targets)
   ///                                          at the tick's start, after the joint state
@@ -48,9 +50,16 @@ class SimBody {
     for (int i = 0; i < per_tick_; ++i) {
       if (k_ >= steps_) return false;
       const int64_t now = world_->utime();
-      if (now >= camera_.frame_utime(result_.vision_frames))
-        d.vision(capture_vision(camera_, *world_, result_.vision_frames++));
-      if (i == 0) {
+      const bool silent = i == 0 ? faults_.controller_silent(now) : silent_;
+      silent_ = silent;
+      if (now >= camera_.frame_utime(result_.vision_frames)) {
+        const vision_t frame = capture_vision(camera_, *world_, result_.vision_frames++);
+        faults_.vision(frame, [&](const vision_t& m) {
+          if (!silent) d.vision(m);  // a silent controller takes no frames
+        });
+      }
+      faults_.servo(*world_, now);
+      if (i == 0 && !silent) {  // silent: the servos hold the last targets
         const TickTargets t = d.targets(joint_state_message(now, world_->joints()), targets_);
         if (t == TickTargets::kEnd) return false;
         if (t == TickTargets::kSet) world_->set_targets(targets_);
@@ -71,6 +80,7 @@ class SimBody {
   RunResult finish(std::chrono::steady_clock::time_point started) const;
   const sim::World& world() const { return *world_; }
   double heading_change_rad() const { return heading_.change_rad(); }
+  const FaultCounters& fault_counters() const { return faults_.counters(); }
 
  private:
   bool step();  // one physics step; true when truth_t is due
@@ -78,6 +88,8 @@ class SimBody {
   sim::FieldSpec field_;
   std::unique_ptr<sim::World> world_;
   sim::Camera camera_;
+  FaultInjector faults_;
+  bool silent_ = false;
   int per_tick_, truth_every_;
   int64_t steps_, k_ = 0;
   gait::JointArray targets_{};

@@ -21,6 +21,10 @@
 //             the robot configuration's, 0 by default)
 //   [payoff]  form = "paper" | "success"; paper: w1, w2, w3, w4, w5, A_steps, B_deg, C_deg
 //             (eq. 5); success: bonus, w_early, w_dist, w_theta, w_alpha (and A_steps)
+//   [faults]  injected faults (FaultSpec below; none by default): seed, vision_drop,
+//             vision_burst_every_s, vision_burst_s, vision_duplicate, vision_delay,
+//             false_ball, servo_joint, servo ("weak" | "stuck" | "dead"), servo_strength,
+//             servo_from_s, controller_silent_from_s, controller_silent_s
 #pragma once
 
 #include <optional>
@@ -82,6 +86,34 @@ struct TaskSpec {
 };
 const char* to_string(TaskSpec::Kind k);
 
+/// Faults injected into a run (docs/reliability.md), between the simulated body and the
+/// controller, in lockstep and in the distributed mode alike (runtime::SimBody applies
+/// them): the camera's frames on their way to the controller, one servo, and the controller
+/// falling silent. Each draw comes from the faults' own random stream (`seed`; 0: the
+/// world's seed), so a faulty run repeats exactly. Defaults: no fault.
+struct FaultSpec {
+  uint64_t seed = 0;
+  // vision_t frames: each lost, delivered twice, or held back one frame period (so that it
+  // arrives after the next one: reordered), with these probabilities; dropout bursts of
+  // burst_s every burst_every_s (0: none), every frame in them lost; a frame without the ball
+  // reports one anyway (a false detection: a random size and bearing) with false_ball.
+  double vision_drop = 0, vision_duplicate = 0, vision_delay = 0, false_ball = 0;
+  double vision_burst_every_s = 0, vision_burst_s = 0;
+  // One servo (servo_joint: a URDF joint name, empty: none) from servo_from_s on: weak (its
+  // torque times servo_strength), stuck (held where it is) or dead (limp).
+  enum class Servo : uint8_t { kNone, kWeak, kStuck, kDead } servo = Servo::kNone;
+  std::string servo_joint;
+  double servo_strength = 0.5, servo_from_s = 0;
+  // The controller falls silent (sends no targets, takes no frames; the servos hold the last
+  // targets) for controller_silent_s from controller_silent_from_s (< 0: never).
+  double controller_silent_from_s = -1, controller_silent_s = 0;
+  bool any() const {
+    return vision_drop > 0 || vision_duplicate > 0 || vision_delay > 0 || false_ball > 0 ||
+           (vision_burst_every_s > 0 && vision_burst_s > 0) || servo != Servo::kNone ||
+           (controller_silent_from_s >= 0 && controller_silent_s > 0);
+  }
+};
+
 struct Scenario {
   std::string name;        // the file's stem
   std::string model_path;  // resolved
@@ -91,6 +123,7 @@ struct Scenario {
   sim::Vec3 ball = sim::Vec3(1, 0, 0);
   double seconds = 10;
   TaskSpec task;
+  FaultSpec faults;  // [faults]
 };
 
 struct ScenarioLoad {
