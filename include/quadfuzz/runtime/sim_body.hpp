@@ -80,7 +80,6 @@ class SimBody {
   RunResult finish(std::chrono::steady_clock::time_point started) const;
   const sim::World& world() const { return *world_; }
   double heading_change_rad() const { return heading_.change_rad(); }
-  const FaultCounters& fault_counters() const { return faults_.counters(); }
 
  private:
   bool step();  // one physics step; true when truth_t is due
