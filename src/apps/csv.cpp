@@ -8,12 +8,21 @@
 #include <utility>
 
 namespace quadfuzz::apps {
+namespace {
 
-bool parse_number(std::string_view s, double& out) {
+// A field without its surrounding blanks (and a CR left by a CRLF line end).
+std::string_view trimmed(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
     s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
     s.remove_suffix(1);
+  return s;
+}
+
+}  // namespace
+
+bool parse_number(std::string_view s, double& out) {
+  s = trimmed(s);
   if (s == "nan" || s == "NaN" || s == "-nan") return out = std::nan(""), true;
   if (s == "inf" || s == "+inf" || s == "Inf") return out = HUGE_VAL, true;
   if (s == "-inf" || s == "-Inf") return out = -HUGE_VAL, true;
@@ -39,11 +48,7 @@ bool is_header_row(const std::string& line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    std::string_view f = std::string_view(line).substr(start, comma - start);
-    while (!f.empty() && (f.front() == ' ' || f.front() == '\t'))
-      f.remove_prefix(1);
-    while (!f.empty() && (f.back() == ' ' || f.back() == '\t' || f.back() == '\r'))
-      f.remove_suffix(1);
+    const std::string_view f = trimmed(std::string_view(line).substr(start, comma - start));
     double unused = 0;
     if (f.empty() || parse_number(f, unused)) return false;
     if (!(std::isalpha(static_cast<unsigned char>(f.front())) || f.front() == '_')) return false;

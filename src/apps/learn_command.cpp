@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <quadfuzz/lcmtypes/channels.hpp>
@@ -38,16 +39,10 @@ struct Sources {
   std::string gait;          // empty: the compiled defaults
 };
 
-// FNV-1a of a file's bytes, hex: enough to notice that an input changed between a run's
-// start and its resumption.
+// A file's bytes as learning::fnv1a_hex (an unreadable file: no bytes).
 std::string content_hash(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (char c; f.get(c);)
-    h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return learning::fnv1a_hex(std::string(std::istreambuf_iterator<char>(f), {}));
 }
 
 std::unique_ptr<learning::Env> make_env(const Sources& s, const scenario::Scenario& sc) {
@@ -227,13 +222,8 @@ void run_learn(const LearnOptions& o) {
     fail_and_exit(kProgram, {"give either --out DIR (a new run) or --resume DIR"});
   const std::string dir = o.resume.empty() ? o.out : o.resume;
   // One run per folder: the lock is held until the program ends.
-  std::optional<learning::RunLock> lock;
-  try {
-    if (o.resume.empty()) fs::create_directories(dir);
-    if (fs::is_directory(dir)) lock.emplace(dir);  // else: no run to resume, said below
-  } catch (const std::exception& e) {
-    fail_and_exit(kProgram, {e.what()});
-  }
+  const std::optional<learning::RunLock> lock =
+      lock_run_folder_or_exit(kProgram, dir, o.resume.empty());
   const Sources src = o.resume.empty() ? o.src : read_command_json(fs::path(dir) / "command.json");
   const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
   check_step_or_exit(kProgram, sc, src.scenario);

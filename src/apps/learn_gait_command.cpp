@@ -86,13 +86,8 @@ void run_learn_gait(const LearnGaitOptions& o) {
   check_step_or_exit(kProgram, sc, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
   // One run per folder (the leader writes it): the lock is held until the program ends.
-  std::optional<learning::RunLock> lock;
-  if (runner->leader()) try {
-      if (o.resume.empty()) fs::create_directories(dir);
-      if (fs::is_directory(dir)) lock.emplace(dir);  // else: no run to resume, said below
-    } catch (const std::exception& e) {
-      fail_and_exit(kProgram, {e.what()});
-    }
+  const std::optional<learning::RunLock> lock =
+      runner->leader() ? lock_run_folder_or_exit(kProgram, dir, o.resume.empty()) : std::nullopt;
   learning::GaitRun run = start_or_resume(o, dir, runner->leader());
   const bool bar = runner->leader() && !o.no_progress && ::isatty(2);
   try {

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "quadfuzz/runtime/lockstep.hpp"
@@ -54,6 +55,18 @@ std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
   p.body_height_m = st.height_m;
   p.body_pitch_rad = st.pitch_rad;
   return std::make_unique<learning::StepEnv>(sc, *m.model, cfg, p);
+}
+
+std::optional<learning::RunLock> lock_run_folder_or_exit(const std::string& program,
+                                                         const std::string& dir, bool new_run) {
+  std::optional<learning::RunLock> lock;
+  try {
+    if (new_run) std::filesystem::create_directories(dir);
+    if (std::filesystem::is_directory(dir)) lock.emplace(dir);
+  } catch (const std::exception& e) {
+    fail_and_exit(program, {e.what()});
+  }
+  return lock;
 }
 
 void print_progress_bar(const learning::GenerationRow& r, double seconds_left) {

@@ -5,10 +5,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/learning/run.hpp"
+#include "quadfuzz/learning/run_files.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
 #include "robot_setup.hpp"
 
@@ -38,6 +40,12 @@ std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
                                                  const sim::RobotDescription& robot,
                                                  const runtime::RobotConfig& cfg,
                                                  const std::string& step_model);
+
+/// The lock on a learning run's folder (learning::RunLock), to hold until the program ends;
+/// a new run's folder is made first. None when the folder does not exist (a resume of
+/// nothing: whoever reads the run next says so). Errors: printed, exit 2.
+std::optional<learning::RunLock> lock_run_folder_or_exit(const std::string& program,
+                                                         const std::string& dir, bool new_run);
 
 /// A learner's progress bar on stderr, rewritten in place: the stage, the generations done,
 /// this one's best and mean, the time so far and `seconds_left`; a newline after the last.

@@ -18,7 +18,7 @@ bool bare_key_char(char c) {
 
 }  // namespace
 
-std::string toml_text_problem(const std::string& text, const std::string& source) {
+std::string toml_text_problem(std::string_view text, const std::string& source) {
   enum class In { kCode, kComment, kBasic, kLiteral, kMultiBasic, kMultiLiteral } in = In::kCode;
   int line = 1;
   bool line_start = true;  // only blanks so far on this line (outside strings)
@@ -95,7 +95,7 @@ std::optional<toml::table> parse_toml(const std::string& text, const std::string
   // toml++ 3.3 (Debian 12) asserts, or reaches __builtin_unreachable (undefined behaviour
   // in a release build), on some malformed texts the fuzzer found (tests/fuzz/corpus):
   // those are refused here first.
-  if (std::string p = toml_text_problem(std::string(core::without_bom(text)), source); !p.empty()) {
+  if (std::string p = toml_text_problem(core::without_bom(text), source); !p.empty()) {
     errors.push_back(std::move(p));
     return std::nullopt;
   }

@@ -51,16 +51,19 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-std::string checkpoint_checksum(const nlohmann::json& j) {
-  nlohmann::json body = j;
-  body.erase("checksum");
-  const std::string text = body.dump();
+std::string fnv1a_hex(std::string_view bytes) {
   uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : text)
+  for (const char c : bytes)
     h = (h ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+std::string checkpoint_checksum(const nlohmann::json& j) {
+  nlohmann::json body = j;
+  body.erase("checksum");
+  return fnv1a_hex(body.dump());
 }
 
 nlohmann::json signed_checkpoint(nlohmann::json j) {

@@ -14,6 +14,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -28,7 +29,7 @@ std::optional<toml::table> parse_toml(const std::string& text, const std::string
 /// control character other than tab and line ends, a non-ASCII byte outside a string or a
 /// comment, a table header without a key, a single-line string left open. toml++ 3.3
 /// mis-handles these (an assertion, or undefined behaviour in a release build).
-std::string toml_text_problem(const std::string& text, const std::string& source);
+std::string toml_text_problem(std::string_view text, const std::string& source);
 
 /// "SOURCE:LINE" of a node.
 std::string toml_where(const std::string& source, const toml::node& n);

@@ -12,12 +12,17 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace quadfuzz::learning {
 
 /// Writes `text` to `path` atomically. Throws std::runtime_error naming the path and the
 /// system's reason.
 void write_file_atomically(const std::string& path, const std::string& text);
+
+/// FNV-1a 64 of `bytes` as 16 hex digits: the checksum of a checkpoint, and enough to
+/// notice that a run's input file changed between its start and its resumption.
+std::string fnv1a_hex(std::string_view bytes);
 
 /// The checksum a checkpoint carries: FNV-1a 64 (16 hex digits) of `j` without its
 /// "checksum" key, as nlohmann::json::dump() writes it (which reads back to the same text).

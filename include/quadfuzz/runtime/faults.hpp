@@ -56,23 +56,24 @@ class FaultInjector {
       frame.ball_elevation_rad = -0.3 + 0.4 * elevation;
       ++c_.false_balls;
     }
-    std::optional<vision_t> held = std::exchange(held_, std::nullopt);
+    const std::optional<vision_t> held = std::exchange(held_, std::nullopt);
     if (burst || drop < spec_.vision_drop) {
       ++c_.vision_dropped;
       c_.vision_burst_dropped += burst ? 1 : 0;
-    } else if (delay < spec_.vision_delay && !held) {
+      if (held) deliver(*held);  // its successor was lost: it goes out alone
+      return;
+    }
+    if (delay < spec_.vision_delay && !held) {
       held_ = frame;  // goes out after the next frame
       ++c_.vision_delayed;
       return;
-    } else {
-      deliver(frame);
-      if (held) deliver(*held), held.reset();
-      if (dup < spec_.vision_duplicate) {
-        deliver(frame);
-        ++c_.vision_duplicated;
-      }
     }
-    if (held) deliver(*held);  // its successor was lost: it goes out alone
+    deliver(frame);
+    if (held) deliver(*held);
+    if (dup < spec_.vision_duplicate) {
+      deliver(frame);
+      ++c_.vision_duplicated;
+    }
   }
 
   /// Whether the controller is silent at `utime` (counted once per call: once per tick).

@@ -47,11 +47,11 @@ class SimBody {
   /// the simulation diverged (finish() then throws).
   template <class Driver>
   bool tick(Driver& d) {
+    bool silent = false;  // the controller, for this tick (faults)
     for (int i = 0; i < per_tick_; ++i) {
       if (k_ >= steps_) return false;
       const int64_t now = world_->utime();
-      const bool silent = i == 0 ? faults_.controller_silent(now) : silent_;
-      silent_ = silent;
+      if (i == 0) silent = faults_.controller_silent(now);
       if (now >= camera_.frame_utime(result_.vision_frames)) {
         const vision_t frame = capture_vision(camera_, *world_, result_.vision_frames++);
         faults_.vision(frame, [&](const vision_t& m) {
@@ -88,7 +88,6 @@ class SimBody {
   std::unique_ptr<sim::World> world_;
   sim::Camera camera_;
   FaultInjector faults_;
-  bool silent_ = false;
   int per_tick_, truth_every_;
   int64_t steps_, k_ = 0;
   gait::JointArray targets_{};
