@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace quadfuzz::fuzz {
 
@@ -22,5 +23,14 @@ inline std::string text(const uint8_t* data, size_t size) {
       std::abort();                                                                    \
     }                                                                                  \
   } while (0)
+
+// A reader's answer: a result exactly when there is no error, and every error names the
+// input's source.
+inline void require_load(bool has_result, const std::vector<std::string>& errors,
+                         const std::string& source) {
+  QF_FUZZ_REQUIRE(has_result == errors.empty());
+  for (const std::string& e : errors)
+    QF_FUZZ_REQUIRE(e.rfind(source, 0) == 0);
+}
 
 }  // namespace quadfuzz::fuzz

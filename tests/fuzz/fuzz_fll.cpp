@@ -6,9 +6,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace quadfuzz;
   const fuzzy::FllResult r = fuzzy::parse_fll(fuzz::text(data, size), "fuzz.fll");
-  QF_FUZZ_REQUIRE(r.spec.has_value() == r.errors.empty());
-  for (const std::string& e : r.errors)
-    QF_FUZZ_REQUIRE(e.rfind("fuzz.fll", 0) == 0);
+  fuzz::require_load(r.spec.has_value(), r.errors, "fuzz.fll");
   if (r.spec) {
     QF_FUZZ_REQUIRE(fuzzy::validate(*r.spec).empty());
     const fuzzy::FllResult again = fuzzy::parse_fll(fuzzy::write_fll(*r.spec), "again.fll");

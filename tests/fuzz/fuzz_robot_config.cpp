@@ -11,9 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text = fuzz::text(data + 1, size - 1);
   if (data[0] & 1) {
     const config::GaitLoad r = config::parse_gait_params(text, "fuzz.toml");
-    QF_FUZZ_REQUIRE(r.params.has_value() == r.errors.empty());
-    for (const std::string& e : r.errors)
-      QF_FUZZ_REQUIRE(e.rfind("fuzz.toml", 0) == 0);
+    fuzz::require_load(r.params.has_value(), r.errors, "fuzz.toml");
     if (r.params) {
       QF_FUZZ_REQUIRE(r.params->validate().empty());
       // What the writer writes reads back to the same gait.
@@ -23,9 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   } else {
     const config::RobotConfigLoad r = config::parse_robot_config(text, "fuzz.toml");
-    QF_FUZZ_REQUIRE(r.config.has_value() == r.errors.empty());
-    for (const std::string& e : r.errors)
-      QF_FUZZ_REQUIRE(e.rfind("fuzz.toml", 0) == 0);
+    fuzz::require_load(r.config.has_value(), r.errors, "fuzz.toml");
     if (r.config) QF_FUZZ_REQUIRE(r.config->validate().empty());
   }
   return 0;

@@ -7,9 +7,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace quadfuzz;
   const scenario::ScenarioLoad r =
       scenario::parse_scenario(fuzz::text(data, size), "fuzz.toml", "/nonexistent", "robot.urdf");
-  QF_FUZZ_REQUIRE(r.scenario.has_value() == r.errors.empty());
-  for (const std::string& e : r.errors)
-    QF_FUZZ_REQUIRE(e.rfind("fuzz.toml", 0) == 0);
+  fuzz::require_load(r.scenario.has_value(), r.errors, "fuzz.toml");
   if (r.scenario) {
     QF_FUZZ_REQUIRE(
         sim::start_problems(r.scenario->world, r.scenario->robot, r.scenario->ball).empty());

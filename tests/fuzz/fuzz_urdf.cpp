@@ -9,9 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace quadfuzz;
   const sim::RobotLoad r = sim::load_robot_from_string(fuzz::text(data, size), "fuzz.urdf");
-  QF_FUZZ_REQUIRE(r.robot.has_value() == r.errors.empty());
-  for (const std::string& e : r.errors)
-    QF_FUZZ_REQUIRE(e.rfind("fuzz.urdf", 0) == 0);
+  fuzz::require_load(r.robot.has_value(), r.errors, "fuzz.urdf");
   if (r.robot)
     for (const sim::LinkInfo& l : r.robot->links) {
       QF_FUZZ_REQUIRE(l.mass_kg > 0 && std::isfinite(l.mass_kg));

@@ -388,52 +388,47 @@ TEST(World, FieldPresets) {
   EXPECT_FALSE(FieldSpec::preset_named("legged1999"));
 }
 
+// The shipped URDF with its first `from` replaced by `to`, loaded as "broken.urdf".
+RobotLoad broken_urdf(const std::string& from, const std::string& to) {
+  std::string s = read(kUrdf);
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return load_robot_from_string(s, "broken.urdf");
+}
+
+// Whether one of the load's errors contains `text`.
+bool has_error(const RobotLoad& r, const std::string& text) {
+  for (const auto& e : r.errors)
+    if (e.find(text) != std::string::npos) return true;
+  return false;
+}
+
 // Each broken URDF is rejected with an error naming the file and the element.
 TEST(Urdf, BrokenFilesNameTheElement) {
-  const std::string good = read(kUrdf);
-  auto broken = [&](const std::string& from, const std::string& to) {
-    std::string s = good;
-    const size_t at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    s.replace(at, from.size(), to);
-    return load_robot_from_string(s, "broken.urdf");
-  };
-  auto has = [](const RobotLoad& r, const std::string& text) {
-    for (const auto& e : r.errors)
-      if (e.find(text) != std::string::npos) return true;
-    return false;
-  };
-  RobotLoad r = broken("<sphere radius=\"0.01\"/>", "<mesh filename=\"paw.stl\"/>");
+  RobotLoad r = broken_urdf("<sphere radius=\"0.01\"/>", "<mesh filename=\"paw.stl\"/>");
   EXPECT_FALSE(r.robot);
+  EXPECT_TRUE(has_error(
+      r, "broken.urdf: link 'lf_shin': collision geometry must be a box, sphere or cylinder"));
+  r = broken_urdf("<joint name=\"head_nod\" type=\"revolute\">",
+                  "<joint name=\"head_nod\" type=\"continuous\">");
+  EXPECT_TRUE(has_error(r, "joint 'head_nod': only revolute and fixed joints are simulated"));
+  EXPECT_TRUE(has_error(r, "joint 'head_nod' is missing"));
+  r = broken_urdf("<joint name=\"rh_j3\"", "<joint name=\"rh_knee\"");
+  EXPECT_TRUE(has_error(r, "joint 'rh_knee': not one of the robot's 15 joints"));
+  r = broken_urdf("<robot name=\"quadfuzz_ers7\">",
+                  "<robot name=\"quadfuzz_ers7\"><link name=\"x\">");
+  EXPECT_FALSE(r.robot);
+  EXPECT_TRUE(has_error(r, "broken.urdf: not a valid URDF"));
   EXPECT_TRUE(
-      has(r, "broken.urdf: link 'lf_shin': collision geometry must be a box, sphere or cylinder"));
-  r = broken("<joint name=\"head_nod\" type=\"revolute\">",
-             "<joint name=\"head_nod\" type=\"continuous\">");
-  EXPECT_TRUE(has(r, "joint 'head_nod': only revolute and fixed joints are simulated"));
-  EXPECT_TRUE(has(r, "joint 'head_nod' is missing"));
-  r = broken("<joint name=\"rh_j3\"", "<joint name=\"rh_knee\"");
-  EXPECT_TRUE(has(r, "joint 'rh_knee': not one of the robot's 15 joints"));
-  r = broken("<robot name=\"quadfuzz_ers7\">", "<robot name=\"quadfuzz_ers7\"><link name=\"x\">");
-  EXPECT_FALSE(r.robot);
-  EXPECT_TRUE(has(r, "broken.urdf: not a valid URDF"));
-  EXPECT_TRUE(has(load_robot("/nonexistent.urdf"), "/nonexistent.urdf: cannot open for reading"));
+      has_error(load_robot("/nonexistent.urdf"), "/nonexistent.urdf: cannot open for reading"));
 }
 
 // Numbers ODE would abort on (dMassCheck, dxNormalize4) are errors naming the element.
 TEST(Urdf, InertiasAndOriginsOdeCannotTakeAreErrors) {
-  const std::string good = read(kUrdf);
-  auto broken = [&](const std::string& from, const std::string& to) {
-    std::string s = good;
-    const size_t at = s.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    s.replace(at, from.size(), to);
-    return load_robot_from_string(s, "broken.urdf");
-  };
   auto says = [](const RobotLoad& r, const std::string& text) {
     EXPECT_FALSE(r.robot);
-    for (const auto& e : r.errors)
-      if (e.find(text) != std::string::npos) return true;
-    return false;
+    return has_error(r, text);
   };
   const std::string body_inertia =
       "<inertia ixx=\"1.156e-03\" ixy=\"0\" ixz=\"0\" iyy=\"2.900e-03\" iyz=\"0\" "
@@ -450,14 +445,14 @@ TEST(Urdf, InertiasAndOriginsOdeCannotTakeAreErrors) {
                           "izz=\"3e-3\"/>",
                           "<inertia ixx=\"nan\" ixy=\"0\" ixz=\"0\" iyy=\"1e-3\" iyz=\"0\" "
                           "izz=\"1e-3\"/>"})
-    EXPECT_TRUE(says(broken(body_inertia, bad), pd)) << bad;
-  EXPECT_TRUE(says(broken("<origin xyz=\"0.065 0.0625 0\" rpy=\"0 0 0\"/>",
-                          "<origin xyz=\"1e300 0.0625 0\" rpy=\"0 0 0\"/>"),
+    EXPECT_TRUE(says(broken_urdf(body_inertia, bad), pd)) << bad;
+  EXPECT_TRUE(says(broken_urdf("<origin xyz=\"0.065 0.0625 0\" rpy=\"0 0 0\"/>",
+                               "<origin xyz=\"1e300 0.0625 0\" rpy=\"0 0 0\"/>"),
                    "broken.urdf: joint 'lf_j1': origin must be finite and within 10 m"));
-  EXPECT_TRUE(says(broken("<origin xyz=\"0.065 0.0625 0\" rpy=\"0 0 0\"/>",
-                          "<origin xyz=\"0.065 0.0625 0\" rpy=\"inf 0 0\"/>"),
+  EXPECT_TRUE(says(broken_urdf("<origin xyz=\"0.065 0.0625 0\" rpy=\"0 0 0\"/>",
+                               "<origin xyz=\"0.065 0.0625 0\" rpy=\"inf 0 0\"/>"),
                    "broken.urdf: not a valid URDF"));  // urdfdom's own check
-  EXPECT_TRUE(says(broken("<mass value=\"0.7500\"/>", "<mass value=\"1e300\"/>"),
+  EXPECT_TRUE(says(broken_urdf("<mass value=\"0.7500\"/>", "<mass value=\"1e300\"/>"),
                    "link 'body': mass must be >= 0 and <= 1000 kg"));
 }
 
