@@ -173,7 +173,7 @@ void run_eval(const EvalOptions& o) {
   }
   const scenario::Scenario base = load_scenario_or_exit(program, o.scenario);
   const std::vector<Start> starts = read_starts(o.starts, base.world);
-  check_step_or_exit(program, base, o.scenario);
+  check_scenario_or_exit(program, base, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(program, base.model_path);
   const std::string flc_path = flc_path_for(o.flc, base);
   const behaviors::ApproachBall flc = load_flc_or_exit(program, flc_path);

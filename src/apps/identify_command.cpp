@@ -37,7 +37,7 @@ void add_identify_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "print a JSON summary (per-command means, mm and deg)");
   cmd->callback([o] {
     const scenario::Scenario sc = load_scenario_or_exit("quadfuzz identify", o->scenario);
-    check_step_or_exit("quadfuzz identify", sc, o->scenario);
+    check_scenario_or_exit("quadfuzz identify", sc, o->scenario);
     const sim::RobotDescription robot = load_robot_or_exit("quadfuzz identify", sc.model_path);
     o->id.gait = load_gait_or_exit("quadfuzz identify", o->gait);
     if (const auto e = gait::WalkEngine::check(gait::RobotModel{}, o->id.gait); !e.empty())

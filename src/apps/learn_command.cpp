@@ -226,7 +226,7 @@ void run_learn(const LearnOptions& o) {
       lock_run_folder_or_exit(kProgram, dir, o.resume.empty());
   const Sources src = o.resume.empty() ? o.src : read_command_json(fs::path(dir) / "command.json");
   const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
-  check_step_or_exit(kProgram, sc, src.scenario);
+  check_scenario_or_exit(kProgram, sc, src.scenario);
   if (sc.task.kind != scenario::TaskSpec::Kind::kApproach)
     fail_and_exit(kProgram, {src.scenario + ": task.kind: expected \"approach\" (learning "
                                             "learns the approach-ball FLC)"});

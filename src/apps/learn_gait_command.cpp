@@ -83,7 +83,7 @@ void run_learn_gait(const LearnGaitOptions& o) {
     fail_and_exit(kProgram, {e.what()});
   }
   const scenario::Scenario sc = load_scenario_or_exit(kProgram, o.scenario);
-  check_step_or_exit(kProgram, sc, o.scenario);
+  check_scenario_or_exit(kProgram, sc, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
   // One run per folder (the leader writes it): the lock is held until the program ends.
   const std::optional<learning::RunLock> lock =

@@ -27,13 +27,21 @@ std::string flc_path_for(const std::string& given, const scenario::Scenario& s) 
   return s.task.flc_path.empty() ? default_flc() : s.task.flc_path;
 }
 
-void check_step_or_exit(const std::string& program, const scenario::Scenario& s,
-                        const std::string& source) {
+void check_scenario_or_exit(const std::string& program, const scenario::Scenario& s,
+                            const std::string& source, bool distributed) {
+  const std::string where = source.empty() ? "" : source + ": ";
   try {
     sim::physics_steps_per_tick(s.world.physics.step_s, gait::GaitParams{}.tick_s);
   } catch (const std::runtime_error& e) {
-    fail_and_exit(program, {(source.empty() ? "" : source + ": ") + e.what()});
+    fail_and_exit(program, {where + e.what()});
   }
+  if (distributed) return;
+  std::vector<std::string> errors;
+  for (const std::string& key : s.faults.distributed_only_keys())
+    errors.push_back(where + key +
+                     ": a fault of the distributed mode's bus or simulator; this run is lockstep "
+                     "(run it with quadfuzz sim --lcm-url and a controller on the bus)");
+  if (!errors.empty()) fail_and_exit(program, errors);
 }
 
 runtime::RobotConfig robot_config_or_exit(const std::string& program, const scenario::Scenario& s,

@@ -113,6 +113,25 @@ runtime::RunResult run_distributed(const SimOptions& o, const scenario::Scenario
   return runtime::run_sim_node(sc, robot, gait, bus, o.log, node);
 }
 
+nlohmann::json bus_json(const runtime::SimNodeCounters& node) {
+  auto direction = [](const runtime::BusFaultCounters& c) {
+    return nlohmann::json{{"messages", c.passed},
+                          {"dropped", c.dropped},
+                          {"duplicated", c.duplicated},
+                          {"delayed", c.delayed},
+                          {"reordered", c.reordered}};
+  };
+  return {{"targets_taken", node.targets.taken},
+          {"targets_lost", node.targets.lost},
+          {"targets_reordered", node.targets.reordered},
+          {"targets_restarts", node.targets.restarts},
+          {"behaviors_rejected", node.behaviors_rejected},
+          {"controller_stale_vision", node.controller_stale_vision},
+          {"faults_out", direction(node.bus_out)},
+          {"faults_in", direction(node.bus_in)},
+          {"paused_s", node.paused_s}};
+}
+
 nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
                             const runtime::RunResult& res, const std::string& flc_path,
                             const runtime::SimNodeCounters& node) {
@@ -120,56 +139,62 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
   // Forward speed: displacement along the start heading.
   const double fwd =
       d.x() * std::cos(res.start.heading_rad) + d.y() * std::sin(res.start.heading_rad);
-  return {{"command", o.distributed ? "" : o.command},
-          {"task", scenario::to_string(sc.task.kind)},
-          {"flc", flc_path},
-          {"sim_time_s", res.sim_time_s},
-          {"wall_time_s", res.wall_time_s},
-          {"real_time_factor", res.sim_time_s / res.wall_time_s},
-          {"steps", res.steps},
-          {"fell", res.fell},
-          {"scored", res.scored},
-          {"arrived", res.arrived},
-          {"success", res.success},
-          {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
-          {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
-          {"steady_forward_speed_mm_s", res.steady_forward_m_s * 1000},
-          {"steady_sideways_speed_mm_s", res.steady_sideways_m_s * 1000},
-          {"steady_turn_rate_deg_s", res.steady_turn_rad_s * 180 / M_PI},
-          {"final_x_mm", res.end.body.translation().x() * 1000},
-          {"final_y_mm", res.end.body.translation().y() * 1000},
-          {"final_heading_deg", res.end.heading_rad * 180 / M_PI},
-          {"final_ball_x_mm", res.end.ball.x() * 1000},
-          {"final_ball_y_mm", res.end.ball.y() * 1000},
-          {"final_dist_mm", res.final.dist_m * 1000},
-          {"final_theta_deg", res.final.theta_rad * 180 / M_PI},
-          {"final_alpha_deg", res.final.alpha_rad * 180 / M_PI},
-          {"vision_frames", res.vision_frames},
-          {"delay_steps", sc.task.delay_steps},
-          {"first_motion_s", res.first_motion_s},
-          {"physics_step_s", sc.world.physics.step_s},
-          {"physics_solver",
-           sc.world.physics.solver == sim::PhysicsSpec::Solver::kDantzig ? "dantzig" : "quickstep"},
-          {"solver_messages", sim::World::solver_messages()},
-          {"seed", sc.world.seed},
-          {"scenario", sc.name},
-          {"mode", o.distributed ? "distributed" : "lockstep"},
-          {"targets_received", node.targets_received},
-          {"targets_rejected", node.targets_rejected},
-          {"faults",
-           {{"vision_dropped", res.faults.vision_dropped},
-            {"vision_burst_dropped", res.faults.vision_burst_dropped},
-            {"vision_duplicated", res.faults.vision_duplicated},
-            {"vision_delayed", res.faults.vision_delayed},
-            {"false_balls", res.faults.false_balls},
-            {"silent_ticks", res.faults.silent_ticks},
-            {"servo_failed", res.faults.servo_failed}}}};
+  return {
+      {"command", o.distributed ? "" : o.command},
+      {"task", scenario::to_string(sc.task.kind)},
+      {"flc", flc_path},
+      {"sim_time_s", res.sim_time_s},
+      {"wall_time_s", res.wall_time_s},
+      {"real_time_factor", res.sim_time_s / res.wall_time_s},
+      {"steps", res.steps},
+      {"fell", res.fell},
+      {"scored", res.scored},
+      {"arrived", res.arrived},
+      {"success", res.success},
+      {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
+      {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
+      {"steady_forward_speed_mm_s", res.steady_forward_m_s * 1000},
+      {"steady_sideways_speed_mm_s", res.steady_sideways_m_s * 1000},
+      {"steady_turn_rate_deg_s", res.steady_turn_rad_s * 180 / M_PI},
+      {"final_x_mm", res.end.body.translation().x() * 1000},
+      {"final_y_mm", res.end.body.translation().y() * 1000},
+      {"final_heading_deg", res.end.heading_rad * 180 / M_PI},
+      {"final_ball_x_mm", res.end.ball.x() * 1000},
+      {"final_ball_y_mm", res.end.ball.y() * 1000},
+      {"final_dist_mm", res.final.dist_m * 1000},
+      {"final_theta_deg", res.final.theta_rad * 180 / M_PI},
+      {"final_alpha_deg", res.final.alpha_rad * 180 / M_PI},
+      {"vision_frames", res.vision_frames},
+      {"delay_steps", sc.task.delay_steps},
+      {"first_motion_s", res.first_motion_s},
+      {"physics_step_s", sc.world.physics.step_s},
+      {"physics_solver",
+       sc.world.physics.solver == sim::PhysicsSpec::Solver::kDantzig ? "dantzig" : "quickstep"},
+      {"solver_messages", sim::World::solver_messages()},
+      {"seed", sc.world.seed},
+      {"scenario", sc.name},
+      {"mode", o.distributed ? "distributed" : "lockstep"},
+      {"targets_received", node.targets_received},
+      {"targets_rejected", node.targets_rejected},
+      // What the controller rejected: by validation, and frames out of sequence.
+      {"rejected_frames",
+       o.distributed ? node.controller_bad_messages : res.last_record.rejected_frames},
+      {"stale_frames", o.distributed ? node.controller_stale_frames : res.last_record.stale_frames},
+      {"bus", bus_json(node)},
+      {"faults",
+       {{"vision_dropped", res.faults.vision_dropped},
+        {"vision_burst_dropped", res.faults.vision_burst_dropped},
+        {"vision_duplicated", res.faults.vision_duplicated},
+        {"vision_delayed", res.faults.vision_delayed},
+        {"false_balls", res.faults.false_balls},
+        {"silent_ticks", res.faults.silent_ticks},
+        {"servo_failed", res.faults.servo_failed}}}};
 }
 
 void run_sim(const SimOptions& o) {
   const std::optional<gait::StepCommand> fixed = fixed_command(o);
   const scenario::Scenario sc = scenario_for(o, fixed.has_value());
-  check_step_or_exit("quadfuzz sim", sc, o.scenario);
+  check_scenario_or_exit("quadfuzz sim", sc, o.scenario, o.distributed);
   const sim::RobotDescription robot = load_robot_or_exit("quadfuzz sim", sc.model_path);
   runtime::RunResult res;
   runtime::SimNodeCounters node;

@@ -113,9 +113,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
   last_utime_ = in.utime;
   map_.propagate(in.odometry, dt);
   if (in.vision) {
-    const uint32_t rejected = map_.rejected_frames();
-    map_.observe(*in.vision);
-    if (map_.rejected_frames() == rejected) {
+    if (map_.observe(*in.vision)) {
       // Arrival on this controller's clock (a distributed sender's clock may differ).
       last_vision_utime_ = in.utime;
       have_vision_ = true;
@@ -177,6 +175,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     r.head = d.head;
     r.no_rule_fired = static_cast<int32_t>(approach_.no_rule_fired());
     r.rejected_frames = static_cast<int32_t>(map_.rejected_frames());
+    r.stale_frames = static_cast<int32_t>(map_.stale_frames());
     wanted_head_ = d.head;
     out.decided = true;
     out.command = d.command;

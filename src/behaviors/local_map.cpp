@@ -34,11 +34,20 @@ void LocalMap::reset() noexcept {
   ball_in_view_ = false;
 }
 
-void LocalMap::observe(const VisionFrame& v) noexcept {
+bool LocalMap::observe(const VisionFrame& v) noexcept {
   if (!is_valid(v)) {
     ++rejected_;
-    return;
+    return false;
   }
+  if (have_frame_) {
+    const int64_t back = static_cast<int64_t>(last_frame_) - v.frame;
+    if (back >= 0 && back <= kRestartFrames) {
+      ++stale_;
+      return false;
+    }
+  }
+  have_frame_ = true;
+  last_frame_ = v.frame;
   ball_in_view_ = v.ball_seen;
   head_ = v.head;
   if (v.ball_seen) {
@@ -58,6 +67,7 @@ void LocalMap::observe(const VisionFrame& v) noexcept {
     const Point3 c = camera_position(p_.head, v.head);
     fuse(goal_, c.x + dist * std::cos(b), c.y + dist * std::sin(b), p_.goal_gain);
   }
+  return true;
 }
 
 void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {

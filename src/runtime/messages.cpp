@@ -59,6 +59,7 @@ behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) 
   m.no_rule_fired = r.no_rule_fired;
   m.stale_vision = r.stale_vision;
   m.bad_messages = bad_messages + r.rejected_frames;
+  m.stale_frames = r.stale_frames;
   return m;
 }
 

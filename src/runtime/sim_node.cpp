@@ -10,17 +10,22 @@
 #include <quadfuzz/lcmtypes/channels.hpp>
 #include <quadfuzz/lcmtypes/validate.hpp>
 #include <stdexcept>
+#include <thread>
 
 #include "quadfuzz/gait/walk_engine.hpp"
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
 
 namespace quadfuzz::runtime {
 
-SimNodeDriver::SimNodeDriver(lcm_t* bus, LogPublisher& out, const scenario::TaskSpec& task)
-    : bus_(bus), out_(out), task_(task) {
+SimNodeDriver::SimNodeDriver(lcm_t* bus, LogPublisher& log, const scenario::Scenario& sc)
+    : bus_(bus),
+      log_(log),
+      task_(sc.task),
+      out_faults_(sc.faults, sc.world.seed, 1),
+      in_faults_(sc.faults, sc.world.seed, 2) {
   if (bus_) {
-    targets_sub_ = lcm_subscribe(bus_, channels::kJointTargets, &SimNodeDriver::on_targets, this);
-    behavior_sub_ = lcm_subscribe(bus_, channels::kBehavior, &SimNodeDriver::on_behavior, this);
+    targets_sub_ = lcm_subscribe(bus_, channels::kJointTargets, &SimNodeDriver::on_message, this);
+    behavior_sub_ = lcm_subscribe(bus_, channels::kBehavior, &SimNodeDriver::on_message, this);
   }
 }
 
@@ -29,38 +34,78 @@ SimNodeDriver::~SimNodeDriver() {
   if (behavior_sub_) lcm_unsubscribe(bus_, behavior_sub_);
 }
 
-void SimNodeDriver::on_targets(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+void SimNodeDriver::on_message(const lcm_recv_buf_t* rbuf, const char* channel, void* self) {
   auto* d = static_cast<SimNodeDriver*>(self);
-  joint_targets_t m{};
-  if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
-    ++d->counters_.targets_rejected;
-    return;
-  }
-  ++d->counters_.targets_received;
-  for (int j = 0; j < gait::kNumJoints; ++j)
-    d->latest_[static_cast<size_t>(j)] = m.position_rad[j];
-  d->fresh_ = true;
+  d->in_faults_.pass(
+      channel, rbuf->data, static_cast<int>(rbuf->data_size), d->now_us_,
+      [d](const std::string& c, const void* data, int size) { d->receive(c, data, size); });
 }
 
-void SimNodeDriver::on_behavior(const lcm_recv_buf_t* rbuf, const char*, void* self) {
-  behavior_t m{};
-  if (msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m))
-    ++static_cast<SimNodeDriver*>(self)->counters_.decisions;
+void SimNodeDriver::receive(const std::string& channel, const void* data, int size) {
+  if (channel == channels::kBehavior) {
+    behavior_t m{};
+    if (!msg::decode(data, size, m)) {
+      ++counters_.behaviors_rejected;
+      return;
+    }
+    ++counters_.decisions;
+    counters_.controller_bad_messages = m.bad_messages;
+    counters_.controller_stale_frames = m.stale_frames;
+    counters_.controller_stale_vision = m.stale_vision;
+    return;
+  }
+  joint_targets_t m{};
+  if (!msg::decode(data, size, m)) {
+    ++counters_.targets_rejected;
+    return;
+  }
+  ++counters_.targets_received;
+  if (!gate_.take(m.seq, now_us_)) return;  // late or repeated: the servos keep the newer
+  for (int j = 0; j < gait::kNumJoints; ++j)
+    latest_[static_cast<size_t>(j)] = m.position_rad[j];
+  fresh_ = true;
 }
 
 void SimNodeDriver::drain() {
   if (!bus_) return;
+  in_faults_.release(now_us_, [this](const std::string& c, const void* data, int size) {
+    receive(c, data, size);
+  });
+  out_faults_.release(now_us_, [this](const std::string& c, const void* data, int size) {
+    lcm_publish(bus_, c.c_str(), data, static_cast<unsigned>(size));
+  });
   pollfd p{lcm_get_fileno(bus_), POLLIN, 0};
   while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN))
     lcm_handle(bus_);
 }
 
+SimNodeCounters SimNodeDriver::counters() const {
+  SimNodeCounters c = counters_;
+  c.targets = gate_.counts();
+  c.bus_out = out_faults_.counters();
+  c.bus_in = in_faults_.counters();
+  return c;
+}
+
+template <class Msg>
+void SimNodeDriver::send(const char* channel, const Msg& m) {
+  log_.publish(channel, m);
+  if (!bus_) return;
+  const int n = encode_message(m, buf_);
+  if (n <= 0) return;
+  out_faults_.pass(channel, buf_.data(), n, now_us_,
+                   [this](const std::string& c, const void* data, int size) {
+                     lcm_publish(bus_, c.c_str(), data, static_cast<unsigned>(size));
+                   });
+}
+
 void SimNodeDriver::vision(const vision_t& m) {
-  out_.publish(channels::kVision, m);
+  send(channels::kVision, m);
 }
 
 TickTargets SimNodeDriver::targets(const joint_state_t& js, gait::JointArray& targets) {
-  out_.publish(channels::kJointState, js);
+  now_us_ = js.utime;
+  send(channels::kJointState, js);
   drain();
   if (!fresh_) return TickTargets::kKeep;
   fresh_ = false;
@@ -69,7 +114,7 @@ TickTargets SimNodeDriver::targets(const joint_state_t& js, gait::JointArray& ta
 }
 
 void SimNodeDriver::truth(const truth_t& m) {
-  out_.publish(channels::kTruth, m);
+  send(channels::kTruth, m);
 }
 
 bool SimNodeDriver::ended(const RunResult& r) const {
@@ -79,14 +124,31 @@ bool SimNodeDriver::ended(const RunResult& r) const {
 RunResult run_sim_node(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                        const gait::GaitParams& gait, lcm_t* bus, const std::string& log_path,
                        SimNodeCounters& counters) {
-  LogPublisher out(log_path, bus);
-  SimNodeDriver driver(bus, out, sc.task);
+  LogPublisher log(log_path, nullptr);  // the bus is the driver's, through the bus faults
+  SimNodeDriver driver(bus, log, sc);
   SimBody body(sc, robot, gait::WalkEngine(gait::RobotModel{}, gait).stance_pose(), gait.tick_s);
   FixedRateLoop loop(static_cast<int64_t>(std::llround(gait.tick_s * 1e9)));
   std::atomic<bool> stop{false};
   const auto t0 = std::chrono::steady_clock::now();
-  loop.run([&](uint64_t) { stop = !body.tick(driver); }, stop);
+  const int64_t pause_from_us =
+      static_cast<int64_t>(std::llround(sc.faults.sim_pause_from_s * 1e6));
+  bool paused = !sc.faults.pauses();
+  double paused_s = 0;
+  loop.run(
+      [&](uint64_t) {
+        if (!paused && body.world().utime() >= pause_from_us) {
+          // A stalled process: no physics, no messages, the socket unread; the loop counts
+          // the periods missed and goes on at the next deadline.
+          paused = true;
+          const auto p0 = std::chrono::steady_clock::now();
+          std::this_thread::sleep_for(std::chrono::duration<double>(sc.faults.sim_pause_s));
+          paused_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+        }
+        stop = !body.tick(driver);
+      },
+      stop);
   counters = driver.counters();
+  counters.paused_s = paused_s;
   RunResult res = body.finish(t0);
   res.steps = static_cast<int32_t>(counters.decisions);
   judge(res, sc.task);

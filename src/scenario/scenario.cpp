@@ -52,6 +52,18 @@ const char* to_string(TaskSpec::Kind k) {
   return "?";
 }
 
+std::vector<std::string> FaultSpec::distributed_only_keys() const {
+  std::vector<std::string> keys;
+  const std::pair<const char*, double> rates[] = {{"bus_drop", bus_drop},
+                                                  {"bus_duplicate", bus_duplicate},
+                                                  {"bus_delay", bus_delay},
+                                                  {"bus_reorder", bus_reorder}};
+  for (const auto& [key, rate] : rates)
+    if (rate > 0) keys.push_back(std::string("faults.") + key);
+  if (pauses()) keys.emplace_back("faults.sim_pause_from_s");
+  return keys;
+}
+
 namespace {
 
 using config::Schema;
@@ -176,7 +188,14 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
               .number("servo_strength", f.servo_strength, 0, 1)
               .number("servo_from_s", f.servo_from_s, 0, 3600, "s")
               .number("controller_silent_from_s", f.controller_silent_from_s, 0, 3600, "s")
-              .number("controller_silent_s", f.controller_silent_s, 0, 3600, "s"));
+              .number("controller_silent_s", f.controller_silent_s, 0, 3600, "s")
+              .number("bus_drop", f.bus_drop, 0, 1, "(probability)")
+              .number("bus_duplicate", f.bus_duplicate, 0, 1, "(probability)")
+              .number("bus_delay", f.bus_delay, 0, 1, "(probability)")
+              .number("bus_delay_s", f.bus_delay_s, 0, 10, "s")
+              .number("bus_reorder", f.bus_reorder, 0, 1, "(probability)")
+              .number("sim_pause_from_s", f.sim_pause_from_s, 0, 3600, "s")
+              .number("sim_pause_s", f.sim_pause_s, 0, 60, "s"));
   return root;
 }
 

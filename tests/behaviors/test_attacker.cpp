@@ -41,6 +41,7 @@ struct Rig {
                                        goal.value_or(Eigen::Vector3d::Zero()), utime)
                            : VisionFrame{};
       v.utime = utime;
+      v.frame = static_cast<int32_t>(tick / 4);  // numbered as a camera numbers them
       v.head = h;
       in.vision = v;
     }
@@ -134,6 +135,7 @@ TEST(Attacker, AChooserPicksTheApproachCommandFromTheFiringStrengths) {
         const HeadAngles h = a.head_targets();
         in.vision = test::see(p.map, h, kFarBall, false, Eigen::Vector3d::Zero(), utime);
         in.vision->head = h;
+        in.vision->frame = static_cast<int32_t>(utime / 32000);
       }
       const AttackerOutput o = a.step(in);
       if (o.decided) c = o.command;

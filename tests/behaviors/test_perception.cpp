@@ -172,6 +172,36 @@ TEST(LocalMap, ForgetsAfterItsTimeAndRejectsBadFrames) {
   EXPECT_EQ(m.ball_px(), 0);
 }
 
+TEST(LocalMap, FramesOutOfSequenceAreCountedAndIgnoredARestartIsTaken) {
+  const LocalMapParams p;
+  LocalMap m(p);
+  const HeadAngles h = point_head({0, -0.5}, 0);
+  auto frame = [&](int32_t n, double y) {
+    VisionFrame v = test::see(p, h, {1.0, y, -0.07});
+    v.frame = n;
+    return v;
+  };
+  EXPECT_TRUE(m.observe(frame(100, 0.0)));
+  EXPECT_FALSE(m.observe(frame(100, 0.4)));  // delivered twice
+  EXPECT_TRUE(m.observe(frame(102, 0.0)));
+  EXPECT_FALSE(m.observe(frame(101, 0.4)));  // late behind its successor
+  EXPECT_EQ(m.stale_frames(), 2u);
+  EXPECT_EQ(m.rejected_frames(), 0u);
+  EXPECT_NEAR(m.ball().y_m, 0.0, 1e-9);  // neither moved the map
+  // A sender restarted (its numbers from 0 again) is a new sequence, taken at once.
+  EXPECT_TRUE(m.observe(frame(0, 0.0)));
+  EXPECT_TRUE(m.observe(frame(1, 0.0)));
+  // A forged frame number far ahead does not lock the real frames out.
+  EXPECT_TRUE(m.observe(frame(2000000000, 0.0)));
+  EXPECT_TRUE(m.observe(frame(2, 0.0)));
+  EXPECT_TRUE(m.observe(frame(3, 0.0)));
+  // Within the restart window a frame behind is stale: 30 back (1 s at 30 frames/s).
+  EXPECT_TRUE(m.observe(frame(3 + LocalMap::kRestartFrames, 0.0)));
+  EXPECT_FALSE(m.observe(frame(3, 0.0)));
+  EXPECT_TRUE(m.observe(frame(2, 0.0)));  // 31 back: a restart
+  EXPECT_EQ(m.stale_frames(), 3u);
+}
+
 TEST(LocalMap, PredictedBallSizeMatchesTheObservedOne) {
   const LocalMapParams p;
   LocalMap m(p);

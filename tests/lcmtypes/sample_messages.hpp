@@ -92,6 +92,7 @@ inline behavior_t sample_behavior() {
   m.no_rule_fired = 2;
   m.stale_vision = 3;
   m.bad_messages = 4;
+  m.stale_frames = 5;
   return m;
 }
 

@@ -82,6 +82,7 @@ void expect_same(const behavior_t& a, const behavior_t& b) {
   EXPECT_EQ(a.no_rule_fired, b.no_rule_fired);
   EXPECT_EQ(a.stale_vision, b.stale_vision);
   EXPECT_EQ(a.bad_messages, b.bad_messages);
+  EXPECT_EQ(a.stale_frames, b.stale_frames);
 }
 void expect_same(const learning_t& a, const learning_t& b) {
   EXPECT_EQ(a.utime, b.utime);

@@ -85,8 +85,8 @@ TEST(SimBody, TheDistributedNodeSeesWhatTheLockstepRunSaw) {
   lcm_subscribe(bus, channels::kJointState, &Collect::on, &cj);
   lcm_subscribe(bus, channels::kTruth, &Collect::on, &ct);
   {
-    LogPublisher out("", bus);
-    SimNodeDriver driver(bus, out, sc.task);
+    LogPublisher log("", nullptr);
+    SimNodeDriver driver(bus, log, sc);
     SimBody body(sc, *robot.robot, RobotController(cfg, *flc).motion().walk().stance_pose(),
                  cfg.motion.gait.tick_s);
     size_t tick = 0;

@@ -75,6 +75,7 @@ struct DecisionRecord {
   bool done = false;  // Task::kApproach: arrived (the FLC said STOP at the ball)
   // fault counters since start
   int32_t nan_inputs = 0, no_rule_fired = 0, stale_vision = 0, rejected_frames = 0;
+  int32_t stale_frames = 0;  // frames out of sequence (LocalMap::kRestartFrames), ignored
 };
 
 struct AttackerInput {

@@ -36,8 +36,15 @@ class LocalMap {
  public:
   explicit LocalMap(const LocalMapParams& params = {}) noexcept
       : p_(params), ball_z_m_(params.ball_z_m) {}
-  /// Fuses one exposure (an invalid one -- see is_valid() -- is counted and ignored).
-  void observe(const VisionFrame& v) noexcept;
+  /// Frames are taken in the order of their numbers: one not newer than the last taken (a
+  /// frame delivered twice, or late behind its successor) is counted and ignored -- unless it
+  /// lies more than this many frames back, which is a restarted camera or simulator (or a
+  /// forged frame number before it): a new sequence, taken. 1 s at 30 frames/s.
+  static constexpr int32_t kRestartFrames = 30;
+
+  /// Fuses one exposure; true if it was taken. An invalid one (see is_valid()) and one out
+  /// of sequence (above) are counted and ignored.
+  bool observe(const VisionFrame& v) noexcept;
   /// Carries the map along the body's motion and ages it by dt_s.
   void propagate(const Odometry& o, double dt_s) noexcept;
   void reset() noexcept;
@@ -52,6 +59,8 @@ class LocalMap {
   /// True if the ball was in the last valid exposure.
   bool ball_in_view() const noexcept { return ball_in_view_; }
   uint32_t rejected_frames() const noexcept { return rejected_; }
+  /// Frames ignored as duplicated or out of order (see kRestartFrames).
+  uint32_t stale_frames() const noexcept { return stale_; }
   const LocalMapParams& params() const noexcept { return p_; }
 
  private:
@@ -60,7 +69,9 @@ class LocalMap {
   double ball_z_m_;  // the ball centre's height in the body frame, estimated
   HeadAngles head_;  // at the last exposure
   bool ball_in_view_ = false;
-  uint32_t rejected_ = 0;
+  uint32_t rejected_ = 0, stale_ = 0;
+  bool have_frame_ = false;  // the sequence: the number of the last frame taken
+  int32_t last_frame_ = 0;
 };
 
 }  // namespace quadfuzz::behaviors

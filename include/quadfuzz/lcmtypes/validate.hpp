@@ -123,7 +123,8 @@ inline ValidationError validate(const behavior_t& m) noexcept {
     if (!finite(s) || s < 0 || s > 1) return "behavior_t.rule_strength: expected values in [0, 1]";
   if (m.command < 0 || m.command >= step_command_t::NUM_COMMANDS)
     return "behavior_t.command: expected a command code 0..8";
-  if (m.nan_inputs < 0 || m.no_rule_fired < 0 || m.stale_vision < 0 || m.bad_messages < 0)
+  if (m.nan_inputs < 0 || m.no_rule_fired < 0 || m.stale_vision < 0 || m.bad_messages < 0 ||
+      m.stale_frames < 0)
     return "behavior_t fault counters: expected >= 0";
   return nullptr;
 }

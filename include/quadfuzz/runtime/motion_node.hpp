@@ -1,9 +1,10 @@
 // The motion node's core: step commands in, joint targets out, once per control tick. It
 // knows nothing about transport (the LCM adapter and the lockstep runner both call step()).
 // A command older than the timeout stops the robot (the watchdog) and is reported; commands
-// carry a sequence number, so loss (a gap) and reordering (an older seq) are counted and an
-// out-of-order command is ignored -- except after a silence longer than the timeout, when
-// any sequence number starts a new stream (a restarted sender counts from 0 again).
+// carry a sequence number, checked by a SequenceGate (runtime/sequence_gate.hpp): loss (a
+// gap) and reordering (an older seq) are counted and an out-of-order command is ignored --
+// except after a silence longer than the timeout, when any sequence number starts a new
+// stream (a restarted sender counts from 0 again).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "quadfuzz/gait/walk_engine.hpp"
+#include "quadfuzz/runtime/sequence_gate.hpp"
 
 namespace quadfuzz::runtime {
 
@@ -52,7 +54,8 @@ struct MotionCounters {
 
 class MotionNode {
  public:
-  explicit MotionNode(const MotionConfig& config) noexcept;
+  explicit MotionNode(const MotionConfig& config) noexcept
+      : config_(config), walk_(config.model, config.gait), gate_(config.command_timeout_us) {}
   MotionOutput step(const MotionInput& in) noexcept;
   const MotionCounters& counters() const noexcept { return counters_; }
   const gait::WalkEngine& walk() const noexcept { return walk_; }
@@ -61,10 +64,8 @@ class MotionNode {
   MotionConfig config_;
   gait::WalkEngine walk_;
   MotionCounters counters_;
+  SequenceGate gate_;
   gait::StepCommand command_ = gait::StepCommand::kStop;
-  std::optional<int32_t> last_seq_;
-  int64_t last_command_utime_ = 0;
-  bool have_command_ = false;
   bool watchdog_ = true;  // until the first command arrives the robot stands
 };
 

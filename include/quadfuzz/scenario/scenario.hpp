@@ -24,7 +24,9 @@
 //   [faults]  injected faults (FaultSpec below; none by default): seed, vision_drop,
 //             vision_burst_every_s, vision_burst_s, vision_duplicate, vision_delay,
 //             false_ball, servo_joint, servo ("weak" | "stuck" | "dead"), servo_strength,
-//             servo_from_s, controller_silent_from_s, controller_silent_s
+//             servo_from_s, controller_silent_from_s, controller_silent_s; the distributed
+//             mode's bus and simulator: bus_drop, bus_duplicate, bus_delay, bus_delay_s,
+//             bus_reorder, sim_pause_from_s, sim_pause_s
 #pragma once
 
 #include <optional>
@@ -107,11 +109,24 @@ struct FaultSpec {
   // The controller falls silent (sends no targets, takes no frames; the servos hold the last
   // targets) for controller_silent_s from controller_silent_from_s (< 0: never).
   double controller_silent_from_s = -1, controller_silent_s = 0;
+  // The distributed mode only (runtime/bus_faults.hpp; a lockstep run refuses them): every
+  // LCM message the simulator node sends or receives is lost, delivered twice, delayed by
+  // bus_delay_s, or held behind the next message on its channel, with these probabilities;
+  // and the simulator pauses (no physics, no messages) for sim_pause_s of wall time when its
+  // clock reaches sim_pause_from_s (< 0: never).
+  double bus_drop = 0, bus_duplicate = 0, bus_delay = 0, bus_delay_s = 0.05, bus_reorder = 0;
+  double sim_pause_from_s = -1, sim_pause_s = 0;
   bool any() const {
     return vision_drop > 0 || vision_duplicate > 0 || vision_delay > 0 || false_ball > 0 ||
            (vision_burst_every_s > 0 && vision_burst_s > 0) || servo != Servo::kNone ||
            (controller_silent_from_s >= 0 && controller_silent_s > 0);
   }
+  bool bus_any() const {
+    return bus_drop > 0 || bus_duplicate > 0 || bus_delay > 0 || bus_reorder > 0;
+  }
+  bool pauses() const { return sim_pause_from_s >= 0 && sim_pause_s > 0; }
+  /// The keys that only the distributed mode applies, those set (for a lockstep run's refusal).
+  std::vector<std::string> distributed_only_keys() const;
 };
 
 struct Scenario {
