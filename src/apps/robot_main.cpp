@@ -39,7 +39,9 @@ nlohmann::json summary(const quadfuzz::runtime::TimingStats& s,
           {"state", quadfuzz::behaviors::to_string(ctl.attacker().state())},
           {"transitions", ctl.attacker().num_transitions()},
           {"frames_received", transport.frames_received()},
-          {"bad_messages", transport.bad_messages()},
+          {"bad_messages", transport.bad_messages()},  // refused by decoding
+          {"rejected_frames", r.rejected_frames},      // decoded, refused by the local map
+          {"stale_frames", r.stale_frames},            // out of sequence, ignored
           {"published", transport.published()},
           {"stale_vision_decisions", r.stale_vision},
           {"no_rule_fired", r.no_rule_fired}};

@@ -23,7 +23,15 @@ qf_add_test(test_runtime_lcm SOURCES test_lcm_motion_transport.cpp DEPS quadfuzz
 # Tests that run the `quadfuzz` program as processes on udpm (in a network namespace with a
 # multicast route if the host has none; see tools/with-multicast-route).
 find_package(nlohmann_json 3 REQUIRED)
+# Labelled runtime and tsan; with LABELS, runtime and those instead (the fault tests run the
+# same threads as the plain pairs, which tsan already covers).
 function(qf_add_process_test name source)
+  cmake_parse_arguments(PT "" "" "LABELS" ${ARGN})
+  if(PT_LABELS)
+    set(labels "runtime;${PT_LABELS}")
+  else()
+    set(labels "runtime;tsan")
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE quadfuzz::lcmtypes PkgConfig::LCM
                         nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
@@ -35,7 +43,7 @@ function(qf_add_process_test name source)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   add_test(NAME runtime.${name}
            COMMAND "${PROJECT_SOURCE_DIR}/tools/with-multicast-route" $<TARGET_FILE:${name}>)
-  set_tests_properties(runtime.${name} PROPERTIES LABELS "runtime;tsan" TIMEOUT 120
+  set_tests_properties(runtime.${name} PROPERTIES LABELS "${labels}" TIMEOUT 120
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 # the motion node alone; the simulator and the motion node together (distributed mode)
@@ -43,6 +51,9 @@ qf_add_process_test(motion_node_udpm test_motion_udpm.cpp)
 qf_add_process_test(distributed_sim_and_motion test_distributed_sim.cpp)
 # the simulator and quadfuzz-robot (behaviours + gait) playing the attacker scenario
 qf_add_process_test(distributed_sim_and_robot test_distributed_robot.cpp)
+# ... over a faulty bus with a stalled simulator; and under a flood of garbage on every channel
+qf_add_process_test(distributed_bus_faults test_distributed_faults.cpp LABELS fault)
+qf_add_process_test(distributed_flood test_distributed_flood.cpp LABELS fault)
 
 # The lockstep runtime: the ODE world and the whole controller (behaviours + gait).
 qf_add_test(test_lockstep SOURCES test_lockstep.cpp DEPS quadfuzz::lockstep LABELS runtime)

@@ -1,16 +1,26 @@
 // Faults injected between the simulated body and the controller (scenario [faults],
-// runtime/faults.hpp), each with its asserted outcome and the counters that saw it: the
+// runtime/faults.hpp; the distributed mode's bus faults, runtime/bus_faults.hpp, and the
+// sequence checks that meet them), each with its asserted outcome and the counters that saw it: the
 // attacker from the paper's start scores anyway through lost, bursty, doubled and
 // reordered frames and false ball detections; a silent controller leaves the robot
 // standing and the attacker scores once it is back; servo faults (weak, stuck, dead) are
 // counted and a fall they cause is detected. (docs/reliability.md has the figures.)
 #include <gtest/gtest.h>
+#include <lcm/lcm.h>
 
 #include <cstdio>
+#include <cstring>
+#include <memory>
+#include <quadfuzz/behavior_t.hpp>
+#include <quadfuzz/joint_targets_t.hpp>
+#include <quadfuzz/lcmtypes/channels.hpp>
 #include <vector>
 
 #include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/runtime/bus_faults.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
+#include "quadfuzz/runtime/sequence_gate.hpp"
+#include "quadfuzz/runtime/sim_node.hpp"
 
 namespace quadfuzz::runtime {
 namespace {
@@ -149,6 +159,137 @@ TEST(Faults, ServoFaultsAreCountedAndAFallTheyCauseIsDetected) {
     std::printf("servo fault %d: %s after %.1f s, %d steps%s\n", static_cast<int>(kind),
                 r.fell ? "fell" : "upright", r.sim_time_s, r.steps, r.scored ? ", scored" : "");
   }
+}
+
+// The bus faults on a stream of numbered messages: each fault at its rate, a delayed
+// message no earlier than its delay, a reordered one right behind its successor, and the
+// same deliveries for the same seed.
+TEST(BusFaults, EachFaultAtItsRateDelaysAndReorderingAsConfigured) {
+  scenario::FaultSpec f;
+  f.bus_drop = f.bus_duplicate = f.bus_delay = f.bus_reorder = 0.1;
+  f.bus_delay_s = 0.05;
+  struct Delivery {
+    int32_t n;
+    int64_t at_us;
+  };
+  auto deliveries = [&](uint64_t seed) {
+    BusFaults bus(f, seed, 1);
+    std::vector<Delivery> out;
+    int64_t now = 0;
+    auto deliver = [&](const std::string& channel, const void* data, int size) {
+      EXPECT_EQ(channel, "CH");
+      EXPECT_EQ(size, 4);
+      int32_t n;
+      std::memcpy(&n, data, 4);
+      out.push_back({n, now});
+    };
+    for (int32_t n = 0; n < 10000; ++n, now += 8000) {
+      bus.release(now, deliver);
+      bus.pass("CH", &n, 4, now, deliver);
+    }
+    const BusFaultCounters& c = bus.counters();
+    EXPECT_EQ(c.passed, 10000);
+    for (int64_t k : {c.dropped, c.duplicated, c.delayed, c.reordered}) {
+      EXPECT_GT(k, 700);  // 10 % of what reached each draw: 10000 less the earlier faults
+      EXPECT_LT(k, 1200);
+    }
+    return std::make_pair(out, c);
+  };
+  const auto [got, c] = deliveries(7);
+  // Every message once, but the dropped, the doubled twice, a few still held at the end.
+  EXPECT_LE(static_cast<int64_t>(got.size()), 10000 - c.dropped + c.duplicated);
+  EXPECT_GE(static_cast<int64_t>(got.size()), 10000 - c.dropped + c.duplicated - 10);
+  int out_of_order = 0;
+  for (size_t i = 1; i < got.size(); ++i) {
+    EXPECT_GE(got[i].at_us - got[i].n * int64_t{8000}, 0) << "message " << got[i].n;
+    if (got[i].at_us - got[i].n * int64_t{8000} >= 50000 - 8000) continue;  // delayed
+    if (got[i].n < got[i - 1].n) {
+      ++out_of_order;  // held behind its successor: delivered right after it, same tick
+      EXPECT_EQ(got[i].at_us, got[i - 1].at_us);
+    }
+  }
+  EXPECT_GT(out_of_order, 500);
+  const auto [again, c2] = deliveries(7);
+  ASSERT_EQ(again.size(), got.size());
+  for (size_t i = 0; i < got.size(); ++i)
+    EXPECT_EQ(again[i].n, got[i].n);
+  EXPECT_NE(deliveries(8).second.dropped, c.dropped);  // another seed, other draws
+}
+
+TEST(SequenceGate, AForgedNumberFarAheadLocksTheStreamOutForOneTimeoutAtMost) {
+  SequenceGate g(500'000);
+  EXPECT_TRUE(g.take(0, 0));
+  EXPECT_TRUE(g.take(1, 8000));
+  EXPECT_TRUE(g.take(1 << 30, 9000));  // forged
+  int64_t t = 16000;
+  int32_t seq = 2;
+  for (; t <= 9000 + 500'000; t += 8000)
+    EXPECT_FALSE(g.take(seq++, t));  // the real stream, ignored as late
+  EXPECT_TRUE(g.take(seq++, t));     // nothing taken for longer than the timeout: a new stream
+  EXPECT_TRUE(g.take(seq++, t + 8000));
+  EXPECT_EQ(g.counts().restarts, 1u);
+}
+
+// The simulator node's side of joint_targets_t: decoded, validated, then taken in sequence
+// (late and repeated ones ignored, gaps counted, a restarted sender taken after 0.5 s), and
+// the controller's counters read from its behavior_t.
+TEST(SimNodeDriver, TargetsAreTakenInSequenceAndTheControllersCountersKept) {
+  Rig g = attacker();
+  lcm_t* bus = lcm_create("memq://");
+  ASSERT_NE(bus, nullptr);
+  LogPublisher log("", nullptr);
+  auto driver = std::make_unique<SimNodeDriver>(bus, log, g.scenario);
+  SimNodeDriver& d = *driver;
+  auto publish_targets = [&](int32_t seq, double angle) {
+    joint_targets_t m{};
+    m.seq = seq;
+    for (double& a : m.position_rad)
+      a = angle;
+    std::vector<unsigned char> buf;
+    const int n = encode_message(m, buf);
+    lcm_publish(bus, channels::kJointTargets, buf.data(), static_cast<unsigned>(n));
+  };
+  gait::JointArray targets{};
+  auto tick = [&](int64_t utime) {
+    joint_state_t js{};
+    js.utime = utime;
+    return d.targets(js, targets);
+  };
+  EXPECT_EQ(tick(0), TickTargets::kKeep);  // nothing yet
+  publish_targets(10, 0.1);
+  EXPECT_EQ(tick(8000), TickTargets::kSet);
+  EXPECT_EQ(targets[0], 0.1);
+  publish_targets(10, 0.2);  // repeated
+  publish_targets(9, 0.3);   // late
+  EXPECT_EQ(tick(16000), TickTargets::kKeep);
+  publish_targets(13, 0.4);  // 11 and 12 lost
+  EXPECT_EQ(tick(24000), TickTargets::kSet);
+  EXPECT_EQ(targets[0], 0.4);
+  unsigned char garbage[40] = {1, 2, 3};
+  lcm_publish(bus, channels::kJointTargets, garbage, sizeof garbage);
+  publish_targets(0, 0.5);  // a restarted sender, within the timeout: late
+  EXPECT_EQ(tick(32000), TickTargets::kKeep);
+  publish_targets(1, 0.6);  // after 0.5 s without targets: a new stream
+  EXPECT_EQ(tick(32000 + 600'000), TickTargets::kSet);
+  EXPECT_EQ(targets[0], 0.6);
+  behavior_t b{};
+  b.bad_messages = 3;
+  b.stale_frames = 4;
+  std::vector<unsigned char> buf;
+  lcm_publish(bus, channels::kBehavior, buf.data(), static_cast<unsigned>(encode_message(b, buf)));
+  tick(640'000);
+  const SimNodeCounters c = d.counters();
+  EXPECT_EQ(c.targets_received, 6);
+  EXPECT_EQ(c.targets_rejected, 1);
+  EXPECT_EQ(c.targets.taken, 3u);
+  EXPECT_EQ(c.targets.reordered, 3u);
+  EXPECT_EQ(c.targets.lost, 2u);
+  EXPECT_EQ(c.targets.restarts, 1u);
+  EXPECT_EQ(c.decisions, 1);
+  EXPECT_EQ(c.controller_bad_messages, 3);
+  EXPECT_EQ(c.controller_stale_frames, 4);
+  driver.reset();  // unsubscribes from the bus
+  lcm_destroy(bus);
 }
 
 }  // namespace
