@@ -1,6 +1,7 @@
 #include "sim_command.hpp"
 
 #include <lcm/lcm.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -113,6 +114,14 @@ runtime::RunResult run_distributed(const SimOptions& o, const scenario::Scenario
   return runtime::run_sim_node(sc, robot, gait, bus, o.log, node);
 }
 
+// This process's resident memory, KiB (Linux: /proc/self/statm); -1 if unknown.
+long resident_kib() {
+  std::ifstream statm("/proc/self/statm");
+  long pages_total = 0, pages_resident = 0;
+  if (!(statm >> pages_total >> pages_resident)) return -1;
+  return pages_resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
 nlohmann::json bus_json(const runtime::SimNodeCounters& node) {
   auto direction = [](const runtime::BusFaultCounters& c) {
     return nlohmann::json{{"messages", c.passed},
@@ -134,7 +143,8 @@ nlohmann::json bus_json(const runtime::SimNodeCounters& node) {
 
 nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
                             const runtime::RunResult& res, const std::string& flc_path,
-                            const runtime::SimNodeCounters& node) {
+                            const runtime::SimNodeCounters& node,
+                            const std::vector<long>& rss_kib) {
   const Eigen::Vector3d d = res.end.body.translation() - res.start.body.translation();
   // Forward speed: displacement along the start heading.
   const double fwd =
@@ -181,6 +191,15 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
        o.distributed ? node.controller_bad_messages : res.last_record.rejected_frames},
       {"stale_frames", o.distributed ? node.controller_stale_frames : res.last_record.stale_frames},
       {"bus", bus_json(node)},
+      {"goals", res.goals},
+      {"goal_times_s", res.goal_times_s},
+      {"outs", res.outs},
+      {"nonfinite_targets", res.nonfinite_targets},
+      {"nan_inputs", res.last_record.nan_inputs},
+      {"tick_p50_us", res.tick_p50_us},
+      {"tick_p99_us", res.tick_p99_us},
+      {"tick_max_us", res.tick_max_us},
+      {"rss_kib", rss_kib},
       {"faults",
        {{"vision_dropped", res.faults.vision_dropped},
         {"vision_burst_dropped", res.faults.vision_burst_dropped},
@@ -199,6 +218,7 @@ void run_sim(const SimOptions& o) {
   runtime::RunResult res;
   runtime::SimNodeCounters node;
   std::string flc_path;
+  std::vector<long> rss_kib;  // every simulated minute (lockstep) and at the end
   try {
     if (o.distributed) {
       res = run_distributed(o, sc, robot, load_gait_or_exit("quadfuzz sim", o.gait), node);
@@ -212,6 +232,7 @@ void run_sim(const SimOptions& o) {
       runtime::RunOptions ro;
       ro.log_path = o.log;
       ro.record_samples = !o.samples.empty();
+      ro.progress = [&rss_kib](const runtime::RunResult&) { rss_kib.push_back(resident_kib()); };
       res = runtime::run_lockstep(sc, robot, cfg, flc, ro);
     }
   } catch (const CLI::Error&) {
@@ -221,7 +242,8 @@ void run_sim(const SimOptions& o) {
     throw CLI::RuntimeError(3);
   }
   if (!o.samples.empty()) write_samples(o.samples, res);
-  const nlohmann::json j = summary_json(o, sc, res, flc_path, node);
+  rss_kib.push_back(resident_kib());
+  const nlohmann::json j = summary_json(o, sc, res, flc_path, node, rss_kib);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else if (fixed) {

@@ -198,6 +198,15 @@ Schema& Schema::path(const char* key, std::string& out, const std::string& base_
                 });
 }
 
+Schema& Schema::boolean(const char* key, bool& out) {
+  return custom(key, [&out](const toml::node& n, const std::string& name, ReadContext& c) {
+    if (const toml::value<bool>* v = n.as_boolean())
+      out = v->get();
+    else
+      c.error(n, name, "expected true or false");
+  });
+}
+
 Schema& Schema::table(const char* key, Schema sub) {
   std::vector<std::string> sub_keys = sub.keys();
   custom(key, [sub = std::move(sub)](const toml::node& n, const std::string& name, ReadContext& c) {

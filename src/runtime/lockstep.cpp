@@ -8,6 +8,7 @@
 #include <quadfuzz/truth_t.hpp>
 
 #include "quadfuzz/behaviors/behaviors.hpp"
+#include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/messages.hpp"
 #include "quadfuzz/runtime/sim_body.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
@@ -99,6 +100,11 @@ class LockstepDriver {
     pending_.reset();
     const RobotOutput out = ctl_->step(in);
     targets = out.motion.walk.joints;
+    for (double q : targets)
+      if (!std::isfinite(q)) {
+        ++nonfinite_targets_;
+        break;
+      }
     log_.publish(channels::kStepCommand, to_message(out.sent));
     log_.publish(channels::kJointTargets, to_message(now, out.sent.seq, out.motion.walk));
     if (out.decided && !config_.fixed_command) {
@@ -113,8 +119,10 @@ class LockstepDriver {
   void truth(const truth_t& m) { log_.publish(channels::kTruth, m); }
 
   bool ended(const RunResult& r) const {
-    return opt_.stop_at_end && task_over(task_, r.scored, arrived_, r.fell);
+    // With kick-offs a goal is not the end: the body puts the ball back on its spot.
+    return opt_.stop_at_end && task_over(task_, r.scored && !task_.kickoffs, arrived_, r.fell);
   }
+  int64_t nonfinite_targets() const { return nonfinite_targets_; }
 
  private:
   void record(const joint_state_t& js, int64_t now, gait::StepCommand command) {
@@ -150,6 +158,7 @@ class LockstepDriver {
   std::optional<behaviors::VisionFrame> pending_;
   std::vector<StepSample> samples_;
   bool arrived_ = false;
+  int64_t nonfinite_targets_ = 0;
 };
 
 }  // namespace
@@ -162,9 +171,23 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
                config.motion.gait.tick_s);
   driver.attach(body);
   const auto t0 = std::chrono::steady_clock::now();
-  while (body.tick(driver)) {
+  Histogram tick_ns(1000);  // 1 us bins
+  const auto progress_us = static_cast<int64_t>(std::llround(opt.progress_every_s * 1e6));
+  int64_t next_progress_us = progress_us;
+  for (bool running = true; running;) {
+    const int64_t a = monotonic_ns();
+    running = body.tick(driver);
+    tick_ns.record(monotonic_ns() - a);
+    if (opt.progress && progress_us > 0 && body.world().utime() >= next_progress_us) {
+      next_progress_us += progress_us;
+      opt.progress(body.result());
+    }
   }
   RunResult res = body.finish(t0);
+  res.nonfinite_targets = driver.nonfinite_targets();
+  res.tick_p50_us = static_cast<double>(tick_ns.percentile(0.5)) * 1e-3;
+  res.tick_p99_us = static_cast<double>(tick_ns.percentile(0.99)) * 1e-3;
+  res.tick_max_us = static_cast<double>(tick_ns.max_ns()) * 1e-3;
   res.arrived = driver.arrived();
   res.steps = driver.controller().decisions();
   res.samples = std::move(driver.samples());

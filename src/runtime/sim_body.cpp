@@ -10,6 +10,8 @@ namespace quadfuzz::runtime {
 SimBody::SimBody(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                  const gait::JointArray& stance, double tick_s)
     : field_(sc.world.field),
+      kickoffs_(sc.task.kind == scenario::TaskSpec::Kind::kAttack && sc.task.kickoffs),
+      kickoff_spot_(sc.ball),
       world_(std::make_unique<sim::World>(robot, sc.world)),
       camera_(sc.camera, sim::Camera::seed_for(sc.world.seed)),
       faults_(sc.faults, sc.world.seed),
@@ -29,6 +31,7 @@ bool SimBody::step() {
   world_->step();
   truth_ = world_->truth();
   track_truth(result_, heading_, truth_);
+  if (kickoffs_) kick_off_after_goal();
   if (k_ == steady_from_) {
     steady_heading0_ = heading_.change_rad();
     steady_utime0_ = world_->utime();
@@ -39,6 +42,26 @@ bool SimBody::step() {
     steady_side_m_ += -d.x() * s + d.y() * c;
   }
   return k_++ % truth_every_ == 0;
+}
+
+bool SimBody::ball_out_of_play() const {
+  const double r = world_->spec().ball.radius_m;
+  const double x = std::fabs(truth_.ball.x()), y = std::fabs(truth_.ball.y());
+  const double half_l = field_.length_m / 2, half_w = field_.width_m / 2;
+  const bool in_a_goal = y < field_.goal_width_m / 2 && x < half_l + field_.goal_depth_m;
+  return y > half_w + r || (x > half_l + r && !in_a_goal);
+}
+
+void SimBody::kick_off_after_goal() {
+  if (!kickoff_due_ && truth_.scored) {
+    ++result_.goals;
+    result_.goal_times_s.push_back(static_cast<double>(truth_.utime) * 1e-6);
+    kickoff_due_ = true;
+  } else if (!kickoff_due_ && ball_out_of_play()) {
+    ++result_.outs;  // over a line, or into the own goal
+    kickoff_due_ = true;
+  }
+  if (kickoff_due_ && world_->place_ball(kickoff_spot_)) kickoff_due_ = false;
 }
 
 RunResult SimBody::finish(std::chrono::steady_clock::time_point started) const {

@@ -118,7 +118,8 @@ void SimNodeDriver::truth(const truth_t& m) {
 }
 
 bool SimNodeDriver::ended(const RunResult& r) const {
-  return task_.kind == scenario::TaskSpec::Kind::kAttack && r.scored;
+  // With kick-offs a goal is not the end: the body puts the ball back on its spot.
+  return task_.kind == scenario::TaskSpec::Kind::kAttack && r.scored && !task_.kickoffs;
 }
 
 RunResult run_sim_node(const scenario::Scenario& sc, const sim::RobotDescription& robot,

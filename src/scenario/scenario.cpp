@@ -139,6 +139,7 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                          .integer("max_steps", k.max_steps, 0, 100000)
                          .path("flc", k.flc_path, base_dir)
                          .integer("delay_steps", k.delay_steps, 0, 8)
+                         .boolean("kickoffs", k.kickoffs)
                          .number("success_dist_mm", k.success_dist_m, 0, 1e4, "mm", kMm)
                          .degrees("success_theta_deg", k.success_theta_rad, 0, 180)
                          .degrees("success_alpha_deg", k.success_alpha_rad, 0, 180)

@@ -544,6 +544,21 @@ std::string World::last_solver_message() {
   return g_last_message;
 }
 
+bool World::place_ball(const Vec3& ball) {
+  Impl& m = *impl_;
+  const Truth t = truth();
+  const RobotPose2D robot{t.body.translation().x(), t.body.translation().y(), t.heading_rad};
+  if (const std::vector<std::string> p = problems(spec_, robot, ball, false); !p.empty())
+    throw std::runtime_error(p.front());
+  constexpr double kClearOfRobotM = 0.3;  // the body's half length and the head, with room
+  if ((t.body.translation().head<2>() - ball.head<2>()).norm() < kClearOfRobotM) return false;
+  dBodySetPosition(m.ball, ball.x(), ball.y(), spec_.ball.radius_m + 0.0002);
+  dBodySetLinearVel(m.ball, 0, 0, 0);
+  dBodySetAngularVel(m.ball, 0, 0, 0);
+  m.scored = false;
+  return true;
+}
+
 void World::kick_ball(const Vec3& velocity_m_s) {
   dBodySetLinearVel(impl_->ball, velocity_m_s.x(), velocity_m_s.y(), velocity_m_s.z());
   // rolling without slipping on the ground: omega = z x v / r

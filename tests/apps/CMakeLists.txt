@@ -159,3 +159,15 @@ add_test(NAME cli.learn_killed_20_times_resumes_to_the_same_result
 set_tests_properties(cli.learn_killed_20_times_resumes_to_the_same_result PROPERTIES LABELS "cli;fault" TIMEOUT 300)
 qf_hostile(learn_resume_with_other_settings "--population: not with --resume: the run keeps the settings it started with"
            "$<TARGET_FILE:quadfuzz>;learn;--resume;${CMAKE_CURRENT_BINARY_DIR}/no_such_run;--population;8")
+
+# Soaks, short (label soak; the long ones: bench/attacker-soak, tools/soak-distributed): the
+# attacker with kick-offs for 10 simulated minutes in lockstep (about 6 s), and the
+# distributed pair for 20 s of wall time.
+add_test(NAME soak.attacker_lockstep_10_minutes
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--scenario;${PROJECT_SOURCE_DIR}/config/attacker_soak.toml;--seconds;600;--json"
+                 -DMIN_GOALS=2 -P ${here}/soak_check.cmake)
+add_test(NAME soak.distributed_pair_20_seconds
+         COMMAND "${PROJECT_SOURCE_DIR}/tools/with-multicast-route" "${PROJECT_SOURCE_DIR}/tools/soak-distributed"
+                 $<TARGET_FILE_DIR:quadfuzz> --seconds 20 --check)
+set_tests_properties(soak.attacker_lockstep_10_minutes soak.distributed_pair_20_seconds
+                     PROPERTIES LABELS soak TIMEOUT 120)

@@ -6,7 +6,10 @@ foreach(run a b)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "quadfuzz sim failed (${rc}): ${err}")
   endif()
-  string(REGEX REPLACE "\"(wall_time_s|real_time_factor)\": [^,\n]*" "" out_${run} "${out_${run}}")
+  # the wall clock's fields: times, the tick's timing, resident memory
+  string(REGEX REPLACE "\"(wall_time_s|real_time_factor|tick_p50_us|tick_p99_us|tick_max_us)\": [^,\n]*" ""
+         out_${run} "${out_${run}}")
+  string(REGEX REPLACE "\"rss_kib\": \\[[-0-9, \n]*\\]" "" out_${run} "${out_${run}}")
 endforeach()
 if(NOT out_a STREQUAL out_b)
   message(FATAL_ERROR "runs differ:\n${out_a}\n---\n${out_b}")

@@ -66,6 +66,8 @@ class Schema {
   Schema& integer(const char* key, uint64_t& out, int64_t lo, int64_t hi);
   /// A string path relative to `base_dir`, stored resolved.
   Schema& path(const char* key, std::string& out, const std::string& base_dir);
+  /// true or false (TOML booleans only: 0 and 1 are refused).
+  Schema& boolean(const char* key, bool& out);
   /// One of the named values.
   template <class E>
   Schema& choice(const char* key, E& out, std::vector<std::pair<std::string, E>> names) {

@@ -57,10 +57,16 @@ class HeadingUnwrap {
   double last_, total_ = 0;
 };
 
+struct RunResult;
+
 struct RunOptions {
   std::string log_path;  // LCM log to write; empty: none
   bool record_samples = false;
   bool stop_at_end = true;  // stop when the task is over (scored, arrived, fell)
+  // Called with the run so far every progress_every_s of simulated time (a soak's memory
+  // samples); none when empty.
+  std::function<void(const RunResult&)> progress;
+  double progress_every_s = 60;
 };
 
 struct RunResult {
@@ -80,6 +86,14 @@ struct RunResult {
   MotionCounters motion;
   behaviors::DecisionRecord last_record;
   FaultCounters faults;  // what the scenario's [faults] did
+  // Kick-offs (scenario task.kickoffs): the goals and when each was scored, simulated s;
+  // the times the ball went out of play (put back on its spot too).
+  int32_t goals = 0, outs = 0;
+  std::vector<double> goal_times_s;
+  // The controller's health over the run: ticks whose joint targets were not all finite.
+  int64_t nonfinite_targets = 0;
+  // Wall time of one lockstep tick (physics and controller), us: median, 99th, maximum.
+  double tick_p50_us = 0, tick_p99_us = 0, tick_max_us = 0;
 };
 
 /// Folds one physics step's ground truth into a run's result (heading, falls, goals, the

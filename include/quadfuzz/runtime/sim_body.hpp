@@ -83,8 +83,14 @@ class SimBody {
 
  private:
   bool step();  // one physics step; true when truth_t is due
+  // task.kickoffs: count a new goal or a ball out of play, put the ball back on its spot.
+  void kick_off_after_goal();
+  bool ball_out_of_play() const;  // wholly over a touch or goal line, not into the opponent goal
 
   sim::FieldSpec field_;
+  bool kickoffs_;
+  sim::Vec3 kickoff_spot_;
+  bool kickoff_due_ = false;  // a goal was counted; the ball waits for its spot to be clear
   std::unique_ptr<sim::World> world_;
   sim::Camera camera_;
   FaultInjector faults_;

@@ -18,7 +18,8 @@
 //             flc = "approach_ball.fll" (relative to the file), delay_steps = 1,
 //             success_dist_mm, success_theta_deg, success_alpha_deg (approach),
 //             unknown_goal_alpha_deg (the FLC's alpha before the goal is seen; absent:
-//             the robot configuration's, 0 by default)
+//             the robot configuration's, 0 by default), kickoffs = true (attack: the
+//             ball back on its spot after each goal or ball out of play; a soak)
 //   [payoff]  form = "paper" | "success"; paper: w1, w2, w3, w4, w5, A_steps, B_deg, C_deg
 //             (eq. 5); success: bonus, w_early, w_dist, w_theta, w_alpha (and A_steps)
 //   [faults]  injected faults (FaultSpec below; none by default): seed, vision_drop,
@@ -74,6 +75,10 @@ struct TaskSpec {
   int max_steps = 0;     // decisions (one per step); 0: bounded by `seconds` only
   std::string flc_path;  // the approach-ball FLC (resolved); empty: none given
   int delay_steps = 1;   // the one-step actuation delay
+  // kAttack: after a goal, and when the ball goes out of play (wholly over a touch or goal
+  // line outside the opponent goal), the ball goes back to its start spot (the robot plays on
+  // from where it is) until the scenario's time or step budget is spent; goals are counted.
+  bool kickoffs = false;
   // kApproach succeeds when the run ends this close to the ball, facing it, and with the
   // goal behind it: distance body centre -> ball centre, |theta|, |alpha|
   // (docs/architecture.md §6).

@@ -92,7 +92,7 @@ struct Truth {
   double heading_rad = 0, roll_rad = 0, pitch_rad = 0;
   Vec3 ball = Vec3::Zero(), ball_velocity = Vec3::Zero();
   bool fell = false;
-  bool scored = false;  // the ball has been in the goal (ball_in_goal) since the last reset
+  bool scored = false;  // the ball has been in the goal since the last reset or place_ball
 };
 
 struct JointState {
@@ -123,6 +123,11 @@ class World {
   void set_servo_fault(int joint, ServoFault fault, double strength = 1.0);
   /// One physics step of spec.physics.step_s.
   void step();
+  /// Puts the ball at rest on the ground at (ball.x, ball.y) -- a kick-off after a goal --
+  /// and clears the goal flag; the robot and the clock go on. False (nothing done) while the
+  /// robot's body is within 0.3 m of the spot: try again later. Throws std::runtime_error for
+  /// a spot ODE cannot take (as reset()).
+  bool place_ball(const Vec3& ball);
   /// Sets the ball rolling (without slipping) at `velocity_m_s`, as a kick would.
   void kick_ball(const Vec3& velocity_m_s);
   /// ODE's warnings in this process so far (e.g. "LCP internal error": a step whose
