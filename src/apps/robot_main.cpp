@@ -44,7 +44,8 @@ nlohmann::json summary(const quadfuzz::runtime::TimingStats& s,
           {"stale_frames", r.stale_frames},            // out of sequence, ignored
           {"published", transport.published()},
           {"stale_vision_decisions", r.stale_vision},
-          {"no_rule_fired", r.no_rule_fired}};
+          {"no_rule_fired", r.no_rule_fired},
+          {"tilt_trips", ctl.tilt_trips()}};
 }
 
 }  // namespace
@@ -119,6 +120,8 @@ int main(int argc, char** argv) {
           in.utime = (runtime::monotonic_ns() - t0) / 1000;
           behaviors::VisionFrame v;
           if (transport.poll_vision(v)) in.vision = v;
+          std::array<double, 3> accel;
+          if (transport.poll_accel(accel)) in.accel_m_s2 = accel;
           const runtime::RobotOutput out = ctl->step(in);
           runtime::TargetsOut t;
           t.utime = in.utime;

@@ -12,8 +12,16 @@ Schema robot_schema(runtime::RobotConfig& c) {
   behaviors::HeadParams& h = a.head;
   behaviors::LocalMapParams& m = a.map;
   behaviors::HeadGeometry& g = a.map.head;
+  std::vector<std::pair<std::string, gait::StepCommand>> commands;
+  for (int k = 0; k < gait::kNumStepCommands; ++k)
+    commands.emplace_back(gait::to_string(static_cast<gait::StepCommand>(k)),
+                          static_cast<gait::StepCommand>(k));
   Schema root;
   root.integer("settle_cycles", c.settle_cycles, 0, 100)
+      .table("safety", Schema()
+                           .degrees("tilt_guard_deg", c.tilt_guard_rad, 0, 90)
+                           .choice("tilt_reaction", c.tilt_reaction, commands)
+                           .integer("tilt_hold_steps", c.tilt_hold_steps, 1, 100))
       .table("attacker",
              Schema()
                  .number("ball_lost_s", a.ball_lost_s, 0, 60, "s")

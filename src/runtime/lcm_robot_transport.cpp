@@ -10,12 +10,16 @@
 namespace quadfuzz::runtime {
 
 LcmRobotTransport::LcmRobotTransport(const std::string& url) : lcm_(lcm_create(url.c_str())) {
-  if (lcm_) sub_ = lcm_subscribe(lcm_, channels::kVision, &on_vision, this);
+  if (lcm_) {
+    sub_ = lcm_subscribe(lcm_, channels::kVision, &on_vision, this);
+    joint_state_sub_ = lcm_subscribe(lcm_, channels::kJointState, &on_joint_state, this);
+  }
 }
 
 LcmRobotTransport::~LcmRobotTransport() {
   stop();
   if (lcm_ && sub_) lcm_unsubscribe(lcm_, sub_);
+  if (lcm_ && joint_state_sub_) lcm_unsubscribe(lcm_, joint_state_sub_);
   if (lcm_) lcm_destroy(lcm_);
 }
 
@@ -28,6 +32,20 @@ void LcmRobotTransport::on_vision(const lcm_recv_buf_t* rbuf, const char*, void*
   }
   t->frames_.fetch_add(1, std::memory_order_relaxed);
   t->vision_.write(from_message(m));
+}
+
+void LcmRobotTransport::on_joint_state(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+  auto* t = static_cast<LcmRobotTransport*>(self);
+  joint_state_t m{};
+  if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
+    t->bad_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  // Late or repeated: keep the newer; more than 1 s back is a restarted simulator.
+  const int64_t back = t->last_joint_state_utime_ - m.utime;
+  if (back >= 0 && back < 1'000'000) return;
+  t->last_joint_state_utime_ = m.utime;
+  t->accel_.write({m.accel_m_s2[0], m.accel_m_s2[1], m.accel_m_s2[2]});
 }
 
 void LcmRobotTransport::start() {

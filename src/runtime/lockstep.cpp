@@ -98,6 +98,7 @@ class LockstepDriver {
     in.utime = now;
     in.vision = pending_;
     pending_.reset();
+    in.accel_m_s2 = {js.accel_m_s2[0], js.accel_m_s2[1], js.accel_m_s2[2]};
     const RobotOutput out = ctl_->step(in);
     targets = out.motion.walk.joints;
     for (double q : targets)
@@ -185,6 +186,7 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
   }
   RunResult res = body.finish(t0);
   res.nonfinite_targets = driver.nonfinite_targets();
+  res.tilt_trips = driver.controller().tilt_trips();
   res.tick_p50_us = static_cast<double>(tick_ns.percentile(0.5)) * 1e-3;
   res.tick_p99_us = static_cast<double>(tick_ns.percentile(0.99)) * 1e-3;
   res.tick_max_us = static_cast<double>(tick_ns.max_ns()) * 1e-3;

@@ -1,5 +1,6 @@
 #include "quadfuzz/runtime/robot_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace quadfuzz::runtime {
@@ -9,7 +10,30 @@ std::vector<std::string> RobotConfig::validate() const {
   if (delay_steps < 0 || delay_steps > ActuationDelay::kMaxSteps)
     e.push_back("delay_steps: expected 0.." + std::to_string(ActuationDelay::kMaxSteps));
   if (settle_cycles < 0) e.push_back("settle_cycles: expected >= 0");
+  if (!(tilt_guard_rad >= 0)) e.push_back("safety.tilt_guard_deg: expected >= 0");
+  if (tilt_hold_steps < 1) e.push_back("safety.tilt_hold_steps: expected >= 1");
   return e;
+}
+
+void RobotController::guard_tilt(const std::array<double, 3>& a) noexcept {
+  const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  if (!(n > 1e-6) || !std::isfinite(n)) return;
+  const double pitch = std::asin(std::clamp(a[0] / n, -1.0, 1.0));  // + nose up
+  const double roll = std::asin(std::clamp(a[1] / n, -1.0, 1.0));   // + right side down
+  const int64_t settle =
+      static_cast<int64_t>(config_.settle_cycles) * config_.motion.gait.cycle_ticks;
+  if (tick_ < settle || stand_samples_ == 0) {  // standing still: how level looks
+    ++stand_samples_;
+    stand_pitch_rad_ += (pitch - stand_pitch_rad_) / static_cast<double>(stand_samples_);
+    stand_roll_rad_ += (roll - stand_roll_rad_) / static_cast<double>(stand_samples_);
+    return;
+  }
+  if (std::fabs(pitch - stand_pitch_rad_) > config_.tilt_guard_rad ||
+      std::fabs(roll - stand_roll_rad_) > config_.tilt_guard_rad) {
+    if (tick_ >= tilt_until_tick_) ++tilt_trips_;
+    tilt_until_tick_ =
+        tick_ + static_cast<int64_t>(config_.tilt_hold_steps) * config_.motion.gait.cycle_ticks;
+  }
 }
 
 RobotController::RobotController(const RobotConfig& config,
@@ -38,10 +62,13 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
     ++decisions_;
     out.sent_new = true;
   }
+  if (in.accel_m_s2 && config_.tilt_guard_rad > 0) guard_tilt(*in.accel_m_s2);
+  const bool tilted = tick_ < tilt_until_tick_;
   ++tick_;
   // The executing command is sent every tick, each message with the next sequence number
   // (the motion node's watchdog and loss counters see a steady stream).
-  out.sent = StepCommandIn{in.utime, static_cast<int32_t>(seq_++), executing_};
+  out.sent = StepCommandIn{in.utime, static_cast<int32_t>(seq_++),
+                           tilted ? config_.tilt_reaction : executing_};
   MotionInput mi;
   mi.utime = in.utime;
   mi.command = out.sent;

@@ -50,6 +50,8 @@ joint_state_t joint_state_message(int64_t utime, const sim::JointState& js) {
     m.position_rad[j] = js.position_rad[j];
     m.velocity_rad_s[j] = js.velocity_rad_s[j];
   }
+  for (size_t i = 0; i < 3; ++i)
+    m.accel_m_s2[i] = js.accel_m_s2[i];
   return m;
 }
 

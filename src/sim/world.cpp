@@ -572,6 +572,10 @@ JointState World::joints() const {
     s.position_rad[k] = dJointGetHingeAngle(impl_->hinges[k]);
     s.velocity_rad_s[k] = dJointGetHingeAngleRate(impl_->hinges[k]);
   }
+  const Eigen::Matrix3d R =
+      (body_pose(impl_->bodies[0]) * impl_->com_in_link[0].inverse()).linear();
+  const double g = spec_.physics.gravity_m_s2;
+  s.accel_m_s2 = {g * R(2, 0), g * R(2, 1), g * R(2, 2)};  // R^T (0, 0, g)
   return s;
 }
 

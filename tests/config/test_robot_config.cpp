@@ -16,6 +16,9 @@ TEST(RobotConfig, TheShippedFileHoldsEveryDefault) {
   const runtime::RobotConfig defaults;
   EXPECT_EQ(r.config->behavior, defaults.behavior);
   EXPECT_EQ(r.config->settle_cycles, defaults.settle_cycles);
+  EXPECT_EQ(r.config->tilt_guard_rad, defaults.tilt_guard_rad);
+  EXPECT_EQ(r.config->tilt_reaction, defaults.tilt_reaction);
+  EXPECT_EQ(r.config->tilt_hold_steps, defaults.tilt_hold_steps);
 }
 
 TEST(RobotConfig, TheShippedFileNamesEveryKey) {
@@ -36,7 +39,8 @@ TEST(RobotConfig, AFileChangesWhatItNamesOnTheBase) {
   base.delay_steps = 2;
   const RobotConfigLoad r = parse_robot_config(
       "settle_cycles = 3\n[attacker]\nnear_m = 0.3\nkick_steps = 5\n[head]\nmax_rate_rad_s = 2.0\n"
-      "[map]\nball_forget_s = 6\n[head_geometry]\ncamera_x_m = 0.08\n",
+      "[map]\nball_forget_s = 6\n[head_geometry]\ncamera_x_m = 0.08\n"
+      "[safety]\ntilt_guard_deg = 10\ntilt_reaction = \"BACKWARD\"\n",
       "r.toml", base);
   ASSERT_TRUE(r.config) << r.errors.at(0);
   const runtime::RobotConfig& c = *r.config;
@@ -48,6 +52,9 @@ TEST(RobotConfig, AFileChangesWhatItNamesOnTheBase) {
   EXPECT_DOUBLE_EQ(c.behavior.map.head.camera_x_m, 0.08);
   EXPECT_DOUBLE_EQ(c.behavior.far_m, 0.9);  // the base's, not the default's
   EXPECT_EQ(c.delay_steps, 2);
+  EXPECT_DOUBLE_EQ(c.tilt_guard_rad, 10 * M_PI / 180);
+  EXPECT_EQ(c.tilt_reaction, gait::StepCommand::kBackward);
+  EXPECT_EQ(c.tilt_hold_steps, 1);
   EXPECT_DOUBLE_EQ(c.behavior.aligned_deg, runtime::RobotConfig{}.behavior.aligned_deg);
 }
 

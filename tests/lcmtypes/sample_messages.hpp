@@ -51,6 +51,9 @@ inline joint_state_t sample_joint_state() {
     m.position_rad[i] = 0.5 - 0.0625 * i;
     m.velocity_rad_s[i] = -3.0 + 0.5 * i;
   }
+  m.accel_m_s2[0] = 1.25;
+  m.accel_m_s2[1] = -0.5;
+  m.accel_m_s2[2] = 9.75;
   return m;
 }
 

@@ -47,6 +47,8 @@ void expect_same(const joint_state_t& a, const joint_state_t& b) {
     EXPECT_EQ(a.position_rad[i], b.position_rad[i]) << "joint " << i;
     EXPECT_EQ(a.velocity_rad_s[i], b.velocity_rad_s[i]) << "joint " << i;
   }
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(a.accel_m_s2[i], b.accel_m_s2[i]) << "axis " << i;
 }
 void expect_same(const truth_t& a, const truth_t& b) {
   EXPECT_EQ(a.utime, b.utime);

@@ -113,7 +113,8 @@ TEST(DistributedFlood, GarbageOnEveryChannelIsRefusedAndCountedAndTheRobotPlaysO
   const auto& r = run.robot;
   std::printf(
       "flood: %ld messages; refused: %d joint targets and %d behaviours by the "
-      "simulator, %d vision messages by the robot; %d decisions, final distance %.0f mm\n",
+      "simulator, %d vision and joint-state messages by the robot; %d decisions, final "
+      "distance %.0f mm\n",
       flood.sent, s["targets_rejected"].get<int>(), s["bus"]["behaviors_rejected"].get<int>(),
       r["bad_messages"].get<int>(), r["decisions"].get<int>(), s["final_dist_mm"].get<double>());
   EXPECT_EQ(flood.sent, std::lround(kForS * kRatePerChannel) * 6);
@@ -121,7 +122,7 @@ TEST(DistributedFlood, GarbageOnEveryChannelIsRefusedAndCountedAndTheRobotPlaysO
   const int share = static_cast<int>(flood.sent / 6);
   EXPECT_GT(s["targets_rejected"].get<int>(), share * 9 / 10);
   EXPECT_GT(s["bus"]["behaviors_rejected"].get<int>(), share * 9 / 10);
-  EXPECT_GT(r["bad_messages"].get<int>(), share * 9 / 10);
+  EXPECT_GT(r["bad_messages"].get<int>(), 2 * share * 9 / 10);  // vision_t and joint_state_t
   // Nothing of it got through: no forged sequence number moved the targets' stream.
   EXPECT_EQ(s["bus"]["targets_restarts"].get<int>(), 0);
   EXPECT_EQ(s["bus"]["targets_reordered"].get<int>(), 0);

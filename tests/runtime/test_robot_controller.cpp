@@ -28,7 +28,7 @@ TEST(RobotController, DecidesOncePerCycleAfterSettlingAndDelaysByOneStep) {
   std::vector<int64_t> decided_at, executing_from;
   gait::StepCommand last = gait::StepCommand::kStop;
   for (int64_t k = 0; k < 6 * cycle; ++k) {
-    const RobotOutput o = ctl.step({k * 8000, std::nullopt});
+    const RobotOutput o = ctl.step({k * 8000, std::nullopt, std::nullopt});
     if (o.decided) decided_at.push_back(k);
     const auto sent = static_cast<gait::StepCommand>(o.sent.command);
     if (sent != last) executing_from.push_back(k);
@@ -47,7 +47,7 @@ TEST(RobotController, WithoutDelayTheDecisionRunsAtOnce) {
   RobotController ctl(config(0, gait::StepCommand::kTurnLeft), shipped_flc());
   const int cycle = ctl.config().motion.gait.cycle_ticks;
   for (int64_t k = 0; k <= 2 * cycle; ++k) {
-    const RobotOutput o = ctl.step({k * 8000, std::nullopt});
+    const RobotOutput o = ctl.step({k * 8000, std::nullopt, std::nullopt});
     const auto want = k < 2 * cycle ? gait::StepCommand::kStop : gait::StepCommand::kTurnLeft;
     EXPECT_EQ(static_cast<gait::StepCommand>(o.sent.command), want) << k;
   }
@@ -57,13 +57,55 @@ TEST(RobotController, BehavioursLookForTheBallWhenNothingIsSeenAndTicksDoNotAllo
   RobotController ctl(config(1, std::nullopt), shipped_flc());
   const int cycle = ctl.config().motion.gait.cycle_ticks;
   for (int64_t k = 0; k < 3 * cycle; ++k)
-    ctl.step({k * 8000, behaviors::VisionFrame{}});
+    ctl.step({k * 8000, behaviors::VisionFrame{}, std::nullopt});
   test::AllocCounter::start();
   for (int64_t k = 3 * cycle; k < 20 * cycle; ++k)
-    ctl.step({k * 8000, k % 4 == 0 ? std::optional(behaviors::VisionFrame{}) : std::nullopt});
+    ctl.step({k * 8000, k % 4 == 0 ? std::optional(behaviors::VisionFrame{}) : std::nullopt,
+              std::nullopt});
   EXPECT_EQ(test::AllocCounter::stop(), 0u);
   EXPECT_EQ(ctl.attacker().state(), behaviors::State::kLookForBall);
   EXPECT_EQ(ctl.attacker().record().command, gait::StepCommand::kTurnLeft);  // after a sweep
+}
+
+// The tilt guard: level is how the trunk's accelerometer read while settling (here a 6 deg
+// nose-up stance); walking with the body within the guard changes nothing, a pitch or roll
+// beyond it replaces the executed command with the reaction for the hold, then walking goes on.
+TEST(RobotController, TheTiltGuardStopsTheWalkWhileTheBodyTipsAndOnlyThen) {
+  RobotConfig c = config(0, gait::StepCommand::kMoveForward);
+  c.tilt_guard_rad = 8 * M_PI / 180;
+  c.tilt_reaction = gait::StepCommand::kBackward;
+  c.tilt_hold_steps = 1;
+  RobotController ctl(c, shipped_flc());
+  const int cycle = c.motion.gait.cycle_ticks;
+  auto up = [](double pitch_deg, double roll_deg) {  // +g along the body's up axis
+    const double p = pitch_deg * M_PI / 180, r = roll_deg * M_PI / 180;
+    return std::array<double, 3>{9.81 * std::sin(p), 9.81 * std::cos(p) * std::sin(r),
+                                 9.81 * std::cos(p) * std::cos(r)};
+  };
+  int64_t k = 0;
+  auto run = [&](int ticks, double pitch_deg, double roll_deg) {
+    std::vector<gait::StepCommand> sent;
+    for (int i = 0; i < ticks; ++i, ++k)
+      sent.push_back(ctl.step({k * 8000, std::nullopt, up(pitch_deg, roll_deg)}).sent.command);
+    return sent;
+  };
+  run(2 * cycle, 6, 0);                          // settling: 6 deg nose up is level for this stance
+  for (gait::StepCommand s : run(cycle, 12, 3))  // within 8 deg of the stance: walking
+    EXPECT_EQ(s, gait::StepCommand::kMoveForward);
+  EXPECT_EQ(ctl.tilt_trips(), 0);
+  const auto tipped = run(1, 15, 0);  // 9 deg beyond the stance: the guard takes over ...
+  EXPECT_EQ(tipped[0], gait::StepCommand::kBackward);
+  const auto held = run(cycle - 1, 6, 0);  // ... for one step after the last tipped tick
+  for (gait::StepCommand s : held)
+    EXPECT_EQ(s, gait::StepCommand::kBackward);
+  EXPECT_EQ(run(1, 6, 0)[0], gait::StepCommand::kMoveForward);
+  EXPECT_EQ(run(1, 6, -9)[0], gait::StepCommand::kBackward);  // a roll beyond the guard too
+  EXPECT_EQ(ctl.tilt_trips(), 2);
+  RobotConfig off = config(0, gait::StepCommand::kMoveForward);  // tilt_guard_rad = 0: off
+  RobotController unguarded(off, shipped_flc());
+  for (int64_t j = 0; j < 3 * cycle; ++j)
+    unguarded.step({j * 8000, std::nullopt, up(j < 2 * cycle ? 6 : 40, 0)});
+  EXPECT_EQ(unguarded.tilt_trips(), 0);
 }
 
 TEST(RobotConfig, RejectsABadDelayAndABadSettle) {

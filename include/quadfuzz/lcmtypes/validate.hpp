@@ -88,6 +88,9 @@ inline ValidationError validate(const joint_state_t& m) noexcept {
     if (!detail::angle(v)) return "joint_state_t.position_rad: expected finite angles";
   if (!detail::all_finite(m.velocity_rad_s))
     return "joint_state_t.velocity_rad_s: expected finite values";
+  for (double a : m.accel_m_s2)
+    if (!std::isfinite(a) || std::fabs(a) > 1000)
+      return "joint_state_t.accel_m_s2: expected finite values within 1000 m/s^2";
   return nullptr;
 }
 

@@ -92,6 +92,7 @@ struct RunResult {
   std::vector<double> goal_times_s;
   // The controller's health over the run: ticks whose joint targets were not all finite.
   int64_t nonfinite_targets = 0;
+  int32_t tilt_trips = 0;  // times the controller's tilt guard took over
   // Wall time of one lockstep tick (physics and controller), us: median, 99th, maximum.
   double tick_p50_us = 0, tick_p99_us = 0, tick_max_us = 0;
 };

@@ -26,12 +26,20 @@ struct RobotConfig {
   int delay_steps = 1;
   int settle_cycles = 2;
   std::optional<gait::StepCommand> fixed_command;
+  // The tilt guard: when the trunk's accelerometer says the body pitches or rolls more than
+  // tilt_guard_rad away from how it stood while settling (a climb onto a goal wall, a post or
+  // a pinned ball tips it), the command being executed is replaced by tilt_reaction for
+  // tilt_hold_steps steps. 0: off.
+  double tilt_guard_rad = 0;
+  gait::StepCommand tilt_reaction = gait::StepCommand::kStop;
+  int tilt_hold_steps = 1;
   std::vector<std::string> validate() const;
 };
 
 struct RobotInput {
   int64_t utime = 0;
-  std::optional<behaviors::VisionFrame> vision;  // a new exposure since the last tick
+  std::optional<behaviors::VisionFrame> vision;     // a new exposure since the last tick
+  std::optional<std::array<double, 3>> accel_m_s2;  // the trunk's accelerometer, body frame
 };
 
 struct RobotOutput {
@@ -51,6 +59,8 @@ class RobotController {
   const MotionNode& motion() const noexcept { return motion_; }
   int64_t ticks() const noexcept { return tick_; }
   int32_t decisions() const noexcept { return decisions_; }
+  /// Times the tilt guard took over.
+  int32_t tilt_trips() const noexcept { return tilt_trips_; }
   const RobotConfig& config() const noexcept { return config_; }
 
  private:
@@ -63,6 +73,11 @@ class RobotController {
   uint32_t seq_ = 0;  // wraps modulo 2^32 (step_command_t.seq is its int32 image)
   gait::StepCommand executing_ = gait::StepCommand::kStop;
   gait::BodyVelocity velocity_;  // executed last tick (the odometry of this tick)
+  // The tilt guard: the pitch (nose up) and roll while standing, and the guard's hold.
+  void guard_tilt(const std::array<double, 3>& accel) noexcept;
+  double stand_pitch_rad_ = 0, stand_roll_rad_ = 0;
+  int64_t stand_samples_ = 0, tilt_until_tick_ = -1;
+  int32_t tilt_trips_ = 0;
 };
 
 }  // namespace quadfuzz::runtime

@@ -98,6 +98,10 @@ struct Truth {
 struct JointState {
   JointArray position_rad{};
   JointArray velocity_rad_s{};
+  // The trunk's accelerometer (the ERS-7 has one), body frame (+x forward, +y left, +z up),
+  // m/s^2: what it reads at rest, +g along the body's up axis -- the up direction, from
+  // which a controller gets its pitch and roll. The motion term is left out.
+  std::array<double, 3> accel_m_s2{};
 };
 
 class World {
