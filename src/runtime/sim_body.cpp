@@ -44,21 +44,14 @@ bool SimBody::step() {
   return k_++ % truth_every_ == 0;
 }
 
-bool SimBody::ball_out_of_play() const {
-  const double r = world_->spec().ball.radius_m;
-  const double x = std::fabs(truth_.ball.x()), y = std::fabs(truth_.ball.y());
-  const double half_l = field_.length_m / 2, half_w = field_.width_m / 2;
-  const bool in_a_goal = y < field_.goal_width_m / 2 && x < half_l + field_.goal_depth_m;
-  return y > half_w + r || (x > half_l + r && !in_a_goal);
-}
-
 void SimBody::kick_off_after_goal() {
   if (!kickoff_due_ && truth_.scored) {
     ++result_.goals;
     result_.goal_times_s.push_back(static_cast<double>(truth_.utime) * 1e-6);
     kickoff_due_ = true;
-  } else if (!kickoff_due_ && ball_out_of_play()) {
-    ++result_.outs;  // over a line, or into the own goal
+  } else if (!kickoff_due_ &&
+             sim::ball_out_of_play(field_, world_->spec().ball.radius_m, truth_.ball)) {
+    ++result_.outs;
     kickoff_due_ = true;
   }
   if (kickoff_due_ && world_->place_ball(kickoff_spot_)) kickoff_due_ = false;

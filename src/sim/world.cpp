@@ -164,6 +164,13 @@ bool ball_in_goal(const FieldSpec& f, double r, const Vec3& ball) noexcept {
          std::fabs(ball.y()) < f.goal_width_m / 2 && ball.z() < f.goal_height_m;
 }
 
+bool ball_out_of_play(const FieldSpec& f, double r, const Vec3& ball) noexcept {
+  const double x = std::fabs(ball.x()), y = std::fabs(ball.y());
+  const double half_l = f.length_m / 2;
+  const bool in_the_goal = ball.x() > 0 && y < f.goal_width_m / 2 && x < half_l + f.goal_depth_m;
+  return y - r > f.width_m / 2 || (x - r > half_l && !in_the_goal);
+}
+
 int physics_steps_per_tick(double step_s, double tick_s) {
   const long n = std::lround(tick_s / step_s);
   if (n < 1 || std::fabs(static_cast<double>(n) * step_s - tick_s) > 1e-9)

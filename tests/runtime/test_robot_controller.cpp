@@ -101,7 +101,8 @@ TEST(RobotController, TheTiltGuardStopsTheWalkWhileTheBodyTipsAndOnlyThen) {
   EXPECT_EQ(run(1, 6, 0)[0], gait::StepCommand::kMoveForward);
   EXPECT_EQ(run(1, 6, -9)[0], gait::StepCommand::kBackward);  // a roll beyond the guard too
   EXPECT_EQ(ctl.tilt_trips(), 2);
-  RobotConfig off = config(0, gait::StepCommand::kMoveForward);  // tilt_guard_rad = 0: off
+  RobotConfig off = config(0, gait::StepCommand::kMoveForward);
+  off.tilt_guard_rad = 0;  // off
   RobotController unguarded(off, shipped_flc());
   for (int64_t j = 0; j < 3 * cycle; ++j)
     unguarded.step({j * 8000, std::nullopt, up(j < 2 * cycle ? 6 : 40, 0)});

@@ -255,6 +255,47 @@ TEST(GoalTest, InsideOnTheLineAtThePostBesideBehindAndAbove) {
   }
 }
 
+// Out of play: wholly over a touch line, or over a goal line but into the opponent goal.
+TEST(GoalTest, OutOfPlayOverATouchOrGoalLineButNotIntoAGoal) {
+  const FieldSpec f = *FieldSpec::preset_named("legged2005");
+  const double r = BallSpec{}.radius_m, line = f.length_m / 2, side = f.width_m / 2;
+  auto out = [&](double x, double y) { return ball_out_of_play(f, r, {x, y, r}); };
+  EXPECT_FALSE(out(0, 0));
+  EXPECT_FALSE(out(0, side + r - 0.001));  // on the touch line
+  EXPECT_TRUE(out(0, -(side + r + 0.001)));
+  EXPECT_FALSE(out(line + r - 0.001, 1.0));  // on the goal line beside the goal
+  EXPECT_TRUE(out(line + r + 0.001, 1.0));
+  EXPECT_TRUE(out(-(line + r + 0.001), -1.0));
+  EXPECT_FALSE(out(line + 0.1, 0.0));                       // in the goal: a goal, not an out
+  EXPECT_TRUE(out(-(line + 0.1), 0.0));                     // in the own goal: out
+  EXPECT_TRUE(out(line + f.goal_depth_m + r, 0.0));         // behind the back wall
+  EXPECT_TRUE(out(line + 0.1, f.goal_width_m / 2 + 0.05));  // beside the goal
+}
+
+// A kick-off: the ball back on a spot, the robot and the clock as they were, the goal flag
+// cleared; a spot under the robot waits.
+TEST(World, PlaceBallPutsItAtRestOnItsSpotButNotUnderTheRobot) {
+  const RobotDescription r = robot();
+  World w(r, WorldSpec{});
+  const gait::WalkEngine walk(gait::RobotModel{}, gait::GaitParams{});
+  w.reset({0, 0, 0}, walk.stance_pose(), Vec3(1.0, 0, 0));
+  for (int i = 0; i < 50; ++i)
+    w.step();
+  const int64_t t = w.utime();
+  const Vec3 body = w.truth().body.translation();
+  w.kick_ball(Vec3(1, 0, 0));
+  EXPECT_FALSE(w.place_ball(Vec3(0.1, 0.05, 0)));  // under the body
+  EXPECT_GT(w.truth().ball_velocity.norm(), 0.5);  // nothing done
+  EXPECT_TRUE(w.place_ball(Vec3(-1.0, 0.5, 0)));
+  EXPECT_EQ(w.utime(), t);
+  EXPECT_NEAR(w.truth().ball.x(), -1.0, 1e-9);
+  EXPECT_NEAR(w.truth().ball.y(), 0.5, 1e-9);
+  EXPECT_EQ(w.truth().ball_velocity.norm(), 0.0);
+  EXPECT_FALSE(w.truth().scored);
+  EXPECT_EQ(w.truth().body.translation(), body);
+  EXPECT_THROW(w.place_ball(Vec3(NAN, 0, 0)), std::runtime_error);
+}
+
 TEST(World, ScoringNeedsTheBallWhollyOverTheLineBetweenThePosts) {
   const RobotDescription r = robot();
   World w(r, WorldSpec{});

@@ -9,6 +9,7 @@
 // bypassed (the walking tests of `quadfuzz sim --command`), the head looks straight ahead.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -29,8 +30,8 @@ struct RobotConfig {
   // The tilt guard: when the trunk's accelerometer says the body pitches or rolls more than
   // tilt_guard_rad away from how it stood while settling (a climb onto a goal wall, a post or
   // a pinned ball tips it), the command being executed is replaced by tilt_reaction for
-  // tilt_hold_steps steps. 0: off.
-  double tilt_guard_rad = 0;
+  // tilt_hold_steps steps. 0: off. 12 deg: clear of the trot's own sway (about 5 deg).
+  double tilt_guard_rad = 12 * (M_PI / 180);  // as the file's degrees are read
   gait::StepCommand tilt_reaction = gait::StepCommand::kStop;
   int tilt_hold_steps = 1;
   std::vector<std::string> validate() const;

@@ -85,7 +85,6 @@ class SimBody {
   bool step();  // one physics step; true when truth_t is due
   // task.kickoffs: count a new goal or a ball out of play, put the ball back on its spot.
   void kick_off_after_goal();
-  bool ball_out_of_play() const;  // wholly over a touch or goal line, not into the opponent goal
 
   sim::FieldSpec field_;
   bool kickoffs_;

@@ -71,6 +71,10 @@ int physics_steps_per_tick(double step_s, double tick_s);
 /// A ball behind the goal, beside it or on top of it is not in it, wherever it crossed the
 /// line. The goal's walls are solid, so a ball inside it came in through its mouth.
 bool ball_in_goal(const FieldSpec& field, double ball_radius_m, const Vec3& ball) noexcept;
+/// Out of play: the whole ball over a touch line (|y| - r > width / 2), or over a goal line
+/// (|x| - r > length / 2) anywhere but into the opponent goal's mouth (within the posts and in
+/// front of its back wall: ball_in_goal's region). A ball in the own goal is out too.
+bool ball_out_of_play(const FieldSpec& field, double ball_radius_m, const Vec3& ball) noexcept;
 
 struct RobotPose2D {
   double x_m = 0, y_m = 0, heading_rad = 0;
