@@ -276,7 +276,8 @@ TEST(SimNodeDriver, TargetsAreTakenInSequenceAndTheControllersCountersKept) {
   b.bad_messages = 3;
   b.stale_frames = 4;
   std::vector<unsigned char> buf;
-  lcm_publish(bus, channels::kBehavior, buf.data(), static_cast<unsigned>(encode_message(b, buf)));
+  const int n = encode_message(b, buf);  // before buf.data(): the encoding sizes the buffer
+  lcm_publish(bus, channels::kBehavior, buf.data(), static_cast<unsigned>(n));
   tick(640'000);
   const SimNodeCounters c = d.counters();
   EXPECT_EQ(c.targets_received, 6);
