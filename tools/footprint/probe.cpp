@@ -7,6 +7,7 @@
 //   probe FLL
 #include <pthread.h>
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -50,7 +51,8 @@ behaviors::VisionFrame scripted_frame(int k) {
 void* run_ticks(void* arg) {
   auto* job = static_cast<Job*>(arg);
   for (int k = 0; k < job->ticks; ++k) {
-    job->ctl->step({int64_t{k} * 8000, scripted_frame(k)});
+    // Level on the accelerometer: the tilt guard runs (and never trips).
+    job->ctl->step({int64_t{k} * 8000, scripted_frame(k), std::array<double, 3>{0, 0, 9.81}});
     job->states |= 1u << static_cast<unsigned>(job->ctl->attacker().state());
   }
   return nullptr;
