@@ -7,8 +7,10 @@
 // Steps: a decision every gait cycle, after `settle_cycles` cycles of standing, so that
 // every run starts from a settled stance. With `fixed_command` set the behaviours are
 // bypassed (the walking tests of `quadfuzz sim --command`), the head looks straight ahead.
+// A tilt guard on the trunk's accelerometer stops the walk while the body tips (RobotConfig).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
