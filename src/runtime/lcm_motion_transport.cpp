@@ -48,19 +48,18 @@ void LcmMotionTransport::stop() {
 void LcmMotionTransport::io_loop() {
   const int fd = lcm_get_fileno(lcm_);
   std::vector<unsigned char> buf;
-  joint_targets_t msg{};
+  joint_targets_t out{};
   TargetsOut t;
   while (running_.load(std::memory_order_relaxed)) {
     pollfd p{fd, POLLIN, 0};
     if (poll(&p, 1, 1) > 0 && (p.revents & POLLIN)) lcm_handle(lcm_);
     if (targets_.read(t)) {
-      msg.utime = t.utime;
-      msg.seq = t.seq;
+      out.utime = t.utime;
+      out.seq = t.seq;
       for (size_t i = 0; i < t.position_rad.size(); ++i)
-        msg.position_rad[i] = t.position_rad[i];
-      msg.clipped = t.clipped;
-      buf.resize(static_cast<size_t>(msg.getEncodedSize()));
-      const int n = msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+        out.position_rad[i] = t.position_rad[i];
+      out.clipped = t.clipped;
+      const int n = msg::encode(out, buf);
       if (n > 0 &&
           lcm_publish(lcm_, channels::kJointTargets, buf.data(), static_cast<unsigned>(n)) == 0)
         published_.fetch_add(1, std::memory_order_relaxed);

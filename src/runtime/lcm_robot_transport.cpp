@@ -60,8 +60,7 @@ void LcmRobotTransport::stop() {
 
 template <class Msg>
 void LcmRobotTransport::publish(const char* channel, const Msg& m) {
-  buf_.resize(static_cast<size_t>(m.getEncodedSize()));
-  const int n = m.encode(buf_.data(), 0, static_cast<int>(buf_.size()));
+  const int n = msg::encode(m, buf_);
   if (n > 0 && lcm_publish(lcm_, channel, buf_.data(), static_cast<unsigned>(n)) == 0)
     published_.fetch_add(1, std::memory_order_relaxed);
 }

@@ -60,8 +60,9 @@ void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
 
 bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept {
   using Kind = scenario::TaskSpec::Kind;
-  return (task.kind == Kind::kAttack && scored) || (task.kind == Kind::kApproach && arrived) ||
-         (task.kind != Kind::kWalk && fell);
+  // With kick-offs a goal is not the end: the body puts the ball back on its spot.
+  return (task.kind == Kind::kAttack && scored && !task.kickoffs) ||
+         (task.kind == Kind::kApproach && arrived) || (task.kind != Kind::kWalk && fell);
 }
 
 namespace {
@@ -120,8 +121,7 @@ class LockstepDriver {
   void truth(const truth_t& m) { log_.publish(channels::kTruth, m); }
 
   bool ended(const RunResult& r) const {
-    // With kick-offs a goal is not the end: the body puts the ball back on its spot.
-    return opt_.stop_at_end && task_over(task_, r.scored && !task_.kickoffs, arrived_, r.fell);
+    return opt_.stop_at_end && task_over(task_, r.scored, arrived_, r.fell);
   }
   int64_t nonfinite_targets() const { return nonfinite_targets_; }
 

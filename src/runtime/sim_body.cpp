@@ -31,7 +31,7 @@ bool SimBody::step() {
   world_->step();
   truth_ = world_->truth();
   track_truth(result_, heading_, truth_);
-  if (kickoffs_) kick_off_after_goal();
+  if (kickoffs_) kick_off_when_due();
   if (k_ == steady_from_) {
     steady_heading0_ = heading_.change_rad();
     steady_utime0_ = world_->utime();
@@ -44,7 +44,7 @@ bool SimBody::step() {
   return k_++ % truth_every_ == 0;
 }
 
-void SimBody::kick_off_after_goal() {
+void SimBody::kick_off_when_due() {
   if (!kickoff_due_ && truth_.scored) {
     ++result_.goals;
     result_.goal_times_s.push_back(static_cast<double>(truth_.utime) * 1e-6);

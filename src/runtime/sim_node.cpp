@@ -34,11 +34,21 @@ SimNodeDriver::~SimNodeDriver() {
   if (behavior_sub_) lcm_unsubscribe(bus_, behavior_sub_);
 }
 
+// Where the bus faults deliver: received messages to receive(), sent ones onto the bus.
+auto SimNodeDriver::to_receiver() {
+  return [this](const std::string& c, const void* data, int size) { receive(c, data, size); };
+}
+
+auto SimNodeDriver::to_bus() {
+  return [this](const std::string& c, const void* data, int size) {
+    lcm_publish(bus_, c.c_str(), data, static_cast<unsigned>(size));
+  };
+}
+
 void SimNodeDriver::on_message(const lcm_recv_buf_t* rbuf, const char* channel, void* self) {
   auto* d = static_cast<SimNodeDriver*>(self);
-  d->in_faults_.pass(
-      channel, rbuf->data, static_cast<int>(rbuf->data_size), d->now_us_,
-      [d](const std::string& c, const void* data, int size) { d->receive(c, data, size); });
+  d->in_faults_.pass(channel, rbuf->data, static_cast<int>(rbuf->data_size), d->now_us_,
+                     d->to_receiver());
 }
 
 void SimNodeDriver::receive(const std::string& channel, const void* data, int size) {
@@ -68,12 +78,8 @@ void SimNodeDriver::receive(const std::string& channel, const void* data, int si
 
 void SimNodeDriver::drain() {
   if (!bus_) return;
-  in_faults_.release(now_us_, [this](const std::string& c, const void* data, int size) {
-    receive(c, data, size);
-  });
-  out_faults_.release(now_us_, [this](const std::string& c, const void* data, int size) {
-    lcm_publish(bus_, c.c_str(), data, static_cast<unsigned>(size));
-  });
+  in_faults_.release(now_us_, to_receiver());
+  out_faults_.release(now_us_, to_bus());
   pollfd p{lcm_get_fileno(bus_), POLLIN, 0};
   while (poll(&p, 1, 0) > 0 && (p.revents & POLLIN))
     lcm_handle(bus_);
@@ -91,12 +97,9 @@ template <class Msg>
 void SimNodeDriver::send(const char* channel, const Msg& m) {
   log_.publish(channel, m);
   if (!bus_) return;
-  const int n = encode_message(m, buf_);
+  const int n = msg::encode(m, buf_);
   if (n <= 0) return;
-  out_faults_.pass(channel, buf_.data(), n, now_us_,
-                   [this](const std::string& c, const void* data, int size) {
-                     lcm_publish(bus_, c.c_str(), data, static_cast<unsigned>(size));
-                   });
+  out_faults_.pass(channel, buf_.data(), n, now_us_, to_bus());
 }
 
 void SimNodeDriver::vision(const vision_t& m) {
@@ -118,8 +121,7 @@ void SimNodeDriver::truth(const truth_t& m) {
 }
 
 bool SimNodeDriver::ended(const RunResult& r) const {
-  // With kick-offs a goal is not the end: the body puts the ball back on its spot.
-  return task_.kind == scenario::TaskSpec::Kind::kAttack && r.scored && !task_.kickoffs;
+  return task_over(task_, r.scored, false, false);  // a goal (a fall does not stop the node)
 }
 
 RunResult run_sim_node(const scenario::Scenario& sc, const sim::RobotDescription& robot,

@@ -113,8 +113,8 @@ inline learning_t sample_learning() {
 
 template <class Msg>
 std::vector<unsigned char> encode(const Msg& m) {
-  std::vector<unsigned char> buf(static_cast<size_t>(m.getEncodedSize()));
-  const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  std::vector<unsigned char> buf;
+  const int n = msg::encode(m, buf);
   buf.resize(n < 0 ? 0 : static_cast<size_t>(n));
   return buf;
 }

@@ -27,8 +27,8 @@ constexpr double kRatePerChannel = 300, kFromS = 2, kForS = 8;
 
 template <class Msg>
 std::vector<unsigned char> encoded(const Msg& m) {
-  std::vector<unsigned char> b(static_cast<size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
+  std::vector<unsigned char> b;
+  msg::encode(m, b);
   return b;
 }
 

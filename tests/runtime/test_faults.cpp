@@ -246,7 +246,7 @@ TEST(SimNodeDriver, TargetsAreTakenInSequenceAndTheControllersCountersKept) {
     for (double& a : m.position_rad)
       a = angle;
     std::vector<unsigned char> buf;
-    const int n = encode_message(m, buf);
+    const int n = msg::encode(m, buf);
     lcm_publish(bus, channels::kJointTargets, buf.data(), static_cast<unsigned>(n));
   };
   gait::JointArray targets{};
@@ -276,7 +276,7 @@ TEST(SimNodeDriver, TargetsAreTakenInSequenceAndTheControllersCountersKept) {
   b.bad_messages = 3;
   b.stale_frames = 4;
   std::vector<unsigned char> buf;
-  const int n = encode_message(b, buf);  // before buf.data(): the encoding sizes the buffer
+  const int n = msg::encode(b, buf);  // before buf.data(): the encoding sizes the buffer
   lcm_publish(bus, channels::kBehavior, buf.data(), static_cast<unsigned>(n));
   tick(640'000);
   const SimNodeCounters c = d.counters();

@@ -3,6 +3,8 @@
 
 #include <lcm/lcm.h>
 
+#include <quadfuzz/lcmtypes/validate.hpp>
+
 #include <vector>
 
 namespace quadfuzz::test {
@@ -10,8 +12,8 @@ namespace quadfuzz::test {
 /// 0 on success (lcm_publish's answer), < 0 if encoding or publishing failed.
 template <class Msg>
 int publish(lcm_t* bus, const char* channel, const Msg& m) {
-  std::vector<unsigned char> buf(static_cast<size_t>(m.getEncodedSize()));
-  const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  std::vector<unsigned char> buf;
+  const int n = msg::encode(m, buf);
   return n < 0 ? n : lcm_publish(bus, channel, buf.data(), static_cast<unsigned>(n));
 }
 

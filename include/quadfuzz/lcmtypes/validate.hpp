@@ -1,4 +1,5 @@
-// Checked decoding of quadfuzz messages (docs/architecture.md §9).
+// Checked decoding of quadfuzz messages (docs/architecture.md §9), and encoding into a
+// reused buffer.
 //
 // LCM's generated decode() rejects a wrong type fingerprint and a buffer too
 // short for the fields, but a corrupted payload still decodes into garbage
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <vector>
 
 #include <quadfuzz/behavior_t.hpp>
 #include <quadfuzz/joint_state_t.hpp>
@@ -156,6 +158,15 @@ DecodeResult decode(const void* data, int size, Msg& out) noexcept {
   if (used < 0) return {"not a valid encoding of this type (wrong fingerprint or truncated)"};
   if (used != size) return {"trailing bytes after the message (wrong type or corrupted length)"};
   return {validate(out)};
+}
+
+/// Encodes `m` into `buf`, resized to fit (it grows once to a type's size, then is reused:
+/// for I/O threads and host code, not for the real-time loop); the encoded size, <= 0 if
+/// encoding failed.
+template <class Msg>
+int encode(const Msg& m, std::vector<unsigned char>& buf) {
+  buf.resize(static_cast<size_t>(m.getEncodedSize()));
+  return m.encode(buf.data(), 0, static_cast<int>(buf.size()));
 }
 
 }  // namespace quadfuzz::msg

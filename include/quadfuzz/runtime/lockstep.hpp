@@ -103,7 +103,7 @@ void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 /// The task's verdict on a finished run: walk: did not fall; attack: scored; approach: did
 /// not fall and ended in the success region. Sets r.success.
 void judge(RunResult& r, const scenario::TaskSpec& task) noexcept;
-/// The task is over: scored (attack), arrived (approach) or fell (either).
+/// The task is over: scored (attack, unless task.kickoffs), arrived (approach) or fell (either).
 bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept;
 
 /// Runs `scenario` with the controller until its time, its step budget or (with

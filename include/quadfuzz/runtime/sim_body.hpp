@@ -84,7 +84,7 @@ class SimBody {
  private:
   bool step();  // one physics step; true when truth_t is due
   // task.kickoffs: count a new goal or a ball out of play, put the ball back on its spot.
-  void kick_off_after_goal();
+  void kick_off_when_due();
 
   sim::FieldSpec field_;
   bool kickoffs_;

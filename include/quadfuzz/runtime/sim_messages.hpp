@@ -6,6 +6,7 @@
 #include <lcm/lcm.h>
 
 #include <quadfuzz/joint_state_t.hpp>
+#include <quadfuzz/lcmtypes/validate.hpp>
 #include <quadfuzz/truth_t.hpp>
 #include <quadfuzz/vision_t.hpp>
 #include <string>
@@ -34,13 +35,6 @@ truth_t truth_message(const sim::Truth& t);
 /// `k % truth_every_steps(step_s) == 0`.
 int truth_every_steps(double step_s);
 
-/// Encodes `m` into `buf` (resized to fit); the encoded size, <= 0 on failure.
-template <class Msg>
-int encode_message(const Msg& m, std::vector<unsigned char>& buf) {
-  buf.resize(static_cast<size_t>(m.getEncodedSize()));
-  return m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-}
-
 /// Publishes every message into an LCM log (LCM's file provider; lcm-logplayer replays it)
 /// and onto a bus, either optional. Throws std::runtime_error naming the log if it cannot
 /// be opened for writing.
@@ -53,7 +47,7 @@ class LogPublisher {
   template <class Msg>
   void publish(const char* channel, const Msg& m) {
     if (!log_ && !bus_) return;
-    const int n = encode_message(m, buf_);
+    const int n = msg::encode(m, buf_);
     if (n <= 0) return;
     if (log_) lcm_publish(log_, channel, buf_.data(), static_cast<unsigned>(n));
     if (bus_) lcm_publish(bus_, channel, buf_.data(), static_cast<unsigned>(n));

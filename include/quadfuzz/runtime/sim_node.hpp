@@ -62,6 +62,8 @@ class SimNodeDriver {
  private:
   static void on_message(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
   void receive(const std::string& channel, const void* data, int size);
+  auto to_receiver();  // the bus faults' deliveries, in and out
+  auto to_bus();
   template <class Msg>
   void send(const char* channel, const Msg& m);
 
