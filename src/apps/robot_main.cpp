@@ -45,7 +45,9 @@ nlohmann::json summary(const quadfuzz::runtime::TimingStats& s,
           {"published", transport.published()},
           {"stale_vision_decisions", r.stale_vision},
           {"no_rule_fired", r.no_rule_fired},
-          {"tilt_trips", ctl.tilt_trips()}};
+          {"tilt_trips", ctl.tilt_trips()},
+          {"body_holds", ctl.body_holds()},  // the body watchdog: silences of the trunk's readings
+          {"held_ticks", ctl.held_ticks()}};
 }
 
 }  // namespace
@@ -129,7 +131,7 @@ int main(int argc, char** argv) {
           t.position_rad = out.motion.walk.joints;
           t.clipped = out.motion.walk.clipped;
           transport.post_targets(t);
-          transport.post_command(out.sent);
+          if (!out.held) transport.post_command(out.sent);
           if (out.decided)
             transport.post_behavior(runtime::to_message(
                 ctl->attacker().record(), static_cast<int32_t>(transport.bad_messages())));

@@ -21,7 +21,8 @@ Schema robot_schema(runtime::RobotConfig& c) {
       .table("safety", Schema()
                            .degrees("tilt_guard_deg", c.tilt_guard_rad, 0, 90)
                            .choice("tilt_reaction", c.tilt_reaction, commands)
-                           .integer("tilt_hold_steps", c.tilt_hold_steps, 1, 100))
+                           .integer("tilt_hold_steps", c.tilt_hold_steps, 1, 100)
+                           .number("body_silence_s", c.body_silence_s, 0, 10, "s"))
       .table("attacker",
              Schema()
                  .number("ball_lost_s", a.ball_lost_s, 0, 60, "s")

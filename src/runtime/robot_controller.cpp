@@ -12,6 +12,7 @@ std::vector<std::string> RobotConfig::validate() const {
   if (settle_cycles < 0) e.push_back("settle_cycles: expected >= 0");
   if (!(tilt_guard_rad >= 0)) e.push_back("safety.tilt_guard_deg: expected >= 0");
   if (tilt_hold_steps < 1) e.push_back("safety.tilt_hold_steps: expected >= 1");
+  if (!(body_silence_s >= 0)) e.push_back("safety.body_silence_s: expected >= 0 s");
   return e;
 }
 
@@ -44,6 +45,21 @@ RobotController::RobotController(const RobotConfig& config,
       motion_(config.motion) {}
 
 RobotOutput RobotController::step(const RobotInput& in) noexcept {
+  if (in.accel_m_s2) {
+    heard_body_ = true;
+    last_body_us_ = in.utime;
+  }
+  if (heard_body_ && config_.body_silence_s > 0 &&
+      static_cast<double>(in.utime - last_body_us_) > config_.body_silence_s * 1e6) {
+    if (!holding_) ++body_holds_;
+    holding_ = true;
+    ++held_ticks_;
+    RobotOutput held = last_out_;
+    held.decided = held.sent_new = false;
+    held.held = true;
+    return held;
+  }
+  holding_ = false;
   const int cycle = config_.motion.gait.cycle_ticks;
   const double dt = config_.motion.gait.tick_s;
   behaviors::AttackerInput ai;
@@ -75,6 +91,7 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   if (!config_.fixed_command) mi.head_rad = {ao.head.tilt_rad, ao.head.pan_rad, ao.head.nod_rad};
   out.motion = motion_.step(mi);
   velocity_ = out.motion.walk.velocity;
+  last_out_ = out;
   return out;
 }
 

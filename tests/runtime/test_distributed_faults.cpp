@@ -3,7 +3,8 @@
 // reordered, 5 % each, and the simulator stalled for 1.5 s at 5 s. The receivers' checks
 // must meet every fault -- late and repeated joint targets and vision frames ignored and
 // counted, gaps counted -- and the robot must never fall because of them: it walks at the
-// ball as it does on a clean bus (test_distributed_robot.cpp) and goes on after the stall.
+// ball as it does on a clean bus (test_distributed_robot.cpp), holds its legs while the
+// simulator is stalled and goes on after it.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,16 +27,23 @@ TEST(DistributedFaults, TheAttackerWalksThroughBusFaultsAndASimulatorStall) {
   const auto& bus = s["bus"];
   std::printf(
       "bus faults: out %s, in %s; targets lost %d, late or repeated %d; robot: %d "
-      "stale frames, %d decisions, final distance %.0f mm\n",
+      "stale frames, %d decisions, %d tilt trips, final distance %.0f mm\n",
       bus["faults_out"].dump().c_str(), bus["faults_in"].dump().c_str(),
       bus["targets_lost"].get<int>(), bus["targets_reordered"].get<int>(),
-      r["stale_frames"].get<int>(), r["decisions"].get<int>(), s["final_dist_mm"].get<double>());
+      r["stale_frames"].get<int>(), r["decisions"].get<int>(), r["tilt_trips"].get<int>(),
+      s["final_dist_mm"].get<double>());
   EXPECT_FALSE(s["fell"].get<bool>());
   // Every fault happened, both ways (5 % of ~3400 messages out and ~1500 in).
   for (const char* way : {"faults_out", "faults_in"})
     for (const char* fault : {"dropped", "duplicated", "delayed", "reordered"})
       EXPECT_GT(bus[way][fault].get<int>(), 20) << way << "." << fault;
   EXPECT_GE(bus["paused_s"].get<double>(), 1.45);
+  // The robot's body watchdog held the legs through the stall (and again once the
+  // simulator had ended), so the body woke to the targets it stopped with: no jump of a
+  // gait run on blind, nothing tipped (before the watchdog, 3 of 8 runs tripped the tilt
+  // guard here and the robot lost the ball).
+  EXPECT_GE(r["body_holds"].get<int>(), 2);
+  EXPECT_EQ(r["tilt_trips"].get<int>(), 0);
   // ... and the receivers saw them: late and repeated targets ignored, gaps counted, late
   // vision frames ignored by the local map; nothing garbled, so no validation rejects.
   EXPECT_GT(bus["targets_reordered"].get<int>(), 20);
@@ -47,7 +55,7 @@ TEST(DistributedFaults, TheAttackerWalksThroughBusFaultsAndASimulatorStall) {
   // The robot plays on: as on a clean bus, at least 0.8 m closer to the ball in 12 s.
   EXPECT_GT(r["decisions"].get<int>(), 20);
   EXPECT_GT(run.seen.approaching, 5);
-  EXPECT_LT(s["final_dist_mm"].get<double>(), 3270 - 800);
+  EXPECT_LT(s["final_dist_mm"].get<double>(), 3270 - 800) << run.sim_out << run.robot_out;
 }
 
 }  // namespace

@@ -109,14 +109,74 @@ TEST(RobotController, TheTiltGuardStopsTheWalkWhileTheBodyTipsAndOnlyThen) {
   EXPECT_EQ(unguarded.tilt_trips(), 0);
 }
 
+// The body watchdog: once the trunk has reported, a silence longer than body_silence_s
+// (0.1 s: 12 ticks of 8 ms) holds the last targets -- no step, no decision, nothing sent --
+// and when the readings come again the walk goes on exactly where it stopped: the same
+// targets, tick for tick, as a controller whose body never fell silent.
+TEST(RobotController, TheBodyWatchdogHoldsTheJointsWhileTheTrunkIsSilentThenGoesOn) {
+  const RobotConfig c = config(0, gait::StepCommand::kMoveForward);
+  ASSERT_DOUBLE_EQ(c.body_silence_s, 0.1);
+  RobotController steady(c, shipped_flc()), stalled(c, shipped_flc());
+  const int cycle = c.motion.gait.cycle_ticks;
+  const std::array<double, 3> level{0, 0, 9.81};
+  std::vector<RobotOutput> want;  // the steady controller's outputs, tick by tick
+  for (int64_t k = 0; k < 8 * cycle; ++k)
+    want.push_back(steady.step({k * 8000, {}, level}));
+  const int64_t stall_at = 3 * cycle + 5;  // mid-step, walking
+  int64_t k = 0, t = 0;
+  for (; k < stall_at; ++k, ++t)
+    stalled.step({t * 8000, {}, level});
+  // 1.5 s without a reading: 12 ticks blind (within the silence allowed), then held.
+  RobotOutput last_running;
+  for (int i = 0; i < 188; ++i, ++t) {
+    const RobotOutput o = stalled.step({t * 8000, {}, std::nullopt});
+    if (i < 12) {
+      ASSERT_FALSE(o.held) << i;
+      EXPECT_EQ(o.motion.walk.joints, want[static_cast<size_t>(k)].motion.walk.joints) << i;
+      last_running = o;
+      ++k;
+    } else {
+      ASSERT_TRUE(o.held) << i;
+      EXPECT_FALSE(o.decided);
+      EXPECT_EQ(o.motion.walk.joints, last_running.motion.walk.joints) << i;
+      EXPECT_EQ(o.sent.seq, last_running.sent.seq);  // nothing new to send
+    }
+  }
+  EXPECT_EQ(stalled.body_holds(), 1);
+  EXPECT_EQ(stalled.held_ticks(), 188 - 12);
+  EXPECT_EQ(stalled.ticks(), k);
+  for (; k < 8 * cycle; ++k, ++t) {  // readings again: on from the tick where it stopped
+    const RobotOutput o = stalled.step({t * 8000, {}, level});
+    ASSERT_FALSE(o.held);
+    EXPECT_EQ(o.motion.walk.joints, want[static_cast<size_t>(k)].motion.walk.joints) << k;
+    EXPECT_EQ(o.decided, want[static_cast<size_t>(k)].decided) << k;
+    EXPECT_EQ(o.sent.seq, want[static_cast<size_t>(k)].sent.seq) << k;
+  }
+  EXPECT_GT(stalled.motion().counters().commands, 0u);
+  EXPECT_EQ(stalled.motion().counters().watchdog_trips, steady.motion().counters().watchdog_trips);
+  // Never heard, never held (a controller run without the body's feed walks as before);
+  // and 0 s turns the watchdog off.
+  RobotConfig off = c;
+  off.body_silence_s = 0;
+  RobotController deaf(c, shipped_flc()), unwatched(off, shipped_flc());
+  for (int64_t j = 0; j < 4 * cycle; ++j) {
+    EXPECT_FALSE(deaf.step({j * 8000, {}, std::nullopt}).held);
+    EXPECT_FALSE(
+        unwatched.step({j * 8000, {}, j < cycle ? std::optional(level) : std::nullopt}).held);
+  }
+  EXPECT_EQ(deaf.body_holds() + unwatched.body_holds(), 0);
+}
+
 TEST(RobotConfig, RejectsABadDelayAndABadSettle) {
   RobotConfig c;
   c.delay_steps = 9;
   c.settle_cycles = -1;
+  c.body_silence_s = -0.1;
   const auto e = c.validate();
-  ASSERT_EQ(e.size(), 2u);
+  ASSERT_EQ(e.size(), 3u);
   EXPECT_NE(e[0].find("delay_steps"), std::string::npos);
   EXPECT_NE(e[1].find("settle_cycles"), std::string::npos);
+  EXPECT_NE(e[2].find("safety.body_silence_s"), std::string::npos);
 }
 
 }  // namespace

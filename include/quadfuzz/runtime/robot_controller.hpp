@@ -7,7 +7,8 @@
 // Steps: a decision every gait cycle, after `settle_cycles` cycles of standing, so that
 // every run starts from a settled stance. With `fixed_command` set the behaviours are
 // bypassed (the walking tests of `quadfuzz sim --command`), the head looks straight ahead.
-// A tilt guard on the trunk's accelerometer stops the walk while the body tips (RobotConfig).
+// A tilt guard on the trunk's accelerometer stops the walk while the body tips, and a body
+// watchdog holds the joints where they are while the trunk's readings stop (RobotConfig).
 #pragma once
 
 #include <array>
@@ -36,6 +37,12 @@ struct RobotConfig {
   double tilt_guard_rad = 12 * (M_PI / 180);  // as the file's degrees are read
   gait::StepCommand tilt_reaction = gait::StepCommand::kStop;
   int tilt_hold_steps = 1;
+  // The body watchdog: once the trunk's readings (RobotInput.accel_m_s2) have come, a
+  // silence longer than this holds everything -- the joint targets stay the last ones sent,
+  // no decision, no step, the gait's phase kept -- until they come again. A stalled body
+  // (a simulator that stops, a sensor board that hangs) finds the legs where it left them
+  // instead of a gait run on blind. 0: off. 0.1 s: 12 ticks, clear of the bus's delays.
+  double body_silence_s = 0.1;
   std::vector<std::string> validate() const;
 };
 
@@ -51,6 +58,7 @@ struct RobotOutput {
   gait::StepCommand decided_command = gait::StepCommand::kStop;
   StepCommandIn sent;     // the command sent to the gait this tick
   bool sent_new = false;  // a new step began with this tick's command
+  bool held = false;      // the body watchdog holds: the last tick's targets, nothing sent
 };
 
 class RobotController {
@@ -64,6 +72,9 @@ class RobotController {
   int32_t decisions() const noexcept { return decisions_; }
   /// Times the tilt guard took over.
   int32_t tilt_trips() const noexcept { return tilt_trips_; }
+  /// Times the body watchdog held (a silence of the trunk's readings), and the ticks held.
+  int32_t body_holds() const noexcept { return body_holds_; }
+  int64_t held_ticks() const noexcept { return held_ticks_; }
   const RobotConfig& config() const noexcept { return config_; }
 
  private:
@@ -81,6 +92,11 @@ class RobotController {
   double stand_pitch_rad_ = 0, stand_roll_rad_ = 0;
   int64_t stand_samples_ = 0, tilt_until_tick_ = -1;
   int32_t tilt_trips_ = 0;
+  // The body watchdog: when the last reading came, and what the last running tick gave.
+  bool heard_body_ = false, holding_ = false;
+  int64_t last_body_us_ = 0, held_ticks_ = 0;
+  int32_t body_holds_ = 0;
+  RobotOutput last_out_;
 };
 
 }  // namespace quadfuzz::runtime
