@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(fuzzy)
 add_subdirectory(gait)
+add_subdirectory(localisation)
 add_subdirectory(behaviors)
 add_subdirectory(runtime)
 

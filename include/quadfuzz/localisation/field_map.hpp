@@ -1,0 +1,50 @@
+// What the robot knows of the pitch before it looks (docs/localisation.md): the landmarks'
+// positions in the field frame -- the league's two-colour beacons and both goals -- and how
+// vision names them (a beacon by its top and bottom colours, a goal by its colour). The
+// field frame: origin at the centre spot, +x toward the opponent goal, +y left, metres.
+// Fixed size, no heap: the map lives in the robot's controller.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace quadfuzz::localisation {
+
+enum class Colour : int8_t { kPink = 0, kYellow = 1, kSkyBlue = 2 };
+inline constexpr int kNumColours = 3;
+const char* to_string(Colour c) noexcept;
+
+enum class LandmarkKind : int8_t { kBeacon = 0, kGoal = 1 };
+
+struct Landmark {
+  LandmarkKind kind = LandmarkKind::kBeacon;
+  Colour top = Colour::kPink, bottom = Colour::kPink;  // a goal: both its colour
+  double x_m = 0, y_m = 0;
+  // The size vision measures it by: a beacon's two coloured bands' height, a goal's width.
+  double size_m = 0;
+};
+
+struct FieldMap {
+  static constexpr int kMaxLandmarks = 10;
+  std::array<Landmark, kMaxLandmarks> landmarks{};
+  int count = 0;
+  double length_m = 5.4, width_m = 3.6;  // between the goal lines / the touch lines
+
+  /// The index of the landmark vision names so, or -1.
+  int find(LandmarkKind kind, Colour top, Colour bottom) const noexcept;
+  /// Adds one; false when the map is full.
+  bool add(const Landmark& l) noexcept;
+
+  /// The legged2005 pitch (5.4 x 3.6 m): four beacons 1350 mm either side of the halfway
+  /// line on the carpet's edge (y = +-1950 mm), the sky-blue goal the opponent's at +x and
+  /// the yellow one at -x. Looking from the yellow goal to the sky-blue one, the beacons on
+  /// the right (-y) are pink over the nearer goal's colour, those on the left the goal's
+  /// colour over pink.
+  static FieldMap legged2005() noexcept;
+  /// legged2004 (4.2 x 2.7 m): the same arrangement at its size (beacons at x = +-1050 mm,
+  /// y = +-1500 mm), 0.6 m goals.
+  static FieldMap legged2004() noexcept;
+};
+
+}  // namespace quadfuzz::localisation

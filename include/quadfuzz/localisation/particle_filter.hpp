@@ -1,0 +1,90 @@
+// Monte-Carlo localisation (docs/localisation.md): a particle filter over the body's pose on
+// the pitch (x, y, heading), the gait's odometry its motion model, landmark bearings and
+// ranges its sensor model (a mixture with a floor, so one false detection cannot wipe the
+// particles out). Lost -- the readings' likelihood falls well below its long-run level --
+// it resets part of the particles from what is seen (Lenser & Veloso's sensor resetting,
+// with Thrun's slow and fast averages deciding how many): a kidnapped robot finds itself.
+//
+// Float arithmetic (the on-robot targets' FPUs are single precision), fixed memory (at most
+// kMaxParticles, in the object), no heap, no exceptions, its own random stream: the same
+// readings give the same estimate on every target.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "quadfuzz/localisation/field_map.hpp"
+
+namespace quadfuzz::localisation {
+
+/// One landmark reading in the body frame.
+struct Observation {
+  int landmark = -1;      // index into the FieldMap
+  float bearing_rad = 0;  // + left
+  float range_m = 0;      // <= 0: bearing only
+};
+
+struct PoseEstimate {
+  float x_m = 0, y_m = 0, heading_rad = 0;
+  float sigma_m = 0;            // the particles' spread in position (root of the trace), m
+  float sigma_heading_rad = 0;  // circular spread of their headings, rad
+};
+
+struct FilterParams {
+  int particles = 200;
+  // Motion noise per prediction: a share of each component of the motion plus a floor.
+  float odo_sigma_rel = 0.25f, odo_floor_m = 0.01f, odo_floor_rad = 0.015f;
+  // The sensor model: Gaussian in bearing and in relative range, with a floor (outliers).
+  float bearing_sigma_rad = 0.05f, range_sigma_rel = 0.12f, outlier = 0.05f;
+  // Sensor resetting: the slow and fast averages' rates; lost while the fast one is below
+  // lost_ratio of the slow one, and then a share 1 - fast / (lost_ratio slow) of the
+  // particles, at most max_reset, is drawn from the readings.
+  float alpha_slow = 0.02f, alpha_fast = 0.3f, lost_ratio = 0.6f, max_reset = 0.3f;
+  float margin_m = 0.4f;  // how far outside the lines a pose may be
+  uint64_t seed = 1;
+};
+
+class ParticleFilter {
+ public:
+  static constexpr int kMaxParticles = 256;
+  ParticleFilter(const FieldMap& map, const FilterParams& params) noexcept;
+
+  /// Spreads the particles over the whole pitch and every heading (nothing known).
+  void reset_uniform() noexcept;
+  /// Puts them around a known pose.
+  void reset_to(float x_m, float y_m, float heading_rad, float sigma_m, float sigma_rad) noexcept;
+  /// Moves every particle by the body's motion since the last call (body frame at its start).
+  void predict(float dx_m, float dy_m, float dtheta_rad) noexcept;
+  /// Weighs the particles by one frame's readings and resamples; readings naming no landmark
+  /// of the map, or not finite, are skipped. Returns how many were used.
+  int update(const Observation* obs, int n) noexcept;
+
+  PoseEstimate estimate() const noexcept;
+  /// Particles drawn from readings (sensor resetting) since the start.
+  int64_t reset_particles() const noexcept { return reset_particles_; }
+  int size() const noexcept { return n_; }
+  const FieldMap& map() const noexcept { return map_; }
+
+ private:
+  struct Particle {
+    float x, y, h, w;
+  };
+  struct Rng {  // splitmix64: small, fast, the same on every target
+    uint64_t s;
+    uint64_t next() noexcept;
+    float uniform() noexcept;  // [0, 1)
+    float normal() noexcept;   // Box-Muller
+  };
+  bool from_reading(const Observation* obs, int n, Particle& p) noexcept;
+  void uniform_particle(Particle& p) noexcept;
+
+  FieldMap map_;
+  FilterParams params_;
+  int n_;
+  std::array<Particle, kMaxParticles> p_{}, next_{};
+  Rng rng_;
+  float w_slow_ = 0, w_fast_ = 0;
+  int64_t reset_particles_ = 0;
+};
+
+}  // namespace quadfuzz::localisation

@@ -1,0 +1,253 @@
+#include "quadfuzz/localisation/particle_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace quadfuzz::localisation {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+float wrap(float a) noexcept {
+  while (a > kPi)
+    a -= 2 * kPi;
+  while (a < -kPi)
+    a += 2 * kPi;
+  return a;
+}
+
+bool finite(float v) noexcept {
+  return std::isfinite(v);
+}
+
+}  // namespace
+
+uint64_t ParticleFilter::Rng::next() noexcept {
+  uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+float ParticleFilter::Rng::uniform() noexcept {
+  return static_cast<float>(next() >> 40) * (1.0f / 16777216.0f);
+}
+
+float ParticleFilter::Rng::normal() noexcept {
+  const float u1 = 1.0f - uniform(), u2 = uniform();  // u1 in (0, 1]
+  return std::sqrt(-2.0f * std::log(u1)) * std::cos(2 * kPi * u2);
+}
+
+ParticleFilter::ParticleFilter(const FieldMap& map, const FilterParams& params) noexcept
+    : map_(map),
+      params_(params),
+      n_(std::clamp(params.particles, 1, kMaxParticles)),
+      rng_{params.seed} {
+  reset_uniform();
+}
+
+void ParticleFilter::uniform_particle(Particle& p) noexcept {
+  p.x = (rng_.uniform() - 0.5f) * static_cast<float>(map_.length_m);
+  p.y = (rng_.uniform() - 0.5f) * static_cast<float>(map_.width_m);
+  p.h = (rng_.uniform() * 2 - 1) * kPi;
+}
+
+void ParticleFilter::reset_uniform() noexcept {
+  for (int i = 0; i < n_; ++i) {
+    uniform_particle(p_[static_cast<size_t>(i)]);
+    p_[static_cast<size_t>(i)].w = 1.0f / static_cast<float>(n_);
+  }
+  w_slow_ = w_fast_ = 0;
+}
+
+void ParticleFilter::reset_to(float x, float y, float h, float sigma_m, float sigma_rad) noexcept {
+  for (int i = 0; i < n_; ++i) {
+    Particle& p = p_[static_cast<size_t>(i)];
+    p = {x + sigma_m * rng_.normal(), y + sigma_m * rng_.normal(),
+         wrap(h + sigma_rad * rng_.normal()), 1.0f / static_cast<float>(n_)};
+  }
+  w_slow_ = w_fast_ = 0;
+}
+
+void ParticleFilter::predict(float dx, float dy, float dth) noexcept {
+  if (!finite(dx) || !finite(dy) || !finite(dth)) return;
+  const float rel = params_.odo_sigma_rel;
+  const float sx = rel * std::fabs(dx) + params_.odo_floor_m;
+  const float sy = rel * std::fabs(dy) + params_.odo_floor_m;
+  const float sh = rel * std::fabs(dth) + params_.odo_floor_rad;
+  for (int i = 0; i < n_; ++i) {
+    Particle& p = p_[static_cast<size_t>(i)];
+    const float mx = dx + sx * rng_.normal(), my = dy + sy * rng_.normal();
+    const float mh = dth + sh * rng_.normal();
+    const float c = std::cos(p.h + mh / 2), s = std::sin(p.h + mh / 2);
+    p.x += c * mx - s * my;
+    p.y += s * mx + c * my;
+    p.h = wrap(p.h + mh);
+  }
+}
+
+bool ParticleFilter::from_reading(const Observation* obs, int n, Particle& p) noexcept {
+  int ranged = 0;
+  for (int i = 0; i < n; ++i)
+    ranged += obs[i].range_m > 0 ? 1 : 0;
+  if (ranged == 0) return false;
+  int pick = static_cast<int>(rng_.uniform() * static_cast<float>(ranged));
+  const Observation* o = obs;
+  for (int i = 0; i < n; ++i)
+    if (obs[i].range_m > 0 && pick-- == 0) o = &obs[i];
+  const Landmark& l = map_.landmarks[static_cast<size_t>(o->landmark)];
+  const float hx = static_cast<float>(map_.length_m) / 2 + params_.margin_m;
+  const float hy = static_cast<float>(map_.width_m) / 2 + params_.margin_m;
+  for (int tries = 0; tries < 8; ++tries) {
+    const float r = o->range_m * (1 + params_.range_sigma_rel * rng_.normal());
+    const float phi = (rng_.uniform() * 2 - 1) * kPi;  // field direction, robot -> landmark
+    const float x = static_cast<float>(l.x_m) - r * std::cos(phi);
+    const float y = static_cast<float>(l.y_m) - r * std::sin(phi);
+    if (r > 0 && std::fabs(x) <= hx && std::fabs(y) <= hy) {
+      p.x = x;
+      p.y = y;
+      p.h = wrap(phi - o->bearing_rad + params_.bearing_sigma_rad * rng_.normal());
+      return true;
+    }
+  }
+  return false;
+}
+
+int ParticleFilter::update(const Observation* in, int n) noexcept {
+  // The usable readings, copied (at most the map's size: one per landmark and frame).
+  std::array<Observation, FieldMap::kMaxLandmarks> obs;
+  int m = 0;
+  for (int i = 0; i < n && m < FieldMap::kMaxLandmarks; ++i) {
+    const Observation& o = in[i];
+    if (o.landmark < 0 || o.landmark >= map_.count || !finite(o.bearing_rad) || !finite(o.range_m))
+      continue;
+    obs[static_cast<size_t>(m++)] = o;
+  }
+  if (m == 0) return 0;
+  const float inv_b2 = 1.0f / (params_.bearing_sigma_rad * params_.bearing_sigma_rad);
+  float total = 0, total2 = 0, per_reading_sum = 0;
+  for (int i = 0; i < n_; ++i) {
+    Particle& p = p_[static_cast<size_t>(i)];
+    float like = 1;
+    for (int k = 0; k < m; ++k) {
+      const Observation& o = obs[static_cast<size_t>(k)];
+      const Landmark& l = map_.landmarks[static_cast<size_t>(o.landmark)];
+      const float ex = static_cast<float>(l.x_m) - p.x, ey = static_cast<float>(l.y_m) - p.y;
+      const float db = wrap(std::atan2(ey, ex) - p.h - o.bearing_rad);
+      float e2 = db * db * inv_b2;
+      if (o.range_m > 0) {
+        const float want = std::sqrt(ex * ex + ey * ey);
+        const float sr = params_.range_sigma_rel * want + 0.05f;
+        const float dr = (o.range_m - want) / sr;
+        e2 += dr * dr;
+      }
+      like *= params_.outlier + (1 - params_.outlier) * std::exp(-0.5f * e2);
+    }
+    // The averages take each reading's share (the geometric mean), so that how many
+    // landmarks happen to be in view does not read as being lost.
+    per_reading_sum += m == 1 ? like : std::pow(like, 1.0f / static_cast<float>(m));
+    p.w *= like;
+    total += p.w;
+    total2 += p.w * p.w;
+  }
+  // Thrun's averages of the readings' likelihood: lost when the fast one drops below the slow.
+  const float w_avg = per_reading_sum / static_cast<float>(n_);
+  w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + params_.alpha_slow * (w_avg - w_slow_);
+  w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + params_.alpha_fast * (w_avg - w_fast_);
+  const float reset = w_slow_ > 0 ? std::clamp(1 - w_fast_ / (params_.lost_ratio * w_slow_), 0.0f,
+                                               params_.max_reset)
+                                  : 0.0f;
+  if (!(total > 0) || !finite(total)) {  // nothing fits at all: start again from the readings
+    for (int i = 0; i < n_; ++i) {
+      Particle& p = p_[static_cast<size_t>(i)];
+      if (!from_reading(obs.data(), m, p)) uniform_particle(p);
+      p.w = 1.0f / static_cast<float>(n_);
+    }
+    reset_particles_ += n_;
+    return m;
+  }
+  // Resample when the weights have gathered on few particles (effective size below half) or
+  // when lost; otherwise keep the weights (renormalised) and the particles' variety.
+  const float effective = total * total / total2;
+  if (effective >= 0.5f * static_cast<float>(n_) && reset <= 0) {
+    for (int i = 0; i < n_; ++i)
+      p_[static_cast<size_t>(i)].w /= total;
+    return m;
+  }
+  // Low-variance resampling, a share `reset` drawn from the readings instead.
+  const float step = total / static_cast<float>(n_);
+  float target = rng_.uniform() * step, cum = p_[0].w;
+  int j = 0;
+  for (int i = 0; i < n_; ++i, target += step) {
+    while (cum < target && j < n_ - 1)
+      cum += p_[static_cast<size_t>(++j)].w;
+    Particle q = p_[static_cast<size_t>(j)];
+    if (reset > 0 && rng_.uniform() < reset && from_reading(obs.data(), m, q)) ++reset_particles_;
+    q.w = 1.0f / static_cast<float>(n_);
+    next_[static_cast<size_t>(i)] = q;
+  }
+  std::copy(next_.begin(), next_.begin() + n_, p_.begin());
+  return m;
+}
+
+PoseEstimate ParticleFilter::estimate() const noexcept {
+  // The mode's neighbourhood, not the mean of every particle (which sits between the
+  // hypotheses while there are two): the weights binned in 0.5 m cells and eight heading
+  // sectors, the heaviest cell found, then the weighted mean of the particles within one
+  // cell and one sector of it.
+  constexpr float kCell = 0.5f, kSector = 2 * kPi / 8;
+  constexpr int kMaxBins = 2048;
+  const float hx = static_cast<float>(map_.length_m) / 2 + params_.margin_m;
+  const float hy = static_cast<float>(map_.width_m) / 2 + params_.margin_m;
+  const int nx = std::clamp(static_cast<int>(2 * hx / kCell) + 1, 1, 32);
+  const int ny = std::clamp(static_cast<int>(2 * hy / kCell) + 1, 1, kMaxBins / (8 * nx));
+  std::array<float, kMaxBins> bins{};
+  auto bin_of = [&](const Particle& p) {
+    const int ix = std::clamp(static_cast<int>((p.x + hx) / kCell), 0, nx - 1);
+    const int iy = std::clamp(static_cast<int>((p.y + hy) / kCell), 0, ny - 1);
+    const int ih = std::clamp(static_cast<int>((p.h + kPi) / kSector), 0, 7);
+    return (ix * ny + iy) * 8 + ih;
+  };
+  int best = 0;
+  for (int i = 0; i < n_; ++i) {
+    const Particle& p = p_[static_cast<size_t>(i)];
+    const int b = bin_of(p);
+    bins[static_cast<size_t>(b)] += p.w;
+    if (bins[static_cast<size_t>(b)] > bins[static_cast<size_t>(best)]) best = b;
+  }
+  const float cx = (static_cast<float>(best / 8 / ny) + 0.5f) * kCell - hx;
+  const float cy = (static_cast<float>(best / 8 % ny) + 0.5f) * kCell - hy;
+  const float ch = (static_cast<float>(best % 8) + 0.5f) * kSector - kPi;
+  float sw = 0, sx = 0, sy = 0, sc = 0, ss = 0;
+  for (int i = 0; i < n_; ++i) {
+    const Particle& p = p_[static_cast<size_t>(i)];
+    if (std::fabs(p.x - cx) > 1.5f * kCell || std::fabs(p.y - cy) > 1.5f * kCell ||
+        std::fabs(wrap(p.h - ch)) > 1.5f * kSector)
+      continue;
+    sw += p.w;
+    sx += p.w * p.x;
+    sy += p.w * p.y;
+    sc += p.w * std::cos(p.h);
+    ss += p.w * std::sin(p.h);
+  }
+  PoseEstimate e;
+  if (!(sw > 0)) return e;
+  e.x_m = sx / sw;
+  e.y_m = sy / sw;
+  e.heading_rad = std::atan2(ss, sc);
+  // The spread of all of them about it: large while the particles disagree.
+  float var = 0, all = 0, ac = 0, as = 0;
+  for (int i = 0; i < n_; ++i) {
+    const Particle& p = p_[static_cast<size_t>(i)];
+    all += p.w;
+    var += p.w * ((p.x - e.x_m) * (p.x - e.x_m) + (p.y - e.y_m) * (p.y - e.y_m));
+    ac += p.w * std::cos(p.h - e.heading_rad);
+    as += p.w * std::sin(p.h - e.heading_rad);
+  }
+  e.sigma_m = std::sqrt(var / all);
+  const float r = std::clamp(std::sqrt(ac * ac + as * as) / all, 1e-6f, 1.0f);
+  e.sigma_heading_rad = std::sqrt(-2 * std::log(r));
+  return e;
+}
+
+}  // namespace quadfuzz::localisation
