@@ -22,6 +22,14 @@ add_executable(gait_tick_loop gait_tick_loop.cpp)
 target_link_libraries(gait_tick_loop PRIVATE quadfuzz::gait)
 qf_warnings(gait_tick_loop)
 
+add_executable(bench_localisation bench_localisation.cpp)
+target_link_libraries(bench_localisation PRIVATE quadfuzz::localisation benchmark::benchmark)
+qf_warnings(bench_localisation)
+
+add_executable(localisation_step_loop localisation_step_loop.cpp)
+target_link_libraries(localisation_step_loop PRIVATE quadfuzz::localisation)
+qf_warnings(localisation_step_loop)
+
 # A long soak of the ODE trot under random commands (falls per seed); not a timed test.
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(gait_soak gait_soak.cpp)

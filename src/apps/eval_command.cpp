@@ -114,6 +114,13 @@ nlohmann::json run_record(size_t i, const scenario::Scenario& sc, const runtime:
           {"final_ball_y_mm", r.end.ball.y() * 1e3},
           {"wall_time_s", r.wall_time_s},
           {"solver_messages", solver_messages},
+          {"loc_samples", r.loc.samples},
+          {"loc_median_error_mm", r.loc.median_m * 1e3},
+          {"loc_p95_error_mm", r.loc.p95_m * 1e3},
+          {"loc_median_heading_error_deg", r.loc.median_heading_rad * 180 / M_PI},
+          {"loc_p95_heading_error_deg", r.loc.p95_heading_rad * 180 / M_PI},
+          {"kidnapped_at_s", r.kidnapped_at_s},
+          {"loc_recovery_s", r.loc.recovery_s},
           {"diagnosis", std::move(why)}};
 }
 
@@ -141,6 +148,27 @@ nlohmann::json aggregate(const std::vector<nlohmann::json>& records, const trial
     count = count.get<int>() + 1;
   }
   const double n = static_cast<double>(records.size());
+  // Localisation over the runs that have it (ODE): the median of the runs' medians; after a
+  // kidnap, how many found themselves within 10 s.
+  std::vector<double> loc_med, loc_heading_med;
+  int kidnaps = 0, recovered_10s = 0;
+  for (const nlohmann::json& run : records) {
+    if (run.value("loc_samples", 0) > 0) {
+      loc_med.push_back(run["loc_median_error_mm"].get<double>());
+      loc_heading_med.push_back(run["loc_median_heading_error_deg"].get<double>());
+    }
+    if (run.value("kidnapped_at_s", -1.0) >= 0) {
+      ++kidnaps;
+      const double rec = run["loc_recovery_s"].get<double>();
+      recovered_10s += rec >= 0 && rec <= 10;
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t k = v.size() / 2;
+    return v.size() % 2 ? v[k] : (v[k - 1] + v[k]) / 2;
+  };
   class_line.clear();
   for (int c = 0; c < learning::kNumRunClasses; ++c) {
     const char* name = learning::to_string(static_cast<learning::RunClass>(c));
@@ -157,6 +185,11 @@ nlohmann::json aggregate(const std::vector<nlohmann::json>& records, const trial
           {"falls", falls},
           {"scored", scored},
           {"classes", by_class},
+          {"loc_runs", loc_med.size()},
+          {"loc_median_error_mm", median(loc_med)},
+          {"loc_median_heading_error_deg", median(loc_heading_med)},
+          {"kidnaps", kidnaps},
+          {"kidnaps_recovered_10s", recovered_10s},
           {"solver_messages", solver_messages},
           {"workers", runner.parallelism()},
           {"trials_in", runner.describe()},

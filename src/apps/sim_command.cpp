@@ -35,7 +35,8 @@ void write_samples(const std::string& path, const runtime::RunResult& r) {
     throw CLI::RuntimeError(2);
   }
   f << "step,time_s,x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm,pan_deg,tilt_deg,state,command,"
-       "map_ball_dist_mm,map_ball_bearing_deg,map_goal_bearing_deg,ball_px\n";
+       "map_ball_dist_mm,map_ball_bearing_deg,map_goal_bearing_deg,ball_px,pose_x_mm,pose_y_mm,"
+       "pose_heading_deg,pose_sigma_mm\n";
   for (const auto& s : r.samples)
     f << s.step << ',' << static_cast<double>(s.utime) * 1e-6 << ',' << s.x_m * 1e3 << ','
       << s.y_m * 1e3 << ',' << s.heading_rad * 180 / M_PI << ',' << s.ball_x_m * 1e3 << ','
@@ -44,7 +45,8 @@ void write_samples(const std::string& path, const runtime::RunResult& r) {
       << (s.map_ball_known ? std::to_string(s.map_ball_dist_m * 1e3) : "") << ','
       << (s.map_ball_known ? std::to_string(s.map_ball_bearing_rad * 180 / M_PI) : "") << ','
       << (s.map_goal_known ? std::to_string(s.map_goal_bearing_rad * 180 / M_PI) : "") << ','
-      << s.ball_px << '\n';
+      << s.ball_px << ',' << s.pose_x_m * 1e3 << ',' << s.pose_y_m * 1e3 << ','
+      << s.pose_heading_rad * 180 / M_PI << ',' << s.pose_sigma_m * 1e3 << '\n';
 }
 
 struct SimOptions {
@@ -197,6 +199,16 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
       {"nonfinite_targets", res.nonfinite_targets},
       {"tilt_trips", res.tilt_trips},
       {"nan_inputs", res.last_record.nan_inputs},
+      // The controller's pose estimate against the truth at each decision (lockstep).
+      {"loc_samples", res.loc.samples},
+      {"loc_median_error_mm", res.loc.median_m * 1e3},
+      {"loc_p95_error_mm", res.loc.p95_m * 1e3},
+      {"loc_median_heading_error_deg", res.loc.median_heading_rad * 180 / M_PI},
+      {"loc_p95_heading_error_deg", res.loc.p95_heading_rad * 180 / M_PI},
+      {"kidnapped_at_s", res.kidnapped_at_s},
+      {"loc_recovery_s", res.loc.recovery_s},
+      {"landmarks_used", res.last_record.landmarks_used},
+      {"landmarks_rejected", res.last_record.landmarks_rejected},
       {"tick_p50_us", res.tick_p50_us},
       {"tick_p99_us", res.tick_p99_us},
       {"tick_max_us", res.tick_max_us},

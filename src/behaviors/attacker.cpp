@@ -32,6 +32,7 @@ const char* to_string(State s) noexcept {
 Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach) noexcept
     : p_(p),
       map_(p.map),
+      loc_(p.localiser, p.map.head, p.map.focal_px),
       head_(p.head),
       look_(p.look),
       approach_(approach),
@@ -112,8 +113,10 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
   const double dt = in.utime > last_utime_ ? seconds(in.utime - last_utime_) : 0.0;
   last_utime_ = in.utime;
   map_.propagate(in.odometry, dt);
+  loc_.move(in.odometry);
   if (in.vision) {
     if (map_.observe(*in.vision)) {
+      loc_.observe(*in.vision);
       // Arrival on this controller's clock (a distributed sender's clock may differ).
       last_vision_utime_ = in.utime;
       have_vision_ = true;
@@ -167,6 +170,9 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     }
     if (!have_vision_ || seconds(in.utime - last_vision_utime_) > p_.vision_timeout_s)
       ++r.stale_vision;
+    r.pose = loc_.pose();
+    r.landmarks_used = loc_.counts().used;
+    r.landmarks_rejected = loc_.counts().rejected;
     r.state = state_;
     r.previous = previous_;
     r.transitions = num_transitions_;

@@ -7,6 +7,19 @@ namespace {
 
 // Every key of the robot's file, each written once, bound to the field it fills. Units are
 // the code's (the key names them).
+// A float field read as a number in [lo, hi] (the filter's parameters are single precision).
+Schema::Reader unit_float(float& out, double lo, double hi) {
+  return [&out, lo, hi](const toml::node& n, const std::string& name, ReadContext& c) {
+    const std::optional<double> v = n.value<double>();
+    if (!v || !(*v >= lo && *v <= hi)) {
+      c.error(n, name,
+              "expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return;
+    }
+    out = static_cast<float>(*v);
+  };
+}
+
 Schema robot_schema(runtime::RobotConfig& c) {
   behaviors::AttackerParams& a = c.behavior;
   behaviors::HeadParams& h = a.head;
@@ -23,6 +36,22 @@ Schema robot_schema(runtime::RobotConfig& c) {
                            .choice("tilt_reaction", c.tilt_reaction, commands)
                            .integer("tilt_hold_steps", c.tilt_hold_steps, 1, 100)
                            .number("body_silence_s", c.body_silence_s, 0, 10, "s"))
+      .table("localisation",
+             Schema()
+                 .boolean("enabled", a.localiser.enabled)
+                 .integer("particles", a.localiser.filter.particles, 1,
+                          localisation::ParticleFilter::kMaxParticles)
+                 .custom("odo_sigma_rel", unit_float(a.localiser.filter.odo_sigma_rel, 0, 2))
+                 .custom("odo_floor_m", unit_float(a.localiser.filter.odo_floor_m, 0, 1))
+                 .custom("odo_floor_rad", unit_float(a.localiser.filter.odo_floor_rad, 0, 1))
+                 .custom("bearing_sigma_rad",
+                         unit_float(a.localiser.filter.bearing_sigma_rad, 1e-4, 1))
+                 .custom("range_sigma_rel", unit_float(a.localiser.filter.range_sigma_rel, 1e-3, 2))
+                 .custom("outlier", unit_float(a.localiser.filter.outlier, 0, 1))
+                 .custom("lost_likelihood", unit_float(a.localiser.filter.lost_likelihood, 0, 1))
+                 .custom("max_reset", unit_float(a.localiser.filter.max_reset, 0, 1))
+                 .boolean("goal_ranges", a.localiser.goal_ranges)
+                 .integer("seed", a.localiser.filter.seed, 0, INT64_MAX))
       .table("attacker",
              Schema()
                  .number("ball_lost_s", a.ball_lost_s, 0, 60, "s")

@@ -125,6 +125,8 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
   }
   if (m == 0) return 0;
   const float inv_b2 = 1.0f / (params_.bearing_sigma_rad * params_.bearing_sigma_rad);
+  const float hx = static_cast<float>(map_.length_m) / 2 + params_.margin_m;
+  const float hy = static_cast<float>(map_.width_m) / 2 + params_.margin_m;
   float total = 0, total2 = 0, per_reading_sum = 0;
   for (int i = 0; i < n_; ++i) {
     Particle& p = p_[static_cast<size_t>(i)];
@@ -143,6 +145,7 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
       }
       like *= params_.outlier + (1 - params_.outlier) * std::exp(-0.5f * e2);
     }
+    if (std::fabs(p.x) > hx || std::fabs(p.y) > hy) like *= params_.outlier;  // off the carpet
     // The averages take each reading's share (the geometric mean), so that how many
     // landmarks happen to be in view does not read as being lost.
     per_reading_sum += m == 1 ? like : std::pow(like, 1.0f / static_cast<float>(m));
@@ -154,9 +157,12 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
   const float w_avg = per_reading_sum / static_cast<float>(n_);
   w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + params_.alpha_slow * (w_avg - w_slow_);
   w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + params_.alpha_fast * (w_avg - w_fast_);
-  const float reset = w_slow_ > 0 ? std::clamp(1 - w_fast_ / (params_.lost_ratio * w_slow_), 0.0f,
-                                               params_.max_reset)
-                                  : 0.0f;
+  // Lost, two ways: the readings fit much worse than they used to (a kidnap), or worse than
+  // a right pose makes them fit at all (a filter that settled on a wrong pose from the start,
+  // whose slow average never knew better).
+  const float relative = w_slow_ > 0 ? 1 - w_fast_ / (params_.lost_ratio * w_slow_) : 0.0f;
+  const float absolute = 1 - w_fast_ / params_.lost_likelihood;
+  const float reset = std::clamp(std::max(relative, absolute), 0.0f, params_.max_reset);
   if (!(total > 0) || !finite(total)) {  // nothing fits at all: start again from the readings
     for (int i = 0; i < n_; ++i) {
       Particle& p = p_[static_cast<size_t>(i)];
@@ -196,34 +202,35 @@ PoseEstimate ParticleFilter::estimate() const noexcept {
   // sectors, the heaviest cell found, then the weighted mean of the particles within one
   // cell and one sector of it.
   constexpr float kCell = 0.5f, kSector = 2 * kPi / 8;
-  constexpr int kMaxBins = 2048;
+  constexpr int kMaxBins = 1024;
   const float hx = static_cast<float>(map_.length_m) / 2 + params_.margin_m;
   const float hy = static_cast<float>(map_.width_m) / 2 + params_.margin_m;
   const int nx = std::clamp(static_cast<int>(2 * hx / kCell) + 1, 1, 32);
   const int ny = std::clamp(static_cast<int>(2 * hy / kCell) + 1, 1, kMaxBins / (8 * nx));
   std::array<float, kMaxBins> bins{};
+  struct Bin {
+    int x, y, h;
+  };
   auto bin_of = [&](const Particle& p) {
-    const int ix = std::clamp(static_cast<int>((p.x + hx) / kCell), 0, nx - 1);
-    const int iy = std::clamp(static_cast<int>((p.y + hy) / kCell), 0, ny - 1);
-    const int ih = std::clamp(static_cast<int>((p.h + kPi) / kSector), 0, 7);
-    return (ix * ny + iy) * 8 + ih;
+    return Bin{std::clamp(static_cast<int>((p.x + hx) / kCell), 0, nx - 1),
+               std::clamp(static_cast<int>((p.y + hy) / kCell), 0, ny - 1),
+               std::clamp(static_cast<int>((p.h + kPi) / kSector), 0, 7)};
   };
   int best = 0;
   for (int i = 0; i < n_; ++i) {
     const Particle& p = p_[static_cast<size_t>(i)];
-    const int b = bin_of(p);
-    bins[static_cast<size_t>(b)] += p.w;
-    if (bins[static_cast<size_t>(b)] > bins[static_cast<size_t>(best)]) best = b;
+    const Bin b = bin_of(p);
+    const int k = (b.x * ny + b.y) * 8 + b.h;
+    bins[static_cast<size_t>(k)] += p.w;
+    if (bins[static_cast<size_t>(k)] > bins[static_cast<size_t>(best)]) best = k;
   }
-  const float cx = (static_cast<float>(best / 8 / ny) + 0.5f) * kCell - hx;
-  const float cy = (static_cast<float>(best / 8 % ny) + 0.5f) * kCell - hy;
-  const float ch = (static_cast<float>(best % 8) + 0.5f) * kSector - kPi;
+  const Bin c{best / 8 / ny, best / 8 % ny, best % 8};
   float sw = 0, sx = 0, sy = 0, sc = 0, ss = 0;
   for (int i = 0; i < n_; ++i) {
     const Particle& p = p_[static_cast<size_t>(i)];
-    if (std::fabs(p.x - cx) > 1.5f * kCell || std::fabs(p.y - cy) > 1.5f * kCell ||
-        std::fabs(wrap(p.h - ch)) > 1.5f * kSector)
-      continue;
+    const Bin b = bin_of(p);
+    const int dh = std::abs(b.h - c.h);
+    if (std::abs(b.x - c.x) > 1 || std::abs(b.y - c.y) > 1 || (dh > 1 && dh < 7)) continue;
     sw += p.w;
     sx += p.w * p.x;
     sy += p.w * p.y;

@@ -1,5 +1,6 @@
 #include "quadfuzz/runtime/lockstep.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -113,6 +114,7 @@ class LockstepDriver {
       const behaviors::DecisionRecord& r = ctl_->attacker().record();
       log_.publish(channels::kBehavior, to_message(r, 0));
       arrived_ = arrived_ || r.done;
+      if (ctl_->attacker().localiser().enabled()) judge_pose(r.pose, now);
     }
     if (out.decided && opt_.record_samples) record(js, now, out.decided_command);
     return TickTargets::kSet;
@@ -125,7 +127,37 @@ class LockstepDriver {
   }
   int64_t nonfinite_targets() const { return nonfinite_targets_; }
 
+  RunResult::Localisation localisation() const {
+    RunResult::Localisation l = loc_;
+    auto pick = [](std::vector<double> v, double q) {
+      if (v.empty()) return 0.0;
+      const size_t k =
+          std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+      return v[k];
+    };
+    l.samples = static_cast<int32_t>(loc_err_.size());
+    l.median_m = pick(loc_err_, 0.5);
+    l.p95_m = pick(loc_err_, 0.95);
+    l.median_heading_rad = pick(loc_heading_err_, 0.5);
+    l.p95_heading_rad = pick(loc_heading_err_, 0.95);
+    return l;
+  }
+
  private:
+  // The controller's pose against the truth at a decision; after a kidnap, the recovery.
+  void judge_pose(const localisation::PoseEstimate& e, int64_t now) {
+    const sim::Truth t = body_->world().truth();
+    const double err =
+        std::hypot(e.x_m - t.body.translation().x(), e.y_m - t.body.translation().y());
+    const double heading_err = std::fabs(std::remainder(e.heading_rad - t.heading_rad, 2 * M_PI));
+    loc_err_.push_back(err);
+    loc_heading_err_.push_back(heading_err);
+    const double kidnapped_at = body_->result().kidnapped_at_s;
+    if (kidnapped_at >= 0 && loc_.recovery_s < 0 && err < 0.3 && heading_err < 15 * M_PI / 180)
+      loc_.recovery_s = static_cast<double>(now) * 1e-6 - kidnapped_at;
+  }
+
   void record(const joint_state_t& js, int64_t now, gait::StepCommand command) {
     const sim::Truth t = body_->world().truth();
     StepSample s;
@@ -147,6 +179,11 @@ class LockstepDriver {
     s.map_ball_bearing_rad = map.ball().bearing_rad();
     s.map_goal_bearing_rad = map.goal().bearing_rad();
     s.ball_px = map.ball_px();
+    const localisation::PoseEstimate& e = ctl_->attacker().record().pose;
+    s.pose_x_m = e.x_m;
+    s.pose_y_m = e.y_m;
+    s.pose_heading_rad = e.heading_rad;
+    s.pose_sigma_m = e.sigma_m;
     samples_.push_back(s);
   }
 
@@ -160,6 +197,8 @@ class LockstepDriver {
   std::vector<StepSample> samples_;
   bool arrived_ = false;
   int64_t nonfinite_targets_ = 0;
+  std::vector<double> loc_err_, loc_heading_err_;
+  RunResult::Localisation loc_;
 };
 
 }  // namespace
@@ -187,6 +226,7 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
   RunResult res = body.finish(t0);
   res.nonfinite_targets = driver.nonfinite_targets();
   res.tilt_trips = driver.controller().tilt_trips();
+  res.loc = driver.localisation();
   res.tick_p50_us = static_cast<double>(tick_ns.percentile(0.5)) * 1e-3;
   res.tick_p99_us = static_cast<double>(tick_ns.percentile(0.99)) * 1e-3;
   res.tick_max_us = static_cast<double>(tick_ns.max_ns()) * 1e-3;

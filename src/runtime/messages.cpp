@@ -1,5 +1,6 @@
 #include "quadfuzz/runtime/messages.hpp"
 
+#include <algorithm>
 #include <iterator>
 #include <tuple>
 
@@ -16,6 +17,12 @@ behaviors::VisionFrame from_message(const vision_t& m) noexcept {
   v.goal_seen = m.goal_seen;
   v.goal_bearing_rad = m.goal_bearing_rad;
   v.goal_width_px = m.goal_width_px;
+  v.num_landmarks = std::clamp<int>(m.num_landmarks, 0, behaviors::VisionFrame::kMaxLandmarks);
+  for (int i = 0; i < v.num_landmarks; ++i) {
+    const landmark_t& l = m.landmarks[i];
+    v.landmarks[static_cast<size_t>(i)] = {
+        l.kind, l.top_colour, l.bottom_colour, {l.bearing_rad, l.elevation_rad}, l.size_px};
+  }
   return v;
 }
 
@@ -33,6 +40,14 @@ vision_t to_message(const behaviors::VisionFrame& v) noexcept {
   m.goal_seen = v.goal_seen;
   m.goal_bearing_rad = v.goal_bearing_rad;
   m.goal_width_px = v.goal_width_px;
+  static_assert(behaviors::VisionFrame::kMaxLandmarks == vision_t::MAX_LANDMARKS);
+  m.num_landmarks = static_cast<int8_t>(
+      std::clamp(v.num_landmarks, 0, static_cast<int>(vision_t::MAX_LANDMARKS)));
+  for (int i = 0; i < m.num_landmarks; ++i) {
+    const behaviors::LandmarkSighting& l = v.landmarks[static_cast<size_t>(i)];
+    m.landmarks[i] = {l.kind,   l.top, l.bottom, l.direction.bearing_rad, l.direction.elevation_rad,
+                      l.size_px};
+  }
   return m;
 }
 

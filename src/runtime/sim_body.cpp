@@ -19,7 +19,11 @@ SimBody::SimBody(const scenario::Scenario& sc, const sim::RobotDescription& robo
       truth_every_(truth_every_steps(sc.world.physics.step_s)),
       steps_(static_cast<int64_t>(std::llround(sc.seconds / sc.world.physics.step_s))),
       heading_(0),
-      steady_from_(steps_ / 2) {
+      steady_from_(steps_ / 2),
+      kidnap_at_us_(sc.faults.kidnap_at_s < 0
+                        ? -1
+                        : static_cast<int64_t>(std::llround(sc.faults.kidnap_at_s * 1e6))),
+      kidnap_to_{sc.faults.kidnap_x_m, sc.faults.kidnap_y_m, sc.faults.kidnap_heading_rad} {
   world_->reset(sc.robot, stance, sc.ball);
   targets_ = stance;
   result_.start = truth_ = world_->truth();
@@ -27,6 +31,13 @@ SimBody::SimBody(const scenario::Scenario& sc, const sim::RobotDescription& robo
 }
 
 bool SimBody::step() {
+  if (kidnap_at_us_ >= 0 && world_->utime() >= kidnap_at_us_) {
+    world_->place_robot(kidnap_to_);
+    result_.kidnapped_at_s = static_cast<double>(world_->utime()) * 1e-6;
+    kidnap_at_us_ = -1;
+    truth_ = world_->truth();
+    heading_ = HeadingUnwrap(truth_.heading_rad);  // the drift counts from here
+  }
   const Eigen::Vector3d before = truth_.body.translation();
   world_->step();
   truth_ = world_->truth();

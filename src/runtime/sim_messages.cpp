@@ -22,6 +22,20 @@ behaviors::VisionFrame vision_frame(const sim::VisionReading& v, const behaviors
   f.goal_seen = v.goal_seen;
   f.goal_bearing_rad = v.goal_bearing_rad;
   f.goal_width_px = v.goal_width_px;
+  static_assert(sim::VisionReading::kMaxLandmarks == behaviors::VisionFrame::kMaxLandmarks);
+  static_assert(static_cast<int>(sim::Colour::kSkyBlue) == landmark_t::SKY_BLUE &&
+                static_cast<int>(sim::Colour::kYellow) == landmark_t::YELLOW &&
+                static_cast<int>(sim::Colour::kPink) == landmark_t::PINK);
+  static_assert(static_cast<int>(sim::LandmarkReading::Kind::kGoal) == landmark_t::GOAL);
+  f.num_landmarks = v.num_landmarks;
+  for (int i = 0; i < v.num_landmarks; ++i) {
+    const sim::LandmarkReading& l = v.landmarks[static_cast<size_t>(i)];
+    f.landmarks[static_cast<size_t>(i)] = {static_cast<int8_t>(l.kind),
+                                           static_cast<int8_t>(l.top),
+                                           static_cast<int8_t>(l.bottom),
+                                           {l.bearing_rad, l.elevation_rad},
+                                           l.size_px};
+  }
   return f;
 }
 

@@ -120,17 +120,23 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                  .number("contact_erp", p.contact_erp, 0, 1)
                  .number("contact_cfm", p.contact_cfm, 0, 1)
                  .number("servo_gain_1_s", p.servo_gain_1_s, 0, 1e4, "1/s"))
-      .table("camera", Schema()
-                           .number("focal_px", c.focal_px, 1, 1e4, "px")
-                           .degrees("hfov_deg", c.hfov_rad, 1, 179)
-                           .degrees("vfov_deg", c.vfov_rad, 1, 179)
-                           .number("rate_hz", c.rate_hz, 1, 1000, "Hz")
-                           .number("min_ball_px", c.min_ball_px, 0, 1000, "px")
-                           .number("ball_px_sigma_rel", c.ball_px_sigma_rel, 0, 1)
-                           .number("bearing_sigma_rad", c.bearing_sigma_rad, 0, 1, "rad")
-                           .number("goal_bearing_sigma_rad", c.goal_bearing_sigma_rad, 0, 1, "rad")
-                           .number("ball_dropout", c.ball_dropout, 0, 1, "(probability)")
-                           .number("goal_dropout", c.goal_dropout, 0, 1, "(probability)"))
+      .table("camera",
+             Schema()
+                 .number("focal_px", c.focal_px, 1, 1e4, "px")
+                 .degrees("hfov_deg", c.hfov_rad, 1, 179)
+                 .degrees("vfov_deg", c.vfov_rad, 1, 179)
+                 .number("rate_hz", c.rate_hz, 1, 1000, "Hz")
+                 .number("min_ball_px", c.min_ball_px, 0, 1000, "px")
+                 .number("ball_px_sigma_rel", c.ball_px_sigma_rel, 0, 1)
+                 .number("bearing_sigma_rad", c.bearing_sigma_rad, 0, 1, "rad")
+                 .number("goal_bearing_sigma_rad", c.goal_bearing_sigma_rad, 0, 1, "rad")
+                 .number("ball_dropout", c.ball_dropout, 0, 1, "(probability)")
+                 .number("goal_dropout", c.goal_dropout, 0, 1, "(probability)")
+                 .number("landmark_bearing_sigma_rad", c.landmark_bearing_sigma_rad, 0, 1, "rad")
+                 .number("landmark_px_sigma_rel", c.landmark_px_sigma_rel, 0, 1)
+                 .number("landmark_dropout", c.landmark_dropout, 0, 1, "(probability)")
+                 .number("landmark_false_rate", c.landmark_false_rate, 0, 1, "(probability)")
+                 .number("min_landmark_px", c.min_landmark_px, 0, 1000, "px"))
       .table("task", Schema()
                          .choice("kind", k.kind,
                                  {{"walk", TaskSpec::Kind::kWalk},
@@ -196,7 +202,11 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
               .number("bus_delay_s", f.bus_delay_s, 0, 10, "s")
               .number("bus_reorder", f.bus_reorder, 0, 1, "(probability)")
               .number("sim_pause_from_s", f.sim_pause_from_s, 0, 3600, "s")
-              .number("sim_pause_s", f.sim_pause_s, 0, 60, "s"));
+              .number("sim_pause_s", f.sim_pause_s, 0, 60, "s")
+              .number("kidnap_at_s", f.kidnap_at_s, 0, 3600, "s")
+              .number("kidnap_x_mm", f.kidnap_x_m, -1e4, 1e4, "mm", 1e-3)
+              .number("kidnap_y_mm", f.kidnap_y_m, -1e4, 1e4, "mm", 1e-3)
+              .degrees("kidnap_heading_deg", f.kidnap_heading_rad, -360, 360));
   return root;
 }
 
@@ -219,6 +229,23 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   return out;
 }
 
+localisation::FieldMap field_map(const sim::FieldSpec& f) {
+  using localisation::Colour;
+  using localisation::LandmarkKind;
+  localisation::FieldMap m;
+  m.length_m = f.length_m;
+  m.width_m = f.width_m;
+  auto colour = [](sim::Colour c) { return static_cast<Colour>(static_cast<int8_t>(c)); };
+  for (const sim::Beacon& b : f.beacons)
+    m.add({LandmarkKind::kBeacon, colour(b.top), colour(b.bottom), b.x_m, b.y_m,
+           2 * f.beacon_band_m});
+  m.add({LandmarkKind::kGoal, colour(f.opponent_goal), colour(f.opponent_goal), f.length_m / 2, 0,
+         f.goal_width_m});
+  m.add({LandmarkKind::kGoal, colour(f.own_goal), colour(f.own_goal), -f.length_m / 2, 0,
+         f.goal_width_m});
+  return m;
+}
+
 runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotConfig& base) {
   runtime::RobotConfig c = base;
   c.behavior.task = s.task.kind == TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
@@ -226,6 +253,7 @@ runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotCo
   c.behavior.map.focal_px = s.camera.focal_px;
   c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
   c.behavior.map.goal_width_m = s.world.field.goal_width_m;
+  c.behavior.localiser.field = field_map(s.world.field);
   if (s.task.unknown_goal_alpha_rad)
     c.behavior.unknown_goal_alpha_deg = *s.task.unknown_goal_alpha_rad * 180 / M_PI;
   c.delay_steps = s.task.delay_steps;

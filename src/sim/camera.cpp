@@ -65,6 +65,33 @@ VisionReading observe_exact(const CameraSpec& cam, const Pose& camera, const Vec
       r.goal_width_px = cam.focal_px * std::fabs(left.y() / left.x() - right.y() / right.x());
     }
   }
+  // The landmarks: both goals (the same view test as above), then the beacons.
+  auto add = [&](LandmarkReading::Kind kind, Colour top, Colour bottom, const Direction& d,
+                 double size_px) {
+    if (r.num_landmarks >= VisionReading::kMaxLandmarks) return;
+    r.landmarks[static_cast<size_t>(r.num_landmarks++)] = {kind,      top,         bottom,
+                                                           d.bearing, d.elevation, size_px};
+  };
+  for (double side : {1.0, -1.0}) {
+    const double x = side * field.length_m / 2;
+    const Direction d = direction(camera, Vec3(x, 0, field.goal_height_m / 2));
+    const Vec3 left = camera.inverse() * Vec3(x, field.goal_width_m / 2, field.goal_height_m / 2);
+    const Vec3 right = camera.inverse() * Vec3(x, -field.goal_width_m / 2, field.goal_height_m / 2);
+    if (in_view(cam, d) && left.x() > 0 && right.x() > 0) {
+      const Colour c = side > 0 ? field.opponent_goal : field.own_goal;
+      add(LandmarkReading::Kind::kGoal, c, c, d,
+          cam.focal_px * std::fabs(left.y() / left.x() - right.y() / right.x()));
+    }
+  }
+  for (const Beacon& b : field.beacons) {
+    const Vec3 centre(b.x_m, b.y_m, field.beacon_base_m + field.beacon_band_m);
+    const Direction d = direction(camera, centre);
+    const Vec3 c = camera.inverse() * centre;
+    const double size_px = c.x() > 0 ? cam.focal_px * 2 * field.beacon_band_m / c.x() : 0;
+    if (in_view(cam, d) && size_px >= cam.min_landmark_px &&
+        !blocked_by_posts(camera.translation(), centre, field))
+      add(LandmarkReading::Kind::kBeacon, b.top, b.bottom, d, size_px);
+  }
   return r;
 }
 
@@ -95,6 +122,34 @@ VisionReading Camera::observe(const Pose& camera, const Vec3& ball, double ball_
   }
   if (!r.ball_seen) r.ball_px = r.ball_bearing_rad = r.ball_elevation_rad = 0;
   if (!r.goal_seen) r.goal_bearing_rad = r.goal_width_px = 0;
+  // The landmarks, from their own stream, a fixed count of numbers per slot and frame.
+  int kept = 0;
+  for (int i = 0; i < VisionReading::kMaxLandmarks; ++i) {
+    const double drop = u01(landmark_rng_), eb = n01(landmark_rng_), ee = n01(landmark_rng_),
+                 es = n01(landmark_rng_);
+    if (i >= r.num_landmarks || drop < spec_.landmark_dropout) continue;
+    LandmarkReading l = r.landmarks[static_cast<size_t>(i)];
+    l.bearing_rad += spec_.landmark_bearing_sigma_rad * eb;
+    l.elevation_rad += spec_.landmark_bearing_sigma_rad * ee;
+    l.size_px = std::max(0.0, l.size_px * (1 + spec_.landmark_px_sigma_rel * es));
+    r.landmarks[static_cast<size_t>(kept++)] = l;
+  }
+  const double false_one = u01(landmark_rng_), fb = u01(landmark_rng_), fe = u01(landmark_rng_),
+               fs = u01(landmark_rng_), fc = u01(landmark_rng_);
+  if (false_one < spec_.landmark_false_rate && kept < VisionReading::kMaxLandmarks) {
+    // A false beacon: some pair of different colours, anywhere in the image, 3-40 px.
+    static constexpr Colour kPairs[6][2] = {
+        {Colour::kPink, Colour::kYellow},    {Colour::kPink, Colour::kSkyBlue},
+        {Colour::kYellow, Colour::kPink},    {Colour::kSkyBlue, Colour::kPink},
+        {Colour::kYellow, Colour::kSkyBlue}, {Colour::kSkyBlue, Colour::kYellow}};
+    const auto& pair = kPairs[std::min(5, static_cast<int>(fc * 6))];
+    r.landmarks[static_cast<size_t>(kept++)] = {
+        LandmarkReading::Kind::kBeacon, pair[0],    pair[1], (fb - 0.5) * spec_.hfov_rad,
+        (fe - 0.5) * spec_.vfov_rad,    3 + 37 * fs};
+  }
+  for (int i = kept; i < VisionReading::kMaxLandmarks; ++i)
+    r.landmarks[static_cast<size_t>(i)] = {};
+  r.num_landmarks = kept;
   return r;
 }
 

@@ -64,15 +64,29 @@ Pose body_pose(dBodyID b) {
 
 }  // namespace
 
+namespace {
+
+// legged2005's arrangement (FieldSpec's defaults) at another size.
+std::vector<Beacon> league_beacons(double x_m, double y_m) {
+  const Colour pink = Colour::kPink, blue = Colour::kSkyBlue, yellow = Colour::kYellow;
+  return {{pink, blue, x_m, -y_m},
+          {pink, yellow, -x_m, -y_m},
+          {blue, pink, x_m, y_m},
+          {yellow, pink, -x_m, y_m}};
+}
+
+}  // namespace
+
 std::optional<FieldSpec> FieldSpec::preset_named(const std::string& name) {
   FieldSpec f;
   f.preset = name;
-  if (name == "legged2005") return f;
+  if (name == "legged2005") return f;  // the defaults
   if (name == "legged2004") {
     f.length_m = 4.2;
     f.width_m = 2.7;
     f.goal_width_m = 0.6;
     f.walls = true;
+    f.beacons = league_beacons(1.05, 1.5);
     return f;
   }
   return std::nullopt;
@@ -189,18 +203,20 @@ struct PitchShape {
   bool cylinder = false;
   Vec3 centre;
   Vec3 size;  // a box's sizes; a cylinder's (radius, radius, length)
+  const char* what = "goal wall";
 };
 
 std::vector<PitchShape> pitch_shapes(const FieldSpec& f) {
   std::vector<PitchShape> out;
-  auto box = [&](double x, double y, double z, double sx, double sy, double sz) {
-    out.push_back({false, Vec3(x, y, z), Vec3(sx, sy, sz)});
+  auto box = [&](double x, double y, double z, double sx, double sy, double sz,
+                 const char* what = "goal wall") {
+    out.push_back({false, Vec3(x, y, z), Vec3(sx, sy, sz), what});
   };
   for (double side : {-1.0, 1.0}) {
     const double gx = side * f.length_m / 2;
     for (double py : {-f.goal_width_m / 2, f.goal_width_m / 2}) {
       out.push_back({true, Vec3(gx + side * f.post_radius_m, py, f.goal_height_m / 2),
-                     Vec3(f.post_radius_m, f.post_radius_m, f.goal_height_m)});
+                     Vec3(f.post_radius_m, f.post_radius_m, f.goal_height_m), "goal post"});
       // goal box side walls
       box(gx + side * f.goal_depth_m / 2, py, f.goal_height_m / 2, f.goal_depth_m, 0.01,
           f.goal_height_m);
@@ -210,15 +226,20 @@ std::vector<PitchShape> pitch_shapes(const FieldSpec& f) {
     box(gx + side * f.goal_depth_m / 2, 0, f.goal_height_m + 0.005, f.goal_depth_m, f.goal_width_m,
         0.01);  // roof (the crossbar)
   }
+  for (const Beacon& b : f.beacons) {
+    const double h = f.beacon_base_m + 2 * f.beacon_band_m;
+    out.push_back(
+        {true, Vec3(b.x_m, b.y_m, h / 2), Vec3(f.beacon_radius_m, f.beacon_radius_m, h), "beacon"});
+  }
   if (f.walls) {
     const double hx = f.length_m / 2 + f.wall_margin_m, hy = f.width_m / 2 + f.wall_margin_m;
     const double h = f.wall_height_m, t = 0.02;
-    box(0, hy + t / 2, h / 2, 2 * hx, t, h);
-    box(0, -hy - t / 2, h / 2, 2 * hx, t, h);
+    box(0, hy + t / 2, h / 2, 2 * hx, t, h, "wall");
+    box(0, -hy - t / 2, h / 2, 2 * hx, t, h, "wall");
     const double seg = hy - f.goal_width_m / 2;  // beside each goal
     for (double side : {-1.0, 1.0})
       for (double sy : {-1.0, 1.0})
-        box(side * (hx + t / 2), sy * (f.goal_width_m / 2 + seg / 2), h / 2, t, seg, h);
+        box(side * (hx + t / 2), sy * (f.goal_width_m / 2 + seg / 2), h / 2, t, seg, h, "wall");
   }
   return out;
 }
@@ -276,9 +297,9 @@ std::vector<std::string> problems(const WorldSpec& w, const RobotPose2D& robot, 
   const Vec3 centre(ball.x(), ball.y(), r);  // it is dropped onto the ground
   for (const PitchShape& s : pitch_shapes(f))
     if (distance_to(s, centre) < r) {
-      out.push_back("ball: start " + mm(ball.x(), ball.y()) + " overlaps a goal " +
-                    (s.cylinder ? "post" : "wall") + " at " + mm(s.centre.x(), s.centre.y()) +
-                    " (the ball's radius is " + std::to_string(int(std::lround(r * 1e3))) + " mm)");
+      out.push_back("ball: start " + mm(ball.x(), ball.y()) + " overlaps a " + s.what + " at " +
+                    mm(s.centre.x(), s.centre.y()) + " (the ball's radius is " +
+                    std::to_string(int(std::lround(r * 1e3))) + " mm)");
       break;
     }
   return out;
@@ -564,6 +585,29 @@ bool World::place_ball(const Vec3& ball) {
   dBodySetAngularVel(m.ball, 0, 0, 0);
   m.scored = false;
   return true;
+}
+
+void World::place_robot(const RobotPose2D& pose) {
+  Impl& m = *impl_;
+  const Truth t = truth();
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(pose.heading_rad - t.heading_rad, Vec3::UnitZ()).toRotationMatrix();
+  const Vec3 from(t.body.translation().x(), t.body.translation().y(), 0);
+  const Vec3 to(pose.x_m, pose.y_m, 0);
+  for (dBodyID b : m.bodies) {
+    const dReal* p = dBodyGetPosition(b);
+    const Vec3 np = to + turn * (Vec3(p[0], p[1], p[2]) - from);
+    dBodySetPosition(b, np.x(), np.y(), np.z());
+    const Eigen::Quaterniond q(turn *
+                               to_quat(dBodyGetQuaternion(b)).normalized().toRotationMatrix());
+    const dReal dq[4] = {q.w(), q.x(), q.y(), q.z()};
+    dBodySetQuaternion(b, dq);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    const Vec3 nv = turn * Vec3(v[0], v[1], v[2]), nw = turn * Vec3(w[0], w[1], w[2]);
+    dBodySetLinearVel(b, nv.x(), nv.y(), nv.z());
+    dBodySetAngularVel(b, nw.x(), nw.y(), nw.z());
+  }
 }
 
 void World::kick_ball(const Vec3& velocity_m_s) {

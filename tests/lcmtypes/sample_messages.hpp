@@ -23,6 +23,10 @@ inline vision_t sample_vision() {
   m.goal_seen = 1;
   m.goal_bearing_rad = -1.25;
   m.goal_width_px = 44.5;
+  m.num_landmarks = 2;
+  m.landmarks[0] = {landmark_t::BEACON, landmark_t::PINK, landmark_t::SKY_BLUE, 0.25, 0.0625, 12.5};
+  m.landmarks[1] = {
+      landmark_t::GOAL, landmark_t::YELLOW, landmark_t::YELLOW, -0.5, -0.03125, 30.75};
   return m;
 }
 

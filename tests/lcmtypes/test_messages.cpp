@@ -28,6 +28,15 @@ void expect_same(const vision_t& a, const vision_t& b) {
   EXPECT_EQ(a.goal_seen, b.goal_seen);
   EXPECT_EQ(a.goal_bearing_rad, b.goal_bearing_rad);
   EXPECT_EQ(a.goal_width_px, b.goal_width_px);
+  EXPECT_EQ(a.num_landmarks, b.num_landmarks);
+  for (int i = 0; i < vision_t::MAX_LANDMARKS; ++i) {
+    EXPECT_EQ(a.landmarks[i].kind, b.landmarks[i].kind) << i;
+    EXPECT_EQ(a.landmarks[i].top_colour, b.landmarks[i].top_colour) << i;
+    EXPECT_EQ(a.landmarks[i].bottom_colour, b.landmarks[i].bottom_colour) << i;
+    EXPECT_EQ(a.landmarks[i].bearing_rad, b.landmarks[i].bearing_rad) << i;
+    EXPECT_EQ(a.landmarks[i].elevation_rad, b.landmarks[i].elevation_rad) << i;
+    EXPECT_EQ(a.landmarks[i].size_px, b.landmarks[i].size_px) << i;
+  }
 }
 void expect_same(const step_command_t& a, const step_command_t& b) {
   EXPECT_EQ(a.utime, b.utime);
@@ -226,6 +235,28 @@ TEST(Validation, RejectsNonFiniteVision) {
   EXPECT_EQ(msg::validate(m), nullptr);
   m.head_pan_rad = std::numeric_limits<double>::infinity();
   EXPECT_NE(std::strstr(msg::validate(m), "head_pan_rad"), nullptr);
+}
+
+TEST(Validation, RejectsABadLandmarkNamingItsField) {
+  auto bad = [](auto change) {
+    auto m = test::sample_vision();
+    change(m);
+    const char* e = msg::validate(m);
+    return std::string(e ? e : "");
+  };
+  EXPECT_EQ(bad([](vision_t&) {}), "");
+  EXPECT_NE(bad([](vision_t& m) { m.num_landmarks = 9; }).find("num_landmarks"), std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.num_landmarks = -1; }).find("num_landmarks"),
+            std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.landmarks[1].kind = 2; }).find("kind"), std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.landmarks[0].top_colour = 3; }).find("colour"),
+            std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.landmarks[0].bearing_rad = NAN; }).find("bearing_rad"),
+            std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.landmarks[1].size_px = -1; }).find("size_px"),
+            std::string::npos);
+  // Beyond num_landmarks nothing is read.
+  EXPECT_EQ(bad([](vision_t& m) { m.landmarks[5].size_px = NAN; }), "");
 }
 
 TEST(Validation, RejectsNonBooleanAndBadCounters) {

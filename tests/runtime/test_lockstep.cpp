@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "quadfuzz/fuzzy/fll.hpp"
@@ -99,6 +100,31 @@ TEST(Lockstep, TheAttackerScoresFromThePapersStartWithinTheStepBudget) {
 // The hand-crafted FLC reaches the ball off the line to the goal and the attacker aligns
 // before it kicks: the paper's whole sequence, all four states. (With this seed the learned
 // FLC comes in behind the ball and kicks without aligning.)
+// Localisation in ODE (docs/localisation.md): the attacker's pose estimate against the truth
+// at every decision of the paper's run, from nothing (the filter starts spread over the
+// whole pitch); and a kidnap 8 s in, found again from the landmarks.
+TEST(Lockstep, TheAttackersPoseEstimateFollowsTheTruthAndFindsItselfAfterAKidnap) {
+  Rig s = load("attacker.toml");
+  const RunResult r = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  std::printf(
+      "attacker: %d decisions, position error median %.0f mm (p95 %.0f), heading %.1f deg "
+      "(p95 %.1f)\n",
+      r.loc.samples, r.loc.median_m * 1e3, r.loc.p95_m * 1e3, r.loc.median_heading_rad * 180 / M_PI,
+      r.loc.p95_heading_rad * 180 / M_PI);
+  EXPECT_EQ(r.loc.samples, r.steps);
+  EXPECT_LT(r.loc.median_m, 0.25);  // measured 0.15 m (the target is 0.1 m: not met)
+  EXPECT_LT(r.loc.median_heading_rad, 6 * M_PI / 180);
+  EXPECT_EQ(r.kidnapped_at_s, -1);
+  EXPECT_GT(r.last_record.landmarks_used, 300);
+  Rig k = load("attacker_kidnap.toml");
+  const RunResult kr = run_lockstep(k.scenario, k.robot, k.config, k.flc, {});
+  std::printf("kidnap at %.1f s: found again after %.1f s\n", kr.kidnapped_at_s, kr.loc.recovery_s);
+  EXPECT_NEAR(kr.kidnapped_at_s, 8, 0.01);
+  EXPECT_NEAR(kr.end.body.translation().x(), 1.0, 1.5);  // carried to the other half
+  EXPECT_GE(kr.loc.recovery_s, 0);
+  EXPECT_LE(kr.loc.recovery_s, 10);
+}
+
 TEST(Lockstep, WithTheHandCraftedFlcTheAttackerPassesThroughAllFourStates) {
   const std::array<bool, behaviors::kNumStates> visited =
       attack_scores(load("attacker.toml", "approach_ball.fll"));

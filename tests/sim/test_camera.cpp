@@ -115,6 +115,84 @@ TEST(Camera, NoiseAndDropoutsMatchTheirParameters) {
   EXPECT_EQ(cam.frame_utime(1), 33'333);
 }
 
+const LandmarkReading* find(const VisionReading& r, LandmarkReading::Kind kind, Colour top) {
+  for (int i = 0; i < r.num_landmarks; ++i)
+    if (r.landmarks[static_cast<size_t>(i)].kind == kind &&
+        r.landmarks[static_cast<size_t>(i)].top == top)
+      return &r.landmarks[static_cast<size_t>(i)];
+  return nullptr;
+}
+
+TEST(Camera, SeesTheBeaconsAndBothGoalsByThePinholeModel) {
+  const CameraSpec c;
+  const FieldSpec f;
+  ASSERT_EQ(f.beacons.size(), 4u);
+  // Facing the sky-blue goal from the centre spot: that goal, 2.7 m off, 0.8 m wide.
+  const VisionReading g = observe_exact(c, camera_at(0, 0, 0), Vec3(9, 9, 0), kR, f);
+  ASSERT_EQ(g.num_landmarks, 1);
+  const LandmarkReading& goal = g.landmarks[0];
+  EXPECT_EQ(goal.kind, LandmarkReading::Kind::kGoal);
+  EXPECT_EQ(goal.top, Colour::kSkyBlue);
+  EXPECT_NEAR(goal.bearing_rad, 0, 1e-12);
+  EXPECT_NEAR(goal.size_px, 192 * 0.8 / 2.7, 0.5);
+  // Turned round: the yellow one.
+  const VisionReading own = observe_exact(c, camera_at(0, 0, M_PI), Vec3(9, 9, 0), kR, f);
+  ASSERT_NE(find(own, LandmarkReading::Kind::kGoal, Colour::kYellow), nullptr);
+  // Facing the pink-over-sky-blue beacon from 1.95 m: its bands' 0.2 m, the line between them
+  // 0.1 m above the camera.
+  const VisionReading b = observe_exact(c, camera_at(1.35, 0, -M_PI / 2), Vec3(9, 9, 0), kR, f);
+  const LandmarkReading* pb = find(b, LandmarkReading::Kind::kBeacon, Colour::kPink);
+  ASSERT_NE(pb, nullptr);
+  EXPECT_EQ(pb->bottom, Colour::kSkyBlue);
+  EXPECT_NEAR(pb->bearing_rad, 0, 1e-12);
+  EXPECT_NEAR(pb->elevation_rad, std::atan2(0.1, 1.95), 1e-12);
+  EXPECT_NEAR(pb->size_px, 192 * 0.2 / 1.95, 1e-9);
+  // From inside the sky-blue goal, looking at the sky-blue-over-pink beacon past the post at
+  // (2.72, 0.4): hidden. A step to the side: seen.
+  const double cx = 2.79, cy = 0.32;
+  const double yaw = std::atan2(1.95 - cy, 1.35 - cx);
+  auto sees_beacon = [&](double x, double y) {
+    return find(observe_exact(c, camera_at(x, y, yaw), Vec3(9, 9, 0), kR, f),
+                LandmarkReading::Kind::kBeacon, Colour::kSkyBlue) != nullptr;
+  };
+  const double along = (2.72 + 0.02 - 1.35) / (cx - 1.35);  // the post's centre on the line
+  ASSERT_NEAR(1.95 + along * (cy - 1.95), 0.4, 0.05);
+  EXPECT_FALSE(sees_beacon(cx, cy));
+  EXPECT_TRUE(sees_beacon(cx, cy - 0.15));
+}
+
+TEST(Camera, LandmarkNoiseDropoutsAndFalseBeaconsMatchTheirParameters) {
+  CameraSpec spec;
+  spec.landmark_false_rate = 0.05;
+  Camera cam(spec, 11);
+  const FieldSpec f;
+  const int n = 20000;
+  int seen = 0, false_ones = 0;
+  double s = 0, s2 = 0;
+  const double exact = 192 * 0.8 / 2.7;
+  for (int k = 0; k < n; ++k) {
+    const VisionReading r = cam.observe(camera_at(0, 0, 0), Vec3(9, 9, 0), kR, f, k);
+    for (int i = 0; i < r.num_landmarks; ++i) {
+      const LandmarkReading& l = r.landmarks[static_cast<size_t>(i)];
+      if (l.kind == LandmarkReading::Kind::kBeacon) {
+        ++false_ones;  // no beacon is in view from here
+        EXPECT_NE(l.top, l.bottom);
+        continue;
+      }
+      ++seen;
+      s += l.bearing_rad;
+      s2 += l.bearing_rad * l.bearing_rad;
+      EXPECT_NEAR(l.size_px / exact, 1, 6 * spec.landmark_px_sigma_rel);
+    }
+  }
+  EXPECT_NEAR(1.0 - static_cast<double>(seen) / n, spec.landmark_dropout,
+              4 * std::sqrt(0.1 * 0.9 / n));
+  EXPECT_NEAR(static_cast<double>(false_ones) / n, 0.05, 4 * std::sqrt(0.05 * 0.95 / n));
+  const double sd = std::sqrt(s2 / seen - (s / seen) * (s / seen));
+  EXPECT_NEAR(sd, spec.landmark_bearing_sigma_rad,
+              4 * spec.landmark_bearing_sigma_rad / std::sqrt(2.0 * seen));
+}
+
 TEST(Camera, TheSameSeedGivesTheSameReadings) {
   Camera a(CameraSpec{}, 7), b(CameraSpec{}, 7);
   const FieldSpec f;

@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "quadfuzz/behaviors/behaviors.hpp"
+#include "quadfuzz/behaviors/localiser.hpp"
 
 namespace quadfuzz::behaviors {
 
@@ -50,6 +51,7 @@ struct AttackerParams {
   Kick::Params kick;
   HeadParams head;
   LocalMapParams map;
+  LocaliserParams localiser;  // the pose on the pitch (its head geometry and focal: map's)
   friend bool operator==(const AttackerParams&, const AttackerParams&) = default;
 };
 
@@ -76,6 +78,9 @@ struct DecisionRecord {
   // fault counters since start
   int32_t nan_inputs = 0, no_rule_fired = 0, stale_vision = 0, rejected_frames = 0;
   int32_t stale_frames = 0;  // frames out of sequence (LocalMap::kRestartFrames), ignored
+  // The pose on the pitch at the decision (Localiser), and its sightings so far.
+  localisation::PoseEstimate pose;
+  int32_t landmarks_used = 0, landmarks_rejected = 0;
 };
 
 struct AttackerInput {
@@ -100,6 +105,7 @@ class Attacker {
   State state() const noexcept { return state_; }
   const DecisionRecord& record() const noexcept { return record_; }
   const LocalMap& map() const noexcept { return map_; }
+  const Localiser& localiser() const noexcept { return loc_; }
   /// The head targets of the last tick.
   const HeadAngles& head_targets() const noexcept { return head_.target(); }
   /// Transitions since start, and the i-th most recent one (0: the last; i < the
@@ -115,6 +121,7 @@ class Attacker {
 
   AttackerParams p_;
   LocalMap map_;
+  Localiser loc_;
   HeadController head_;
   LookForBall look_;
   ApproachBall approach_;

@@ -7,6 +7,7 @@
 // Distances need the camera's position too: HeadGeometry holds the chain's offsets.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "quadfuzz/gait/types.hpp"
@@ -23,6 +24,14 @@ struct Direction {
   double bearing_rad = 0, elevation_rad = 0;
 };
 
+/// A landmark in a frame (vision_t's landmark_t): kind and colours as its codes.
+struct LandmarkSighting {
+  int8_t kind = 0;  // 0 a beacon, 1 a goal
+  int8_t top = 0, bottom = 0;
+  Direction direction;  // in the camera frame
+  double size_px = 0;
+};
+
 /// One camera exposure (the fields of vision_t), SI.
 struct VisionFrame {
   int64_t utime = 0;  // exposure time, us
@@ -33,6 +42,9 @@ struct VisionFrame {
   HeadAngles head;     // joint angles at exposure
   bool goal_seen = false;
   double goal_bearing_rad = 0, goal_width_px = 0;  // camera frame
+  static constexpr int kMaxLandmarks = 8;
+  std::array<LandmarkSighting, kMaxLandmarks> landmarks{};
+  int num_landmarks = 0;
 };
 
 /// The body's motion over one interval, in the body frame at the interval's start.

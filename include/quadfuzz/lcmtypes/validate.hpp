@@ -66,6 +66,21 @@ inline ValidationError validate(const vision_t& m) noexcept {
     if (!finite(m.goal_width_px) || m.goal_width_px < 0)
       return "vision_t.goal_width_px: expected finite >= 0 px";
   }
+  if (m.num_landmarks < 0 || m.num_landmarks > vision_t::MAX_LANDMARKS)
+    return "vision_t.num_landmarks: expected 0..8";
+  for (int i = 0; i < m.num_landmarks; ++i) {
+    const landmark_t& l = m.landmarks[i];
+    auto colour = [](int8_t c) { return c >= 0 && c < landmark_t::NUM_COLOURS; };
+    if (l.kind != landmark_t::BEACON && l.kind != landmark_t::GOAL)
+      return "vision_t.landmarks[].kind: expected BEACON (0) or GOAL (1)";
+    if (!colour(l.top_colour) || !colour(l.bottom_colour))
+      return "vision_t.landmarks[].top_colour/bottom_colour: expected a colour code 0..2";
+    if (!angle(l.bearing_rad)) return "vision_t.landmarks[].bearing_rad: expected a finite angle";
+    if (!angle(l.elevation_rad))
+      return "vision_t.landmarks[].elevation_rad: expected a finite angle";
+    if (!finite(l.size_px) || l.size_px < 0)
+      return "vision_t.landmarks[].size_px: expected finite >= 0 px";
+  }
   return nullptr;
 }
 

@@ -23,6 +23,7 @@ struct Landmark {
   double x_m = 0, y_m = 0;
   // The size vision measures it by: a beacon's two coloured bands' height, a goal's width.
   double size_m = 0;
+  friend bool operator==(const Landmark&, const Landmark&) = default;
 };
 
 struct FieldMap {
@@ -30,6 +31,7 @@ struct FieldMap {
   std::array<Landmark, kMaxLandmarks> landmarks{};
   int count = 0;
   double length_m = 5.4, width_m = 3.6;  // between the goal lines / the touch lines
+  friend bool operator==(const FieldMap&, const FieldMap&) = default;
 
   /// The index of the landmark vision names so, or -1.
   int find(LandmarkKind kind, Colour top, Colour bottom) const noexcept;

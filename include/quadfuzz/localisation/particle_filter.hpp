@@ -36,12 +36,15 @@ struct FilterParams {
   float odo_sigma_rel = 0.25f, odo_floor_m = 0.01f, odo_floor_rad = 0.015f;
   // The sensor model: Gaussian in bearing and in relative range, with a floor (outliers).
   float bearing_sigma_rad = 0.05f, range_sigma_rel = 0.12f, outlier = 0.05f;
-  // Sensor resetting: the slow and fast averages' rates; lost while the fast one is below
-  // lost_ratio of the slow one, and then a share 1 - fast / (lost_ratio slow) of the
-  // particles, at most max_reset, is drawn from the readings.
-  float alpha_slow = 0.02f, alpha_fast = 0.3f, lost_ratio = 0.6f, max_reset = 0.3f;
+  // Sensor resetting: the slow and fast averages' rates (of each reading's likelihood);
+  // lost while the fast one is below lost_ratio of the slow one, or below lost_likelihood
+  // (readings fitting a right pose score about 0.5), and then a share 1 - fast / (that
+  // level) of the particles, at most max_reset, is drawn from the readings.
+  float alpha_slow = 0.02f, alpha_fast = 0.3f, lost_ratio = 0.6f, lost_likelihood = 0.3f;
+  float max_reset = 0.3f;
   float margin_m = 0.4f;  // how far outside the lines a pose may be
   uint64_t seed = 1;
+  friend bool operator==(const FilterParams&, const FilterParams&) = default;
 };
 
 class ParticleFilter {

@@ -32,6 +32,8 @@ struct StepSample {
   bool map_ball_known = false, map_goal_known = false;
   double map_ball_dist_m = 0, map_ball_bearing_rad = 0, map_goal_bearing_rad = 0;
   double ball_px = 0;  // the FLC's s2
+  // Where it believed it was (its localisation, field frame) and how sure.
+  double pose_x_m = 0, pose_y_m = 0, pose_heading_rad = 0, pose_sigma_m = 0;
 };
 
 /// The final state relative to ball and goal, from ground truth (docs/architecture.md §6's θ and
@@ -93,6 +95,16 @@ struct RunResult {
   // The controller's health over the run: ticks whose joint targets were not all finite.
   int64_t nonfinite_targets = 0;
   int32_t tilt_trips = 0;  // times the controller's tilt guard took over
+  // The controller's pose estimate against the truth at every decision (lockstep): how many,
+  // the median and 95th percentile of the position and heading errors; with a kidnap
+  // ([faults]), when it happened and how long until the estimate was within 0.3 m and
+  // 15 deg again (-1: never).
+  struct Localisation {
+    int32_t samples = 0;
+    double median_m = 0, p95_m = 0, median_heading_rad = 0, p95_heading_rad = 0;
+    double recovery_s = -1;
+  } loc;
+  double kidnapped_at_s = -1;
   // Wall time of one lockstep tick (physics and controller), us: median, 99th, maximum.
   double tick_p50_us = 0, tick_p99_us = 0, tick_max_us = 0;
 };

@@ -103,6 +103,9 @@ class SimBody {
   int64_t steady_from_;
   double steady_path_m_ = 0, steady_side_m_ = 0, steady_heading0_ = 0;
   int64_t steady_utime0_ = 0;
+  // [faults] kidnap: when (us; < 0 never) and where to.
+  int64_t kidnap_at_us_ = -1;
+  sim::RobotPose2D kidnap_to_;
 };
 
 }  // namespace quadfuzz::runtime

@@ -121,6 +121,9 @@ struct FaultSpec {
   // clock reaches sim_pause_from_s (< 0: never).
   double bus_drop = 0, bus_duplicate = 0, bus_delay = 0, bus_delay_s = 0.05, bus_reorder = 0;
   double sim_pause_from_s = -1, sim_pause_s = 0;
+  // A kidnap: at kidnap_at_s (< 0: never) the robot is carried to (kidnap_x_m, kidnap_y_m)
+  // facing kidnap_heading_rad, its controller told nothing (localisation must find it).
+  double kidnap_at_s = -1, kidnap_x_m = 0, kidnap_y_m = 0, kidnap_heading_rad = 0;
   bool any() const {
     return vision_drop > 0 || vision_duplicate > 0 || vision_delay > 0 || false_ball > 0 ||
            (vision_burst_every_s > 0 && vision_burst_s > 0) || servo != Servo::kNone ||
@@ -155,6 +158,9 @@ struct ScenarioLoad {
 ScenarioLoad load_scenario(const std::string& path, const std::string& default_model);
 ScenarioLoad parse_scenario(const std::string& toml_text, const std::string& source,
                             const std::string& base_dir, const std::string& default_model);
+
+/// The pitch as the robot's localisation should know it: the world's beacons and goals.
+localisation::FieldMap field_map(const sim::FieldSpec& f);
 
 /// The controller for a scenario's task, on `base` (the defaults, or a robot configuration
 /// file's: config::load_robot_config): the attack or the approach, the scenario's actuation

@@ -7,6 +7,7 @@
 // elevations positive up.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <random>
 
@@ -25,6 +26,24 @@ struct CameraSpec {
   double bearing_sigma_rad = 0.01;  // ball bearing and elevation
   double goal_bearing_sigma_rad = 0.02;
   double ball_dropout = 0.05, goal_dropout = 0.05;  // probability a detection is missed
+  // Landmarks (both goals and the beacons): bearing and elevation sigma, the apparent size's
+  // relative sigma, the chance one is missed, and per frame the chance of one false beacon
+  // (random colours, anywhere in the image). A beacon smaller than min_landmark_px is not
+  // seen; the goal posts hide what is behind them.
+  double landmark_bearing_sigma_rad = 0.02, landmark_px_sigma_rel = 0.08;
+  double landmark_dropout = 0.1, landmark_false_rate = 0.01;
+  double min_landmark_px = 3.0;
+};
+
+/// A landmark in one frame (vision_t's landmark_t): a beacon by its two colours (top over
+/// bottom), a goal by its colour (both fields); the direction of its centre -- a beacon's
+/// line between the two bands, a goal's mouth at half height -- and its apparent size: a
+/// beacon's two bands' height, a goal's width, px.
+struct LandmarkReading {
+  enum class Kind : int8_t { kBeacon = 0, kGoal = 1 };
+  Kind kind = Kind::kBeacon;
+  Colour top = Colour::kPink, bottom = Colour::kPink;
+  double bearing_rad = 0, elevation_rad = 0, size_px = 0;
 };
 
 struct VisionReading {
@@ -33,6 +52,9 @@ struct VisionReading {
   double ball_px = 0, ball_bearing_rad = 0, ball_elevation_rad = 0;
   bool goal_seen = false;
   double goal_bearing_rad = 0, goal_width_px = 0;
+  static constexpr int kMaxLandmarks = 8;
+  std::array<LandmarkReading, kMaxLandmarks> landmarks{};
+  int num_landmarks = 0;
 };
 
 /// What the camera would see without noise (the geometry alone).
@@ -45,7 +67,8 @@ class Camera {
   /// The camera's stream for a run of `run_seed` (the world's seed, or a trial's): its own,
   /// apart from the physics' and the learners' streams of the same seed.
   static uint64_t seed_for(uint64_t run_seed) { return run_seed ^ 0x9e3779b97f4a7c15ull; }
-  Camera(const CameraSpec& spec, uint64_t seed) : spec_(spec), rng_(seed) {}
+  Camera(const CameraSpec& spec, uint64_t seed)
+      : spec_(spec), rng_(seed), landmark_rng_(seed ^ 0x6a09e667f3bcc908ull) {}
   VisionReading observe(const Pose& camera_in_field, const Vec3& ball, double ball_radius_m,
                         const FieldSpec& field, int64_t utime);
   const CameraSpec& spec() const { return spec_; }
@@ -57,6 +80,7 @@ class Camera {
  private:
   CameraSpec spec_;
   std::mt19937_64 rng_;
+  std::mt19937_64 landmark_rng_;  // the landmarks' own: adding them left the ball's noise as it was
 };
 
 }  // namespace quadfuzz::sim

@@ -18,13 +18,37 @@
 
 namespace quadfuzz::sim {
 
+/// The league's colours, coded as vision_t's landmarks (landmark_t) code them.
+enum class Colour : int8_t { kPink = 0, kYellow = 1, kSkyBlue = 2 };
+
+/// A two-colour beacon beside the pitch: a cylinder of radius_m on a white base of base_m,
+/// then a band of `top`'s colour over one of `bottom`'s... read from the top: `top` above
+/// `bottom`, each band_m high.
+struct Beacon {
+  Colour top = Colour::kPink, bottom = Colour::kPink;
+  double x_m = 0, y_m = 0;
+};
+
 struct FieldSpec {
   std::string preset = "legged2005";
   double length_m = 5.4, width_m = 3.6;  // between the goal lines / the touch lines
   double goal_width_m = 0.8, goal_height_m = 0.3, goal_depth_m = 0.3, post_radius_m = 0.02;
   bool walls = false;
   double wall_height_m = 0.1, wall_margin_m = 0.1;  // walls stand this far outside the lines
+  // The beacons (static cylinders the robot can bump into), and the goals' colours: the
+  // opponent's goal is at +x.
+  std::vector<Beacon> beacons = {{Colour::kPink, Colour::kSkyBlue, 1.35, -1.95},
+                                 {Colour::kPink, Colour::kYellow, -1.35, -1.95},
+                                 {Colour::kSkyBlue, Colour::kPink, 1.35, 1.95},
+                                 {Colour::kYellow, Colour::kPink, -1.35, 1.95}};
+  double beacon_radius_m = 0.05, beacon_base_m = 0.2, beacon_band_m = 0.1;
+  Colour opponent_goal = Colour::kSkyBlue, own_goal = Colour::kYellow;
   /// legged2004 (about 4.2 x 2.7 m, walls, 0.6 m goals) or legged2005 (5.4 x 3.6 m, none).
+  /// legged2005's four beacons stand 1350 mm either side of the halfway line on the
+  /// carpet's edge (y = +-1950 mm); looking from the yellow goal (-x) to the sky-blue one,
+  /// those on the right (-y) are pink over the nearer goal's colour, those on the left the
+  /// goal's colour over pink. legged2004: the same arrangement at its size (x = +-1050 mm,
+  /// y = +-1500 mm, outside its walls).
   static std::optional<FieldSpec> preset_named(const std::string& name);
 };
 
@@ -136,6 +160,10 @@ class World {
   /// robot's body is within 0.3 m of the spot: try again later. Throws std::runtime_error for
   /// a spot ODE cannot take (as reset()).
   bool place_ball(const Vec3& ball);
+  /// Carries the robot, as it stands and moves, to (x, y) facing `heading_rad`: every link
+  /// turned about the vertical through the trunk and moved with it, velocities turned too (a
+  /// kidnap: the referee's pick-up, without the pause). The ball stays.
+  void place_robot(const RobotPose2D& pose);
   /// Sets the ball rolling (without slipping) at `velocity_m_s`, as a kick would.
   void kick_ball(const Vec3& velocity_m_s);
   /// ODE's warnings in this process so far (e.g. "LCP internal error": a step whose

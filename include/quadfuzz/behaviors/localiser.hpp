@@ -1,0 +1,54 @@
+// The robot's pose on the pitch for the behaviours (docs/localisation.md): the camera's
+// landmark sightings turned into body-frame bearings and ranges through the head chain,
+// the gait's odometry gathered between frames, both fed to the particle filter
+// (localisation::ParticleFilter). A sighting with a non-finite number, a size of zero or
+// a name the map does not know is refused and counted, never fed to the filter.
+// noexcept, no heap.
+#pragma once
+
+#include <cstdint>
+
+#include "quadfuzz/behaviors/perception.hpp"
+#include "quadfuzz/localisation/particle_filter.hpp"
+
+namespace quadfuzz::behaviors {
+
+struct LocaliserParams {
+  bool enabled = true;
+  localisation::FieldMap field = localisation::FieldMap::legged2005();
+  localisation::FilterParams filter;
+  // Goals are bearing-only: their width shrinks seen from the side, so a range from it
+  // would be long everywhere but in front.
+  bool goal_ranges = false;
+  friend bool operator==(const LocaliserParams&, const LocaliserParams&) = default;
+};
+
+struct LocaliserCounts {
+  int32_t frames = 0;    // frames with at least one usable sighting
+  int32_t used = 0;      // sightings fed to the filter
+  int32_t rejected = 0;  // refused: non-finite, no size, or unknown to the map
+};
+
+class Localiser {
+ public:
+  Localiser(const LocaliserParams& p, const HeadGeometry& head, double focal_px) noexcept;
+  /// The body's motion over one tick (gathered until the next frame).
+  void move(const Odometry& o) noexcept;
+  /// One camera frame: the motion since the last, then its sightings.
+  void observe(const VisionFrame& v) noexcept;
+  /// The estimate, the motion since the last frame included.
+  localisation::PoseEstimate pose() const noexcept;
+  const LocaliserCounts& counts() const noexcept { return counts_; }
+  const localisation::ParticleFilter& filter() const noexcept { return filter_; }
+  bool enabled() const noexcept { return p_.enabled; }
+
+ private:
+  LocaliserParams p_;
+  HeadGeometry head_;
+  double focal_px_;
+  localisation::ParticleFilter filter_;
+  Odometry pending_;  // body frame at the last frame
+  LocaliserCounts counts_;
+};
+
+}  // namespace quadfuzz::behaviors

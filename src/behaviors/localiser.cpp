@@ -1,0 +1,75 @@
+#include "quadfuzz/behaviors/localiser.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace quadfuzz::behaviors {
+
+Localiser::Localiser(const LocaliserParams& p, const HeadGeometry& head, double focal_px) noexcept
+    : p_(p), head_(head), focal_px_(focal_px), filter_(p.field, p.filter) {}
+
+void Localiser::move(const Odometry& o) noexcept {
+  if (!p_.enabled || !std::isfinite(o.dx_m) || !std::isfinite(o.dy_m) ||
+      !std::isfinite(o.dtheta_rad))
+    return;
+  const double c = std::cos(pending_.dtheta_rad), s = std::sin(pending_.dtheta_rad);
+  pending_.dx_m += c * o.dx_m - s * o.dy_m;
+  pending_.dy_m += s * o.dx_m + c * o.dy_m;
+  pending_.dtheta_rad += o.dtheta_rad;
+}
+
+void Localiser::observe(const VisionFrame& v) noexcept {
+  if (!p_.enabled) return;
+  filter_.predict(static_cast<float>(pending_.dx_m), static_cast<float>(pending_.dy_m),
+                  static_cast<float>(pending_.dtheta_rad));
+  pending_ = {};
+  std::array<localisation::Observation, VisionFrame::kMaxLandmarks> obs;
+  int n = 0;
+  const Point3 cam = camera_position(head_, v.head);
+  for (int i = 0; i < v.num_landmarks && i < VisionFrame::kMaxLandmarks; ++i) {
+    const LandmarkSighting& s = v.landmarks[static_cast<size_t>(i)];
+    const bool colours_ok = s.top >= 0 && s.top < localisation::kNumColours && s.bottom >= 0 &&
+                            s.bottom < localisation::kNumColours;
+    const int index = colours_ok && (s.kind == 0 || s.kind == 1)
+                          ? p_.field.find(static_cast<localisation::LandmarkKind>(s.kind),
+                                          static_cast<localisation::Colour>(s.top),
+                                          static_cast<localisation::Colour>(s.bottom))
+                          : -1;
+    if (index < 0 || !std::isfinite(s.direction.bearing_rad) ||
+        !std::isfinite(s.direction.elevation_rad) || !std::isfinite(s.size_px) ||
+        !(s.size_px > 0) || !std::isfinite(v.head.tilt_rad) || !std::isfinite(v.head.pan_rad) ||
+        !std::isfinite(v.head.nod_rad)) {
+      ++counts_.rejected;
+      continue;
+    }
+    const localisation::Landmark& l = p_.field.landmarks[static_cast<size_t>(index)];
+    // The range from the size (the pinhole depth along the optical axis, then along the ray),
+    // the point in the body frame through the head chain, its bearing and ground range
+    // from the body centre.
+    const double depth = focal_px_ * l.size_m / s.size_px;
+    const double along =
+        depth / (std::cos(s.direction.bearing_rad) * std::cos(s.direction.elevation_rad));
+    const Direction d = camera_to_body(v.head, s.direction);
+    const double ce = std::cos(d.elevation_rad);
+    const double px = cam.x + along * ce * std::cos(d.bearing_rad);
+    const double py = cam.y + along * ce * std::sin(d.bearing_rad);
+    const bool ranged = l.kind == localisation::LandmarkKind::kBeacon || p_.goal_ranges;
+    const double bearing = ranged ? std::atan2(py, px) : d.bearing_rad;
+    obs[static_cast<size_t>(n++)] = {index, static_cast<float>(bearing),
+                                     ranged ? static_cast<float>(std::hypot(px, py)) : 0.0f};
+  }
+  if (n == 0) return;
+  ++counts_.frames;
+  counts_.used += filter_.update(obs.data(), n);
+}
+
+localisation::PoseEstimate Localiser::pose() const noexcept {
+  localisation::PoseEstimate e = filter_.estimate();
+  const double c = std::cos(e.heading_rad), s = std::sin(e.heading_rad);
+  e.x_m += static_cast<float>(c * pending_.dx_m - s * pending_.dy_m);
+  e.y_m += static_cast<float>(s * pending_.dx_m + c * pending_.dy_m);
+  e.heading_rad = static_cast<float>(std::remainder(e.heading_rad + pending_.dtheta_rad, 2 * M_PI));
+  return e;
+}
+
+}  // namespace quadfuzz::behaviors

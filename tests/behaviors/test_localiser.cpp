@@ -1,0 +1,88 @@
+// The behaviours' Localiser: camera sightings through the head chain into the particle
+// filter. Frames made from a true pose with the head straight ahead (the camera where the
+// head chain puts it); sightings it cannot use refused and counted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../support/alloc_counter.hpp"
+#include "quadfuzz/behaviors/localiser.hpp"
+
+namespace quadfuzz::behaviors {
+namespace {
+
+constexpr double kFocal = 192;
+
+// What a camera at the head's zero pose sees of every landmark within 28 deg of the body's
+// axis turned by `yaw` (the robot turns on the spot to look round): exact pinhole numbers.
+VisionFrame frame_from(const localisation::FieldMap& m, double x, double y, double h) {
+  VisionFrame v;
+  const Point3 cam = camera_position(HeadGeometry{}, HeadAngles{});
+  const double cx = x + cam.x * std::cos(h), cy = y + cam.x * std::sin(h);
+  for (int i = 0; i < m.count; ++i) {
+    const localisation::Landmark& l = m.landmarks[static_cast<size_t>(i)];
+    const double dx = l.x_m - cx, dy = l.y_m - cy;
+    const double b = std::remainder(std::atan2(dy, dx) - h, 2 * M_PI);
+    if (std::fabs(b) > 28 * M_PI / 180) continue;
+    const double depth = std::hypot(dx, dy) * std::cos(b);  // along the optical axis
+    LandmarkSighting& s = v.landmarks[static_cast<size_t>(v.num_landmarks++)];
+    s.kind = static_cast<int8_t>(l.kind);
+    s.top = static_cast<int8_t>(l.top);
+    s.bottom = static_cast<int8_t>(l.bottom);
+    s.direction = {b, 0};
+    s.size_px = kFocal * l.size_m / depth;
+  }
+  return v;
+}
+
+TEST(Localiser, FindsTheBodyFromTheCamerasSightings) {
+  LocaliserParams p;
+  Localiser loc(p, HeadGeometry{}, kFocal);
+  // Turning on the spot at (-0.8, 0.5), 30 deg a second: every landmark comes into view.
+  const double x = -0.8, y = 0.5;
+  double h = 0.3;
+  for (int k = 0; k < 450; ++k) {  // 15 s at 30 frames/s
+    const double dh = (30 * M_PI / 180) / 30;
+    loc.move({0, 0, dh});
+    h += dh;
+    loc.observe(frame_from(p.field, x, y, h));
+  }
+  const localisation::PoseEstimate e = loc.pose();
+  EXPECT_LT(std::hypot(e.x_m - x, e.y_m - y), 0.1) << e.x_m << ", " << e.y_m;
+  EXPECT_LT(std::fabs(std::remainder(e.heading_rad - h, 2 * M_PI)), 3 * M_PI / 180);
+  EXPECT_GT(loc.counts().used, 300);
+  EXPECT_EQ(loc.counts().rejected, 0);
+}
+
+TEST(Localiser, RefusesAndCountsWhatItCannotUseWithoutAllocating) {
+  LocaliserParams p;
+  Localiser loc(p, HeadGeometry{}, kFocal);
+  VisionFrame v = frame_from(p.field, 0, 0, 0);  // the sky-blue goal ahead
+  ASSERT_EQ(v.num_landmarks, 1);
+  const LandmarkSighting good = v.landmarks[0];
+  v.num_landmarks = 6;
+  v.landmarks[1] = good;
+  v.landmarks[1].direction.bearing_rad = NAN;
+  v.landmarks[2] = good;
+  v.landmarks[2].size_px = 0;
+  v.landmarks[3] = good;
+  v.landmarks[3].top = 7;  // no such colour
+  v.landmarks[4] = good;
+  v.landmarks[4].kind = 0;  // a sky-blue-over-sky-blue beacon: not on this pitch
+  v.landmarks[5] = good;
+  v.landmarks[5].size_px = INFINITY;
+  test::AllocCounter::start();
+  loc.observe(v);
+  EXPECT_EQ(test::AllocCounter::stop(), 0u);
+  EXPECT_EQ(loc.counts().rejected, 5);
+  EXPECT_EQ(loc.counts().used, 1);
+  EXPECT_TRUE(std::isfinite(loc.pose().x_m));
+  // Off: nothing is done.
+  p.enabled = false;
+  Localiser off(p, HeadGeometry{}, kFocal);
+  off.observe(v);
+  EXPECT_EQ(off.counts().used + off.counts().rejected, 0);
+}
+
+}  // namespace
+}  // namespace quadfuzz::behaviors
