@@ -64,6 +64,81 @@ std::vector<std::string> FaultSpec::distributed_only_keys() const {
   return keys;
 }
 
+std::optional<std::vector<sim::Beacon>> parse_landmark_table(const std::string& text,
+                                                             const std::string& source,
+                                                             const sim::FieldSpec& field,
+                                                             std::vector<std::string>& errors) {
+  config::ReadContext c;
+  c.source = source;
+  std::optional<toml::table> root = config::parse_toml(text, source, c.errors);
+  std::vector<sim::Beacon> out;
+  if (root) {
+    const std::vector<std::pair<std::string, sim::Colour>> colours = {
+        {"pink", sim::Colour::kPink},
+        {"yellow", sim::Colour::kYellow},
+        {"skyblue", sim::Colour::kSkyBlue}};
+    const double hx = field.length_m / 2 + kLandmarkMarginM;
+    const double hy = field.width_m / 2 + kLandmarkMarginM;
+    const config::Schema schema = config::Schema().custom(
+        "beacon", [&](const toml::node& n, const std::string& name, config::ReadContext& ctx) {
+          const toml::array* list = n.as_array();
+          if (!list || !list->is_array_of_tables()) {
+            ctx.error(n, name, "expected [[beacon]] tables");
+            return;
+          }
+          for (size_t i = 0; i < list->size(); ++i) {
+            const toml::table& t = *(*list)[i].as_table();
+            const std::string item = name + "[" + std::to_string(i + 1) + "]";
+            sim::Beacon b;
+            bool top = false, bottom = false, x = false, y = false;
+            const size_t before = ctx.errors.size();
+            config::Schema()
+                .choice("top", b.top, colours)
+                .choice("bottom", b.bottom, colours)
+                .number("x_mm", b.x_m, -1e5, 1e5, "mm", 1e-3)
+                .number("y_mm", b.y_m, -1e5, 1e5, "mm", 1e-3)
+                .read(t, item, ctx);
+            top = t.contains("top");
+            bottom = t.contains("bottom");
+            x = t.contains("x_mm");
+            y = t.contains("y_mm");
+            if (ctx.errors.size() != before) continue;
+            if (!top || !bottom || !x || !y) {
+              ctx.error(t, item, "expected top, bottom, x_mm and y_mm");
+              continue;
+            }
+            if (b.top == b.bottom) {
+              ctx.error(t, item,
+                        "expected two different colours (top and bottom are both \"" +
+                            colours[static_cast<size_t>(b.top)].first + "\")");
+              continue;
+            }
+            if (std::fabs(b.x_m) > hx || std::fabs(b.y_m) > hy) {
+              ctx.error(t, item,
+                        "(" + std::to_string(std::lround(b.x_m * 1e3)) + ", " +
+                            std::to_string(std::lround(b.y_m * 1e3)) +
+                            ") mm is off the field (within " +
+                            std::to_string(std::lround(kLandmarkMarginM * 1e3)) +
+                            " mm of the lines: |x| <= " + std::to_string(std::lround(hx * 1e3)) +
+                            ", |y| <= " + std::to_string(std::lround(hy * 1e3)) + " mm)");
+              continue;
+            }
+            for (const sim::Beacon& o : out)
+              if (o.top == b.top && o.bottom == b.bottom)
+                ctx.error(t, item,
+                          "the same colours as an earlier beacon (a beacon is known by them)");
+            out.push_back(b);
+          }
+          if (out.size() > kMaxBeacons)
+            ctx.error(n, name, "expected at most " + std::to_string(kMaxBeacons) + " beacons");
+        });
+    schema.read(*root, "", c);
+  }
+  errors.insert(errors.end(), c.errors.begin(), c.errors.end());
+  if (!c.errors.empty()) return std::nullopt;
+  return out;
+}
+
 namespace {
 
 using config::Schema;
@@ -82,17 +157,37 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
   root.number("seconds", s.seconds, 1e-3, 3600, "s")
       .integer("seed", s.world.seed, 0, INT64_MAX)
       .path("model", s.model_path, base_dir)
-      .table("field",
-             Schema().custom(
-                 "preset",
-                 [&s](const toml::node& n, const std::string& name, config::ReadContext& ctx) {
-                   const auto text = n.value<std::string>();
-                   const auto preset = text ? sim::FieldSpec::preset_named(*text) : std::nullopt;
-                   if (preset)
-                     s.world.field = *preset;
-                   else
-                     ctx.error(n, name, "expected \"legged2004\" or \"legged2005\"");
-                 }))
+      .table(
+          "field",
+          Schema()
+              .custom("preset",
+                      [&s](const toml::node& n, const std::string& name, config::ReadContext& ctx) {
+                        const auto text = n.value<std::string>();
+                        const auto preset =
+                            text ? sim::FieldSpec::preset_named(*text) : std::nullopt;
+                        if (preset)
+                          s.world.field = *preset;
+                        else
+                          ctx.error(n, name, "expected \"legged2004\" or \"legged2005\"");
+                      })
+              .custom("landmarks",  // after the preset: its beacons replaced
+                      [&s, base_dir](const toml::node& n, const std::string& name,
+                                     config::ReadContext& ctx) {
+                        const auto file = n.value<std::string>();
+                        if (!file) {
+                          ctx.error(n, name, "expected a path (string) to a landmark table");
+                          return;
+                        }
+                        const std::string path =
+                            (std::filesystem::path(base_dir) / *file).lexically_normal().string();
+                        std::vector<std::string> errors;
+                        std::optional<std::vector<sim::Beacon>> b;
+                        if (const auto text = config::read_text_file(path, errors))
+                          b = parse_landmark_table(*text, path, s.world.field, errors);
+                        if (b) s.world.field.beacons = std::move(*b);
+                        for (const std::string& e : errors)
+                          ctx.errors.push_back(e);
+                      }))
       .table("robot", Schema()
                           .number("x_mm", s.robot.x_m, -1e4, 1e4, "mm", kMm)
                           .number("y_mm", s.robot.y_m, -1e4, 1e4, "mm", kMm)

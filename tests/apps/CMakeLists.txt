@@ -125,6 +125,9 @@ qf_hostile(sim_off_pitch "robot: start (5000.0, 0.0) mm is off the pitch" "${sim
 qf_hostile(sim_ball_on_a_post "ball: start (2720.0, 400.0) mm overlaps a goal post" "${sim_cmd};--ball-x-mm;2720;--ball-y-mm;400")
 qf_hostile(scenario_off_pitch "scenario_off_pitch.toml: robot: start (9000.0, 0.0) mm is off the pitch"
            "${sim_cmd};--scenario;${hostile}/scenario_off_pitch.toml")
+qf_hostile(scenario_bad_landmarks
+           "landmarks_unknown_colour.toml:3: beacon[1].top: expected \"pink\", \"yellow\" or \"skyblue\""
+           "${sim_cmd};--scenario;${hostile}/scenario_bad_landmarks.toml")
 # The distributed mode's bus faults in a lockstep run would do nothing: refused by name.
 qf_hostile(sim_lockstep_bus_faults "attacker_bus_faults.toml: faults.bus_drop: a fault of the distributed mode's bus"
            "${sim_cmd};--scenario;${PROJECT_SOURCE_DIR}/config/attacker_bus_faults.toml")

@@ -171,3 +171,78 @@ TEST(Scenario, TheControllerTakesTheWorldsFactsAndKeepsTheRest) {
 
 }  // namespace
 }  // namespace quadfuzz::scenario
+
+namespace quadfuzz::scenario {
+namespace {
+
+std::vector<std::string> table_errors(const std::string& text) {
+  std::vector<std::string> e;
+  EXPECT_FALSE(parse_landmark_table(text, "lm.toml", sim::FieldSpec{}, e)) << text;
+  return e;
+}
+
+// The landmark table: the shipped one is the preset's; a scenario's [field] landmarks
+// replaces the preset's beacons; every bad entry is named by file, line and field.
+TEST(LandmarkTable, TheShippedTableIsThePresetsAndAScenarioTakesIt) {
+  const std::string dir = std::string(QF_SOURCE_DIR) + "/config";
+  const auto r = parse_scenario(
+      "[field]\npreset = \"legged2005\"\nlandmarks = \"landmarks_legged2005.toml\"\n", "s.toml",
+      dir, "/default.urdf");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  const sim::FieldSpec preset = *sim::FieldSpec::preset_named("legged2005");
+  const auto& got = r.scenario->world.field.beacons;
+  ASSERT_EQ(got.size(), preset.beacons.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].top, preset.beacons[i].top) << i;
+    EXPECT_EQ(got[i].bottom, preset.beacons[i].bottom) << i;
+    EXPECT_DOUBLE_EQ(got[i].x_m, preset.beacons[i].x_m) << i;
+    EXPECT_DOUBLE_EQ(got[i].y_m, preset.beacons[i].y_m) << i;
+  }
+  // Two beacons of its own: the robot's map (field_map) follows the world's.
+  const auto two = parse_scenario("[field]\nlandmarks = \"two.toml\"\n", "s.toml", "/nonexistent",
+                                  "/default.urdf");
+  ASSERT_FALSE(two.scenario);
+  EXPECT_NE(two.errors[0].find("/nonexistent/two.toml: cannot open"), std::string::npos)
+      << two.errors[0];
+  std::vector<std::string> e;
+  const auto b = parse_landmark_table(
+      "[[beacon]]\ntop = \"yellow\"\nbottom = \"skyblue\"\nx_mm = 0\ny_mm = 2000\n"
+      "[[beacon]]\ntop = \"skyblue\"\nbottom = \"yellow\"\nx_mm = 0\ny_mm = -2000\n",
+      "lm.toml", sim::FieldSpec{}, e);
+  ASSERT_TRUE(b) << e[0];
+  sim::FieldSpec f;
+  f.beacons = *b;
+  const localisation::FieldMap m = field_map(f);
+  EXPECT_EQ(m.count, 4);  // two beacons and the goals
+  EXPECT_EQ(m.find(localisation::LandmarkKind::kBeacon, localisation::Colour::kYellow,
+                   localisation::Colour::kSkyBlue),
+            0);
+}
+
+TEST(LandmarkTable, AnUnknownColourAPositionOffTheFieldAndTheRestAreNamed) {
+  const std::string ok = "[[beacon]]\ntop = \"pink\"\nbottom = \"yellow\"\nx_mm = 0\ny_mm = 1950\n";
+  EXPECT_EQ(
+      table_errors(ok + "[[beacon]]\ntop = \"green\"\nbottom = \"pink\"\nx_mm = 1\ny_mm = 2\n")[0],
+      "lm.toml:7: beacon[2].top: expected \"pink\", \"yellow\" or \"skyblue\"");
+  EXPECT_EQ(
+      table_errors("[[beacon]]\ntop = \"pink\"\nbottom = \"skyblue\"\nx_mm = 3300\ny_mm = 0\n")[0],
+      "lm.toml:1: beacon[1]: (3300, 0) mm is off the field (within 500 mm of the lines: "
+      "|x| <= 3200, |y| <= 2300 mm)");
+  EXPECT_NE(
+      table_errors("[[beacon]]\ntop = \"pink\"\nbottom = \"pink\"\nx_mm = 0\ny_mm = 0\n")[0].find(
+          "two different colours"),
+      std::string::npos);
+  EXPECT_NE(table_errors(ok + ok)[0].find("beacon[2]: the same colours"), std::string::npos);
+  EXPECT_NE(table_errors("[[beacon]]\ntop = \"pink\"\nbottom = \"yellow\"\nx_mm = 0\n")[0].find(
+                "expected top, bottom, x_mm and y_mm"),
+            std::string::npos);
+  EXPECT_NE(table_errors(ok + "colour = 1\n")[0].find("unknown key"), std::string::npos);
+  EXPECT_NE(table_errors("beacon = 3\n")[0].find("expected [[beacon]] tables"), std::string::npos);
+  EXPECT_NE(
+      table_errors("[[beacon]]\ntop = \"pink\"\nbottom = \"yellow\"\nx_mm = nan\ny_mm = 0\n")[0]
+          .find("beacon[1].x_mm"),
+      std::string::npos);
+}
+
+}  // namespace
+}  // namespace quadfuzz::scenario

@@ -159,6 +159,17 @@ ScenarioLoad load_scenario(const std::string& path, const std::string& default_m
 ScenarioLoad parse_scenario(const std::string& toml_text, const std::string& source,
                             const std::string& base_dir, const std::string& default_model);
 
+/// A landmark table ([field] landmarks = "FILE" in a scenario): [[beacon]] tables of top,
+/// bottom ("pink", "yellow" or "skyblue", two different), x_mm and y_mm (field frame, within
+/// kLandmarkMarginM of the lines), at most kMaxBeacons, no two of the same colours. The
+/// beacons, or nullopt with every problem appended as "SOURCE:LINE: beacon[i].key: ...".
+inline constexpr double kLandmarkMarginM = 0.5;
+inline constexpr size_t kMaxBeacons = 8;
+std::optional<std::vector<sim::Beacon>> parse_landmark_table(const std::string& text,
+                                                             const std::string& source,
+                                                             const sim::FieldSpec& field,
+                                                             std::vector<std::string>& errors);
+
 /// The pitch as the robot's localisation should know it: the world's beacons and goals.
 localisation::FieldMap field_map(const sim::FieldSpec& f);
 
