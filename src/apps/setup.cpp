@@ -87,4 +87,14 @@ void print_progress_bar(const learning::GenerationRow& r, double seconds_left) {
   std::fflush(stderr);
 }
 
+nlohmann::json localisation_json(const runtime::RunResult& r) {
+  return {{"loc_samples", r.loc.samples},
+          {"loc_median_error_mm", r.loc.median_m * 1e3},
+          {"loc_p95_error_mm", r.loc.p95_m * 1e3},
+          {"loc_median_heading_error_deg", r.loc.median_heading_rad * 180 / M_PI},
+          {"loc_p95_heading_error_deg", r.loc.p95_heading_rad * 180 / M_PI},
+          {"kidnapped_at_s", r.kidnapped_at_s},
+          {"loc_recovery_s", r.loc.recovery_s}};
+}
+
 }  // namespace quadfuzz::apps

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -51,5 +52,10 @@ std::optional<learning::RunLock> lock_run_folder_or_exit(const std::string& prog
 /// A learner's progress bar on stderr, rewritten in place: the stage, the generations done,
 /// this one's best and mean, the time so far and `seconds_left`; a newline after the last.
 void print_progress_bar(const learning::GenerationRow& row, double seconds_left);
+
+/// A run's localisation against the truth as the JSON summaries report it (sim and eval):
+/// loc_samples, loc_median_error_mm, loc_p95_error_mm, loc_median_heading_error_deg,
+/// loc_p95_heading_error_deg, kidnapped_at_s, loc_recovery_s.
+nlohmann::json localisation_json(const runtime::RunResult& r);
 
 }  // namespace quadfuzz::apps

@@ -151,7 +151,7 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
   // Forward speed: displacement along the start heading.
   const double fwd =
       d.x() * std::cos(res.start.heading_rad) + d.y() * std::sin(res.start.heading_rad);
-  return {
+  nlohmann::json j = {
       {"command", o.distributed ? "" : o.command},
       {"task", scenario::to_string(sc.task.kind)},
       {"flc", flc_path},
@@ -199,14 +199,6 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
       {"nonfinite_targets", res.nonfinite_targets},
       {"tilt_trips", res.tilt_trips},
       {"nan_inputs", res.last_record.nan_inputs},
-      // The controller's pose estimate against the truth at each decision (lockstep).
-      {"loc_samples", res.loc.samples},
-      {"loc_median_error_mm", res.loc.median_m * 1e3},
-      {"loc_p95_error_mm", res.loc.p95_m * 1e3},
-      {"loc_median_heading_error_deg", res.loc.median_heading_rad * 180 / M_PI},
-      {"loc_p95_heading_error_deg", res.loc.p95_heading_rad * 180 / M_PI},
-      {"kidnapped_at_s", res.kidnapped_at_s},
-      {"loc_recovery_s", res.loc.recovery_s},
       {"landmarks_used", res.last_record.landmarks_used},
       {"landmarks_rejected", res.last_record.landmarks_rejected},
       {"tick_p50_us", res.tick_p50_us},
@@ -221,6 +213,9 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
         {"false_balls", res.faults.false_balls},
         {"silent_ticks", res.faults.silent_ticks},
         {"servo_failed", res.faults.servo_failed}}}};
+  // The controller's pose estimate against the truth at each decision (lockstep).
+  j.update(localisation_json(res));
+  return j;
 }
 
 void run_sim(const SimOptions& o) {

@@ -185,8 +185,9 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                         if (const auto text = config::read_text_file(path, errors))
                           b = parse_landmark_table(*text, path, s.world.field, errors);
                         if (b) s.world.field.beacons = std::move(*b);
+                        // "SCENARIO:LINE: field.landmarks: TABLE:LINE: ...": both files named.
                         for (const std::string& e : errors)
-                          ctx.errors.push_back(e);
+                          ctx.error(n, name, e);
                       }))
       .table("robot", Schema()
                           .number("x_mm", s.robot.x_m, -1e4, 1e4, "mm", kMm)

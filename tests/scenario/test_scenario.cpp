@@ -202,7 +202,8 @@ TEST(LandmarkTable, TheShippedTableIsThePresetsAndAScenarioTakesIt) {
   const auto two = parse_scenario("[field]\nlandmarks = \"two.toml\"\n", "s.toml", "/nonexistent",
                                   "/default.urdf");
   ASSERT_FALSE(two.scenario);
-  EXPECT_NE(two.errors[0].find("/nonexistent/two.toml: cannot open"), std::string::npos)
+  EXPECT_EQ(two.errors[0].rfind("s.toml:2: field.landmarks: /nonexistent/two.toml: cannot open", 0),
+            0u)
       << two.errors[0];
   std::vector<std::string> e;
   const auto b = parse_landmark_table(
