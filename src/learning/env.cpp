@@ -22,6 +22,13 @@ namespace {
 
 constexpr double kDeg = 180 / M_PI;
 
+// The learners' episodes run without the localisation filter: the pose steers nothing in
+// the approach task, and the filter's update would cost every episode's every frame.
+runtime::RobotConfig for_learning(runtime::RobotConfig c) {
+  c.behavior.localiser.enabled = false;
+  return c;
+}
+
 void finish(TrialResult& r, const scenario::Scenario& sc, const sim::Truth& end) {
   const runtime::FinalState f = runtime::final_state(end, sc.world.field);
   r.final_x_m = end.body.translation().x();
@@ -148,7 +155,7 @@ std::vector<std::string> StepEnvParams::validate() const {
 
 StepEnv::StepEnv(const scenario::Scenario& scenario, const StepModel& model,
                  const runtime::RobotConfig& config, const StepEnvParams& params)
-    : Env(scenario), model_(model), config_(config), p_(params) {
+    : Env(scenario), model_(model), config_(for_learning(config)), p_(params) {
   std::vector<std::string> e = p_.validate();
   for (const std::string& s : config_.validate())
     e.push_back("robot config: " + s);
@@ -244,7 +251,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
 
 OdeEnv::OdeEnv(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
                const runtime::RobotConfig& config)
-    : Env(scenario), robot_(robot), config_(config) {}
+    : Env(scenario), robot_(robot), config_(for_learning(config)) {}
 
 TrialResult OdeEnv::run(const behaviors::ApproachBall& approach, const Start& st,
                         uint64_t seed) const {
