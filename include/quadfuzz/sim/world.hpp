@@ -21,9 +21,9 @@ namespace quadfuzz::sim {
 /// The league's colours, coded as vision_t's landmarks (landmark_t) code them.
 enum class Colour : int8_t { kPink = 0, kYellow = 1, kSkyBlue = 2 };
 
-/// A two-colour beacon beside the pitch: a cylinder of radius_m on a white base of base_m,
-/// then a band of `top`'s colour over one of `bottom`'s... read from the top: `top` above
-/// `bottom`, each band_m high.
+/// A two-colour beacon beside the pitch: a cylinder (FieldSpec's beacon_radius_m) on a white
+/// base (beacon_base_m), then a band of `bottom`'s colour and above it one of `top`'s, each
+/// beacon_band_m high.
 struct Beacon {
   Colour top = Colour::kPink, bottom = Colour::kPink;
   double x_m = 0, y_m = 0;
