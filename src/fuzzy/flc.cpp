@@ -184,21 +184,40 @@ inline S combine(S alpha, S mu) noexcept {
   }
 }
 
+// One level of the walk over the active sets' cells. Small shapes (at most 27 cells, as the
+// approach FLC's 3 x 3 x 3) are unrolled in full, every cell straight-line code; larger ones
+// keep their loops: fully unrolled, a 4-input 5-set FLC is 625 copies of the rule's body
+// (most of a megabyte of text per scalar type, minutes to compile) for about 15 % fewer
+// instructions per inference (tools/bench-callgrind fuzzy).
+template <int I, Conjunction C, class Ops, class S, int N, int K, class Emit>
+[[gnu::always_inline]] inline void visit(const ActiveSets<S, N, K>& act, S alpha, int rule, int j,
+                                         Emit& emit) noexcept;
+
 template <int I, Conjunction C, class Ops, class S, int N, int K, class Emit>
 [[gnu::always_inline]] inline void walk(const ActiveSets<S, N, K>& act, S alpha, int rule,
                                         Emit& emit) noexcept {
   const int count = act.count[I];
+  if constexpr (ipow(K, N) <= 27) {
 #pragma GCC unroll 8
-  for (int j = 0; j < K; ++j) {  // unrolled: at most K active sets
-    if (j >= count) break;
-    const S a = (I == 0) ? act.mu[I][static_cast<size_t>(j)]
-                         : combine<C, Ops>(alpha, act.mu[I][static_cast<size_t>(j)]);
-    const int r = rule + act.offset[I][static_cast<size_t>(j)];
-    if constexpr (I + 1 < N) {
-      walk<I + 1, C, Ops>(act, a, r, emit);
-    } else {
-      emit(r, a);
+    for (int j = 0; j < K; ++j) {  // unrolled: at most K active sets
+      if (j >= count) break;
+      visit<I, C, Ops>(act, alpha, rule, j, emit);
     }
+  } else {
+    for (int j = 0; j < count; ++j)
+      visit<I, C, Ops>(act, alpha, rule, j, emit);
+  }
+}
+
+template <int I, Conjunction C, class Ops, class S, int N, int K, class Emit>
+inline void visit(const ActiveSets<S, N, K>& act, S alpha, int rule, int j, Emit& emit) noexcept {
+  const S a = (I == 0) ? act.mu[I][static_cast<size_t>(j)]
+                       : combine<C, Ops>(alpha, act.mu[I][static_cast<size_t>(j)]);
+  const int r = rule + act.offset[I][static_cast<size_t>(j)];
+  if constexpr (I + 1 < N) {
+    walk<I + 1, C, Ops>(act, a, r, emit);
+  } else {
+    emit(r, a);
   }
 }
 
