@@ -3,7 +3,9 @@
 #   make run    install what is missing, build, play the attacker scenario headless in ODE,
 #               write its LCM log and plots to out/
 #   make cross  the on-robot targets (mipsel, armhf, aarch64, big-endian mips): cross-build the
-#               core and quadfuzz-robot, run their tests under qemu-user, footprint report
+#               core and quadfuzz-robot, run their tests under qemu-user, footprint of the
+#               on-robot build (mipsel -Os)
+#   make footprint  the whole footprint table: mipsel, armhf, aarch64 at -Os and -O2
 #   make asan   AddressSanitizer + UndefinedBehaviorSanitizer build (clang) and every test, the
 #               libFuzzer targets' short runs included (ctest label fuzz)
 #   make tsan   ThreadSanitizer build of the threaded parts and their tests (label tsan)
@@ -11,7 +13,7 @@
 
 PRESET ?= default
 
-.PHONY: all deps build test run asan tsan cross format clean
+.PHONY: all deps build test run asan tsan cross footprint format clean
 
 all: build
 
@@ -48,6 +50,10 @@ cross:
 	  if [ $$rc -ne 0 ] && [ $$rc -ne 3 ]; then exit $$rc; fi; \
 	  echo "== $$p"; s=$$(date +%s); cmake --workflow --preset $$p; \
 	  echo "== $$p: configure, build and test in $$(( $$(date +%s) - s )) s"; done
+	tools/footprint-report --targets mipsel --opts Os --out $(OUT)
+
+footprint:
+	@tools/install-deps --cross --check >/dev/null 2>&1 || tools/install-deps --cross
 	tools/footprint-report --out $(OUT)
 
 format:
