@@ -116,6 +116,10 @@ nlohmann::json run_record(size_t i, const scenario::Scenario& sc, const runtime:
                            {"solver_messages", solver_messages},
                            {"diagnosis", std::move(why)}};
   record.update(localisation_json(r));
+  if (sc.task.kind == scenario::TaskSpec::Kind::kDribble) {
+    record["reached"] = r.reached;
+    record["ball_to_target_min_mm"] = r.ball_to_target_min_m * 1e3;
+  }
   return record;
 }
 
@@ -205,11 +209,15 @@ void run_eval(const EvalOptions& o) {
   const sim::RobotDescription robot = load_robot_or_exit(program, base.model_path);
   const std::string flc_path = flc_path_for(o.flc, base);
   const behaviors::ApproachBall flc = load_flc_or_exit(program, flc_path);
+  const auto dribble = load_dribble_or_exit(program, base);
   runtime::RobotConfig given = load_robot_config_or_exit(program, o.robot_config);
   given.motion.gait = load_gait_or_exit(program, o.gait);
   const runtime::RobotConfig cfg = robot_config_or_exit(program, base, given);
   const uint64_t seed0 = o.seed_given ? o.seed : base.world.seed;
   std::unique_ptr<learning::StepEnv> step_env;
+  if (o.env == "step" && dribble)
+    fail_and_exit(program, {o.scenario + ": task kind \"dribble\": --env step has no dribble "
+                                         "(its step model carries no ball at the chin); use ode"});
   if (o.env == "step") step_env = make_step_env(program, base, robot, cfg, o.step_model);
   // One start's run as its JSON record; depends on i alone (its start and seed), so the
   // records are the same whatever the number of worker processes.
@@ -233,6 +241,7 @@ void run_eval(const EvalOptions& o) {
       try {
         runtime::RunOptions opt;
         opt.record_samples = true;  // the payoff's s at every step
+        opt.dribble = dribble ? &*dribble : nullptr;
         r = runtime::run_lockstep(sc, robot, cfg, flc, opt);
         trial = learning::trial_result(r, sc);
       } catch (const std::runtime_error& e) {

@@ -22,6 +22,12 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
   return *r.robot;
 }
 
+std::optional<behaviors::ApproachBall> load_dribble_or_exit(const std::string& program,
+                                                            const scenario::Scenario& s) {
+  if (s.task.kind != scenario::TaskSpec::Kind::kDribble) return std::nullopt;
+  return load_flc_or_exit(program, s.task.dribble_flc_path);
+}
+
 std::string flc_path_for(const std::string& given, const scenario::Scenario& s) {
   if (!given.empty()) return given;
   return s.task.flc_path.empty() ? default_flc() : s.task.flc_path;

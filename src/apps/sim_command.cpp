@@ -163,6 +163,8 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
       {"scored", res.scored},
       {"arrived", res.arrived},
       {"success", res.success},
+      {"ball_to_target_min_mm",
+       res.ball_to_target_min_m < 0 ? -1.0 : res.ball_to_target_min_m * 1e3},
       {"forward_speed_mm_s", fwd / res.sim_time_s * 1000},
       {"heading_drift_deg", res.heading_change_rad * 180 / M_PI},
       {"steady_forward_speed_mm_s", res.steady_forward_m_s * 1000},
@@ -200,6 +202,7 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
       {"tilt_trips", res.tilt_trips},
       {"nan_inputs", res.last_record.nan_inputs},
       {"landmarks_used", res.last_record.landmarks_used},
+      {"landmark_glances", res.last_record.landmark_glances},
       {"landmarks_rejected", res.last_record.landmarks_rejected},
       {"tick_p50_us", res.tick_p50_us},
       {"tick_p99_us", res.tick_p99_us},
@@ -237,7 +240,9 @@ void run_sim(const SimOptions& o) {
       cfg.fixed_command = fixed;
       flc_path = flc_path_for(o.flc, sc);
       const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
+      const auto dribble = load_dribble_or_exit("quadfuzz sim", sc);
       runtime::RunOptions ro;
+      ro.dribble = dribble ? &*dribble : nullptr;
       ro.log_path = o.log;
       ro.record_samples = !o.samples.empty();
       ro.progress = [&rss_kib](const runtime::RunResult&) { rss_kib.push_back(resident_kib()); };

@@ -25,19 +25,35 @@ const char* to_string(State s) noexcept {
       return "AlignToGoal";
     case State::kKick:
       return "Kick";
+    case State::kDribble:
+      return "Dribble";
   }
   return "?";
 }
 
-Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach) noexcept
+Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach,
+                   const ApproachBall* dribble) noexcept
     : p_(p),
       map_(p.map),
       loc_(p.localiser, p.map.head, p.map.focal_px),
       head_(p.head),
       look_(p.look),
       approach_(approach),
+      dribble_(dribble ? std::optional<ApproachBall>(*dribble) : std::nullopt),
       align_(p.align),
       kick_(p.kick) {}
+
+FlcInputs Attacker::inputs() const noexcept {
+  FlcInputs in = flc_inputs(map_, p_.unknown_goal_alpha_deg);
+  if (p_.task == Task::kDribble) {
+    const localisation::PoseEstimate pose = loc_.pose();
+    const double target = std::atan2(p_.dribble_target_y_m - pose.y_m,
+                                     p_.dribble_target_x_m - pose.x_m) -
+                          pose.heading_rad;  // body frame
+    in.alpha_deg = wrap_angle(target - map_.ball().bearing_rad()) * 180 / M_PI;
+  }
+  return in;
+}
 
 Transition Attacker::recent_transition(int i) const noexcept {
   const int n = num_transitions_ < kTransitionLog ? num_transitions_ : kTransitionLog;
@@ -52,6 +68,7 @@ void Attacker::enter(State s, int64_t utime) noexcept {
   state_ = s;
   entered_utime_ = utime;
   kick_steps_done_ = 0;
+  approach_stands_ = 0;
 }
 
 State Attacker::next_state(State s) const noexcept {
@@ -64,12 +81,26 @@ State Attacker::next_state(State s) const noexcept {
   const FlcInputs in = flc_inputs(map_);
   const double dist = ball.distance_m();
   const bool facing = std::fabs(in.theta_deg) <= p_.facing_ball_deg;
+  if (p_.task == Task::kDribble) {
+    // Dribble from behind the ball as seen from the target (the approach FLC, whose alpha is
+    // the target's, lines it up), or once the approach stands at the ball; back beyond far_m.
+    if (!dribble_) return State::kApproachBall;
+    if (s == State::kDribble) return dist > p_.far_m ? State::kApproachBall : s;
+    const bool lined_up = facing && std::fabs(inputs().alpha_deg) <= p_.aligned_deg;
+    const bool stands =
+        p_.stand_hand_over_steps > 0 && approach_stands_ >= p_.stand_hand_over_steps;
+    return dist < p_.near_m && (lined_up || stands) ? State::kDribble : State::kApproachBall;
+  }
   const bool aligned = map_.goal().known && std::fabs(in.alpha_deg) <= p_.aligned_deg;
   switch (s) {
     case State::kApproachBall:
       // Near the ball: kick when lined up with the goal, otherwise orbit (also while the
       // goal is unknown: orbiting turns the head's glances toward it).
       if (dist < p_.near_m && facing) return aligned ? State::kKick : State::kAlignToGoal;
+      // The FLC says it has arrived, a little off the axis: AlignToGoal turns to the ball.
+      if (dist < p_.near_m && p_.stand_hand_over_steps > 0 &&
+          approach_stands_ >= p_.stand_hand_over_steps)
+        return State::kAlignToGoal;
       return s;
     case State::kAlignToGoal:
       if (dist > p_.far_m) return State::kApproachBall;
@@ -77,6 +108,7 @@ State Attacker::next_state(State s) const noexcept {
     case State::kKick:
       return kick_steps_done_ >= p_.kick_steps || dist > p_.far_m ? State::kApproachBall : s;
     case State::kLookForBall:
+    case State::kDribble:  // Task::kDribble's only
       break;
   }
   return s;
@@ -102,7 +134,55 @@ HeadMode Attacker::head_mode(HeadMode wanted, int64_t utime) noexcept {
     glance_for_unknown_ = !goal.known;
     glance_utime_ = utime;
   }
-  return glancing_ ? HeadMode::kLookAtGoal : wanted;
+  if (glancing_) {
+    landmark_glancing_ = false;
+    return HeadMode::kLookAtGoal;
+  }
+  return landmark_glance(wanted, utime) ? HeadMode::kLookAtLandmark : wanted;
+}
+
+bool Attacker::landmark_glance(HeadMode wanted, int64_t utime) noexcept {
+  if (!(p_.landmark_glance_after_s > 0) || !loc_.enabled()) return false;
+  const double since_seen = seconds(utime - last_landmark_utime_);
+  if (landmark_glancing_) {
+    const double t = seconds(utime - landmark_glance_utime_);
+    const bool seen = last_landmark_utime_ > landmark_glance_utime_;
+    if (t >= p_.landmark_glance_max_s || (t >= p_.glance_min_s && seen) ||
+        wanted != HeadMode::kTrackBall) {
+      landmark_glancing_ = false;
+      landmark_glance_end_utime_ = utime;
+    }
+    return landmark_glancing_;
+  }
+  const Landmark& ball = map_.ball();
+  if (wanted != HeadMode::kTrackBall || state_ == State::kKick || !ball.known ||
+      ball.distance_m() < p_.landmark_glance_beyond_m ||
+      seconds(utime - landmark_glance_end_utime_) < p_.landmark_glance_after_s)
+    return false;
+  const localisation::PoseEstimate pose = loc_.pose();
+  if (since_seen < p_.landmark_glance_after_s && !(pose.sigma_m > p_.landmark_glance_sigma_m))
+    return false;
+  // The landmark nearest the head's pan as the pose has it, within the pan's reach.
+  const localisation::FieldMap& field = p_.localiser.field;
+  const double pan = head_.target().pan_rad;
+  double best = -1, best_cost = 1e9;
+  for (int i = 0; i < field.count; ++i) {
+    const localisation::Landmark& l = field.landmarks[static_cast<size_t>(i)];
+    const double b =
+        std::remainder(std::atan2(l.y_m - pose.y_m, l.x_m - pose.x_m) - pose.heading_rad, 2 * M_PI);
+    if (std::fabs(b) > p_.head.max_pan_rad) continue;
+    const double cost = std::fabs(b - pan);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = b;
+    }
+  }
+  if (best_cost > 1e8) return false;  // all behind: the next turn brings one round
+  head_.set_landmark({best, 0.0});
+  landmark_glancing_ = true;
+  landmark_glance_utime_ = utime;
+  ++landmark_glances_;
+  return true;
 }
 
 AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
@@ -117,6 +197,10 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
   if (in.vision) {
     if (map_.observe(*in.vision)) {
       loc_.observe(*in.vision);
+      if (loc_.counts().frames != landmark_frames_) {
+        landmark_frames_ = loc_.counts().frames;
+        last_landmark_utime_ = in.utime;
+      }
       // Arrival on this controller's clock (a distributed sender's clock may differ).
       last_vision_utime_ = in.utime;
       have_vision_ = true;
@@ -128,7 +212,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     if (next != state_) enter(next, in.utime);
     DecisionRecord& r = record_;
     r.utime = in.utime;
-    r.flc = flc_inputs(map_, p_.unknown_goal_alpha_deg);
+    r.flc = inputs();
     r.flc_used = false;
     r.rule_fired = false;
     r.flc_output = 0;
@@ -140,9 +224,11 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
       case State::kLookForBall:
         d = look_.decide(map_, seconds(in.utime - entered_utime_));
         break;
-      case State::kApproachBall: {
-        d = approach_.decide(flc_inputs(map_, p_.unknown_goal_alpha_deg));
-        const auto& res = approach_.last();
+      case State::kApproachBall:
+      case State::kDribble: {
+        ApproachBall& flc = state_ == State::kDribble ? *dribble_ : approach_;
+        d = flc.decide(r.flc);
+        const auto& res = flc.last();
         r.flc_used = true;
         r.rule_fired = res.ok();
         r.flc_output = res.ok() ? res.output : 0.0;
@@ -153,6 +239,8 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
           r.rule_strength[rule] = res.fired_strength[static_cast<size_t>(i)];
         }
         r.done = p_.task == Task::kApproach && res.ok() && d.command == StepCommand::kStop;
+        const bool near = map_.ball().distance_m() < p_.near_m;
+        approach_stands_ = d.command == StepCommand::kStop && near ? approach_stands_ + 1 : 0;
         break;
       }
       case State::kAlignToGoal:
@@ -172,6 +260,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
       ++r.stale_vision;
     r.pose = loc_.pose();
     r.landmarks_used = loc_.counts().used;
+    r.landmark_glances = landmark_glances_;
     r.landmarks_rejected = loc_.counts().rejected;
     r.state = state_;
     r.previous = previous_;

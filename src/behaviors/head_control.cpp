@@ -20,6 +20,8 @@ const char* to_string(HeadMode m) noexcept {
       return "track-ball";
     case HeadMode::kLookAtGoal:
       return "look-at-goal";
+    case HeadMode::kLookAtLandmark:
+      return "look-at-landmark";
   }
   return "?";
 }
@@ -50,6 +52,9 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
         const double tri = p < 0.25 ? 4 * p : (p < 0.75 ? 2 - 4 * p : 4 * p - 4);
         want = {0.0, p_.scan_pan_rad * tri, 0.0};
       }
+      break;
+    case HeadMode::kLookAtLandmark:
+      want = point_head(landmark_, 0);
       break;
   }
   if (!std::isfinite(want.tilt_rad) || !std::isfinite(want.pan_rad)) want = target_;

@@ -56,6 +56,9 @@ void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
     case scenario::TaskSpec::Kind::kApproach:
       r.success = !r.fell && in_success_region(task, r.final);
       break;
+    case scenario::TaskSpec::Kind::kDribble:
+      r.success = !r.fell && r.reached;
+      break;
   }
 }
 
@@ -63,7 +66,8 @@ bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool f
   using Kind = scenario::TaskSpec::Kind;
   // With kick-offs a goal is not the end: the body puts the ball back on its spot.
   return (task.kind == Kind::kAttack && scored && !task.kickoffs) ||
-         (task.kind == Kind::kApproach && arrived) || (task.kind != Kind::kWalk && fell);
+         ((task.kind == Kind::kApproach || task.kind == Kind::kDribble) && arrived) ||
+         (task.kind != Kind::kWalk && fell);
 }
 
 namespace {
@@ -78,11 +82,12 @@ class LockstepDriver {
         config_(config),
         opt_(opt),
         log_(opt.log_path, nullptr),
-        ctl_(std::make_unique<RobotController>(config, approach)) {}
+        ctl_(std::make_unique<RobotController>(config, approach, opt.dribble)) {}
 
   const RobotController& controller() const { return *ctl_; }
   std::vector<StepSample>& samples() { return samples_; }
   bool arrived() const { return arrived_; }
+  double ball_to_target_min_m() const { return ball_target_min_m_; }
   void attach(const SimBody& body) { body_ = &body; }
 
   void vision(const vision_t& m) {
@@ -102,6 +107,12 @@ class LockstepDriver {
     pending_.reset();
     in.accel_m_s2 = {js.accel_m_s2[0], js.accel_m_s2[1], js.accel_m_s2[2]};
     const RobotOutput out = ctl_->step(in);
+    if (task_.kind == scenario::TaskSpec::Kind::kDribble && body_) {
+      const Eigen::Vector3d b = body_->world().truth().ball;
+      const double d = std::hypot(b.x() - task_.target_x_m, b.y() - task_.target_y_m);
+      if (ball_target_min_m_ < 0 || d < ball_target_min_m_) ball_target_min_m_ = d;
+      arrived_ = arrived_ || d <= task_.target_radius_m;
+    }
     targets = out.motion.walk.joints;
     for (double q : targets)
       if (!std::isfinite(q)) {
@@ -113,7 +124,7 @@ class LockstepDriver {
     if (out.decided && !config_.fixed_command) {
       const behaviors::DecisionRecord& r = ctl_->attacker().record();
       log_.publish(channels::kBehavior, to_message(r, 0));
-      arrived_ = arrived_ || r.done;
+      if (task_.kind != scenario::TaskSpec::Kind::kDribble) arrived_ = arrived_ || r.done;
       if (ctl_->attacker().localiser().enabled()) judge_pose(r.pose, now);
     }
     if (out.decided && opt_.record_samples) record(js, now, out.decided_command);
@@ -196,6 +207,7 @@ class LockstepDriver {
   std::optional<behaviors::VisionFrame> pending_;
   std::vector<StepSample> samples_;
   bool arrived_ = false;
+  double ball_target_min_m_ = -1;
   int64_t nonfinite_targets_ = 0;
   std::vector<double> loc_err_, loc_heading_err_;
   RunResult::Localisation loc_;
@@ -231,6 +243,10 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
   res.tick_p99_us = static_cast<double>(tick_ns.percentile(0.99)) * 1e-3;
   res.tick_max_us = static_cast<double>(tick_ns.max_ns()) * 1e-3;
   res.arrived = driver.arrived();
+  if (sc.task.kind == scenario::TaskSpec::Kind::kDribble) {
+    res.reached = driver.arrived();
+    res.ball_to_target_min_m = driver.ball_to_target_min_m();
+  }
   res.steps = driver.controller().decisions();
   res.samples = std::move(driver.samples());
   res.motion = driver.controller().motion().counters();

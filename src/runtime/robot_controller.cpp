@@ -37,10 +37,10 @@ void RobotController::guard_tilt(const std::array<double, 3>& a) noexcept {
   }
 }
 
-RobotController::RobotController(const RobotConfig& config,
-                                 const behaviors::ApproachBall& approach) noexcept
+RobotController::RobotController(const RobotConfig& config, const behaviors::ApproachBall& approach,
+                                 const behaviors::ApproachBall* dribble) noexcept
     : config_(config),
-      attacker_(config.behavior, approach),
+      attacker_(config.behavior, approach, dribble),
       delay_(config.delay_steps),
       motion_(config.motion) {}
 

@@ -48,6 +48,8 @@ const char* to_string(TaskSpec::Kind k) {
       return "attack";
     case TaskSpec::Kind::kApproach:
       return "approach";
+    case TaskSpec::Kind::kDribble:
+      return "dribble";
   }
   return "?";
 }
@@ -237,7 +239,8 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                          .choice("kind", k.kind,
                                  {{"walk", TaskSpec::Kind::kWalk},
                                   {"attack", TaskSpec::Kind::kAttack},
-                                  {"approach", TaskSpec::Kind::kApproach}})
+                                  {"approach", TaskSpec::Kind::kApproach},
+                                  {"dribble", TaskSpec::Kind::kDribble}})
                          .integer("max_steps", k.max_steps, 0, 100000)
                          .path("flc", k.flc_path, base_dir)
                          .integer("delay_steps", k.delay_steps, 0, 8)
@@ -245,7 +248,11 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                          .number("success_dist_mm", k.success_dist_m, 0, 1e4, "mm", kMm)
                          .degrees("success_theta_deg", k.success_theta_rad, 0, 180)
                          .degrees("success_alpha_deg", k.success_alpha_rad, 0, 180)
-                         .degrees("unknown_goal_alpha_deg", k.unknown_goal_alpha_rad, -180, 180))
+                         .degrees("unknown_goal_alpha_deg", k.unknown_goal_alpha_rad, -180, 180)
+                         .number("target_x_mm", k.target_x_m, -1e4, 1e4, "mm", kMm)
+                         .number("target_y_mm", k.target_y_m, -1e4, 1e4, "mm", kMm)
+                         .number("target_radius_mm", k.target_radius_m, 1, 1e4, "mm", kMm)
+                         .path("dribble_flc", k.dribble_flc_path, base_dir))
       .table("payoff", Schema()
                            .choice("form", w.form,
                                    {{"paper", PayoffSpec::Form::kPaper},
@@ -321,6 +328,11 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
   if (out.errors.empty() &&
       (s.faults.servo == FaultSpec::Servo::kNone) != s.faults.servo_joint.empty())
     out.errors.push_back(source + ": faults.servo_joint and faults.servo: give both or neither");
+  if (out.errors.empty() && s.task.kind == TaskSpec::Kind::kDribble &&
+      s.task.dribble_flc_path.empty())
+    out.errors.push_back(source +
+                         ": task.dribble_flc: expected the Dribble FLC's FLL file (task kind "
+                         "\"dribble\"; config/dribble.fll is the hand-crafted one)");
   if (out.errors.empty()) out.scenario = std::move(s);
   return out;
 }
@@ -344,8 +356,11 @@ localisation::FieldMap field_map(const sim::FieldSpec& f) {
 
 runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotConfig& base) {
   runtime::RobotConfig c = base;
-  c.behavior.task = s.task.kind == TaskSpec::Kind::kApproach ? behaviors::Task::kApproach
-                                                             : behaviors::Task::kAttack;
+  c.behavior.task = s.task.kind == TaskSpec::Kind::kApproach  ? behaviors::Task::kApproach
+                    : s.task.kind == TaskSpec::Kind::kDribble ? behaviors::Task::kDribble
+                                                              : behaviors::Task::kAttack;
+  c.behavior.dribble_target_x_m = s.task.target_x_m;
+  c.behavior.dribble_target_y_m = s.task.target_y_m;
   c.behavior.map.focal_px = s.camera.focal_px;
   c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
   c.behavior.map.goal_width_m = s.world.field.goal_width_m;

@@ -13,8 +13,8 @@ namespace {
 
 using gait::StepCommand;
 
-ApproachBall shipped_flc() {
-  auto r = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");
+ApproachBall shipped_flc(const char* file = QF_SOURCE_DIR "/config/approach_ball.fll") {
+  auto r = fuzzy::read_fll_file(file);
   EXPECT_TRUE(r.spec.has_value());
   auto a = ApproachBall::build(*r.spec, nullptr);
   EXPECT_TRUE(a.has_value());
@@ -28,7 +28,8 @@ struct Rig {
   Attacker attacker;
   int64_t utime = 0;
   int64_t tick = 0;
-  explicit Rig(AttackerParams p = {}) : params(p), attacker(p, shipped_flc()) {}
+  explicit Rig(AttackerParams p = {}, const ApproachBall& flc = shipped_flc())
+      : params(p), attacker(p, flc) {}
 
   AttackerOutput tick_once(const std::optional<Eigen::Vector3d>& ball,
                            const std::optional<Eigen::Vector3d>& goal, bool decide) {
@@ -207,6 +208,35 @@ TEST(Attacker, NearTheBallWithTheGoalOffToOneSideItOrbits) {
   EXPECT_EQ(r.attacker.state(), State::kKick);
 }
 
+// The learned FLC fires no rule for a ball under the chin (its Large set ends before the
+// size's range does), so it stands; 22 deg off the axis is not "facing" (20), so without
+// the hand-over the FSM waited there for ever (seen in ODE: 70 s standing at the ball).
+TEST(Attacker, AnApproachThatStandsNearTheBallOffTheAxisHandsOverToAlignToGoal) {
+  const ApproachBall learned = shipped_flc(QF_SOURCE_DIR "/config/approach_learned.fll");
+  const Eigen::Vector3d ball(0.2, 0.08, -0.07);
+  for (const bool hands_over : {true, false}) {
+    AttackerParams p;
+    p.stand_hand_over_steps = hands_over ? 8 : 0;
+    Rig r(p, learned);
+    for (int s = 0; s < 12; ++s) {
+      r.step(ball, kGoalLeft);
+      if (s < 8) {
+        EXPECT_NE(r.attacker.state(), State::kAlignToGoal) << s;  // it waits 8 steps
+      }
+    }
+    EXPECT_GT(r.attacker.record().flc.theta_deg, p.facing_ball_deg);
+    EXPECT_LT(r.attacker.map().ball().distance_m(), p.near_m);
+    if (hands_over) {
+      EXPECT_EQ(r.attacker.state(), State::kAlignToGoal);
+      EXPECT_EQ(r.attacker.record().command, StepCommand::kTurnLeft);  // to the ball first
+    } else {
+      EXPECT_EQ(r.attacker.state(), State::kApproachBall);
+      EXPECT_EQ(r.attacker.record().command, StepCommand::kStop);
+      EXPECT_FALSE(r.attacker.record().rule_fired);
+    }
+  }
+}
+
 TEST(Attacker, ApproachTaskEndsWhenTheFlcStopsAtTheBall) {
   AttackerParams p;
   p.task = Task::kApproach;
@@ -264,6 +294,72 @@ TEST(Attacker, GlancesAtTheGoalNearTheBallAndReturns) {
   EXPECT_TRUE(back_on_ball);
   EXPECT_LT(min_pan, -1.0);  // it swept the horizon for the goal
   EXPECT_GT(max_pan, 1.0);
+}
+
+// Landmark glances: tracking a far ball with no landmark reaching the filter, the head
+// looks up along the bearing the pose gives a landmark, for at most landmark_glance_max_s,
+// no sooner again than landmark_glance_after_s after the last; a sighting ends one early;
+// never near the ball, never when switched off (the default).
+struct GlanceLog {
+  int glances = 0, ticks_looking = 0, longest_ticks = 0;
+  double max_tilt_looking = -10;
+};
+
+GlanceLog run_glances(const AttackerParams& p, const Eigen::Vector3d& ball, bool sightings,
+                      int steps) {
+  Rig r(p);
+  GlanceLog g;
+  int run = 0;
+  for (int i = 0; i < 48 * steps; ++i) {
+    AttackerInput in;
+    in.utime = r.utime;
+    in.decide = i % 48 == 0;
+    if (i % 4 == 0) {
+      VisionFrame v = test::see(p.map, r.attacker.head_targets(), ball, false,
+                                Eigen::Vector3d::Zero(), r.utime);
+      v.frame = i / 4;
+      if (sightings && r.attacker.head_mode() == HeadMode::kLookAtLandmark) {
+        LandmarkSighting& s = v.landmarks[0];  // the pink-over-sky-blue beacon, 1 m off
+        s.kind = 0;
+        s.top = static_cast<int8_t>(localisation::Colour::kPink);
+        s.bottom = static_cast<int8_t>(localisation::Colour::kSkyBlue);
+        s.direction = {0.1, 0.05};
+        s.size_px = 0.2 * p.map.focal_px / 1.0;
+        v.num_landmarks = 1;
+      }
+      in.vision = v;
+    }
+    r.utime += 8000;
+    r.attacker.step(in);
+    if (r.attacker.head_mode() == HeadMode::kLookAtLandmark) {
+      ++g.ticks_looking;
+      g.longest_ticks = std::max(g.longest_ticks, ++run);
+      g.max_tilt_looking = std::max(g.max_tilt_looking, r.attacker.head_targets().tilt_rad);
+    } else {
+      run = 0;
+    }
+    EXPECT_EQ(r.attacker.state(), State::kApproachBall) << i;
+  }
+  g.glances = r.attacker.landmark_glances();
+  return g;
+}
+
+TEST(Attacker, GlancesAtALandmarkForThePoseWhenNoneHasBeenSeenForAWhile) {
+  AttackerParams p;
+  p.landmark_glance_after_s = 1.0;
+  // 20 steps (7.7 s), never a landmark: a glance of 0.6 s (75 ticks) every 1.6 s or so.
+  const GlanceLog blind = run_glances(p, kFarBall, false, 20);
+  EXPECT_GE(blind.glances, 4);
+  EXPECT_LE(blind.glances, 6);
+  EXPECT_EQ(blind.longest_ticks, 75);
+  EXPECT_GT(blind.max_tilt_looking, -0.1);  // up to the horizon (the far ball is below it)
+  // A landmark in view ends a glance once it has lasted glance_min_s (0.25 s: 32 ticks).
+  const GlanceLog seen = run_glances(p, kFarBall, true, 20);
+  EXPECT_GE(seen.glances, 1);
+  EXPECT_LE(seen.longest_ticks, 33);
+  // Not near the ball, and not when switched off.
+  EXPECT_EQ(run_glances(p, Eigen::Vector3d(0.7, 0, -0.07), false, 20).glances, 0);
+  EXPECT_EQ(run_glances(AttackerParams{}, kFarBall, false, 20).glances, 0);
 }
 
 TEST(Attacker, HeadTargetsMoveAtABoundedRate) {

@@ -125,12 +125,59 @@ TEST(Lockstep, TheAttackersPoseEstimateFollowsTheTruthAndFindsItselfAfterAKidnap
   EXPECT_LE(kr.loc.recovery_s, 10);
 }
 
+// Task "dribble" from the paper's start (config/dribble.toml): the approach lines the robot up
+// behind the ball as the target sees it, then the hand-crafted Dribble FLC walks the ball
+// into the target's 300 mm (with this seed in 60 steps). Without a Dribble FLC the FSM
+// never leaves ApproachBall, whose FLC stops at the ball: in the same steps no arrival.
+TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/dribble.toml", "");
+  ASSERT_TRUE(s.scenario) << s.errors.at(0);
+  auto robot = sim::load_robot(s.scenario->model_path);
+  ASSERT_TRUE(robot.robot);
+  auto flc = [](const std::string& path) {
+    auto f = fuzzy::read_fll_file(path);
+    EXPECT_TRUE(f.spec) << path;
+    return *behaviors::ApproachBall::build(*f.spec, nullptr);
+  };
+  const behaviors::ApproachBall approach = flc(s.scenario->task.flc_path);
+  const behaviors::ApproachBall dribble = flc(s.scenario->task.dribble_flc_path);
+  const RobotConfig c = scenario::controller_config(*s.scenario);
+  RunOptions o;
+  o.record_samples = true;
+  o.dribble = &dribble;
+  const RunResult r = run_lockstep(*s.scenario, *robot.robot, c, approach, o);
+  EXPECT_TRUE(r.success);
+  EXPECT_TRUE(r.reached);
+  EXPECT_FALSE(r.fell);
+  EXPECT_LE(r.ball_to_target_min_m, s.scenario->task.target_radius_m);
+  const double ball_start = std::hypot(s.scenario->ball.x() - s.scenario->task.target_x_m,
+                                       s.scenario->ball.y() - s.scenario->task.target_y_m);
+  EXPECT_GT(ball_start, 0.7);  // it had to be carried
+  int dribbling = 0;
+  for (const StepSample& x : r.samples)
+    dribbling += x.state == behaviors::State::kDribble;
+  EXPECT_GE(dribbling, 3);
+  EXPECT_EQ(r.samples.back().state, behaviors::State::kDribble);
+
+  scenario::Scenario same = *s.scenario;
+  same.task.max_steps = r.steps;
+  RunOptions without;
+  without.record_samples = true;
+  const RunResult n = run_lockstep(same, *robot.robot, c, approach, without);
+  EXPECT_FALSE(n.reached);
+  EXPECT_FALSE(n.success);
+  for (const StepSample& x : n.samples)
+    EXPECT_NE(x.state, behaviors::State::kDribble);
+}
+
 TEST(Lockstep, WithTheHandCraftedFlcTheAttackerPassesThroughAllFourStates) {
   const std::array<bool, behaviors::kNumStates> visited =
       attack_scores(load("attacker.toml", "approach_ball.fll"));
-  for (int k = 0; k < behaviors::kNumStates; ++k)
-    EXPECT_TRUE(visited[static_cast<size_t>(k)])
-        << behaviors::to_string(static_cast<behaviors::State>(k));
+  for (const behaviors::State k :
+       {behaviors::State::kLookForBall, behaviors::State::kApproachBall,
+        behaviors::State::kAlignToGoal, behaviors::State::kKick})
+    EXPECT_TRUE(visited[static_cast<size_t>(k)]) << behaviors::to_string(k);
+  EXPECT_FALSE(visited[static_cast<size_t>(behaviors::State::kDribble)]);  // the dribble task's
 }
 
 TEST(Lockstep, TheSteadyHalfMeasuresTheWalkWithoutItsStart) {

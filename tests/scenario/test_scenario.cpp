@@ -1,6 +1,8 @@
 // Scenario files: the shipped one loads; bad ones name the file, the line and the key.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "quadfuzz/scenario/scenario.hpp"
 
 namespace quadfuzz::scenario {
@@ -65,13 +67,37 @@ TEST(Scenario, ErrorsNameTheLineAndTheKey) {
 }
 
 TEST(Scenario, EveryBadKeyIsReportedNotOnlyTheFirst) {
-  const auto r = parse("[camera]\nrate_hz = 0\nfocal = 3\n[task]\nkind = \"dribble\"\n");
+  const auto r = parse("[camera]\nrate_hz = 0\nfocal = 3\n[task]\nkind = \"juggle\"\n");
   ASSERT_FALSE(r.scenario);
   ASSERT_EQ(r.errors.size(), 3u);
   EXPECT_EQ(r.errors[0].rfind("s.toml:3: camera.focal: unknown key", 0), 0u) << r.errors[0];
   EXPECT_EQ(r.errors[1], "s.toml:2: camera.rate_hz: expected a number in [1, 1000] Hz");
-  EXPECT_EQ(r.errors[2], "s.toml:5: task.kind: expected \"walk\", \"attack\" or \"approach\"");
+  EXPECT_EQ(r.errors[2],
+            "s.toml:5: task.kind: expected \"walk\", \"attack\", \"approach\" or \"dribble\"");
   EXPECT_EQ(parse("camera = 3\n").errors.at(0), "s.toml:1: camera: expected a table ([camera])");
+}
+
+TEST(Scenario, ADribbleNamesItsTargetAndItsFlc) {
+  auto first = [](const ScenarioLoad& r) { return r.errors.empty() ? std::string() : r.errors[0]; };
+  EXPECT_EQ(first(parse("[task]\nkind = \"dribble\"\n")),
+            "s.toml: task.dribble_flc: expected the Dribble FLC's FLL file (task kind "
+            "\"dribble\"; config/dribble.fll is the hand-crafted one)");
+  EXPECT_EQ(
+      first(parse("[task]\nkind = \"dribble\"\ndribble_flc = \"d.fll\"\ntarget_radius_mm = 0\n")),
+      "s.toml:4: task.target_radius_mm: expected a number in [1, 10000] mm");
+  const auto r = parse(
+      "[task]\nkind = \"dribble\"\ndribble_flc = \"d.fll\"\ntarget_x_mm = 1500\n"
+      "target_y_mm = -400\ntarget_radius_mm = 250\n");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  EXPECT_EQ(r.scenario->task.kind, TaskSpec::Kind::kDribble);
+  EXPECT_DOUBLE_EQ(r.scenario->task.target_x_m, 1.5);
+  EXPECT_DOUBLE_EQ(r.scenario->task.target_y_m, -0.4);
+  EXPECT_DOUBLE_EQ(r.scenario->task.target_radius_m, 0.25);
+  EXPECT_EQ(std::filesystem::path(r.scenario->task.dribble_flc_path).filename(), "d.fll");
+  const runtime::RobotConfig c = controller_config(*r.scenario, {});
+  EXPECT_EQ(c.behavior.task, behaviors::Task::kDribble);
+  EXPECT_DOUBLE_EQ(c.behavior.dribble_target_x_m, 1.5);
+  EXPECT_DOUBLE_EQ(c.behavior.dribble_target_y_m, -0.4);
 }
 
 TEST(Scenario, FileUnitsBecomeTheCodesUnits) {

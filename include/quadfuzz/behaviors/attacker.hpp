@@ -20,13 +20,21 @@
 
 namespace quadfuzz::behaviors {
 
-enum class State : int8_t { kLookForBall = 0, kApproachBall = 1, kAlignToGoal = 2, kKick = 3 };
-inline constexpr int kNumStates = 4;
+enum class State : int8_t {
+  kLookForBall = 0,
+  kApproachBall = 1,
+  kAlignToGoal = 2,
+  kKick = 3,
+  kDribble = 4
+};
+inline constexpr int kNumStates = 5;
 const char* to_string(State s) noexcept;
 
-/// What the attacker is for: the whole play (score), or only the approach of the paper's
-/// FLC experiments (reach the ball facing the goal; done when the FLC says STOP there).
-enum class Task : uint8_t { kAttack, kApproach };
+/// What the attacker is for: the whole play (score), only the approach of the paper's
+/// FLC experiments (reach the ball facing the goal; done when the FLC says STOP there), or
+/// dribbling the ball to a point on the pitch (LookForBall -> ApproachBall -> Dribble, the
+/// approach's alpha then the target's direction from the pose: docs/behaviours.md).
+enum class Task : uint8_t { kAttack, kApproach, kDribble };
 
 struct AttackerParams {
   Task task = Task::kAttack;
@@ -37,6 +45,12 @@ struct AttackerParams {
   double facing_ball_deg = 20;  // |theta| within this to align or kick
   double aligned_deg = 25;      // |alpha| within this: aligned, kick; beyond: align
   int kick_steps = 8;           // steps of a fast-walk kick
+  // After this many decisions in a row standing within near_m (the approach FLC's STOP, or
+  // no rule firing: the learned FLC's sets end before a ball under the chin) ApproachBall
+  // hands over to AlignToGoal even when the ball is further off the axis than
+  // facing_ball_deg. 0: never, the FSM waits for facing and an FLC that stops there stands
+  // still (the earlier form; seen in ODE standing 70 s at the ball).
+  int stand_hand_over_steps = 8;
   // The FLC's alpha while the map has no goal (flc_inputs): 0, the paper's; 180: behind.
   double unknown_goal_alpha_deg = 0;
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
@@ -46,6 +60,16 @@ struct AttackerParams {
   double glance_max_s = 0.7;       // the longest look up
   double glance_min_s = 0.25;      // the shortest (time for the head to get there)
   double glance_search_s = 4.0;    // the longest sweep for a goal the map does not know
+  // Landmark glances for the pose (docs/localisation.md): while tracking a ball further than
+  // landmark_glance_beyond_m, when no landmark has reached the filter for
+  // landmark_glance_after_s, look for at most landmark_glance_max_s at the landmark the pose
+  // estimate puts nearest the head's pan (at least glance_min_s, or until one is used).
+  // 0: never (the paper's attacker has no pose).
+  double landmark_glance_after_s = 0;
+  double landmark_glance_sigma_m = 0.3;  // ... or when the estimate's spread is wider than this
+  double landmark_glance_beyond_m = 0.8;
+  double landmark_glance_max_s = 0.6;
+  double dribble_target_x_m = 2.0, dribble_target_y_m = 0;  // Task::kDribble, field frame
   LookForBall::Params look;
   AlignToGoal::Params align;
   Kick::Params kick;
@@ -81,6 +105,7 @@ struct DecisionRecord {
   // The pose on the pitch at the decision (Localiser), and its sightings so far.
   localisation::PoseEstimate pose;
   int32_t landmarks_used = 0, landmarks_rejected = 0;
+  int32_t landmark_glances = 0;  // glances begun for the pose (AttackerParams)
 };
 
 struct AttackerInput {
@@ -99,25 +124,34 @@ struct AttackerOutput {
 class Attacker {
  public:
   static constexpr int kTransitionLog = 16;
-  Attacker(const AttackerParams& p, const ApproachBall& approach) noexcept;
+  /// `dribble`: the Dribble FLC (of the approach's form), needed by Task::kDribble; without
+  /// one that task never leaves ApproachBall.
+  Attacker(const AttackerParams& p, const ApproachBall& approach,
+           const ApproachBall* dribble = nullptr) noexcept;
   AttackerOutput step(const AttackerInput& in) noexcept;
 
   State state() const noexcept { return state_; }
   const DecisionRecord& record() const noexcept { return record_; }
   const LocalMap& map() const noexcept { return map_; }
   const Localiser& localiser() const noexcept { return loc_; }
-  /// The head targets of the last tick.
+  /// The head targets of the last tick, and the mode that moved them.
   const HeadAngles& head_targets() const noexcept { return head_.target(); }
+  HeadMode head_mode() const noexcept { return head_mode_; }
   /// Transitions since start, and the i-th most recent one (0: the last; i < the
   /// smaller of num_transitions() and kTransitionLog).
   int32_t num_transitions() const noexcept { return num_transitions_; }
+  /// Landmark glances begun since start.
+  int32_t landmark_glances() const noexcept { return landmark_glances_; }
   Transition recent_transition(int i) const noexcept;
   const AttackerParams& params() const noexcept { return p_; }
 
  private:
   State next_state(State s) const noexcept;
+  /// The FLC's inputs: the map's, with alpha toward the dribble target in Task::kDribble.
+  FlcInputs inputs() const noexcept;
   void enter(State s, int64_t utime) noexcept;
   HeadMode head_mode(HeadMode wanted, int64_t utime) noexcept;
+  bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;
 
   AttackerParams p_;
   LocalMap map_;
@@ -125,12 +159,14 @@ class Attacker {
   HeadController head_;
   LookForBall look_;
   ApproachBall approach_;
+  std::optional<ApproachBall> dribble_;
   AlignToGoal align_;
   Kick kick_;
   State state_ = State::kLookForBall, previous_ = State::kLookForBall;
   int64_t entered_utime_ = 0;
   bool started_ = false;
   int kick_steps_done_ = 0;
+  int approach_stands_ = 0;  // the approach FLC's decisions in a row to stand near the ball
   int64_t last_vision_utime_ = 0;
   bool have_vision_ = false;
   // head mode bookkeeping (for the scan phase and the glances)
@@ -138,6 +174,11 @@ class Attacker {
   int64_t head_mode_utime_ = 0;
   bool glancing_ = false, glance_for_unknown_ = false;
   int64_t glance_utime_ = 0, glance_end_utime_ = INT64_MIN / 2;
+  bool landmark_glancing_ = false;
+  int64_t landmark_glance_utime_ = 0, landmark_glance_end_utime_ = INT64_MIN / 2;
+  int64_t last_landmark_utime_ = INT64_MIN / 2;  // the last frame a landmark reached the filter
+  int32_t landmark_frames_ = 0;                  // the localiser's frame count then
+  int32_t landmark_glances_ = 0;
   int64_t last_utime_ = 0;
   HeadMode wanted_head_ = HeadMode::kScan;
   DecisionRecord record_;

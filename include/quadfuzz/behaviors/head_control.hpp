@@ -1,7 +1,9 @@
 // Head control: where the camera looks. Tracking keeps the ball (as the local map has it)
 // on the camera's axis; scanning sweeps the pan range at two tilts; looking at the goal
-// raises the head toward the goal's remembered bearing (sweeping the horizon if unknown). The
-// targets move at a bounded rate, so a mode change never jerks the head.
+// raises the head toward the goal's remembered bearing (sweeping the horizon if unknown);
+// looking at a landmark points the camera along a body-frame direction the caller sets (the
+// attacker's landmark glances for the pose). The targets move at a bounded rate, so a mode
+// change never jerks the head.
 #pragma once
 
 #include "quadfuzz/behaviors/local_map.hpp"
@@ -9,7 +11,7 @@
 
 namespace quadfuzz::behaviors {
 
-enum class HeadMode : uint8_t { kScan, kTrackBall, kLookAtGoal };
+enum class HeadMode : uint8_t { kScan, kTrackBall, kLookAtGoal, kLookAtLandmark };
 const char* to_string(HeadMode m) noexcept;
 
 struct HeadParams {
@@ -28,11 +30,14 @@ class HeadController {
   /// Targets after dt_s in `mode`; `mode_time_s` is the time since the mode began.
   HeadAngles step(HeadMode mode, double mode_time_s, const LocalMap& map, double dt_s) noexcept;
   void reset(const HeadAngles& start) noexcept { target_ = start; }
+  /// The direction (body frame) kLookAtLandmark points the camera along.
+  void set_landmark(const Direction& in_body) noexcept { landmark_ = in_body; }
   const HeadAngles& target() const noexcept { return target_; }
 
  private:
   HeadParams p_;
   HeadAngles target_;
+  Direction landmark_;
 };
 
 }  // namespace quadfuzz::behaviors

@@ -69,12 +69,18 @@ struct RunOptions {
   // samples); none when empty.
   std::function<void(const RunResult&)> progress;
   double progress_every_s = 60;
+  // The Dribble FLC (scenario task "dribble"; not owned, may be null: that task then never
+  // dribbles).
+  const behaviors::ApproachBall* dribble = nullptr;
 };
 
 struct RunResult {
   double sim_time_s = 0, wall_time_s = 0;
   int32_t steps = 0;  // decisions taken
   bool scored = false, fell = false, arrived = false, success = false;
+  // Task "dribble": the ball came within the target's radius; its closest approach, m.
+  bool reached = false;
+  double ball_to_target_min_m = -1;
   sim::Truth start, end;
   double heading_change_rad = 0;
   // Over the second half of the scenario's time (what the run had of it): the mean speed
@@ -113,9 +119,11 @@ struct RunResult {
 /// first motion of 5 mm): the simulated body's (runtime/sim_body.hpp).
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 /// The task's verdict on a finished run: walk: did not fall; attack: scored; approach: did
-/// not fall and ended in the success region. Sets r.success.
+/// not fall and ended in the success region; dribble: the ball reached the target and the
+/// robot did not fall. Sets r.success.
 void judge(RunResult& r, const scenario::TaskSpec& task) noexcept;
-/// The task is over: scored (attack, unless task.kickoffs), arrived (approach) or fell (either).
+/// The task is over: scored (attack, unless task.kickoffs), arrived (approach; dribble: the
+/// ball reached the target) or fell (any but walk).
 bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept;
 
 /// Runs `scenario` with the controller until its time, its step budget or (with

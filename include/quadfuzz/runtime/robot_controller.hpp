@@ -63,7 +63,9 @@ struct RobotOutput {
 
 class RobotController {
  public:
-  RobotController(const RobotConfig& config, const behaviors::ApproachBall& approach) noexcept;
+  /// `dribble`: the Dribble FLC for behaviors::Task::kDribble (copied; may be null).
+  RobotController(const RobotConfig& config, const behaviors::ApproachBall& approach,
+                  const behaviors::ApproachBall* dribble = nullptr) noexcept;
   RobotOutput step(const RobotInput& in) noexcept;
 
   const behaviors::Attacker& attacker() const noexcept { return attacker_; }

@@ -71,7 +71,7 @@ const char* to_string(PayoffSpec::Form f);
 /// What the controller is to do in the scenario, and when a run has succeeded. Plain data:
 /// the runners interpret it (the simulator itself does not).
 struct TaskSpec {
-  enum class Kind { kWalk, kAttack, kApproach } kind = Kind::kWalk;
+  enum class Kind { kWalk, kAttack, kApproach, kDribble } kind = Kind::kWalk;
   int max_steps = 0;     // decisions (one per step); 0: bounded by `seconds` only
   std::string flc_path;  // the approach-ball FLC (resolved); empty: none given
   int delay_steps = 1;   // the one-step actuation delay
@@ -89,6 +89,10 @@ struct TaskSpec {
   // behind: the FLC goes round the ball until it sees it). Unset: the robot
   // configuration's (behaviors::AttackerParams::unknown_goal_alpha_deg).
   std::optional<double> unknown_goal_alpha_rad;
+  // kDribble: walk the ball to (target_x, target_y) (field frame); success when the ball's
+  // centre comes within target_radius of it; dribble_flc: the Dribble FLC (resolved).
+  double target_x_m = 2.0, target_y_m = 0, target_radius_m = 0.3;
+  std::string dribble_flc_path;
   PayoffSpec payoff;  // [payoff]
 };
 const char* to_string(TaskSpec::Kind k);
