@@ -41,6 +41,10 @@ void check_scenario_or_exit(const std::string& program, const scenario::Scenario
   } catch (const std::runtime_error& e) {
     fail_and_exit(program, {where + e.what()});
   }
+  if (distributed && s.task.kind == scenario::TaskSpec::Kind::kDribble)
+    fail_and_exit(program,
+                  {where + "task.kind: \"dribble\" runs in lockstep only (quadfuzz-robot has "
+                           "no Dribble FLC yet); run it without --lcm-url"});
   if (distributed) return;
   std::vector<std::string> errors;
   for (const std::string& key : s.faults.distributed_only_keys())

@@ -97,7 +97,8 @@ State Attacker::next_state(State s) const noexcept {
       // Near the ball: kick when lined up with the goal, otherwise orbit (also while the
       // goal is unknown: orbiting turns the head's glances toward it).
       if (dist < p_.near_m && facing) return aligned ? State::kKick : State::kAlignToGoal;
-      // The FLC says it has arrived, a little off the axis: AlignToGoal turns to the ball.
+      // Standing at the ball a while (STOP, or no rule fired) a little off the axis:
+      // AlignToGoal turns to the ball first.
       if (dist < p_.near_m && p_.stand_hand_over_steps > 0 &&
           approach_stands_ >= p_.stand_hand_over_steps)
         return State::kAlignToGoal;
@@ -165,7 +166,7 @@ bool Attacker::landmark_glance(HeadMode wanted, int64_t utime) noexcept {
   // The landmark nearest the head's pan as the pose has it, within the pan's reach.
   const localisation::FieldMap& field = p_.localiser.field;
   const double pan = head_.target().pan_rad;
-  double best = -1, best_cost = 1e9;
+  double best_bearing = 0, best_cost = 1e9;
   for (int i = 0; i < field.count; ++i) {
     const localisation::Landmark& l = field.landmarks[static_cast<size_t>(i)];
     const double b =
@@ -174,11 +175,11 @@ bool Attacker::landmark_glance(HeadMode wanted, int64_t utime) noexcept {
     const double cost = std::fabs(b - pan);
     if (cost < best_cost) {
       best_cost = cost;
-      best = b;
+      best_bearing = b;
     }
   }
   if (best_cost > 1e8) return false;  // all behind: the next turn brings one round
-  head_.set_landmark({best, 0.0});
+  head_.set_landmark({best_bearing, 0.0});
   landmark_glancing_ = true;
   landmark_glance_utime_ = utime;
   ++landmark_glances_;
@@ -268,7 +269,8 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     r.state_time_s = seconds(in.utime - entered_utime_);
     r.command = d.command;
     r.head = d.head;
-    r.no_rule_fired = static_cast<int32_t>(approach_.no_rule_fired());
+    r.no_rule_fired = static_cast<int32_t>(approach_.no_rule_fired() +
+                                           (dribble_ ? dribble_->no_rule_fired() : 0));
     r.rejected_frames = static_cast<int32_t>(map_.rejected_frames());
     r.stale_frames = static_cast<int32_t>(map_.stale_frames());
     wanted_head_ = d.head;

@@ -128,6 +128,11 @@ qf_hostile(scenario_off_pitch "scenario_off_pitch.toml: robot: start (9000.0, 0.
 qf_hostile(scenario_bad_landmarks
            "landmarks_unknown_colour.toml:3: beacon[1].top: expected \"pink\", \"yellow\" or \"skyblue\""
            "${sim_cmd};--scenario;${hostile}/scenario_bad_landmarks.toml")
+# The dribble task exists in lockstep only: the distributed mode and the step model refuse it.
+qf_hostile(sim_distributed_dribble "dribble.toml: task.kind: \"dribble\" runs in lockstep only"
+           "${sim_cmd};--scenario;${PROJECT_SOURCE_DIR}/config/dribble.toml;--lcm-url;memq://")
+qf_hostile(eval_step_dribble "dribble.toml: task kind \"dribble\": --env step has no dribble"
+           "$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/dribble.toml;--env;step;--starts;${PROJECT_SOURCE_DIR}/config/starts_100_dribble.csv")
 # The distributed mode's bus faults in a lockstep run would do nothing: refused by name.
 qf_hostile(sim_lockstep_bus_faults "attacker_bus_faults.toml: faults.bus_drop: a fault of the distributed mode's bus"
            "${sim_cmd};--scenario;${PROJECT_SOURCE_DIR}/config/attacker_bus_faults.toml")

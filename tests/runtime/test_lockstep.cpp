@@ -173,9 +173,8 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
 TEST(Lockstep, WithTheHandCraftedFlcTheAttackerPassesThroughAllFourStates) {
   const std::array<bool, behaviors::kNumStates> visited =
       attack_scores(load("attacker.toml", "approach_ball.fll"));
-  for (const behaviors::State k :
-       {behaviors::State::kLookForBall, behaviors::State::kApproachBall,
-        behaviors::State::kAlignToGoal, behaviors::State::kKick})
+  for (const behaviors::State k : {behaviors::State::kLookForBall, behaviors::State::kApproachBall,
+                                   behaviors::State::kAlignToGoal, behaviors::State::kKick})
     EXPECT_TRUE(visited[static_cast<size_t>(k)]) << behaviors::to_string(k);
   EXPECT_FALSE(visited[static_cast<size_t>(behaviors::State::kDribble)]);  // the dribble task's
 }
