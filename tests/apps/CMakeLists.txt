@@ -131,6 +131,8 @@ qf_hostile(scenario_bad_landmarks
 # The dribble task exists in lockstep only: the distributed mode and the step model refuse it.
 qf_hostile(sim_distributed_dribble "dribble.toml: task.kind: \"dribble\" runs in lockstep only"
            "${sim_cmd};--scenario;${PROJECT_SOURCE_DIR}/config/dribble.toml;--lcm-url;memq://")
+qf_hostile(robot_dribble "dribble.toml: task.kind: \"dribble\" is not in the distributed mode yet"
+           "$<TARGET_FILE:quadfuzz-robot>;--scenario;${PROJECT_SOURCE_DIR}/config/dribble.toml;--lcm-url;memq://;--seconds;1")
 qf_hostile(eval_step_dribble "dribble.toml: task kind \"dribble\": --env step has no dribble"
            "$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/dribble.toml;--env;step;--starts;${PROJECT_SOURCE_DIR}/config/starts_100_dribble.csv")
 # The distributed mode's bus faults in a lockstep run would do nothing: refused by name.
