@@ -116,10 +116,8 @@ nlohmann::json run_record(size_t i, const scenario::Scenario& sc, const runtime:
                            {"solver_messages", solver_messages},
                            {"diagnosis", std::move(why)}};
   record.update(localisation_json(r));
-  if (sc.task.kind == scenario::TaskSpec::Kind::kDribble) {
-    record["reached"] = r.reached;
+  if (sc.task.kind == scenario::TaskSpec::Kind::kDribble)  // "arrived": the ball got there
     record["ball_to_target_min_mm"] = r.ball_to_target_min_m * 1e3;
-  }
   return record;
 }
 

@@ -13,6 +13,11 @@ double seconds(int64_t us) {
   return static_cast<double>(us) * 1e-6;
 }
 
+/// The body-frame bearing of the field point (x, y) seen from `pose`, wrapped to (-pi, pi].
+double bearing_from(const localisation::PoseEstimate& pose, double x_m, double y_m) {
+  return wrap_angle(std::atan2(y_m - pose.y_m, x_m - pose.x_m) - pose.heading_rad);
+}
+
 }  // namespace
 
 const char* to_string(State s) noexcept {
@@ -43,13 +48,10 @@ Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach,
       align_(p.align),
       kick_(p.kick) {}
 
-FlcInputs Attacker::inputs() const noexcept {
+FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcept {
   FlcInputs in = flc_inputs(map_, p_.unknown_goal_alpha_deg);
   if (p_.task == Task::kDribble) {
-    const localisation::PoseEstimate pose = loc_.pose();
-    const double target = std::atan2(p_.dribble_target_y_m - pose.y_m,
-                                     p_.dribble_target_x_m - pose.x_m) -
-                          pose.heading_rad;  // body frame
+    const double target = bearing_from(pose, p_.dribble_target_x_m, p_.dribble_target_y_m);
     in.alpha_deg = wrap_angle(target - map_.ball().bearing_rad()) * 180 / M_PI;
   }
   return in;
@@ -71,25 +73,24 @@ void Attacker::enter(State s, int64_t utime) noexcept {
   approach_stands_ = 0;
 }
 
-State Attacker::next_state(State s) const noexcept {
+State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
   const Landmark& ball = map_.ball();
   const bool ball_recent = ball.known && ball.age_s <= p_.ball_lost_s;
   if (s == State::kLookForBall)
     return ball.known && ball.age_s <= p_.ball_found_s ? State::kApproachBall : s;
   if (!ball_recent) return State::kLookForBall;
   if (p_.task == Task::kApproach) return State::kApproachBall;
-  const FlcInputs in = flc_inputs(map_);
   const double dist = ball.distance_m();
   const bool facing = std::fabs(in.theta_deg) <= p_.facing_ball_deg;
+  // Standing at the ball a while (STOP, or no rule fired), perhaps a little off the axis.
+  const bool stood = p_.stand_hand_over_steps > 0 && approach_stands_ >= p_.stand_hand_over_steps;
   if (p_.task == Task::kDribble) {
     // Dribble from behind the ball as seen from the target (the approach FLC, whose alpha is
     // the target's, lines it up), or once the approach stands at the ball; back beyond far_m.
     if (!dribble_) return State::kApproachBall;
     if (s == State::kDribble) return dist > p_.far_m ? State::kApproachBall : s;
-    const bool lined_up = facing && std::fabs(inputs().alpha_deg) <= p_.aligned_deg;
-    const bool stands =
-        p_.stand_hand_over_steps > 0 && approach_stands_ >= p_.stand_hand_over_steps;
-    return dist < p_.near_m && (lined_up || stands) ? State::kDribble : State::kApproachBall;
+    const bool lined_up = facing && std::fabs(in.alpha_deg) <= p_.aligned_deg;
+    return dist < p_.near_m && (lined_up || stood) ? State::kDribble : State::kApproachBall;
   }
   const bool aligned = map_.goal().known && std::fabs(in.alpha_deg) <= p_.aligned_deg;
   switch (s) {
@@ -97,11 +98,8 @@ State Attacker::next_state(State s) const noexcept {
       // Near the ball: kick when lined up with the goal, otherwise orbit (also while the
       // goal is unknown: orbiting turns the head's glances toward it).
       if (dist < p_.near_m && facing) return aligned ? State::kKick : State::kAlignToGoal;
-      // Standing at the ball a while (STOP, or no rule fired) a little off the axis:
-      // AlignToGoal turns to the ball first.
-      if (dist < p_.near_m && p_.stand_hand_over_steps > 0 &&
-          approach_stands_ >= p_.stand_hand_over_steps)
-        return State::kAlignToGoal;
+      // Stood there off the axis: AlignToGoal turns to the ball first.
+      if (dist < p_.near_m && stood) return State::kAlignToGoal;
       return s;
     case State::kAlignToGoal:
       if (dist > p_.far_m) return State::kApproachBall;
@@ -169,8 +167,7 @@ bool Attacker::landmark_glance(HeadMode wanted, int64_t utime) noexcept {
   double best_bearing = 0, best_cost = 1e9;
   for (int i = 0; i < field.count; ++i) {
     const localisation::Landmark& l = field.landmarks[static_cast<size_t>(i)];
-    const double b =
-        std::remainder(std::atan2(l.y_m - pose.y_m, l.x_m - pose.x_m) - pose.heading_rad, 2 * M_PI);
+    const double b = bearing_from(pose, l.x_m, l.y_m);
     if (std::fabs(b) > p_.head.max_pan_rad) continue;
     const double cost = std::fabs(b - pan);
     if (cost < best_cost) {
@@ -209,11 +206,14 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
   }
   AttackerOutput out;
   if (in.decide) {
-    const State next = next_state(state_);
+    // The pose and the FLC's inputs once for the decision (the state and the behaviour).
+    const localisation::PoseEstimate pose = loc_.pose();
+    const FlcInputs flc_in = inputs(pose);
+    const State next = next_state(state_, flc_in);
     if (next != state_) enter(next, in.utime);
     DecisionRecord& r = record_;
     r.utime = in.utime;
-    r.flc = inputs();
+    r.flc = flc_in;
     r.flc_used = false;
     r.rule_fired = false;
     r.flc_output = 0;
@@ -259,7 +259,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     }
     if (!have_vision_ || seconds(in.utime - last_vision_utime_) > p_.vision_timeout_s)
       ++r.stale_vision;
-    r.pose = loc_.pose();
+    r.pose = pose;
     r.landmarks_used = loc_.counts().used;
     r.landmark_glances = landmark_glances_;
     r.landmarks_rejected = loc_.counts().rejected;

@@ -57,7 +57,7 @@ void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
       r.success = !r.fell && in_success_region(task, r.final);
       break;
     case scenario::TaskSpec::Kind::kDribble:
-      r.success = !r.fell && r.reached;
+      r.success = !r.fell && r.arrived;
       break;
   }
 }
@@ -108,7 +108,7 @@ class LockstepDriver {
     in.accel_m_s2 = {js.accel_m_s2[0], js.accel_m_s2[1], js.accel_m_s2[2]};
     const RobotOutput out = ctl_->step(in);
     if (task_.kind == scenario::TaskSpec::Kind::kDribble && body_) {
-      const Eigen::Vector3d b = body_->world().truth().ball;
+      const Eigen::Vector3d& b = body_->truth().ball;
       const double d = std::hypot(b.x() - task_.target_x_m, b.y() - task_.target_y_m);
       if (ball_target_min_m_ < 0 || d < ball_target_min_m_) ball_target_min_m_ = d;
       arrived_ = arrived_ || d <= task_.target_radius_m;
@@ -158,7 +158,7 @@ class LockstepDriver {
  private:
   // The controller's pose against the truth at a decision; after a kidnap, the recovery.
   void judge_pose(const localisation::PoseEstimate& e, int64_t now) {
-    const sim::Truth t = body_->world().truth();
+    const sim::Truth& t = body_->truth();
     const double err =
         std::hypot(e.x_m - t.body.translation().x(), e.y_m - t.body.translation().y());
     const double heading_err = std::fabs(std::remainder(e.heading_rad - t.heading_rad, 2 * M_PI));
@@ -170,7 +170,7 @@ class LockstepDriver {
   }
 
   void record(const joint_state_t& js, int64_t now, gait::StepCommand command) {
-    const sim::Truth t = body_->world().truth();
+    const sim::Truth& t = body_->truth();
     StepSample s;
     s.utime = now;
     s.step = ctl_->decisions();
@@ -243,10 +243,7 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
   res.tick_p99_us = static_cast<double>(tick_ns.percentile(0.99)) * 1e-3;
   res.tick_max_us = static_cast<double>(tick_ns.max_ns()) * 1e-3;
   res.arrived = driver.arrived();
-  if (sc.task.kind == scenario::TaskSpec::Kind::kDribble) {
-    res.reached = driver.arrived();
-    res.ball_to_target_min_m = driver.ball_to_target_min_m();
-  }
+  res.ball_to_target_min_m = driver.ball_to_target_min_m();
   res.steps = driver.controller().decisions();
   res.samples = std::move(driver.samples());
   res.motion = driver.controller().motion().counters();

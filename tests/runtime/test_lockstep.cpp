@@ -147,7 +147,7 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   o.dribble = &dribble;
   const RunResult r = run_lockstep(*s.scenario, *robot.robot, c, approach, o);
   EXPECT_TRUE(r.success);
-  EXPECT_TRUE(r.reached);
+  EXPECT_TRUE(r.arrived);
   EXPECT_FALSE(r.fell);
   EXPECT_LE(r.ball_to_target_min_m, s.scenario->task.target_radius_m);
   const double ball_start = std::hypot(s.scenario->ball.x() - s.scenario->task.target_x_m,
@@ -164,7 +164,7 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   RunOptions without;
   without.record_samples = true;
   const RunResult n = run_lockstep(same, *robot.robot, c, approach, without);
-  EXPECT_FALSE(n.reached);
+  EXPECT_FALSE(n.arrived);
   EXPECT_FALSE(n.success);
   for (const StepSample& x : n.samples)
     EXPECT_NE(x.state, behaviors::State::kDribble);

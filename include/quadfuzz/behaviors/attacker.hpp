@@ -146,9 +146,11 @@ class Attacker {
   const AttackerParams& params() const noexcept { return p_; }
 
  private:
-  State next_state(State s) const noexcept;
-  /// The FLC's inputs: the map's, with alpha toward the dribble target in Task::kDribble.
-  FlcInputs inputs() const noexcept;
+  /// The state for this decision, from the decision's FLC inputs (inputs()).
+  State next_state(State s, const FlcInputs& in) const noexcept;
+  /// The FLC's inputs: the map's, with alpha toward the dribble target (by `pose`) in
+  /// Task::kDribble.
+  FlcInputs inputs(const localisation::PoseEstimate& pose) const noexcept;
   void enter(State s, int64_t utime) noexcept;
   HeadMode head_mode(HeadMode wanted, int64_t utime) noexcept;
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;

@@ -78,8 +78,8 @@ struct RunResult {
   double sim_time_s = 0, wall_time_s = 0;
   int32_t steps = 0;  // decisions taken
   bool scored = false, fell = false, arrived = false, success = false;
-  // Task "dribble": the ball came within the target's radius; its closest approach, m.
-  bool reached = false;
+  // arrived: approach, the FLC said STOP at the ball; dribble, the ball came within the
+  // target's radius. Dribble: the ball's closest approach to the target, m (-1: other tasks).
   double ball_to_target_min_m = -1;
   sim::Truth start, end;
   double heading_change_rad = 0;

@@ -79,6 +79,8 @@ class SimBody {
   /// the time) if the simulation diverged.
   RunResult finish(std::chrono::steady_clock::time_point started) const;
   const sim::World& world() const { return *world_; }
+  /// The ground truth after the last physics step (world().truth(), kept).
+  const sim::Truth& truth() const { return truth_; }
   double heading_change_rad() const { return heading_.change_rad(); }
 
  private:
