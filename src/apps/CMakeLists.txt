@@ -11,8 +11,9 @@ foreach(dir config models)
 endforeach()
 if(NOT QF_CORE_ONLY)
 add_executable(quadfuzz main.cpp flc_command.cpp motion_command.cpp sim_command.cpp setup.cpp robot_setup.cpp
-                        data_dir.cpp csv.cpp eval_command.cpp identify_command.cpp learn_command.cpp learn_gait_command.cpp)
-target_link_libraries(quadfuzz PRIVATE quadfuzz::fuzzy quadfuzz::runtime_lcm quadfuzz::lockstep quadfuzz::learning quadfuzz::config quadfuzz::trials CLI11::CLI11
+                        data_dir.cpp csv.cpp eval_command.cpp identify_command.cpp learn_command.cpp learn_gait_command.cpp
+                        match_command.cpp)
+target_link_libraries(quadfuzz PRIVATE quadfuzz::fuzzy quadfuzz::runtime_lcm quadfuzz::lockstep quadfuzz::learning quadfuzz::config quadfuzz::trials quadfuzz::match CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 qf_warnings(quadfuzz)
 install(TARGETS quadfuzz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,6 +8,7 @@
 #include "identify_command.hpp"
 #include "learn_command.hpp"
 #include "learn_gait_command.hpp"
+#include "match_command.hpp"
 #include "motion_command.hpp"
 #include "sim_command.hpp"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   quadfuzz::apps::add_identify_command(app);
   quadfuzz::apps::add_learn_command(app);
   quadfuzz::apps::add_learn_gait_command(app);
+  quadfuzz::apps::add_match_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,4 +3,5 @@
 # Eigen only (via fuzzy and gait).
 qf_add_module(behaviors CORE
   SOURCES perception.cpp local_map.cpp head_control.cpp behaviors.cpp attacker.cpp localiser.cpp
+          team.cpp
   DEPS quadfuzz::fuzzy quadfuzz::gait quadfuzz::localisation)

@@ -57,6 +57,12 @@ FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcep
   return in;
 }
 
+void Attacker::restart(double x_m, double y_m, double heading_rad, int64_t utime) noexcept {
+  loc_.reset_to(x_m, y_m, heading_rad, 0.1, 0.1);
+  map_.reset();
+  if (state_ != State::kLookForBall) enter(State::kLookForBall, utime);
+}
+
 Transition Attacker::recent_transition(int i) const noexcept {
   const int n = num_transitions_ < kTransitionLog ? num_transitions_ : kTransitionLog;
   if (i < 0 || i >= n) return {};

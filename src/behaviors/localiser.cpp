@@ -18,6 +18,14 @@ void Localiser::move(const Odometry& o) noexcept {
   pending_.dtheta_rad += o.dtheta_rad;
 }
 
+void Localiser::reset_to(double x_m, double y_m, double heading_rad, double sigma_m,
+                         double sigma_rad) noexcept {
+  pending_ = {};
+  filter_.reset_to(static_cast<float>(x_m), static_cast<float>(y_m),
+                   static_cast<float>(heading_rad), static_cast<float>(sigma_m),
+                   static_cast<float>(sigma_rad));
+}
+
 void Localiser::observe(const VisionFrame& v) noexcept {
   if (!p_.enabled) return;
   filter_.predict(static_cast<float>(pending_.dx_m), static_cast<float>(pending_.dy_m),

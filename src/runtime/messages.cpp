@@ -23,7 +23,54 @@ behaviors::VisionFrame from_message(const vision_t& m) noexcept {
     v.landmarks[static_cast<size_t>(i)] = {
         l.kind, l.top_colour, l.bottom_colour, {l.bearing_rad, l.elevation_rad}, l.size_px};
   }
+  v.num_robots = std::clamp<int>(m.num_robots, 0, behaviors::VisionFrame::kMaxRobots);
+  for (int i = 0; i < v.num_robots; ++i) {
+    const robot_seen_t& r = m.robots[i];
+    v.robots[static_cast<size_t>(i)] = {r.team, {r.bearing_rad, r.elevation_rad}, r.size_px};
+  }
   return v;
+}
+
+behaviors::TeamMessage from_message(const team_t& m) noexcept {
+  behaviors::TeamMessage t;
+  t.utime = m.utime;
+  t.seq = m.seq;
+  t.team = m.team;
+  t.robot = m.robot;
+  t.pose = {static_cast<float>(m.x_m), static_cast<float>(m.y_m), static_cast<float>(m.heading_rad),
+            static_cast<float>(m.pose_sigma_m), static_cast<float>(m.pose_sigma_heading_rad)};
+  t.ball_known = m.ball_known;
+  t.ball_x_m = m.ball_x_m;
+  t.ball_y_m = m.ball_y_m;
+  t.ball_age_s = m.ball_age_s;
+  t.role = static_cast<behaviors::Role>(m.role);
+  t.intention = static_cast<behaviors::Intention>(m.intention);
+  t.cost_to_ball_s = m.cost_to_ball_s;
+  return t;
+}
+
+team_t to_message(const behaviors::TeamMessage& t) noexcept {
+  static_assert(static_cast<int>(behaviors::Role::kDefender) == team_t::DEFENDER &&
+                behaviors::kNumRoles == team_t::NUM_ROLES);
+  static_assert(static_cast<int>(behaviors::Intention::kWait) == team_t::WAIT);
+  team_t m{};
+  m.utime = t.utime;
+  m.seq = t.seq;
+  m.team = t.team;
+  m.robot = t.robot;
+  m.x_m = t.pose.x_m;
+  m.y_m = t.pose.y_m;
+  m.heading_rad = t.pose.heading_rad;
+  m.pose_sigma_m = t.pose.sigma_m;
+  m.pose_sigma_heading_rad = t.pose.sigma_heading_rad;
+  m.ball_known = t.ball_known;
+  m.ball_x_m = t.ball_x_m;
+  m.ball_y_m = t.ball_y_m;
+  m.ball_age_s = t.ball_age_s;
+  m.role = static_cast<int8_t>(t.role);
+  m.intention = static_cast<int8_t>(t.intention);
+  m.cost_to_ball_s = t.cost_to_ball_s;
+  return m;
 }
 
 vision_t to_message(const behaviors::VisionFrame& v) noexcept {
@@ -47,6 +94,13 @@ vision_t to_message(const behaviors::VisionFrame& v) noexcept {
     const behaviors::LandmarkSighting& l = v.landmarks[static_cast<size_t>(i)];
     m.landmarks[i] = {l.kind,   l.top, l.bottom, l.direction.bearing_rad, l.direction.elevation_rad,
                       l.size_px};
+  }
+  static_assert(behaviors::VisionFrame::kMaxRobots == vision_t::MAX_ROBOTS);
+  m.num_robots =
+      static_cast<int8_t>(std::clamp(v.num_robots, 0, static_cast<int>(vision_t::MAX_ROBOTS)));
+  for (int i = 0; i < m.num_robots; ++i) {
+    const behaviors::RobotSighting& r = v.robots[static_cast<size_t>(i)];
+    m.robots[i] = {r.team, r.direction.bearing_rad, r.direction.elevation_rad, r.size_px};
   }
   return m;
 }

@@ -73,7 +73,9 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   RobotOutput out;
   if (ai.decide) {
     out.decided = true;
-    out.decided_command = config_.fixed_command ? *config_.fixed_command : ao.command;
+    gait::StepCommand c = config_.fixed_command ? *config_.fixed_command : ao.command;
+    if (team_ && !config_.fixed_command) c = team_->decide(attacker_, c, in.utime);
+    out.decided_command = in.stand ? gait::StepCommand::kStop : c;
     executing_ = delay_.push(out.decided_command);
     ++decisions_;
     out.sent_new = true;

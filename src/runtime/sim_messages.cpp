@@ -36,6 +36,12 @@ behaviors::VisionFrame vision_frame(const sim::VisionReading& v, const behaviors
                                            {l.bearing_rad, l.elevation_rad},
                                            l.size_px};
   }
+  static_assert(sim::VisionReading::kMaxRobots == behaviors::VisionFrame::kMaxRobots);
+  f.num_robots = v.num_robots;
+  for (int i = 0; i < v.num_robots; ++i) {
+    const sim::RobotReading& r = v.robots[static_cast<size_t>(i)];
+    f.robots[static_cast<size_t>(i)] = {r.team, {r.bearing_rad, r.elevation_rad}, r.size_px};
+  }
   return f;
 }
 

@@ -22,31 +22,70 @@ bool in_view(const CameraSpec& c, const Direction& d) {
          std::fabs(d.elevation) <= c.vfov_rad / 2;
 }
 
-// Does the segment a -> b pass through a goal post (vertical cylinder, both goals)?
-bool blocked_by_posts(const Vec3& a, const Vec3& b, const FieldSpec& f) {
-  for (double side : {-1.0, 1.0}) {
-    for (double py : {-f.goal_width_m / 2, f.goal_width_m / 2}) {
-      const Eigen::Vector2d c(side * (f.length_m / 2 + f.post_radius_m), py);
-      const Eigen::Vector2d a2 = a.head<2>(), d2 = (b - a).head<2>();
-      const double len2 = d2.squaredNorm();
-      if (len2 <= 0) continue;
-      const double t = std::clamp((c - a2).dot(d2) / len2, 0.0, 1.0);
-      const double z = a.z() + t * (b.z() - a.z());
-      if ((a2 + t * d2 - c).norm() < f.post_radius_m && z >= 0 && z <= f.goal_height_m) return true;
-    }
-  }
+// Does the segment a -> b pass through the vertical cylinder at c (standing on the ground)?
+bool through_cylinder(const Vec3& a, const Vec3& b, const Eigen::Vector2d& c, double radius,
+                      double height) {
+  const Eigen::Vector2d a2 = a.head<2>(), d2 = (b - a).head<2>();
+  const double len2 = d2.squaredNorm();
+  if (len2 <= 0) return false;
+  const double t = std::clamp((c - a2).dot(d2) / len2, 0.0, 1.0);
+  const double z = a.z() + t * (b.z() - a.z());
+  return (a2 + t * d2 - c).norm() < radius && z >= 0 && z <= height;
+}
+
+// Does the segment a -> b pass through a goal post (both goals) or another robot?
+bool blocked(const Vec3& a, const Vec3& b, const FieldSpec& f,
+             std::span<const RobotObstacle> robots) {
+  for (double side : {-1.0, 1.0})
+    for (double py : {-f.goal_width_m / 2, f.goal_width_m / 2})
+      if (through_cylinder(a, b, {side * (f.length_m / 2 + f.post_radius_m), py}, f.post_radius_m,
+                           f.goal_height_m))
+        return true;
+  for (const RobotObstacle& r : robots)
+    if (through_cylinder(a, b, {r.x_m, r.y_m}, r.radius_m, r.height_m)) return true;
   return false;
+}
+
+// The other robots in view, nearest first (at most VisionReading::kMaxRobots), each seen
+// unless another one hides its centre.
+void add_robots(const CameraSpec& cam, const Pose& camera, const FieldSpec& field,
+                std::span<const RobotObstacle> robots, VisionReading& r) {
+  std::array<std::pair<double, size_t>, 16> order{};
+  size_t n = 0;
+  for (size_t i = 0; i < robots.size() && n < order.size(); ++i) {
+    const RobotObstacle& o = robots[i];
+    const Vec3 centre(o.x_m, o.y_m, o.height_m / 2);
+    const Direction d = direction(camera, centre);
+    if (in_view(cam, d)) order[n++] = {d.distance, i};
+  }
+  std::sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n));
+  for (size_t k = 0; k < n && r.num_robots < VisionReading::kMaxRobots; ++k) {
+    const RobotObstacle& o = robots[order[k].second];
+    const Vec3 centre(o.x_m, o.y_m, o.height_m / 2);
+    // Its own cylinder does not hide it: only the others and the posts.
+    bool hidden = false;
+    for (size_t j = 0; j < robots.size() && !hidden; ++j)
+      if (j != order[k].second)
+        hidden = through_cylinder(camera.translation(), centre, {robots[j].x_m, robots[j].y_m},
+                                  robots[j].radius_m, robots[j].height_m);
+    if (hidden || blocked(camera.translation(), centre, field, {})) continue;
+    const Direction d = direction(camera, centre);
+    const Vec3 c = camera.inverse() * centre;
+    r.robots[static_cast<size_t>(r.num_robots++)] = {o.team, d.bearing, d.elevation,
+                                                     cam.focal_px * 2 * o.radius_m / c.x()};
+  }
 }
 
 }  // namespace
 
 VisionReading observe_exact(const CameraSpec& cam, const Pose& camera, const Vec3& ball,
-                            double ball_radius_m, const FieldSpec& field) {
+                            double ball_radius_m, const FieldSpec& field,
+                            std::span<const RobotObstacle> robots) {
   VisionReading r;
   const Direction db = direction(camera, ball);
   const double px = db.distance > 0 ? cam.focal_px * 2 * ball_radius_m / db.distance : 0;
   if (in_view(cam, db) && px >= cam.min_ball_px &&
-      !blocked_by_posts(camera.translation(), ball, field)) {
+      !blocked(camera.translation(), ball, field, robots)) {
     r.ball_seen = true;
     r.ball_px = px;
     r.ball_bearing_rad = db.bearing;
@@ -89,15 +128,17 @@ VisionReading observe_exact(const CameraSpec& cam, const Pose& camera, const Vec
     const Vec3 c = camera.inverse() * centre;
     const double size_px = c.x() > 0 ? cam.focal_px * 2 * field.beacon_band_m / c.x() : 0;
     if (in_view(cam, d) && size_px >= cam.min_landmark_px &&
-        !blocked_by_posts(camera.translation(), centre, field))
+        !blocked(camera.translation(), centre, field, robots))
       add(LandmarkReading::Kind::kBeacon, b.top, b.bottom, d, size_px);
   }
+  add_robots(cam, camera, field, robots, r);
   return r;
 }
 
 VisionReading Camera::observe(const Pose& camera, const Vec3& ball, double ball_radius_m,
-                              const FieldSpec& field, int64_t utime) {
-  VisionReading r = observe_exact(spec_, camera, ball, ball_radius_m, field);
+                              const FieldSpec& field, int64_t utime,
+                              std::span<const RobotObstacle> robots) {
+  VisionReading r = observe_exact(spec_, camera, ball, ball_radius_m, field, robots);
   r.utime = utime;
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -150,6 +191,24 @@ VisionReading Camera::observe(const Pose& camera, const Vec3& ball, double ball_
   for (int i = kept; i < VisionReading::kMaxLandmarks; ++i)
     r.landmarks[static_cast<size_t>(i)] = {};
   r.num_landmarks = kept;
+  // The other robots (a match only: a single robot's frames draw nothing here), with the
+  // landmarks' noise and dropout, a fixed count of numbers per slot.
+  if (!robots.empty()) {
+    int seen = 0;
+    for (int i = 0; i < VisionReading::kMaxRobots; ++i) {
+      const double drop = u01(robot_rng_), eb = n01(robot_rng_), ee = n01(robot_rng_),
+                   es = n01(robot_rng_);
+      if (i >= r.num_robots || drop < spec_.landmark_dropout) continue;
+      RobotReading o = r.robots[static_cast<size_t>(i)];
+      o.bearing_rad += spec_.landmark_bearing_sigma_rad * eb;
+      o.elevation_rad += spec_.landmark_bearing_sigma_rad * ee;
+      o.size_px = std::max(0.0, o.size_px * (1 + spec_.landmark_px_sigma_rel * es));
+      r.robots[static_cast<size_t>(seen++)] = o;
+    }
+    for (int i = seen; i < VisionReading::kMaxRobots; ++i)
+      r.robots[static_cast<size_t>(i)] = {};
+    r.num_robots = seen;
+  }
   return r;
 }
 

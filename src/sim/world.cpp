@@ -92,10 +92,15 @@ std::optional<FieldSpec> FieldSpec::preset_named(const std::string& name) {
   return std::nullopt;
 }
 
-struct World::Impl {
-  dWorldID world = nullptr;
-  dSpaceID static_space = nullptr, robot_space = nullptr;
-  dJointGroupID contacts = nullptr;
+// A geom's data: what it is and, for a robot's, which robot.
+struct GeomTag {
+  Tag kind = Tag::kGround;
+  int robot = -1;
+};
+
+// One robot: a body per link, a hinge per joint, its servos' state and faults.
+struct RobotBody {
+  dSpaceID space = nullptr;
   std::vector<dBodyID> bodies;    // one per link
   std::vector<Pose> com_in_link;  // body (COM) frame in the link frame
   std::array<dJointID, kNumJoints> hinges{};
@@ -103,26 +108,38 @@ struct World::Impl {
   JointArray target_rate{};  // feed-forward: the targets' rate of change, rad/s
   int64_t last_target_utime = -1;
   JointArray lo{}, hi{}, effort{}, vmax{};
-  std::array<ServoFault, kNumJoints> fault{};  // kNone
+  std::array<World::ServoFault, kNumJoints> fault{};  // kNone
   JointArray fault_strength{};
   uint64_t saturations = 0;  // servo commands cut to vmax
+};
+
+struct World::Impl {
+  dWorldID world = nullptr;
+  dSpaceID static_space = nullptr;
+  dJointGroupID contacts = nullptr;
+  std::vector<RobotBody> robots;
   dBodyID ball = nullptr;
   dGeomID ball_geom = nullptr;
-  bool ball_on_ground = false;  // this step's collision found a ball-ground contact
-  bool scored = false;          // the ball has been in the goal since the last reset
-  std::deque<Tag> tags;         // the geoms' data pointers point here (a deque never moves them)
+  bool ball_on_ground = false;    // this step's collision found a ball-ground contact
+  bool scored = false;            // the ball has been in the goal since the last reset
+  int last_touch = -1;            // the robot that touched the ball last
+  std::vector<uint8_t> touching;  // robots x robots: in contact in this step
+  std::deque<GeomTag> tags;       // the geoms' data pointers point here (a deque never moves them)
   const WorldSpec* spec = nullptr;
 
-  Tag* tag(Tag t) {
-    tags.push_back(t);
+  GeomTag* tag(Tag t, int robot = -1) {
+    tags.push_back({t, robot});
     return &tags.back();
   }
+  RobotBody& body(int i) { return robots.at(static_cast<size_t>(i)); }
+  const RobotBody& body(int i) const { return robots.at(static_cast<size_t>(i)); }
 
-  // The constructor's parts: the pitch (ground, goals, walls), the robot (a body per link,
+  // The constructor's parts: the pitch (ground, goals, walls), a robot (a body per link,
   // a hinge per joint) and the ball.
   void add_pitch(const FieldSpec& f);
-  void add_robot(const RobotDescription& robot);
+  void add_robot(const RobotDescription& robot, int index);
   void add_ball(const BallSpec& b);
+  void collide();
 
   static void near(void* data, dGeomID a, dGeomID b) {
     auto* self = static_cast<Impl*>(data);
@@ -130,11 +147,12 @@ struct World::Impl {
       dSpaceCollide2(a, b, data, &near);
       return;
     }
-    const Tag ta = *static_cast<Tag*>(dGeomGetData(a));
-    const Tag tb = *static_cast<Tag*>(dGeomGetData(b));
+    const GeomTag ga = *static_cast<GeomTag*>(dGeomGetData(a));
+    const GeomTag gb = *static_cast<GeomTag*>(dGeomGetData(b));
+    const Tag ta = ga.kind, tb = gb.kind;
     const bool robot_a = ta == Tag::kPaw || ta == Tag::kRobot;
     const bool robot_b = tb == Tag::kPaw || tb == Tag::kRobot;
-    if (robot_a && robot_b) return;  // no self-collision
+    if (robot_a && robot_b && ga.robot == gb.robot) return;  // no self-collision
     const bool static_a = ta == Tag::kGround || ta == Tag::kStatic;
     const bool static_b = tb == Tag::kGround || tb == Tag::kStatic;
     if (static_a && static_b) return;
@@ -151,6 +169,7 @@ struct World::Impl {
     const bool paw = ta == Tag::kPaw || tb == Tag::kPaw;
     if (ball) {
       const bool with_robot = robot_a || robot_b;
+      if (with_robot) self->last_touch = robot_a ? ga.robot : gb.robot;
       sp.mu = with_robot ? s.ball.robot_friction : s.ball.ground_friction;
       sp.mode |= dContactBounce;
       sp.bounce = s.ball.bounce;
@@ -159,6 +178,11 @@ struct World::Impl {
       // three extra rows made the exact (Dantzig) solver's LCP degenerate whenever the
       // ball came to rest ("LCP internal error, s <= 0" every step).
       if (ta == Tag::kGround || tb == Tag::kGround) self->ball_on_ground = true;
+    } else if (robot_a && robot_b) {
+      const size_t n = self->robots.size();
+      self->touching[static_cast<size_t>(ga.robot) * n + static_cast<size_t>(gb.robot)] = 1;
+      self->touching[static_cast<size_t>(gb.robot) * n + static_cast<size_t>(ga.robot)] = 1;
+      sp.mu = s.physics.body_friction;
     } else {
       sp.mu = paw ? s.physics.paw_friction : s.physics.body_friction;
     }
@@ -324,15 +348,16 @@ void World::Impl::add_pitch(const FieldSpec& f) {
   }
 }
 
-void World::Impl::add_robot(const RobotDescription& robot) {
-  Impl& m = *this;
+void World::Impl::add_robot(const RobotDescription& robot, int index) {
+  RobotBody& m = body(index);
+  m.space = dSimpleSpaceCreate(nullptr);
   // The robot: one body per link at its zero pose, geoms offset from the COM.
   const size_t n = robot.links.size();
   m.bodies.resize(n);
   m.com_in_link.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const LinkInfo& l = robot.links[i];
-    dBodyID b = dBodyCreate(m.world);
+    dBodyID b = dBodyCreate(world);
     Pose com = Pose::Identity();
     com.translation() = l.com;
     m.com_in_link[i] = com;
@@ -346,13 +371,13 @@ void World::Impl::add_robot(const RobotDescription& robot) {
       dGeomID g = nullptr;
       switch (s.kind) {
         case Shape::Kind::kBox:
-          g = dCreateBox(m.robot_space, s.box_size.x(), s.box_size.y(), s.box_size.z());
+          g = dCreateBox(m.space, s.box_size.x(), s.box_size.y(), s.box_size.z());
           break;
         case Shape::Kind::kSphere:
-          g = dCreateSphere(m.robot_space, s.radius);
+          g = dCreateSphere(m.space, s.radius);
           break;
         case Shape::Kind::kCylinder:
-          g = dCreateCylinder(m.robot_space, s.radius, s.length);
+          g = dCreateCylinder(m.space, s.radius, s.length);
           break;
       }
       dGeomSetBody(g, b);
@@ -362,7 +387,7 @@ void World::Impl::add_robot(const RobotDescription& robot) {
       const Eigen::Quaterniond q(off.linear());
       const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
       dGeomSetOffsetQuaternion(g, dq);
-      dGeomSetData(g, m.tag(s.kind == Shape::Kind::kSphere ? Tag::kPaw : Tag::kRobot));
+      dGeomSetData(g, tag(s.kind == Shape::Kind::kSphere ? Tag::kPaw : Tag::kRobot, index));
     }
     m.bodies[i] = b;
   }
@@ -370,7 +395,7 @@ void World::Impl::add_robot(const RobotDescription& robot) {
     const JointInfo& j = robot.joints[k];
     const Pose jw = robot.links[static_cast<size_t>(j.parent)].world_at_zero * j.origin;
     const Vec3 axis = jw.linear() * j.axis;
-    dJointID h = dJointCreateHinge(m.world, nullptr);
+    dJointID h = dJointCreateHinge(world, nullptr);
     // (child, parent): the hinge angle is then the child's rotation about the URDF axis.
     dJointAttach(h, m.bodies[static_cast<size_t>(j.child)],
                  m.bodies[static_cast<size_t>(j.parent)]);
@@ -399,8 +424,11 @@ void World::Impl::add_ball(const BallSpec& b) {
   dGeomSetData(m.ball_geom, m.tag(Tag::kBall));
 }
 
-World::World(const RobotDescription& robot, const WorldSpec& spec)
+World::World(const RobotDescription& robot, const WorldSpec& spec, int robots)
     : impl_(std::make_unique<Impl>()), robot_(robot), spec_(spec) {
+  if (robots < 1 || robots > kMaxRobots)
+    throw std::invalid_argument("World: " + std::to_string(robots) + " robots; expected 1.." +
+                                std::to_string(kMaxRobots));
   ensure_ode();
   Impl& m = *impl_;
   m.spec = &spec_;
@@ -411,11 +439,13 @@ World::World(const RobotDescription& robot, const WorldSpec& spec)
   dWorldSetQuickStepNumIterations(m.world, spec_.physics.quickstep_iterations);
   dWorldSetContactSurfaceLayer(m.world, 0.0005);
   m.static_space = dSimpleSpaceCreate(nullptr);
-  m.robot_space = dSimpleSpaceCreate(nullptr);
   m.contacts = dJointGroupCreate(0);
 
   m.add_pitch(spec_.field);
-  m.add_robot(robot_);
+  m.robots.resize(static_cast<size_t>(robots));
+  m.touching.assign(static_cast<size_t>(robots * robots), 0);
+  for (int i = 0; i < robots; ++i)
+    m.add_robot(robot_, i);
   m.add_ball(spec_.ball);
   dRandSetSeed(static_cast<unsigned long>(spec_.seed));
 }
@@ -424,43 +454,60 @@ World::~World() {
   if (!impl_) return;
   dGeomDestroy(impl_->ball_geom);
   dJointGroupDestroy(impl_->contacts);
-  dSpaceDestroy(impl_->robot_space);
+  for (RobotBody& r : impl_->robots)
+    dSpaceDestroy(r.space);
   dSpaceDestroy(impl_->static_space);
   dWorldDestroy(impl_->world);
 }
 
-uint64_t World::servo_saturations() const {
-  return impl_->saturations;
+int World::robot_count() const {
+  return static_cast<int>(impl_->robots.size());
 }
 
-void World::reset(const RobotPose2D& robot, const JointArray& joints, const Vec3& ball) {
-  if (const std::vector<std::string> p = problems(spec_, robot, ball, false); !p.empty())
-    throw std::runtime_error(p.front());
-  Impl& m = *impl_;
+uint64_t World::servo_saturations(int robot) const {
+  return impl_->body(robot).saturations;
+}
+
+int World::ball_last_touched_by() const {
+  return impl_->last_touch;
+}
+
+bool World::touching(int a, int b) const {
+  const size_t n = impl_->robots.size();
+  if (a < 0 || b < 0 || static_cast<size_t>(a) >= n || static_cast<size_t>(b) >= n) return false;
+  return impl_->touching[static_cast<size_t>(a) * n + static_cast<size_t>(b)] != 0;
+}
+
+namespace {
+
+// Puts one robot at `pose` with its joints at `joints`, its lowest shape on the ground, at
+// rest.
+void stand_at(RobotBody& m, const RobotDescription& robot, const RobotPose2D& pose,
+              const JointArray& joints) {
   // Forward kinematics of the links at `joints` (links are in depth-first order: a joint's
   // child always comes after its parent).
-  std::vector<Pose> link(robot_.links.size(), Pose::Identity());
-  std::vector<int> joint_of_child(robot_.links.size(), -1);
-  for (size_t k = 0; k < robot_.joints.size(); ++k)
-    joint_of_child[static_cast<size_t>(robot_.joints[k].child)] = static_cast<int>(k);
+  std::vector<Pose> link(robot.links.size(), Pose::Identity());
+  std::vector<int> joint_of_child(robot.links.size(), -1);
+  for (size_t k = 0; k < robot.joints.size(); ++k)
+    joint_of_child[static_cast<size_t>(robot.joints[k].child)] = static_cast<int>(k);
   for (size_t i = 1; i < link.size(); ++i) {
     const int k = joint_of_child[i];
-    const JointInfo& j = robot_.joints[static_cast<size_t>(k)];
+    const JointInfo& j = robot.joints[static_cast<size_t>(k)];
     const double q = std::clamp(joints[static_cast<size_t>(k)], j.lower_rad, j.upper_rad);
     Pose rot = Pose::Identity();
     rot.linear() = Eigen::AngleAxisd(q, j.axis).toRotationMatrix();
     link[i] = link[static_cast<size_t>(j.parent)] * j.origin * rot;
   }
   Pose root = Pose::Identity();
-  root.linear() = Eigen::AngleAxisd(robot.heading_rad, Vec3::UnitZ()).toRotationMatrix();
-  root.translation() = Vec3(robot.x_m, robot.y_m, 0);
+  root.linear() = Eigen::AngleAxisd(pose.heading_rad, Vec3::UnitZ()).toRotationMatrix();
+  root.translation() = Vec3(pose.x_m, pose.y_m, 0);
   for (size_t i = 0; i < link.size(); ++i)
     set_body_pose(m.bodies[i], root * link[i] * m.com_in_link[i]);
   // Lift the robot so that its lowest shape touches the ground.
   double lowest = HUGE_VAL;
-  for (int g = 0; g < dSpaceGetNumGeoms(m.robot_space); ++g) {
+  for (int g = 0; g < dSpaceGetNumGeoms(m.space); ++g) {
     dReal aabb[6];
-    dGeomGetAABB(dSpaceGetGeom(m.robot_space, g), aabb);
+    dGeomGetAABB(dSpaceGetGeom(m.space, g), aabb);
     lowest = std::min(lowest, static_cast<double>(aabb[4]));
   }
   for (dBodyID b : m.bodies) {
@@ -470,17 +517,47 @@ void World::reset(const RobotPose2D& robot, const JointArray& joints, const Vec3
   m.targets = joints;
   m.target_rate.fill(0.0);
   m.last_target_utime = -1;
+}
+
+}  // namespace
+
+void World::reset(const RobotPose2D& robot, const JointArray& joints, const Vec3& ball) {
+  reset(std::span<const RobotPose2D>(&robot, 1), joints, ball);
+}
+
+void World::reset(std::span<const RobotPose2D> robots, const JointArray& joints, const Vec3& ball) {
+  Impl& m = *impl_;
+  if (robots.size() != m.robots.size())
+    throw std::invalid_argument("World::reset: " + std::to_string(robots.size()) +
+                                " start poses for " + std::to_string(m.robots.size()) + " robots");
+  for (size_t i = 0; i < robots.size(); ++i) {
+    if (std::vector<std::string> p = problems(spec_, robots[i], ball, false); !p.empty()) {
+      if (robots.size() > 1) p.front() = "robot " + std::to_string(i) + ": " + p.front();
+      throw std::runtime_error(p.front());
+    }
+  }
+  for (size_t i = 0; i < robots.size(); ++i)
+    stand_at(m.robots[i], robot_, robots[i], joints);
   dBodySetPosition(m.ball, ball.x(), ball.y(), spec_.ball.radius_m + 0.0002);
   dBodySetLinearVel(m.ball, 0, 0, 0);
   dBodySetAngularVel(m.ball, 0, 0, 0);
   m.scored = false;
+  m.last_touch = -1;
   utime_ = 0;
   dJointGroupEmpty(m.contacts);
   dRandSetSeed(static_cast<unsigned long>(spec_.seed));
 }
 
-void World::set_targets(const JointArray& t) {
-  Impl& m = *impl_;
+void World::stand_robot(int robot, const RobotPose2D& pose, const JointArray& joints) {
+  const Vec3 ball = truth(robot).ball;
+  if (const std::vector<std::string> p = problems(spec_, pose, ball, false); !p.empty())
+    throw std::runtime_error(p.front());
+  RobotBody& m = impl_->body(robot);
+  stand_at(m, robot_, pose, joints);
+}
+
+void World::set_targets(int robot, const JointArray& t) {
+  RobotBody& m = impl_->body(robot);
   const double dt = m.last_target_utime >= 0 ? (utime_ - m.last_target_utime) * 1e-6 : 0.0;
   for (size_t k = 0; k < t.size(); ++k) {
     const double next = std::isfinite(t[k]) ? std::clamp(t[k], m.lo[k], m.hi[k]) : m.targets[k];
@@ -493,16 +570,21 @@ void World::set_targets(const JointArray& t) {
 }
 
 void World::set_servo_fault(int joint, ServoFault fault, double strength) {
+  set_servo_fault(0, joint, fault, strength);
+}
+
+void World::set_servo_fault(int robot, int joint, ServoFault fault, double strength) {
   if (joint < 0 || static_cast<size_t>(joint) >= kNumJoints)
     throw std::invalid_argument("set_servo_fault: joint " + std::to_string(joint) +
                                 " is not one of the robot's 15");
-  impl_->fault[static_cast<size_t>(joint)] = fault;
-  impl_->fault_strength[static_cast<size_t>(joint)] = std::clamp(strength, 0.0, 1.0);
+  RobotBody& m = impl_->body(robot);
+  m.fault[static_cast<size_t>(joint)] = fault;
+  m.fault_strength[static_cast<size_t>(joint)] = std::clamp(strength, 0.0, 1.0);
 }
 
-void World::step() {
-  Impl& m = *impl_;
-  const double gain = spec_.physics.servo_gain_1_s;
+namespace {
+
+void drive_servos(RobotBody& m, double gain) {
   for (size_t k = 0; k < m.hinges.size(); ++k) {
     const double err = m.targets[k] - dJointGetHingeAngle(m.hinges[k]);
     const double wanted = m.target_rate[k] + gain * err;
@@ -510,26 +592,49 @@ void World::step() {
     if (v != wanted) ++m.saturations;
     double fmax = m.effort[k];
     switch (m.fault[k]) {
-      case ServoFault::kNone:
+      case World::ServoFault::kNone:
         break;
-      case ServoFault::kWeak:
+      case World::ServoFault::kWeak:
         fmax *= m.fault_strength[k];
         break;
-      case ServoFault::kStuck:
+      case World::ServoFault::kStuck:
         v = 0;
         break;
-      case ServoFault::kDead:
+      case World::ServoFault::kDead:
         fmax = 0;
         break;
     }
     dJointSetHingeParam(m.hinges[k], dParamVel, v);
     dJointSetHingeParam(m.hinges[k], dParamFMax, fmax);
   }
-  m.ball_on_ground = false;
-  dSpaceCollide2(reinterpret_cast<dGeomID>(m.robot_space),
-                 reinterpret_cast<dGeomID>(m.static_space), &m, &Impl::near);
-  dSpaceCollide2(m.ball_geom, reinterpret_cast<dGeomID>(m.static_space), &m, &Impl::near);
-  dSpaceCollide2(m.ball_geom, reinterpret_cast<dGeomID>(m.robot_space), &m, &Impl::near);
+}
+
+dGeomID as_geom(dSpaceID s) {
+  return reinterpret_cast<dGeomID>(s);
+}
+
+}  // namespace
+
+// One order for every step: each robot with the pitch, each pair of robots, the ball with
+// the pitch and with each robot (the contact joints' order is part of the result).
+void World::Impl::collide() {
+  ball_on_ground = false;
+  std::fill(touching.begin(), touching.end(), uint8_t{0});
+  for (RobotBody& r : robots)
+    dSpaceCollide2(as_geom(r.space), as_geom(static_space), this, &near);
+  for (size_t i = 0; i < robots.size(); ++i)
+    for (size_t j = i + 1; j < robots.size(); ++j)
+      dSpaceCollide2(as_geom(robots[i].space), as_geom(robots[j].space), this, &near);
+  dSpaceCollide2(ball_geom, as_geom(static_space), this, &near);
+  for (RobotBody& r : robots)
+    dSpaceCollide2(ball_geom, as_geom(r.space), this, &near);
+}
+
+void World::step() {
+  Impl& m = *impl_;
+  for (RobotBody& r : m.robots)
+    drive_servos(r, spec_.physics.servo_gain_1_s);
+  m.collide();
   if (m.ball_on_ground) roll_resistance();
   if (spec_.physics.solver == PhysicsSpec::Solver::kDantzig)
     dWorldStep(m.world, spec_.physics.step_s);
@@ -574,22 +679,25 @@ std::string World::last_solver_message() {
 
 bool World::place_ball(const Vec3& ball) {
   Impl& m = *impl_;
-  const Truth t = truth();
-  const RobotPose2D robot{t.body.translation().x(), t.body.translation().y(), t.heading_rad};
-  if (const std::vector<std::string> p = problems(spec_, robot, ball, false); !p.empty())
-    throw std::runtime_error(p.front());
-  constexpr double kClearOfRobotM = 0.3;  // the body's half length and the head, with room
-  if ((t.body.translation().head<2>() - ball.head<2>()).norm() < kClearOfRobotM) return false;
+  for (int i = 0; i < robot_count(); ++i) {
+    const Truth t = truth(i);
+    const RobotPose2D robot{t.body.translation().x(), t.body.translation().y(), t.heading_rad};
+    if (const std::vector<std::string> p = problems(spec_, robot, ball, false); !p.empty())
+      throw std::runtime_error(p.front());
+    constexpr double kClearOfRobotM = 0.3;  // the body's half length and the head, with room
+    if ((t.body.translation().head<2>() - ball.head<2>()).norm() < kClearOfRobotM) return false;
+  }
   dBodySetPosition(m.ball, ball.x(), ball.y(), spec_.ball.radius_m + 0.0002);
   dBodySetLinearVel(m.ball, 0, 0, 0);
   dBodySetAngularVel(m.ball, 0, 0, 0);
   m.scored = false;
+  m.last_touch = -1;
   return true;
 }
 
-void World::place_robot(const RobotPose2D& pose) {
-  Impl& m = *impl_;
-  const Truth t = truth();
+void World::place_robot(int robot, const RobotPose2D& pose) {
+  RobotBody& m = impl_->body(robot);
+  const Truth t = truth(robot);
   const Eigen::Matrix3d turn =
       Eigen::AngleAxisd(pose.heading_rad - t.heading_rad, Vec3::UnitZ()).toRotationMatrix();
   const Vec3 from(t.body.translation().x(), t.body.translation().y(), 0);
@@ -617,24 +725,25 @@ void World::kick_ball(const Vec3& velocity_m_s) {
   dBodySetAngularVel(impl_->ball, -velocity_m_s.y() / r, velocity_m_s.x() / r, 0);
 }
 
-JointState World::joints() const {
+JointState World::joints(int robot) const {
+  const RobotBody& m = impl_->body(robot);
   JointState s;
-  for (size_t k = 0; k < impl_->hinges.size(); ++k) {
-    s.position_rad[k] = dJointGetHingeAngle(impl_->hinges[k]);
-    s.velocity_rad_s[k] = dJointGetHingeAngleRate(impl_->hinges[k]);
+  for (size_t k = 0; k < m.hinges.size(); ++k) {
+    s.position_rad[k] = dJointGetHingeAngle(m.hinges[k]);
+    s.velocity_rad_s[k] = dJointGetHingeAngleRate(m.hinges[k]);
   }
-  const Eigen::Matrix3d R =
-      (body_pose(impl_->bodies[0]) * impl_->com_in_link[0].inverse()).linear();
+  const Eigen::Matrix3d R = (body_pose(m.bodies[0]) * m.com_in_link[0].inverse()).linear();
   const double g = spec_.physics.gravity_m_s2;
   s.accel_m_s2 = {g * R(2, 0), g * R(2, 1), g * R(2, 2)};  // R^T (0, 0, g)
   return s;
 }
 
-Truth World::truth() const {
+Truth World::truth(int robot) const {
   const Impl& m = *impl_;
+  const RobotBody& r = m.body(robot);
   Truth t;
   t.utime = utime_;
-  t.body = body_pose(m.bodies[0]) * m.com_in_link[0].inverse();
+  t.body = body_pose(r.bodies[0]) * r.com_in_link[0].inverse();
   const Eigen::Matrix3d R = t.body.linear();
   t.heading_rad = std::atan2(R(1, 0), R(0, 0));
   t.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
@@ -650,11 +759,12 @@ Truth World::truth() const {
   return t;
 }
 
-Pose World::frame_pose(const std::string& name) const {
+Pose World::frame_pose(int robot, const std::string& name) const {
   const NamedFrame* f = robot_.frame(name);
   if (!f) return Pose::Identity();
+  const RobotBody& r = impl_->body(robot);
   const size_t i = static_cast<size_t>(f->link);
-  return body_pose(impl_->bodies[i]) * impl_->com_in_link[i].inverse() * f->in_link;
+  return body_pose(r.bodies[i]) * r.com_in_link[i].inverse() * f->in_link;
 }
 
 bool World::diverged() const {
@@ -663,8 +773,9 @@ bool World::diverged() const {
       if (!std::isfinite(v[i])) return true;
     return false;
   };
-  for (dBodyID b : impl_->bodies)
-    if (bad(dBodyGetPosition(b), 3) || bad(dBodyGetLinearVel(b), 3)) return true;
+  for (const RobotBody& r : impl_->robots)
+    for (dBodyID b : r.bodies)
+      if (bad(dBodyGetPosition(b), 3) || bad(dBodyGetLinearVel(b), 3)) return true;
   return bad(dBodyGetPosition(impl_->ball), 3);
 }
 

@@ -32,7 +32,9 @@ inline std::vector<std::pair<std::string, std::string>> encoded_samples() {
           {"joint_state_t", hex_of(sample_joint_state())},
           {"truth_t", hex_of(sample_truth())},
           {"behavior_t", hex_of(sample_behavior())},
-          {"learning_t", hex_of(sample_learning())}};
+          {"learning_t", hex_of(sample_learning())},
+          {"team_t", hex_of(sample_team())},
+          {"game_state_t", hex_of(sample_game_state())}};
 }
 
 }  // namespace quadfuzz::test

@@ -27,6 +27,44 @@ inline vision_t sample_vision() {
   m.landmarks[0] = {landmark_t::BEACON, landmark_t::PINK, landmark_t::SKY_BLUE, 0.25, 0.0625, 12.5};
   m.landmarks[1] = {
       landmark_t::GOAL, landmark_t::YELLOW, landmark_t::YELLOW, -0.5, -0.03125, 30.75};
+  m.num_robots = 1;
+  m.robots[0] = {robot_seen_t::BLUE, -0.375, 0.015625, 21.5};
+  return m;
+}
+
+inline team_t sample_team() {
+  team_t m{};
+  m.utime = 3000002;
+  m.seq = 17;
+  m.team = team_t::BLUE;
+  m.robot = 3;
+  m.x_m = -1.25;
+  m.y_m = 0.625;
+  m.heading_rad = 2.5;
+  m.pose_sigma_m = 0.125;
+  m.pose_sigma_heading_rad = 0.0625;
+  m.ball_known = 1;
+  m.ball_x_m = 0.5;
+  m.ball_y_m = -0.75;
+  m.ball_age_s = 0.25;
+  m.role = team_t::DEFENDER;
+  m.intention = team_t::POSITION;
+  m.cost_to_ball_s = 12.5;
+  return m;
+}
+
+inline game_state_t sample_game_state() {
+  game_state_t m{};
+  m.utime = 4000003;
+  m.seq = 5;
+  m.state = game_state_t::PLAYING;
+  m.half = 2;
+  m.seconds_left = 37.5;
+  m.kickoff_team = team_t::RED;
+  m.score[0] = 2;
+  m.score[1] = 1;
+  m.goals = 3;
+  m.outs = 4;
   return m;
 }
 

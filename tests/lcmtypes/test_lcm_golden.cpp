@@ -35,7 +35,7 @@ std::vector<unsigned char> bytes_of(const std::string& hex) {
 
 TEST(LcmGolden, EncodingIsTheSameOnEveryTarget) {
   const auto want = golden();
-  ASSERT_EQ(want.size(), 7u) << "tests/lcmtypes/data/encoded_golden.txt";
+  ASSERT_EQ(want.size(), 9u) << "tests/lcmtypes/data/encoded_golden.txt";
   for (const auto& [type, hex] : test::encoded_samples()) {
     ASSERT_TRUE(want.count(type)) << type;
     EXPECT_EQ(hex, want.at(type)) << type;
@@ -64,6 +64,16 @@ TEST(LcmGolden, TheHostsBytesDecodeToTheSameFields) {
   ASSERT_TRUE(decode(want.at("vision_t"), v));
   EXPECT_EQ(v.frame, test::sample_vision().frame);
   EXPECT_EQ(v.goal_width_px, test::sample_vision().goal_width_px);
+  EXPECT_EQ(v.num_robots, 1);
+  EXPECT_EQ(v.robots[0].bearing_rad, test::sample_vision().robots[0].bearing_rad);
+  team_t tm{};
+  ASSERT_TRUE(decode(want.at("team_t"), tm));
+  EXPECT_EQ(tm.robot, 3);
+  EXPECT_EQ(tm.ball_y_m, test::sample_team().ball_y_m);
+  game_state_t g{};
+  ASSERT_TRUE(decode(want.at("game_state_t"), g));
+  EXPECT_EQ(g.score[0], 2);
+  EXPECT_EQ(g.seconds_left, test::sample_game_state().seconds_left);
 }
 
 }  // namespace

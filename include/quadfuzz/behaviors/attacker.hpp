@@ -129,6 +129,10 @@ class Attacker {
   Attacker(const AttackerParams& p, const ApproachBall& approach,
            const ApproachBall* dribble = nullptr) noexcept;
   AttackerOutput step(const AttackerInput& in) noexcept;
+  /// A restart (a kick-off: the referee put the robot on its place): the pose believed is
+  /// (x, y, heading) give or take 0.1 m and 0.1 rad, the map forgets the ball and the goal,
+  /// and the FSM starts again from LookForBall.
+  void restart(double x_m, double y_m, double heading_rad, int64_t utime) noexcept;
 
   State state() const noexcept { return state_; }
   const DecisionRecord& record() const noexcept { return record_; }

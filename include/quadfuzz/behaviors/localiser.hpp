@@ -36,6 +36,10 @@ class Localiser {
   void move(const Odometry& o) noexcept;
   /// One camera frame: the motion since the last, then its sightings.
   void observe(const VisionFrame& v) noexcept;
+  /// Believe the robot is at (x, y, heading) give or take sigma_m and sigma_rad (a robot
+  /// put on its kick-off place by the referee); the motion not yet fed is dropped.
+  void reset_to(double x_m, double y_m, double heading_rad, double sigma_m,
+                double sigma_rad) noexcept;
   /// The estimate, the motion since the last frame included.
   localisation::PoseEstimate pose() const noexcept;
   const LocaliserCounts& counts() const noexcept { return counts_; }

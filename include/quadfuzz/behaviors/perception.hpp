@@ -32,6 +32,14 @@ struct LandmarkSighting {
   double size_px = 0;
 };
 
+/// Another robot in a frame (a match): its team (0 red, 1 blue), its centre's direction and
+/// its apparent width.
+struct RobotSighting {
+  int8_t team = 0;
+  Direction direction;  // in the camera frame
+  double size_px = 0;
+};
+
 /// One camera exposure (the fields of vision_t), SI.
 struct VisionFrame {
   int64_t utime = 0;  // exposure time, us
@@ -45,6 +53,9 @@ struct VisionFrame {
   static constexpr int kMaxLandmarks = 8;
   std::array<LandmarkSighting, kMaxLandmarks> landmarks{};
   int num_landmarks = 0;
+  static constexpr int kMaxRobots = 4;
+  std::array<RobotSighting, kMaxRobots> robots{};
+  int num_robots = 0;
 };
 
 /// The body's motion over one interval, in the body frame at the interval's start.

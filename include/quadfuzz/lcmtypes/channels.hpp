@@ -10,6 +10,11 @@ inline constexpr const char* kJointState = "QF_JOINT_STATE";      // joint_state
 inline constexpr const char* kTruth = "QF_TRUTH";                 // truth_t, sim only
 inline constexpr const char* kBehavior = "QF_BEHAVIOR";           // behavior_t, per decision
 inline constexpr const char* kLearning = "QF_LEARNING";           // learning_t, per generation
+// A match (docs/match.md): the team messages of both teams (team_t carries team and number)
+// and the game controller's state. A robot's own channels in a match carry its team and
+// number: the base name, "_R" (red) or "_B" (blue), the number -- QF_TRUTH_R2, QF_VISION_B4.
+inline constexpr const char* kTeam = "QF_TEAM";             // team_t, 5 Hz per robot
+inline constexpr const char* kGameState = "QF_GAME_STATE";  // game_state_t, 2 Hz and on changes
 
 // The default bus keeps traffic on this host: UDP multicast with TTL 0.
 inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";

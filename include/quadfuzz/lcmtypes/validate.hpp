@@ -17,10 +17,12 @@
 #include <vector>
 
 #include <quadfuzz/behavior_t.hpp>
+#include <quadfuzz/game_state_t.hpp>
 #include <quadfuzz/joint_state_t.hpp>
 #include <quadfuzz/joint_targets_t.hpp>
 #include <quadfuzz/learning_t.hpp>
 #include <quadfuzz/step_command_t.hpp>
+#include <quadfuzz/team_t.hpp>
 #include <quadfuzz/truth_t.hpp>
 #include <quadfuzz/vision_t.hpp>
 
@@ -80,6 +82,17 @@ inline ValidationError validate(const vision_t& m) noexcept {
       return "vision_t.landmarks[].elevation_rad: expected a finite angle";
     if (!finite(l.size_px) || l.size_px < 0)
       return "vision_t.landmarks[].size_px: expected finite >= 0 px";
+  }
+  if (m.num_robots < 0 || m.num_robots > vision_t::MAX_ROBOTS)
+    return "vision_t.num_robots: expected 0..4";
+  for (int i = 0; i < m.num_robots; ++i) {
+    const robot_seen_t& r = m.robots[i];
+    if (r.team != robot_seen_t::RED && r.team != robot_seen_t::BLUE)
+      return "vision_t.robots[].team: expected RED (0) or BLUE (1)";
+    if (!angle(r.bearing_rad)) return "vision_t.robots[].bearing_rad: expected a finite angle";
+    if (!angle(r.elevation_rad)) return "vision_t.robots[].elevation_rad: expected a finite angle";
+    if (!finite(r.size_px) || r.size_px < 0)
+      return "vision_t.robots[].size_px: expected finite >= 0 px";
   }
   return nullptr;
 }
@@ -157,6 +170,42 @@ inline ValidationError validate(const learning_t& m) noexcept {
     return "learning_t.*_fitness: expected finite values";
   if (!std::isfinite(m.elapsed_s) || m.elapsed_s < 0)
     return "learning_t.elapsed_s: expected finite >= 0 s";
+  return nullptr;
+}
+
+inline ValidationError validate(const team_t& m) noexcept {
+  if (m.utime < 0) return "team_t.utime: expected >= 0 microseconds";
+  if (m.team != team_t::RED && m.team != team_t::BLUE)
+    return "team_t.team: expected RED (0) or BLUE (1)";
+  if (!std::isfinite(m.x_m) || !std::isfinite(m.y_m) || !std::isfinite(m.heading_rad))
+    return "team_t.x_m/y_m/heading_rad: expected finite values";
+  if (!std::isfinite(m.pose_sigma_m) || m.pose_sigma_m < 0 ||
+      !std::isfinite(m.pose_sigma_heading_rad) || m.pose_sigma_heading_rad < 0)
+    return "team_t.pose_sigma_*: expected finite >= 0";
+  if (!detail::is_bool(m.ball_known)) return "team_t.ball_known: expected a boolean (0 or 1)";
+  if (!std::isfinite(m.ball_x_m) || !std::isfinite(m.ball_y_m))
+    return "team_t.ball_x_m/ball_y_m: expected finite values";
+  if (!std::isfinite(m.ball_age_s) || m.ball_age_s < 0)
+    return "team_t.ball_age_s: expected finite >= 0 s";
+  if (m.role < 0 || m.role >= team_t::NUM_ROLES) return "team_t.role: expected a role code 0..3";
+  if (m.intention < 0 || m.intention >= team_t::NUM_INTENTIONS)
+    return "team_t.intention: expected an intention code 0..4";
+  if (!std::isfinite(m.cost_to_ball_s) || m.cost_to_ball_s < 0)
+    return "team_t.cost_to_ball_s: expected finite >= 0 s";
+  return nullptr;  // the robot number is the receiver's to judge (its team's size)
+}
+
+inline ValidationError validate(const game_state_t& m) noexcept {
+  if (m.utime < 0) return "game_state_t.utime: expected >= 0 microseconds";
+  if (m.state < game_state_t::INITIAL || m.state > game_state_t::FINISHED)
+    return "game_state_t.state: expected a state code 0..4";
+  if (m.half != 1 && m.half != 2) return "game_state_t.half: expected 1 or 2";
+  if (!std::isfinite(m.seconds_left) || m.seconds_left < 0)
+    return "game_state_t.seconds_left: expected finite >= 0 s";
+  if (m.kickoff_team != team_t::RED && m.kickoff_team != team_t::BLUE)
+    return "game_state_t.kickoff_team: expected RED (0) or BLUE (1)";
+  if (m.score[0] < 0 || m.score[1] < 0 || m.goals < 0 || m.outs < 0)
+    return "game_state_t.score/goals/outs: expected >= 0";
   return nullptr;
 }
 

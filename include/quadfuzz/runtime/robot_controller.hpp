@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "quadfuzz/behaviors/attacker.hpp"
+#include "quadfuzz/behaviors/team.hpp"
 #include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 
@@ -50,6 +51,7 @@ struct RobotInput {
   int64_t utime = 0;
   std::optional<behaviors::VisionFrame> vision;     // a new exposure since the last tick
   std::optional<std::array<double, 3>> accel_m_s2;  // the trunk's accelerometer, body frame
+  bool stand = false;  // the game says stand still (a match's READY and SET): decide STOP
 };
 
 struct RobotOutput {
@@ -67,6 +69,14 @@ class RobotController {
   RobotController(const RobotConfig& config, const behaviors::ApproachBall& approach,
                   const behaviors::ApproachBall* dribble = nullptr) noexcept;
   RobotOutput step(const RobotInput& in) noexcept;
+  /// Team play (a match): every decision goes through the team layer, which keeps the
+  /// attacker's command when it attacks and gives its role's otherwise. Not owned; null: the
+  /// lone attacker.
+  void set_team(behaviors::TeamPlayer* team) noexcept { team_ = team; }
+  /// A kick-off restart (Attacker::restart) in the controller's own field frame.
+  void restart(double x_m, double y_m, double heading_rad, int64_t utime) noexcept {
+    attacker_.restart(x_m, y_m, heading_rad, utime);
+  }
 
   const behaviors::Attacker& attacker() const noexcept { return attacker_; }
   const MotionNode& motion() const noexcept { return motion_; }
@@ -82,6 +92,7 @@ class RobotController {
  private:
   RobotConfig config_;
   behaviors::Attacker attacker_;
+  behaviors::TeamPlayer* team_ = nullptr;
   ActuationDelay delay_;
   MotionNode motion_;
   int64_t tick_ = 0;

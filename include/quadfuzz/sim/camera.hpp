@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <span>
 
 #include "quadfuzz/sim/robot_description.hpp"
 #include "quadfuzz/sim/world.hpp"
@@ -46,6 +47,21 @@ struct LandmarkReading {
   double bearing_rad = 0, elevation_rad = 0, size_px = 0;
 };
 
+/// Another robot as the camera sees it: its team's colour (the league's red or blue
+/// uniforms), the direction of its body's centre and its apparent width, px.
+struct RobotReading {
+  int8_t team = 0;  // 0 red, 1 blue (vision_t's robot_seen_t)
+  double bearing_rad = 0, elevation_rad = 0, size_px = 0;
+};
+
+/// Another robot in the camera's world: a vertical cylinder round its body (what hides the
+/// ball and the landmarks behind it, and what the camera reports of it), field frame.
+struct RobotObstacle {
+  double x_m = 0, y_m = 0;
+  int8_t team = 0;
+  double radius_m = 0.1, height_m = 0.28;
+};
+
 struct VisionReading {
   int64_t utime = 0;
   bool ball_seen = false;
@@ -55,11 +71,16 @@ struct VisionReading {
   static constexpr int kMaxLandmarks = 8;
   std::array<LandmarkReading, kMaxLandmarks> landmarks{};
   int num_landmarks = 0;
+  static constexpr int kMaxRobots = 4;  // the nearest ones
+  std::array<RobotReading, kMaxRobots> robots{};
+  int num_robots = 0;
 };
 
-/// What the camera would see without noise (the geometry alone).
+/// What the camera would see without noise (the geometry alone). `robots`: the other robots
+/// (a match); each hides what is behind it and is reported while its centre is in view.
 VisionReading observe_exact(const CameraSpec& cam, const Pose& camera_in_field, const Vec3& ball,
-                            double ball_radius_m, const FieldSpec& field);
+                            double ball_radius_m, const FieldSpec& field,
+                            std::span<const RobotObstacle> robots = {});
 
 /// A camera with its own random stream: observe() adds noise and dropouts to the exact view.
 class Camera {
@@ -68,9 +89,13 @@ class Camera {
   /// apart from the physics' and the learners' streams of the same seed.
   static uint64_t seed_for(uint64_t run_seed) { return run_seed ^ 0x9e3779b97f4a7c15ull; }
   Camera(const CameraSpec& spec, uint64_t seed)
-      : spec_(spec), rng_(seed), landmark_rng_(seed ^ 0x6a09e667f3bcc908ull) {}
+      : spec_(spec),
+        rng_(seed),
+        landmark_rng_(seed ^ 0x6a09e667f3bcc908ull),
+        robot_rng_(seed ^ 0xbb67ae8584caa73bull) {}
   VisionReading observe(const Pose& camera_in_field, const Vec3& ball, double ball_radius_m,
-                        const FieldSpec& field, int64_t utime);
+                        const FieldSpec& field, int64_t utime,
+                        std::span<const RobotObstacle> robots = {});
   const CameraSpec& spec() const { return spec_; }
   /// Exposure time of frame n, microseconds (frames at exactly rate_hz from 0).
   int64_t frame_utime(int64_t n) const {
@@ -81,6 +106,7 @@ class Camera {
   CameraSpec spec_;
   std::mt19937_64 rng_;
   std::mt19937_64 landmark_rng_;  // the landmarks' own: adding them left the ball's noise as it was
+  std::mt19937_64 robot_rng_;     // the other robots' sightings' (drawn only in a match)
 };
 
 }  // namespace quadfuzz::sim

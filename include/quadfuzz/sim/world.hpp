@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -132,10 +133,16 @@ struct JointState {
   std::array<double, 3> accel_m_s2{};
 };
 
+/// One ODE world, one ball, and `robots` robots built from the same description (a match:
+/// docs/match.md). Every robot has its own bodies, servos and faults; robots collide with
+/// each other, the pitch and the ball (never with themselves). The calls without a robot
+/// index act on robot 0, the only one of a single-robot world.
 class World {
  public:
   /// Builds the world; on failure (bad spec) errors say why and the world is not usable.
-  World(const RobotDescription& robot, const WorldSpec& spec);
+  /// Throws std::invalid_argument for a robot count outside 1..kMaxRobots.
+  World(const RobotDescription& robot, const WorldSpec& spec, int robots = 1);
+  static constexpr int kMaxRobots = 10;
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -145,14 +152,24 @@ class World {
   /// std::runtime_error if ODE cannot simulate the start: not finite, beyond 1 km (a ball
   /// parked out of the way is fine), or the ball inside a goal's post or wall.
   void reset(const RobotPose2D& robot, const JointArray& joints, const Vec3& ball);
+  /// reset() for every robot: one start pose each (throws std::invalid_argument for another
+  /// count), all in the stance `joints`.
+  void reset(std::span<const RobotPose2D> robots, const JointArray& joints, const Vec3& ball);
+  int robot_count() const;
+  /// Puts robot `robot` standing at `pose` in the stance `joints`, at rest (the referee
+  /// stands a fallen robot up, or places it for a kick-off); the others, the ball and the
+  /// clock go on. Throws std::runtime_error for a pose ODE cannot take (as reset()).
+  void stand_robot(int robot, const RobotPose2D& pose, const JointArray& joints);
 
   /// Servo targets for the following steps (clamped to the joint limits).
-  void set_targets(const JointArray& targets_rad);
+  void set_targets(const JointArray& targets_rad) { set_targets(0, targets_rad); }
+  void set_targets(int robot, const JointArray& targets_rad);
   /// A servo fault from now on (fault injection, scenario [faults]): kWeak scales the
   /// joint's torque (effort) by `strength`; kStuck holds the joint where it is with full
   /// torque, whatever the targets; kDead gives it no torque at all (limp); kNone heals it.
   enum class ServoFault : uint8_t { kNone, kWeak, kStuck, kDead };
   void set_servo_fault(int joint, ServoFault fault, double strength = 1.0);
+  void set_servo_fault(int robot, int joint, ServoFault fault, double strength);
   /// One physics step of spec.physics.step_s.
   void step();
   /// Puts the ball at rest on the ground at (ball.x, ball.y) -- a kick-off after a goal --
@@ -163,7 +180,8 @@ class World {
   /// Carries the robot, as it stands and moves, to (x, y) facing `heading_rad`: every link
   /// turned about the vertical through the trunk and moved with it, velocities turned too (a
   /// kidnap: the referee's pick-up, without the pause). The ball stays.
-  void place_robot(const RobotPose2D& pose);
+  void place_robot(const RobotPose2D& pose) { place_robot(0, pose); }
+  void place_robot(int robot, const RobotPose2D& pose);
   /// Sets the ball rolling (without slipping) at `velocity_m_s`, as a kick would.
   void kick_ball(const Vec3& velocity_m_s);
   /// ODE's warnings in this process so far (e.g. "LCP internal error": a step whose
@@ -175,11 +193,20 @@ class World {
   int64_t utime() const { return utime_; }
   /// Servo commands the joints' speed limit (the URDF's velocity) cut short, summed over
   /// joints and physics steps since the world was built: how often the servos saturate.
-  uint64_t servo_saturations() const;
-  JointState joints() const;
-  Truth truth() const;
+  uint64_t servo_saturations() const { return servo_saturations(0); }
+  uint64_t servo_saturations(int robot) const;
+  JointState joints() const { return joints(0); }
+  JointState joints(int robot) const;
+  /// Robot 0's (or `robot`'s) body and the ball.
+  Truth truth() const { return truth(0); }
+  Truth truth(int robot) const;
   /// A named frame (e.g. "camera") in the field frame.
-  Pose frame_pose(const std::string& name) const;
+  Pose frame_pose(const std::string& name) const { return frame_pose(0, name); }
+  Pose frame_pose(int robot, const std::string& name) const;
+  /// The robot whose body touched the ball last (-1: none since the last reset or
+  /// place_ball), and whether robots a and b touched in the last physics step.
+  int ball_last_touched_by() const;
+  bool touching(int a, int b) const;
   const WorldSpec& spec() const { return spec_; }
   const RobotDescription& robot() const { return robot_; }
   /// True if any state is NaN or inf (a blown-up simulation).

@@ -1,0 +1,150 @@
+// Team play (docs/match.md): what a robot tells its team-mates and hears from them, the
+// team model it keeps, the roles (goalie, attacker, supporter, defender) it assigns from what
+// it knows, and the command its role gives. It sees only what a real robot would: its own
+// pose estimate and local map, and the team messages that reached it.
+//
+// Frames: the team's own field frame (+x toward the goal it attacks), the frame its robots'
+// localisers work in. noexcept, no heap: the team layer runs in the controller's tick.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "quadfuzz/behaviors/attacker.hpp"
+
+namespace quadfuzz::behaviors {
+
+enum class Role : int8_t { kGoalie = 0, kAttacker = 1, kSupporter = 2, kDefender = 3 };
+inline constexpr int kNumRoles = 4;
+const char* to_string(Role r) noexcept;
+
+enum class Intention : int8_t { kSearch = 0, kGoToBall = 1, kKick = 2, kPosition = 3, kWait = 4 };
+
+/// The content of team_t (team frame, SI).
+struct TeamMessage {
+  int64_t utime = 0;
+  int32_t seq = 0;
+  int8_t team = 0, robot = 0;  // team 0 red / 1 blue; player number 1..kMaxTeam
+  localisation::PoseEstimate pose;
+  bool ball_known = false;
+  double ball_x_m = 0, ball_y_m = 0, ball_age_s = 0;
+  Role role = Role::kAttacker;
+  Intention intention = Intention::kSearch;
+  double cost_to_ball_s = 0;
+};
+
+/// Why a message was not taken into the team model.
+enum class Rejection : uint8_t { kNone, kOtherTeam, kUnknownRobot, kOwnNumber, kStale, kBad };
+
+struct TeamParams {
+  int8_t team = 0;              // 0 red, 1 blue
+  int8_t number = 2;            // 1..team_size; 1 is the goalie
+  int team_size = 4;            // 1..kMaxTeam: numbers beyond are unknown robots
+  bool coordinated = true;      // false: an independent attacker (the baseline team)
+  double send_every_s = 0.2;    // a message five times a second
+  double mate_timeout_s = 2.0;  // a team-mate not heard for this long is out of the model
+  // Assignment: the time to the ball (distance / walk speed + turning / turn speed, more
+  // behind the ball), the attacker's own cost lowered by the hysteresis bonus so that two
+  // robots with about the same cost do not swap every decision.
+  double walk_speed_m_s = 0.15, turn_speed_rad_s = 1.0;
+  double behind_ball_penalty_s = 3.0;  // on the ball's far side from the goal it attacks
+  double attacker_bonus_s = 2.0;
+  double ball_age_penalty = 1.0;  // s of cost per s of the ball estimate's age
+  // Alone (no team-mate heard): the number's role, but chase a ball within this distance.
+  double alone_chase_m = 1.2;
+  // Places (team frame, m) and how near counts as there.
+  double field_length_m = 5.4, field_width_m = 3.6;
+  double place_reached_m = 0.15, place_leave_m = 0.3;
+  double supporter_back_m = 0.8, supporter_side_m = 0.7;
+  double defender_share = 0.35;    // of the way from the own goal to the ball
+  double defender_max_x_m = -0.5;  // never further up than this
+  double goalie_x_m = 0.25;        // in front of the own goal line
+  double goalie_clear_m = 0.7;     // a ball this near the goalie in its area: it clears it
+  double goalie_area_x_m = 0.65, goalie_area_y_m = 1.0;  // its area, from the goal line
+  double turn_to_place_deg = 35, arc_to_place_deg = 12, face_ball_deg = 25;
+};
+
+/// The team-mates as this robot last heard them.
+class TeamModel {
+ public:
+  static constexpr int kMaxTeam = 5;
+  explicit TeamModel(const TeamParams& p = {}) noexcept : p_(p) {}
+  /// Takes a message heard at `utime` or says why not (counted).
+  Rejection hear(const TeamMessage& m, int64_t utime) noexcept;
+  /// A mate's last message while fresh (heard within mate_timeout_s), or null.
+  const TeamMessage* mate(int number, int64_t utime) const noexcept;
+  int fresh_mates(int64_t utime) const noexcept;
+  int32_t heard() const noexcept { return heard_; }
+  int32_t rejected() const noexcept { return rejected_; }
+
+ private:
+  TeamParams p_;
+  struct Slot {
+    bool valid = false;
+    int64_t heard_utime = 0;
+    TeamMessage m;
+  };
+  std::array<Slot, kMaxTeam + 1> slots_{};  // by number
+  int32_t heard_ = 0, rejected_ = 0;
+};
+
+/// The roles of the team from what one robot knows: one cost per number (negative: not
+/// available -- not heard), the current attacker (0: none). Number 1 is the goalie;
+/// the cheapest other is the attacker (with the bonus for the current one); of the rest the
+/// one nearer the own goal (smaller x) defends, the others support. Ties go to the smaller
+/// number. Every robot computes the same roles from the same messages.
+struct RoleInputs {
+  std::array<double, TeamModel::kMaxTeam + 1> cost_s{};  // index = number; < 0: absent
+  std::array<double, TeamModel::kMaxTeam + 1> x_m{};
+  int current_attacker = 0;
+};
+std::array<Role, TeamModel::kMaxTeam + 1> assign_roles(const RoleInputs& in,
+                                                       const TeamParams& p) noexcept;
+
+/// One robot's team layer: it turns the attacker's decision into its role's, keeps the team
+/// model and writes the messages it sends.
+class TeamPlayer {
+ public:
+  explicit TeamPlayer(const TeamParams& p) noexcept : p_(p), model_(p) {}
+  /// The command of this decision: the attacker's own when it attacks (or is not
+  /// coordinated), its role's otherwise.
+  gait::StepCommand decide(const Attacker& a, gait::StepCommand attacker_command,
+                           int64_t utime) noexcept;
+  /// A message is due at `utime` (every send_every_s).
+  bool message_due(int64_t utime) const noexcept;
+  /// The message to send now (and counts it).
+  TeamMessage message(const Attacker& a, int64_t utime) noexcept;
+  Rejection hear(const TeamMessage& m, int64_t utime) noexcept { return model_.hear(m, utime); }
+  /// The ball in the team frame from the robot's own map and pose (false: unknown).
+  static bool own_ball(const Attacker& a, double& x_m, double& y_m) noexcept;
+  double cost_to_ball(const Attacker& a) const noexcept;
+
+  Role role() const noexcept { return role_; }
+  Intention intention() const noexcept { return intention_; }
+  const TeamModel& model() const noexcept { return model_; }
+  const TeamParams& params() const noexcept { return p_; }
+  /// Decisions in each role since the start.
+  const std::array<int32_t, kNumRoles>& role_decisions() const noexcept { return role_decisions_; }
+  int32_t role_switches() const noexcept { return role_switches_; }
+
+ private:
+  Role default_role() const noexcept;
+  Role choose_role(const Attacker& a, int64_t utime) noexcept;
+  /// The place of a positioning role, team frame; false: no ball known to place by.
+  bool place(Role r, const Attacker& a, int64_t utime, double& x_m, double& y_m) const noexcept;
+  gait::StepCommand go_to(const Attacker& a, double x_m, double y_m) noexcept;
+  bool team_ball(const Attacker& a, int64_t utime, double& x_m, double& y_m) const noexcept;
+
+  TeamParams p_;
+  TeamModel model_;
+  Role role_ = Role::kAttacker;
+  bool started_ = false;
+  Intention intention_ = Intention::kSearch;
+  bool at_place_ = false;
+  int64_t last_sent_utime_ = INT64_MIN / 2;
+  int32_t seq_ = 0;
+  std::array<int32_t, kNumRoles> role_decisions_{};
+  int32_t role_switches_ = 0;
+};
+
+}  // namespace quadfuzz::behaviors

@@ -1,0 +1,148 @@
+// A simulated match (docs/match.md): two teams of up to four robots in one ODE world, each
+// robot its own controller (the attacker with its team layer), camera and noise stream;
+// team messages (team_t) between team-mates through a simulated wireless with loss and
+// delay; a game controller that starts and restarts play, counts goals and puts the ball
+// back when it leaves the pitch. Lockstep: one process, the simulator is the clock,
+// deterministic for a seed. Host side.
+//
+// Frames: the simulator's field frame is red's (+x toward the goal red attacks, the
+// sky-blue one); blue's robots work in their own frame, turned 180 deg (+x toward the
+// yellow goal): their cameras, maps, localisers and messages never see red's frame.
+#pragma once
+
+#include <quadfuzz/game_state_t.hpp>
+#include <quadfuzz/team_t.hpp>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "quadfuzz/behaviors/team.hpp"
+#include "quadfuzz/runtime/robot_controller.hpp"
+#include "quadfuzz/scenario/scenario.hpp"
+#include "quadfuzz/sim/world.hpp"
+
+namespace quadfuzz::match {
+
+inline constexpr int kRed = 0, kBlue = 1;
+const char* team_name(int team) noexcept;
+
+struct TeamSpec {
+  std::vector<int> numbers = {1, 2, 3, 4};  // player numbers (1: the goalie's place)
+  bool coordinated = true;  // false: independent attackers, no messages (the baseline)
+};
+
+struct RadioSpec {
+  double loss = 0;         // the chance a message does not reach one team-mate
+  double delay_s = 0.05;   // every message's delay ...
+  double jitter_s = 0.03;  // ... plus a uniform share of this
+  double send_every_s = 0.2;
+};
+
+struct MatchSpec {
+  std::string name;
+  scenario::Scenario scenario;  // world, camera, controller, FLC (the [match] scenario)
+  double seconds = 120;         // of play, both halves
+  int halves = 2;
+  double set_s = 2;     // robots stand still this long before each kick-off
+  double fallen_s = 3;  // a fallen robot is stood up where it lies after this long
+  RadioSpec radio;
+  std::array<TeamSpec, 2> teams;
+  uint64_t seed = 1;
+  int robots() const { return static_cast<int>(teams[0].numbers.size() + teams[1].numbers.size()); }
+};
+
+struct MatchLoad {
+  std::optional<MatchSpec> match;
+  std::vector<std::string> errors;  // "FILE:LINE: key: expected ..."
+};
+/// Reads a match file (docs/match.md); its [match] scenario is read too (relative to the
+/// match file). A team naming more robots than the field has start places, a duplicate
+/// number or one outside 1..kPlaces is an error naming the key.
+MatchLoad load_match(const std::string& path, const std::string& default_model);
+MatchLoad parse_match(const std::string& toml_text, const std::string& source,
+                      const std::string& base_dir, const std::string& default_model);
+
+/// The start places of a field: one per player number, in the team's own frame.
+inline constexpr int kPlaces = 4;
+/// Player `number`'s kick-off place (team frame): the kicking team's number 2 stands behind
+/// the ball, the other team's outside the centre circle.
+sim::RobotPose2D kickoff_place(const sim::FieldSpec& field, int number, bool kicking);
+
+/// The field as blue sees it: goals' colours swapped, beacons turned 180 deg about the spot.
+sim::FieldSpec turned_field(const sim::FieldSpec& f);
+/// Red's frame to `team`'s and back (a half turn for blue; red's is the simulator's).
+sim::RobotPose2D to_team(int team, const sim::RobotPose2D& p);
+sim::Vec3 to_team(int team, const sim::Vec3& p);
+sim::Pose to_team(int team, const sim::Pose& p);
+
+/// The league's wireless between team-mates: each message reaches each team-mate unless lost,
+/// after its delay; encoded as team_t on the wire. Deterministic for a seed.
+class TeamRadio {
+ public:
+  TeamRadio(const RadioSpec& spec, uint64_t seed) : spec_(spec), rng_(seed) {}
+  /// Sends `m` (sent by robot `from`) to every robot of `to` (the receivers' indices).
+  void send(const team_t& m, int from, const std::vector<int>& to, int64_t utime);
+  /// The messages due by `utime`, each with its receiver, in the order they are due.
+  void deliver(int64_t utime, const std::function<void(int to, const team_t&)>& take);
+  int64_t sent() const { return sent_; }
+  int64_t copies() const { return copies_; }
+  int64_t lost() const { return lost_; }
+
+ private:
+  struct InFlight {
+    int64_t due = 0;
+    int64_t order = 0;
+    int to = 0;
+    std::vector<unsigned char> bytes;
+  };
+  RadioSpec spec_;
+  std::mt19937_64 rng_;
+  std::vector<InFlight> flight_;
+  int64_t sent_ = 0, copies_ = 0, lost_ = 0, order_ = 0;
+};
+
+/// Per robot over a match.
+struct RobotFigures {
+  int team = 0, number = 0;
+  bool coordinated = true;
+  std::array<double, behaviors::kNumRoles> role_s{};  // time in each role, s
+  int32_t role_switches = 0;
+  int32_t falls = 0;
+  double distance_m = 0;  // walked
+  double idle_max_s = 0;  // longest stretch without moving while play was on (not waiting)
+  int32_t messages_heard = 0, messages_rejected = 0;
+  int32_t decisions = 0;
+};
+
+struct MatchResult {
+  std::array<int, 2> goals{};
+  int outs = 0;
+  double sim_time_s = 0, wall_time_s = 0;
+  std::vector<RobotFigures> robots;
+  int64_t messages_sent = 0, message_copies = 0, messages_lost = 0;
+  // Per team: physics steps in which two team-mates touched (s), and the longest stretch
+  // with two or more of them attacking at once while play was on (s).
+  std::array<double, 2> mates_touching_s{}, chase_together_max_s{};
+  std::vector<double> goal_times_s;
+  std::vector<int> goal_teams;
+  int falls = 0;
+};
+
+struct MatchOptions {
+  std::string log_path;    // an LCM log (game_state_t, team_t, every robot's truth_t)
+  std::string paths_path;  // CSV of every robot's and the ball's path (tools/plot-match)
+  double paths_every_s = 0.2;
+};
+
+/// Plays the match. Throws std::runtime_error if the simulation diverges or a file cannot be
+/// written.
+MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
+                      const runtime::RobotConfig& config, const behaviors::ApproachBall& approach,
+                      const MatchOptions& options = {});
+
+}  // namespace quadfuzz::match

@@ -1,0 +1,300 @@
+#include "quadfuzz/behaviors/team.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace quadfuzz::behaviors {
+
+const char* to_string(Role r) noexcept {
+  switch (r) {
+    case Role::kGoalie:
+      return "goalie";
+    case Role::kAttacker:
+      return "attacker";
+    case Role::kSupporter:
+      return "supporter";
+    case Role::kDefender:
+      return "defender";
+  }
+  return "?";
+}
+
+namespace {
+
+bool finite_message(const TeamMessage& m) noexcept {
+  return std::isfinite(m.pose.x_m) && std::isfinite(m.pose.y_m) &&
+         std::isfinite(m.pose.heading_rad) && std::isfinite(m.ball_x_m) &&
+         std::isfinite(m.ball_y_m) && std::isfinite(m.ball_age_s) && m.ball_age_s >= 0 &&
+         std::isfinite(m.cost_to_ball_s) && m.cost_to_ball_s >= 0 &&
+         static_cast<int>(m.role) >= 0 && static_cast<int>(m.role) < kNumRoles;
+}
+
+}  // namespace
+
+Rejection TeamModel::hear(const TeamMessage& m, int64_t utime) noexcept {
+  Rejection why = Rejection::kNone;
+  if (m.team != p_.team)
+    why = Rejection::kOtherTeam;
+  else if (m.robot < 1 || m.robot > std::min(p_.team_size, kMaxTeam))
+    why = Rejection::kUnknownRobot;
+  else if (m.robot == p_.number)
+    why = Rejection::kOwnNumber;
+  else if (!finite_message(m))
+    why = Rejection::kBad;
+  if (why == Rejection::kNone) {
+    Slot& s = slots_[static_cast<size_t>(m.robot)];
+    // Older than the one kept (a late or repeated message): the kept one stays. A sequence
+    // far behind is a restarted robot: taken.
+    if (s.valid && m.seq <= s.m.seq && s.m.seq - m.seq < 50) why = Rejection::kStale;
+  }
+  if (why != Rejection::kNone) {
+    ++rejected_;
+    return why;
+  }
+  Slot& s = slots_[static_cast<size_t>(m.robot)];
+  s.valid = true;
+  s.heard_utime = utime;
+  s.m = m;
+  ++heard_;
+  return Rejection::kNone;
+}
+
+const TeamMessage* TeamModel::mate(int number, int64_t utime) const noexcept {
+  if (number < 1 || number > kMaxTeam) return nullptr;
+  const Slot& s = slots_[static_cast<size_t>(number)];
+  if (!s.valid || static_cast<double>(utime - s.heard_utime) > p_.mate_timeout_s * 1e6)
+    return nullptr;
+  return &s.m;
+}
+
+int TeamModel::fresh_mates(int64_t utime) const noexcept {
+  int n = 0;
+  for (int i = 1; i <= kMaxTeam; ++i)
+    n += mate(i, utime) != nullptr;
+  return n;
+}
+
+std::array<Role, TeamModel::kMaxTeam + 1> assign_roles(const RoleInputs& in,
+                                                       const TeamParams& p) noexcept {
+  std::array<Role, TeamModel::kMaxTeam + 1> roles{};
+  roles.fill(Role::kSupporter);
+  const int n = std::min(p.team_size, TeamModel::kMaxTeam);
+  roles[1] = Role::kGoalie;
+  int attacker = 0;
+  double best = HUGE_VAL;
+  for (int i = 2; i <= n; ++i) {
+    if (in.cost_s[static_cast<size_t>(i)] < 0) continue;
+    const double c =
+        in.cost_s[static_cast<size_t>(i)] - (i == in.current_attacker ? p.attacker_bonus_s : 0.0);
+    if (c < best) {
+      best = c;
+      attacker = i;
+    }
+  }
+  if (attacker == 0) return roles;
+  roles[static_cast<size_t>(attacker)] = Role::kAttacker;
+  int defender = 0;
+  double back = HUGE_VAL;
+  for (int i = 2; i <= n; ++i) {
+    if (i == attacker || in.cost_s[static_cast<size_t>(i)] < 0) continue;
+    if (in.x_m[static_cast<size_t>(i)] < back) {
+      back = in.x_m[static_cast<size_t>(i)];
+      defender = i;
+    }
+  }
+  if (defender != 0) roles[static_cast<size_t>(defender)] = Role::kDefender;
+  return roles;
+}
+
+bool TeamPlayer::own_ball(const Attacker& a, double& x_m, double& y_m) noexcept {
+  const Landmark& b = a.map().ball();
+  if (!b.known) return false;
+  const localisation::PoseEstimate pose = a.localiser().pose();
+  const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
+  x_m = pose.x_m + c * b.x_m - s * b.y_m;
+  y_m = pose.y_m + s * b.x_m + c * b.y_m;
+  return true;
+}
+
+bool TeamPlayer::team_ball(const Attacker& a, int64_t utime, double& x_m,
+                           double& y_m) const noexcept {
+  constexpr double kOwnFreshS = 1.5;
+  const Landmark& own = a.map().ball();
+  if (own.known && own.age_s < kOwnFreshS) return own_ball(a, x_m, y_m);
+  double best_age = own.known ? own.age_s : HUGE_VAL;
+  bool found = false;
+  for (int i = 1; i <= TeamModel::kMaxTeam; ++i) {
+    const TeamMessage* m = model_.mate(i, utime);
+    if (!m || !m->ball_known) continue;
+    const double age = m->ball_age_s + static_cast<double>(utime - m->utime) * 1e-6;
+    if (age < best_age) {
+      best_age = age;
+      x_m = m->ball_x_m;
+      y_m = m->ball_y_m;
+      found = true;
+    }
+  }
+  if (found) return true;
+  return own.known && own_ball(a, x_m, y_m);
+}
+
+double TeamPlayer::cost_to_ball(const Attacker& a) const noexcept {
+  double bx = 0, by = 0;
+  if (!own_ball(a, bx, by)) return 1e3;  // not seen: about to search
+  const localisation::PoseEstimate pose = a.localiser().pose();
+  const Landmark& b = a.map().ball();
+  double cost = b.distance_m() / p_.walk_speed_m_s +
+                std::fabs(b.bearing_rad()) / p_.turn_speed_rad_s + p_.ball_age_penalty * b.age_s;
+  if (pose.x_m > bx) cost += p_.behind_ball_penalty_s;  // it would have to go round the ball
+  return cost;
+}
+
+Role TeamPlayer::default_role() const noexcept {
+  switch (p_.number) {
+    case 1:
+      return Role::kGoalie;
+    case 2:
+      return Role::kAttacker;
+    case 3:
+      return Role::kDefender;
+    default:
+      return Role::kSupporter;
+  }
+}
+
+Role TeamPlayer::choose_role(const Attacker& a, int64_t utime) noexcept {
+  if (!p_.coordinated) return Role::kAttacker;
+  if (p_.number == 1) return Role::kGoalie;
+  if (model_.fresh_mates(utime) == 0) {
+    // Alone: the number's role, but a ball near enough is chased.
+    const Landmark& b = a.map().ball();
+    if (b.known && b.distance_m() < p_.alone_chase_m) return Role::kAttacker;
+    return default_role();
+  }
+  RoleInputs in;
+  in.cost_s.fill(-1);
+  const localisation::PoseEstimate pose = a.localiser().pose();
+  in.cost_s[static_cast<size_t>(p_.number)] = cost_to_ball(a);
+  in.x_m[static_cast<size_t>(p_.number)] = pose.x_m;
+  int current = role_ == Role::kAttacker && started_ ? p_.number : 0;
+  for (int i = 1; i <= TeamModel::kMaxTeam; ++i) {
+    const TeamMessage* m = model_.mate(i, utime);
+    if (!m) continue;
+    in.cost_s[static_cast<size_t>(i)] = m->cost_to_ball_s;
+    in.x_m[static_cast<size_t>(i)] = m->pose.x_m;
+    // The current attacker: the smallest number that says it attacks (both robots of a
+    // double claim agree which one keeps the bonus).
+    if (m->role == Role::kAttacker && (current == 0 || i < current)) current = i;
+  }
+  in.current_attacker = current;
+  return assign_roles(in, p_)[static_cast<size_t>(p_.number)];
+}
+
+bool TeamPlayer::place(Role r, const Attacker& a, int64_t utime, double& x_m,
+                       double& y_m) const noexcept {
+  const double goal_x = -p_.field_length_m / 2;
+  double bx = 0, by = 0;
+  const bool ball = team_ball(a, utime, bx, by);
+  switch (r) {
+    case Role::kGoalie:
+      x_m = goal_x + p_.goalie_x_m;
+      y_m = ball ? std::clamp(0.3 * by, -0.3, 0.3) : 0.0;
+      break;
+    case Role::kDefender:
+      x_m = ball ? goal_x + p_.defender_share * (bx - goal_x) : -1.5;
+      x_m = std::clamp(x_m, goal_x + 0.6, p_.defender_max_x_m);
+      y_m = ball ? p_.defender_share * by : 0.0;
+      break;
+    case Role::kSupporter:
+    case Role::kAttacker:
+      x_m = ball ? bx - p_.supporter_back_m : -0.5;
+      y_m = ball ? by + (by > 0 ? -p_.supporter_side_m : p_.supporter_side_m) : 0.0;
+      break;
+  }
+  x_m = std::clamp(x_m, goal_x + 0.2, p_.field_length_m / 2 - 0.3);
+  y_m = std::clamp(y_m, -p_.field_width_m / 2 + 0.2, p_.field_width_m / 2 - 0.2);
+  return ball;
+}
+
+gait::StepCommand TeamPlayer::go_to(const Attacker& a, double x_m, double y_m) noexcept {
+  using C = gait::StepCommand;
+  constexpr double kDeg = M_PI / 180;
+  const localisation::PoseEstimate pose = a.localiser().pose();
+  const double dx = x_m - pose.x_m, dy = y_m - pose.y_m;
+  const double d = std::hypot(dx, dy);
+  at_place_ = d < (at_place_ ? p_.place_leave_m : p_.place_reached_m);
+  if (at_place_) {
+    // Face the ball (or, not knowing it, the goal the team attacks).
+    const Landmark& b = a.map().ball();
+    const double bearing = b.known ? b.bearing_rad() : wrap_angle(-pose.heading_rad);
+    intention_ = Intention::kWait;
+    if (bearing > p_.face_ball_deg * kDeg) return C::kTurnLeft;
+    if (bearing < -p_.face_ball_deg * kDeg) return C::kTurnRight;
+    return C::kStop;
+  }
+  intention_ = Intention::kPosition;
+  const double bearing = wrap_angle(std::atan2(dy, dx) - pose.heading_rad);
+  if (std::fabs(bearing) > p_.turn_to_place_deg * kDeg)
+    return bearing > 0 ? C::kTurnLeft : C::kTurnRight;
+  if (std::fabs(bearing) > p_.arc_to_place_deg * kDeg)
+    return bearing > 0 ? C::kLeftForward : C::kRightForward;
+  return C::kMoveForward;
+}
+
+gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attacker_command,
+                                     int64_t utime) noexcept {
+  const Role r = choose_role(a, utime);
+  if (started_ && r != role_) ++role_switches_;
+  role_ = r;
+  started_ = true;
+  ++role_decisions_[static_cast<size_t>(r)];
+  auto attacking = [&] {
+    switch (a.state()) {
+      case State::kLookForBall:
+        intention_ = Intention::kSearch;
+        break;
+      case State::kAlignToGoal:
+      case State::kKick:
+        intention_ = Intention::kKick;
+        break;
+      default:
+        intention_ = Intention::kGoToBall;
+    }
+    at_place_ = false;
+    return attacker_command;
+  };
+  if (r == Role::kAttacker) return attacking();
+  double x = 0, y = 0;
+  const bool ball = place(r, a, utime, x, y);
+  if (r == Role::kGoalie && ball) {
+    // A ball in the goalie's area and near it: the goalie clears it as an attacker would.
+    double bx = 0, by = 0;
+    const Landmark& b = a.map().ball();
+    if (own_ball(a, bx, by) && b.distance_m() < p_.goalie_clear_m &&
+        bx < -p_.field_length_m / 2 + p_.goalie_area_x_m && std::fabs(by) < p_.goalie_area_y_m)
+      return attacking();
+  }
+  return go_to(a, x, y);
+}
+
+bool TeamPlayer::message_due(int64_t utime) const noexcept {
+  return static_cast<double>(utime - last_sent_utime_) >= p_.send_every_s * 1e6 - 1;
+}
+
+TeamMessage TeamPlayer::message(const Attacker& a, int64_t utime) noexcept {
+  TeamMessage m;
+  m.utime = utime;
+  m.seq = seq_++;
+  m.team = p_.team;
+  m.robot = p_.number;
+  m.pose = a.localiser().pose();
+  m.ball_known = own_ball(a, m.ball_x_m, m.ball_y_m);
+  m.ball_age_s = m.ball_known ? a.map().ball().age_s : 0.0;
+  m.role = role_;
+  m.intention = intention_;
+  m.cost_to_ball_s = cost_to_ball(a);
+  last_sent_utime_ = utime;
+  return m;
+}
+
+}  // namespace quadfuzz::behaviors

@@ -1,0 +1,149 @@
+#include "quadfuzz/match/game_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace quadfuzz::match {
+
+GameController::GameController(const MatchSpec& spec, std::vector<int> team_of,
+                               std::vector<int> number_of, const sim::JointArray& stance)
+    : spec_(spec),
+      field_(spec.scenario.world.field),
+      team_of_(std::move(team_of)),
+      number_of_(std::move(number_of)),
+      stance_(stance),
+      fallen_since_(team_of_.size(), -1),
+      falls_of_(team_of_.size(), 0) {
+  if (team_of_.size() != number_of_.size())
+    throw std::invalid_argument("GameController: one team and one number per robot");
+}
+
+sim::RobotPose2D GameController::place_of(int i) const {
+  const size_t k = static_cast<size_t>(i);
+  return kickoff_place(field_, number_of_[k], team_of_[k] == kickoff_team_);
+}
+
+void GameController::kick_off(sim::World& w, int team) {
+  kickoff_team_ = team;
+  for (size_t i = 0; i < team_of_.size(); ++i) {
+    const sim::RobotPose2D own = place_of(static_cast<int>(i));
+    w.stand_robot(static_cast<int>(i), to_team(team_of_[i], own), stance_);  // red's = sim's
+    fallen_since_[i] = -1;
+  }
+  if (!w.place_ball(sim::Vec3(0, 0, 0)))
+    throw std::runtime_error("kick-off: a robot's place is within 0.3 m of the centre spot");
+  throw_in_points_.clear();
+  state_ = game_state_t::SET;
+  set_until_us_ = w.utime() + static_cast<int64_t>(std::llround(spec_.set_s * 1e6));
+  kickoff_taken_ = false;
+  changed_ = true;
+}
+
+void GameController::start(sim::World& w) {
+  first_kickoff_ = kRed;
+  kick_off(w, kRed);
+}
+
+bool GameController::take_kickoff() {
+  const bool k = !kickoff_taken_;
+  kickoff_taken_ = true;
+  return k;
+}
+
+// The league's throw-in: the ball back on the pitch 1 m from where it left, toward the goal
+// of the team that touched it last, inside the lines; a point a robot stands on is tried
+// again later, or the next one.
+void GameController::throw_in(const sim::World& w) {
+  const sim::Vec3 b = w.truth().ball;
+  const int toucher = w.ball_last_touched_by();
+  const double toward_own = toucher < 0                                      ? 0.0
+                            : team_of_[static_cast<size_t>(toucher)] == kRed ? -1.0
+                                                                             : 1.0;
+  const double hx = field_.length_m / 2 - 0.6, hy = field_.width_m / 2 - 0.4;
+  const double x = std::clamp(b.x() + toward_own * 1.0, -hx, hx);
+  const double y = std::clamp(b.y(), -hy, hy);
+  throw_in_points_ = {sim::Vec3(x, y, 0), sim::Vec3(std::clamp(x + 0.5, -hx, hx), y, 0),
+                      sim::Vec3(std::clamp(x - 0.5, -hx, hx), y, 0), sim::Vec3(x, y * 0.5, 0),
+                      sim::Vec3(0, 0, 0)};
+  throw_in_next_ = 0;
+  ++outs_;
+  changed_ = true;
+}
+
+void GameController::after_step(sim::World& w) {
+  const int64_t now = w.utime();
+  const double dt = spec_.scenario.world.physics.step_s;
+  if (state_ == game_state_t::FINISHED) return;
+  if (state_ == game_state_t::SET && now >= set_until_us_) {
+    state_ = game_state_t::PLAYING;
+    changed_ = true;
+  }
+  // Falls: a robot down for fallen_s is stood up where it lies, facing as it did.
+  for (size_t i = 0; i < team_of_.size(); ++i) {
+    const sim::Truth t = w.truth(static_cast<int>(i));
+    if (t.fell && fallen_since_[i] < 0) {
+      fallen_since_[i] = now;
+      ++falls_;
+      ++falls_of_[i];
+    }
+    if (fallen_since_[i] >= 0 &&
+        static_cast<double>(now - fallen_since_[i]) >= spec_.fallen_s * 1e6) {
+      w.stand_robot(static_cast<int>(i),
+                    {t.body.translation().x(), t.body.translation().y(), t.heading_rad}, stance_);
+      fallen_since_[i] = -1;
+    }
+  }
+  if (state_ != game_state_t::PLAYING) return;
+  half_played_s_ += dt;
+  const sim::Vec3 ball = w.truth().ball;
+  const double r = spec_.scenario.world.ball.radius_m;
+  int scorer = -1;
+  if (sim::ball_in_goal(field_, r, ball)) scorer = kRed;  // the sky-blue goal, at +x
+  if (sim::ball_in_goal(field_, r, sim::Vec3(-ball.x(), -ball.y(), ball.z()))) scorer = kBlue;
+  if (scorer >= 0) {
+    ++goals_[static_cast<size_t>(scorer)];
+    goal_times_s_.push_back(static_cast<double>(now) * 1e-6);
+    goal_teams_.push_back(scorer);
+    kick_off(w, 1 - scorer);
+    return;
+  }
+  const bool out = sim::ball_out_of_play(field_, r, ball) &&
+                   sim::ball_out_of_play(field_, r, sim::Vec3(-ball.x(), -ball.y(), ball.z()));
+  if (out && throw_in_points_.empty()) throw_in(w);
+  if (!throw_in_points_.empty()) {
+    if (w.place_ball(throw_in_points_[throw_in_next_])) {
+      throw_in_points_.clear();
+    } else {
+      throw_in_next_ = (throw_in_next_ + 1) % throw_in_points_.size();
+    }
+  }
+  if (half_played_s_ >= spec_.seconds / spec_.halves) {
+    if (half_ < spec_.halves) {
+      ++half_;
+      half_played_s_ = 0;
+      kick_off(w, 1 - first_kickoff_);
+    } else {
+      state_ = game_state_t::FINISHED;
+      changed_ = true;
+    }
+  }
+}
+
+game_state_t GameController::message(int64_t utime) {
+  game_state_t m{};
+  m.utime = utime;
+  m.seq = seq_++;
+  m.state = state_;
+  m.half = static_cast<int8_t>(half_);
+  m.seconds_left = std::max(0.0, spec_.seconds / spec_.halves - half_played_s_);
+  m.kickoff_team = static_cast<int8_t>(kickoff_team_);
+  m.score[0] = static_cast<int16_t>(goals_[0]);
+  m.score[1] = static_cast<int16_t>(goals_[1]);
+  m.goals = goals_[0] + goals_[1];
+  m.outs = outs_;
+  changed_ = false;
+  return m;
+}
+
+}  // namespace quadfuzz::match
