@@ -214,6 +214,7 @@ struct Player {
   int64_t anchor_utime = 0;
   double last_x = 0, last_y = 0;
   std::string truth_channel;
+  std::vector<double> loc_err_m;
 };
 
 std::string robot_channel(const char* base, int team, int number) {
@@ -355,7 +356,12 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
           in.stand = !game.playing() || game.fallen(r);
           const runtime::RobotOutput out = p.ctl->step(in);
           world.set_targets(r, out.motion.walk.joints);
-          if (out.decided) ++p.fig.decisions;
+          if (out.decided) {
+            ++p.fig.decisions;
+            const localisation::PoseEstimate e = p.ctl->attacker().localiser().pose();
+            const sim::Vec3 truth = to_team(p.team, sim::Vec3(world.truth(r).body.translation()));
+            p.loc_err_m.push_back(std::hypot(e.x_m - truth.x(), e.y_m - truth.y()));
+          }
           if (p.fig.coordinated && p.team_layer->message_due(t)) {
             const team_t m = runtime::to_message(p.team_layer->message(p.ctl->attacker(), t));
             log.publish(channels::kTeam, m);
@@ -452,6 +458,11 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
     RobotFigures f = ps[i].fig;
     f.role_switches = ps[i].team_layer->role_switches();
     f.falls = game.falls_of(static_cast<int>(i));
+    std::vector<double> e = ps[i].loc_err_m;
+    if (!e.empty()) {
+      std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
+      f.loc_median_m = e[e.size() / 2];
+    }
     res.robots.push_back(f);
   }
   res.wall_time_s =

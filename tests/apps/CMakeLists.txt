@@ -105,6 +105,14 @@ add_test(NAME cli.sim_the_learned_gait_runs
                  "-DSTDOUT_HAS=\"fell\": false" -P ${cmp})
 set_tests_properties(cli.sim_bad_gait cli.robot_bad_gait cli.sim_the_learned_gait_runs
                      PROPERTIES LABELS cli)
+# A match: a bad match file is named by line and key; a short 2 v 2 prints the JSON keys.
+add_test(NAME cli.match_bad_file
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;match;--scenario;${here}/bad_match.toml"
+                 -DEXIT=2 "-DSTDERR_HAS=bad_match.toml:5: red.robots: robot number 2 twice" -P ${cmp})
+add_test(NAME cli.match_json
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;match;--scenario;${PROJECT_SOURCE_DIR}/config/match_2v2.toml;--seconds;4;--json"
+                 "-DSTDOUT_HAS=\"real_time_factor\"" -P ${cmp})
+set_tests_properties(cli.match_bad_file cli.match_json PROPERTIES LABELS cli)
 
 # Hostile inputs (issue: reliability): each is refused with exit 2 and a message naming the
 # option, file or line -- never an abort, a silent default, a dropped row or a wrapped number.

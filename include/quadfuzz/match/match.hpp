@@ -117,6 +117,7 @@ struct RobotFigures {
   double idle_max_s = 0;  // longest stretch without moving while play was on (not waiting)
   int32_t messages_heard = 0, messages_rejected = 0;
   int32_t decisions = 0;
+  double loc_median_m = 0;  // its pose estimate against the truth (its team's frame), per decision
 };
 
 struct MatchResult {

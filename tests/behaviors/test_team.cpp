@@ -1,0 +1,177 @@
+// The team layer: the team model takes its own team's messages and counts the rest, ages
+// mates out; roles come from the costs with the goalie fixed, the attacker's hysteresis and
+// the defender nearest the own goal; every robot computes the same roles from the same
+// messages; alone a robot falls back to its number's role; no heap in the decision.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../support/alloc_counter.hpp"
+#include "quadfuzz/behaviors/team.hpp"
+#include "quadfuzz/fuzzy/fll.hpp"
+
+namespace quadfuzz::behaviors {
+namespace {
+
+ApproachBall shipped_flc() {
+  auto r = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");
+  EXPECT_TRUE(r.spec.has_value());
+  return *ApproachBall::build(*r.spec, nullptr);
+}
+
+TeamMessage from(int8_t team, int8_t robot, int32_t seq, int64_t utime = 0) {
+  TeamMessage m;
+  m.team = team;
+  m.robot = robot;
+  m.seq = seq;
+  m.utime = utime;
+  m.cost_to_ball_s = 5;
+  return m;
+}
+
+TEST(TeamModel, TakesItsTeamsMatesAndCountsTheRest) {
+  TeamParams p;
+  p.team = 1;
+  p.number = 2;
+  TeamModel t(p);
+  EXPECT_EQ(t.hear(from(1, 3, 0), 0), Rejection::kNone);
+  EXPECT_EQ(t.hear(from(0, 3, 1), 0), Rejection::kOtherTeam);
+  EXPECT_EQ(t.hear(from(1, 7, 0), 0), Rejection::kUnknownRobot);  // no robot 7 in a team of 4
+  EXPECT_EQ(t.hear(from(1, 0, 0), 0), Rejection::kUnknownRobot);
+  EXPECT_EQ(t.hear(from(1, 2, 0), 0), Rejection::kOwnNumber);
+  EXPECT_EQ(t.hear(from(1, 3, 0), 0), Rejection::kStale);  // the same again
+  TeamMessage nan = from(1, 4, 0);
+  nan.pose.x_m = NAN;
+  EXPECT_EQ(t.hear(nan, 0), Rejection::kBad);
+  TeamMessage role = from(1, 4, 0);
+  role.role = static_cast<Role>(9);
+  EXPECT_EQ(t.hear(role, 0), Rejection::kBad);
+  EXPECT_EQ(t.heard(), 1);
+  EXPECT_EQ(t.rejected(), 7);
+  ASSERT_NE(t.mate(3, 0), nullptr);
+  EXPECT_EQ(t.mate(4, 0), nullptr);
+  EXPECT_EQ(t.fresh_mates(0), 1);
+  // Aged out after mate_timeout_s; a newer message brings it back; a restarted robot's
+  // sequence (far behind) is taken.
+  EXPECT_EQ(t.mate(3, static_cast<int64_t>(p.mate_timeout_s * 1e6) + 1), nullptr);
+  EXPECT_EQ(t.hear(from(1, 3, 200), 10'000'000), Rejection::kNone);
+  EXPECT_NE(t.mate(3, 10'000'000), nullptr);
+  EXPECT_EQ(t.hear(from(1, 3, 0), 10'000'000), Rejection::kNone);
+}
+
+TEST(Roles, GoalieFixedCheapestAttacksNearestOwnGoalDefends) {
+  TeamParams p;
+  RoleInputs in;
+  in.cost_s = {-1, 1.0, 8.0, 3.0, 6.0, -1};  // number 1 is cheapest but keeps goal
+  in.x_m = {0, -2.4, 0.5, 0.0, -1.0, 0};
+  auto r = assign_roles(in, p);
+  EXPECT_EQ(r[1], Role::kGoalie);
+  EXPECT_EQ(r[3], Role::kAttacker);
+  EXPECT_EQ(r[4], Role::kDefender);  // x -1.0 behind number 2's 0.5
+  EXPECT_EQ(r[2], Role::kSupporter);
+  // Hysteresis: the current attacker keeps the role unless another is cheaper by more than
+  // the bonus.
+  in.current_attacker = 2;
+  in.cost_s[2] = 3.0 + p.attacker_bonus_s - 0.5;
+  EXPECT_EQ(assign_roles(in, p)[2], Role::kAttacker);
+  in.cost_s[2] = 3.0 + p.attacker_bonus_s + 0.5;
+  EXPECT_EQ(assign_roles(in, p)[3], Role::kAttacker);
+  // Ties go to the smaller number; an absent robot gets no role that matters.
+  in.current_attacker = 0;
+  in.cost_s = {-1, -1, 4.0, 4.0, -1, -1};
+  r = assign_roles(in, p);
+  EXPECT_EQ(r[2], Role::kAttacker);
+  EXPECT_EQ(r[3], Role::kDefender);
+}
+
+// The agreement: three robots, each with the others' messages, compute one attacker.
+TEST(Roles, EveryRobotComputesTheSameRolesFromTheSameCosts) {
+  TeamParams p;
+  for (int trial = 0; trial < 200; ++trial) {
+    RoleInputs in;
+    in.cost_s.fill(-1);
+    for (int i = 1; i <= 4; ++i) {
+      in.cost_s[static_cast<size_t>(i)] = std::fmod(trial * 7.3 + i * 3.1, 11.0);
+      in.x_m[static_cast<size_t>(i)] = std::fmod(trial * 1.7 + i * 0.9, 5.0) - 2.5;
+    }
+    in.current_attacker = 2 + trial % 3;
+    const auto r = assign_roles(in, p);
+    int attackers = 0, defenders = 0;
+    for (int i = 1; i <= 4; ++i) {
+      attackers += r[static_cast<size_t>(i)] == Role::kAttacker;
+      defenders += r[static_cast<size_t>(i)] == Role::kDefender;
+    }
+    EXPECT_EQ(attackers, 1) << trial;
+    EXPECT_EQ(defenders, 1) << trial;
+    EXPECT_EQ(r[1], Role::kGoalie);
+  }
+}
+
+TEST(TeamPlayer, AloneItPlaysItsNumbersRoleAndItsDecisionsDoNotAllocate) {
+  const Attacker a(AttackerParams{}, shipped_flc());  // it has seen nothing
+  for (int number = 1; number <= 4; ++number) {
+    TeamParams p;
+    p.number = static_cast<int8_t>(number);
+    TeamPlayer t(p);
+    test::AllocCounter::start();
+    t.decide(a, gait::StepCommand::kMoveForward, 0);
+    EXPECT_EQ(test::AllocCounter::stop(), 0u);
+    const Role want[] = {Role::kGoalie, Role::kAttacker, Role::kDefender, Role::kSupporter};
+    EXPECT_EQ(t.role(), want[number - 1]) << number;
+  }
+  // Not coordinated: always the attacker, whose command it keeps.
+  TeamParams p;
+  p.number = 1;
+  p.coordinated = false;
+  TeamPlayer t(p);
+  EXPECT_EQ(t.decide(a, gait::StepCommand::kLeftForward, 0), gait::StepCommand::kLeftForward);
+  EXPECT_EQ(t.role(), Role::kAttacker);
+}
+
+TEST(TeamPlayer, MessagesAreDueAtItsRateAndCarryItsNumberAndRole) {
+  const Attacker a(AttackerParams{}, shipped_flc());
+  TeamParams p;
+  p.team = 1;
+  p.number = 3;
+  TeamPlayer t(p);
+  t.decide(a, gait::StepCommand::kStop, 0);
+  ASSERT_TRUE(t.message_due(0));
+  const TeamMessage m = t.message(a, 0);
+  EXPECT_EQ(m.team, 1);
+  EXPECT_EQ(m.robot, 3);
+  EXPECT_EQ(m.seq, 0);
+  EXPECT_EQ(m.role, Role::kDefender);
+  EXPECT_FALSE(m.ball_known);
+  EXPECT_FALSE(t.message_due(100'000));
+  EXPECT_TRUE(t.message_due(static_cast<int64_t>(p.send_every_s * 1e6)));
+  EXPECT_EQ(t.message(a, 200'000).seq, 1);
+}
+
+// With team-mates heard, the roles come from their messages: a mate with a cheaper way to
+// the ball attacks and this robot (no ball seen) takes the place its x gives it; when the
+// mates fall silent it goes back to its number's role.
+TEST(TeamPlayer, HeardMatesDecideTheRolesAndSilenceEndsIt) {
+  const Attacker a(AttackerParams{}, shipped_flc());
+  TeamParams p;
+  p.number = 2;
+  TeamPlayer t(p);
+  TeamMessage m3 = from(0, 3, 0), m4 = from(0, 4, 0);
+  m3.cost_to_ball_s = 4;
+  m3.pose.x_m = 1.0f;
+  m4.cost_to_ball_s = 9;
+  m4.pose.x_m = 2.6f;  // ahead of this robot (its pose is yet the whole pitch): it defends
+  ASSERT_EQ(t.hear(m3, 0), Rejection::kNone);
+  ASSERT_EQ(t.hear(m4, 0), Rejection::kNone);
+  const gait::StepCommand c = t.decide(a, gait::StepCommand::kMoveForward, 0);
+  EXPECT_EQ(t.role(), Role::kDefender);
+  EXPECT_EQ(t.intention(), Intention::kPosition);  // walking to its place, not the attacker's MF
+  EXPECT_TRUE(c == gait::StepCommand::kTurnLeft || c == gait::StepCommand::kTurnRight ||
+              c == gait::StepCommand::kMoveForward || c == gait::StepCommand::kLeftForward ||
+              c == gait::StepCommand::kRightForward);
+  t.decide(a, gait::StepCommand::kMoveForward, static_cast<int64_t>(p.mate_timeout_s * 1e6) + 1);
+  EXPECT_EQ(t.role(), Role::kAttacker);  // number 2 alone
+  EXPECT_EQ(t.role_switches(), 1);
+}
+
+}  // namespace
+}  // namespace quadfuzz::behaviors

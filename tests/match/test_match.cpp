@@ -1,0 +1,217 @@
+// The match: its file's errors named; the two teams' frames; the wireless's loss and delay;
+// the game controller's kick-offs, goals at both ends and throw-ins; a short match that is
+// the same for a seed and plays the roles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/gait/walk_engine.hpp"
+#include "quadfuzz/lcmtypes/validate.hpp"
+#include "quadfuzz/match/game_controller.hpp"
+#include "quadfuzz/match/match.hpp"
+
+namespace quadfuzz::match {
+namespace {
+
+const std::string kConfig = QF_SOURCE_DIR "/config";
+
+MatchLoad parse(const std::string& text) {
+  return parse_match(text, "m.toml", kConfig, QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf");
+}
+
+bool has(const MatchLoad& l, const std::string& what) {
+  for (const std::string& e : l.errors)
+    if (e.find(what) != std::string::npos) return true;
+  return false;
+}
+
+TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
+  const MatchLoad ok = load_match(kConfig + "/match.toml", "");
+  ASSERT_TRUE(ok.match) << (ok.errors.empty() ? "" : ok.errors[0]);
+  EXPECT_EQ(ok.match->robots(), 8);
+  EXPECT_TRUE(ok.match->teams[kRed].coordinated);
+  EXPECT_FALSE(ok.match->teams[kBlue].coordinated);
+  const std::string head = "[match]\nscenario = \"attacker.toml\"\n";
+  EXPECT_TRUE(has(parse(head + "[red]\nrobots = [1, 2, 2]\n"),
+                  "m.toml:4: red.robots: robot number 2 twice"));
+  EXPECT_TRUE(has(parse(head + "[red]\nrobots = [1, 2, 3, 4, 1]\n"),
+                  "red.robots: expected at most 4 robots: the legged2005 field has start places"));
+  EXPECT_TRUE(
+      has(parse(head + "[blue]\nrobots = [5]\n"), "blue.robots: expected player numbers 1..4"));
+  EXPECT_TRUE(has(parse(head + "[blue]\nrobots = \"all\"\n"), "blue.robots: expected an array"));
+  EXPECT_TRUE(has(parse(head + "[radio]\nloss = 1.5\n"), "m.toml:4: radio.loss"));
+  EXPECT_TRUE(has(parse(head + "[radio]\nlos = 0.3\n"), "radio.los"));
+  EXPECT_TRUE(has(parse("[match]\nseconds = 10\n"), "match.scenario: expected the scenario file"));
+  EXPECT_TRUE(has(parse("[match]\nscenario = \"nothing.toml\"\n"), "nothing.toml: cannot open"));
+}
+
+TEST(Frames, BlueSeesTheFieldTurnedAndTurningTwiceIsTheIdentity) {
+  const sim::FieldSpec f;
+  const sim::FieldSpec b = turned_field(f);
+  EXPECT_EQ(b.opponent_goal, f.own_goal);
+  EXPECT_EQ(b.own_goal, f.opponent_goal);
+  EXPECT_DOUBLE_EQ(b.beacons[0].x_m, -f.beacons[0].x_m);
+  const sim::RobotPose2D p{1.0, -0.5, 0.3};
+  const sim::RobotPose2D q = to_team(kBlue, to_team(kBlue, p));
+  EXPECT_NEAR(q.x_m, p.x_m, 1e-12);
+  EXPECT_NEAR(q.heading_rad, p.heading_rad, 1e-12);
+  EXPECT_NEAR(to_team(kBlue, p).heading_rad, 0.3 - M_PI, 1e-12);
+  sim::Pose cam = sim::Pose::Identity();
+  cam.translation() = sim::Vec3(1, 2, 0.3);
+  EXPECT_TRUE(to_team(kBlue, cam).translation().isApprox(sim::Vec3(-1, -2, 0.3)));
+  // The places: the kicking team's number 2 behind the ball, all in the own half.
+  EXPECT_NEAR(kickoff_place(f, 2, true).x_m, -0.35, 1e-12);
+  for (int n = 1; n <= kPlaces; ++n)
+    EXPECT_LT(kickoff_place(f, n, false).x_m, -0.5) << n;
+}
+
+team_t message(int32_t seq) {
+  team_t m{};
+  m.seq = seq;
+  m.team = team_t::RED;
+  m.robot = 2;
+  return m;
+}
+
+TEST(Radio, LosesItsShareAndDeliversAfterTheDelayDeterministically) {
+  RadioSpec spec;
+  spec.loss = 0.3;
+  auto run = [&] {
+    TeamRadio radio(spec, 7);
+    std::vector<std::pair<int, int32_t>> got;
+    for (int i = 0; i < 1000; ++i)
+      radio.send(message(i), 0, {1, 2, 3}, i * 200'000);
+    radio.deliver(INT64_MAX, [&](int to, const team_t& m) { got.push_back({to, m.seq}); });
+    EXPECT_EQ(radio.sent(), 1000);
+    EXPECT_EQ(radio.copies(), 3000);
+    EXPECT_EQ(static_cast<int64_t>(got.size()) + radio.lost(), 3000);
+    return std::make_pair(got, radio.lost());
+  };
+  const auto a = run(), b = run();
+  EXPECT_EQ(a.first, b.first);
+  // 3000 copies at 0.3: 900 +- 25 (one standard deviation); 4 of them.
+  EXPECT_NEAR(static_cast<double>(a.second), 900, 100);
+  // Nothing arrives before its delay, everything by delay + jitter, in due order.
+  spec.loss = 0;
+  TeamRadio radio(spec, 3);
+  radio.send(message(1), 0, {1}, 1'000'000);
+  int n = 0;
+  radio.deliver(1'000'000 + static_cast<int64_t>(spec.delay_s * 1e6) - 1,
+                [&](int, const team_t&) { ++n; });
+  EXPECT_EQ(n, 0);
+  radio.deliver(1'000'000 + static_cast<int64_t>((spec.delay_s + spec.jitter_s) * 1e6) + 1,
+                [&](int to, const team_t& m) {
+                  ++n;
+                  EXPECT_EQ(to, 1);
+                  EXPECT_EQ(m.seq, 1);
+                });
+  EXPECT_EQ(n, 1);
+}
+
+struct Rig {
+  MatchSpec spec;
+  sim::RobotDescription robot;
+  runtime::RobotConfig config;
+  behaviors::ApproachBall flc;
+};
+
+Rig rig(std::vector<int> red, std::vector<int> blue, double seconds) {
+  const MatchLoad l = load_match(kConfig + "/match.toml", "");
+  EXPECT_TRUE(l.match);
+  Rig r{*l.match, *sim::load_robot(l.match->scenario.model_path).robot, {}, [] {
+          auto f = fuzzy::read_fll_file(kConfig + "/approach_learned.fll");
+          return *behaviors::ApproachBall::build(*f.spec, nullptr);
+        }()};
+  r.spec.teams[kRed].numbers = std::move(red);
+  r.spec.teams[kBlue].numbers = std::move(blue);
+  r.spec.seconds = seconds;
+  r.config.delay_steps = r.spec.scenario.task.delay_steps;
+  return r;
+}
+
+TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
+  Rig r = rig({1, 2}, {2}, 60);
+  sim::World w(r.robot, r.spec.scenario.world, 3);
+  const sim::JointArray stance =
+      gait::WalkEngine(gait::RobotModel{}, gait::GaitParams{}).stance_pose();
+  const std::vector<sim::RobotPose2D> anywhere = {{-1, 1, 0}, {0, 1, 0}, {1, 1, 0}};
+  w.reset(anywhere, stance, sim::Vec3(0.5, 0.5, 0));
+  GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
+  g.start(w);
+  EXPECT_TRUE(g.take_kickoff());
+  EXPECT_FALSE(g.take_kickoff());
+  EXPECT_FALSE(g.playing());
+  // On their places: red's 2 behind the ball at (-0.35, 0); blue's 2 at +0.9 (its -0.9).
+  EXPECT_NEAR(w.truth(1).body.translation().x(), -0.35, 0.01);
+  EXPECT_NEAR(w.truth(2).body.translation().x(), 0.9, 0.01);
+  EXPECT_NEAR(w.truth(0).body.translation().x(), -2.45, 0.01);
+  EXPECT_NEAR(w.truth().ball.norm(), 0.042, 1e-3);
+  auto steps = [&](int k) {
+    for (int i = 0; i < k; ++i) {
+      w.step();
+      g.after_step(w);
+    }
+  };
+  steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
+  EXPECT_TRUE(g.playing());
+  // Red scores into the sky-blue goal at +x: blue kicks off.
+  ASSERT_TRUE(w.place_ball(sim::Vec3(2.85, 0, 0)));
+  steps(1);
+  EXPECT_EQ(g.goals()[kRed], 1);
+  EXPECT_EQ(g.kickoff_team(), kBlue);
+  EXPECT_TRUE(g.take_kickoff());
+  EXPECT_NEAR(w.truth(2).body.translation().x(), 0.35, 0.01);  // blue's kicker behind the ball
+  steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
+  ASSERT_TRUE(w.place_ball(sim::Vec3(-2.85, 0.1, 0)));
+  steps(1);
+  EXPECT_EQ(g.goals()[kBlue], 1);
+  EXPECT_EQ(g.goal_teams(), (std::vector<int>{kRed, kBlue}));
+  // Out over a touch line: back on the pitch, 1 m toward nobody's goal (no one touched it).
+  steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
+  ASSERT_TRUE(w.place_ball(sim::Vec3(1.0, 1.9, 0)));
+  steps(2);
+  EXPECT_EQ(g.outs(), 1);
+  EXPECT_NEAR(w.truth().ball.y(), 1.4, 1e-6);
+  EXPECT_NEAR(w.truth().ball.x(), 1.0, 1e-6);
+  const game_state_t m = g.message(w.utime());
+  EXPECT_EQ(msg::validate(m), nullptr);
+  EXPECT_EQ(m.score[0], 1);
+  EXPECT_EQ(m.score[1], 1);
+  EXPECT_EQ(m.outs, 1);
+}
+
+TEST(Match, AShortMatchIsTheSameForASeedAndPlaysItsRoles) {
+  Rig r = rig({1, 2, 3}, {2, 3}, 12);
+  const MatchResult a = run_match(r.spec, r.robot, r.config, r.flc);
+  const MatchResult b = run_match(r.spec, r.robot, r.config, r.flc);
+  ASSERT_EQ(a.robots.size(), 5u);
+  for (size_t i = 0; i < a.robots.size(); ++i) {
+    EXPECT_EQ(a.robots[i].distance_m, b.robots[i].distance_m) << i;
+    EXPECT_EQ(a.robots[i].role_s, b.robots[i].role_s) << i;
+  }
+  EXPECT_EQ(a.goals, b.goals);
+  EXPECT_NEAR(a.sim_time_s, 12 + 2 * r.spec.set_s, 0.1);  // play and each half's SET
+  // Red's three talk (5 Hz, to two mates each) and hear each other; blue's are silent.
+  EXPECT_GT(a.messages_sent, 3 * 12 * 4);
+  EXPECT_EQ(a.message_copies, 2 * a.messages_sent);
+  EXPECT_EQ(a.messages_lost, 0);
+  for (const RobotFigures& f : a.robots) {
+    EXPECT_EQ(f.messages_rejected, 0);
+    if (f.team == kRed) {
+      EXPECT_GT(f.messages_heard, 100);
+    } else {
+      EXPECT_EQ(f.messages_heard, 0);
+    }
+    EXPECT_GT(f.decisions, 25);
+    EXPECT_LT(f.loc_median_m, 0.4) << team_name(f.team) << f.number;
+  }
+  EXPECT_NEAR(a.robots[0].role_s[static_cast<size_t>(behaviors::Role::kGoalie)], 12, 0.1);
+  // Red plays one attacker at a time (never two for long); blue's two both attack, a whole
+  // half (a kick-off ends a stretch).
+  EXPECT_LT(a.chase_together_max_s[kRed], 2.0);
+  EXPECT_NEAR(a.chase_together_max_s[kBlue], 12 / r.spec.halves, 0.1);
+}
+
+}  // namespace
+}  // namespace quadfuzz::match
