@@ -26,7 +26,8 @@ nlohmann::json robot_json(const match::RobotFigures& f) {
     roles[behaviors::to_string(static_cast<behaviors::Role>(r))] = f.role_s[static_cast<size_t>(r)];
   return {{"team", match::team_name(f.team)},   {"number", f.number},
           {"coordinated", f.coordinated},       {"role_s", roles},
-          {"role_switches", f.role_switches},   {"falls", f.falls},
+          {"role_switches", f.role_switches},
+          {"unsticks", f.unsticks},   {"falls", f.falls},
           {"distance_m", f.distance_m},         {"idle_max_s", f.idle_max_s},
           {"messages_heard", f.messages_heard}, {"messages_rejected", f.messages_rejected},
           {"decisions", f.decisions},           {"loc_median_error_mm", f.loc_median_m * 1e3}};

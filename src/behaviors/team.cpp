@@ -211,19 +211,27 @@ bool TeamPlayer::place(Role r, const Attacker& a, int64_t utime, double& x_m,
       y_m = ball ? by + (by > 0 ? -p_.supporter_side_m : p_.supporter_side_m) : 0.0;
       break;
   }
-  x_m = std::clamp(x_m, goal_x + 0.2, p_.field_length_m / 2 - 0.3);
-  y_m = std::clamp(y_m, -p_.field_width_m / 2 + 0.2, p_.field_width_m / 2 - 0.2);
+  // Never into a goal (the robot gets stuck between its walls) nor against a line.
+  if (r != Role::kGoalie) x_m = std::max(x_m, goal_x + p_.place_clear_m);
+  x_m = std::clamp(x_m, goal_x + 0.2, p_.field_length_m / 2 - p_.place_clear_m);
+  y_m = std::clamp(y_m, -p_.field_width_m / 2 + 0.3, p_.field_width_m / 2 - 0.3);
   return ball;
 }
 
-gait::StepCommand TeamPlayer::go_to(const Attacker& a, double x_m, double y_m) noexcept {
+gait::StepCommand TeamPlayer::go_to(const Attacker& a, double x_m, double y_m,
+                                    int64_t utime) noexcept {
   using C = gait::StepCommand;
   constexpr double kDeg = M_PI / 180;
   const localisation::PoseEstimate pose = a.localiser().pose();
   const double dx = x_m - pose.x_m, dy = y_m - pose.y_m;
   const double d = std::hypot(dx, dy);
   at_place_ = d < (at_place_ ? p_.place_leave_m : p_.place_reached_m);
+  if (at_place_ || intention_ != Intention::kPosition) {  // a new walk to a place
+    best_place_m_ = HUGE_VAL;
+    progress_utime_ = utime;
+  }
   if (at_place_) {
+    backing_ = 0;
     // Face the ball (or, not knowing it, the goal the team attacks).
     const Landmark& b = a.map().ball();
     const double bearing = b.known ? b.bearing_rad() : wrap_angle(-pose.heading_rad);
@@ -233,6 +241,22 @@ gait::StepCommand TeamPlayer::go_to(const Attacker& a, double x_m, double y_m) n
     return C::kStop;
   }
   intention_ = Intention::kPosition;
+  // Stuck (no nearer to the place for unstick_after_s: against a robot, a post, a wall):
+  // back off for unstick_steps decisions, then head for the place again.
+  if (backing_ > 0) {
+    --backing_;
+    return C::kBackward;
+  }
+  if (d < best_place_m_ - 0.1 || utime < progress_utime_) {
+    best_place_m_ = d;
+    progress_utime_ = utime;
+  } else if (static_cast<double>(utime - progress_utime_) > p_.unstick_after_s * 1e6) {
+    backing_ = p_.unstick_steps - 1;
+    best_place_m_ = HUGE_VAL;
+    progress_utime_ = utime;
+    ++unsticks_;
+    return C::kBackward;
+  }
   const double bearing = wrap_angle(std::atan2(dy, dx) - pose.heading_rad);
   if (std::fabs(bearing) > p_.turn_to_place_deg * kDeg)
     return bearing > 0 ? C::kTurnLeft : C::kTurnRight;
@@ -274,7 +298,7 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         bx < -p_.field_length_m / 2 + p_.goalie_area_x_m && std::fabs(by) < p_.goalie_area_y_m)
       return attacking();
   }
-  return go_to(a, x, y);
+  return go_to(a, x, y, utime);
 }
 
 bool TeamPlayer::message_due(int64_t utime) const noexcept {

@@ -409,7 +409,9 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
       const bool moved =
           std::hypot(x - p.anchor_x, y - p.anchor_y) > 0.1 ||
           std::fabs(std::remainder(tr.heading_rad - p.anchor_heading, 2 * M_PI)) > 15 * M_PI / 180;
-      if (moved || p.team_layer->intention() == behaviors::Intention::kWait) {
+      // Not idle: moving, waiting at its place on purpose, or down (the referee stands it up).
+      if (moved || p.team_layer->intention() == behaviors::Intention::kWait ||
+          game.fallen(static_cast<int>(i))) {
         p.anchor_x = x;
         p.anchor_y = y;
         p.anchor_heading = tr.heading_rad;
@@ -457,6 +459,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
   for (size_t i = 0; i < ps.size(); ++i) {
     RobotFigures f = ps[i].fig;
     f.role_switches = ps[i].team_layer->role_switches();
+    f.unsticks = ps[i].team_layer->unsticks();
     f.falls = game.falls_of(static_cast<int>(i));
     std::vector<double> e = ps[i].loc_err_m;
     if (!e.empty()) {

@@ -55,6 +55,10 @@ struct TeamParams {
   // Places (team frame, m) and how near counts as there.
   double field_length_m = 5.4, field_width_m = 3.6;
   double place_reached_m = 0.15, place_leave_m = 0.3;
+  double place_clear_m = 0.5;  // places keep this far from the goal lines (the goalie's aside)
+  // A positioning robot no nearer its place for this long backs off unstick_steps steps.
+  double unstick_after_s = 4;
+  int unstick_steps = 3;
   double supporter_back_m = 0.8, supporter_side_m = 0.7;
   double defender_share = 0.35;    // of the way from the own goal to the ball
   double defender_max_x_m = -0.5;  // never further up than this
@@ -126,13 +130,15 @@ class TeamPlayer {
   /// Decisions in each role since the start.
   const std::array<int32_t, kNumRoles>& role_decisions() const noexcept { return role_decisions_; }
   int32_t role_switches() const noexcept { return role_switches_; }
+  /// Times a positioning role found itself stuck and backed off.
+  int32_t unsticks() const noexcept { return unsticks_; }
 
  private:
   Role default_role() const noexcept;
   Role choose_role(const Attacker& a, int64_t utime) noexcept;
   /// The place of a positioning role, team frame; false: no ball known to place by.
   bool place(Role r, const Attacker& a, int64_t utime, double& x_m, double& y_m) const noexcept;
-  gait::StepCommand go_to(const Attacker& a, double x_m, double y_m) noexcept;
+  gait::StepCommand go_to(const Attacker& a, double x_m, double y_m, int64_t utime) noexcept;
   bool team_ball(const Attacker& a, int64_t utime, double& x_m, double& y_m) const noexcept;
 
   TeamParams p_;
@@ -145,6 +151,10 @@ class TeamPlayer {
   int32_t seq_ = 0;
   std::array<int32_t, kNumRoles> role_decisions_{};
   int32_t role_switches_ = 0;
+  double best_place_m_ = 0;  // the nearest to the place since progress_utime_
+  int64_t progress_utime_ = 0;
+  int backing_ = 0;
+  int32_t unsticks_ = 0;
 };
 
 }  // namespace quadfuzz::behaviors

@@ -112,6 +112,7 @@ struct RobotFigures {
   bool coordinated = true;
   std::array<double, behaviors::kNumRoles> role_s{};  // time in each role, s
   int32_t role_switches = 0;
+  int32_t unsticks = 0;  // times it backed off, stuck on the way to its place
   int32_t falls = 0;
   double distance_m = 0;  // walked
   double idle_max_s = 0;  // longest stretch without moving while play was on (not waiting)
