@@ -1,7 +1,7 @@
 # quadfuzz: the two commands a newcomer needs.
 #   make test   install what is missing, configure, build, run every test
-#   make run    install what is missing, build, play the attacker scenario headless in ODE,
-#               write its LCM log and plots to out/
+#   make run    install what is missing, build, play the attacker scenario and a 4 v 4 match
+#               headless in ODE, write their LCM logs and plots to out/
 #   make cross  the on-robot targets (mipsel, armhf, aarch64, big-endian mips): cross-build the
 #               core and quadfuzz-robot, run their tests under qemu-user, footprint of the
 #               on-robot build (mipsel -Os)
@@ -33,6 +33,9 @@ run: build
 	build/$(PRESET)/bin/quadfuzz sim --scenario config/attacker.toml --config config/robot.toml --gait config/gait.toml --log $(OUT)/attacker.lcm \
 	  --samples $(OUT)/attacker_steps.csv
 	tools/plot-run $(OUT)/attacker_steps.csv $(OUT)
+	build/$(PRESET)/bin/quadfuzz match --scenario config/match.toml --config config/robot.toml --gait config/gait.toml --log $(OUT)/match.lcm \
+	  --paths $(OUT)/match_paths.csv
+	tools/plot-match $(OUT)/match_paths.csv $(OUT)
 
 asan: deps
 	cmake --workflow --preset asan

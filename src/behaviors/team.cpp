@@ -207,7 +207,7 @@ bool TeamPlayer::place(Role r, const Attacker& a, int64_t utime, double& x_m,
       break;
     case Role::kSupporter:
     case Role::kAttacker:
-      x_m = ball ? bx - p_.supporter_back_m : -0.5;
+      x_m = ball ? bx + p_.supporter_x_m : -0.5;
       y_m = ball ? by + (by > 0 ? -p_.supporter_side_m : p_.supporter_side_m) : 0.0;
       break;
   }

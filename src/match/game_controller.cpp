@@ -79,7 +79,10 @@ void GameController::after_step(sim::World& w) {
     state_ = game_state_t::PLAYING;
     changed_ = true;
   }
-  // Falls: a robot down for fallen_s is stood up where it lies, facing as it did.
+  // Falls: a robot down for fallen_s is stood up where it lies, facing as it did -- but not
+  // over the ball: within kClearM of it, it is moved out to kClearM along the line from the
+  // ball (stood over the ball it rested on it, its paws off the ground, for 50 s).
+  constexpr double kClearM = 0.35;
   for (size_t i = 0; i < team_of_.size(); ++i) {
     const sim::Truth t = w.truth(static_cast<int>(i));
     if (t.fell && fallen_since_[i] < 0) {
@@ -89,8 +92,14 @@ void GameController::after_step(sim::World& w) {
     }
     if (fallen_since_[i] >= 0 &&
         static_cast<double>(now - fallen_since_[i]) >= spec_.fallen_s * 1e6) {
-      w.stand_robot(static_cast<int>(i),
-                    {t.body.translation().x(), t.body.translation().y(), t.heading_rad}, stance_);
+      Eigen::Vector2d at = t.body.translation().head<2>();
+      const Eigen::Vector2d ball = t.ball.head<2>();
+      if ((at - ball).norm() < kClearM) {
+        const Eigen::Vector2d away =
+            (at - ball).norm() > 1e-6 ? (at - ball).normalized() : Eigen::Vector2d(-1, 0);
+        at = ball + kClearM * away;
+      }
+      w.stand_robot(static_cast<int>(i), {at.x(), at.y(), t.heading_rad}, stance_);
       fallen_since_[i] = -1;
     }
   }

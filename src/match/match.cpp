@@ -72,7 +72,8 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
   auto team = [&](TeamSpec& t) {
     return Schema()
         .custom("robots", numbers_reader(t.numbers, "legged2005"))
-        .boolean("coordinated", t.coordinated);
+        .boolean("coordinated", t.coordinated)
+        .number("supporter_x_mm", t.supporter_x_m, -3000, 3000, "mm", 1e-3);
   };
   Schema root;
   root.integer("seed", m.seed, 0, INT64_MAX)
@@ -264,6 +265,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
       tp.number = static_cast<int8_t>(number);
       tp.team_size = kPlaces;
       tp.coordinated = spec.teams[static_cast<size_t>(team)].coordinated;
+      tp.supporter_x_m = spec.teams[static_cast<size_t>(team)].supporter_x_m;
       tp.send_every_s = spec.radio.send_every_s;
       tp.field_length_m = sc.world.field.length_m;
       tp.field_width_m = sc.world.field.width_m;
@@ -295,7 +297,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
   if (!opt.paths_path.empty()) {
     paths.open(opt.paths_path);
     if (!paths) throw std::runtime_error(opt.paths_path + ": cannot open for writing");
-    paths << "time_s,who,team,number,x_mm,y_mm,heading_deg,role\n";
+    paths << "time_s,who,team,number,x_mm,y_mm,heading_deg,role,state,command,tilt_trips\n";
   }
   const double tick_s = config.motion.gait.tick_s;
   const int per_tick = sim::physics_steps_per_tick(sc.world.physics.step_s, tick_s);
@@ -435,13 +437,16 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
     if (paths.is_open() && after >= next_paths_us) {
       const double ts = static_cast<double>(after) * 1e-6;
       const sim::Vec3 b = world.truth().ball;
-      paths << ts << ",ball,,," << b.x() * 1e3 << ',' << b.y() * 1e3 << ",,\n";
+      paths << ts << ",ball,,," << b.x() * 1e3 << ',' << b.y() * 1e3 << ",,,,,\n";
       for (size_t i = 0; i < ps.size(); ++i) {
         const sim::Truth tr = world.truth(static_cast<int>(i));
         paths << ts << ",robot," << team_name(ps[i].team) << ',' << ps[i].number << ','
               << tr.body.translation().x() * 1e3 << ',' << tr.body.translation().y() * 1e3 << ','
               << tr.heading_rad * 180 / M_PI << ','
-              << behaviors::to_string(ps[i].team_layer->role()) << '\n';
+              << behaviors::to_string(ps[i].team_layer->role()) << ','
+              << behaviors::to_string(ps[i].ctl->attacker().state()) << ','
+              << gait::to_string(ps[i].ctl->attacker().record().command) << ','
+              << ps[i].ctl->tilt_trips() << '\n';
       }
       next_paths_us = after + paths_every_us;
     }

@@ -76,6 +76,27 @@ void add_robots(const CameraSpec& cam, const Pose& camera, const FieldSpec& fiel
   }
 }
 
+// Noise and dropout on the first `n` of `sightings` (landmarks or robots: bearing,
+// elevation, size), the kept ones moved to the front; a fixed count of numbers per slot and
+// frame, seen or not. Returns how many were kept.
+template <class Reading, size_t N>
+int perturb(std::array<Reading, N>& sightings, int n, const CameraSpec& spec,
+            std::mt19937_64& rng) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  int kept = 0;
+  for (int i = 0; i < static_cast<int>(N); ++i) {
+    const double drop = u01(rng), eb = n01(rng), ee = n01(rng), es = n01(rng);
+    if (i >= n || drop < spec.landmark_dropout) continue;
+    Reading l = sightings[static_cast<size_t>(i)];
+    l.bearing_rad += spec.landmark_bearing_sigma_rad * eb;
+    l.elevation_rad += spec.landmark_bearing_sigma_rad * ee;
+    l.size_px = std::max(0.0, l.size_px * (1 + spec.landmark_px_sigma_rel * es));
+    sightings[static_cast<size_t>(kept++)] = l;
+  }
+  return kept;
+}
+
 }  // namespace
 
 VisionReading observe_exact(const CameraSpec& cam, const Pose& camera, const Vec3& ball,
@@ -163,18 +184,8 @@ VisionReading Camera::observe(const Pose& camera, const Vec3& ball, double ball_
   }
   if (!r.ball_seen) r.ball_px = r.ball_bearing_rad = r.ball_elevation_rad = 0;
   if (!r.goal_seen) r.goal_bearing_rad = r.goal_width_px = 0;
-  // The landmarks, from their own stream, a fixed count of numbers per slot and frame.
-  int kept = 0;
-  for (int i = 0; i < VisionReading::kMaxLandmarks; ++i) {
-    const double drop = u01(landmark_rng_), eb = n01(landmark_rng_), ee = n01(landmark_rng_),
-                 es = n01(landmark_rng_);
-    if (i >= r.num_landmarks || drop < spec_.landmark_dropout) continue;
-    LandmarkReading l = r.landmarks[static_cast<size_t>(i)];
-    l.bearing_rad += spec_.landmark_bearing_sigma_rad * eb;
-    l.elevation_rad += spec_.landmark_bearing_sigma_rad * ee;
-    l.size_px = std::max(0.0, l.size_px * (1 + spec_.landmark_px_sigma_rel * es));
-    r.landmarks[static_cast<size_t>(kept++)] = l;
-  }
+  // The landmarks, from their own stream.
+  int kept = perturb(r.landmarks, r.num_landmarks, spec_, landmark_rng_);
   const double false_one = u01(landmark_rng_), fb = u01(landmark_rng_), fe = u01(landmark_rng_),
                fs = u01(landmark_rng_), fc = u01(landmark_rng_);
   if (false_one < spec_.landmark_false_rate && kept < VisionReading::kMaxLandmarks) {
@@ -192,19 +203,9 @@ VisionReading Camera::observe(const Pose& camera, const Vec3& ball, double ball_
     r.landmarks[static_cast<size_t>(i)] = {};
   r.num_landmarks = kept;
   // The other robots (a match only: a single robot's frames draw nothing here), with the
-  // landmarks' noise and dropout, a fixed count of numbers per slot.
+  // landmarks' noise and dropout.
   if (!robots.empty()) {
-    int seen = 0;
-    for (int i = 0; i < VisionReading::kMaxRobots; ++i) {
-      const double drop = u01(robot_rng_), eb = n01(robot_rng_), ee = n01(robot_rng_),
-                   es = n01(robot_rng_);
-      if (i >= r.num_robots || drop < spec_.landmark_dropout) continue;
-      RobotReading o = r.robots[static_cast<size_t>(i)];
-      o.bearing_rad += spec_.landmark_bearing_sigma_rad * eb;
-      o.elevation_rad += spec_.landmark_bearing_sigma_rad * ee;
-      o.size_px = std::max(0.0, o.size_px * (1 + spec_.landmark_px_sigma_rel * es));
-      r.robots[static_cast<size_t>(seen++)] = o;
-    }
+    const int seen = perturb(r.robots, r.num_robots, spec_, robot_rng_);
     for (int i = seen; i < VisionReading::kMaxRobots; ++i)
       r.robots[static_cast<size_t>(i)] = {};
     r.num_robots = seen;

@@ -37,6 +37,45 @@ void expect_same(const vision_t& a, const vision_t& b) {
     EXPECT_EQ(a.landmarks[i].elevation_rad, b.landmarks[i].elevation_rad) << i;
     EXPECT_EQ(a.landmarks[i].size_px, b.landmarks[i].size_px) << i;
   }
+  EXPECT_EQ(a.num_robots, b.num_robots);
+  for (int i = 0; i < vision_t::MAX_ROBOTS; ++i) {
+    EXPECT_EQ(a.robots[i].team, b.robots[i].team) << i;
+    EXPECT_EQ(a.robots[i].bearing_rad, b.robots[i].bearing_rad) << i;
+    EXPECT_EQ(a.robots[i].elevation_rad, b.robots[i].elevation_rad) << i;
+    EXPECT_EQ(a.robots[i].size_px, b.robots[i].size_px) << i;
+  }
+}
+
+void expect_same(const team_t& a, const team_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.team, b.team);
+  EXPECT_EQ(a.robot, b.robot);
+  EXPECT_EQ(a.x_m, b.x_m);
+  EXPECT_EQ(a.y_m, b.y_m);
+  EXPECT_EQ(a.heading_rad, b.heading_rad);
+  EXPECT_EQ(a.pose_sigma_m, b.pose_sigma_m);
+  EXPECT_EQ(a.pose_sigma_heading_rad, b.pose_sigma_heading_rad);
+  EXPECT_EQ(a.ball_known, b.ball_known);
+  EXPECT_EQ(a.ball_x_m, b.ball_x_m);
+  EXPECT_EQ(a.ball_y_m, b.ball_y_m);
+  EXPECT_EQ(a.ball_age_s, b.ball_age_s);
+  EXPECT_EQ(a.role, b.role);
+  EXPECT_EQ(a.intention, b.intention);
+  EXPECT_EQ(a.cost_to_ball_s, b.cost_to_ball_s);
+}
+
+void expect_same(const game_state_t& a, const game_state_t& b) {
+  EXPECT_EQ(a.utime, b.utime);
+  EXPECT_EQ(a.seq, b.seq);
+  EXPECT_EQ(a.state, b.state);
+  EXPECT_EQ(a.half, b.half);
+  EXPECT_EQ(a.seconds_left, b.seconds_left);
+  EXPECT_EQ(a.kickoff_team, b.kickoff_team);
+  EXPECT_EQ(a.score[0], b.score[0]);
+  EXPECT_EQ(a.score[1], b.score[1]);
+  EXPECT_EQ(a.goals, b.goals);
+  EXPECT_EQ(a.outs, b.outs);
 }
 void expect_same(const step_command_t& a, const step_command_t& b) {
   EXPECT_EQ(a.utime, b.utime);
@@ -135,11 +174,19 @@ template <>
 struct Sample<learning_t> {
   static learning_t make() { return test::sample_learning(); }
 };
+template <>
+struct Sample<team_t> {
+  static team_t make() { return test::sample_team(); }
+};
+template <>
+struct Sample<game_state_t> {
+  static game_state_t make() { return test::sample_game_state(); }
+};
 
 template <class Msg>
 class MessageTest : public ::testing::Test {};
 using AllMessages = ::testing::Types<vision_t, step_command_t, joint_targets_t, joint_state_t,
-                                     truth_t, behavior_t, learning_t>;
+                                     truth_t, behavior_t, learning_t, team_t, game_state_t>;
 TYPED_TEST_SUITE(MessageTest, AllMessages);
 
 TYPED_TEST(MessageTest, SampleIsValid) {
@@ -257,6 +304,40 @@ TEST(Validation, RejectsABadLandmarkNamingItsField) {
             std::string::npos);
   // Beyond num_landmarks nothing is read.
   EXPECT_EQ(bad([](vision_t& m) { m.landmarks[5].size_px = NAN; }), "");
+  // The robots seen, likewise.
+  EXPECT_NE(bad([](vision_t& m) { m.num_robots = 5; }).find("num_robots"), std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.robots[0].team = 2; }).find("robots[].team"),
+            std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.robots[0].size_px = -1; }).find("robots[].size_px"),
+            std::string::npos);
+  EXPECT_EQ(bad([](vision_t& m) { m.robots[2].bearing_rad = NAN; }), "");
+}
+
+TEST(Validation, RejectsABadTeamOrGameMessageNamingItsField) {
+  auto team = [](auto change) {
+    team_t m = test::sample_team();
+    change(m);
+    const char* e = msg::validate(m);
+    return std::string(e ? e : "");
+  };
+  EXPECT_EQ(team([](team_t&) {}), "");
+  EXPECT_NE(team([](team_t& m) { m.team = 2; }).find("team_t.team"), std::string::npos);
+  EXPECT_NE(team([](team_t& m) { m.x_m = NAN; }).find("x_m"), std::string::npos);
+  EXPECT_NE(team([](team_t& m) { m.role = 4; }).find("team_t.role"), std::string::npos);
+  EXPECT_NE(team([](team_t& m) { m.intention = -1; }).find("intention"), std::string::npos);
+  EXPECT_NE(team([](team_t& m) { m.ball_age_s = -1; }).find("ball_age_s"), std::string::npos);
+  EXPECT_NE(team([](team_t& m) { m.ball_known = 3; }).find("ball_known"), std::string::npos);
+  // The robot number is the receiver's to judge (TeamModel: an unknown robot is counted).
+  EXPECT_EQ(team([](team_t& m) { m.robot = 9; }), "");
+  game_state_t g = test::sample_game_state();
+  g.state = 7;
+  EXPECT_NE(std::string(msg::validate(g)).find("game_state_t.state"), std::string::npos);
+  g = test::sample_game_state();
+  g.half = 3;
+  EXPECT_NE(std::string(msg::validate(g)).find("half"), std::string::npos);
+  g = test::sample_game_state();
+  g.score[1] = -1;
+  EXPECT_NE(std::string(msg::validate(g)).find("score"), std::string::npos);
 }
 
 TEST(Validation, RejectsNonBooleanAndBadCounters) {

@@ -59,7 +59,9 @@ struct TeamParams {
   // A positioning robot no nearer its place for this long backs off unstick_steps steps.
   double unstick_after_s = 4;
   int unstick_steps = 3;
-  double supporter_back_m = 0.8, supporter_side_m = 0.7;
+  // The supporter's place from the ball: along x (+ toward the goal the team attacks; < 0
+  // behind the ball) and across, toward the pitch's long axis.
+  double supporter_x_m = -0.8, supporter_side_m = 0.7;
   double defender_share = 0.35;    // of the way from the own goal to the ball
   double defender_max_x_m = -0.5;  // never further up than this
   double goalie_x_m = 0.25;        // in front of the own goal line

@@ -1,7 +1,8 @@
 // The game controller and referee of a simulated match (docs/match.md): kick-offs (the
 // robots put on their places, the ball on the centre spot, SET for a while, then PLAYING),
 // goals for either side (sim::ball_in_goal at both ends), the ball out of play put back at
-// its throw-in point, halves, the score, and fallen robots stood up where they lie. It acts
+// its throw-in point, halves, the score, and fallen robots stood up where they lie (clear of
+// the ball). It acts
 // on the world as the league's referees did with their hands, and tells the robots the
 // game's state (game_state_t). Host side.
 #pragma once

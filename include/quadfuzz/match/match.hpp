@@ -34,6 +34,7 @@ const char* team_name(int team) noexcept;
 struct TeamSpec {
   std::vector<int> numbers = {1, 2, 3, 4};  // player numbers (1: the goalie's place)
   bool coordinated = true;  // false: independent attackers, no messages (the baseline)
+  double supporter_x_m = behaviors::TeamParams{}.supporter_x_m;  // its place along x from the ball
 };
 
 struct RadioSpec {
@@ -115,7 +116,9 @@ struct RobotFigures {
   int32_t unsticks = 0;  // times it backed off, stuck on the way to its place
   int32_t falls = 0;
   double distance_m = 0;  // walked
-  double idle_max_s = 0;  // longest stretch without moving while play was on (not waiting)
+  // The longest stretch without moving 0.1 m or turning 15 deg while play was on, not counting
+  // the time waiting at its place on purpose (Intention::kWait) or lying fallen.
+  double idle_max_s = 0;
   int32_t messages_heard = 0, messages_rejected = 0;
   int32_t decisions = 0;
   double loc_median_m = 0;  // its pose estimate against the truth (its team's frame), per decision
