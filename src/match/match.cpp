@@ -216,6 +216,7 @@ struct Player {
   double last_x = 0, last_y = 0;
   std::string truth_channel;
   std::vector<double> loc_err_m;
+  gait::StepCommand decided = gait::StepCommand::kStop;  // the last decision, the team's
 };
 
 std::string robot_channel(const char* base, int team, int number) {
@@ -360,6 +361,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
           world.set_targets(r, out.motion.walk.joints);
           if (out.decided) {
             ++p.fig.decisions;
+            p.decided = out.decided_command;
             const localisation::PoseEstimate e = p.ctl->attacker().localiser().pose();
             const sim::Vec3 truth = to_team(p.team, sim::Vec3(world.truth(r).body.translation()));
             p.loc_err_m.push_back(std::hypot(e.x_m - truth.x(), e.y_m - truth.y()));
@@ -445,8 +447,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
               << tr.heading_rad * 180 / M_PI << ','
               << behaviors::to_string(ps[i].team_layer->role()) << ','
               << behaviors::to_string(ps[i].ctl->attacker().state()) << ','
-              << gait::to_string(ps[i].ctl->attacker().record().command) << ','
-              << ps[i].ctl->tilt_trips() << '\n';
+              << gait::to_string(ps[i].decided) << ',' << ps[i].ctl->tilt_trips() << '\n';
       }
       next_paths_us = after + paths_every_us;
     }

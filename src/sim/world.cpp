@@ -549,8 +549,9 @@ void World::reset(std::span<const RobotPose2D> robots, const JointArray& joints,
 }
 
 void World::stand_robot(int robot, const RobotPose2D& pose, const JointArray& joints) {
-  const Vec3 ball = truth(robot).ball;
-  if (const std::vector<std::string> p = problems(spec_, pose, ball, false); !p.empty())
+  // The pose alone is checked (the ball is on the centre spot for the check): the ball where
+  // it is may press into a post, which is no reason to refuse the robot.
+  if (const std::vector<std::string> p = problems(spec_, pose, Vec3::Zero(), false); !p.empty())
     throw std::runtime_error(p.front());
   RobotBody& m = impl_->body(robot);
   stand_at(m, robot_, pose, joints);
