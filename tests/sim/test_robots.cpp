@@ -138,6 +138,28 @@ TEST(Robots, AFallenRobotIsStoodUpAloneAndTheRunsStayIdentical) {
     EXPECT_EQ(std::memcmp(a[i].body.data(), b[i].body.data(), sizeof(double) * 16), 0) << i;
 }
 
+// The referee stands a robot up wherever the ball is -- even pressed against a post (a ball
+// in contact with a post is, by the start check, "inside" it: that once ended a match).
+TEST(Robots, ARobotIsStoodUpWhileTheBallPressesIntoAPost) {
+  const RobotDescription r = robot();
+  WorldSpec spec;
+  World w(r, spec, 1);
+  const FieldSpec& f = spec.field;
+  const double post_x = -(f.length_m / 2 + f.post_radius_m), post_y = f.goal_width_m / 2;
+  const double rb = spec.ball.radius_m;
+  w.reset(RobotPose2D{-1, 0, 0}, stance(), Vec3(post_x + f.post_radius_m + rb + 0.01, post_y, 0));
+  w.kick_ball(Vec3(-1.0, 0, 0));  // into the post
+  double nearest = 1;
+  for (int k = 0; k < 10; ++k) {
+    w.step();
+    const Vec3 b = w.truth().ball;
+    nearest = std::min(nearest, std::hypot(b.x() - post_x, b.y() - post_y) - f.post_radius_m);
+  }
+  EXPECT_LT(nearest, rb);  // it touched (pressed into) the post
+  EXPECT_NO_THROW(w.stand_robot(0, {-1.5, 0.5, 0}, stance()));
+  EXPECT_THROW(w.stand_robot(0, {NAN, 0, 0}, stance()), std::runtime_error);
+}
+
 // The camera: a robot between it and the ball hides the ball; beside the line it does not,
 // and it is reported with its team and its direction.
 TEST(Robots, AnotherRobotHidesTheBallAndIsSeenWithItsTeam) {
