@@ -24,13 +24,19 @@ nlohmann::json robot_json(const match::RobotFigures& f) {
   nlohmann::json roles;
   for (int r = 0; r < behaviors::kNumRoles; ++r)
     roles[behaviors::to_string(static_cast<behaviors::Role>(r))] = f.role_s[static_cast<size_t>(r)];
-  return {{"team", match::team_name(f.team)},   {"number", f.number},
-          {"coordinated", f.coordinated},       {"role_s", roles},
+  return {{"team", match::team_name(f.team)},
+          {"number", f.number},
+          {"coordinated", f.coordinated},
+          {"role_s", roles},
           {"role_switches", f.role_switches},
-          {"unsticks", f.unsticks},   {"falls", f.falls},
-          {"distance_m", f.distance_m},         {"idle_max_s", f.idle_max_s},
-          {"messages_heard", f.messages_heard}, {"messages_rejected", f.messages_rejected},
-          {"decisions", f.decisions},           {"loc_median_error_mm", f.loc_median_m * 1e3}};
+          {"unsticks", f.unsticks},
+          {"falls", f.falls},
+          {"distance_m", f.distance_m},
+          {"idle_max_s", f.idle_max_s},
+          {"messages_heard", f.messages_heard},
+          {"messages_rejected", f.messages_rejected},
+          {"decisions", f.decisions},
+          {"loc_median_error_mm", f.loc_median_m * 1e3}};
 }
 
 nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r,
