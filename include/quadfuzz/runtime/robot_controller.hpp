@@ -51,7 +51,7 @@ struct RobotInput {
   int64_t utime = 0;
   std::optional<behaviors::VisionFrame> vision;     // a new exposure since the last tick
   std::optional<std::array<double, 3>> accel_m_s2;  // the trunk's accelerometer, body frame
-  bool stand = false;  // the game says stand still (a match's READY and SET): decide STOP
+  bool stand = false;  // stand still (a match: before a kick-off, or down): decide STOP
 };
 
 struct RobotOutput {
