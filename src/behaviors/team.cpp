@@ -106,21 +106,20 @@ std::array<Role, TeamModel::kMaxTeam + 1> assign_roles(const RoleInputs& in,
   return roles;
 }
 
-bool TeamPlayer::own_ball(const Attacker& a, double& x_m, double& y_m) noexcept {
+bool TeamPlayer::own_ball(const Attacker& a, const Pose& pose, double& x_m, double& y_m) noexcept {
   const Landmark& b = a.map().ball();
   if (!b.known) return false;
-  const localisation::PoseEstimate pose = a.localiser().pose();
   const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
   x_m = pose.x_m + c * b.x_m - s * b.y_m;
   y_m = pose.y_m + s * b.x_m + c * b.y_m;
   return true;
 }
 
-bool TeamPlayer::team_ball(const Attacker& a, int64_t utime, double& x_m,
+bool TeamPlayer::team_ball(const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
                            double& y_m) const noexcept {
   constexpr double kOwnFreshS = 1.5;
   const Landmark& own = a.map().ball();
-  if (own.known && own.age_s < kOwnFreshS) return own_ball(a, x_m, y_m);
+  if (own.known && own.age_s < kOwnFreshS) return own_ball(a, pose, x_m, y_m);
   double best_age = own.known ? own.age_s : HUGE_VAL;
   bool found = false;
   for (int i = 1; i <= TeamModel::kMaxTeam; ++i) {
@@ -135,13 +134,12 @@ bool TeamPlayer::team_ball(const Attacker& a, int64_t utime, double& x_m,
     }
   }
   if (found) return true;
-  return own.known && own_ball(a, x_m, y_m);
+  return own.known && own_ball(a, pose, x_m, y_m);
 }
 
-double TeamPlayer::cost_to_ball(const Attacker& a) const noexcept {
+double TeamPlayer::cost_to_ball(const Attacker& a, const Pose& pose) const noexcept {
   double bx = 0, by = 0;
-  if (!own_ball(a, bx, by)) return 1e3;  // not seen: about to search
-  const localisation::PoseEstimate pose = a.localiser().pose();
+  if (!own_ball(a, pose, bx, by)) return 1e3;  // not seen: about to search
   const Landmark& b = a.map().ball();
   double cost = b.distance_m() / p_.walk_speed_m_s +
                 std::fabs(b.bearing_rad()) / p_.turn_speed_rad_s + p_.ball_age_penalty * b.age_s;
@@ -162,7 +160,7 @@ Role TeamPlayer::default_role() const noexcept {
   }
 }
 
-Role TeamPlayer::choose_role(const Attacker& a, int64_t utime) noexcept {
+Role TeamPlayer::choose_role(const Attacker& a, const Pose& pose, int64_t utime) noexcept {
   if (!p_.coordinated) return Role::kAttacker;
   if (p_.number == 1) return Role::kGoalie;
   if (model_.fresh_mates(utime) == 0) {
@@ -173,8 +171,7 @@ Role TeamPlayer::choose_role(const Attacker& a, int64_t utime) noexcept {
   }
   RoleInputs in;
   in.cost_s.fill(-1);
-  const localisation::PoseEstimate pose = a.localiser().pose();
-  in.cost_s[static_cast<size_t>(p_.number)] = cost_to_ball(a);
+  in.cost_s[static_cast<size_t>(p_.number)] = cost_to_ball(a, pose);
   in.x_m[static_cast<size_t>(p_.number)] = pose.x_m;
   int current = role_ == Role::kAttacker && started_ ? p_.number : 0;
   for (int i = 1; i <= TeamModel::kMaxTeam; ++i) {
@@ -190,11 +187,11 @@ Role TeamPlayer::choose_role(const Attacker& a, int64_t utime) noexcept {
   return assign_roles(in, p_)[static_cast<size_t>(p_.number)];
 }
 
-bool TeamPlayer::place(Role r, const Attacker& a, int64_t utime, double& x_m,
+bool TeamPlayer::place(Role r, const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
                        double& y_m) const noexcept {
   const double goal_x = -p_.field_length_m / 2;
   double bx = 0, by = 0;
-  const bool ball = team_ball(a, utime, bx, by);
+  const bool ball = team_ball(a, pose, utime, bx, by);
   switch (r) {
     case Role::kGoalie:
       x_m = goal_x + p_.goalie_x_m;
@@ -218,11 +215,10 @@ bool TeamPlayer::place(Role r, const Attacker& a, int64_t utime, double& x_m,
   return ball;
 }
 
-gait::StepCommand TeamPlayer::go_to(const Attacker& a, double x_m, double y_m,
+gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double x_m, double y_m,
                                     int64_t utime) noexcept {
   using C = gait::StepCommand;
   constexpr double kDeg = M_PI / 180;
-  const localisation::PoseEstimate pose = a.localiser().pose();
   const double dx = x_m - pose.x_m, dy = y_m - pose.y_m;
   const double d = std::hypot(dx, dy);
   at_place_ = d < (at_place_ ? p_.place_leave_m : p_.place_reached_m);
@@ -267,11 +263,11 @@ gait::StepCommand TeamPlayer::go_to(const Attacker& a, double x_m, double y_m,
 
 gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attacker_command,
                                      int64_t utime) noexcept {
-  const Role r = choose_role(a, utime);
+  const Pose pose = a.localiser().pose();  // one estimate for the whole decision
+  const Role r = choose_role(a, pose, utime);
   if (started_ && r != role_) ++role_switches_;
   role_ = r;
   started_ = true;
-  ++role_decisions_[static_cast<size_t>(r)];
   auto attacking = [&] {
     switch (a.state()) {
       case State::kLookForBall:
@@ -289,16 +285,16 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
   };
   if (r == Role::kAttacker) return attacking();
   double x = 0, y = 0;
-  const bool ball = place(r, a, utime, x, y);
+  const bool ball = place(r, a, pose, utime, x, y);
   if (r == Role::kGoalie && ball) {
     // A ball in the goalie's area and near it: the goalie clears it as an attacker would.
     double bx = 0, by = 0;
     const Landmark& b = a.map().ball();
-    if (own_ball(a, bx, by) && b.distance_m() < p_.goalie_clear_m &&
+    if (own_ball(a, pose, bx, by) && b.distance_m() < p_.goalie_clear_m &&
         bx < -p_.field_length_m / 2 + p_.goalie_area_x_m && std::fabs(by) < p_.goalie_area_y_m)
       return attacking();
   }
-  return go_to(a, x, y, utime);
+  return go_to(a, pose, x, y, utime);
 }
 
 bool TeamPlayer::message_due(int64_t utime) const noexcept {
@@ -312,11 +308,11 @@ TeamMessage TeamPlayer::message(const Attacker& a, int64_t utime) noexcept {
   m.team = p_.team;
   m.robot = p_.number;
   m.pose = a.localiser().pose();
-  m.ball_known = own_ball(a, m.ball_x_m, m.ball_y_m);
+  m.ball_known = own_ball(a, m.pose, m.ball_x_m, m.ball_y_m);
   m.ball_age_s = m.ball_known ? a.map().ball().age_s : 0.0;
   m.role = role_;
   m.intention = intention_;
-  m.cost_to_ball_s = cost_to_ball(a);
+  m.cost_to_ball_s = cost_to_ball(a, m.pose);
   last_sent_utime_ = utime;
   return m;
 }

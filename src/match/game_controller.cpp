@@ -41,7 +41,6 @@ void GameController::kick_off(sim::World& w, int team) {
 }
 
 void GameController::start(sim::World& w) {
-  first_kickoff_ = kRed;
   kick_off(w, kRed);
 }
 
@@ -107,9 +106,10 @@ void GameController::after_step(sim::World& w) {
   half_played_s_ += dt;
   const sim::Vec3 ball = w.truth().ball;
   const double r = spec_.scenario.world.ball.radius_m;
+  const sim::Vec3 turned = to_team(kBlue, ball);  // the yellow goal's tests are the turned ball's
   int scorer = -1;
   if (sim::ball_in_goal(field_, r, ball)) scorer = kRed;  // the sky-blue goal, at +x
-  if (sim::ball_in_goal(field_, r, sim::Vec3(-ball.x(), -ball.y(), ball.z()))) scorer = kBlue;
+  if (sim::ball_in_goal(field_, r, turned)) scorer = kBlue;
   if (scorer >= 0) {
     ++goals_[static_cast<size_t>(scorer)];
     goal_times_s_.push_back(static_cast<double>(now) * 1e-6);
@@ -117,8 +117,8 @@ void GameController::after_step(sim::World& w) {
     kick_off(w, 1 - scorer);
     return;
   }
-  const bool out = sim::ball_out_of_play(field_, r, ball) &&
-                   sim::ball_out_of_play(field_, r, sim::Vec3(-ball.x(), -ball.y(), ball.z()));
+  const bool out =
+      sim::ball_out_of_play(field_, r, ball) && sim::ball_out_of_play(field_, r, turned);
   if (out && throw_in_points_.empty()) throw_in(w);
   if (!throw_in_points_.empty()) {
     if (w.place_ball(throw_in_points_[throw_in_next_])) {
@@ -131,7 +131,7 @@ void GameController::after_step(sim::World& w) {
     if (half_ < spec_.halves) {
       ++half_;
       half_played_s_ = 0;
-      kick_off(w, 1 - first_kickoff_);
+      kick_off(w, kBlue);  // the first half's kick-off was red's
     } else {
       state_ = game_state_t::FINISHED;
       changed_ = true;

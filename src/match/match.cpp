@@ -164,7 +164,7 @@ sim::Pose to_team(int team, const sim::Pose& p) {
 
 // --- the wireless --------------------------------------------------------------------------
 
-void TeamRadio::send(const team_t& m, int /*from*/, const std::vector<int>& to, int64_t utime) {
+void TeamRadio::send(const team_t& m, const std::vector<int>& to, int64_t utime) {
   ++sent_;
   std::vector<unsigned char> bytes;
   if (msg::encode(m, bytes) <= 0) return;
@@ -223,14 +223,14 @@ std::string robot_channel(const char* base, int team, int number) {
   return std::string(base) + "_" + (team == kRed ? "R" : "B") + std::to_string(number);
 }
 
-// The other robots as `self`'s camera sees them: cylinders in its team's frame.
-std::vector<sim::RobotObstacle> obstacles_for(const sim::World& w, const std::vector<Player>& ps,
-                                              size_t self) {
+// The other robots as `self`'s camera sees them: cylinders in its team's frame, from every
+// robot's body position (red's frame, this frame's).
+std::vector<sim::RobotObstacle> obstacles_for(const std::vector<sim::Vec3>& bodies,
+                                              const std::vector<Player>& ps, size_t self) {
   std::vector<sim::RobotObstacle> out;
   for (size_t j = 0; j < ps.size(); ++j) {
     if (j == self) continue;
-    const sim::Vec3 p =
-        to_team(ps[self].team, sim::Vec3(w.truth(static_cast<int>(j)).body.translation()));
+    const sim::Vec3 p = to_team(ps[self].team, bodies[j]);
     out.push_back({p.x(), p.y(), static_cast<int8_t>(ps[j].team)});
   }
   return out;
@@ -285,12 +285,11 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
       ps.push_back(std::move(p));
     }
   const sim::JointArray stance = ps.front().ctl->motion().walk().stance_pose();
-  std::vector<sim::RobotPose2D> starts;
-  for (size_t i = 0; i < ps.size(); ++i)
-    starts.push_back(
-        to_team(ps[i].team, kickoff_place(sc.world.field, ps[i].number, ps[i].team == kRed)));
-  world.reset(starts, stance, sim::Vec3(0, 0, 0));
   GameController game(spec, team_of, number_of, stance);
+  std::vector<sim::RobotPose2D> starts;  // the first kick-off's places
+  for (size_t i = 0; i < ps.size(); ++i)
+    starts.push_back(to_team(ps[i].team, game.place_of(static_cast<int>(i))));
+  world.reset(starts, stance, sim::Vec3(0, 0, 0));
   game.start(world);
   TeamRadio radio(spec.radio, sc.world.seed ^ 0x5eed7ea3ull);
   runtime::LogPublisher log(opt.log_path, nullptr);
@@ -316,10 +315,9 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
   while (!game.finished() && world.utime() < end_us) {
     const int64_t now = world.utime();
     if (game.take_kickoff())
-      for (Player& p : ps) {
-        const sim::RobotPose2D place =
-            kickoff_place(sc.world.field, p.number, p.team == game.kickoff_team());
-        p.ctl->restart(place.x_m, place.y_m, place.heading_rad, now);
+      for (size_t i = 0; i < ps.size(); ++i) {
+        const sim::RobotPose2D place = game.place_of(static_cast<int>(i));
+        ps[i].ctl->restart(place.x_m, place.y_m, place.heading_rad, now);
       }
     if (game.changed() || now >= next_state_us) {
       log.publish(channels::kGameState, game.message(now));
@@ -327,21 +325,20 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
     }
     // The wireless: what is due reaches its receivers before their decisions.
     radio.deliver(now, [&](int to, const team_t& m) {
-      Player& p = ps[static_cast<size_t>(to)];
-      if (p.team_layer->hear(runtime::from_message(m), now) == behaviors::Rejection::kNone)
-        ++p.fig.messages_heard;
-      else
-        ++p.fig.messages_rejected;
+      ps[static_cast<size_t>(to)].team_layer->hear(runtime::from_message(m), now);  // counted
     });
     for (int step = 0; step < per_tick; ++step) {
       const int64_t t = world.utime();
       if (t >= ps.front().camera->frame_utime(frames)) {
+        std::vector<sim::Vec3> bodies;
+        for (size_t i = 0; i < ps.size(); ++i)
+          bodies.push_back(world.truth(static_cast<int>(i)).body.translation());
         for (size_t i = 0; i < ps.size(); ++i) {
           Player& p = ps[i];
           const int r = static_cast<int>(i);
           const sim::VisionReading v = p.camera->observe(
               to_team(p.team, world.frame_pose(r, "camera")), to_team(p.team, world.truth(r).ball),
-              sc.world.ball.radius_m, p.field, t, obstacles_for(world, ps, i));
+              sc.world.ball.radius_m, p.field, t, obstacles_for(bodies, ps, i));
           p.pending = runtime::vision_frame(v, runtime::head_angles(world.joints(r)), frames);
         }
         ++frames;
@@ -372,7 +369,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
             std::vector<int> to;
             for (int j : mates[static_cast<size_t>(p.team)])
               if (j != r) to.push_back(j);
-            radio.send(m, r, to, t);
+            radio.send(m, to, t);
           }
         }
       }
@@ -466,6 +463,8 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
     RobotFigures f = ps[i].fig;
     f.role_switches = ps[i].team_layer->role_switches();
     f.unsticks = ps[i].team_layer->unsticks();
+    f.messages_heard = ps[i].team_layer->model().heard();
+    f.messages_rejected = ps[i].team_layer->model().rejected();
     f.falls = game.falls_of(static_cast<int>(i));
     std::vector<double> e = ps[i].loc_err_m;
     if (!e.empty()) {

@@ -81,7 +81,7 @@ TEST(Radio, LosesItsShareAndDeliversAfterTheDelayDeterministically) {
     TeamRadio radio(spec, 7);
     std::vector<std::pair<int, int32_t>> got;
     for (int i = 0; i < 1000; ++i)
-      radio.send(message(i), 0, {1, 2, 3}, i * 200'000);
+      radio.send(message(i), {1, 2, 3}, i * 200'000);
     radio.deliver(INT64_MAX, [&](int to, const team_t& m) { got.push_back({to, m.seq}); });
     EXPECT_EQ(radio.sent(), 1000);
     EXPECT_EQ(radio.copies(), 3000);
@@ -95,7 +95,7 @@ TEST(Radio, LosesItsShareAndDeliversAfterTheDelayDeterministically) {
   // Nothing arrives before its delay, everything by delay + jitter, in due order.
   spec.loss = 0;
   TeamRadio radio(spec, 3);
-  radio.send(message(1), 0, {1}, 1'000'000);
+  radio.send(message(1), {1}, 1'000'000);
   int n = 0;
   radio.deliver(1'000'000 + static_cast<int64_t>(spec.delay_s * 1e6) - 1,
                 [&](int, const team_t&) { ++n; });

@@ -121,27 +121,31 @@ class TeamPlayer {
   /// The message to send now (and counts it).
   TeamMessage message(const Attacker& a, int64_t utime) noexcept;
   Rejection hear(const TeamMessage& m, int64_t utime) noexcept { return model_.hear(m, utime); }
-  /// The ball in the team frame from the robot's own map and pose (false: unknown).
-  static bool own_ball(const Attacker& a, double& x_m, double& y_m) noexcept;
-  double cost_to_ball(const Attacker& a) const noexcept;
+  using Pose = localisation::PoseEstimate;
+  /// The ball in the team frame from the robot's own map and `pose` (false: unknown).
+  static bool own_ball(const Attacker& a, const Pose& pose, double& x_m, double& y_m) noexcept;
+  /// Its time to the ball from `pose` (TeamParams), s; 1000 while it has not seen the ball.
+  double cost_to_ball(const Attacker& a, const Pose& pose) const noexcept;
 
   Role role() const noexcept { return role_; }
   Intention intention() const noexcept { return intention_; }
   const TeamModel& model() const noexcept { return model_; }
   const TeamParams& params() const noexcept { return p_; }
-  /// Decisions in each role since the start.
-  const std::array<int32_t, kNumRoles>& role_decisions() const noexcept { return role_decisions_; }
   int32_t role_switches() const noexcept { return role_switches_; }
   /// Times a positioning role found itself stuck and backed off.
   int32_t unsticks() const noexcept { return unsticks_; }
 
  private:
   Role default_role() const noexcept;
-  Role choose_role(const Attacker& a, int64_t utime) noexcept;
+  // Each of a decision's steps takes the decision's one pose estimate.
+  Role choose_role(const Attacker& a, const Pose& pose, int64_t utime) noexcept;
   /// The place of a positioning role, team frame; false: no ball known to place by.
-  bool place(Role r, const Attacker& a, int64_t utime, double& x_m, double& y_m) const noexcept;
-  gait::StepCommand go_to(const Attacker& a, double x_m, double y_m, int64_t utime) noexcept;
-  bool team_ball(const Attacker& a, int64_t utime, double& x_m, double& y_m) const noexcept;
+  bool place(Role r, const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
+             double& y_m) const noexcept;
+  gait::StepCommand go_to(const Attacker& a, const Pose& pose, double x_m, double y_m,
+                          int64_t utime) noexcept;
+  bool team_ball(const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
+                 double& y_m) const noexcept;
 
   TeamParams p_;
   TeamModel model_;
@@ -151,7 +155,6 @@ class TeamPlayer {
   bool at_place_ = false;
   int64_t last_sent_utime_ = INT64_MIN / 2;
   int32_t seq_ = 0;
-  std::array<int32_t, kNumRoles> role_decisions_{};
   int32_t role_switches_ = 0;
   double best_place_m_ = 0;  // the nearest to the place since progress_utime_
   int64_t progress_utime_ = 0;

@@ -35,7 +35,8 @@ class GameController {
   /// from their places), and clears it.
   bool take_kickoff();
   int kickoff_team() const { return kickoff_team_; }
-  /// Robot i's kick-off place in its team's frame (the last kick-off).
+  /// Robot i's kick-off place in its team's frame: the last kick-off's (red's first one before
+  /// start()).
   sim::RobotPose2D place_of(int i) const;
   /// Robot i is down and waiting to be stood up.
   bool fallen(int i) const { return fallen_since_[static_cast<size_t>(i)] >= 0; }
@@ -61,7 +62,7 @@ class GameController {
   sim::JointArray stance_;
   int8_t state_ = game_state_t::INITIAL;
   int half_ = 1;
-  int kickoff_team_ = kRed, first_kickoff_ = kRed;
+  int kickoff_team_ = kRed;
   int64_t set_until_us_ = 0;
   double half_played_s_ = 0;
   bool kickoff_taken_ = true, changed_ = true;

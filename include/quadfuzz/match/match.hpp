@@ -86,8 +86,8 @@ sim::Pose to_team(int team, const sim::Pose& p);
 class TeamRadio {
  public:
   TeamRadio(const RadioSpec& spec, uint64_t seed) : spec_(spec), rng_(seed) {}
-  /// Sends `m` (sent by robot `from`) to every robot of `to` (the receivers' indices).
-  void send(const team_t& m, int from, const std::vector<int>& to, int64_t utime);
+  /// Sends `m` to every robot of `to` (the receivers' indices).
+  void send(const team_t& m, const std::vector<int>& to, int64_t utime);
   /// The messages due by `utime`, each with its receiver, in the order they are due.
   void deliver(int64_t utime, const std::function<void(int to, const team_t&)>& take);
   int64_t sent() const { return sent_; }
