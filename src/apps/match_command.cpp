@@ -31,6 +31,7 @@ nlohmann::json robot_json(const match::RobotFigures& f) {
           {"role_switches", f.role_switches},
           {"unsticks", f.unsticks},
           {"falls", f.falls},
+          {"goal_removals", f.goal_removals},
           {"distance_m", f.distance_m},
           {"idle_max_s", f.idle_max_s},
           {"messages_heard", f.messages_heard},
@@ -44,6 +45,20 @@ nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r
   nlohmann::json robots = nlohmann::json::array();
   for (const match::RobotFigures& f : r.robots)
     robots.push_back(robot_json(f));
+  // Who touched the ball last before each goal: an own goal when its team conceded it.
+  nlohmann::json touches = nlohmann::json::array();
+  for (size_t g = 0; g < r.goal_touchers.size(); ++g) {
+    const int by = r.goal_touchers[g];
+    if (by < 0) {
+      touches.push_back(nullptr);
+      continue;
+    }
+    const match::RobotFigures& f = r.robots[static_cast<size_t>(by)];
+    touches.push_back({{"team", match::team_name(f.team)},
+                       {"number", f.number},
+                       {"role", behaviors::to_string(r.goal_toucher_roles[g])},
+                       {"own_goal", f.team != r.goal_teams[g]}});
+  }
   return {{"match", m.name},
           {"seed", m.seed},
           {"flc", flc},
@@ -53,6 +68,7 @@ nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r
           {"coordinated", {m.teams[0].coordinated, m.teams[1].coordinated}},
           {"goal_times_s", r.goal_times_s},
           {"goal_teams", r.goal_teams},
+          {"goal_last_touch", touches},
           {"outs", r.outs},
           {"sim_time_s", r.sim_time_s},
           {"wall_time_s", r.wall_time_s},

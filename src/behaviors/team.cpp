@@ -215,6 +215,20 @@ bool TeamPlayer::place(Role r, const Attacker& a, const Pose& pose, int64_t utim
   return ball;
 }
 
+double path_bearing(const Landmark& b, double bearing_rad, double d_m,
+                    const TeamParams& p) noexcept {
+  if (p.avoid_ball_m <= 0 || !b.known || b.age_s > 1.0) return bearing_rad;
+  // The path's direction u and its left normal n, robot frame; the ball along and across it.
+  const double ux = std::cos(bearing_rad), uy = std::sin(bearing_rad);
+  const double along = ux * b.x_m + uy * b.y_m, across = ux * b.y_m - uy * b.x_m;
+  if (along <= 0 || along >= d_m || along > p.avoid_within_m || std::fabs(across) >= p.avoid_ball_m)
+    return bearing_rad;
+  // Pass on the side away from the ball: a point avoid_ball_m beside it.
+  const double side = across > 0 ? -1.0 : 1.0;
+  const double wx = b.x_m - side * uy * p.avoid_ball_m, wy = b.y_m + side * ux * p.avoid_ball_m;
+  return std::atan2(wy, wx);
+}
+
 gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double x_m, double y_m,
                                     int64_t utime) noexcept {
   using C = gait::StepCommand;
@@ -253,7 +267,8 @@ gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double 
     ++unsticks_;
     return C::kBackward;
   }
-  const double bearing = wrap_angle(std::atan2(dy, dx) - pose.heading_rad);
+  const double bearing =
+      path_bearing(a.map().ball(), wrap_angle(std::atan2(dy, dx) - pose.heading_rad), d, p_);
   if (std::fabs(bearing) > p_.turn_to_place_deg * kDeg)
     return bearing > 0 ? C::kTurnLeft : C::kTurnRight;
   if (std::fabs(bearing) > p_.arc_to_place_deg * kDeg)
@@ -286,6 +301,13 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
   if (r == Role::kAttacker) return attacking();
   double x = 0, y = 0;
   const bool ball = place(r, a, pose, utime, x, y);
+  if (r == Role::kDefender && p_.defender_clear_m > 0) {
+    // A ball near the defender, on the far side of it from its own goal: it plays it.
+    double bx = 0, by = 0;
+    if (own_ball(a, pose, bx, by) && a.map().ball().distance_m() < p_.defender_clear_m &&
+        bx > pose.x_m)
+      return attacking();
+  }
   if (r == Role::kGoalie && ball) {
     // A ball in the goalie's area and near it: the goalie clears it as an attacker would.
     double bx = 0, by = 0;

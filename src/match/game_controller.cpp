@@ -14,7 +14,9 @@ GameController::GameController(const MatchSpec& spec, std::vector<int> team_of,
       number_of_(std::move(number_of)),
       stance_(stance),
       fallen_since_(team_of_.size(), -1),
-      falls_of_(team_of_.size(), 0) {
+      falls_of_(team_of_.size(), 0),
+      in_goal_since_(team_of_.size(), -1),
+      removals_of_(team_of_.size(), 0) {
   if (team_of_.size() != number_of_.size())
     throw std::invalid_argument("GameController: one team and one number per robot");
 }
@@ -30,6 +32,7 @@ void GameController::kick_off(sim::World& w, int team) {
     const sim::RobotPose2D own = place_of(static_cast<int>(i));
     w.stand_robot(static_cast<int>(i), to_team(team_of_[i], own), stance_);  // red's = sim's
     fallen_since_[i] = -1;
+    in_goal_since_[i] = -1;
   }
   if (!w.place_ball(sim::Vec3(0, 0, 0)))
     throw std::runtime_error("kick-off: a robot's place is within 0.3 m of the centre spot");
@@ -70,6 +73,47 @@ void GameController::throw_in(const sim::World& w) {
   changed_ = true;
 }
 
+// A robot whose body is behind a goal line between the goal's walls cannot turn there, and
+// the paper's attacker has no way out (robots sat in a goal for over a minute): after
+// in_goal_s the referee takes it out, 0.5 m in front of the line, facing the field, clear of
+// the ball and of the other robots.
+void GameController::take_out_of_goals(sim::World& w, int64_t now) {
+  if (spec_.in_goal_s <= 0) return;
+  const double line = field_.length_m / 2, mouth = field_.goal_width_m / 2 + 0.1;
+  for (size_t i = 0; i < team_of_.size(); ++i) {
+    const sim::Truth t = w.truth(static_cast<int>(i));
+    const Eigen::Vector2d at = t.body.translation().head<2>();
+    const bool inside = std::fabs(at.x()) > line && std::fabs(at.y()) < mouth;
+    if (!inside || fallen_since_[i] >= 0) {
+      in_goal_since_[i] = -1;
+      continue;
+    }
+    if (in_goal_since_[i] < 0) in_goal_since_[i] = now;
+    if (static_cast<double>(now - in_goal_since_[i]) < spec_.in_goal_s * 1e6) continue;
+    const double side = at.x() > 0 ? 1.0 : -1.0;
+    const double x = side * (line - 0.5);
+    const double y = std::clamp(at.y(), -field_.goal_width_m / 2, field_.goal_width_m / 2);
+    const Eigen::Vector2d ball = t.ball.head<2>();
+    const std::array<Eigen::Vector2d, 5> tries = {
+        Eigen::Vector2d(x, y), Eigen::Vector2d(x, y + 0.45), Eigen::Vector2d(x, y - 0.45),
+        Eigen::Vector2d(x - side * 0.45, y), Eigen::Vector2d(x, y + (y > 0 ? -0.9 : 0.9))};
+    Eigen::Vector2d place = tries[0];
+    for (const Eigen::Vector2d& p : tries) {
+      bool clear = (p - ball).norm() >= 0.35;
+      for (size_t j = 0; j < team_of_.size() && clear; ++j)
+        clear =
+            j == i || (w.truth(static_cast<int>(j)).body.translation().head<2>() - p).norm() >= 0.3;
+      if (clear) {
+        place = p;
+        break;
+      }
+    }
+    w.stand_robot(static_cast<int>(i), {place.x(), place.y(), side > 0 ? M_PI : 0.0}, stance_);
+    in_goal_since_[i] = -1;
+    ++removals_of_[i];
+  }
+}
+
 void GameController::after_step(sim::World& w) {
   const int64_t now = w.utime();
   const double dt = spec_.scenario.world.physics.step_s;
@@ -103,6 +147,7 @@ void GameController::after_step(sim::World& w) {
     }
   }
   if (state_ != game_state_t::PLAYING) return;
+  take_out_of_goals(w, now);
   half_played_s_ += dt;
   const sim::Vec3 ball = w.truth().ball;
   const double r = spec_.scenario.world.ball.radius_m;
@@ -114,6 +159,7 @@ void GameController::after_step(sim::World& w) {
     ++goals_[static_cast<size_t>(scorer)];
     goal_times_s_.push_back(static_cast<double>(now) * 1e-6);
     goal_teams_.push_back(scorer);
+    goal_touchers_.push_back(w.ball_last_touched_by());
     kick_off(w, 1 - scorer);
     return;
   }

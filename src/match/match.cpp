@@ -73,7 +73,9 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
     return Schema()
         .custom("robots", numbers_reader(t.numbers, "legged2005"))
         .boolean("coordinated", t.coordinated)
-        .number("supporter_x_mm", t.supporter_x_m, -3000, 3000, "mm", 1e-3);
+        .number("supporter_x_mm", t.supporter_x_m, -3000, 3000, "mm", 1e-3)
+        .number("avoid_ball_mm", t.avoid_ball_m, 0, 1000, "mm", 1e-3)
+        .number("defender_clear_mm", t.defender_clear_m, 0, 3000, "mm", 1e-3);
   };
   Schema root;
   root.integer("seed", m.seed, 0, INT64_MAX)
@@ -82,7 +84,8 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
                           .number("seconds", m.seconds, 1, 3600, "s")
                           .integer("halves", m.halves, 1, 2)
                           .number("set_s", m.set_s, 0, 60, "s")
-                          .number("fallen_s", m.fallen_s, 0, 60, "s"))
+                          .number("fallen_s", m.fallen_s, 0, 60, "s")
+                          .number("in_goal_s", m.in_goal_s, 0, 60, "s"))
       .table("radio", Schema()
                           .number("loss", m.radio.loss, 0, 1)
                           .number("delay_ms", delay_ms, 0, 5000, "ms")
@@ -267,6 +270,8 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
       tp.team_size = kPlaces;
       tp.coordinated = spec.teams[static_cast<size_t>(team)].coordinated;
       tp.supporter_x_m = spec.teams[static_cast<size_t>(team)].supporter_x_m;
+      tp.avoid_ball_m = spec.teams[static_cast<size_t>(team)].avoid_ball_m;
+      tp.defender_clear_m = spec.teams[static_cast<size_t>(team)].defender_clear_m;
       tp.send_every_s = spec.radio.send_every_s;
       tp.field_length_m = sc.world.field.length_m;
       tp.field_width_m = sc.world.field.width_m;
@@ -377,7 +382,13 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
       if (world.diverged())
         throw std::runtime_error("the simulation diverged at " +
                                  std::to_string(static_cast<double>(world.utime()) * 1e-6) + " s");
+      const size_t goals_before = game.goal_touchers().size();
       game.after_step(world);
+      if (game.goal_touchers().size() > goals_before) {  // the role it held when it touched
+        const int by = game.goal_touchers().back();
+        res.goal_toucher_roles.push_back(by < 0 ? behaviors::Role::kAttacker
+                                                : ps[static_cast<size_t>(by)].team_layer->role());
+      }
       // Team-mates touching.
       for (int team : {kRed, kBlue}) {
         const std::vector<int>& m = mates[static_cast<size_t>(team)];
@@ -455,6 +466,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
   res.falls = game.falls();
   res.goal_times_s = game.goal_times_s();
   res.goal_teams = game.goal_teams();
+  res.goal_touchers = game.goal_touchers();
   res.sim_time_s = static_cast<double>(world.utime()) * 1e-6;
   res.messages_sent = radio.sent();
   res.message_copies = radio.copies();
@@ -466,6 +478,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
     f.messages_heard = ps[i].team_layer->model().heard();
     f.messages_rejected = ps[i].team_layer->model().rejected();
     f.falls = game.falls_of(static_cast<int>(i));
+    f.goal_removals = game.goal_removals_of(static_cast<int>(i));
     std::vector<double> e = ps[i].loc_err_m;
     if (!e.empty()) {
       std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());

@@ -9,6 +9,7 @@
 #include "../support/alloc_counter.hpp"
 #include "quadfuzz/behaviors/team.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
+#include "synthetic.hpp"
 
 namespace quadfuzz::behaviors {
 namespace {
@@ -171,6 +172,83 @@ TEST(TeamPlayer, HeardMatesDecideTheRolesAndSilenceEndsIt) {
   t.decide(a, gait::StepCommand::kMoveForward, static_cast<int64_t>(p.mate_timeout_s * 1e6) + 1);
   EXPECT_EQ(t.role(), Role::kAttacker);  // number 2 alone
   EXPECT_EQ(t.role_switches(), 1);
+}
+
+// On the way to a place the robot passes beside a ball that lies in its path, on the side
+// away from the ball, and keeps its line when the ball is off it, beyond the place, behind
+// it, old or avoidance is off.
+TEST(TeamPlayer, OnTheWayToItsPlaceItWalksRoundABallInItsPath) {
+  TeamParams p;
+  auto ball = [](double x, double y, double age = 0) {
+    Landmark b;
+    b.known = true;
+    b.x_m = x;
+    b.y_m = y;
+    b.age_s = age;
+    return b;
+  };
+  // The ball 0.6 m ahead, 5 cm left of the line to a place 2 m ahead: pass it on the right.
+  const double right = path_bearing(ball(0.6, 0.05), 0.0, 2.0, p);
+  EXPECT_LT(right, -0.2);
+  // The new line keeps the ball avoid_ball_m away, give or take the ball's own offset.
+  const double miss = std::fabs(std::cos(right) * 0.05 - std::sin(right) * 0.6);
+  EXPECT_GT(miss, p.avoid_ball_m * 0.9);
+  EXPECT_GT(path_bearing(ball(0.6, -0.05), 0.0, 2.0, p), 0.2);  // right of the line: left
+  // The same about a line at 90 deg (the place to the robot's left).
+  EXPECT_GT(path_bearing(ball(0.05, 0.6), M_PI / 2, 2.0, p), M_PI / 2 + 0.2);
+  EXPECT_DOUBLE_EQ(path_bearing(ball(0.6, 0.5), 0.0, 2.0, p), 0.0);       // off the line
+  EXPECT_DOUBLE_EQ(path_bearing(ball(2.5, 0.0), 0.0, 2.0, p), 0.0);       // beyond the place
+  EXPECT_DOUBLE_EQ(path_bearing(ball(-0.5, 0.0), 0.0, 2.0, p), 0.0);      // behind the robot
+  EXPECT_DOUBLE_EQ(path_bearing(ball(1.5, 0.0), 0.0, 3.0, p), 0.0);       // far: not yet
+  EXPECT_DOUBLE_EQ(path_bearing(ball(0.6, 0.0, 2.0), 0.0, 2.0, p), 0.0);  // old
+  Landmark unknown = ball(0.6, 0.0);
+  unknown.known = false;
+  EXPECT_DOUBLE_EQ(path_bearing(unknown, 0.0, 2.0, p), 0.0);
+  p.avoid_ball_m = 0;
+  EXPECT_DOUBLE_EQ(path_bearing(ball(0.6, 0.0), 0.0, 2.0, p), 0.0);  // off
+}
+
+// The defender plays a ball near it that it faces with its own goal behind it, and keeps
+// to its place when the ball near it is on its goal's side (playing it would push it home)
+// or clearing is off.
+TEST(TeamPlayer, TheDefenderPlaysANearBallOnlyFromItsGoalsSide) {
+  const ApproachBall flc = shipped_flc();
+  auto defender_decides = [&](double heading_rad, double clear_m) {
+    Attacker a(AttackerParams{}, flc);
+    a.restart(-1.5, 0, heading_rad, 0);  // in front of its own goal (x = -2.7 m)
+    const AttackerParams ap;
+    for (int k = 0; k < 8; ++k) {  // a ball 0.33 m in front of it
+      AttackerInput in;
+      in.utime = k * 8000;
+      VisionFrame v = test::see(ap.map, a.head_targets(), Eigen::Vector3d(0.33, 0.0, -0.07));
+      v.utime = in.utime;
+      v.frame = k;
+      in.vision = v;
+      a.step(in);
+    }
+    EXPECT_TRUE(a.map().ball().known);
+    TeamParams p;
+    p.number = 2;
+    p.defender_clear_m = clear_m;
+    TeamPlayer t(p);
+    TeamMessage m3 = from(0, 3, 0), m4 = from(0, 4, 0);
+    m3.cost_to_ball_s = 0.5;  // robot 3 attacks
+    m3.pose.x_m = 0.0f;
+    m4.cost_to_ball_s = 9;
+    m4.pose.x_m = 1.0f;  // robot 2 is the nearer its goal: it defends
+    t.hear(m3, 0);
+    t.hear(m4, 0);
+    const gait::StepCommand c = t.decide(a, gait::StepCommand::kLeftForward, 64000);
+    EXPECT_EQ(t.role(), Role::kDefender);
+    return std::make_pair(c, t.intention());
+  };
+  // Facing the goal it attacks, the ball ahead: it plays the attacker's command.
+  const auto [c, i] = defender_decides(0.0, 0.5);
+  EXPECT_EQ(c, gait::StepCommand::kLeftForward);
+  EXPECT_NE(i, Intention::kPosition);
+  // Facing its own goal, the ball between it and the goal: it keeps to its place.
+  EXPECT_EQ(defender_decides(M_PI, 0.5).second, Intention::kPosition);
+  EXPECT_EQ(defender_decides(0.0, 0.0).second, Intention::kPosition);  // clearing off
 }
 
 }  // namespace

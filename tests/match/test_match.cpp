@@ -167,6 +167,7 @@ TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
   steps(1);
   EXPECT_EQ(g.goals()[kBlue], 1);
   EXPECT_EQ(g.goal_teams(), (std::vector<int>{kRed, kBlue}));
+  EXPECT_EQ(g.goal_touchers(), (std::vector<int>{-1, -1}));  // placed balls: nobody touched
   // Out over a touch line: back on the pitch, 1 m toward nobody's goal (no one touched it).
   steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
   ASSERT_TRUE(w.place_ball(sim::Vec3(1.0, 1.9, 0)));
@@ -179,6 +180,47 @@ TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
   EXPECT_EQ(m.score[0], 1);
   EXPECT_EQ(m.score[1], 1);
   EXPECT_EQ(m.outs, 1);
+}
+
+// A robot inside a goal (it cannot turn between the walls) is taken out after in_goal_s:
+// 0.5 m in front of the line, facing the field; one outside is left alone; in_goal_s = 0
+// never takes one out.
+TEST(GameController, TakesARobotOutOfAGoalAfterAWhile) {
+  for (const double in_goal_s : {2.0, 0.0}) {
+    Rig r = rig({1, 2}, {2}, 60);
+    r.spec.in_goal_s = in_goal_s;
+    r.spec.set_s = 0.1;
+    sim::World w(r.robot, r.spec.scenario.world, 3);
+    const sim::JointArray stance =
+        gait::WalkEngine(gait::RobotModel{}, gait::GaitParams{}).stance_pose();
+    const std::vector<sim::RobotPose2D> anywhere = {{-1, 1, 0}, {0, 1, 0}, {1, 1, 0}};
+    w.reset(anywhere, stance, sim::Vec3(0.5, 0.5, 0));
+    GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
+    g.start(w);
+    auto steps = [&](int k) {
+      for (int i = 0; i < k; ++i) {
+        w.step();
+        g.after_step(w);
+      }
+    };
+    steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
+    ASSERT_TRUE(g.playing());
+    w.stand_robot(1, {2.8, 0.1, 0.0}, stance);    // red's 2 inside the sky-blue goal
+    w.stand_robot(2, {-1.0, -1.0, 0.0}, stance);  // blue's 2 on the pitch
+    steps(static_cast<int>(1.5 / 0.008));
+    EXPECT_GT(w.truth(1).body.translation().x(), 2.7);  // not yet
+    steps(static_cast<int>(1.0 / 0.008));
+    if (in_goal_s > 0) {
+      EXPECT_NEAR(w.truth(1).body.translation().x(), 2.2, 0.05);
+      EXPECT_NEAR(std::fabs(w.truth(1).heading_rad), M_PI, 0.1);
+      EXPECT_EQ(g.goal_removals_of(1), 1);
+    } else {
+      EXPECT_GT(w.truth(1).body.translation().x(), 2.7);
+      EXPECT_EQ(g.goal_removals_of(1), 0);
+    }
+    EXPECT_NEAR(w.truth(2).body.translation().x(), -1.0, 0.1);
+    EXPECT_EQ(g.goal_removals_of(2), 0);
+  }
 }
 
 TEST(Match, AShortMatchIsTheSameForASeedAndPlaysItsRoles) {

@@ -68,6 +68,14 @@ struct TeamParams {
   double goalie_clear_m = 0.7;     // a ball this near the goalie in its area: it clears it
   double goalie_area_x_m = 0.65, goalie_area_y_m = 1.0;  // its area, from the goal line
   double turn_to_place_deg = 35, arc_to_place_deg = 12, face_ball_deg = 25;
+  // On the way to its place a robot walks round the ball when it lies in its path (within
+  // this much of the straight line, nearer than the place and than avoid_within_m): it passes
+  // avoid_ball_m beside it. 0: straight through (walking through the ball pushed it toward
+  // the robot's own goal).
+  double avoid_ball_m = 0.3, avoid_within_m = 1.2;
+  // The defender plays a ball this near it when it stands between the ball and its own goal
+  // (it faces the goal it attacks across the ball), as the goalie clears its area. 0: never.
+  double defender_clear_m = 0.5;
 };
 
 /// The team-mates as this robot last heard them.
@@ -107,6 +115,13 @@ struct RoleInputs {
 std::array<Role, TeamModel::kMaxTeam + 1> assign_roles(const RoleInputs& in,
                                                        const TeamParams& p) noexcept;
 
+/// The bearing to walk on (robot frame) to a place `d_m` away at `bearing_rad`: the place's
+/// own, or, when `ball` (the robot's map's, fresh within 1 s) lies in the way (TeamParams
+/// avoid_ball_m, avoid_within_m), toward a point avoid_ball_m beside the ball on the side
+/// away from it.
+double path_bearing(const Landmark& ball, double bearing_rad, double d_m,
+                    const TeamParams& p) noexcept;
+
 /// One robot's team layer: it turns the attacker's decision into its role's, keeps the team
 /// model and writes the messages it sends.
 class TeamPlayer {
@@ -144,6 +159,7 @@ class TeamPlayer {
              double& y_m) const noexcept;
   gait::StepCommand go_to(const Attacker& a, const Pose& pose, double x_m, double y_m,
                           int64_t utime) noexcept;
+
   bool team_ball(const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
                  double& y_m) const noexcept;
 

@@ -2,7 +2,7 @@
 // robots put on their places, the ball on the centre spot, SET for a while, then PLAYING),
 // goals for either side (sim::ball_in_goal at both ends), the ball out of play put back at
 // its throw-in point, halves, the score, and fallen robots stood up where they lie (clear of
-// the ball). It acts
+// the ball), and robots wedged inside a goal taken out. It acts
 // on the world as the league's referees did with their hands, and tells the robots the
 // game's state (game_state_t). Host side.
 #pragma once
@@ -26,7 +26,8 @@ class GameController {
 
   /// The first kick-off (red's): every robot on its place, the ball on the spot, SET.
   void start(sim::World& w);
-  /// After each physics step: the clock, goals, the ball out of play, falls, the halves.
+  /// After each physics step: the clock, goals, the ball out of play, falls, robots inside a
+  /// goal (taken out after in_goal_s), the halves.
   void after_step(sim::World& w);
 
   bool playing() const { return state_ == game_state_t::PLAYING; }
@@ -51,10 +52,16 @@ class GameController {
   int falls_of(int i) const { return falls_of_[static_cast<size_t>(i)]; }
   const std::vector<double>& goal_times_s() const { return goal_times_s_; }
   const std::vector<int>& goal_teams() const { return goal_teams_; }
+  /// For each goal, the robot (world index) that touched the ball last before it went in, -1
+  /// if none did.
+  const std::vector<int>& goal_touchers() const { return goal_touchers_; }
+  /// Times robot i was taken out of a goal (see after_step).
+  int goal_removals_of(int i) const { return removals_of_[static_cast<size_t>(i)]; }
 
  private:
   void kick_off(sim::World& w, int team);
   void throw_in(const sim::World& w);
+  void take_out_of_goals(sim::World& w, int64_t now);
 
   MatchSpec spec_;
   sim::FieldSpec field_;
@@ -70,9 +77,11 @@ class GameController {
   int outs_ = 0, falls_ = 0;
   int32_t seq_ = 0;
   std::vector<double> goal_times_s_;
-  std::vector<int> goal_teams_;
+  std::vector<int> goal_teams_, goal_touchers_;
   std::vector<int64_t> fallen_since_;
   std::vector<int> falls_of_;
+  std::vector<int64_t> in_goal_since_;  // -1: not inside a goal
+  std::vector<int> removals_of_;
   // A throw-in waiting for its point to be clear of robots: the points to try, in order.
   std::vector<sim::Vec3> throw_in_points_;
   size_t throw_in_next_ = 0;

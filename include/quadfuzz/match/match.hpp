@@ -35,6 +35,8 @@ struct TeamSpec {
   std::vector<int> numbers = {1, 2, 3, 4};  // player numbers (1: the goalie's place)
   bool coordinated = true;  // false: independent attackers, no messages (the baseline)
   double supporter_x_m = behaviors::TeamParams{}.supporter_x_m;  // its place along x from the ball
+  double avoid_ball_m = behaviors::TeamParams{}.avoid_ball_m;    // 0: positioning walks through
+  double defender_clear_m = behaviors::TeamParams{}.defender_clear_m;  // 0: never plays it
 };
 
 struct RadioSpec {
@@ -49,8 +51,9 @@ struct MatchSpec {
   scenario::Scenario scenario;  // world, camera, controller, FLC (the [match] scenario)
   double seconds = 120;         // of play, both halves
   int halves = 2;
-  double set_s = 2;     // robots stand still this long before each kick-off
-  double fallen_s = 3;  // a fallen robot is stood up where it lies after this long
+  double set_s = 2;      // robots stand still this long before each kick-off
+  double fallen_s = 3;   // a fallen robot is stood up where it lies after this long
+  double in_goal_s = 2;  // a robot inside a goal is taken out after this long (0: never)
   RadioSpec radio;
   std::array<TeamSpec, 2> teams;
   uint64_t seed = 1;
@@ -115,7 +118,8 @@ struct RobotFigures {
   int32_t role_switches = 0;
   int32_t unsticks = 0;  // times it backed off, stuck on the way to its place
   int32_t falls = 0;
-  double distance_m = 0;  // walked
+  int32_t goal_removals = 0;  // times the referee took it out of a goal
+  double distance_m = 0;      // walked
   // The longest stretch without moving 0.1 m or turning 15 deg while play was on, not counting
   // the time waiting at its place on purpose (Intention::kWait) or lying fallen.
   double idle_max_s = 0;
@@ -135,6 +139,10 @@ struct MatchResult {
   std::array<double, 2> mates_touching_s{}, chase_together_max_s{};
   std::vector<double> goal_times_s;
   std::vector<int> goal_teams;
+  // For each goal, the robot that touched the ball last (index into `robots`, -1: none) and
+  // the role it held then.
+  std::vector<int> goal_touchers;
+  std::vector<behaviors::Role> goal_toucher_roles;
   int falls = 0;
 };
 
