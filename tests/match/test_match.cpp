@@ -130,13 +130,27 @@ Rig rig(std::vector<int> red, std::vector<int> blue, double seconds) {
   return r;
 }
 
-TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
-  Rig r = rig({1, 2}, {2}, 60);
-  sim::World w(r.robot, r.spec.scenario.world, 3);
+// The three robots of the referee's tests somewhere on the pitch, standing; their stance.
+sim::JointArray reset_anywhere(sim::World& w) {
   const sim::JointArray stance =
       gait::WalkEngine(gait::RobotModel{}, gait::GaitParams{}).stance_pose();
   const std::vector<sim::RobotPose2D> anywhere = {{-1, 1, 0}, {0, 1, 0}, {1, 1, 0}};
   w.reset(anywhere, stance, sim::Vec3(0.5, 0.5, 0));
+  return stance;
+}
+
+// k physics steps, the referee after each.
+void play(sim::World& w, GameController& g, int k) {
+  for (int i = 0; i < k; ++i) {
+    w.step();
+    g.after_step(w);
+  }
+}
+
+TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
+  Rig r = rig({1, 2}, {2}, 60);
+  sim::World w(r.robot, r.spec.scenario.world, 3);
+  const sim::JointArray stance = reset_anywhere(w);
   GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
   g.start(w);
   EXPECT_TRUE(g.take_kickoff());
@@ -147,12 +161,7 @@ TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
   EXPECT_NEAR(w.truth(2).body.translation().x(), 0.9, 0.01);
   EXPECT_NEAR(w.truth(0).body.translation().x(), -2.45, 0.01);
   EXPECT_NEAR(w.truth().ball.norm(), 0.042, 1e-3);
-  auto steps = [&](int k) {
-    for (int i = 0; i < k; ++i) {
-      w.step();
-      g.after_step(w);
-    }
-  };
+  auto steps = [&](int k) { play(w, g, k); };
   steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
   EXPECT_TRUE(g.playing());
   // Red scores into the sky-blue goal at +x: blue kicks off.
@@ -191,18 +200,10 @@ TEST(GameController, TakesARobotOutOfAGoalAfterAWhile) {
     r.spec.in_goal_s = in_goal_s;
     r.spec.set_s = 0.1;
     sim::World w(r.robot, r.spec.scenario.world, 3);
-    const sim::JointArray stance =
-        gait::WalkEngine(gait::RobotModel{}, gait::GaitParams{}).stance_pose();
-    const std::vector<sim::RobotPose2D> anywhere = {{-1, 1, 0}, {0, 1, 0}, {1, 1, 0}};
-    w.reset(anywhere, stance, sim::Vec3(0.5, 0.5, 0));
+    const sim::JointArray stance = reset_anywhere(w);
     GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
     g.start(w);
-    auto steps = [&](int k) {
-      for (int i = 0; i < k; ++i) {
-        w.step();
-        g.after_step(w);
-      }
-    };
+    auto steps = [&](int k) { play(w, g, k); };
     steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
     ASSERT_TRUE(g.playing());
     w.stand_robot(1, {2.8, 0.1, 0.0}, stance);    // red's 2 inside the sky-blue goal

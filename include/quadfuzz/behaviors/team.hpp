@@ -73,8 +73,9 @@ struct TeamParams {
   // avoid_ball_m beside it. 0: straight through (walking through the ball pushed it toward
   // the robot's own goal).
   double avoid_ball_m = 0.3, avoid_within_m = 1.2;
-  // The defender plays a ball this near it when it stands between the ball and its own goal
-  // (it faces the goal it attacks across the ball), as the goalie clears its area. 0: never.
+  // The defender plays a ball this near it when the ball is further from its own goal than it
+  // is (playing it pushes the ball away from that goal), as the goalie clears its area.
+  // 0: never.
   double defender_clear_m = 0.5;
 };
 
@@ -159,7 +160,6 @@ class TeamPlayer {
              double& y_m) const noexcept;
   gait::StepCommand go_to(const Attacker& a, const Pose& pose, double x_m, double y_m,
                           int64_t utime) noexcept;
-
   bool team_ball(const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
                  double& y_m) const noexcept;
 
