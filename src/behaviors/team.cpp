@@ -299,8 +299,6 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
     return attacker_command;
   };
   if (r == Role::kAttacker) return attacking();
-  double x = 0, y = 0;
-  const bool ball = place(r, a, pose, utime, x, y);
   if (r == Role::kDefender && p_.defender_clear_m > 0) {
     // A ball near the defender, on the far side of it from its own goal: it plays it.
     double bx = 0, by = 0;
@@ -308,6 +306,8 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         bx > pose.x_m)
       return attacking();
   }
+  double x = 0, y = 0;
+  const bool ball = place(r, a, pose, utime, x, y);
   if (r == Role::kGoalie && ball) {
     // A ball in the goalie's area and near it: the goalie clears it as an attacker would.
     double bx = 0, by = 0;

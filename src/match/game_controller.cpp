@@ -81,7 +81,7 @@ void GameController::take_out_of_goals(sim::World& w, int64_t now) {
   if (spec_.in_goal_s <= 0) return;
   const double line = field_.length_m / 2, mouth = field_.goal_width_m / 2 + 0.1;
   for (size_t i = 0; i < team_of_.size(); ++i) {
-    const sim::Truth t = w.truth(static_cast<int>(i));
+    const sim::Truth& t = truths_[i];
     const Eigen::Vector2d at = t.body.translation().head<2>();
     const bool inside = std::fabs(at.x()) > line && std::fabs(at.y()) < mouth;
     if (!inside || fallen_since_[i] >= 0) {
@@ -101,14 +101,14 @@ void GameController::take_out_of_goals(sim::World& w, int64_t now) {
     for (const Eigen::Vector2d& p : tries) {
       bool clear = (p - ball).norm() >= 0.35;
       for (size_t j = 0; j < team_of_.size() && clear; ++j)
-        clear =
-            j == i || (w.truth(static_cast<int>(j)).body.translation().head<2>() - p).norm() >= 0.3;
+        clear = j == i || (truths_[j].body.translation().head<2>() - p).norm() >= 0.3;
       if (clear) {
         place = p;
         break;
       }
     }
     w.stand_robot(static_cast<int>(i), {place.x(), place.y(), side > 0 ? M_PI : 0.0}, stance_);
+    truths_[i] = w.truth(static_cast<int>(i));
     in_goal_since_[i] = -1;
     ++removals_of_[i];
   }
@@ -126,8 +126,12 @@ void GameController::after_step(sim::World& w) {
   // over the ball: within kClearM of it, it is moved out to kClearM along the line from the
   // ball (stood over the ball it rested on it, its paws off the ground, for 50 s).
   constexpr double kClearM = 0.35;
+  // Every robot's truth once a step (falls and goals read it), again only for one moved.
+  truths_.resize(team_of_.size());
+  for (size_t i = 0; i < team_of_.size(); ++i)
+    truths_[i] = w.truth(static_cast<int>(i));
   for (size_t i = 0; i < team_of_.size(); ++i) {
-    const sim::Truth t = w.truth(static_cast<int>(i));
+    const sim::Truth& t = truths_[i];
     if (t.fell && fallen_since_[i] < 0) {
       fallen_since_[i] = now;
       ++falls_;
@@ -143,6 +147,7 @@ void GameController::after_step(sim::World& w) {
         at = ball + kClearM * away;
       }
       w.stand_robot(static_cast<int>(i), {at.x(), at.y(), t.heading_rad}, stance_);
+      truths_[i] = w.truth(static_cast<int>(i));
       fallen_since_[i] = -1;
     }
   }

@@ -80,6 +80,7 @@ class GameController {
   std::vector<int> goal_teams_, goal_touchers_;
   std::vector<int64_t> fallen_since_;
   std::vector<int> falls_of_;
+  std::vector<sim::Truth> truths_;      // every robot's, this step (after_step)
   std::vector<int64_t> in_goal_since_;  // -1: not inside a goal
   std::vector<int> removals_of_;
   // A throw-in waiting for its point to be clear of robots: the points to try, in order.
