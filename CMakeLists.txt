@@ -24,6 +24,9 @@ endif()
 # simulator, no host programs, no host-only test oracles.
 option(QF_CORE_ONLY "Build only the on-robot libraries and their tests" OFF)
 option(QF_CORE_NO_EXCEPTIONS "Compile the core libraries with -fno-exceptions -fno-rtti" OFF)
+# The big-endian mips preset: the byte-order check alone (the message encoding's tests
+# against the host's table); the other core tests run on mipsel, armhf and aarch64.
+option(QF_TESTS_BYTE_ORDER_ONLY "Build only the message encoding's tests" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)

@@ -17,8 +17,12 @@ elseif(QF_SANITIZE_THREAD)
   set(QF_SANITIZER_LINK -fsanitize=thread)
 endif()
 add_link_options(${QF_SANITIZER_LINK})
-if(QF_FUZZ)  # coverage for libFuzzer in all of the project's code; main() only in the targets
-  add_compile_options(-fsanitize=fuzzer-no-link)
+# Coverage for libFuzzer where the fuzz targets reach: the libraries (qf_add_module) and the
+# targets' own sources; main() only in the targets. Tests and programs go without it (it
+# slowed every compile by a tenth and every test by its comparison callbacks).
+set(QF_FUZZ_COVERAGE "")
+if(QF_FUZZ)
+  set(QF_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 # qf_warnings(<target>): the project's own code compiles warning-free.
@@ -41,6 +45,7 @@ function(qf_add_module name)
   target_compile_features(quadfuzz_${name} PUBLIC cxx_std_20)
   target_link_libraries(quadfuzz_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   qf_warnings(quadfuzz_${name})
+  target_compile_options(quadfuzz_${name} PRIVATE ${QF_FUZZ_COVERAGE})
   if(ARG_CORE AND QF_CORE_NO_EXCEPTIONS)
     target_compile_options(quadfuzz_${name} PRIVATE -fno-exceptions -fno-rtti)
   endif()

@@ -7,6 +7,9 @@ add_library(qf_alloc_counter STATIC support/alloc_counter.cpp)  # counts heap al
 qf_warnings(qf_alloc_counter)
 
 add_subdirectory(lcmtypes)
+if(QF_TESTS_BYTE_ORDER_ONLY)
+  return()
+endif()
 add_subdirectory(core)
 add_subdirectory(fuzzy)
 add_subdirectory(gait)

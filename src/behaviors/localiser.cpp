@@ -21,6 +21,7 @@ void Localiser::move(const Odometry& o) noexcept {
 void Localiser::reset_to(double x_m, double y_m, double heading_rad, double sigma_m,
                          double sigma_rad) noexcept {
   pending_ = {};
+  estimate_fresh_ = false;
   filter_.reset_to(static_cast<float>(x_m), static_cast<float>(y_m),
                    static_cast<float>(heading_rad), static_cast<float>(sigma_m),
                    static_cast<float>(sigma_rad));
@@ -28,6 +29,7 @@ void Localiser::reset_to(double x_m, double y_m, double heading_rad, double sigm
 
 void Localiser::observe(const VisionFrame& v) noexcept {
   if (!p_.enabled) return;
+  estimate_fresh_ = false;
   filter_.predict(static_cast<float>(pending_.dx_m), static_cast<float>(pending_.dy_m),
                   static_cast<float>(pending_.dtheta_rad));
   pending_ = {};
@@ -72,7 +74,11 @@ void Localiser::observe(const VisionFrame& v) noexcept {
 }
 
 localisation::PoseEstimate Localiser::pose() const noexcept {
-  localisation::PoseEstimate e = filter_.estimate();
+  if (!estimate_fresh_) {
+    estimate_ = filter_.estimate();
+    estimate_fresh_ = true;
+  }
+  localisation::PoseEstimate e = estimate_;
   const double c = std::cos(e.heading_rad), s = std::sin(e.heading_rad);
   e.x_m += static_cast<float>(c * pending_.dx_m - s * pending_.dy_m);
   e.y_m += static_cast<float>(s * pending_.dx_m + c * pending_.dy_m);

@@ -54,6 +54,34 @@ TEST(Localiser, FindsTheBodyFromTheCamerasSightings) {
   EXPECT_EQ(loc.counts().rejected, 0);
 }
 
+// pose() keeps the filter's estimate between changes of the filter: asked before and after
+// every frame and reset, it is always the filter's estimate of that moment.
+TEST(Localiser, ThePoseFollowsEveryFrameAndReset) {
+  LocaliserParams p;
+  Localiser loc(p, HeadGeometry{}, kFocal);
+  auto same = [](const localisation::PoseEstimate& a, const localisation::PoseEstimate& b) {
+    return a.x_m == b.x_m && a.y_m == b.y_m && a.heading_rad == b.heading_rad &&
+           a.sigma_m == b.sigma_m;
+  };
+  double h = 0.3;
+  int changed = 0;
+  localisation::PoseEstimate before = loc.pose();
+  for (int k = 0; k < 60; ++k) {
+    if (k == 30) loc.reset_to(1.0, -0.5, 2.0, 0.1, 0.1);
+    EXPECT_TRUE(same(loc.pose(), loc.filter().estimate())) << "frame " << k;
+    loc.observe(frame_from(p.field, -0.8, 0.5, h));
+    h += 0.02;
+    const localisation::PoseEstimate now = loc.pose();
+    EXPECT_TRUE(same(now, loc.filter().estimate())) << "frame " << k;
+    changed += !same(now, before);
+    before = now;
+  }
+  EXPECT_GT(changed, 30);  // the frames moved it
+  // Motion since the last frame moves the pose without a frame.
+  loc.move({0.05, 0, 0});
+  EXPECT_NE(loc.pose().x_m, loc.filter().estimate().x_m);
+}
+
 TEST(Localiser, RefusesAndCountsWhatItCannotUseWithoutAllocating) {
   LocaliserParams p;
   Localiser loc(p, HeadGeometry{}, kFocal);

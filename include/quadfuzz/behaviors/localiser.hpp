@@ -40,7 +40,9 @@ class Localiser {
   /// put on its kick-off place by the referee); the motion not yet fed is dropped.
   void reset_to(double x_m, double y_m, double heading_rad, double sigma_m,
                 double sigma_rad) noexcept;
-  /// The estimate, the motion since the last frame included.
+  /// The estimate, the motion since the last frame included. The filter's estimate is
+  /// worked out once per change of the filter (a frame, a reset), not once per call: a
+  /// decision asks several times, and a disabled localiser's filter never changes.
   localisation::PoseEstimate pose() const noexcept;
   const LocaliserCounts& counts() const noexcept { return counts_; }
   const localisation::ParticleFilter& filter() const noexcept { return filter_; }
@@ -53,6 +55,8 @@ class Localiser {
   localisation::ParticleFilter filter_;
   Odometry pending_;  // body frame at the last frame
   LocaliserCounts counts_;
+  mutable localisation::PoseEstimate estimate_{};  // filter_.estimate(), while fresh
+  mutable bool estimate_fresh_ = false;
 };
 
 }  // namespace quadfuzz::behaviors
