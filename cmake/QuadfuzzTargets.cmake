@@ -18,8 +18,8 @@ elseif(QF_SANITIZE_THREAD)
 endif()
 add_link_options(${QF_SANITIZER_LINK})
 # Coverage for libFuzzer where the fuzz targets reach: the libraries (qf_add_module) and the
-# targets' own sources; main() only in the targets. Tests and programs go without it (it
-# slowed every compile by a tenth and every test by its comparison callbacks).
+# targets' own sources; main() only in the targets. Tests and programs go without it (it cost
+# about 9 % of an app's TU compile under asan, and its callbacks ran in every test).
 set(QF_FUZZ_COVERAGE "")
 if(QF_FUZZ)
   set(QF_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
