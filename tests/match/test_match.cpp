@@ -161,26 +161,25 @@ TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
   EXPECT_NEAR(w.truth(2).body.translation().x(), 0.9, 0.01);
   EXPECT_NEAR(w.truth(0).body.translation().x(), -2.45, 0.01);
   EXPECT_NEAR(w.truth().ball.norm(), 0.042, 1e-3);
-  auto steps = [&](int k) { play(w, g, k); };
-  steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
+  play(w, g, static_cast<int>(r.spec.set_s / 0.008) + 1);
   EXPECT_TRUE(g.playing());
   // Red scores into the sky-blue goal at +x: blue kicks off.
   ASSERT_TRUE(w.place_ball(sim::Vec3(2.85, 0, 0)));
-  steps(1);
+  play(w, g, 1);
   EXPECT_EQ(g.goals()[kRed], 1);
   EXPECT_EQ(g.kickoff_team(), kBlue);
   EXPECT_TRUE(g.take_kickoff());
   EXPECT_NEAR(w.truth(2).body.translation().x(), 0.35, 0.01);  // blue's kicker behind the ball
-  steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
+  play(w, g, static_cast<int>(r.spec.set_s / 0.008) + 1);
   ASSERT_TRUE(w.place_ball(sim::Vec3(-2.85, 0.1, 0)));
-  steps(1);
+  play(w, g, 1);
   EXPECT_EQ(g.goals()[kBlue], 1);
   EXPECT_EQ(g.goal_teams(), (std::vector<int>{kRed, kBlue}));
   EXPECT_EQ(g.goal_touchers(), (std::vector<int>{-1, -1}));  // placed balls: nobody touched
   // Out over a touch line: back on the pitch, 1 m toward nobody's goal (no one touched it).
-  steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
+  play(w, g, static_cast<int>(r.spec.set_s / 0.008) + 1);
   ASSERT_TRUE(w.place_ball(sim::Vec3(1.0, 1.9, 0)));
-  steps(2);
+  play(w, g, 2);
   EXPECT_EQ(g.outs(), 1);
   EXPECT_NEAR(w.truth().ball.y(), 1.4, 1e-6);
   EXPECT_NEAR(w.truth().ball.x(), 1.0, 1e-6);
@@ -203,14 +202,13 @@ TEST(GameController, TakesARobotOutOfAGoalAfterAWhile) {
     const sim::JointArray stance = reset_anywhere(w);
     GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
     g.start(w);
-    auto steps = [&](int k) { play(w, g, k); };
-    steps(static_cast<int>(r.spec.set_s / 0.008) + 1);
+    play(w, g, static_cast<int>(r.spec.set_s / 0.008) + 1);
     ASSERT_TRUE(g.playing());
     w.stand_robot(1, {2.8, 0.1, 0.0}, stance);    // red's 2 inside the sky-blue goal
     w.stand_robot(2, {-1.0, -1.0, 0.0}, stance);  // blue's 2 on the pitch
-    steps(static_cast<int>(1.5 / 0.008));
+    play(w, g, static_cast<int>(1.5 / 0.008));
     EXPECT_GT(w.truth(1).body.translation().x(), 2.7);  // not yet
-    steps(static_cast<int>(1.0 / 0.008));
+    play(w, g, static_cast<int>(1.0 / 0.008));
     if (in_goal_s > 0) {
       EXPECT_NEAR(w.truth(1).body.translation().x(), 2.2, 0.05);
       EXPECT_NEAR(std::fabs(w.truth(1).heading_rad), M_PI, 0.1);
