@@ -17,7 +17,7 @@ namespace quadfuzz::apps {
 namespace {
 
 namespace fs = std::filesystem;
-const char* const kProgram = "quadfuzz learn-gait";
+const char* const kLearnGaitProgram = "quadfuzz learn-gait";
 
 struct LearnGaitOptions {
   std::string out, resume, gait, scenario = data_path("config/walk.toml"), method = "ga";
@@ -56,38 +56,40 @@ learning::GaitRun start_or_resume(const LearnGaitOptions& o, const std::string& 
     if (!o.resume.empty()) {
       learning::GaitRun run = learning::GaitRun::resume(dir, leader);
       if (leader && !run.resume_warning().empty())
-        std::cerr << kProgram << ": warning: " << run.resume_warning() << "\n";
+        std::cerr << kLearnGaitProgram << ": warning: " << run.resume_warning() << "\n";
       return run;
     }
     if (learning::has_checkpoint(dir))
-      fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with --resume, "
-                                     "or choose another folder)"});
+      fail_and_exit(kLearnGaitProgram,
+                    {dir + ": holds a checkpoint already (continue it with --resume, "
+                           "or choose another folder)"});
     learning::GaitLearnConfig cfg = o.cfg;
     cfg.method = *learning::gait_method_named(o.method);
-    return learning::GaitRun::start(load_gait_or_exit(kProgram, o.gait), cfg, dir, leader);
+    return learning::GaitRun::start(load_gait_or_exit(kLearnGaitProgram, o.gait), cfg, dir, leader);
   } catch (const CLI::Error&) {
     throw;
   } catch (const std::exception& e) {
-    fail_and_exit(kProgram, {e.what()});
+    fail_and_exit(kLearnGaitProgram, {e.what()});
   }
 }
 
 void run_learn_gait(const LearnGaitOptions& o) {
   if (o.resume.empty() == o.out.empty())
-    fail_and_exit(kProgram, {"give either --out DIR (a new run) or --resume DIR"});
+    fail_and_exit(kLearnGaitProgram, {"give either --out DIR (a new run) or --resume DIR"});
   const std::string dir = o.resume.empty() ? o.out : o.resume;
   std::unique_ptr<trials::Runner> runner;
   try {
     runner = trials::make_runner(o.runner);
   } catch (const std::runtime_error& e) {
-    fail_and_exit(kProgram, {e.what()});
+    fail_and_exit(kLearnGaitProgram, {e.what()});
   }
-  const scenario::Scenario sc = load_scenario_or_exit(kProgram, o.scenario);
-  check_scenario_or_exit(kProgram, sc, o.scenario);
-  const sim::RobotDescription robot = load_robot_or_exit(kProgram, sc.model_path);
+  const scenario::Scenario sc = load_scenario_or_exit(kLearnGaitProgram, o.scenario);
+  check_scenario_or_exit(kLearnGaitProgram, sc, o.scenario);
+  const sim::RobotDescription robot = load_robot_or_exit(kLearnGaitProgram, sc.model_path);
   // One run per folder (the leader writes it): the lock is held until the program ends.
   const std::optional<learning::RunLock> lock =
-      runner->leader() ? lock_run_folder_or_exit(kProgram, dir, o.resume.empty()) : std::nullopt;
+      runner->leader() ? lock_run_folder_or_exit(kLearnGaitProgram, dir, o.resume.empty())
+                       : std::nullopt;
   learning::GaitRun run = start_or_resume(o, dir, runner->leader());
   const bool bar = runner->leader() && !o.no_progress && ::isatty(2);
   try {
@@ -100,7 +102,7 @@ void run_learn_gait(const LearnGaitOptions& o) {
         },
         o.stop_after);
   } catch (const std::exception& e) {
-    fail_and_exit(kProgram,
+    fail_and_exit(kLearnGaitProgram,
                   {std::string("stopped (the last checkpoint stays in ") + dir + "): " + e.what()});
   }
   if (!runner->leader()) return;
@@ -118,7 +120,7 @@ void run_learn_gait(const LearnGaitOptions& o) {
                      .dump(2)
               << "\n";
   } else {
-    std::cout << kProgram << ": " << (run.done() ? "done" : "stopped") << " in " << dir
+    std::cout << kLearnGaitProgram << ": " << (run.done() ? "done" : "stopped") << " in " << dir
               << ": best fitness " << run.best_fitness() << "; " << learned
               << (run.done() ? "" : std::string("; continue with --resume ") + dir) << "\n";
   }

@@ -15,12 +15,15 @@
 #include "quadfuzz/fuzzy/fll.hpp"
 
 namespace quadfuzz::learning {
+
+// Where a run is (outside the anonymous namespace: LearningRun::Impl holds one).
+enum class Stage { kStructure = 0, kParams = 1, kDone = 2 };
+
 namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-enum class Stage { kStructure = 0, kParams = 1, kDone = 2 };
 const char* stage_name(Stage s) {
   return s == Stage::kStructure ? "structure" : s == Stage::kParams ? "params" : "done";
 }

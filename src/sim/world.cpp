@@ -13,9 +13,11 @@
 #include <string>
 
 namespace quadfuzz::sim {
-namespace {
 
+// What a geom is (outside the anonymous namespace: World::Impl holds GeomTags).
 enum class Tag : uint8_t { kGround, kStatic, kPaw, kRobot, kBall };
+
+namespace {
 
 // ODE's messages (warnings such as a degenerate LCP) are counted, not printed: a run
 // reports how many it had (World::solver_messages()) and the last one's text.

@@ -14,7 +14,7 @@
 namespace quadfuzz::behaviors {
 namespace {
 
-ApproachBall shipped_flc() {
+ApproachBall hand_flc() {
   auto r = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/approach_ball.fll");
   EXPECT_TRUE(r.spec.has_value());
   return *ApproachBall::build(*r.spec, nullptr);
@@ -109,7 +109,7 @@ TEST(Roles, EveryRobotComputesTheSameRolesFromTheSameCosts) {
 }
 
 TEST(TeamPlayer, AloneItPlaysItsNumbersRoleAndItsDecisionsDoNotAllocate) {
-  const Attacker a(AttackerParams{}, shipped_flc());  // it has seen nothing
+  const Attacker a(AttackerParams{}, hand_flc());  // it has seen nothing
   for (int number = 1; number <= 4; ++number) {
     TeamParams p;
     p.number = static_cast<int8_t>(number);
@@ -130,7 +130,7 @@ TEST(TeamPlayer, AloneItPlaysItsNumbersRoleAndItsDecisionsDoNotAllocate) {
 }
 
 TEST(TeamPlayer, MessagesAreDueAtItsRateAndCarryItsNumberAndRole) {
-  const Attacker a(AttackerParams{}, shipped_flc());
+  const Attacker a(AttackerParams{}, hand_flc());
   TeamParams p;
   p.team = 1;
   p.number = 3;
@@ -152,7 +152,7 @@ TEST(TeamPlayer, MessagesAreDueAtItsRateAndCarryItsNumberAndRole) {
 // the ball attacks and this robot (no ball seen) takes the place its x gives it; when the
 // mates fall silent it goes back to its number's role.
 TEST(TeamPlayer, HeardMatesDecideTheRolesAndSilenceEndsIt) {
-  const Attacker a(AttackerParams{}, shipped_flc());
+  const Attacker a(AttackerParams{}, hand_flc());
   TeamParams p;
   p.number = 2;
   TeamPlayer t(p);
@@ -212,7 +212,7 @@ TEST(TeamPlayer, OnTheWayToItsPlaceItWalksRoundABallInItsPath) {
 // to its place when the ball near it is on its goal's side (playing it would push it home)
 // or clearing is off.
 TEST(TeamPlayer, TheDefenderPlaysANearBallOnlyFromItsGoalsSide) {
-  const ApproachBall flc = shipped_flc();
+  const ApproachBall flc = hand_flc();
   auto defender_decides = [&](double heading_rad, double clear_m) {
     Attacker a(AttackerParams{}, flc);
     a.restart(-1.5, 0, heading_rad, 0);  // in front of its own goal (x = -2.7 m)

@@ -9,24 +9,24 @@
 namespace quadfuzz::config {
 namespace {
 
-const std::string kShipped = std::string(QF_SOURCE_DIR) + "/config/gait.toml";
+const std::string kShippedGait = std::string(QF_SOURCE_DIR) + "/config/gait.toml";
 
 TEST(GaitConfig, TheShippedFileHoldsTheCompiledDefaults) {
-  const GaitLoad r = load_gait_params(kShipped);
+  const GaitLoad r = load_gait_params(kShippedGait);
   ASSERT_TRUE(r.params) << r.errors.at(0);
   EXPECT_EQ(*r.params, gait::GaitParams{});
 }
 
 TEST(GaitConfig, TheShippedFileNamesEveryKey) {
   std::vector<std::string> errors;
-  const auto text = read_text_file(kShipped, errors);
+  const auto text = read_text_file(kShippedGait, errors);
   ASSERT_TRUE(text);
-  const auto root = parse_toml(*text, kShipped, errors);
+  const auto root = parse_toml(*text, kShippedGait, errors);
   ASSERT_TRUE(root);
   const auto keys = gait_param_keys();
   EXPECT_GE(keys.size(), 25u);  // 21 values and their 4 tables
   for (const std::string& k : keys)
-    EXPECT_TRUE(root->at_path(k)) << k << " is not in " << kShipped;
+    EXPECT_TRUE(root->at_path(k)) << k << " is not in " << kShippedGait;
 }
 
 TEST(GaitConfig, AFileChangesWhatItNamesOnTheBase) {

@@ -11,7 +11,7 @@ namespace {
 using behaviors::State;
 using gait::StepCommand;
 
-scenario::Scenario approach_scenario() {
+scenario::Scenario diagnosis_scenario() {
   scenario::Scenario sc;
   sc.task.kind = scenario::TaskSpec::Kind::kApproach;
   sc.task.success_dist_m = 0.45;
@@ -50,7 +50,7 @@ runtime::RunResult finish(std::vector<runtime::StepSample> samples, const scenar
 }
 
 TEST(Diagnosis, BehindTheBallFacingTheGoalIsASuccess) {
-  const scenario::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = diagnosis_scenario();
   const runtime::RunResult r =
       finish({sample(0, 0, 0, 1, 0, State::kLookForBall, StepCommand::kStop),
               sample(0.3, 0, 0, 1, 0, State::kApproachBall, StepCommand::kMoveForward),
@@ -69,7 +69,7 @@ TEST(Diagnosis, BehindTheBallFacingTheGoalIsASuccess) {
 }
 
 TEST(Diagnosis, NearAndFacingButOnTheGoalsSideIsTheWrongSide) {
-  const scenario::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = diagnosis_scenario();
   // In front of the ball, between it and the goal, looking back at it: alpha = 180 deg.
   const runtime::RunResult r =
       finish({sample(1.6, 0, M_PI, 1, 0, State::kApproachBall, StepCommand::kTurnLeft),
@@ -81,14 +81,14 @@ TEST(Diagnosis, NearAndFacingButOnTheGoalsSideIsTheWrongSide) {
 }
 
 TEST(Diagnosis, NearButLookingAwayIsNotFacing) {
-  const scenario::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = diagnosis_scenario();
   const runtime::RunResult r =
       finish({sample(0.7, 0, M_PI / 2, 1, 0, State::kApproachBall, StepCommand::kTurnRight)}, sc);
   EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kNotFacing);
 }
 
 TEST(Diagnosis, TheBallOutOfSightAtTheEndIsALostBall) {
-  const scenario::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = diagnosis_scenario();
   const runtime::RunResult r =
       finish({sample(0, 0, 0, 1, 0, State::kLookForBall, StepCommand::kStop),
               sample(0.2, 0, 0, 1, 0, State::kApproachBall, StepCommand::kMoveForward),
@@ -101,7 +101,7 @@ TEST(Diagnosis, TheBallOutOfSightAtTheEndIsALostBall) {
 }
 
 TEST(Diagnosis, FarIsPushedWhenTheRobotWalkedTheBallAway) {
-  const scenario::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = diagnosis_scenario();
   std::vector<runtime::StepSample> pushing, chasing;
   for (int k = 0; k <= 10; ++k) {
     // The ball 0.2 m ahead of the chest all the way (pushed), ending 0.6 m ahead.
@@ -120,7 +120,7 @@ TEST(Diagnosis, FarIsPushedWhenTheRobotWalkedTheBallAway) {
 }
 
 TEST(Diagnosis, PassingThroughTheGoalPositionWithoutStoppingThereIsCounted) {
-  const scenario::Scenario sc = approach_scenario();
+  const scenario::Scenario sc = diagnosis_scenario();
   const runtime::RunResult r =
       finish({sample(0.6, 0, 0, 1, 0, State::kApproachBall, StepCommand::kMoveForward),
               sample(0.9, 0, 0, 1.1, 0, State::kApproachBall, StepCommand::kMoveForward),
@@ -133,7 +133,7 @@ TEST(Diagnosis, PassingThroughTheGoalPositionWithoutStoppingThereIsCounted) {
 }
 
 TEST(Diagnosis, AFallComesFirstAndTheAttackIsJudgedByTheGoal) {
-  scenario::Scenario sc = approach_scenario();
+  scenario::Scenario sc = diagnosis_scenario();
   runtime::RunResult r =
       finish({sample(0.6, 0, 0, 1, 0, State::kApproachBall, StepCommand::kStop)}, sc);
   r.fell = true;

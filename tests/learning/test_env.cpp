@@ -16,7 +16,7 @@
 namespace quadfuzz::learning {
 namespace {
 
-struct Rig {
+struct EnvRig {
   scenario::Scenario scenario;
   sim::RobotDescription robot;
   runtime::RobotConfig config;
@@ -24,7 +24,7 @@ struct Rig {
   behaviors::ApproachBall hand;
 };
 
-Rig rig() {
+EnvRig env_rig() {
   auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
   EXPECT_TRUE(s.scenario) << (s.errors.empty() ? "" : s.errors[0]);
   auto r = sim::load_robot(s.scenario->model_path);
@@ -41,7 +41,7 @@ Rig rig() {
 // The step model's camera is ODE's camera: standing, with the head at a few angles, the
 // pose from the behaviours' head geometry matches the URDF's camera frame in the world.
 TEST(StepEnv, ItsCameraSitsWhereTheOdeRobotsCameraIs) {
-  const Rig g = rig();
+  const EnvRig g = env_rig();
   const Stance st = measure_stance(g.scenario, g.robot, g.config);
   EXPECT_GT(st.height_m, 0.08);
   EXPECT_LT(st.height_m, 0.16);
@@ -77,7 +77,7 @@ TEST(StepEnv, ItsCameraSitsWhereTheOdeRobotsCameraIs) {
   }
 }
 
-StepEnv step_env(const Rig& g) {
+StepEnv step_env(const EnvRig& g) {
   const Stance st = measure_stance(g.scenario, g.robot, g.config);
   StepEnvParams p;
   p.body_height_m = st.height_m;
@@ -86,7 +86,7 @@ StepEnv step_env(const Rig& g) {
 }
 
 TEST(StepEnv, ATrialRepeatsForItsSeedAndTheNoiseFollowsTheSeed) {
-  const Rig g = rig();
+  const EnvRig g = env_rig();
   const StepEnv env = step_env(g);
   const Start s{-1.0, -0.5, 0.3, 0.5, 0.2};
   const TrialResult a = env.run(g.hand, s, 5), b = env.run(g.hand, s, 5), c = env.run(g.hand, s, 6);
@@ -104,7 +104,7 @@ TEST(StepEnv, ATrialRepeatsForItsSeedAndTheNoiseFollowsTheSeed) {
 // (one seed stopped after 57 steps built by GCC and walked on into the ball built by clang).
 // docs/learning.md compares the two environments over 100 starts.
 TEST(Env, TheHandFlcClosesOnABallAheadInTheStepModelAndInOde) {
-  const Rig g = rig();
+  const EnvRig g = env_rig();
   const StepEnv step = step_env(g);
   const OdeEnv ode(g.scenario, g.robot, g.config);
   const Start s{-1.0, 0.0, 0.0, 0.2, 0.0};
@@ -125,7 +125,7 @@ TEST(Env, TheHandFlcClosesOnABallAheadInTheStepModelAndInOde) {
 }
 
 TEST(StepEnv, RejectsBadParams) {
-  const Rig g = rig();
+  const EnvRig g = env_rig();
   StepEnvParams p;
   p.ticks_per_step = 0;
   EXPECT_THROW(StepEnv(g.scenario, g.model, g.config, p), std::invalid_argument);

@@ -21,13 +21,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Rig {
+struct RunRig {
   scenario::Scenario scenario;
   std::unique_ptr<StepEnv> env;
   fuzzy::FlcSpec hand;
 };
 
-Rig rig() {
+RunRig run_rig() {
   auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/approach.toml", "");
   EXPECT_TRUE(s.scenario);
   auto m = StepModel::load(QF_SOURCE_DIR "/config/step_model.toml");
@@ -76,7 +76,7 @@ std::vector<std::tuple<std::string, int, double, double, int>> rows(const Learni
 }
 
 TEST(LearningRun, AResumedRunEndsWhereTheUninterruptedOneEnds) {
-  const Rig g = rig();
+  const RunRig g = run_rig();
   const std::string whole = fresh_dir("whole");
   LearningRun a = LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, small(2), whole);
   a.run(nullptr);
@@ -111,7 +111,7 @@ TEST(LearningRun, AResumedRunEndsWhereTheUninterruptedOneEnds) {
 }
 
 TEST(LearningRun, TheThreadCountDoesNotChangeTheResult) {
-  const Rig g = rig();
+  const RunRig g = run_rig();
   LearnConfig c = small(1);
   c.stages = LearnConfig::Stages::kParams;
   const std::string d1 = fresh_dir("t1"), d3 = fresh_dir("t3");
@@ -125,7 +125,7 @@ TEST(LearningRun, TheThreadCountDoesNotChangeTheResult) {
 }
 
 TEST(LearningRun, AStartedFolderIsNotOverwrittenAndABadCheckpointIsNamed) {
-  const Rig g = rig();
+  const RunRig g = run_rig();
   const std::string d = fresh_dir("bad");
   LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, small(1), d);
   EXPECT_THROW(LearningRun::start(*g.env, g.hand, g.scenario.task.payoff, small(1), d),
@@ -156,7 +156,7 @@ TEST(LearningRun, AStartedFolderIsNotOverwrittenAndABadCheckpointIsNamed) {
 // ends. With both damaged, both are named and nothing runs. A missing structure.fll is
 // written again.
 TEST(LearningRun, ADamagedCheckpointIsNamedAndThePreviousOneUsed) {
-  const Rig g = rig();
+  const RunRig g = run_rig();
   LearnConfig c = small(1);
   c.stages = LearnConfig::Stages::kParams;
   const std::string whole = fresh_dir("damaged_whole");
@@ -236,7 +236,7 @@ TEST(RunLock, ASecondRunIntoOneFolderIsRefused) {
 // A checkpoint edited into something this code never writes is refused with its name and
 // the field, before anything runs.
 TEST(LearningRun, AnInconsistentCheckpointIsRefused) {
-  const Rig g = rig();
+  const RunRig g = run_rig();
   const std::string d = fresh_dir("inconsistent");
   LearnConfig c = small(1);
   c.stages = LearnConfig::Stages::kParams;
@@ -283,7 +283,7 @@ TEST(LearningRun, AnInconsistentCheckpointIsRefused) {
 // Fuzzy Q-learning as the structure stage: stopped after a batch and resumed, it ends where
 // the uninterrupted run ends.
 TEST(LearningRun, AResumedFuzzyQRunEndsWhereTheUninterruptedOneEnds) {
-  const Rig g = rig();
+  const RunRig g = run_rig();
   LearnConfig c = small(2);
   c.stages = LearnConfig::Stages::kStructure;
   c.method = LearnConfig::Method::kFuzzyQ;
@@ -307,7 +307,7 @@ TEST(LearningRun, AResumedFuzzyQRunEndsWhereTheUninterruptedOneEnds) {
 // Grid backup in the step model: the same table for 1 and 3 threads (each trial's noise
 // comes from its own seed, whatever thread runs it).
 TEST(GridBackup, InTheStepModelTheThreadCountDoesNotChangeTheTable) {
-  const Rig g = rig();
+  const RunRig g = run_rig();
   GridBackupParams one, three;
   one.starts_per_cell = three.starts_per_cell = 3;
   one.threads = 1;
@@ -321,7 +321,7 @@ TEST(GridBackup, InTheStepModelTheThreadCountDoesNotChangeTheTable) {
 }
 
 TEST(LearningRun, RunsInTheOdeEnvironmentToo) {
-  const Rig g = rig();
+  const RunRig g = run_rig();
   auto robot = sim::load_robot(g.scenario.model_path);
   ASSERT_TRUE(robot.robot);
   scenario::Scenario sc = g.scenario;

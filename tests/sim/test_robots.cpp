@@ -14,7 +14,7 @@
 namespace quadfuzz::sim {
 namespace {
 
-RobotDescription robot() {
+RobotDescription urdf_robot() {
   auto r = load_robot(std::string(QF_SOURCE_DIR) + "/models/quadfuzz_ers7.urdf");
   EXPECT_TRUE(r.errors.empty());
   return *r.robot;
@@ -47,7 +47,7 @@ std::vector<Truth> walk_first(World& w, double seconds) {
 }
 
 TEST(Robots, EachStandsOnItsOwnPlaceAndTheCountIsChecked) {
-  const RobotDescription r = robot();
+  const RobotDescription r = urdf_robot();
   WorldSpec spec;
   EXPECT_THROW(World(r, spec, 0), std::invalid_argument);
   EXPECT_THROW(World(r, spec, World::kMaxRobots + 1), std::invalid_argument);
@@ -76,7 +76,7 @@ TEST(Robots, EachStandsOnItsOwnPlaceAndTheCountIsChecked) {
 // A robot walking into another pushes it (they collide) and the walker stops short of
 // walking through it; the same start walked alone goes further.
 TEST(Robots, ARobotWalkingIntoAnotherIsStoppedByIt) {
-  const RobotDescription r = robot();
+  const RobotDescription r = urdf_robot();
   WorldSpec spec;
   World alone(r, spec, 1);
   alone.reset(RobotPose2D{-0.5, 0, 0}, stance(), Vec3(5, 5, 0));
@@ -102,7 +102,7 @@ TEST(Robots, ARobotWalkingIntoAnotherIsStoppedByIt) {
 }
 
 TEST(Robots, TheBallRemembersWhoTouchedItLast) {
-  const RobotDescription r = robot();
+  const RobotDescription r = urdf_robot();
   WorldSpec spec;
   World w(r, spec, 2);
   const std::vector<RobotPose2D> starts = {{2, 1, 0}, {-0.3, 0, 0}};
@@ -119,7 +119,7 @@ TEST(Robots, TheBallRemembersWhoTouchedItLast) {
 }
 
 TEST(Robots, AFallenRobotIsStoodUpAloneAndTheRunsStayIdentical) {
-  const RobotDescription r = robot();
+  const RobotDescription r = urdf_robot();
   WorldSpec spec;
   auto run = [&] {
     World w(r, spec, 2);
@@ -141,7 +141,7 @@ TEST(Robots, AFallenRobotIsStoodUpAloneAndTheRunsStayIdentical) {
 // The referee stands a robot up wherever the ball is -- even pressed against a post (a ball
 // in contact with a post is, by the start check, "inside" it: that once ended a match).
 TEST(Robots, ARobotIsStoodUpWhileTheBallPressesIntoAPost) {
-  const RobotDescription r = robot();
+  const RobotDescription r = urdf_robot();
   WorldSpec spec;
   World w(r, spec, 1);
   const FieldSpec& f = spec.field;
