@@ -172,12 +172,13 @@ set_tests_properties(cli.hostile.flc_check_bom cli.hostile.flc_eval_bom_header c
 # Kill and resume: a learning run SIGKILLed at 20 or more random moments ends with the same
 # learned.fll, structure.fll and fitness.csv as one uninterrupted run; a resume with
 # run-shaping options is refused by name; a second run into a used folder too.
-# 20 kills; under the sanitizers 5 kills of a shorter run (10 generations, 2 sweeps): ASan
-# runs it many times slower, and the whole run came to the 300 s timeout on a loaded machine.
-# The same checkpoint and resume paths either way.
+# 20 kills; under the sanitizers 5 kills of a shorter run (6 generations, 1 sweep of the grid,
+# a checkpoint after each of its 27 cells): ASan runs it many times slower; with 10
+# generations and 2 sweeps it took 236 s of its 300 s timeout in CI (2026-12-17). The same
+# checkpoint and resume paths either way.
 if(QF_SANITIZE)
   set(qf_kills 5)
-  set(qf_kill_run -- all --starts-per-cell 2 --sweeps 2 --population 8 --generations 10
+  set(qf_kill_run -- all --starts-per-cell 2 --sweeps 1 --population 8 --generations 6
                   --fitness-starts 4 --validation-starts 8 --seed 3)
 else()
   set(qf_kills 20)
