@@ -22,6 +22,7 @@
 #include "quadfuzz/learning/run_files.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
+#include "quadfuzz/trials/trials.hpp"
 #include "robot_setup.hpp"
 #include "setup.hpp"
 
@@ -30,6 +31,8 @@ namespace {
 
 namespace fs = std::filesystem;
 const char* const kProgram = "quadfuzz learn";
+const char* const kWorkersOnlyInOde =
+    "only with --env ode (the step model's trials run on --threads)";
 
 // What a run needs besides its checkpoint: the files its environment came from (kept in
 // DIR/command.json so that --resume rebuilds the same environment).
@@ -103,6 +106,8 @@ struct LearnOptions {
   learning::LearnConfig cfg;
   bool json = false, no_progress = false;
   int stop_after = -1;
+  int workers = 0;  // ODE: worker processes (0: one per core)
+  bool workers_given = false;
 };
 
 // The sources a run in `dir` was started with (DIR/command.json), checked against the files
@@ -231,6 +236,23 @@ void run_learn(const LearnOptions& o) {
     fail_and_exit(kProgram, {src.scenario + ": task.kind: expected \"approach\" (learning "
                                             "learns the approach-ball FLC)"});
   const std::unique_ptr<learning::Env> env = make_env(src, sc);
+  if (src.env == "ode") {
+    // ODE's trials in worker processes (one world each); a record depends on its index
+    // alone, so the run's result is the same for any count.
+    const int workers = trials::worker_count(o.workers);
+    if (workers > 1)
+      env->set_batch([workers](size_t n, const learning::TrialFn& trial) {
+        const std::vector<nlohmann::json> records = trials::run_in_workers(
+            n, workers, [&](size_t i) { return learning::trial_to_json(trial(i)); });
+        std::vector<learning::TrialResult> r;
+        r.reserve(records.size());
+        for (const nlohmann::json& j : records)
+          r.push_back(learning::trial_from_json(j));
+        return r;
+      });
+  } else if (o.workers_given) {  // a resumed run in the step model
+    fail_and_exit(kProgram, {std::string("--workers: ") + kWorkersOnlyInOde});
+  }
   learning::LearningRun run = start_or_resume(o, dir, src, *env, sc);
   std::optional<Progress> progress;
   try {
@@ -340,6 +362,10 @@ void add_learn_command(CLI::App& app) {
       ->check(number_in(1, 100000));
   cmd->add_option("--threads", o->cfg.threads, "threads (0: every core)")
       ->check(number_in(0, 1024));
+  cmd->add_option("--workers", o->workers,
+                  "--env ode: worker processes, one ODE world each (default 0: one per core); "
+                  "the result is the same for any count")
+      ->check(number_in(0, 1024));
   cmd->add_option("--lcm-url", o->lcm_url, "publish learning_t here (none: do not)");
   cmd->add_option("--log", o->log, "also write the learning_t messages to this LCM log");
   cmd->add_option("--stop-after", o->stop_after,
@@ -349,7 +375,11 @@ void add_learn_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "print a JSON summary at the end");
   cmd->callback([o, cmd] {
     refuse_beside(*cmd, "--resume",
-                  {"--threads", "--lcm-url", "--log", "--stop-after", "--no-progress", "--json"});
+                  {"--threads", "--workers", "--lcm-url", "--log", "--stop-after", "--no-progress",
+                   "--json"});
+    o->workers_given = cmd->count("--workers") > 0;
+    if (o->workers_given && o->resume.empty() && o->src.env != "ode")
+      throw CLI::ValidationError("--workers", kWorkersOnlyInOde);
     run_learn(*o);
   });
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include "errors.hpp"
 
@@ -10,6 +11,7 @@
 #include "quadfuzz/gait/gait_params.hpp"
 #include "quadfuzz/gait/walk_engine.hpp"
 #include "quadfuzz/learning/ga.hpp"
+#include "quadfuzz/learning/parallel.hpp"
 #include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
@@ -259,6 +261,75 @@ TrialResult OdeEnv::run(const behaviors::ApproachBall& approach, const Start& st
   opt.record_samples = true;
   const scenario::Scenario sc = at_start(scenario_, st, seed);
   return trial_result(runtime::run_lockstep(sc, robot_, config_, approach, opt), sc);
+}
+
+std::vector<TrialResult> Env::run_batch(size_t n, const TrialFn& trial, int threads) const {
+  if (batch_) {
+    std::vector<TrialResult> r = batch_(n, trial);
+    if (r.size() != n)
+      throw std::runtime_error("a batch of " + std::to_string(n) + " trials returned " +
+                               std::to_string(r.size()) + " results");
+    return r;
+  }
+  std::vector<TrialResult> r(n);
+  parallel_for(n, thread_safe() ? threads : 1, [&](size_t i) { r[i] = trial(i); });
+  return r;
+}
+
+nlohmann::json trial_to_json(const TrialResult& t) {
+  const TrialOutcome& o = t.outcome;
+  return {{"sum_ball_px", o.sum_ball_px},
+          {"outcome_steps", o.steps},
+          {"final_theta_deg", o.final_theta_deg},
+          {"final_alpha_deg", o.final_alpha_deg},
+          {"final_ball_px", o.final_ball_px},
+          {"outcome_success", o.success},
+          {"dist_excess_mm", o.dist_excess_mm},
+          {"theta_excess_deg", o.theta_excess_deg},
+          {"alpha_excess_deg", o.alpha_excess_deg},
+          {"steps", t.steps},
+          {"arrived", t.arrived},
+          {"fell", t.fell},
+          {"success", t.success},
+          {"final_state", static_cast<int>(t.final_state)},
+          {"final_dist_m", t.final_dist_m},
+          {"final_theta_rad", t.final_theta_rad},
+          {"final_alpha_rad", t.final_alpha_rad},
+          {"final_x_m", t.final_x_m},
+          {"final_y_m", t.final_y_m},
+          {"final_heading_rad", t.final_heading_rad},
+          {"final_ball_x_m", t.final_ball_x_m},
+          {"final_ball_y_m", t.final_ball_y_m},
+          {"sim_time_s", t.sim_time_s}};
+}
+
+TrialResult trial_from_json(const nlohmann::json& j) {
+  TrialResult t;
+  TrialOutcome& o = t.outcome;
+  j.at("sum_ball_px").get_to(o.sum_ball_px);
+  j.at("outcome_steps").get_to(o.steps);
+  j.at("final_theta_deg").get_to(o.final_theta_deg);
+  j.at("final_alpha_deg").get_to(o.final_alpha_deg);
+  j.at("final_ball_px").get_to(o.final_ball_px);
+  j.at("outcome_success").get_to(o.success);
+  j.at("dist_excess_mm").get_to(o.dist_excess_mm);
+  j.at("theta_excess_deg").get_to(o.theta_excess_deg);
+  j.at("alpha_excess_deg").get_to(o.alpha_excess_deg);
+  j.at("steps").get_to(t.steps);
+  j.at("arrived").get_to(t.arrived);
+  j.at("fell").get_to(t.fell);
+  j.at("success").get_to(t.success);
+  t.final_state = static_cast<behaviors::State>(j.at("final_state").get<int>());
+  j.at("final_dist_m").get_to(t.final_dist_m);
+  j.at("final_theta_rad").get_to(t.final_theta_rad);
+  j.at("final_alpha_rad").get_to(t.final_alpha_rad);
+  j.at("final_x_m").get_to(t.final_x_m);
+  j.at("final_y_m").get_to(t.final_y_m);
+  j.at("final_heading_rad").get_to(t.final_heading_rad);
+  j.at("final_ball_x_m").get_to(t.final_ball_x_m);
+  j.at("final_ball_y_m").get_to(t.final_ball_y_m);
+  j.at("sim_time_s").get_to(t.sim_time_s);
+  return t;
 }
 
 TrialResult trial_result(const runtime::RunResult& r, const scenario::Scenario& sc) {

@@ -272,4 +272,14 @@ GenerationStats Ga::step(const Fitness& fitness) {
   });
 }
 
+GenerationStats Ga::step_batch(const FlcBatchFitness& fitness) {
+  return ga_.step([&](const std::vector<Genes>& population, int generation) {
+    std::vector<fuzzy::FlcSpec> flcs;
+    flcs.reserve(population.size());
+    for (const Genes& g : population)
+      flcs.push_back(genome_.decode(g));
+    return fitness(flcs, generation);
+  });
+}
+
 }  // namespace quadfuzz::learning

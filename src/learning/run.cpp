@@ -361,10 +361,26 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
                                             derive(config_.seed, set));
       const Env& env = *env_;
       const PayoffParams& pay = payoff_;
-      // The GA spreads its individuals over the threads; each one's trials run in turn.
-      const GenerationStats st = m.ga->step([&](const fuzzy::FlcSpec& spec, int) {
-        return evaluate(env, spec, trials, pay, 1).mean_payoff;
-      });
+      // The GA spreads its individuals over the threads; each one's trials run in turn. An
+      // environment whose trials run in batches gets the whole generation's as one.
+      const GenerationStats st =
+          env.batched() ? m.ga->step_batch([&](const std::vector<fuzzy::FlcSpec>& specs, int) {
+            std::vector<behaviors::ApproachBall> flcs;
+            for (const fuzzy::FlcSpec& spec : specs)
+              flcs.push_back(approach_of(spec));
+            const std::vector<double> p = payoffs(env, flcs, trials, pay, config_.threads);
+            const size_t k = trials.starts.size();
+            std::vector<double> f(specs.size());
+            for (size_t i = 0; i < f.size(); ++i) {
+              for (size_t t = 0; t < k; ++t)  // as evaluate() sums them: in start order
+                f[i] += p[i * k + t];
+              f[i] /= std::max<double>(1, static_cast<double>(k));
+            }
+            return f;
+          })
+                        : m.ga->step([&](const fuzzy::FlcSpec& spec, int) {
+                            return evaluate(env, spec, trials, pay, 1).mean_payoff;
+                          });
       row.generation = st.generation;
       row.best = st.best;
       row.mean = st.mean;

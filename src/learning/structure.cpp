@@ -8,7 +8,6 @@
 #include "errors.hpp"
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/learning/ga.hpp"
-#include "quadfuzz/learning/parallel.hpp"
 
 namespace quadfuzz::learning {
 namespace {
@@ -55,11 +54,13 @@ std::vector<double> payoffs(const Env& env, const std::vector<behaviors::Approac
                             const TrialSet& trials, const PayoffParams& payoff_params,
                             int threads) {
   const size_t k = trials.starts.size();
-  std::vector<double> pay(flcs.size() * k);
-  parallel_for(pay.size(), env.thread_safe() ? threads : 1, [&](size_t j) {
-    pay[j] = payoff(payoff_params,
-                    env.run(flcs[j / k], trials.starts[j % k], trials.seeds[j % k]).outcome);
-  });
+  const std::vector<TrialResult> r = env.run_batch(
+      flcs.size() * k,
+      [&](size_t j) { return env.run(flcs[j / k], trials.starts[j % k], trials.seeds[j % k]); },
+      threads);
+  std::vector<double> pay(r.size());
+  for (size_t j = 0; j < r.size(); ++j)
+    pay[j] = payoff(payoff_params, r[j].outcome);
   return pay;
 }
 
@@ -68,9 +69,9 @@ Evaluation evaluate(const Env& env, const fuzzy::FlcSpec& flc, const TrialSet& t
   if (trials.seeds.size() != trials.starts.size())
     throw std::invalid_argument("evaluate: a seed per start expected");
   const behaviors::ApproachBall approach = approach_of(flc);
-  std::vector<TrialResult> r(trials.starts.size());
-  parallel_for(r.size(), env.thread_safe() ? threads : 1,
-               [&](size_t i) { r[i] = env.run(approach, trials.starts[i], trials.seeds[i]); });
+  const std::vector<TrialResult> r = env.run_batch(
+      trials.starts.size(),
+      [&](size_t i) { return env.run(approach, trials.starts[i], trials.seeds[i]); }, threads);
   Evaluation e;
   for (const TrialResult& t : r) {
     e.mean_payoff += payoff(payoff_params, t.outcome);

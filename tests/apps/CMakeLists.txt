@@ -187,6 +187,8 @@ endif()
 add_test(NAME cli.learn_killed_${qf_kills}_times_resumes_to_the_same_result
          COMMAND "${PROJECT_SOURCE_DIR}/tools/kill-resume" $<TARGET_FILE:quadfuzz> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume --kills ${qf_kills} ${qf_kill_run})
 set_tests_properties(cli.learn_killed_${qf_kills}_times_resumes_to_the_same_result PROPERTIES LABELS "cli;fault" TIMEOUT 300)
+qf_hostile(learn_workers_in_the_step_model "--workers: only with --env ode"
+           "$<TARGET_FILE:quadfuzz>;learn;--workers;2;--out;${CMAKE_CURRENT_BINARY_DIR}/workers_step")
 qf_hostile(learn_resume_with_other_settings "--population: not with --resume: the run keeps the settings it started with"
            "$<TARGET_FILE:quadfuzz>;learn;--resume;${CMAKE_CURRENT_BINARY_DIR}/no_such_run;--population;8")
 

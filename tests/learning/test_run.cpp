@@ -15,6 +15,7 @@
 #include "quadfuzz/learning/run.hpp"
 #include "quadfuzz/learning/run_files.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
+#include "quadfuzz/trials/trials.hpp"
 
 namespace quadfuzz::learning {
 namespace {
@@ -341,6 +342,110 @@ TEST(LearningRun, RunsInTheOdeEnvironmentToo) {
   EXPECT_TRUE(std::isfinite(r.history()[0].best));
   EXPECT_GT(r.history()[0].best, 0);
   EXPECT_TRUE(fuzzy::validate(r.current()).empty());
+}
+
+// The ODE environment's trials in two worker processes, as `quadfuzz learn --env ode
+// --workers 2` runs them: the same generations and the same learned FLC as in this process.
+TEST(LearningRun, OdeTrialsInWorkerProcessesEndAsInThisProcess) {
+  const RunRig g = run_rig();
+  auto robot = sim::load_robot(g.scenario.model_path);
+  ASSERT_TRUE(robot.robot);
+  scenario::Scenario sc = g.scenario;
+  sc.task.max_steps = 4;
+  LearnConfig c;
+  c.stages = LearnConfig::Stages::kParams;
+  c.ga.population = 2;
+  c.ga.generations = 1;
+  c.fitness_starts = 2;
+  c.validation_starts = 1;
+  c.seed = 5;
+  struct Ran {
+    std::vector<GenerationRow> history;
+    std::string fll;
+    std::vector<double> pay;  // the hand FLC from three starts, in start order
+    size_t batches = 0, trials = 0;
+  };
+  auto learn = [&](bool in_workers, const std::string& dir) {
+    OdeEnv ode(sc, *robot.robot, scenario::controller_config(sc));
+    Ran ran;
+    if (in_workers)
+      ode.set_batch([&ran](size_t n, const TrialFn& trial) {
+        ++ran.batches;
+        ran.trials += n;
+        std::vector<TrialResult> r;
+        for (const nlohmann::json& j :
+             trials::run_in_workers(n, 2, [&](size_t i) { return trial_to_json(trial(i)); }))
+          r.push_back(trial_from_json(j));
+        return r;
+      });
+    LearningRun r = LearningRun::start(ode, g.hand, sc.task.payoff, c, fresh_dir(dir));
+    r.run(nullptr);
+    EXPECT_TRUE(r.done());
+    ran.history = r.history();
+    ran.fll = fuzzy::write_fll(r.current());
+    ran.pay =
+        payoffs(ode, {approach_of(g.hand)}, random_trials(sc.world.field, 3, 7), sc.task.payoff, 1);
+    return ran;
+  };
+  const Ran here = learn(false, "ode_here");
+  const Ran workers = learn(true, "ode_workers");
+  // The generation (2 FLCs x 2 starts), the pick (the population, the best so far and the
+  // start on the validation start) and the three trials went through the batch.
+  EXPECT_EQ(workers.batches, 3u);
+  EXPECT_EQ(workers.trials, 2u * 2u + 4u + 3u);
+  ASSERT_EQ(here.pay.size(), 3u);
+  EXPECT_EQ(here.pay, workers.pay);  // each start's own result, in start order
+  EXPECT_TRUE(here.pay[0] != here.pay[1] || here.pay[1] != here.pay[2]) << "starts alike";
+  ASSERT_EQ(here.history.size(), 1u);
+  ASSERT_EQ(workers.history.size(), 1u);
+  EXPECT_EQ(here.history[0].best, workers.history[0].best);
+  EXPECT_EQ(here.history[0].mean, workers.history[0].mean);
+  EXPECT_EQ(here.fll, workers.fll);
+}
+
+// A trial's record carries every field to the last bit (what worker processes send back).
+TEST(TrialRecord, RoundTripsEveryFieldExactly) {
+  TrialResult t;
+  t.outcome = {1.0 / 3, 17, -0.1 - 0.2, 179.99999999999997, 1e-300, true, 0.7, 1.0 / 7, 2.5};
+  t.steps = 42;
+  t.arrived = true;
+  t.fell = false;
+  t.success = true;
+  t.final_state = behaviors::State::kAlignToGoal;
+  t.final_dist_m = 0.30000000000000004;
+  t.final_theta_rad = -M_PI;
+  t.final_alpha_rad = std::nextafter(1.0, 2.0);
+  t.final_x_m = -2.1;
+  t.final_y_m = 1.3500000000000001;
+  t.final_heading_rad = 6.283185307179586;
+  t.final_ball_x_m = 1e-17;
+  t.final_ball_y_m = -0.0;
+  t.sim_time_s = 30.72;
+  const TrialResult b = trial_from_json(nlohmann::json::parse(trial_to_json(t).dump()));
+  EXPECT_EQ(b.outcome.sum_ball_px, t.outcome.sum_ball_px);
+  EXPECT_EQ(b.outcome.steps, t.outcome.steps);
+  EXPECT_EQ(b.outcome.final_theta_deg, t.outcome.final_theta_deg);
+  EXPECT_EQ(b.outcome.final_alpha_deg, t.outcome.final_alpha_deg);
+  EXPECT_EQ(b.outcome.final_ball_px, t.outcome.final_ball_px);
+  EXPECT_EQ(b.outcome.success, t.outcome.success);
+  EXPECT_EQ(b.outcome.dist_excess_mm, t.outcome.dist_excess_mm);
+  EXPECT_EQ(b.outcome.theta_excess_deg, t.outcome.theta_excess_deg);
+  EXPECT_EQ(b.outcome.alpha_excess_deg, t.outcome.alpha_excess_deg);
+  EXPECT_EQ(b.steps, t.steps);
+  EXPECT_EQ(b.arrived, t.arrived);
+  EXPECT_EQ(b.fell, t.fell);
+  EXPECT_EQ(b.success, t.success);
+  EXPECT_EQ(b.final_state, t.final_state);
+  EXPECT_EQ(b.final_dist_m, t.final_dist_m);
+  EXPECT_EQ(b.final_theta_rad, t.final_theta_rad);
+  EXPECT_EQ(b.final_alpha_rad, t.final_alpha_rad);
+  EXPECT_EQ(b.final_x_m, t.final_x_m);
+  EXPECT_EQ(b.final_y_m, t.final_y_m);
+  EXPECT_EQ(b.final_heading_rad, t.final_heading_rad);
+  EXPECT_EQ(b.final_ball_x_m, t.final_ball_x_m);
+  EXPECT_EQ(b.final_ball_y_m, t.final_ball_y_m);
+  EXPECT_EQ(b.sim_time_s, t.sim_time_s);
+  EXPECT_THROW(trial_from_json(nlohmann::json{{"steps", 3}}), nlohmann::json::exception);
 }
 
 TEST(AtomicFile, ReplacesTheFileWholeAndNamesWhatFailed) {

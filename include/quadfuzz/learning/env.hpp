@@ -13,6 +13,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,16 @@ TrialResult trial_result(const runtime::RunResult& run, const scenario::Scenario
 /// The pinhole size of the ball at a distance (the final s of the payoff), px.
 double ball_px_at(const sim::CameraSpec& camera, double ball_radius_m, double distance_m);
 
+/// A trial's result as a record and back (worker processes send them over a pipe); every
+/// field, doubles to the last bit. trial_from_json throws nlohmann's exceptions on a record
+/// that is not one.
+nlohmann::json trial_to_json(const TrialResult& t);
+TrialResult trial_from_json(const nlohmann::json& j);
+
+/// A batch of n independent trials: trial(i)'s result at [i], in index order.
+using TrialFn = std::function<TrialResult(size_t)>;
+using TrialBatch = std::function<std::vector<TrialResult>(size_t n, const TrialFn& trial)>;
+
 class Env {
  public:
   virtual ~Env() = default;
@@ -70,9 +82,21 @@ class Env {
                           uint64_t seed) const = 0;
   const scenario::Scenario& scenario() const { return scenario_; }
 
+  /// How the learners' batches of trials run: through `batch` once set (the host program
+  /// gives OdeEnv its worker processes: `quadfuzz learn --env ode --workers N`), else in
+  /// this process, on `threads` threads where thread_safe() (0: every core), in turn where
+  /// not. A trial's result depends on its index alone, so a run's result does not depend on
+  /// the way.
+  void set_batch(TrialBatch batch) { batch_ = std::move(batch); }
+  bool batched() const { return static_cast<bool>(batch_); }
+  std::vector<TrialResult> run_batch(size_t n, const TrialFn& trial, int threads) const;
+
  protected:
   explicit Env(const scenario::Scenario& scenario) : scenario_(scenario) {}
   scenario::Scenario scenario_;
+
+ private:
+  TrialBatch batch_;
 };
 
 /// The body's height above the ground and its pitch (sim::Truth's: + nose down) standing

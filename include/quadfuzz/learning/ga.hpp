@@ -159,6 +159,11 @@ class Ga {
   /// evaluated generation. Throws what the fitness throws, or std::invalid_argument for a
   /// fitness that is not finite; the population is then unchanged.
   GenerationStats step(const Fitness& fitness);
+  /// The same with the whole generation's FLCs at once, one fitness per FLC in order (for
+  /// an environment whose trials run in batches: worker processes).
+  using FlcBatchFitness =
+      std::function<std::vector<double>(const std::vector<fuzzy::FlcSpec>&, int generation)>;
+  GenerationStats step_batch(const FlcBatchFitness& fitness);
   bool done() const { return ga_.done(); }
   int generation() const { return ga_.generation(); }
   const std::vector<Genes>& population() const { return ga_.population(); }
