@@ -1,6 +1,9 @@
 #include "quadfuzz/trials/trials.hpp"
 
 #include <poll.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -61,8 +64,15 @@ std::string start_workers(std::vector<Worker>& ws, size_t n, const Trial& fn) {
   for (size_t w = 0; w < k; ++w) {
     int fds[2];
     if (::pipe(fds) != 0) return std::string("cannot make a pipe: ") + std::strerror(errno);
+    [[maybe_unused]] const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid == 0) {
+#ifdef __linux__
+      // A worker ends with its parent (a learning run killed mid-batch must not leave
+      // workers computing, and holding the run folder's lock, after it).
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) _exit(2);  // the parent died before the line above
+#endif
       ::close(fds[0]);
       for (size_t v = 0; v < w; ++v)
         ::close(ws[v].fd);
