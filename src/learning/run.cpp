@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -134,7 +133,6 @@ void LearningRun::begin_params(const fuzzy::FlcSpec& from) {
   impl_->stage = Stage::kParams;
   GaParams g = config_.ga;
   g.seed = derive(config_.seed, 5);
-  g.threads = env_->thread_safe() ? config_.threads : 1;
   impl_->genome.emplace(from, config_.encoding);
   impl_->ga_start = from;
   impl_->ga.emplace(g, *impl_->genome, from);
@@ -262,17 +260,13 @@ void LearningRun::select_result() {
   std::vector<behaviors::ApproachBall> flcs;
   for (const Genes& g : candidates)
     flcs.push_back(approach_of(m.genome->decode(g)));
-  const size_t k = m.validation.starts.size();
-  const std::vector<double> pay = payoffs(*env_, flcs, m.validation, payoff_, config_.threads);
+  const std::vector<double> mean = mean_payoffs(
+      payoffs(*env_, flcs, m.validation, payoff_, config_.threads), m.validation.starts.size());
   size_t best = 0;
   double best_mean = -HUGE_VAL;
   for (size_t c = 0; c < candidates.size(); ++c) {
-    const double mean =
-        std::accumulate(pay.begin() + static_cast<std::ptrdiff_t>(c * k),
-                        pay.begin() + static_cast<std::ptrdiff_t>((c + 1) * k), 0.0) /
-        static_cast<double>(k);
-    if (mean > best_mean) {
-      best_mean = mean;
+    if (mean[c] > best_mean) {
+      best_mean = mean[c];
       best = c;
     }
   }
@@ -361,26 +355,15 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
                                             derive(config_.seed, set));
       const Env& env = *env_;
       const PayoffParams& pay = payoff_;
-      // The GA spreads its individuals over the threads; each one's trials run in turn. An
-      // environment whose trials run in batches gets the whole generation's as one.
-      const GenerationStats st =
-          env.batched() ? m.ga->step_batch([&](const std::vector<fuzzy::FlcSpec>& specs, int) {
-            std::vector<behaviors::ApproachBall> flcs;
-            for (const fuzzy::FlcSpec& spec : specs)
-              flcs.push_back(approach_of(spec));
-            const std::vector<double> p = payoffs(env, flcs, trials, pay, config_.threads);
-            const size_t k = trials.starts.size();
-            std::vector<double> f(specs.size());
-            for (size_t i = 0; i < f.size(); ++i) {
-              for (size_t t = 0; t < k; ++t)  // as evaluate() sums them: in start order
-                f[i] += p[i * k + t];
-              f[i] /= std::max<double>(1, static_cast<double>(k));
-            }
-            return f;
-          })
-                        : m.ga->step([&](const fuzzy::FlcSpec& spec, int) {
-                            return evaluate(env, spec, trials, pay, 1).mean_payoff;
-                          });
+      // The whole generation's trials as one batch (on the threads, or in the worker
+      // processes an ODE environment was given); each FLC's fitness is its mean payoff.
+      const GenerationStats st = m.ga->step_batch([&](const std::vector<fuzzy::FlcSpec>& specs,
+                                                      int) {
+        std::vector<behaviors::ApproachBall> flcs;
+        for (const fuzzy::FlcSpec& spec : specs)
+          flcs.push_back(approach_of(spec));
+        return mean_payoffs(payoffs(env, flcs, trials, pay, config_.threads), trials.starts.size());
+      });
       row.generation = st.generation;
       row.best = st.best;
       row.mean = st.mean;

@@ -64,6 +64,20 @@ std::vector<double> payoffs(const Env& env, const std::vector<behaviors::Approac
   return pay;
 }
 
+std::vector<double> mean_payoffs(const std::vector<double>& pay, size_t k) {
+  if (k == 0 || pay.size() % k != 0)
+    throw std::invalid_argument("mean_payoffs: " + std::to_string(pay.size()) +
+                                " payoffs are not a whole number of FLCs of " + std::to_string(k) +
+                                " trials");
+  std::vector<double> mean(pay.size() / k, 0.0);
+  for (size_t f = 0; f < mean.size(); ++f) {
+    for (size_t i = 0; i < k; ++i)
+      mean[f] += pay[f * k + i];
+    mean[f] /= static_cast<double>(k);
+  }
+  return mean;
+}
+
 Evaluation evaluate(const Env& env, const fuzzy::FlcSpec& flc, const TrialSet& trials,
                     const PayoffParams& payoff_params, int threads) {
   if (trials.seeds.size() != trials.starts.size())
@@ -203,12 +217,9 @@ std::pair<double, double> GridBackup::step() {
     candidates.push_back(approach_of(s));
   }
   const std::vector<double> pay = payoffs(env_, candidates, trials, payoff_, p_.threads);
-  std::vector<double> mean(static_cast<size_t>(actions), 0.0);
+  const std::vector<double> mean = mean_payoffs(pay, k);
   double sum = 0;
   for (int m = 0; m < actions; ++m) {
-    for (size_t i = 0; i < k; ++i)
-      mean[static_cast<size_t>(m)] += pay[static_cast<size_t>(m) * k + i];
-    mean[static_cast<size_t>(m)] /= static_cast<double>(k);
     q_.q(rule, m) = mean[static_cast<size_t>(m)];
     sum += mean[static_cast<size_t>(m)];
   }

@@ -88,7 +88,6 @@ class Env {
   /// not. A trial's result depends on its index alone, so a run's result does not depend on
   /// the way.
   void set_batch(TrialBatch batch) { batch_ = std::move(batch); }
-  bool batched() const { return static_cast<bool>(batch_); }
   std::vector<TrialResult> run_batch(size_t n, const TrialFn& trial, int threads) const;
 
  protected:

@@ -54,6 +54,10 @@ Evaluation evaluate(const Env& env, const fuzzy::FlcSpec& flc, const TrialSet& t
 /// parallel (threads, 0: every core) if the environment allows it.
 std::vector<double> payoffs(const Env& env, const std::vector<behaviors::ApproachBall>& flcs,
                             const TrialSet& trials, const PayoffParams& payoff, int threads);
+/// Each FLC's mean of payoffs()'s FLC-major vector over its `trials_per_flc` trials (summed
+/// in trial order, as evaluate() sums them). Throws std::invalid_argument for
+/// trials_per_flc == 0 or a vector that is not a whole number of FLCs.
+std::vector<double> mean_payoffs(const std::vector<double>& pay, size_t trials_per_flc);
 /// Builds the approach behaviour or throws std::invalid_argument with the FLC's errors.
 behaviors::ApproachBall approach_of(const fuzzy::FlcSpec& flc);
 
