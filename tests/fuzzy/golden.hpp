@@ -1,8 +1,10 @@
-// The cross-target golden table of the shipped approach FLC (config/approach_ball.fll): one
-// line per input triple with the Q16.16 engine's raw results and the double engine's result
-// bits, for Mamdani min and for the product conjunction. make_fuzzy_golden writes the table
-// on the host (tests/fuzzy/data/approach_golden.csv); test_fuzzy_golden recomputes every
-// line on each target and expects the same text, so any difference in a bit shows.
+// The cross-target golden tables of the shipped approach FLCs (config/approach_ball.fll, the
+// paper's form; config/approach_strongest_learned.fll, the strongest-rule form): one line per
+// input triple with the Q16.16 engine's raw results and the double engine's result bits, for
+// Mamdani min and for the product conjunction. make_fuzzy_golden writes a table on the host
+// (tests/fuzzy/data/approach_golden.csv, approach_strongest_golden.csv); test_fuzzy_golden
+// recomputes every line on each target and expects the same text, so any difference in a bit
+// shows.
 #pragma once
 
 #include <array>

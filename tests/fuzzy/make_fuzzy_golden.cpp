@@ -1,9 +1,11 @@
 // Writes the golden table of golden.hpp to stdout: every breakpoint of every set (and one
 // LSB either side) with the other inputs near mid-range, then 1000 uniform random triples over
 // each input's range widened by 10 % (so clamping is exercised). Run on the host after a
-// deliberate change of the engine or of config/approach_ball.fll:
+// deliberate change of the engine or of the FLL:
 //   build/default/tests/make_fuzzy_golden config/approach_ball.fll >
 //   tests/fuzzy/data/approach_golden.csv
+//   build/default/tests/make_fuzzy_golden config/approach_strongest_learned.fll >
+//   tests/fuzzy/data/approach_strongest_golden.csv
 #include <cstdio>
 #include <random>
 #include <set>
