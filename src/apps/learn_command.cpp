@@ -33,6 +33,8 @@ namespace fs = std::filesystem;
 const char* const kProgram = "quadfuzz learn";
 const char* const kWorkersOnlyInOde =
     "only with --env ode (the step model's trials run on --threads)";
+const char* const kMpiOnlyInOde =
+    "only with --env ode (the step model's trials run on this process's threads)";
 
 // What a run needs besides its checkpoint: the files its environment came from (kept in
 // DIR/command.json so that --resume rebuilds the same environment).
@@ -106,8 +108,9 @@ struct LearnOptions {
   learning::LearnConfig cfg;
   bool json = false, no_progress = false;
   int stop_after = -1;
-  int workers = 0;  // ODE: worker processes (0: one per core)
+  int workers = 0;  // ODE: worker processes (0: one per core; under MPI: per rank, 1)
   bool workers_given = false;
+  bool mpi = false;  // ODE: the trials across the ranks of an MPI job
 };
 
 // The sources a run in `dir` was started with (DIR/command.json), checked against the files
@@ -164,14 +167,15 @@ nlohmann::json command_json(const Sources& src, const std::string& flc_path) {
 
 // A new run in `dir` (command.json first: a folder with a checkpoint always has it), or the
 // run in it resumed.
+// Only the writer (the MPI leader; every run without MPI) checks and writes the folder.
 learning::LearningRun start_or_resume(const LearnOptions& o, const std::string& dir,
                                       const Sources& src, const learning::Env& env,
-                                      const scenario::Scenario& sc) {
+                                      const scenario::Scenario& sc, bool writer) {
   try {
     if (!o.resume.empty()) {
       learning::LearningRun run =
-          learning::LearningRun::resume(env, sc.task.payoff, dir, o.cfg.threads);
-      if (!run.resume_warning().empty())
+          learning::LearningRun::resume(env, sc.task.payoff, dir, o.cfg.threads, writer);
+      if (writer && !run.resume_warning().empty())
         std::cerr << kProgram << ": warning: " << run.resume_warning() << "\n";
       return run;
     }
@@ -182,12 +186,14 @@ learning::LearningRun start_or_resume(const LearnOptions& o, const std::string& 
     cfg.grid.field_starts = o.grid_starts == "field";
     auto fll = fuzzy::read_fll_file(o.flc);
     if (!fll.spec) fail_and_exit(kProgram, fll.errors);
-    if (learning::has_checkpoint(dir))
-      fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with "
-                                     "--resume, or choose another folder)"});
-    learning::write_file_atomically((fs::path(dir) / "command.json").string(),
-                                    command_json(src, o.flc).dump(2) + "\n");
-    return learning::LearningRun::start(env, *fll.spec, sc.task.payoff, cfg, dir);
+    if (writer) {
+      if (learning::has_checkpoint(dir))
+        fail_and_exit(kProgram, {dir + ": holds a checkpoint already (continue it with "
+                                       "--resume, or choose another folder)"});
+      learning::write_file_atomically((fs::path(dir) / "command.json").string(),
+                                      command_json(src, o.flc).dump(2) + "\n");
+    }
+    return learning::LearningRun::start(env, *fll.spec, sc.task.payoff, cfg, dir, writer);
   } catch (const CLI::Error&) {
     throw;  // already reported
   } catch (const std::exception& e) {
@@ -196,7 +202,7 @@ learning::LearningRun start_or_resume(const LearnOptions& o, const std::string& 
 }
 
 void report(const LearnOptions& o, const std::string& dir, const learning::Env& env,
-            const learning::LearningRun& run) {
+            const learning::LearningRun& run, const trials::Runner* runner) {
   const int g95_params = learning::generations_to_fraction(run.history(), "params", 0.95);
   if (o.json) {
     std::cout << nlohmann::json{{"dir", dir},
@@ -207,6 +213,9 @@ void report(const LearnOptions& o, const std::string& dir, const learning::Env& 
                                 {"structure_wall_s", run.structure_wall_s()},
                                 {"params_wall_s", run.params_wall_s()},
                                 {"params_generations_to_95", g95_params},
+                                {"trials_in", runner ? runner->describe()
+                                              : std::string(env.name()) == "ode" ? "in process"
+                                                                                 : "threads"},
                                 {"selected_validation_payoff", run.selected_payoff()},
                                 {"final_best",
                                  run.history().empty() ? 0.0 : run.history().back().best}}
@@ -226,9 +235,19 @@ void run_learn(const LearnOptions& o) {
   if (o.resume.empty() == o.out.empty())
     fail_and_exit(kProgram, {"give either --out DIR (a new run) or --resume DIR"});
   const std::string dir = o.resume.empty() ? o.out : o.resume;
-  // One run per folder: the lock is held until the program ends.
+  // ODE's trials (--env ode, or a resumed ODE run): in worker processes or across MPI ranks.
+  std::unique_ptr<trials::Runner> runner;
+  if (o.mpi) {
+    try {
+      runner = trials::make_runner({o.workers, true});
+    } catch (const std::runtime_error& e) {
+      fail_and_exit(kProgram, {e.what()});
+    }
+  }
+  const bool writer = !runner || runner->leader();
+  // One run per folder (the writer's): the lock is held until the program ends.
   const std::optional<learning::RunLock> lock =
-      lock_run_folder_or_exit(kProgram, dir, o.resume.empty());
+      writer ? lock_run_folder_or_exit(kProgram, dir, o.resume.empty()) : std::nullopt;
   const Sources src = o.resume.empty() ? o.src : read_command_json(fs::path(dir) / "command.json");
   const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
   check_scenario_or_exit(kProgram, sc, src.scenario);
@@ -237,26 +256,35 @@ void run_learn(const LearnOptions& o) {
                                             "learns the approach-ball FLC)"});
   const std::unique_ptr<learning::Env> env = make_env(src, sc);
   if (src.env == "ode") {
-    // ODE's trials in worker processes (one world each); a record depends on its index
-    // alone, so the run's result is the same for any count.
-    const int workers = trials::worker_count(o.workers);
-    if (workers > 1)
-      env->set_batch([workers](size_t n, const learning::TrialFn& trial) {
-        const std::vector<nlohmann::json> records = trials::run_in_workers(
-            n, workers, [&](size_t i) { return learning::trial_to_json(trial(i)); });
-        std::vector<learning::TrialResult> r;
-        r.reserve(records.size());
+    // ODE's trials in worker processes (one world each) or across MPI ranks; a record
+    // depends on its index alone, so the run's result is the same for any count.
+    if (!runner && trials::worker_count(o.workers) > 1) {
+      try {
+        runner = trials::make_runner({o.workers, false});
+      } catch (const std::runtime_error& e) {
+        fail_and_exit(kProgram, {e.what()});
+      }
+    }
+    if (runner)
+      env->set_batch([r = runner.get()](size_t n, const learning::TrialFn& trial) {
+        const std::vector<nlohmann::json> records =
+            r->run(n, [&](size_t i) { return learning::trial_to_json(trial(i)); });
+        std::vector<learning::TrialResult> results;
+        results.reserve(records.size());
         for (const nlohmann::json& j : records)
-          r.push_back(learning::trial_from_json(j));
-        return r;
+          results.push_back(learning::trial_from_json(j));
+        return results;
       });
-  } else if (o.workers_given) {  // a resumed run in the step model
-    fail_and_exit(kProgram, {std::string("--workers: ") + kWorkersOnlyInOde});
+  } else if (o.workers_given || o.mpi) {  // a resumed run in the step model
+    fail_and_exit(kProgram, {o.mpi ? std::string("--mpi: ") + kMpiOnlyInOde
+                                   : std::string("--workers: ") + kWorkersOnlyInOde});
   }
-  learning::LearningRun run = start_or_resume(o, dir, src, *env, sc);
+  learning::LearningRun run = start_or_resume(o, dir, src, *env, sc, writer);
   std::optional<Progress> progress;
   try {
-    progress.emplace(o.lcm_url, o.log, !o.no_progress);
+    // Under MPI only the leader publishes and draws the bar.
+    progress.emplace(writer ? o.lcm_url : std::string("none"), writer ? o.log : std::string(),
+                     writer && !o.no_progress);
   } catch (const std::runtime_error& e) {
     fail_and_exit(kProgram, {e.what()});
   }
@@ -281,7 +309,7 @@ void run_learn(const LearnOptions& o) {
     fail_and_exit(kProgram,
                   {std::string("stopped (the last checkpoint stays in ") + dir + "): " + e.what()});
   }
-  report(o, dir, *env, run);
+  if (writer) report(o, dir, *env, run, runner.get());
 }
 
 }  // namespace
@@ -363,9 +391,12 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--threads", o->cfg.threads, "threads (0: every core)")
       ->check(number_in(0, 1024));
   cmd->add_option("--workers", o->workers,
-                  "--env ode: worker processes, one ODE world each (default 0: one per core); "
-                  "the result is the same for any count")
+                  "--env ode: worker processes, one ODE world each (default 0: one per core; "
+                  "under --mpi: per rank, default 1); the result is the same for any count")
       ->check(number_in(0, 1024));
+  cmd->add_flag("--mpi", o->mpi,
+                "--env ode: spread the trials over the ranks of an MPI job (mpirun -n N "
+                "quadfuzz learn ... --mpi); the result is the same for any rank or worker count");
   cmd->add_option("--lcm-url", o->lcm_url, "publish learning_t here (none: do not)");
   cmd->add_option("--log", o->log, "also write the learning_t messages to this LCM log");
   cmd->add_option("--stop-after", o->stop_after,
@@ -375,11 +406,13 @@ void add_learn_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "print a JSON summary at the end");
   cmd->callback([o, cmd] {
     refuse_beside(*cmd, "--resume",
-                  {"--threads", "--workers", "--lcm-url", "--log", "--stop-after", "--no-progress",
-                   "--json"});
+                  {"--threads", "--workers", "--mpi", "--lcm-url", "--log", "--stop-after",
+                   "--no-progress", "--json"});
     o->workers_given = cmd->count("--workers") > 0;
     if (o->workers_given && o->resume.empty() && o->src.env != "ode")
       throw CLI::ValidationError("--workers", kWorkersOnlyInOde);
+    if (o->mpi && o->resume.empty() && o->src.env != "ode")
+      throw CLI::ValidationError("--mpi", kMpiOnlyInOde);
     run_learn(*o);
   });
 }

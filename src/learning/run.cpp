@@ -101,13 +101,14 @@ LearningRun::~LearningRun() = default;
 LearningRun::LearningRun(LearningRun&&) noexcept = default;
 
 LearningRun::LearningRun(const Env& env, const PayoffParams& payoff, const LearnConfig& config,
-                         const fuzzy::FlcSpec& initial, const std::string& dir)
+                         const fuzzy::FlcSpec& initial, const std::string& dir, bool writer)
     : impl_(std::make_unique<Impl>()),
       env_(&env),
       payoff_(payoff),
       config_(config),
       initial_(initial),
-      dir_(dir) {
+      dir_(dir),
+      writer_(writer) {
   std::vector<std::string> e = config_.validate();
   for (auto& s : payoff_.validate())
     e.push_back(s);
@@ -140,22 +141,24 @@ void LearningRun::begin_params(const fuzzy::FlcSpec& from) {
 
 LearningRun LearningRun::start(const Env& env, const fuzzy::FlcSpec& initial,
                                const PayoffParams& payoff, const LearnConfig& config,
-                               const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(dir + ": cannot create the folder: " + ec.message());
-  if (has_checkpoint(dir))
-    throw std::runtime_error(dir +
-                             ": holds a checkpoint already (continue it with --resume, or "
-                             "choose another folder)");
-  LearningRun r(env, payoff, config, initial, dir);
-  write_file_atomically((fs::path(dir) / "initial.fll").string(), fuzzy::write_fll(initial));
+                               const std::string& dir, bool writer) {
+  if (writer) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error(dir + ": cannot create the folder: " + ec.message());
+    if (has_checkpoint(dir))
+      throw std::runtime_error(dir +
+                               ": holds a checkpoint already (continue it with --resume, or "
+                               "choose another folder)");
+  }
+  LearningRun r(env, payoff, config, initial, dir, writer);
+  r.write("initial.fll", fuzzy::write_fll(initial));
   r.checkpoint();
   return r;
 }
 
 LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, const std::string& dir,
-                                std::optional<int> threads) {
+                                std::optional<int> threads, bool writer) {
   CheckpointFile file = read_checkpoint(dir);
   const std::string& path = file.path;
   json& j = file.json;
@@ -172,7 +175,7 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     const LearnConfig c = config_from_json(j.at("config"), threads.value_or(0));
     LearningRun r(env, payoff, c,
                   spec_from_fll(j.at("initial_fll").get<std::string>(), path + ": initial_fll"),
-                  dir);
+                  dir, writer);
     j.at("history").get_to(r.history_);
     r.wall_[0] = j.at("wall_s").at(0).get<double>();
     r.wall_[1] = j.at("wall_s").at(1).get<double>();
@@ -223,12 +226,9 @@ LearningRun LearningRun::resume(const Env& env, const PayoffParams& payoff, cons
     r.resume_warning_ = file.warning;
     // The files the checkpoint implies, again: a folder missing one is whole after a resume.
     if (r.impl_->structure_result)
-      write_file_atomically((fs::path(dir) / "structure.fll").string(),
-                            fuzzy::write_fll(*r.impl_->structure_result));
-    if (r.impl_->stage == Stage::kDone)
-      write_file_atomically((fs::path(dir) / "learned.fll").string(),
-                            fuzzy::write_fll(r.current()));
-    write_file_atomically((fs::path(dir) / "fitness.csv").string(), fitness_csv(r.history_));
+      r.write("structure.fll", fuzzy::write_fll(*r.impl_->structure_result));
+    if (r.impl_->stage == Stage::kDone) r.write("learned.fll", fuzzy::write_fll(r.current()));
+    r.write("fitness.csv", fitness_csv(r.history_));
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
@@ -283,6 +283,7 @@ fuzzy::FlcSpec LearningRun::current() const {
 }
 
 void LearningRun::checkpoint() const {
+  if (!writer_) return;
   json j;
   j["version"] = kCheckpointVersion;
   j["env"] = env_->name();
@@ -305,7 +306,11 @@ void LearningRun::checkpoint() const {
   if (impl_->ga) j["ga"] = ga_state_to_json(impl_->ga->state());
   j["history"] = history_;
   write_checkpoint(dir_, std::move(j));
-  write_file_atomically((fs::path(dir_) / "fitness.csv").string(), fitness_csv(history_));
+  write("fitness.csv", fitness_csv(history_));
+}
+
+void LearningRun::write(const char* name, const std::string& text) const {
+  if (writer_) write_file_atomically((fs::path(dir_) / name).string(), text);
 }
 
 void LearningRun::run(const std::function<void(const GenerationRow&)>& on_generation,
@@ -332,7 +337,7 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
       const bool finished = m.grid ? m.grid->done() : m.fql->done();
       if (finished) {
         m.structure_result = table;
-        write_file_atomically((fs::path(dir_) / "structure.fll").string(), fuzzy::write_fll(table));
+        write("structure.fll", fuzzy::write_fll(table));
       }
       wall_[0] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       row.elapsed_s = wall_[0];
@@ -376,8 +381,7 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
       }
     }
     history_.push_back(row);
-    if (done())
-      write_file_atomically((fs::path(dir_) / "learned.fll").string(), fuzzy::write_fll(current()));
+    if (done()) write("learned.fll", fuzzy::write_fll(current()));
     checkpoint();
     if (on_generation) on_generation(row);
   }

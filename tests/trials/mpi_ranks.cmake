@@ -1,5 +1,6 @@
-# cmake -P: quadfuzz eval and quadfuzz learn-gait under mpirun with 2 and 3 ranks give what
-# one process gives (every field but the wall-clock ones and the runner's description).
+# cmake -P: quadfuzz eval, quadfuzz learn-gait and quadfuzz learn (its ODE environment) under
+# mpirun with 2 and 3 ranks give what one process gives (every field but the wall-clock ones
+# and the runner's description; the learned files' values).
 set(flags --oversubscribe)
 execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(uid STREQUAL "0")
@@ -10,7 +11,7 @@ function(run out_var)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
   endif()
-  string(REGEX REPLACE "\"(wall_time_s|wall_s|workers|trials_in|dir|learned_gait)\": [^,\n]*" "" out "${out}")
+  string(REGEX REPLACE "\"(wall_time_s|wall_s|params_wall_s|structure_wall_s|workers|trials_in|dir|learned_gait)\": [^,\n]*" "" out "${out}")
   set(${out_var} "${out}" PARENT_SCOPE)
 endfunction()
 # The learned gait's values (its header names the folder and is left out).
@@ -18,14 +19,25 @@ function(gait_values dir out_var)
   file(STRINGS "${dir}/learned_gait.toml" lines REGEX "^[^#]")
   set(${out_var} "${lines}" PARENT_SCOPE)
 endfunction()
+# The approach learner's learned FLC and its fitness rows without the wall clock (elapsed_s).
+function(learn_values dir out_var)
+  file(STRINGS "${dir}/learned.fll" fll REGEX "^[^#]")
+  file(STRINGS "${dir}/fitness.csv" rows)
+  list(TRANSFORM rows REPLACE ",[^,]*$" "")
+  set(${out_var} "${fll};${rows}" PARENT_SCOPE)
+endfunction()
 
 set(eval_args eval --scenario ${SOURCE_DIR}/config/approach.toml
               --starts ${SOURCE_DIR}/tests/apps/three_starts.csv --json)
 set(gait_args learn-gait --population 4 --generations 2 --trials 2 --seconds 3 --json --no-progress)
+set(learn_args learn params --env ode --population 3 --generations 2 --fitness-starts 2
+               --validation-starts 2 --seed 2 --json --no-progress --lcm-url none)
 file(REMOVE_RECURSE "${WORK}")
 run(eval_1 ${QUADFUZZ} ${eval_args} --workers 1)
 run(gait_1 ${QUADFUZZ} ${gait_args} --workers 1 --out ${WORK}/gait_1)
 gait_values(${WORK}/gait_1 values_1)
+run(learn_1 ${QUADFUZZ} ${learn_args} --workers 1 --out ${WORK}/learn_1)
+learn_values(${WORK}/learn_1 fll_1)
 foreach(n 2 3)
   run(eval_${n} ${MPIRUN} ${flags} -n ${n} ${QUADFUZZ} ${eval_args} --mpi)
   if(NOT eval_1 STREQUAL eval_${n})
@@ -36,5 +48,10 @@ foreach(n 2 3)
   if(NOT gait_1 STREQUAL gait_${n} OR NOT values_1 STREQUAL values_${n})
     message(FATAL_ERROR "learn-gait on ${n} MPI ranks differs from one process:\n${gait_1}\n${values_1}\n---\n${gait_${n}}\n${values_${n}}")
   endif()
+  run(learn_${n} ${MPIRUN} ${flags} -n ${n} ${QUADFUZZ} ${learn_args} --mpi --out ${WORK}/learn_${n})
+  learn_values(${WORK}/learn_${n} fll_${n})
+  if(NOT learn_1 STREQUAL learn_${n} OR NOT fll_1 STREQUAL fll_${n})
+    message(FATAL_ERROR "learn --env ode on ${n} MPI ranks differs from one process:\n${learn_1}\n${fll_1}\n---\n${learn_${n}}\n${fll_${n}}")
+  endif()
 endforeach()
-message(STATUS "eval and learn-gait: the same on 1 process, 2 and 3 MPI ranks")
+message(STATUS "eval, learn-gait and learn --env ode: the same on 1 process, 2 and 3 MPI ranks")

@@ -67,15 +67,17 @@ class LearningRun {
  public:
   /// A new run in `dir` (created if missing; one that holds a checkpoint is refused: resume
   /// it or choose another folder). Throws std::invalid_argument / std::runtime_error.
+  /// `writer` false (an MPI rank other than the leader, which runs the same run): nothing
+  /// is written or checked in `dir`.
   static LearningRun start(const Env& env, const fuzzy::FlcSpec& initial,
                            const PayoffParams& payoff, const LearnConfig& config,
-                           const std::string& dir);
+                           const std::string& dir, bool writer = true);
   /// Continues the run saved in `dir` with its own configuration (only the thread count
   /// may change), from its newest good checkpoint (run_files.hpp: read_checkpoint), and
   /// writes the files the checkpoint implies (structure.fll, learned.fll, fitness.csv) again
-  /// where one is missing. Errors name the checkpoint and the field.
+  /// where one is missing (a writer only). Errors name the checkpoint and the field.
   static LearningRun resume(const Env& env, const PayoffParams& payoff, const std::string& dir,
-                            std::optional<int> threads = std::nullopt);
+                            std::optional<int> threads = std::nullopt, bool writer = true);
 
   /// Runs generations until the end (or `max_generations` of them, for a kill in a test),
   /// a checkpoint after each, then `on_generation`.
@@ -100,10 +102,12 @@ class LearningRun {
 
  private:
   LearningRun(const Env& env, const PayoffParams& payoff, const LearnConfig& config,
-              const fuzzy::FlcSpec& initial, const std::string& dir);
+              const fuzzy::FlcSpec& initial, const std::string& dir, bool writer);
   void begin_params(const fuzzy::FlcSpec& from);
   void select_result();
   void checkpoint() const;
+  /// DIR/name written atomically (a writer only).
+  void write(const char* name, const std::string& text) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   const Env* env_;
@@ -111,6 +115,7 @@ class LearningRun {
   LearnConfig config_;
   fuzzy::FlcSpec initial_;
   std::string dir_;
+  bool writer_;
   std::vector<GenerationRow> history_;
   double wall_[2] = {0, 0};
   double selected_payoff_ = 0;
