@@ -32,6 +32,10 @@ void add_identify_command(CLI::App& app) {
       ->check(number_in(1, 100'000));
   cmd->add_option("--seed", o->id.seed, "seed of the command sequence and the physics")
       ->check(seed_number());
+  cmd->add_option("--order", o->id.order,
+                  "1: per (previous, command) pair | 2: also per (before, previous, command) "
+                  "triple (the steps after two commands; needs about 10x the steps)")
+      ->check(CLI::IsMember({1, 2}));
   add_gait_option(*cmd, o->gait);
   cmd->add_option("--out", o->out, "write the model here (TOML; default: stdout)");
   cmd->add_flag("--json", o->json, "print a JSON summary (per-command means, mm and deg)");
@@ -48,6 +52,7 @@ void add_identify_command(CLI::App& app) {
         std::filesystem::path(o->scenario).filename().string() + " --steps " +
         std::to_string(o->id.steps) + " --steps-per-run " + std::to_string(o->id.steps_per_run) +
         " --seed " + std::to_string(o->id.seed) +
+        (o->id.order == 2 ? std::string(" --order 2") : std::string()) +
         (o->gait.empty() ? std::string()
                          : " --gait " + std::filesystem::path(o->gait).filename().string()) +
         " (" + std::to_string(r.falls) + " falls)\n" + r.model.to_toml();

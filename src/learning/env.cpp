@@ -184,7 +184,8 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
   double x = st.x_m, y = st.y_m, heading = st.heading_rad;
   Eigen::Vector2d ball(st.ball_x_m, st.ball_y_m);
   behaviors::HeadAngles head{};  // the measured head: last tick's targets
-  StepCommand executing = StepCommand::kStop, previous = StepCommand::kStop;
+  StepCommand executing = StepCommand::kStop, previous = StepCommand::kStop,
+              before = StepCommand::kStop;
   gait::BodyVelocity velocity{};  // the gait's blended velocity: the robot's odometry
   Eigen::Vector2d tick_move = Eigen::Vector2d::Zero();  // this step's motion per tick
   double tick_turn = 0;
@@ -217,7 +218,8 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
       res.arrived = res.arrived || attacker.record().done;
     }
     if (boundary) {  // a step begins: draw its displacement; the gait blends once a cycle
-      const Eigen::Vector3d d = model_.sample(previous, executing, rng);
+      const Eigen::Vector3d d = model_.sample(before, previous, executing, rng);
+      before = previous;
       previous = executing;
       // The constant twist that ends at d after tps ticks, one tick of it.
       const Eigen::Vector2d straight = chord_matrix(d.z()).inverse() * d.head<2>();

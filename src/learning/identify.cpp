@@ -31,6 +31,7 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
                         const IdentifyOptions& o) {
   if (o.steps < 1 || o.steps_per_run < 1 || o.settle_cycles < 0)
     throw std::invalid_argument("identify: steps and steps_per_run must be >= 1");
+  if (o.order != 1 && o.order != 2) throw std::invalid_argument("identify: order must be 1 or 2");
   runtime::MotionConfig mc;
   mc.gait = o.gait;
   if (const auto e = mc.validate(); !e.empty()) throw std::invalid_argument("identify: " + e[0]);
@@ -49,7 +50,7 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
     runtime::MotionNode node(mc);
     world.reset(sc.robot, node.walk().stance_pose(), ball_away);
     ++res.runs;
-    gait::StepCommand previous = gait::StepCommand::kStop;
+    gait::StepCommand before = gait::StepCommand::kStop, previous = gait::StepCommand::kStop;
     bool fell = false;
     for (int cycle = 0; cycle < o.settle_cycles + o.steps_per_run && recorded < o.steps && !fell;
          ++cycle) {
@@ -72,9 +73,14 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
         break;
       }
       if (!settling) {
-        res.model.add(previous, command, displacement(start, pose_of(world.truth())));
+        const Eigen::Vector3d d = displacement(start, pose_of(world.truth()));
+        if (o.order == 2)
+          res.model.add(before, previous, command, d);
+        else
+          res.model.add(previous, command, d);
         ++recorded;
       }
+      before = previous;
       previous = command;
     }
   }

@@ -24,13 +24,28 @@ std::optional<gait::StepCommand> command_named(const std::string& name) {
 
 }  // namespace
 
-void StepModel::add(gait::StepCommand previous, gait::StepCommand command,
-                    const Eigen::Vector3d& d) {
-  Acc& a = acc_[index(previous)][index(command)];
+void StepModel::add_to(Acc& a, const Eigen::Vector3d& d) {
   ++a.n;
   const Eigen::Vector3d delta = d - a.mean;
   a.mean += delta / a.n;
   a.m2 += delta * (d - a.mean).transpose();
+}
+
+size_t StepModel::triple_index(gait::StepCommand before, gait::StepCommand previous,
+                               gait::StepCommand command) {
+  return (index(before) * kCommands + index(previous)) * kCommands + index(command);
+}
+
+void StepModel::add(gait::StepCommand previous, gait::StepCommand command,
+                    const Eigen::Vector3d& d) {
+  add_to(acc_[index(previous)][index(command)], d);
+}
+
+void StepModel::add(gait::StepCommand before, gait::StepCommand previous, gait::StepCommand command,
+                    const Eigen::Vector3d& d) {
+  add(previous, command, d);
+  if (acc2_.empty()) acc2_.resize(static_cast<size_t>(kCommands * kCommands * kCommands));
+  add_to(acc2_[triple_index(before, previous, command)], d);
 }
 
 StepStats StepModel::stats_of(const Acc& a) {
@@ -43,6 +58,11 @@ StepStats StepModel::stats_of(const Acc& a) {
 
 StepStats StepModel::pair(gait::StepCommand previous, gait::StepCommand command) const {
   return stats_of(acc_[index(previous)][index(command)]);
+}
+
+StepStats StepModel::triple(gait::StepCommand before, gait::StepCommand previous,
+                            gait::StepCommand command) const {
+  return acc2_.empty() ? StepStats{} : stats_of(acc2_[triple_index(before, previous, command)]);
 }
 
 StepStats StepModel::command(gait::StepCommand command) const {
@@ -72,6 +92,17 @@ Eigen::Vector3d StepModel::sample(gait::StepCommand previous, gait::StepCommand 
                                   std::mt19937_64& rng) const {
   StepStats s = pair(previous, command);
   if (s.count < min_pair_count) s = this->command(command);
+  return draw(s, rng);
+}
+
+Eigen::Vector3d StepModel::sample(gait::StepCommand before, gait::StepCommand previous,
+                                  gait::StepCommand command, std::mt19937_64& rng) const {
+  const StepStats s = triple(before, previous, command);
+  if (s.count < min_pair_count) return sample(previous, command, rng);
+  return draw(s, rng);
+}
+
+Eigen::Vector3d StepModel::draw(const StepStats& s, std::mt19937_64& rng) {
   std::normal_distribution<double> z;
   const Eigen::LLT<Eigen::Matrix3d> llt(s.cov + 1e-15 * Eigen::Matrix3d::Identity());
   if (llt.info() != Eigen::Success) return s.mean;
@@ -85,20 +116,33 @@ std::string StepModel::to_toml() const {
   o << "# quadfuzz step model: per one-step command and the command before it, the body's\n"
        "# displacement over one step in the body frame at the step's start: mean [dx_m,\n"
        "# dy_m, dtheta_rad] and covariance (row-major 3x3), from `count` observed steps.\n";
+  if (order() == 2)
+    o << "# Second order: the [[step]] tables with `before` are (before, previous, command)\n"
+         "# triples, used where count >= min_pair_count.\n";
   o << "min_pair_count = " << min_pair_count << "\n";
+  const auto entry = [&](const Acc& a, int before, int p, int c) {
+    if (a.n == 0) return;
+    const StepStats s = stats_of(a);
+    o << "\n[[step]]\n";
+    if (before >= 0)
+      o << "before = \"" << gait::to_string(static_cast<gait::StepCommand>(before)) << "\"\n";
+    o << "previous = \"" << gait::to_string(static_cast<gait::StepCommand>(p)) << "\"\ncommand = \""
+      << gait::to_string(static_cast<gait::StepCommand>(c)) << "\"\ncount = " << s.count
+      << "\nmean = [" << s.mean(0) << ", " << s.mean(1) << ", " << s.mean(2) << "]\ncov = [";
+    for (int i = 0; i < 9; ++i)
+      o << (i ? ", " : "") << s.cov(i / 3, i % 3);
+    o << "]\n";
+  };
   for (int p = 0; p < kCommands; ++p)
-    for (int c = 0; c < kCommands; ++c) {
-      const Acc& a = acc_[static_cast<size_t>(p)][static_cast<size_t>(c)];
-      if (a.n == 0) continue;
-      const StepStats s = stats_of(a);
-      o << "\n[[step]]\nprevious = \"" << gait::to_string(static_cast<gait::StepCommand>(p))
-        << "\"\ncommand = \"" << gait::to_string(static_cast<gait::StepCommand>(c))
-        << "\"\ncount = " << s.count << "\nmean = [" << s.mean(0) << ", " << s.mean(1) << ", "
-        << s.mean(2) << "]\ncov = [";
-      for (int i = 0; i < 9; ++i)
-        o << (i ? ", " : "") << s.cov(i / 3, i % 3);
-      o << "]\n";
-    }
+    for (int c = 0; c < kCommands; ++c)
+      entry(acc_[static_cast<size_t>(p)][static_cast<size_t>(c)], -1, p, c);
+  if (!acc2_.empty())
+    for (int b = 0; b < kCommands; ++b)
+      for (int p = 0; p < kCommands; ++p)
+        for (int c = 0; c < kCommands; ++c) {
+          const auto cmd = [](int i) { return static_cast<gait::StepCommand>(i); };
+          entry(acc2_[triple_index(cmd(b), cmd(p), cmd(c))], b, p, c);
+        }
   return o.str();
 }
 
@@ -154,15 +198,21 @@ StepModelLoad StepModel::from_toml(const std::string& text, const std::string& s
       }
       return v;
     };
+    const bool second = t->contains("before");
+    const auto before = second ? cmd("before") : std::optional<gait::StepCommand>();
     const auto prev = cmd("previous"), c = cmd("command");
     const auto count = (*t)["count"].value<int64_t>();
     if (!count || *count < 1) out.errors.push_back(at + "step.count: expected an integer >= 1");
     const auto mean = numbers("mean", 3), cov = numbers("cov", 9);
-    if (!prev || !c || !count || *count < 1 || !mean || !cov) continue;
-    Acc& a = m.acc_[index(*prev)][index(*c)];
+    if ((second && !before) || !prev || !c || !count || *count < 1 || !mean || !cov) continue;
+    const gait::StepCommand b = before.value_or(gait::StepCommand::kStop);
+    if (second && m.acc2_.empty())
+      m.acc2_.resize(static_cast<size_t>(kCommands * kCommands * kCommands));
+    Acc& a = second ? m.acc2_[triple_index(b, *prev, *c)] : m.acc_[index(*prev)][index(*c)];
     if (a.n != 0) {
-      out.errors.push_back(at + "step: a second entry for " + gait::to_string(*prev) + " -> " +
-                           gait::to_string(*c));
+      out.errors.push_back(at + "step: a second entry for " +
+                           (second ? gait::to_string(b) + std::string(" -> ") : "") +
+                           gait::to_string(*prev) + " -> " + gait::to_string(*c));
       continue;
     }
     a.n = static_cast<int>(*count);

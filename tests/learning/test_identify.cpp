@@ -1,5 +1,5 @@
 // Step-model identification in ODE, short: every command moves the way it should, nothing
-// falls, and a seed gives the same model twice.
+// falls, a seed gives the same model twice, and the second order adds the triples.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,10 +56,40 @@ TEST(Identify, EveryCommandMovesItsWayAndASeedRepeats) {
   EXPECT_EQ(again.model.to_toml(), r.model.to_toml());
 }
 
+// Order 2 records the same steps (the same pairs) and every one also under its triple.
+TEST(Identify, SecondOrderKeepsThePairsAndAddsTheTriples) {
+  const Rig g = rig();
+  IdentifyOptions o;
+  o.steps = 120;
+  o.steps_per_run = 60;
+  const IdentifyResult first = identify(g.scenario, g.robot, o);
+  o.order = 2;
+  const IdentifyResult second = identify(g.scenario, g.robot, o);
+  EXPECT_EQ(first.model.order(), 1);
+  EXPECT_EQ(second.model.order(), 2);
+  int triples = 0;
+  for (int b = 0; b < gait::kNumStepCommands; ++b)
+    for (int p = 0; p < gait::kNumStepCommands; ++p)
+      for (int c = 0; c < gait::kNumStepCommands; ++c) {
+        const auto cmd = [](int i) { return static_cast<StepCommand>(i); };
+        triples += second.model.triple(cmd(b), cmd(p), cmd(c)).count;
+        if (b == 0) {
+          const StepStats x = first.model.pair(cmd(p), cmd(c)),
+                          y = second.model.pair(cmd(p), cmd(c));
+          EXPECT_EQ(x.count, y.count);
+          EXPECT_LT((x.mean - y.mean).norm(), 1e-12);
+        }
+      }
+  EXPECT_EQ(triples, 120);
+}
+
 TEST(Identify, RejectsBadOptions) {
   const Rig g = rig();
   IdentifyOptions o;
   o.steps = 0;
+  EXPECT_THROW(identify(g.scenario, g.robot, o), std::invalid_argument);
+  o = IdentifyOptions{};
+  o.order = 3;
   EXPECT_THROW(identify(g.scenario, g.robot, o), std::invalid_argument);
   scenario::Scenario s = g.scenario;
   s.world.physics.step_s = 0.003;

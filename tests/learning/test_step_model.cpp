@@ -1,5 +1,5 @@
 // The step model: incremental fit against a direct computation, pooling over the preceding
-// command, sampling statistics, the TOML round trip and bad files.
+// command, sampling statistics, the second order's triples, the TOML round trip and bad files.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -106,6 +106,53 @@ TEST(StepModel, TomlRoundTrip) {
   }
 }
 
+// Second order: a triple seen often enough is drawn from; one seen too rarely falls back
+// to its pair; the pairs count every step; the triples survive the TOML round trip.
+TEST(StepModel, SecondOrderSamplesTheTripleOrFallsBackToThePair) {
+  StepModel m;
+  m.min_pair_count = 10;
+  EXPECT_EQ(m.order(), 1);
+  const auto fast = draws(300, {0.06, 0.0, 0.0}, 0.002, 11);  // MF after MF after MF
+  const auto slow = draws(300, {0.03, 0.0, 0.0}, 0.002, 12);  // MF after LT then MF
+  const auto rare = draws(4, {-0.05, 0.0, 0.0}, 0.002, 13);   // MF after STOP then MF
+  const StepCommand mf = StepCommand::kMoveForward;
+  for (const auto& d : fast)
+    m.add(mf, mf, mf, d);
+  for (const auto& d : slow)
+    m.add(StepCommand::kTurnLeft, mf, mf, d);
+  for (const auto& d : rare)
+    m.add(StepCommand::kStop, mf, mf, d);
+  EXPECT_EQ(m.order(), 2);
+  expect_stats(m.triple(mf, mf, mf), fast);
+  expect_stats(m.triple(StepCommand::kTurnLeft, mf, mf), slow);
+  EXPECT_EQ(m.pair(mf, mf).count, 604);
+  EXPECT_EQ(m.total(), 604);
+  auto mean_of = [&](const StepModel& model, StepCommand before) {
+    std::mt19937_64 rng(5);
+    double sum = 0;
+    for (int i = 0; i < 4000; ++i)
+      sum += model.sample(before, mf, mf, rng).x();
+    return sum / 4000;
+  };
+  // 4000 draws: the standard error of a mean is 0.002 / 63 = 3e-5; the three means are
+  // 0.06, 0.03 and 0.044 apart by far more.
+  EXPECT_NEAR(mean_of(m, mf), m.triple(mf, mf, mf).mean.x(), 2e-4);
+  EXPECT_NEAR(mean_of(m, StepCommand::kTurnLeft), m.triple(StepCommand::kTurnLeft, mf, mf).mean.x(),
+              2e-4);
+  // The STOP triple seen 4 times: the pair's mean instead (its 604 steps pooled).
+  EXPECT_NEAR(mean_of(m, StepCommand::kStop), m.pair(mf, mf).mean.x(), 5e-4);
+  const auto back = StepModel::from_toml(m.to_toml(), "m.toml");
+  ASSERT_TRUE(back.model) << back.errors[0];
+  EXPECT_EQ(back.model->order(), 2);
+  for (const StepCommand b : {mf, StepCommand::kTurnLeft, StepCommand::kStop}) {
+    const StepStats x = m.triple(b, mf, mf), y = back.model->triple(b, mf, mf);
+    EXPECT_EQ(x.count, y.count);
+    EXPECT_LT((x.mean - y.mean).norm(), 1e-15);
+    EXPECT_LT((x.cov - y.cov).norm(), 1e-15);
+  }
+  EXPECT_EQ(back.model->pair(mf, mf).count, 604);
+}
+
 TEST(StepModel, BadFilesNameTheLineAndWhatWasExpected) {
   auto first = [](const std::string& text) {
     const auto r = StepModel::from_toml(text, "m.toml");
@@ -126,6 +173,12 @@ TEST(StepModel, BadFilesNameTheLineAndWhatWasExpected) {
   EXPECT_EQ(first("[[step]]\nprevious = \"MF\"\ncommand = \"LT\"\n" + ok +
                   "[[step]]\nprevious = \"MF\"\ncommand = \"LT\"\n" + ok),
             "m.toml:7: step: a second entry for MF -> LT");
+  EXPECT_EQ(first("[[step]]\nbefore = \"HOP\"\nprevious = \"MF\"\ncommand = \"LT\"\n" + ok),
+            "m.toml:1: step.before: expected a command name (MF LF RF LT RT BACKWARD STOP "
+            "SIDE_LEFT SIDE_RIGHT)");
+  EXPECT_EQ(first("[[step]]\nbefore = \"RT\"\nprevious = \"MF\"\ncommand = \"LT\"\n" + ok +
+                  "[[step]]\nbefore = \"RT\"\nprevious = \"MF\"\ncommand = \"LT\"\n" + ok),
+            "m.toml:8: step: a second entry for RT -> MF -> LT");
   EXPECT_NE(first("[[step]\n").find("m.toml:1:"), std::string::npos);  // TOML syntax
 }
 

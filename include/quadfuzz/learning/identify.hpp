@@ -1,6 +1,7 @@
 // Step-model identification: the ODE robot executes random one-step commands, one
 // per gait cycle, and every executed step's body displacement (in the body frame at the
-// step's start) goes into a StepModel under (previous command, command). The robot walks
+// step's start) goes into a StepModel under (previous command, command), and with order 2
+// also under (the command before that, previous, command). The robot walks
 // from the scenario's start and is put back there every `steps_per_run` steps (so it stays
 // clear of the goals), and after a fall (that step is dropped and counted).
 #pragma once
@@ -19,6 +20,7 @@ struct IdentifyOptions {
   int steps_per_run = 100;  // back to the start after this many
   int settle_cycles = 2;    // STOP cycles after each (re)start, not recorded
   uint64_t seed = 1;        // the command sequence (and the physics' seed)
+  int order = 1;            // 2: also the (before, previous, command) triples
   gait::GaitParams gait;    // the gait the model is of
 };
 

@@ -5,6 +5,11 @@
 // fast; the ODE world proves them. Fitting is incremental (Welford); sampling draws from
 // the Gaussian of the (previous, command) pair, or of the command alone when that pair was
 // seen fewer than `min_pair_count` times. Saved as TOML (config/step_model.toml).
+//
+// A second-order model also keeps the triples (before, previous, command): the step after
+// two commands (the gait blends its velocity over cycles, so a third MF in a row walks
+// faster than an MF after a turn and an MF). Sampling then draws from the triple's Gaussian
+// where it was seen min_pair_count times, else falls back to the pair, then the command.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,14 +38,27 @@ class StepModel {
 
   /// One observed step: `command` executed after `previous`, moving the body by d.
   void add(gait::StepCommand previous, gait::StepCommand command, const Eigen::Vector3d& d);
+  /// The same, second order: `before` came before `previous` (the pair is counted too).
+  void add(gait::StepCommand before, gait::StepCommand previous, gait::StepCommand command,
+           const Eigen::Vector3d& d);
   /// The statistics of one (previous, command) pair.
   StepStats pair(gait::StepCommand previous, gait::StepCommand command) const;
+  /// The statistics of one (before, previous, command) triple (count 0 in a first-order
+  /// model).
+  StepStats triple(gait::StepCommand before, gait::StepCommand previous,
+                   gait::StepCommand command) const;
+  /// 2 if the model holds triples, else 1.
+  int order() const { return acc2_.empty() ? 1 : 2; }
   /// The statistics of a command whatever preceded it (the pairs pooled).
   StepStats command(gait::StepCommand command) const;
   /// A displacement drawn from the pair's Gaussian (or the command's, see above); the mean
   /// alone if the covariance is not positive semi-definite enough to factor.
   Eigen::Vector3d sample(gait::StepCommand previous, gait::StepCommand command,
                          std::mt19937_64& rng) const;
+  /// Second order: the triple's Gaussian where it was seen min_pair_count times, else as
+  /// sample(previous, command) (a first-order model: always).
+  Eigen::Vector3d sample(gait::StepCommand before, gait::StepCommand previous,
+                         gait::StepCommand command, std::mt19937_64& rng) const;
   int total() const;
 
   std::string to_toml() const;
@@ -56,7 +74,12 @@ class StepModel {
     Eigen::Matrix3d m2 = Eigen::Matrix3d::Zero();  // sum of outer products of deviations
   };
   static StepStats stats_of(const Acc& a);
+  static void add_to(Acc& a, const Eigen::Vector3d& d);
+  static Eigen::Vector3d draw(const StepStats& s, std::mt19937_64& rng);
+  static size_t triple_index(gait::StepCommand before, gait::StepCommand previous,
+                             gait::StepCommand command);
   std::array<std::array<Acc, kCommands>, kCommands> acc_{};  // [previous][command]
+  std::vector<Acc> acc2_;  // [before][previous][command] flattened; empty: first order
 };
 
 struct StepModelLoad {
