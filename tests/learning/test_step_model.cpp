@@ -196,5 +196,24 @@ TEST(StepModel, LoadNamesAFileItCannotRead) {
   EXPECT_TRUE(StepModel::load(QF_SOURCE_DIR "/config/step_model.toml").model);
 }
 
+// The shipped second-order model: every triple seen often enough to be drawn from, and the
+// reason it exists -- a third MF in a row walks farther than an MF after anything.
+TEST(StepModel, TheShippedSecondOrderModelHoldsEveryTriple) {
+  const StepModelLoad r = StepModel::load(QF_SOURCE_DIR "/config/step_model_order2.toml");
+  ASSERT_TRUE(r.model) << r.errors[0];
+  const StepModel& m = *r.model;
+  EXPECT_EQ(m.order(), 2);
+  for (int b = 0; b < StepModel::kCommands; ++b)
+    for (int p = 0; p < StepModel::kCommands; ++p)
+      for (int c = 0; c < StepModel::kCommands; ++c)
+        EXPECT_GE(m.triple(static_cast<StepCommand>(b), static_cast<StepCommand>(p),
+                           static_cast<StepCommand>(c))
+                      .count,
+                  m.min_pair_count)
+            << b << " " << p << " " << c;
+  const StepCommand mf = StepCommand::kMoveForward;
+  EXPECT_GT(m.triple(mf, mf, mf).mean.x(), m.pair(mf, mf).mean.x() + 0.005);
+}
+
 }  // namespace
 }  // namespace quadfuzz::learning
