@@ -195,12 +195,7 @@ nlohmann::json aggregate(const std::vector<nlohmann::json>& records, const trial
 
 void run_eval(const EvalOptions& o) {
   const char* const program = "quadfuzz eval";
-  std::unique_ptr<trials::Runner> runner;
-  try {
-    runner = trials::make_runner({o.workers, o.mpi});
-  } catch (const std::runtime_error& e) {
-    fail_and_exit(program, {e.what()});
-  }
+  const std::unique_ptr<trials::Runner> runner = make_runner_or_exit(program, {o.workers, o.mpi});
   const scenario::Scenario base = load_scenario_or_exit(program, o.scenario);
   const std::vector<Start> starts = read_starts(o.starts, base.world);
   check_scenario_or_exit(program, base, o.scenario);

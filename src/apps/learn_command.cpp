@@ -237,13 +237,7 @@ void run_learn(const LearnOptions& o) {
   const std::string dir = o.resume.empty() ? o.out : o.resume;
   // ODE's trials (--env ode, or a resumed ODE run): in worker processes or across MPI ranks.
   std::unique_ptr<trials::Runner> runner;
-  if (o.mpi) {
-    try {
-      runner = trials::make_runner({o.workers, true});
-    } catch (const std::runtime_error& e) {
-      fail_and_exit(kProgram, {e.what()});
-    }
-  }
+  if (o.mpi) runner = make_runner_or_exit(kProgram, {o.workers, true});
   const bool writer = !runner || runner->leader();
   // One run per folder (the writer's): the lock is held until the program ends.
   const std::optional<learning::RunLock> lock =
@@ -258,13 +252,8 @@ void run_learn(const LearnOptions& o) {
   if (src.env == "ode") {
     // ODE's trials in worker processes (one world each) or across MPI ranks; a record
     // depends on its index alone, so the run's result is the same for any count.
-    if (!runner && trials::worker_count(o.workers) > 1) {
-      try {
-        runner = trials::make_runner({o.workers, false});
-      } catch (const std::runtime_error& e) {
-        fail_and_exit(kProgram, {e.what()});
-      }
-    }
+    if (!runner && trials::worker_count(o.workers) > 1)
+      runner = make_runner_or_exit(kProgram, {o.workers, false});
     if (runner)
       env->set_batch([r = runner.get()](size_t n, const learning::TrialFn& trial) {
         const std::vector<nlohmann::json> records =

@@ -77,12 +77,7 @@ void run_learn_gait(const LearnGaitOptions& o) {
   if (o.resume.empty() == o.out.empty())
     fail_and_exit(kLearnGaitProgram, {"give either --out DIR (a new run) or --resume DIR"});
   const std::string dir = o.resume.empty() ? o.out : o.resume;
-  std::unique_ptr<trials::Runner> runner;
-  try {
-    runner = trials::make_runner(o.runner);
-  } catch (const std::runtime_error& e) {
-    fail_and_exit(kLearnGaitProgram, {e.what()});
-  }
+  const std::unique_ptr<trials::Runner> runner = make_runner_or_exit(kLearnGaitProgram, o.runner);
   const scenario::Scenario sc = load_scenario_or_exit(kLearnGaitProgram, o.scenario);
   check_scenario_or_exit(kLearnGaitProgram, sc, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(kLearnGaitProgram, sc.model_path);

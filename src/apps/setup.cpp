@@ -87,6 +87,15 @@ std::optional<learning::RunLock> lock_run_folder_or_exit(const std::string& prog
   return lock;
 }
 
+std::unique_ptr<trials::Runner> make_runner_or_exit(const std::string& program,
+                                                    const trials::RunnerOptions& options) {
+  try {
+    return trials::make_runner(options);
+  } catch (const std::runtime_error& e) {
+    fail_and_exit(program, {e.what()});
+  }
+}
+
 void print_progress_bar(const learning::GenerationRow& r, double seconds_left) {
   const int width = 24;
   const int filled = r.total > 0 ? width * (r.generation + 1) / r.total : width;

@@ -13,6 +13,7 @@
 #include "quadfuzz/learning/run.hpp"
 #include "quadfuzz/learning/run_files.hpp"
 #include "quadfuzz/scenario/scenario.hpp"
+#include "quadfuzz/trials/trials.hpp"
 #include "robot_setup.hpp"
 
 namespace quadfuzz::apps {
@@ -51,6 +52,11 @@ std::unique_ptr<learning::StepEnv> make_step_env(const std::string& program,
 /// nothing: whoever reads the run next says so). Errors: printed, exit 2.
 std::optional<learning::RunLock> lock_run_folder_or_exit(const std::string& program,
                                                          const std::string& dir, bool new_run);
+
+/// The trial runner the options ask for (trials::make_runner); one it cannot make (MPI not
+/// in this build, or not starting): printed, exit 2.
+std::unique_ptr<trials::Runner> make_runner_or_exit(const std::string& program,
+                                                    const trials::RunnerOptions& options);
 
 /// A learner's progress bar on stderr, rewritten in place: the stage, the generations done,
 /// this one's best and mean, the time so far and `seconds_left`; a newline after the last.
