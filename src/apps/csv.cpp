@@ -73,13 +73,19 @@ StartsLoad parse_starts(const std::string& text, const std::string& source,
     if (line.empty() || line[0] == '#') continue;
     if (std::exchange(first_row, false) && is_header_row(line)) continue;
     const std::string where = source + ":" + std::to_string(n) + ": ";
-    const bool ok = parse_csv_row(line, v) && v.size() == 5 &&
+    const bool ok = parse_csv_row(line, v) && (v.size() == 5 || v.size() == 7) &&
                     std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
     if (!ok) {
-      out.errors.push_back(where + "expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm");
+      out.errors.push_back(where +
+                           "expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm (or 7: "
+                           "then ball_vx_mm_s,ball_vy_mm_s)");
       continue;
     }
-    const Start s{v[0], v[1], v[2], v[3], v[4]};
+    Start s{v[0], v[1], v[2], v[3], v[4]};
+    if (v.size() == 7) {
+      s.ball_vx_mm_s = v[5];
+      s.ball_vy_mm_s = v[6];
+    }
     const std::vector<std::string> problems =
         sim::start_problems(world, {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180},
                             sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0));

@@ -118,6 +118,8 @@ nlohmann::json run_record(size_t i, const scenario::Scenario& sc, const runtime:
   record.update(localisation_json(r));
   if (sc.task.kind == scenario::TaskSpec::Kind::kDribble)  // "arrived": the ball got there
     record["ball_to_target_min_mm"] = r.ball_to_target_min_m * 1e3;
+  if (sc.task.kind == scenario::TaskSpec::Kind::kBlock)  // "arrived": the shot is over
+    record["conceded"] = r.conceded;
   return record;
 }
 
@@ -202,13 +204,16 @@ void run_eval(const EvalOptions& o) {
   const sim::RobotDescription robot = load_robot_or_exit(program, base.model_path);
   const std::string flc_path = flc_path_for(o.flc, base);
   const behaviors::ApproachBall flc = load_flc_or_exit(program, flc_path);
-  const auto dribble = load_dribble_or_exit(program, base);
+  const auto task_flc = load_task_flc_or_exit(program, base);
   runtime::RobotConfig given = load_robot_config_or_exit(program, o.robot_config);
   given.motion.gait = load_gait_or_exit(program, o.gait);
   const runtime::RobotConfig cfg = robot_config_or_exit(program, base, given);
   const uint64_t seed0 = o.seed_given ? o.seed : base.world.seed;
   std::unique_ptr<learning::StepEnv> step_env;
-  if (o.env == "step" && dribble)
+  if (o.env == "step" && base.task.kind == scenario::TaskSpec::Kind::kBlock)
+    fail_and_exit(program, {o.scenario + ": task kind \"block\": --env step has no block (its "
+                                         "step model carries no rolling ball); use ode"});
+  if (o.env == "step" && base.task.kind == scenario::TaskSpec::Kind::kDribble)
     fail_and_exit(program, {o.scenario + ": task kind \"dribble\": --env step has no dribble "
                                          "(its step model carries no ball at the chin); use ode"});
   if (o.env == "step") step_env = make_step_env(program, base, robot, cfg, o.step_model);
@@ -220,6 +225,7 @@ void run_eval(const EvalOptions& o) {
     const Start& s = starts[i];
     sc.robot = {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180};
     sc.ball = sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0);
+    sc.ball_velocity = sim::Vec3(s.ball_vx_mm_s / 1e3, s.ball_vy_mm_s / 1e3, 0);
     sc.world.seed = seed0 + i;
     runtime::RunResult r;
     learning::TrialResult trial;
@@ -234,7 +240,7 @@ void run_eval(const EvalOptions& o) {
       try {
         runtime::RunOptions opt;
         opt.record_samples = true;  // the payoff's s at every step
-        opt.dribble = dribble ? &*dribble : nullptr;
+        opt.task_flc = task_flc ? &*task_flc : nullptr;
         r = runtime::run_lockstep(sc, robot, cfg, flc, opt);
         trial = learning::trial_result(r, sc);
       } catch (const std::runtime_error& e) {

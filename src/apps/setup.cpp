@@ -22,8 +22,8 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
   return *r.robot;
 }
 
-std::optional<behaviors::ApproachBall> load_dribble_or_exit(const std::string& program,
-                                                            const scenario::Scenario& s) {
+std::optional<behaviors::ApproachBall> load_task_flc_or_exit(const std::string& program,
+                                                             const scenario::Scenario& s) {
   if (s.task.kind != scenario::TaskSpec::Kind::kDribble) return std::nullopt;
   return load_flc_or_exit(program, s.task.dribble_flc_path);
 }
@@ -41,10 +41,13 @@ void check_scenario_or_exit(const std::string& program, const scenario::Scenario
   } catch (const std::runtime_error& e) {
     fail_and_exit(program, {where + e.what()});
   }
-  if (distributed && s.task.kind == scenario::TaskSpec::Kind::kDribble)
+  if (distributed && (s.task.kind == scenario::TaskSpec::Kind::kDribble ||
+                      s.task.kind == scenario::TaskSpec::Kind::kBlock))
     fail_and_exit(program,
-                  {where + "task.kind: \"dribble\" runs in lockstep only (quadfuzz-robot has "
-                           "no Dribble FLC yet); run it without --lcm-url"});
+                  {where + "task.kind: \"" + scenario::to_string(s.task.kind) +
+                   "\" runs in lockstep only (quadfuzz-robot has no " +
+                   (s.task.kind == scenario::TaskSpec::Kind::kBlock ? "Block" : "Dribble") +
+                   " FLC yet); run it without --lcm-url"});
   if (distributed) return;
   std::vector<std::string> errors;
   for (const std::string& key : s.faults.distributed_only_keys())

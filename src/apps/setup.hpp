@@ -28,9 +28,10 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
 /// The FLC a run uses: the one given on the command line, else the scenario's, else the
 /// shipped config/approach_learned.fll (learned; config/approach_ball.fll is the hand-made one).
 std::string flc_path_for(const std::string& given, const scenario::Scenario& s);
-/// The scenario's Dribble FLC (task kind "dribble"), loaded and checked; none for other tasks.
-std::optional<behaviors::ApproachBall> load_dribble_or_exit(const std::string& program,
-                                                            const scenario::Scenario& s);
+/// The scenario's second FLC for its task, loaded and checked: the Dribble FLC (task kind
+/// "dribble"); none for other tasks (the block task's Block FLC is its `flc`).
+std::optional<behaviors::ApproachBall> load_task_flc_or_exit(const std::string& program,
+                                                             const scenario::Scenario& s);
 /// Checks that the scenario's physics step divides the controller's tick and, for a lockstep
 /// run (not `distributed`), that it sets none of the faults only the distributed mode applies.
 void check_scenario_or_exit(const std::string& program, const scenario::Scenario& s,

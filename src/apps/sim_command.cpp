@@ -162,6 +162,7 @@ nlohmann::json summary_json(const SimOptions& o, const scenario::Scenario& sc,
       {"fell", res.fell},
       {"scored", res.scored},
       {"arrived", res.arrived},
+      {"conceded", res.conceded},
       {"success", res.success},
       {"ball_to_target_min_mm",
        res.ball_to_target_min_m < 0 ? -1.0 : res.ball_to_target_min_m * 1e3},
@@ -240,9 +241,9 @@ void run_sim(const SimOptions& o) {
       cfg.fixed_command = fixed;
       flc_path = flc_path_for(o.flc, sc);
       const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
-      const auto dribble = load_dribble_or_exit("quadfuzz sim", sc);
+      const auto task_flc = load_task_flc_or_exit("quadfuzz sim", sc);
       runtime::RunOptions ro;
-      ro.dribble = dribble ? &*dribble : nullptr;
+      ro.task_flc = task_flc ? &*task_flc : nullptr;
       ro.log_path = o.log;
       ro.record_samples = !o.samples.empty();
       ro.progress = [&rss_kib](const runtime::RunResult&) { rss_kib.push_back(resident_kib()); };

@@ -32,23 +32,26 @@ const char* to_string(State s) noexcept {
       return "Kick";
     case State::kDribble:
       return "Dribble";
+    case State::kBlock:
+      return "Block";
   }
   return "?";
 }
 
 Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach,
-                   const ApproachBall* dribble) noexcept
+                   const ApproachBall* task_flc) noexcept
     : p_(p),
       map_(p.map),
       loc_(p.localiser, p.map.head, p.map.focal_px),
       head_(p.head),
       look_(p.look),
       approach_(approach),
-      dribble_(dribble ? std::optional<ApproachBall>(*dribble) : std::nullopt),
+      task_flc_(task_flc ? std::optional<ApproachBall>(*task_flc) : std::nullopt),
       align_(p.align),
       kick_(p.kick) {}
 
 FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcept {
+  if (p_.task == Task::kBlock) return block_inputs(map_, p_.block);
   FlcInputs in = flc_inputs(map_, p_.unknown_goal_alpha_deg);
   if (p_.task == Task::kDribble) {
     const double target = bearing_from(pose, p_.dribble_target_x_m, p_.dribble_target_y_m);
@@ -82,9 +85,10 @@ void Attacker::enter(State s, int64_t utime) noexcept {
 State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
   const Landmark& ball = map_.ball();
   const bool ball_recent = ball.known && ball.age_s <= p_.ball_lost_s;
-  if (s == State::kLookForBall)
-    return ball.known && ball.age_s <= p_.ball_found_s ? State::kApproachBall : s;
+  const State found = p_.task == Task::kBlock ? State::kBlock : State::kApproachBall;
+  if (s == State::kLookForBall) return ball.known && ball.age_s <= p_.ball_found_s ? found : s;
   if (!ball_recent) return State::kLookForBall;
+  if (p_.task == Task::kBlock) return State::kBlock;
   if (p_.task == Task::kApproach) return State::kApproachBall;
   const double dist = ball.distance_m();
   const bool facing = std::fabs(in.theta_deg) <= p_.facing_ball_deg;
@@ -93,7 +97,7 @@ State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
   if (p_.task == Task::kDribble) {
     // Dribble from behind the ball as seen from the target (the approach FLC, whose alpha is
     // the target's, lines it up), or once the approach stands at the ball; back beyond far_m.
-    if (!dribble_) return State::kApproachBall;
+    if (!task_flc_) return State::kApproachBall;
     if (s == State::kDribble) return dist > p_.far_m ? State::kApproachBall : s;
     const bool lined_up = facing && std::fabs(in.alpha_deg) <= p_.aligned_deg;
     return dist < p_.near_m && (lined_up || stood) ? State::kDribble : State::kApproachBall;
@@ -114,6 +118,7 @@ State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
       return kick_steps_done_ >= p_.kick_steps || dist > p_.far_m ? State::kApproachBall : s;
     case State::kLookForBall:
     case State::kDribble:  // Task::kDribble's only
+    case State::kBlock:    // Task::kBlock's only
       break;
   }
   return s;
@@ -210,6 +215,10 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
       have_vision_ = true;
     }
   }
+  // The goalie looks for a shot: the moment the ball is in view it tracks it (between
+  // decisions: a scan would sweep past a ball that comes at it).
+  if (p_.task == Task::kBlock && state_ == State::kLookForBall && map_.ball_in_view())
+    wanted_head_ = HeadMode::kTrackBall;
   AttackerOutput out;
   if (in.decide) {
     // The pose and the FLC's inputs once for the decision (the state and the behaviour).
@@ -230,10 +239,12 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     switch (state_) {
       case State::kLookForBall:
         d = look_.decide(map_, seconds(in.utime - entered_utime_));
+        if (p_.task == Task::kBlock) d.command = StepCommand::kStop;  // the goalie keeps its place
         break;
+      case State::kBlock:  // the given FLC is the Block FLC in Task::kBlock
       case State::kApproachBall:
       case State::kDribble: {
-        ApproachBall& flc = state_ == State::kDribble ? *dribble_ : approach_;
+        ApproachBall& flc = state_ == State::kDribble ? *task_flc_ : approach_;
         d = flc.decide(r.flc);
         const auto& res = flc.last();
         r.flc_used = true;
@@ -276,7 +287,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     r.command = d.command;
     r.head = d.head;
     r.no_rule_fired = static_cast<int32_t>(approach_.no_rule_fired() +
-                                           (dribble_ ? dribble_->no_rule_fired() : 0));
+                                           (task_flc_ ? task_flc_->no_rule_fired() : 0));
     r.rejected_frames = static_cast<int32_t>(map_.rejected_frames());
     r.stale_frames = static_cast<int32_t>(map_.stale_frames());
     wanted_head_ = d.head;

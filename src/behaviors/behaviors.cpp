@@ -29,6 +29,27 @@ FlcInputs flc_inputs(const LocalMap& map, double unknown_goal_alpha_deg) noexcep
   return in;
 }
 
+FlcInputs block_inputs(const LocalMap& map, const BlockParams& p) noexcept {
+  const Landmark& ball = map.ball();
+  const BallMotion m = map.ball_motion();
+  double x = ball.x_m, y = ball.y_m;
+  if (m.known) {  // the fit's place now: less noisy than the fused one, and not lagging
+    x = m.x_m;
+    y = m.y_m;
+  }
+  FlcInputs in;
+  in.theta_deg = y;
+  in.ball_px = p.never_s;
+  if (m.known && m.vx_m_s < -p.min_closing_m_s && x > 0) {
+    const double t = x / -m.vx_m_s;
+    in.theta_deg = y + m.vy_m_s * t;
+    in.ball_px = std::fmin(t, p.never_s);
+  }
+  in.theta_deg = std::fmax(-p.max_cross_m, std::fmin(p.max_cross_m, in.theta_deg)) * 1e3;
+  in.alpha_deg = std::hypot(x, y) * 1e3;
+  return in;
+}
+
 Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
   if (map.ball().known) {
     last_seen_left_ = map.ball().y_m >= 0;

@@ -32,7 +32,9 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
   want.nod_rad = 0;
   switch (mode) {
     case HeadMode::kScan: {
-      // A triangle wave in pan; the tilt alternates between near and far sweeps.
+      // A triangle wave in pan; the tilt alternates between near and far sweeps. Far first:
+      // started where the wave crosses the centre rising, in a far sweep.
+      if (p_.scan_far_first) t += 1.25 * p_.scan_period_s;
       const double half = p_.scan_period_s / 2;
       const double phase = std::fmod(std::fmax(t, 0.0), p_.scan_period_s) / half;  // 0..2
       const double tri = phase < 1 ? 2 * phase - 1 : 3 - 2 * phase;                // -1..1..-1

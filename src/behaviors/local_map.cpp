@@ -30,6 +30,7 @@ double Landmark::distance_m() const noexcept {
 
 void LocalMap::reset() noexcept {
   ball_ = goal_ = Landmark{};
+  num_sightings_ = next_sighting_ = 0;
   ball_z_m_ = p_.ball_z_m;
   ball_in_view_ = false;
 }
@@ -58,8 +59,14 @@ bool LocalMap::observe(const VisionFrame& v) noexcept {
     const double ground = range * std::cos(d.elevation_rad);
     const double z = c.z + range * std::sin(d.elevation_rad);
     if (z > -0.3 && z < 0.1) ball_z_m_ += 0.2 * (z - ball_z_m_);
-    fuse(ball_, c.x + ground * std::cos(d.bearing_rad), c.y + ground * std::sin(d.bearing_rad),
-         p_.ball_gain);
+    const double bx = c.x + ground * std::cos(d.bearing_rad),
+                 by = c.y + ground * std::sin(d.bearing_rad);
+    fuse(ball_, bx, by, p_.ball_gain);
+    if (std::isfinite(bx) && std::isfinite(by)) {
+      sightings_[static_cast<size_t>(next_sighting_)] = {bx, by, clock_s_};
+      next_sighting_ = (next_sighting_ + 1) % kSightings;
+      if (num_sightings_ < kSightings) ++num_sightings_;
+    }
   }
   if (v.goal_seen && v.goal_width_px > 0) {
     const double b = horizon_bearing_to_body(v.head, v.goal_bearing_rad);
@@ -80,8 +87,46 @@ void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
     l->y_m = -s * x + c * y;
     l->age_s += dt_s;
   }
+  for (int i = 0; i < num_sightings_; ++i) {
+    Sighting& p = sightings_[static_cast<size_t>(i)];
+    const double x = p.x_m - o.dx_m, y = p.y_m - o.dy_m;
+    p.x_m = c * x + s * y;
+    p.y_m = -s * x + c * y;
+  }
+  clock_s_ += dt_s;
   if (ball_.known && ball_.age_s > p_.ball_forget_s) ball_.known = false;
   if (goal_.known && goal_.age_s > p_.goal_forget_s) goal_.known = false;
+}
+
+BallMotion LocalMap::ball_motion() const noexcept {
+  // Least squares x(t) = x0 + vx (t - now), y likewise, over the window's sightings.
+  double n = 0, st = 0, stt = 0, sx = 0, sy = 0, stx = 0, sty = 0;
+  double t_min = 0, t_max = 0;
+  for (int i = 0; i < num_sightings_; ++i) {
+    const Sighting& p = sightings_[static_cast<size_t>(i)];
+    const double t = p.t_s - clock_s_;  // <= 0
+    if (t < -p_.velocity_window_s) continue;
+    if (n == 0 || t < t_min) t_min = t;
+    if (n == 0 || t > t_max) t_max = t;
+    n += 1;
+    st += t;
+    stt += t * t;
+    sx += p.x_m;
+    sy += p.y_m;
+    stx += t * p.x_m;
+    sty += t * p.y_m;
+  }
+  BallMotion m;
+  m.sightings = static_cast<int>(n);
+  const double det = n * stt - st * st;
+  if (n < p_.velocity_min_sightings || t_max - t_min < p_.velocity_min_span_s || !(det > 0))
+    return m;
+  m.vx_m_s = (n * stx - st * sx) / det;
+  m.vy_m_s = (n * sty - st * sy) / det;
+  m.x_m = (sx - m.vx_m_s * st) / n;  // the fit at t = 0 (now)
+  m.y_m = (sy - m.vy_m_s * st) / n;
+  m.known = std::isfinite(m.vx_m_s) && std::isfinite(m.vy_m_s);
+  return m;
 }
 
 double LocalMap::ball_px() const noexcept {

@@ -59,6 +59,9 @@ void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
     case scenario::TaskSpec::Kind::kDribble:
       r.success = !r.fell && r.arrived;
       break;
+    case scenario::TaskSpec::Kind::kBlock:
+      r.success = !r.fell && !r.conceded;
+      break;
   }
 }
 
@@ -66,7 +69,9 @@ bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool f
   using Kind = scenario::TaskSpec::Kind;
   // With kick-offs a goal is not the end: the body puts the ball back on its spot.
   return (task.kind == Kind::kAttack && scored && !task.kickoffs) ||
-         ((task.kind == Kind::kApproach || task.kind == Kind::kDribble) && arrived) ||
+         ((task.kind == Kind::kApproach || task.kind == Kind::kDribble ||
+           task.kind == Kind::kBlock) &&
+          arrived) ||
          (task.kind != Kind::kWalk && fell);
 }
 
@@ -82,11 +87,12 @@ class LockstepDriver {
         config_(config),
         opt_(opt),
         log_(opt.log_path, nullptr),
-        ctl_(std::make_unique<RobotController>(config, approach, opt.dribble)) {}
+        ctl_(std::make_unique<RobotController>(config, approach, opt.task_flc)) {}
 
   const RobotController& controller() const { return *ctl_; }
   std::vector<StepSample>& samples() { return samples_; }
   bool arrived() const { return arrived_; }
+  bool conceded() const { return conceded_; }
   double ball_to_target_min_m() const { return ball_target_min_m_; }
   void attach(const SimBody& body) { body_ = &body; }
 
@@ -113,6 +119,7 @@ class LockstepDriver {
       if (ball_target_min_m_ < 0 || d < ball_target_min_m_) ball_target_min_m_ = d;
       arrived_ = arrived_ || d <= task_.target_radius_m;
     }
+    if (task_.kind == scenario::TaskSpec::Kind::kBlock && body_) judge_shot(now);
     targets = out.motion.walk.joints;
     for (double q : targets)
       if (!std::isfinite(q)) {
@@ -124,7 +131,9 @@ class LockstepDriver {
     if (out.decided && !config_.fixed_command) {
       const behaviors::DecisionRecord& r = ctl_->attacker().record();
       log_.publish(channels::kBehavior, to_message(r, 0));
-      if (task_.kind != scenario::TaskSpec::Kind::kDribble) arrived_ = arrived_ || r.done;
+      if (task_.kind != scenario::TaskSpec::Kind::kDribble &&
+          task_.kind != scenario::TaskSpec::Kind::kBlock)
+        arrived_ = arrived_ || r.done;
       if (ctl_->attacker().localiser().enabled()) judge_pose(r.pose, now);
     }
     if (out.decided && opt_.record_samples) record(js, now, out.decided_command);
@@ -169,6 +178,25 @@ class LockstepDriver {
       loc_.recovery_s = static_cast<double>(now) * 1e-6 - kidnapped_at;
   }
 
+  // The block task's shot: in the own goal (the field is symmetric: the opponent goal's test
+  // on the ball turned half round), out of play, or at rest for task.rest_s.
+  void judge_shot(int64_t now) {
+    const sim::Truth& t = body_->truth();
+    const sim::WorldSpec& w = body_->world().spec();
+    const double r = w.ball.radius_m;
+    if (sim::ball_in_goal(w.field, r, sim::Vec3(-t.ball.x(), -t.ball.y(), t.ball.z()))) {
+      conceded_ = arrived_ = true;
+      return;
+    }
+    if (sim::ball_out_of_play(w.field, r, t.ball)) arrived_ = true;
+    if (t.ball_velocity.head<2>().norm() >= task_.rest_speed_m_s) {
+      rest_since_us_ = -1;
+      return;
+    }
+    if (rest_since_us_ < 0) rest_since_us_ = now;
+    if (static_cast<double>(now - rest_since_us_) * 1e-6 >= task_.rest_s) arrived_ = true;
+  }
+
   void record(const joint_state_t& js, int64_t now, gait::StepCommand command) {
     const sim::Truth& t = body_->truth();
     StepSample s;
@@ -206,7 +234,8 @@ class LockstepDriver {
   const SimBody* body_ = nullptr;
   std::optional<behaviors::VisionFrame> pending_;
   std::vector<StepSample> samples_;
-  bool arrived_ = false;
+  bool arrived_ = false, conceded_ = false;
+  int64_t rest_since_us_ = -1;  // block: the ball slower than task.rest_speed since
   double ball_target_min_m_ = -1;
   int64_t nonfinite_targets_ = 0;
   std::vector<double> loc_err_, loc_heading_err_;
@@ -243,6 +272,7 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
   res.tick_p99_us = static_cast<double>(tick_ns.percentile(0.99)) * 1e-3;
   res.tick_max_us = static_cast<double>(tick_ns.max_ns()) * 1e-3;
   res.arrived = driver.arrived();
+  res.conceded = driver.conceded();
   res.ball_to_target_min_m = driver.ball_to_target_min_m();
   res.steps = driver.controller().decisions();
   res.samples = std::move(driver.samples());

@@ -108,6 +108,8 @@ vision_t to_message(const behaviors::VisionFrame& v) noexcept {
 behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) noexcept {
   behavior_t m{};
   m.utime = r.utime;
+  static_assert(behaviors::kNumStates == behavior_t::NUM_STATES,
+                "behavior_t names every state of the FSM");
   m.state = static_cast<int8_t>(r.state);
   m.previous_state = static_cast<int8_t>(r.previous);
   m.transitions = r.transitions;

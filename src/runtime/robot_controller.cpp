@@ -38,9 +38,9 @@ void RobotController::guard_tilt(const std::array<double, 3>& a) noexcept {
 }
 
 RobotController::RobotController(const RobotConfig& config, const behaviors::ApproachBall& approach,
-                                 const behaviors::ApproachBall* dribble) noexcept
+                                 const behaviors::ApproachBall* task_flc) noexcept
     : config_(config),
-      attacker_(config.behavior, approach, dribble),
+      attacker_(config.behavior, approach, task_flc),
       delay_(config.delay_steps),
       motion_(config.motion) {}
 

@@ -25,6 +25,7 @@ SimBody::SimBody(const scenario::Scenario& sc, const sim::RobotDescription& robo
                         : static_cast<int64_t>(std::llround(sc.faults.kidnap_at_s * 1e6))),
       kidnap_to_{sc.faults.kidnap_x_m, sc.faults.kidnap_y_m, sc.faults.kidnap_heading_rad} {
   world_->reset(sc.robot, stance, sc.ball);
+  if (sc.ball_velocity.squaredNorm() > 0) world_->kick_ball(sc.ball_velocity);  // a shot
   targets_ = stance;
   result_.start = truth_ = world_->truth();
   heading_ = HeadingUnwrap(result_.start.heading_rad);

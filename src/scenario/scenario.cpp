@@ -50,6 +50,8 @@ const char* to_string(TaskSpec::Kind k) {
       return "approach";
     case TaskSpec::Kind::kDribble:
       return "dribble";
+    case TaskSpec::Kind::kBlock:
+      return "block";
   }
   return "?";
 }
@@ -198,6 +200,8 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
       .table("ball", Schema()
                          .number("x_mm", s.ball.x(), -1e4, 1e4, "mm", kMm)
                          .number("y_mm", s.ball.y(), -1e4, 1e4, "mm", kMm)
+                         .number("vx_mm_s", s.ball_velocity.x(), -1e4, 1e4, "mm/s", kMm)
+                         .number("vy_mm_s", s.ball_velocity.y(), -1e4, 1e4, "mm/s", kMm)
                          .number("radius_m", b.radius_m, 0.01, 0.5, "m")
                          .number("mass_kg", b.mass_kg, 0.001, 5, "kg")
                          .number("ground_friction", b.ground_friction, 0, 10)
@@ -240,7 +244,8 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                                  {{"walk", TaskSpec::Kind::kWalk},
                                   {"attack", TaskSpec::Kind::kAttack},
                                   {"approach", TaskSpec::Kind::kApproach},
-                                  {"dribble", TaskSpec::Kind::kDribble}})
+                                  {"dribble", TaskSpec::Kind::kDribble},
+                                  {"block", TaskSpec::Kind::kBlock}})
                          .integer("max_steps", k.max_steps, 0, 100000)
                          .path("flc", k.flc_path, base_dir)
                          .integer("delay_steps", k.delay_steps, 0, 8)
@@ -252,7 +257,9 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                          .number("target_x_mm", k.target_x_m, -1e4, 1e4, "mm", kMm)
                          .number("target_y_mm", k.target_y_m, -1e4, 1e4, "mm", kMm)
                          .number("target_radius_mm", k.target_radius_m, 1, 1e4, "mm", kMm)
-                         .path("dribble_flc", k.dribble_flc_path, base_dir))
+                         .path("dribble_flc", k.dribble_flc_path, base_dir)
+                         .number("rest_speed_mm_s", k.rest_speed_m_s, 0, 1e4, "mm/s", kMm)
+                         .number("rest_s", k.rest_s, 0, 60, "s"))
       .table("payoff", Schema()
                            .choice("form", w.form,
                                    {{"paper", PayoffSpec::Form::kPaper},
@@ -358,7 +365,9 @@ runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotCo
   runtime::RobotConfig c = base;
   c.behavior.task = s.task.kind == TaskSpec::Kind::kApproach  ? behaviors::Task::kApproach
                     : s.task.kind == TaskSpec::Kind::kDribble ? behaviors::Task::kDribble
+                    : s.task.kind == TaskSpec::Kind::kBlock   ? behaviors::Task::kBlock
                                                               : behaviors::Task::kAttack;
+  if (s.task.kind == TaskSpec::Kind::kBlock) c.behavior.head.scan_far_first = true;  // a goalie
   c.behavior.dribble_target_x_m = s.task.target_x_m;
   c.behavior.dribble_target_y_m = s.task.target_y_m;
   c.behavior.map.focal_px = s.camera.focal_px;

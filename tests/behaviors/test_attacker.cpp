@@ -362,6 +362,69 @@ TEST(Attacker, GlancesAtALandmarkForThePoseWhenNoneHasBeenSeenForAWhile) {
   EXPECT_EQ(run_glances(AttackerParams{}, kFarBall, false, 20).glances, 0);
 }
 
+// The block task (the goalie): the ball rolls in the body frame (the robot standing still)
+// from `ball` at `v`, an exact camera at the head's targets every 4 ticks; the decisions.
+std::vector<AttackerOutput> block_run(const Eigen::Vector2d& ball, const Eigen::Vector2d& v,
+                                      int steps, State* state = nullptr,
+                                      FlcInputs* last_inputs = nullptr) {
+  AttackerParams p;
+  p.task = Task::kBlock;
+  p.head.scan_far_first = true;
+  Attacker a(p, shipped_flc(QF_SOURCE_DIR "/config/block.fll"));
+  std::vector<AttackerOutput> out;
+  for (int64_t tick = 0; tick < 48 * steps; ++tick) {
+    const double t = static_cast<double>(tick) * 0.008;
+    const Eigen::Vector2d b = ball + v * t;
+    AttackerInput in;
+    in.utime = tick * 8000;
+    in.decide = tick % 48 == 0;
+    if (tick % 4 == 0) {
+      const HeadAngles h = a.head_targets();
+      VisionFrame f = test::see(p.map, h, {b.x(), b.y(), p.map.ball_z_m});
+      // What the camera's field of view (57 x 45 deg) would show.
+      f.ball_seen = std::fabs(f.ball.bearing_rad) < 0.5 && std::fabs(f.ball.elevation_rad) < 0.39;
+      f.frame = static_cast<int32_t>(tick / 4);
+      in.vision = f;
+    }
+    const AttackerOutput o = a.step(in);
+    if (o.decided) out.push_back(o);
+  }
+  if (state) *state = a.state();
+  if (last_inputs) *last_inputs = a.record().flc;
+  return out;
+}
+
+TEST(Attacker, TheGoalieStepsIntoTheBallsPathAndStandsWhileItLooks) {
+  // Rolling at 1 m/s from 3 m out, to pass 0.3 m to the robot's left: once the velocity is
+  // known, side steps to the left.
+  State state{};
+  FlcInputs in;
+  std::vector<AttackerOutput> d = block_run({3.0, 0.4}, {-1.0, -0.033}, 5, &state, &in);
+  EXPECT_EQ(state, State::kBlock);
+  EXPECT_EQ(d.back().command, StepCommand::kSideLeft);
+  EXPECT_NEAR(in.theta_deg, 300, 30);                            // cross, mm: where it will pass
+  EXPECT_NEAR(in.ball_px, (3.0 - 1.0 * 4 * 0.384) / 1.0, 0.15);  // time to the robot's line, s
+  // The mirror image: to the right.
+  d = block_run({3.0, -0.4}, {-1.0, 0.033}, 5, &state);
+  EXPECT_EQ(d.back().command, StepCommand::kSideRight);
+  // Straight at it: it stays.
+  d = block_run({3.0, 0.0}, {-1.0, 0.0}, 5, &state);
+  EXPECT_EQ(d.back().command, StepCommand::kStop);
+  // A ball lying still in the middle distance, off to the left: line up with it; right in
+  // front, close (found by the near sweep, after the far one's 3 s; at 0.35-0.45 m a still
+  // ball lies between the two sweeps' views): clear it.
+  d = block_run({1.0, 0.5}, {0, 0}, 4, &state, &in);
+  EXPECT_EQ(in.ball_px, BlockParams{}.never_s);
+  EXPECT_EQ(d.back().command, StepCommand::kSideLeft);
+  d = block_run({0.28, 0.0}, {0, 0}, 14);
+  EXPECT_EQ(d.back().command, StepCommand::kMoveForward);
+  // Never a ball in view: it scans, standing where it is (the attacker would turn after 4 s).
+  d = block_run({-3.0, 0.0}, {0, 0}, 16, &state);
+  EXPECT_EQ(state, State::kLookForBall);
+  for (const AttackerOutput& o : d)
+    EXPECT_EQ(o.command, StepCommand::kStop);
+}
+
 TEST(Attacker, HeadTargetsMoveAtABoundedRate) {
   Rig r;
   HeadAngles prev = r.attacker.head_targets();

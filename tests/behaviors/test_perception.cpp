@@ -211,5 +211,90 @@ TEST(LocalMap, PredictedBallSizeMatchesTheObservedOne) {
   EXPECT_NEAR(m.ball_px(), v.ball_px, 1e-9);
 }
 
+// A ball rolling over the ground at (vx, vy), world frame, seen at 30 frames/s by a body that
+// walks and turns at (speed, turn); the exposures exact, the head on the ball.
+struct Rolling {
+  Eigen::Vector2d ball, v;  // world frame
+  double body_speed = 0, body_turn = 0;
+};
+LocalMap watch(const LocalMapParams& p, const Rolling& r, int frames,
+               Eigen::Vector2d* ball_now = nullptr, double* heading_now = nullptr) {
+  LocalMap m(p);
+  Eigen::Vector2d body(0, 0);
+  double heading = 0;
+  const double dt = 1.0 / 30;
+  for (int i = 0; i < frames; ++i) {
+    const Eigen::Vector2d b = r.ball + r.v * (i * dt);
+    const Eigen::Vector2d rel = Eigen::Rotation2Dd(-heading) * (b - body);
+    const Eigen::Vector3d ball(rel.x(), rel.y(), p.ball_z_m);
+    const Eigen::Vector3d d = ball - test::camera_in_body(p.head, {});
+    VisionFrame v = test::see(
+        p, point_head({std::atan2(d.y(), d.x()), std::atan2(d.z(), d.head<2>().norm())}, 0), ball);
+    v.frame = i;
+    m.observe(v);
+    // The body moves on: forward along its heading and turning; the map carried along.
+    const Odometry o{r.body_speed * dt, 0, r.body_turn * dt};
+    body += Eigen::Rotation2Dd(heading) * Eigen::Vector2d(o.dx_m, 0);
+    heading += o.dtheta_rad;
+    m.propagate(o, dt);
+  }
+  if (ball_now) *ball_now = Eigen::Rotation2Dd(-heading) * (r.ball + r.v * (frames * dt) - body);
+  if (heading_now) *heading_now = heading;
+  return m;
+}
+
+TEST(LocalMap, TheBallsVelocityFromItsSightingsTheBodysMotionTakenOut) {
+  const LocalMapParams p;
+  // Rolling at the robot from 2 m, slightly across; the robot standing.
+  {
+    Eigen::Vector2d now;
+    const LocalMap m = watch(p, {{2.0, 0.5}, {-1.0, -0.2}}, 20, &now);
+    const BallMotion b = m.ball_motion();
+    ASSERT_TRUE(b.known);
+    EXPECT_NEAR(b.vx_m_s, -1.0, 1e-6);
+    EXPECT_NEAR(b.vy_m_s, -0.2, 1e-6);
+    // The fit's line at now: where the ball is now (it rolled on 1/30 s since its last
+    // sighting).
+    EXPECT_NEAR(b.x_m, now.x(), 1e-6);
+    EXPECT_NEAR(b.y_m, now.y(), 1e-6);
+  }
+  // A ball at rest seen by a robot walking and turning: no velocity over the ground.
+  {
+    const LocalMap m = watch(p, {{1.5, -0.3}, {0, 0}, 0.15, 0.5}, 20);
+    const BallMotion b = m.ball_motion();
+    ASSERT_TRUE(b.known);
+    EXPECT_NEAR(b.vx_m_s, 0, 1e-6);
+    EXPECT_NEAR(b.vy_m_s, 0, 1e-6);
+  }
+  // The same rolling ball seen by a turning robot: the velocity in the body frame of now.
+  {
+    double heading = 0;
+    const LocalMap m = watch(p, {{2.0, 0.5}, {-1.0, -0.2}, 0, 0.8}, 15, nullptr, &heading);
+    const Eigen::Vector2d v = Eigen::Rotation2Dd(-heading) * Eigen::Vector2d(-1.0, -0.2);
+    const BallMotion b = m.ball_motion();
+    ASSERT_TRUE(b.known);
+    EXPECT_NEAR(b.vx_m_s, v.x(), 1e-6);
+    EXPECT_NEAR(b.vy_m_s, v.y(), 1e-6);
+  }
+}
+
+TEST(LocalMap, TheBallsVelocityIsUnknownFromTooFewOrTooOldSightings) {
+  LocalMapParams p;
+  EXPECT_FALSE(LocalMap(p).ball_motion().known);
+  // Five sightings (fewer than velocity_min_sightings = 6), then six within 0.17 s (shorter
+  // than velocity_min_span_s = 0.25 s), then enough.
+  EXPECT_FALSE(watch(p, {{2.0, 0.5}, {-1.0, 0}}, 5).ball_motion().known);
+  EXPECT_FALSE(watch(p, {{2.0, 0.5}, {-1.0, 0}}, 6).ball_motion().known);
+  EXPECT_TRUE(watch(p, {{2.0, 0.5}, {-1.0, 0}}, 9).ball_motion().known);
+  // Sightings older than the window do not count: 20 frames, then 1 s unseen.
+  LocalMap m = watch(p, {{2.0, 0.5}, {-1.0, 0}}, 20);
+  ASSERT_TRUE(m.ball_motion().known);
+  m.propagate({}, 1.0);
+  EXPECT_FALSE(m.ball_motion().known);
+  EXPECT_EQ(m.ball_motion().sightings, 0);
+  m.reset();
+  EXPECT_EQ(m.ball_motion().sightings, 0);
+}
+
 }  // namespace
 }  // namespace quadfuzz::behaviors

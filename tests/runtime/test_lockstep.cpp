@@ -144,7 +144,7 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   const RobotConfig c = scenario::controller_config(*s.scenario);
   RunOptions o;
   o.record_samples = true;
-  o.dribble = &dribble;
+  o.task_flc = &dribble;
   const RunResult r = run_lockstep(*s.scenario, *robot.robot, c, approach, o);
   EXPECT_TRUE(r.success);
   EXPECT_TRUE(r.arrived);
@@ -168,6 +168,47 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   EXPECT_FALSE(n.success);
   for (const StepSample& x : n.samples)
     EXPECT_NE(x.state, behaviors::State::kDribble);
+}
+
+// Task "block" from its scenario (config/block.toml): a shot rolls from 3 m out to pass
+// 0.15 m to the goalie's left, into the goal. The Block FLC (config/block.fll) steps into its
+// path and keeps it out; the same robot with every rule STOP (config/block_stand.fll) lets
+// it in; with the robot out of the way it goes in too (the shot is one that scores).
+TEST(Lockstep, TheBlockScenariosGoalieKeepsTheShotOutStandingItDoesNot) {
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/block.toml", "");
+  ASSERT_TRUE(s.scenario) << s.errors.at(0);
+  auto robot = sim::load_robot(s.scenario->model_path);
+  ASSERT_TRUE(robot.robot);
+  auto flc = [](const std::string& path) {
+    auto f = fuzzy::read_fll_file(path);
+    EXPECT_TRUE(f.spec) << path;
+    return *behaviors::ApproachBall::build(*f.spec, nullptr);
+  };
+  const RobotConfig c = scenario::controller_config(*s.scenario);
+  RunOptions o;
+  o.record_samples = true;
+  const RunResult r = run_lockstep(*s.scenario, *robot.robot, c, flc(s.scenario->task.flc_path), o);
+  EXPECT_TRUE(r.success);
+  EXPECT_TRUE(r.arrived);  // the shot is over: the ball at rest or out, not in
+  EXPECT_FALSE(r.conceded);
+  EXPECT_FALSE(r.fell);
+  int blocking = 0, side_left = 0;
+  for (const StepSample& x : r.samples) {
+    blocking += x.state == behaviors::State::kBlock;
+    side_left += x.command == gait::StepCommand::kSideLeft;
+  }
+  EXPECT_GE(blocking, 3);
+  EXPECT_GE(side_left, 2);
+  EXPECT_GT(r.end.body.translation().y(), 0.05);  // it moved left, into the ball's path
+
+  const RunResult n =
+      run_lockstep(*s.scenario, *robot.robot, c, flc(QF_SOURCE_DIR "/config/block_stand.fll"), o);
+  EXPECT_TRUE(n.conceded);
+  EXPECT_FALSE(n.success);
+  EXPECT_TRUE(n.arrived);
+  scenario::Scenario away = *s.scenario;
+  away.robot = {0.0, 1.5, 0.0};
+  EXPECT_TRUE(run_lockstep(away, *robot.robot, c, flc(s.scenario->task.flc_path), o).conceded);
 }
 
 TEST(Lockstep, WithTheHandCraftedFlcTheAttackerPassesThroughAllFourStates) {

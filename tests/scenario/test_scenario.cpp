@@ -73,7 +73,8 @@ TEST(Scenario, EveryBadKeyIsReportedNotOnlyTheFirst) {
   EXPECT_EQ(r.errors[0].rfind("s.toml:3: camera.focal: unknown key", 0), 0u) << r.errors[0];
   EXPECT_EQ(r.errors[1], "s.toml:2: camera.rate_hz: expected a number in [1, 1000] Hz");
   EXPECT_EQ(r.errors[2],
-            "s.toml:5: task.kind: expected \"walk\", \"attack\", \"approach\" or \"dribble\"");
+            "s.toml:5: task.kind: expected \"walk\", \"attack\", \"approach\", \"dribble\" or "
+            "\"block\"");
   EXPECT_EQ(parse("camera = 3\n").errors.at(0), "s.toml:1: camera: expected a table ([camera])");
 }
 
@@ -98,6 +99,28 @@ TEST(Scenario, ADribbleNamesItsTargetAndItsFlc) {
   EXPECT_EQ(c.behavior.task, behaviors::Task::kDribble);
   EXPECT_DOUBLE_EQ(c.behavior.dribble_target_x_m, 1.5);
   EXPECT_DOUBLE_EQ(c.behavior.dribble_target_y_m, -0.4);
+}
+
+TEST(Scenario, ABlockIsAShotRollingAtTheGoalieWithItsEndAndItsHead) {
+  auto first = [](const ScenarioLoad& r) { return r.errors.empty() ? std::string() : r.errors[0]; };
+  EXPECT_EQ(first(parse("[ball]\nvx_mm_s = 2e4\n")),
+            "s.toml:2: ball.vx_mm_s: expected a number in [-10000, 10000] mm/s");
+  EXPECT_EQ(first(parse("[task]\nkind = \"block\"\nrest_s = -1\n")),
+            "s.toml:3: task.rest_s: expected a number in [0, 60] s");
+  const auto r = parse(
+      "[ball]\nx_mm = 300\nvx_mm_s = -1452\nvy_mm_s = -169\n[task]\nkind = \"block\"\n"
+      "rest_speed_mm_s = 20\nrest_s = 1\n");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  EXPECT_EQ(r.scenario->task.kind, TaskSpec::Kind::kBlock);
+  EXPECT_STREQ(to_string(r.scenario->task.kind), "block");
+  EXPECT_DOUBLE_EQ(r.scenario->ball_velocity.x(), -1.452);
+  EXPECT_DOUBLE_EQ(r.scenario->ball_velocity.y(), -0.169);
+  EXPECT_DOUBLE_EQ(r.scenario->task.rest_speed_m_s, 0.02);
+  EXPECT_DOUBLE_EQ(r.scenario->task.rest_s, 1);
+  const runtime::RobotConfig c = controller_config(*r.scenario, {});
+  EXPECT_EQ(c.behavior.task, behaviors::Task::kBlock);
+  EXPECT_TRUE(c.behavior.head.scan_far_first);  // a goalie looks out for the shot first
+  EXPECT_FALSE(controller_config(*parse("").scenario, {}).behavior.head.scan_far_first);
 }
 
 TEST(Scenario, FileUnitsBecomeTheCodesUnits) {

@@ -25,16 +25,18 @@ enum class State : int8_t {
   kApproachBall = 1,
   kAlignToGoal = 2,
   kKick = 3,
-  kDribble = 4
+  kDribble = 4,
+  kBlock = 5
 };
-inline constexpr int kNumStates = 5;
+inline constexpr int kNumStates = 6;
 const char* to_string(State s) noexcept;
 
 /// What the attacker is for: the whole play (score), only the approach of the paper's
 /// FLC experiments (reach the ball facing the goal; done when the FLC says STOP there), or
 /// dribbling the ball to a point on the pitch (LookForBall -> ApproachBall -> Dribble, the
-/// approach's alpha then the target's direction from the pose: docs/behaviours.md).
-enum class Task : uint8_t { kAttack, kApproach, kDribble };
+/// approach's alpha then the target's direction from the pose: docs/behaviours.md), or
+/// keeping a shot out of the own goal (the goalie: LookForBall, standing, -> Block).
+enum class Task : uint8_t { kAttack, kApproach, kDribble, kBlock };
 
 struct AttackerParams {
   Task task = Task::kAttack;
@@ -70,6 +72,7 @@ struct AttackerParams {
   double landmark_glance_beyond_m = 0.8;
   double landmark_glance_max_s = 0.6;
   double dribble_target_x_m = 2.0, dribble_target_y_m = 0;  // Task::kDribble, field frame
+  BlockParams block;                                        // Task::kBlock's inputs
   LookForBall::Params look;
   AlignToGoal::Params align;
   Kick::Params kick;
@@ -124,10 +127,12 @@ struct AttackerOutput {
 class Attacker {
  public:
   static constexpr int kTransitionLog = 16;
-  /// `dribble`: the Dribble FLC (of the approach's form), needed by Task::kDribble; without
-  /// one that task never leaves ApproachBall.
+  /// `approach`: the approach FLC -- in Task::kBlock the Block FLC (the task has no approach).
+  /// `task_flc`: the task's second FLC (three inputs, one-step commands): the Dribble FLC for
+  /// Task::kDribble (without one that task never leaves ApproachBall); copied, ignored by the
+  /// other tasks.
   Attacker(const AttackerParams& p, const ApproachBall& approach,
-           const ApproachBall* dribble = nullptr) noexcept;
+           const ApproachBall* task_flc = nullptr) noexcept;
   AttackerOutput step(const AttackerInput& in) noexcept;
   /// A restart (a kick-off: the referee put the robot on its place): the pose believed is
   /// (x, y, heading) give or take 0.1 m and 0.1 rad, the map forgets the ball and the goal,
@@ -153,7 +158,7 @@ class Attacker {
   /// The state for this decision, from the decision's FLC inputs (inputs()).
   State next_state(State s, const FlcInputs& in) const noexcept;
   /// The FLC's inputs: the map's, with alpha toward the dribble target (by `pose`) in
-  /// Task::kDribble.
+  /// Task::kDribble, the Block FLC's (block_inputs) in Task::kBlock.
   FlcInputs inputs(const localisation::PoseEstimate& pose) const noexcept;
   void enter(State s, int64_t utime) noexcept;
   HeadMode head_mode(HeadMode wanted, int64_t utime) noexcept;
@@ -165,7 +170,7 @@ class Attacker {
   HeadController head_;
   LookForBall look_;
   ApproachBall approach_;
-  std::optional<ApproachBall> dribble_;
+  std::optional<ApproachBall> task_flc_;  // Dribble's
   AlignToGoal align_;
   Kick kick_;
   State state_ = State::kLookForBall, previous_ = State::kLookForBall;

@@ -111,6 +111,23 @@ class AlignToGoal {
   Params p_;
 };
 
+/// Block (the goalie's save): the Block FLC's three inputs, from the map's ball and its
+/// motion (LocalMap::ball_motion), in the FLC's units, in this order:
+///   cross  where the ball's path crosses the robot's frontal line (body x = 0), mm, + left;
+///          the ball's lateral place now when it is not coming (or its motion is unknown)
+///   time   until it gets there, s; `never_s` when it is not coming
+///   dist   the ball's distance, mm
+/// A ball "comes" when it closes faster than `min_closing_m_s` along the body's x.
+struct BlockParams {
+  double min_closing_m_s = 0.12;
+  double never_s = 10;
+  double max_cross_m = 2.0;  // |cross| clamped to this
+  friend bool operator==(const BlockParams&, const BlockParams&) = default;
+};
+/// The Block FLC's inputs carried in FlcInputs' three slots: theta_deg = cross (mm),
+/// ball_px = time (s), alpha_deg = dist (mm) -- the order of the FLL file's inputs.
+FlcInputs block_inputs(const LocalMap& map, const BlockParams& p = {}) noexcept;
+
 /// Kick: a fast-walk kick -- full speed into the ball, steering to keep it centred.
 struct KickParams {
   double steer_deg = 12;  // steer (LF/RF) when the ball is further off centre

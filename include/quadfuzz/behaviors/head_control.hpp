@@ -21,6 +21,9 @@ struct HeadParams {
   double max_rate_rad_s = 1.5;  // slew limit: faster head swings (4 rad/s) tip the robot in ODE
   double min_tilt_rad = -1.35, max_tilt_rad = 0.05;  // the joints' ranges (docs/architecture.md §7)
   double max_pan_rad = 1.6;
+  // The scan's first sweep the far one, from the centre out (a goalie looking for a shot
+  // coming; the attacker looks near its paws first).
+  bool scan_far_first = false;
   friend bool operator==(const HeadParams&, const HeadParams&) = default;
 };
 

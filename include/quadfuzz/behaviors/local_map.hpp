@@ -4,6 +4,7 @@
 // Fixed-size state; every function noexcept and allocation-free.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "quadfuzz/behaviors/perception.hpp"
@@ -19,6 +20,11 @@ struct LocalMapParams {
   double ball_forget_s = 4.0;   // older than this: the ball is unknown
   double goal_forget_s = 20.0;  // older than this: the goal is unknown
   double ball_z_m = -0.07;      // the ball's centre below the body centre: prior, m
+  // The ball's motion (ball_motion()): a straight-line fit over the raw sightings of the last
+  // velocity_window_s, known from velocity_min_sightings spanning velocity_min_span_s.
+  double velocity_window_s = 0.6;
+  int velocity_min_sightings = 6;
+  double velocity_min_span_s = 0.25;
   HeadGeometry head;
   friend bool operator==(const LocalMapParams&, const LocalMapParams&) = default;
 };
@@ -32,8 +38,19 @@ struct Landmark {
   double distance_m() const noexcept;
 };
 
+/// The ball's motion over the ground, body frame of now (m, m/s): where the fit puts it now
+/// and its velocity (the body's own motion taken out by the odometry).
+struct BallMotion {
+  bool known = false;
+  double x_m = 0, y_m = 0;
+  double vx_m_s = 0, vy_m_s = 0;
+  int sightings = 0;  // the fit's
+};
+
 class LocalMap {
  public:
+  /// The raw ball sightings kept for ball_motion() (at 30 frames/s, 0.8 s).
+  static constexpr int kSightings = 24;
   explicit LocalMap(const LocalMapParams& params = {}) noexcept
       : p_(params), ball_z_m_(params.ball_z_m) {}
   /// Frames are taken in the order of their numbers: one not newer than the last taken (a
@@ -56,6 +73,10 @@ class LocalMap {
   double ball_px() const noexcept;
   /// Direction of the remembered ball's centre from the camera (at `head`), body axes.
   Direction ball_from_camera(const HeadAngles& head) const noexcept;
+  /// The ball's velocity from its sightings (LocalMapParams::velocity_*): a least-squares
+  /// line through the raw positions of the window, each carried along the odometry like the
+  /// map. Unknown with too few sightings or too short a span (a ball just found).
+  BallMotion ball_motion() const noexcept;
   /// True if the ball was in the last valid exposure.
   bool ball_in_view() const noexcept { return ball_in_view_; }
   uint32_t rejected_frames() const noexcept { return rejected_; }
@@ -72,6 +93,13 @@ class LocalMap {
   uint32_t rejected_ = 0, stale_ = 0;
   bool have_frame_ = false;  // the sequence: the number of the last frame taken
   int32_t last_frame_ = 0;
+  // Raw ball sightings (body frame of now, and the clock then) for ball_motion(): a ring.
+  struct Sighting {
+    double x_m = 0, y_m = 0, t_s = 0;
+  };
+  std::array<Sighting, kSightings> sightings_{};
+  int num_sightings_ = 0, next_sighting_ = 0;
+  double clock_s_ = 0;  // the time propagated since the start
 };
 
 }  // namespace quadfuzz::behaviors

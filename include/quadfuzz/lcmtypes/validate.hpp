@@ -142,9 +142,9 @@ inline ValidationError validate(const behavior_t& m) noexcept {
   using namespace detail;
   if (m.utime < 0) return "behavior_t.utime: expected >= 0 microseconds";
   if (m.state < 0 || m.state >= behavior_t::NUM_STATES)
-    return "behavior_t.state: expected a state code 0..3";
+    return "behavior_t.state: expected a state code 0..5";
   if (m.previous_state < 0 || m.previous_state >= behavior_t::NUM_STATES)
-    return "behavior_t.previous_state: expected a state code 0..3";
+    return "behavior_t.previous_state: expected a state code 0..5";
   if (m.transitions < 0) return "behavior_t.transitions: expected >= 0";
   if (!finite(m.state_time_s) || m.state_time_s < 0)
     return "behavior_t.state_time_s: expected finite >= 0 s";

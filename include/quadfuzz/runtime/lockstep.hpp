@@ -69,9 +69,9 @@ struct RunOptions {
   // samples); none when empty.
   std::function<void(const RunResult&)> progress;
   double progress_every_s = 60;
-  // The Dribble FLC (scenario task "dribble"; not owned, may be null: that task then never
-  // dribbles).
-  const behaviors::ApproachBall* dribble = nullptr;
+  // The task's second FLC: the Dribble FLC (scenario task "dribble"; null: that task never
+  // dribbles). Not owned. (The block task's Block FLC is the run's `approach` FLC.)
+  const behaviors::ApproachBall* task_flc = nullptr;
 };
 
 struct RunResult {
@@ -79,7 +79,9 @@ struct RunResult {
   int32_t steps = 0;  // decisions taken
   bool scored = false, fell = false, arrived = false, success = false;
   // arrived: approach, the FLC said STOP at the ball; dribble, the ball came within the
-  // target's radius. Dribble: the ball's closest approach to the target, m (-1: other tasks).
+  // target's radius; block, the shot is over. Dribble: the ball's closest approach to the
+  // target, m (-1: other tasks).
+  bool conceded = false;  // block: the ball went into the own goal
   double ball_to_target_min_m = -1;
   sim::Truth start, end;
   double heading_change_rad = 0;
@@ -120,10 +122,11 @@ struct RunResult {
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 /// The task's verdict on a finished run: walk: did not fall; attack: scored; approach: did
 /// not fall and ended in the success region; dribble: the ball reached the target and the
-/// robot did not fall. Sets r.success.
+/// robot did not fall; block: the shot did not go in and the robot did not fall. Sets
+/// r.success.
 void judge(RunResult& r, const scenario::TaskSpec& task) noexcept;
 /// The task is over: scored (attack, unless task.kickoffs), arrived (approach; dribble: the
-/// ball reached the target) or fell (any but walk).
+/// ball reached the target; block: the shot is over) or fell (any but walk).
 bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept;
 
 /// Runs `scenario` with the controller until its time, its step budget or (with

@@ -65,9 +65,10 @@ struct RobotOutput {
 
 class RobotController {
  public:
-  /// `dribble`: the Dribble FLC for behaviors::Task::kDribble (copied; may be null).
+  /// `task_flc`: the task's second FLC, the Dribble FLC (behaviors::Attacker; copied; may be
+  /// null).
   RobotController(const RobotConfig& config, const behaviors::ApproachBall& approach,
-                  const behaviors::ApproachBall* dribble = nullptr) noexcept;
+                  const behaviors::ApproachBall* task_flc = nullptr) noexcept;
   RobotOutput step(const RobotInput& in) noexcept;
   /// Team play (a match): every decision goes through the team layer, which keeps the
   /// attacker's command when it attacks and gives its role's otherwise. Not owned; null: the

@@ -12,9 +12,10 @@
 //   [field]   preset = "legged2005"
 //   [robot]   x_mm = -1800.0  y_mm = 680.0  heading_deg = 80.0
 //   [ball]    x_mm = 1200.0  y_mm = -300.0  radius_m, mass_kg, ground_friction, ...
+//             vx_mm_s, vy_mm_s (rolling at the start: a shot; 0 by default)
 //   [physics] step_s, quickstep_iterations, erp, cfm, paw_friction, servo_gain_1_s, ...
 //   [camera]  rate_hz, focal_px, ball_px_sigma_rel, bearing_sigma_rad, ball_dropout, ...
-//   [task]    kind = "attack" | "approach" | "walk",  max_steps = 150,
+//   [task]    kind = "attack" | "approach" | "walk" | "dribble" | "block",  max_steps = 150,
 //             flc = "approach_ball.fll" (relative to the file), delay_steps = 1,
 //             success_dist_mm, success_theta_deg, success_alpha_deg (approach),
 //             unknown_goal_alpha_deg (the FLC's alpha before the goal is seen; absent:
@@ -71,7 +72,7 @@ const char* to_string(PayoffSpec::Form f);
 /// What the controller is to do in the scenario, and when a run has succeeded. Plain data:
 /// the runners interpret it (the simulator itself does not).
 struct TaskSpec {
-  enum class Kind { kWalk, kAttack, kApproach, kDribble } kind = Kind::kWalk;
+  enum class Kind { kWalk, kAttack, kApproach, kDribble, kBlock } kind = Kind::kWalk;
   int max_steps = 0;     // decisions (one per step); 0: bounded by `seconds` only
   std::string flc_path;  // the approach-ball FLC (resolved); empty: none given
   int delay_steps = 1;   // the one-step actuation delay
@@ -93,6 +94,11 @@ struct TaskSpec {
   // centre comes within target_radius of it; dribble_flc: the Dribble FLC (resolved).
   double target_x_m = 2.0, target_y_m = 0, target_radius_m = 0.3;
   std::string dribble_flc_path;
+  // kBlock: keep the shot (the ball rolling at the start, [ball] vx_mm_s, vy_mm_s) out of the
+  // own goal (at -x); the shot is over when the ball is in that goal, out of play, or has
+  // rolled slower than rest_speed for rest_s; success when it did not go in and the robot
+  // did not fall. The task's FLC (`flc`) is the Block FLC (behaviors::block_inputs).
+  double rest_speed_m_s = 0.03, rest_s = 0.5;
   PayoffSpec payoff;  // [payoff]
 };
 const char* to_string(TaskSpec::Kind k);
@@ -148,6 +154,7 @@ struct Scenario {
   sim::CameraSpec camera;
   sim::RobotPose2D robot;  // field frame, SI
   sim::Vec3 ball = sim::Vec3(1, 0, 0);
+  sim::Vec3 ball_velocity = sim::Vec3::Zero();  // rolling at the start (a shot), m/s, field frame
   double seconds = 10;
   TaskSpec task;
   FaultSpec faults;  // [faults]
