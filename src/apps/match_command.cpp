@@ -32,6 +32,7 @@ nlohmann::json robot_json(const match::RobotFigures& f) {
           {"unsticks", f.unsticks},
           {"falls", f.falls},
           {"goal_removals", f.goal_removals},
+          {"blocks", f.blocks},
           {"distance_m", f.distance_m},
           {"idle_max_s", f.idle_max_s},
           {"messages_heard", f.messages_heard},

@@ -306,6 +306,19 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         bx > pose.x_m)
       return attacking();
   }
+  if (r == Role::kGoalie && block_ && a.map().ball().known) {
+    // A shot coming at the goalie: the Block FLC steps into its path.
+    const FlcInputs in = block_inputs(a.map(), a.params().block);
+    if (in.ball_px < a.params().block.never_s) {
+      const Decision d = block_->decide(in);
+      if (block_->last().ok()) {
+        ++blocks_;
+        intention_ = Intention::kGoToBall;  // meeting it
+        at_place_ = false;
+        return d.command;
+      }
+    }
+  }
   double x = 0, y = 0;
   const bool ball = place(r, a, pose, utime, x, y);
   if (r == Role::kGoalie && ball) {

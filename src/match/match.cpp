@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "quadfuzz/config/toml_reader.hpp"
+#include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/lcmtypes/channels.hpp"
 #include "quadfuzz/lcmtypes/validate.hpp"
 #include "quadfuzz/match/game_controller.hpp"
@@ -69,13 +70,15 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
   std::string scenario_path;
   double delay_ms = m.radio.delay_s * 1e3, jitter_ms = m.radio.jitter_s * 1e3;
   double send_hz = 1 / m.radio.send_every_s;
-  auto team = [&](TeamSpec& t) {
+  std::array<std::string, 2> block_paths;
+  auto team = [&](TeamSpec& t, std::string& block_path) {
     return Schema()
         .custom("robots", numbers_reader(t.numbers, "legged2005"))
         .boolean("coordinated", t.coordinated)
         .number("supporter_x_mm", t.supporter_x_m, -3000, 3000, "mm", 1e-3)
         .number("avoid_ball_mm", t.avoid_ball_m, 0, 1000, "mm", 1e-3)
-        .number("defender_clear_mm", t.defender_clear_m, 0, 3000, "mm", 1e-3);
+        .number("defender_clear_mm", t.defender_clear_m, 0, 3000, "mm", 1e-3)
+        .path("goalie_block_flc", block_path, base_dir);
   };
   Schema root;
   root.integer("seed", m.seed, 0, INT64_MAX)
@@ -91,13 +94,27 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
                           .number("delay_ms", delay_ms, 0, 5000, "ms")
                           .number("jitter_ms", jitter_ms, 0, 5000, "ms")
                           .number("send_hz", send_hz, 0.1, 50, "Hz"))
-      .table("red", team(m.teams[kRed]))
-      .table("blue", team(m.teams[kBlue]));
+      .table("red", team(m.teams[kRed], block_paths[kRed]))
+      .table("blue", team(m.teams[kBlue], block_paths[kBlue]));
   out.errors = config::read_toml(text, source, root);
   if (scenario_path.empty())
     out.errors.push_back(source +
                          ": match.scenario: expected the scenario file the match is "
                          "played in (world, camera, controller)");
+  for (int t : {kRed, kBlue}) {
+    const std::string& path = block_paths[static_cast<size_t>(t)];
+    if (path.empty()) continue;
+    const std::string where = source + ": " + team_name(t) + ".goalie_block_flc: ";
+    const fuzzy::FllResult fll = fuzzy::read_fll_file(path);
+    for (const std::string& e : fll.errors)  // each names the file and the line
+      out.errors.push_back(where + e);
+    if (!fll.spec) continue;
+    std::vector<std::string> errors;
+    auto& block = m.teams[static_cast<size_t>(t)].goalie_block;
+    block = behaviors::ApproachBall::build(*fll.spec, &errors);
+    for (const std::string& e : errors)
+      out.errors.push_back(where + path + ": " + e);
+  }
   if (!out.errors.empty()) return out;
   scenario::ScenarioLoad sc = scenario::load_scenario(scenario_path, default_model);
   if (!sc.scenario) {
@@ -275,7 +292,8 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
       tp.send_every_s = spec.radio.send_every_s;
       tp.field_length_m = sc.world.field.length_m;
       tp.field_width_m = sc.world.field.width_m;
-      p.team_layer = std::make_unique<behaviors::TeamPlayer>(tp);
+      const auto& block = spec.teams[static_cast<size_t>(team)].goalie_block;
+      p.team_layer = std::make_unique<behaviors::TeamPlayer>(tp, block ? &*block : nullptr);
       p.ctl->set_team(p.team_layer.get());
       // Every robot's camera its own stream: the run's seed mixed with its index.
       p.camera = std::make_unique<sim::Camera>(
@@ -479,6 +497,7 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
     f.messages_rejected = ps[i].team_layer->model().rejected();
     f.falls = game.falls_of(static_cast<int>(i));
     f.goal_removals = game.goal_removals_of(static_cast<int>(i));
+    f.blocks = ps[i].team_layer->blocks();
     std::vector<double> e = ps[i].loc_err_m;
     if (!e.empty()) {
       std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());

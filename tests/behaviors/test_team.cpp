@@ -251,5 +251,46 @@ TEST(TeamPlayer, TheDefenderPlaysANearBallOnlyFromItsGoalsSide) {
   EXPECT_EQ(defender_decides(0.0, 0.0).second, Intention::kPosition);  // clearing off
 }
 
+// The goalie with a Block FLC: a shot rolling at it, to pass on its left, is met with side
+// steps (the FLC's command, not the walk to its place); the ball lying still in front of the
+// goal, it keeps to its place as before. Without a Block FLC it never steps for a shot.
+TEST(TeamPlayer, TheGoalieWithABlockFlcStepsIntoAShotsPath) {
+  auto r = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/block.fll");
+  ASSERT_TRUE(r.spec.has_value());
+  const ApproachBall block = *ApproachBall::build(*r.spec, nullptr);
+  const ApproachBall flc = hand_flc();
+  auto goalie_decides = [&](const Eigen::Vector2d& v, const ApproachBall* with) {
+    Attacker a(AttackerParams{}, flc);
+    a.restart(-2.45, 0, 0, 0);  // on its place, facing the field
+    const AttackerParams ap;
+    for (int k = 0; k < 40; ++k) {  // 40 frames at 30/s of a ball from (2.5, 0.6) m
+      const double t = k / 30.0;
+      AttackerInput in;
+      in.utime = static_cast<int64_t>(t * 1e6);
+      VisionFrame f = test::see(ap.map, a.head_targets(),
+                                Eigen::Vector3d(2.5 + v.x() * t, 0.6 + v.y() * t, -0.07));
+      f.utime = in.utime;
+      f.frame = k;
+      in.vision = f;
+      a.step(in);
+    }
+    TeamParams p;
+    p.number = 1;
+    TeamPlayer t(p, with);
+    const gait::StepCommand c = t.decide(a, gait::StepCommand::kMoveForward, 1400000);
+    EXPECT_EQ(t.role(), Role::kGoalie);
+    return std::make_pair(c, t.blocks());
+  };
+  // Coming at 1 m/s to pass 0.35 m to its left (0.6 - 0.1 x 2.5).
+  const auto [c, n] = goalie_decides({-1.0, -0.1}, &block);
+  EXPECT_EQ(c, gait::StepCommand::kSideLeft);
+  EXPECT_EQ(n, 1);
+  EXPECT_EQ(goalie_decides({-1.0, -0.1}, nullptr).second, 0);
+  // Lying still: not a shot, the place as before.
+  const auto [c0, n0] = goalie_decides({0, 0}, &block);
+  EXPECT_EQ(n0, 0);
+  EXPECT_EQ(c0, goalie_decides({0, 0}, nullptr).first);
+}
+
 }  // namespace
 }  // namespace quadfuzz::behaviors

@@ -44,6 +44,15 @@ TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
   EXPECT_TRUE(has(parse(head + "[radio]\nlos = 0.3\n"), "radio.los"));
   EXPECT_TRUE(has(parse("[match]\nseconds = 10\n"), "match.scenario: expected the scenario file"));
   EXPECT_TRUE(has(parse("[match]\nscenario = \"nothing.toml\"\n"), "nothing.toml: cannot open"));
+  // The goalie's Block FLC: read with the file, its problems named under the team's key.
+  EXPECT_TRUE(has(parse(head + "[red]\ngoalie_block_flc = \"none.fll\"\n"),
+                  "m.toml: red.goalie_block_flc: "));
+  EXPECT_TRUE(has(parse(head + "[red]\ngoalie_block_flc = \"none.fll\"\n"), "cannot open"));
+  const MatchLoad block = parse(head + "[red]\ngoalie_block_flc = \"block.fll\"\n");
+  ASSERT_TRUE(block.match) << (block.errors.empty() ? "" : block.errors[0]);
+  EXPECT_TRUE(block.match->teams[kRed].goalie_block.has_value());
+  EXPECT_FALSE(block.match->teams[kBlue].goalie_block.has_value());
+  EXPECT_FALSE(ok.match->teams[kRed].goalie_block.has_value());
 }
 
 TEST(Frames, BlueSeesTheFieldTurnedAndTurningTwiceIsTheIdentity) {

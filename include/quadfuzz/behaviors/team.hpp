@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "quadfuzz/behaviors/attacker.hpp"
 
@@ -127,7 +128,12 @@ double path_bearing(const Landmark& ball, double bearing_rad, double d_m,
 /// model and writes the messages it sends.
 class TeamPlayer {
  public:
-  explicit TeamPlayer(const TeamParams& p) noexcept : p_(p), model_(p) {}
+  /// `goalie_block`: the Block FLC (behaviors::block_inputs; copied; may be null) the goalie
+  /// plays while a shot comes at it; without one it keeps to its place.
+  explicit TeamPlayer(const TeamParams& p, const ApproachBall* goalie_block = nullptr) noexcept
+      : p_(p),
+        model_(p),
+        block_(goalie_block ? std::optional<ApproachBall>(*goalie_block) : std::nullopt) {}
   /// The command of this decision: the attacker's own when it attacks (or is not
   /// coordinated), its role's otherwise.
   gait::StepCommand decide(const Attacker& a, gait::StepCommand attacker_command,
@@ -150,6 +156,8 @@ class TeamPlayer {
   int32_t role_switches() const noexcept { return role_switches_; }
   /// Times a positioning role found itself stuck and backed off.
   int32_t unsticks() const noexcept { return unsticks_; }
+  /// The goalie's decisions taken by the Block FLC (a shot coming).
+  int32_t blocks() const noexcept { return blocks_; }
 
  private:
   Role default_role() const noexcept;
@@ -165,6 +173,8 @@ class TeamPlayer {
 
   TeamParams p_;
   TeamModel model_;
+  std::optional<ApproachBall> block_;
+  int32_t blocks_ = 0;
   Role role_ = Role::kAttacker;
   bool started_ = false;
   Intention intention_ = Intention::kSearch;

@@ -37,6 +37,9 @@ struct TeamSpec {
   double supporter_x_m = behaviors::TeamParams{}.supporter_x_m;  // its place along x from the ball
   double avoid_ball_m = behaviors::TeamParams{}.avoid_ball_m;    // 0: positioning walks through
   double defender_clear_m = behaviors::TeamParams{}.defender_clear_m;  // 0: never plays it
+  // The Block FLC the team's goalie plays while a shot comes at it (goalie_block_flc, read
+  // and checked with the file; none: the goalie keeps to its place).
+  std::optional<behaviors::ApproachBall> goalie_block;
 };
 
 struct RadioSpec {
@@ -119,6 +122,7 @@ struct RobotFigures {
   int32_t unsticks = 0;  // times it backed off, stuck on the way to its place
   int32_t falls = 0;
   int32_t goal_removals = 0;  // times the referee took it out of a goal
+  int32_t blocks = 0;         // the goalie's decisions by its Block FLC
   double distance_m = 0;      // walked
   // The longest stretch without moving 0.1 m or turning 15 deg while play was on, not counting
   // the time waiting at its place on purpose (Intention::kWait) or lying fallen.
