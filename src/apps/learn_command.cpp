@@ -245,9 +245,13 @@ void run_learn(const LearnOptions& o) {
   const Sources src = o.resume.empty() ? o.src : read_command_json(fs::path(dir) / "command.json");
   const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
   check_scenario_or_exit(kProgram, sc, src.scenario);
-  if (sc.task.kind != scenario::TaskSpec::Kind::kApproach)
+  const bool block = sc.task.kind == scenario::TaskSpec::Kind::kBlock;
+  if (sc.task.kind != scenario::TaskSpec::Kind::kApproach && !block)
     fail_and_exit(kProgram, {src.scenario + ": task.kind: expected \"approach\" (learning "
-                                            "learns the approach-ball FLC)"});
+                                            "learns the approach-ball FLC) or \"block\""});
+  if (block && (src.env != "ode" || (o.resume.empty() && o.stages != "params")))
+    fail_and_exit(kProgram, {src.scenario + ": task.kind: \"block\": its FLC's sets are learned "
+                                            "in ODE only (quadfuzz learn params --env ode)"});
   const std::unique_ptr<learning::Env> env = make_env(src, sc);
   if (src.env == "ode") {
     // ODE's trials in worker processes (one world each) or across MPI ranks; a record

@@ -92,6 +92,30 @@ std::vector<Start> random_starts(const sim::FieldSpec& field, int n, uint64_t se
   return out;
 }
 
+std::vector<Start> random_shots(const sim::FieldSpec& field, const sim::BallSpec& ball,
+                                double gravity_m_s2, int n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * uniform01(rng); };
+  const double decel = 5.0 / 7.0 * ball.rolling_friction * gravity_m_s2 / ball.radius_m;
+  const double line = -field.length_m / 2, mouth = field.goal_width_m / 2 - 0.07;
+  std::vector<Start> out;
+  for (int i = 0; i < n; ++i) {
+    Start s;
+    s.x_m = line + 0.25;
+    s.y_m = uniform(-0.1, 0.1);
+    s.heading_rad = uniform(-10, 10) * M_PI / 180;
+    s.ball_x_m = line + uniform(2.5, 4.0);
+    s.ball_y_m = uniform(-1.0, 1.0);
+    const double dx = line - s.ball_x_m, dy = uniform(-mouth, mouth) - s.ball_y_m;
+    const double d = std::hypot(dx, dy), end = uniform(0.25, 0.6);
+    const double v = std::sqrt(end * end + 2 * decel * d);
+    s.ball_vx_m_s = v * dx / d;
+    s.ball_vy_m_s = v * dy / d;
+    out.push_back(s);
+  }
+  return out;
+}
+
 double ball_px_at(const sim::CameraSpec& camera, double ball_radius_m, double distance_m) {
   return camera.focal_px * 2 * ball_radius_m / std::fmax(distance_m, ball_radius_m);
 }
@@ -100,6 +124,7 @@ scenario::Scenario at_start(const scenario::Scenario& scenario, const Start& s, 
   scenario::Scenario sc = scenario;
   sc.robot = {s.x_m, s.y_m, s.heading_rad};
   sc.ball = sim::Vec3(s.ball_x_m, s.ball_y_m, 0);
+  sc.ball_velocity = sim::Vec3(s.ball_vx_m_s, s.ball_vy_m_s, 0);
   sc.world.seed = seed;
   return sc;
 }
@@ -344,6 +369,11 @@ TrialResult trial_result(const runtime::RunResult& r, const scenario::Scenario& 
   res.sim_time_s = r.sim_time_s;
   res.final_state = r.last_record.state;  // the FSM's at its last decision
   finish(res, sc, r.end);
+  if (sc.task.kind == scenario::TaskSpec::Kind::kBlock) {
+    // The shot kept out (run_lockstep's verdict); no approach region to fall short of.
+    res.success = res.outcome.success = r.success;
+    res.outcome.dist_excess_mm = res.outcome.theta_excess_deg = res.outcome.alpha_excess_deg = 0;
+  }
   return res;
 }
 

@@ -114,8 +114,8 @@ LearningRun::LearningRun(const Env& env, const PayoffParams& payoff, const Learn
     e.push_back(s);
   throw_if_any(e);
   approach_of(initial_);
-  const sim::FieldSpec& field = env.scenario().world.field;
-  impl_->validation = random_trials(field, config_.validation_starts, derive(config_.seed, 1));
+  impl_->validation =
+      random_trials(env.scenario(), config_.validation_starts, derive(config_.seed, 1));
   GridBackupParams gp = config_.grid;
   gp.seed = derive(config_.seed, 3);
   gp.threads = config_.threads;
@@ -356,8 +356,8 @@ void LearningRun::run(const std::function<void(const GenerationRow&)>& on_genera
       // (fresh_fitness_starts) or the same for the whole run.
       const uint64_t set =
           config_.fresh_fitness_starts ? 1000 + static_cast<uint64_t>(m.ga->generation()) : 2;
-      const TrialSet trials = random_trials(env_->scenario().world.field, config_.fitness_starts,
-                                            derive(config_.seed, set));
+      const TrialSet trials =
+          random_trials(env_->scenario(), config_.fitness_starts, derive(config_.seed, set));
       const Env& env = *env_;
       const PayoffParams& pay = payoff_;
       // The whole generation's trials as one batch (on the threads, or in the worker

@@ -40,6 +40,15 @@ TrialSet random_trials(const sim::FieldSpec& field, int n, uint64_t seed) {
   return t;
 }
 
+TrialSet random_trials(const scenario::Scenario& sc, int n, uint64_t seed) {
+  if (sc.task.kind != scenario::TaskSpec::Kind::kBlock) return random_trials(sc.world.field, n, seed);
+  TrialSet t;
+  t.starts = random_shots(sc.world.field, sc.world.ball, sc.world.physics.gravity_m_s2, n, seed);
+  for (int i = 0; i < n; ++i)
+    t.seeds.push_back(seed * 1000003u + static_cast<uint64_t>(i));
+  return t;
+}
+
 behaviors::ApproachBall approach_of(const fuzzy::FlcSpec& flc) {
   std::vector<std::string> errors;
   auto a = behaviors::ApproachBall::build(flc, &errors);

@@ -76,8 +76,12 @@ add_test(NAME cli.learn_resume_without_a_run
 add_test(NAME cli.learn_needs_an_approach_scenario
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;learn;structure;--scenario;${PROJECT_SOURCE_DIR}/config/attacker.toml;--out;${CMAKE_CURRENT_BINARY_DIR}/learn_attack"
                  -DEXIT=2 "-DSTDERR_HAS=attacker.toml: task.kind: expected \"approach\"" -P ${cmp})
+add_test(NAME cli.learn_block_only_its_sets_in_ode
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;learn;all;--scenario;${PROJECT_SOURCE_DIR}/config/block.toml;--env;ode;--out;${CMAKE_CURRENT_BINARY_DIR}/learn_block"
+                 -DEXIT=2 "-DSTDERR_HAS=block.toml: task.kind: \"block\": its FLC's sets are learned in ODE only" -P ${cmp})
 set_tests_properties(cli.learn_resumes_to_the_same_result cli.learn_resume_without_a_run
-                     cli.learn_needs_an_approach_scenario PROPERTIES LABELS cli)
+                     cli.learn_needs_an_approach_scenario cli.learn_block_only_its_sets_in_ode
+                     PROPERTIES LABELS cli)
 
 # The controller's parameters from a file (config/robot.toml).
 add_test(NAME cli.robot_config_reaches_the_controller

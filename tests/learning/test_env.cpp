@@ -9,6 +9,7 @@
 
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/learning/env.hpp"
+#include "quadfuzz/learning/structure.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "quadfuzz/sim/world.hpp"
@@ -132,6 +133,67 @@ TEST(StepEnv, RejectsBadParams) {
   p = {};
   p.body_height_m = -1;
   EXPECT_THROW(StepEnv(g.scenario, g.model, g.config, p), std::invalid_argument);
+}
+
+// The block task's trials: shots from in front of the own goal that an empty goal concedes
+// (each path crosses the line inside the mouth, at 0.25-0.6 m/s by the rolling resistance),
+// the same for a seed; in ODE a trial's success is the run's (the shot kept out), and the
+// approach region's excesses do not enter its payoff.
+TEST(Env, TheBlockTasksShotsScoreIntoAnEmptyGoalAndTheOdeEnvJudgesTheSave) {
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/block.toml", "");
+  ASSERT_TRUE(s.scenario) << s.errors.at(0);
+  const scenario::Scenario& sc = *s.scenario;
+  const sim::FieldSpec& f = sc.world.field;
+  const std::vector<Start> shots = random_shots(f, sc.world.ball, 9.81, 50, 7);
+  ASSERT_EQ(shots.size(), 50u);
+  const double decel = 5.0 / 7.0 * sc.world.ball.rolling_friction * 9.81 / sc.world.ball.radius_m;
+  for (const Start& x : shots) {
+    const double line = -f.length_m / 2;
+    EXPECT_NEAR(x.x_m, line + 0.25, 1e-12);
+    EXPECT_LT(x.ball_vx_m_s, 0);
+    const double t = (line - x.ball_x_m) / x.ball_vx_m_s;  // along the straight path
+    EXPECT_LT(std::fabs(x.ball_y_m + x.ball_vy_m_s * t), f.goal_width_m / 2 - 0.07 + 1e-9);
+    const double v0 = std::hypot(x.ball_vx_m_s, x.ball_vy_m_s);
+    const double d = v0 * t, end = std::sqrt(v0 * v0 - 2 * decel * d);
+    EXPECT_GE(end, 0.25 - 1e-9);
+    EXPECT_LE(end, 0.6 + 1e-9);
+  }
+  const std::vector<Start> again = random_shots(f, sc.world.ball, 9.81, 50, 7);
+  EXPECT_EQ(again.back().ball_vy_m_s, shots.back().ball_vy_m_s);
+  EXPECT_EQ(random_trials(sc, 3, 7).starts.at(2).ball_vx_m_s, shots.at(2).ball_vx_m_s);
+
+  auto r = sim::load_robot(sc.model_path);
+  ASSERT_TRUE(r.robot);
+  auto fll = fuzzy::read_fll_file(sc.task.flc_path);
+  ASSERT_TRUE(fll.spec);
+  const auto block = behaviors::ApproachBall::build(*fll.spec, nullptr);
+  ASSERT_TRUE(block);
+  const OdeEnv env(sc, *r.robot, scenario::controller_config(sc));
+  // A shot from 3 m out along the pitch's axis to cross the goal line `across` m to the
+  // left, at 0.4 m/s.
+  auto shot = [&](double across) {
+    Start x;
+    x.x_m = -f.length_m / 2 + 0.25;
+    x.ball_x_m = -f.length_m / 2 + 3.0;
+    const double d = std::hypot(3.0, across), v = std::sqrt(0.16 + 2 * decel * d);
+    x.ball_vx_m_s = -v * 3.0 / d;
+    x.ball_vy_m_s = v * across / d;
+    return x;
+  };
+  const Start centre = shot(0);  // straight at the robot: kept out
+  const TrialResult kept = env.run(*block, centre, 1);
+  EXPECT_TRUE(kept.success);
+  EXPECT_TRUE(kept.outcome.success);
+  EXPECT_EQ(kept.outcome.dist_excess_mm + kept.outcome.theta_excess_deg +
+                kept.outcome.alpha_excess_deg,
+            0);
+  // 0.22 m to the robot's left at the goal line: the robot standing lets it in.
+  const Start wide = shot(0.22);
+  auto stand_fll = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/block_stand.fll");
+  ASSERT_TRUE(stand_fll.spec);
+  const TrialResult in = env.run(*behaviors::ApproachBall::build(*stand_fll.spec, nullptr), wide, 1);
+  EXPECT_FALSE(in.success);
+  EXPECT_FALSE(in.outcome.success);
 }
 
 }  // namespace

@@ -32,12 +32,20 @@ namespace quadfuzz::learning {
 /// Where a trial starts: the robot's pose and the ball, field frame, SI.
 struct Start {
   double x_m = 0, y_m = 0, heading_rad = 0, ball_x_m = 1, ball_y_m = 0;
+  double ball_vx_m_s = 0, ball_vy_m_s = 0;  // a shot (the block task): rolling at the start
 };
 
 /// `n` starts drawn uniformly on the field as tools/make-starts draws them (robot and ball
 /// 0.3 m inside the lines, the ball not in the last 0.3 m before the goal line, at least
 /// 0.5 m apart), from their own random stream: deterministic for a seed.
 std::vector<Start> random_starts(const sim::FieldSpec& field, int n, uint64_t seed);
+/// `n` shots at the own goal (the block task) as `tools/make-starts --shots` draws them: the
+/// robot 0.25 m in front of the goal line at -x (+-0.1 m across, facing the field +-10 deg),
+/// the ball 2.5-4.0 m out and up to 1 m across, rolling at a point of the goal mouth (up to
+/// the half width less 0.07 m from its centre) fast enough to cross the line at 0.25-0.6
+/// m/s by `ball`'s rolling resistance (deceleration 5/7 rho g / r); deterministic for a seed.
+std::vector<Start> random_shots(const sim::FieldSpec& field, const sim::BallSpec& ball,
+                                double gravity_m_s2, int n, uint64_t seed);
 
 struct TrialResult {
   TrialOutcome outcome;  // for the payoff

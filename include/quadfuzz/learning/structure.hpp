@@ -39,6 +39,8 @@ struct TrialSet {
 };
 /// `n` random starts (random_starts(field, n, seed)) with seeds seed * 1000003 + i.
 TrialSet random_trials(const sim::FieldSpec& field, int n, uint64_t seed);
+/// The scenario's task's: shots (random_shots) for the block task, else random_trials(field).
+TrialSet random_trials(const scenario::Scenario& scenario, int n, uint64_t seed);
 
 struct Evaluation {
   double mean_payoff = 0;
