@@ -120,6 +120,8 @@ nlohmann::json run_record(size_t i, const scenario::Scenario& sc, const runtime:
     record["ball_to_target_min_mm"] = r.ball_to_target_min_m * 1e3;
   if (sc.task.kind == scenario::TaskSpec::Kind::kBlock)  // "arrived": the shot is over
     record["conceded"] = r.conceded;
+  if (sc.task.kind == scenario::TaskSpec::Kind::kIntercept)  // "arrived": met the ball
+    record["ball_to_robot_min_mm"] = r.ball_to_robot_min_m * 1e3;
   return record;
 }
 
@@ -210,9 +212,11 @@ void run_eval(const EvalOptions& o) {
   const runtime::RobotConfig cfg = robot_config_or_exit(program, base, given);
   const uint64_t seed0 = o.seed_given ? o.seed : base.world.seed;
   std::unique_ptr<learning::StepEnv> step_env;
-  if (o.env == "step" && base.task.kind == scenario::TaskSpec::Kind::kBlock)
-    fail_and_exit(program, {o.scenario + ": task kind \"block\": --env step has no block (its "
-                                         "step model carries no rolling ball); use ode"});
+  if (o.env == "step" && (base.task.kind == scenario::TaskSpec::Kind::kBlock ||
+                          base.task.kind == scenario::TaskSpec::Kind::kIntercept))
+    fail_and_exit(program, {o.scenario + ": task kind \"" + scenario::to_string(base.task.kind) +
+                            "\": --env step has no rolling ball (its step model carries "
+                            "none); use ode"});
   if (o.env == "step" && base.task.kind == scenario::TaskSpec::Kind::kDribble)
     fail_and_exit(program, {o.scenario + ": task kind \"dribble\": --env step has no dribble "
                                          "(its step model carries no ball at the chin); use ode"});

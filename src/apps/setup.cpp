@@ -41,13 +41,15 @@ void check_scenario_or_exit(const std::string& program, const scenario::Scenario
   } catch (const std::runtime_error& e) {
     fail_and_exit(program, {where + e.what()});
   }
-  if (distributed && (s.task.kind == scenario::TaskSpec::Kind::kDribble ||
-                      s.task.kind == scenario::TaskSpec::Kind::kBlock))
-    fail_and_exit(program,
-                  {where + "task.kind: \"" + scenario::to_string(s.task.kind) +
-                   "\" runs in lockstep only (quadfuzz-robot has no " +
-                   (s.task.kind == scenario::TaskSpec::Kind::kBlock ? "Block" : "Dribble") +
-                   " FLC yet); run it without --lcm-url"});
+  using Kind = scenario::TaskSpec::Kind;
+  if (distributed && (s.task.kind == Kind::kDribble || s.task.kind == Kind::kBlock ||
+                      s.task.kind == Kind::kIntercept))
+    fail_and_exit(
+        program,
+        {where + "task.kind: \"" + scenario::to_string(s.task.kind) + "\" runs in lockstep only (" +
+         (s.task.kind == Kind::kDribble ? "quadfuzz-robot has no Dribble FLC yet"
+                                        : "the distributed simulator does not judge it yet") +
+         "); run it without --lcm-url"});
   if (distributed) return;
   std::vector<std::string> errors;
   for (const std::string& key : s.faults.distributed_only_keys())

@@ -52,6 +52,8 @@ Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach,
 
 FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcept {
   if (p_.task == Task::kBlock) return block_inputs(map_, p_.block);
+  if (p_.task == Task::kIntercept)
+    return flc_inputs_toward(map_, meeting_point(map_, p_.intercept), p_.unknown_goal_alpha_deg);
   FlcInputs in = flc_inputs(map_, p_.unknown_goal_alpha_deg);
   if (p_.task == Task::kDribble) {
     const double target = bearing_from(pose, p_.dribble_target_x_m, p_.dribble_target_y_m);
@@ -89,7 +91,7 @@ State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
   if (s == State::kLookForBall) return ball.known && ball.age_s <= p_.ball_found_s ? found : s;
   if (!ball_recent) return State::kLookForBall;
   if (p_.task == Task::kBlock) return State::kBlock;
-  if (p_.task == Task::kApproach) return State::kApproachBall;
+  if (p_.task == Task::kApproach || p_.task == Task::kIntercept) return State::kApproachBall;
   const double dist = ball.distance_m();
   const bool facing = std::fabs(in.theta_deg) <= p_.facing_ball_deg;
   // Standing at the ball a while (STOP, or no rule fired), perhaps a little off the axis.

@@ -50,6 +50,36 @@ FlcInputs block_inputs(const LocalMap& map, const BlockParams& p) noexcept {
   return in;
 }
 
+Landmark meeting_point(const LocalMap& map, const InterceptParams& p) noexcept {
+  Landmark out = map.ball();
+  if (!out.known || !(p.max_lead_s > 0) || !(p.walk_speed_m_s > 0)) return out;
+  const BallMotion m = map.ball_motion();
+  const double speed = std::hypot(m.vx_m_s, m.vy_m_s);
+  if (!m.known || speed < p.min_speed_m_s || speed < p.min_speed_se * m.velocity_se_m_s) return out;
+  const double stop_s = p.ball_decel_m_s2 > 0 ? speed / p.ball_decel_m_s2 : 1e9;
+  const double step = std::fmax(p.lead_step_s, 0.01);
+  const int n = static_cast<int>(std::ceil(std::fmin(p.max_lead_s, 60.0) / step));
+  for (int k = 0; k <= n; ++k) {
+    const double t = std::fmin(k * step, p.max_lead_s), r = std::fmin(t, stop_s);
+    const double s = speed * r - 0.5 * p.ball_decel_m_s2 * r * r;  // rolled so far
+    out.x_m = m.x_m + m.vx_m_s / speed * s;
+    out.y_m = m.y_m + m.vy_m_s / speed * s;
+    if (std::hypot(out.x_m, out.y_m) <= p.walk_speed_m_s * t) break;
+  }
+  return out;
+}
+
+FlcInputs flc_inputs_toward(const LocalMap& map, const Landmark& point,
+                            double unknown_goal_alpha_deg) noexcept {
+  FlcInputs in;
+  in.theta_deg = point.bearing_rad() * kDeg;
+  in.ball_px = point.known ? map.ball_px_at(point.x_m, point.y_m) : 0.0;
+  in.alpha_deg = unknown_goal_alpha_deg;
+  if (map.goal().known)
+    in.alpha_deg = wrap_angle(map.goal().bearing_rad() - point.bearing_rad()) * kDeg;
+  return in;
+}
+
 Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
   if (map.ball().known) {
     last_seen_left_ = map.ball().y_m >= 0;

@@ -125,16 +125,28 @@ BallMotion LocalMap::ball_motion() const noexcept {
   m.vy_m_s = (n * sty - st * sy) / det;
   m.x_m = (sx - m.vx_m_s * st) / n;  // the fit at t = 0 (now)
   m.y_m = (sy - m.vy_m_s * st) / n;
-  m.known = std::isfinite(m.vx_m_s) && std::isfinite(m.vy_m_s);
+  double rss = 0;
+  for (int i = 0; i < num_sightings_; ++i) {
+    const Sighting& p = sightings_[static_cast<size_t>(i)];
+    const double t = p.t_s - clock_s_;
+    if (t < -p_.velocity_window_s) continue;
+    const double ex = p.x_m - (m.x_m + m.vx_m_s * t), ey = p.y_m - (m.y_m + m.vy_m_s * t);
+    rss += ex * ex + ey * ey;
+  }
+  m.velocity_se_m_s = n > 2 ? std::sqrt(rss / (2 * (n - 2)) / (det / n)) : 0.0;
+  m.known = std::isfinite(m.vx_m_s) && std::isfinite(m.vy_m_s) && std::isfinite(m.velocity_se_m_s);
   return m;
 }
 
 double LocalMap::ball_px() const noexcept {
   if (!ball_.known) return 0;
+  return ball_px_at(ball_.x_m, ball_.y_m);
+}
+
+double LocalMap::ball_px_at(double x_m, double y_m) const noexcept {
   const Point3 c = camera_position(p_.head, head_);
-  const double r =
-      std::sqrt((ball_.x_m - c.x) * (ball_.x_m - c.x) + (ball_.y_m - c.y) * (ball_.y_m - c.y) +
-                (ball_z_m_ - c.z) * (ball_z_m_ - c.z));
+  const double r = std::sqrt((x_m - c.x) * (x_m - c.x) + (y_m - c.y) * (y_m - c.y) +
+                             (ball_z_m_ - c.z) * (ball_z_m_ - c.z));
   return p_.focal_px * p_.ball_diameter_m / std::fmax(r, 1e-3);
 }
 

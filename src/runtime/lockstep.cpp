@@ -62,6 +62,9 @@ void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
     case scenario::TaskSpec::Kind::kBlock:
       r.success = !r.fell && !r.conceded;
       break;
+    case scenario::TaskSpec::Kind::kIntercept:
+      r.success = !r.fell && r.arrived;
+      break;
   }
 }
 
@@ -70,7 +73,7 @@ bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool f
   // With kick-offs a goal is not the end: the body puts the ball back on its spot.
   return (task.kind == Kind::kAttack && scored && !task.kickoffs) ||
          ((task.kind == Kind::kApproach || task.kind == Kind::kDribble ||
-           task.kind == Kind::kBlock) &&
+           task.kind == Kind::kBlock || task.kind == Kind::kIntercept) &&
           arrived) ||
          (task.kind != Kind::kWalk && fell);
 }
@@ -93,6 +96,7 @@ class LockstepDriver {
   std::vector<StepSample>& samples() { return samples_; }
   bool arrived() const { return arrived_; }
   bool conceded() const { return conceded_; }
+  double ball_to_robot_min_m() const { return ball_robot_min_m_; }
   double ball_to_target_min_m() const { return ball_target_min_m_; }
   void attach(const SimBody& body) { body_ = &body; }
 
@@ -120,6 +124,12 @@ class LockstepDriver {
       arrived_ = arrived_ || d <= task_.target_radius_m;
     }
     if (task_.kind == scenario::TaskSpec::Kind::kBlock && body_) judge_shot(now);
+    if (task_.kind == scenario::TaskSpec::Kind::kIntercept && body_) {
+      const sim::Truth& t = body_->truth();
+      const double d = (t.ball - t.body.translation()).head<2>().norm();
+      if (ball_robot_min_m_ < 0 || d < ball_robot_min_m_) ball_robot_min_m_ = d;
+      arrived_ = arrived_ || d <= task_.meet_radius_m;
+    }
     targets = out.motion.walk.joints;
     for (double q : targets)
       if (!std::isfinite(q)) {
@@ -131,9 +141,7 @@ class LockstepDriver {
     if (out.decided && !config_.fixed_command) {
       const behaviors::DecisionRecord& r = ctl_->attacker().record();
       log_.publish(channels::kBehavior, to_message(r, 0));
-      if (task_.kind != scenario::TaskSpec::Kind::kDribble &&
-          task_.kind != scenario::TaskSpec::Kind::kBlock)
-        arrived_ = arrived_ || r.done;
+      if (task_.kind == scenario::TaskSpec::Kind::kApproach) arrived_ = arrived_ || r.done;
       if (ctl_->attacker().localiser().enabled()) judge_pose(r.pose, now);
     }
     if (out.decided && opt_.record_samples) record(js, now, out.decided_command);
@@ -235,7 +243,8 @@ class LockstepDriver {
   std::optional<behaviors::VisionFrame> pending_;
   std::vector<StepSample> samples_;
   bool arrived_ = false, conceded_ = false;
-  int64_t rest_since_us_ = -1;  // block: the ball slower than task.rest_speed since
+  int64_t rest_since_us_ = -1;    // block: the ball slower than task.rest_speed since
+  double ball_robot_min_m_ = -1;  // intercept: the ball's closest approach to the body
   double ball_target_min_m_ = -1;
   int64_t nonfinite_targets_ = 0;
   std::vector<double> loc_err_, loc_heading_err_;
@@ -273,6 +282,7 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
   res.tick_max_us = static_cast<double>(tick_ns.max_ns()) * 1e-3;
   res.arrived = driver.arrived();
   res.conceded = driver.conceded();
+  res.ball_to_robot_min_m = driver.ball_to_robot_min_m();
   res.ball_to_target_min_m = driver.ball_to_target_min_m();
   res.steps = driver.controller().decisions();
   res.samples = std::move(driver.samples());

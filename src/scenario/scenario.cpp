@@ -52,6 +52,8 @@ const char* to_string(TaskSpec::Kind k) {
       return "dribble";
     case TaskSpec::Kind::kBlock:
       return "block";
+    case TaskSpec::Kind::kIntercept:
+      return "intercept";
   }
   return "?";
 }
@@ -245,7 +247,8 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                                   {"attack", TaskSpec::Kind::kAttack},
                                   {"approach", TaskSpec::Kind::kApproach},
                                   {"dribble", TaskSpec::Kind::kDribble},
-                                  {"block", TaskSpec::Kind::kBlock}})
+                                  {"block", TaskSpec::Kind::kBlock},
+                                  {"intercept", TaskSpec::Kind::kIntercept}})
                          .integer("max_steps", k.max_steps, 0, 100000)
                          .path("flc", k.flc_path, base_dir)
                          .integer("delay_steps", k.delay_steps, 0, 8)
@@ -259,7 +262,8 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                          .number("target_radius_mm", k.target_radius_m, 1, 1e4, "mm", kMm)
                          .path("dribble_flc", k.dribble_flc_path, base_dir)
                          .number("rest_speed_mm_s", k.rest_speed_m_s, 0, 1e4, "mm/s", kMm)
-                         .number("rest_s", k.rest_s, 0, 60, "s"))
+                         .number("rest_s", k.rest_s, 0, 60, "s")
+                         .number("meet_radius_mm", k.meet_radius_m, 1, 1e4, "mm", kMm))
       .table("payoff", Schema()
                            .choice("form", w.form,
                                    {{"paper", PayoffSpec::Form::kPaper},
@@ -363,11 +367,14 @@ localisation::FieldMap field_map(const sim::FieldSpec& f) {
 
 runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotConfig& base) {
   runtime::RobotConfig c = base;
-  c.behavior.task = s.task.kind == TaskSpec::Kind::kApproach  ? behaviors::Task::kApproach
-                    : s.task.kind == TaskSpec::Kind::kDribble ? behaviors::Task::kDribble
-                    : s.task.kind == TaskSpec::Kind::kBlock   ? behaviors::Task::kBlock
-                                                              : behaviors::Task::kAttack;
-  if (s.task.kind == TaskSpec::Kind::kBlock) c.behavior.head.scan_far_first = true;  // a goalie
+  c.behavior.task = s.task.kind == TaskSpec::Kind::kApproach    ? behaviors::Task::kApproach
+                    : s.task.kind == TaskSpec::Kind::kDribble   ? behaviors::Task::kDribble
+                    : s.task.kind == TaskSpec::Kind::kBlock     ? behaviors::Task::kBlock
+                    : s.task.kind == TaskSpec::Kind::kIntercept ? behaviors::Task::kIntercept
+                                                                : behaviors::Task::kAttack;
+  // A goalie, and a robot to meet a rolling ball, look out for it first.
+  if (s.task.kind == TaskSpec::Kind::kBlock || s.task.kind == TaskSpec::Kind::kIntercept)
+    c.behavior.head.scan_far_first = true;
   c.behavior.dribble_target_x_m = s.task.target_x_m;
   c.behavior.dribble_target_y_m = s.task.target_y_m;
   c.behavior.map.focal_px = s.camera.focal_px;

@@ -150,7 +150,7 @@ qf_hostile(eval_step_dribble "dribble.toml: task kind \"dribble\": --env step ha
 # So does the block task (a shot at the goalie: its step model has no rolling ball).
 qf_hostile(sim_distributed_block "block.toml: task.kind: \"block\" runs in lockstep only"
            "${sim_cmd};--scenario;${PROJECT_SOURCE_DIR}/config/block.toml;--lcm-url;memq://")
-qf_hostile(eval_step_block "block.toml: task kind \"block\": --env step has no block"
+qf_hostile(eval_step_block "block.toml: task kind \"block\": --env step has no rolling ball"
            "$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/block.toml;--env;step;--starts;${PROJECT_SOURCE_DIR}/config/starts_100_shots.csv")
 # A starts row of 6 numbers: neither a start (5) nor a shot (7).
 qf_hostile(eval_start_six_columns "starts_six_columns.csv:3: expected 5 numbers x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm (or 7: then ball_vx_mm_s,ball_vy_mm_s)"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/behaviors/local_map.hpp"
 #include "quadfuzz/behaviors/perception.hpp"
 #include "synthetic.hpp"
@@ -276,6 +277,46 @@ TEST(LocalMap, TheBallsVelocityFromItsSightingsTheBodysMotionTakenOut) {
     EXPECT_NEAR(b.vx_m_s, v.x(), 1e-6);
     EXPECT_NEAR(b.vy_m_s, v.y(), 1e-6);
   }
+}
+
+TEST(Intercept, TheMeetingPointIsWhereTheRollingBallWillBeWhenTheRobotCanBeThere) {
+  const LocalMapParams p;
+  // Rolling across at 0.6 m/s, 1.5 m ahead: 20 exact sightings from a robot standing.
+  const LocalMap m = watch(p, {{1.5, -0.8}, {0, 0.6}}, 20);
+  const BallMotion b = m.ball_motion();
+  ASSERT_TRUE(b.known);
+  EXPECT_LT(b.velocity_se_m_s, 1e-6);  // exact sightings: on the line
+  InterceptParams ip;
+  EXPECT_EQ(meeting_point(m, ip).y_m, m.ball().y_m);  // the default: no lead
+  ip.max_lead_s = 4;
+  // Too far to catch before it stops (1.5 m at 0.15 m/s): where it will stop, 0.6^2 / (2 a)
+  // on along its path.
+  const Landmark meet = meeting_point(m, ip);
+  ASSERT_TRUE(meet.known);
+  EXPECT_NEAR(meet.x_m, b.x_m, 1e-9);
+  EXPECT_NEAR(meet.y_m - b.y_m, 0.36 / (2 * ip.ball_decel_m_s2), 1e-9);
+  // A ball slower than the robot that does not slow down (no rolling resistance), 1.2 m off:
+  // caught on its path, at the first lead time the robot could be there (to the search's step
+  // of 0.1 s; t = 6.7 s here).
+  InterceptParams free = ip;
+  free.ball_decel_m_s2 = 0;
+  free.max_lead_s = 10;
+  const LocalMap near = watch(p, {{1.0, -0.6}, {0, 0.11}}, 20);
+  const BallMotion nb = near.ball_motion();
+  const Landmark catch_at = meeting_point(near, free);
+  EXPECT_NEAR(catch_at.x_m, nb.x_m, 1e-9);
+  const double t = (catch_at.y_m - nb.y_m) / 0.11;
+  EXPECT_GT(t, 5);
+  EXPECT_LT(t, 8);
+  EXPECT_LE(std::hypot(catch_at.x_m, catch_at.y_m), ip.walk_speed_m_s * t + 1e-9);
+  EXPECT_GT(std::hypot(catch_at.x_m, catch_at.y_m), ip.walk_speed_m_s * (t - 0.1 - 1e-6));
+  // The FLC's inputs toward it: its bearing, the ball's size there.
+  const FlcInputs in = flc_inputs_toward(m, meet);
+  EXPECT_NEAR(in.theta_deg, std::atan2(meet.y_m, meet.x_m) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(in.ball_px, m.ball_px_at(meet.x_m, meet.y_m), 1e-12);
+  // A ball at rest, or rolling slower than min_speed: met where it is.
+  const LocalMap still = watch(p, {{1.5, -0.8}, {0, 0.05}}, 20);
+  EXPECT_EQ(meeting_point(still, ip).y_m, still.ball().y_m);
 }
 
 TEST(LocalMap, TheBallsVelocityIsUnknownFromTooFewOrTooOldSightings) {

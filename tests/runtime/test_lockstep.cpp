@@ -170,6 +170,27 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
     EXPECT_NE(x.state, behaviors::State::kDribble);
 }
 
+// Task "intercept" from its scenario (config/intercept.toml): a ball rolling 1.5 m across,
+// 2 m from the robot; the plain approach (the default, no lead) meets it, and the run ends
+// there.
+TEST(Lockstep, TheInterceptScenarioMeetsTheRollingBall) {
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/intercept.toml", "");
+  ASSERT_TRUE(s.scenario) << s.errors.at(0);
+  auto robot = sim::load_robot(s.scenario->model_path);
+  ASSERT_TRUE(robot.robot);
+  auto f = fuzzy::read_fll_file(s.scenario->task.flc_path);
+  ASSERT_TRUE(f.spec);
+  const RobotConfig c = scenario::controller_config(*s.scenario);
+  EXPECT_EQ(c.behavior.task, behaviors::Task::kIntercept);
+  const RunResult r = run_lockstep(*s.scenario, *robot.robot, c,
+                                   *behaviors::ApproachBall::build(*f.spec, nullptr), {});
+  EXPECT_TRUE(r.success);
+  EXPECT_TRUE(r.arrived);
+  EXPECT_FALSE(r.fell);
+  EXPECT_LE(r.ball_to_robot_min_m, s.scenario->task.meet_radius_m);
+  EXPECT_LT(r.steps, s.scenario->task.max_steps);  // it ended on meeting, not on the budget
+}
+
 // Task "block" from its scenario (config/block.toml): a shot rolls from 3 m out to pass
 // 0.15 m to the goalie's left, into the goal. The Block FLC (config/block.fll) steps into its
 // path and keeps it out; the same robot with every rule STOP (config/block_stand.fll) lets

@@ -73,8 +73,8 @@ TEST(Scenario, EveryBadKeyIsReportedNotOnlyTheFirst) {
   EXPECT_EQ(r.errors[0].rfind("s.toml:3: camera.focal: unknown key", 0), 0u) << r.errors[0];
   EXPECT_EQ(r.errors[1], "s.toml:2: camera.rate_hz: expected a number in [1, 1000] Hz");
   EXPECT_EQ(r.errors[2],
-            "s.toml:5: task.kind: expected \"walk\", \"attack\", \"approach\", \"dribble\" or "
-            "\"block\"");
+            "s.toml:5: task.kind: expected \"walk\", \"attack\", \"approach\", \"dribble\", "
+            "\"block\" or \"intercept\"");
   EXPECT_EQ(parse("camera = 3\n").errors.at(0), "s.toml:1: camera: expected a table ([camera])");
 }
 
@@ -121,6 +121,12 @@ TEST(Scenario, ABlockIsAShotRollingAtTheGoalieWithItsEndAndItsHead) {
   EXPECT_EQ(c.behavior.task, behaviors::Task::kBlock);
   EXPECT_TRUE(c.behavior.head.scan_far_first);  // a goalie looks out for the shot first
   EXPECT_FALSE(controller_config(*parse("").scenario, {}).behavior.head.scan_far_first);
+  const auto i = parse("[task]\nkind = \"intercept\"\nmeet_radius_mm = 300\n");
+  ASSERT_TRUE(i.scenario) << i.errors[0];
+  EXPECT_DOUBLE_EQ(i.scenario->task.meet_radius_m, 0.3);
+  EXPECT_EQ(controller_config(*i.scenario, {}).behavior.task, behaviors::Task::kIntercept);
+  EXPECT_EQ(first(parse("[task]\nkind = \"intercept\"\nmeet_radius_mm = 0\n")),
+            "s.toml:3: task.meet_radius_mm: expected a number in [1, 10000] mm");
 }
 
 TEST(Scenario, FileUnitsBecomeTheCodesUnits) {

@@ -35,8 +35,10 @@ const char* to_string(State s) noexcept;
 /// FLC experiments (reach the ball facing the goal; done when the FLC says STOP there), or
 /// dribbling the ball to a point on the pitch (LookForBall -> ApproachBall -> Dribble, the
 /// approach's alpha then the target's direction from the pose: docs/behaviours.md), or
-/// keeping a shot out of the own goal (the goalie: LookForBall, standing, -> Block).
-enum class Task : uint8_t { kAttack, kApproach, kDribble, kBlock };
+/// keeping a shot out of the own goal (the goalie: LookForBall, standing, -> Block), or
+/// meeting a rolling ball (LookForBall -> ApproachBall toward where the ball will be:
+/// meeting_point).
+enum class Task : uint8_t { kAttack, kApproach, kDribble, kBlock, kIntercept };
 
 struct AttackerParams {
   Task task = Task::kAttack;
@@ -73,6 +75,7 @@ struct AttackerParams {
   double landmark_glance_max_s = 0.6;
   double dribble_target_x_m = 2.0, dribble_target_y_m = 0;  // Task::kDribble, field frame
   BlockParams block;                                        // Task::kBlock's inputs
+  InterceptParams intercept;                                // Task::kIntercept's lead
   LookForBall::Params look;
   AlignToGoal::Params align;
   Kick::Params kick;

@@ -128,6 +128,34 @@ struct BlockParams {
 /// ball_px = time (s), alpha_deg = dist (mm) -- the order of the FLL file's inputs.
 FlcInputs block_inputs(const LocalMap& map, const BlockParams& p = {}) noexcept;
 
+/// Intercept: meet a rolling ball where it will be. The ball rolls on from the local map's
+/// fit (LocalMap::ball_motion) slowing at ball_decel_m_s2 (the rolling resistance) until it
+/// stops; the meeting point is its place at the first time t (in steps of lead_step_s, up to
+/// max_lead_s) at which the robot, walking at walk_speed_m_s, could be there: |ball(t)| <=
+/// walk_speed t; none by max_lead_s: its place then. A ball rolling slower than
+/// min_speed_m_s or than min_speed_se standard errors of its fitted velocity (a still ball
+/// seen from afar moves in the fit by its sightings' noise), or of unknown motion, is met
+/// where it is.
+struct InterceptParams {
+  double min_speed_m_s = 0.1;
+  double min_speed_se = 3;
+  double walk_speed_m_s = 0.15;   // about the trot's MF
+  double ball_decel_m_s2 = 0.33;  // the default ball's (5/7 rho g / r)
+  // 0 (the default): never lead, the plain approach to where the ball is. Leading loses on a
+  // walking robot (docs/behaviours.md §4: the commanded-walk odometry makes a still ball
+  // seem to roll); config/intercept_lead.toml sets 4 s.
+  double max_lead_s = 0;
+  double lead_step_s = 0.1;
+  friend bool operator==(const InterceptParams&, const InterceptParams&) = default;
+};
+/// The meeting point (body frame, m); the map's ball when not leading. Unknown when the
+/// map's ball is.
+Landmark meeting_point(const LocalMap& map, const InterceptParams& p = {}) noexcept;
+/// The approach FLC's inputs toward `point` (theta its bearing, the ball's size there, alpha
+/// the goal's direction from it as flc_inputs gives it).
+FlcInputs flc_inputs_toward(const LocalMap& map, const Landmark& point,
+                            double unknown_goal_alpha_deg = 0) noexcept;
+
 /// Kick: a fast-walk kick -- full speed into the ball, steering to keep it centred.
 struct KickParams {
   double steer_deg = 12;  // steer (LF/RF) when the ball is further off centre

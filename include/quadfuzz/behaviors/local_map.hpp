@@ -44,6 +44,10 @@ struct BallMotion {
   bool known = false;
   double x_m = 0, y_m = 0;
   double vx_m_s = 0, vy_m_s = 0;
+  // The standard error of each velocity component, from the fit's residuals (the scatter of
+  // the sightings about the line, pooled over x and y): a ball at rest seen from afar has a
+  // velocity of this order from the noise alone.
+  double velocity_se_m_s = 0;
   int sightings = 0;  // the fit's
 };
 
@@ -71,6 +75,8 @@ class LocalMap {
   /// The ball's apparent size predicted from its remembered distance (the FLC's s2), px;
   /// 0 when the ball is unknown.
   double ball_px() const noexcept;
+  /// The size the ball would have at (x, y) (body frame, on the ground), px.
+  double ball_px_at(double x_m, double y_m) const noexcept;
   /// Direction of the remembered ball's centre from the camera (at `head`), body axes.
   Direction ball_from_camera(const HeadAngles& head) const noexcept;
   /// The ball's velocity from its sightings (LocalMapParams::velocity_*): a least-squares

@@ -82,6 +82,8 @@ struct RunResult {
   // target's radius; block, the shot is over. Dribble: the ball's closest approach to the
   // target, m (-1: other tasks).
   bool conceded = false;  // block: the ball went into the own goal
+  // Intercept: the ball's closest approach to the robot's body centre, m (-1: other tasks).
+  double ball_to_robot_min_m = -1;
   double ball_to_target_min_m = -1;
   sim::Truth start, end;
   double heading_change_rad = 0;
@@ -122,11 +124,12 @@ struct RunResult {
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 /// The task's verdict on a finished run: walk: did not fall; attack: scored; approach: did
 /// not fall and ended in the success region; dribble: the ball reached the target and the
-/// robot did not fall; block: the shot did not go in and the robot did not fall. Sets
-/// r.success.
+/// robot did not fall; block: the shot did not go in and the robot did not fall; intercept:
+/// the robot met the ball and did not fall. Sets r.success.
 void judge(RunResult& r, const scenario::TaskSpec& task) noexcept;
 /// The task is over: scored (attack, unless task.kickoffs), arrived (approach; dribble: the
-/// ball reached the target; block: the shot is over) or fell (any but walk).
+/// ball reached the target; block: the shot is over; intercept: the robot met the ball) or
+/// fell (any but walk).
 bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept;
 
 /// Runs `scenario` with the controller until its time, its step budget or (with

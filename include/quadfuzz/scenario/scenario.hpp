@@ -15,7 +15,8 @@
 //             vx_mm_s, vy_mm_s (rolling at the start: a shot; 0 by default)
 //   [physics] step_s, quickstep_iterations, erp, cfm, paw_friction, servo_gain_1_s, ...
 //   [camera]  rate_hz, focal_px, ball_px_sigma_rel, bearing_sigma_rad, ball_dropout, ...
-//   [task]    kind = "attack" | "approach" | "walk" | "dribble" | "block",  max_steps = 150,
+//   [task]    kind = "attack" | "approach" | "walk" | "dribble" | "block" | "intercept",
+//             max_steps = 150,
 //             flc = "approach_ball.fll" (relative to the file), delay_steps = 1,
 //             success_dist_mm, success_theta_deg, success_alpha_deg (approach),
 //             unknown_goal_alpha_deg (the FLC's alpha before the goal is seen; absent:
@@ -72,7 +73,7 @@ const char* to_string(PayoffSpec::Form f);
 /// What the controller is to do in the scenario, and when a run has succeeded. Plain data:
 /// the runners interpret it (the simulator itself does not).
 struct TaskSpec {
-  enum class Kind { kWalk, kAttack, kApproach, kDribble, kBlock } kind = Kind::kWalk;
+  enum class Kind { kWalk, kAttack, kApproach, kDribble, kBlock, kIntercept } kind = Kind::kWalk;
   int max_steps = 0;     // decisions (one per step); 0: bounded by `seconds` only
   std::string flc_path;  // the approach-ball FLC (resolved); empty: none given
   int delay_steps = 1;   // the one-step actuation delay
@@ -99,6 +100,9 @@ struct TaskSpec {
   // rolled slower than rest_speed for rest_s; success when it did not go in and the robot
   // did not fall. The task's FLC (`flc`) is the Block FLC (behaviors::block_inputs).
   double rest_speed_m_s = 0.03, rest_s = 0.5;
+  // kIntercept: meet the ball (rolling at the start: [ball] vx_mm_s, vy_mm_s); success when
+  // it comes within meet_radius of the robot's body centre (the run then ends) without a fall.
+  double meet_radius_m = 0.25;
   PayoffSpec payoff;  // [payoff]
 };
 const char* to_string(TaskSpec::Kind k);
