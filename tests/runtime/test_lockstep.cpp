@@ -40,6 +40,13 @@ Rig load(const std::string& name, const std::string& flc = "") {
   return {*s.scenario, *r.robot, c, *a};
 }
 
+// An FLL file's FLC, built for the behaviours.
+behaviors::ApproachBall flc(const std::string& path) {
+  auto f = fuzzy::read_fll_file(path);
+  EXPECT_TRUE(f.spec) << path;
+  return *behaviors::ApproachBall::build(*f.spec, nullptr);
+}
+
 double start_distance(const scenario::Scenario& s) {
   return std::hypot(s.ball.x() - s.robot.x_m, s.ball.y() - s.robot.y_m);
 }
@@ -134,11 +141,6 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   ASSERT_TRUE(s.scenario) << s.errors.at(0);
   auto robot = sim::load_robot(s.scenario->model_path);
   ASSERT_TRUE(robot.robot);
-  auto flc = [](const std::string& path) {
-    auto f = fuzzy::read_fll_file(path);
-    EXPECT_TRUE(f.spec) << path;
-    return *behaviors::ApproachBall::build(*f.spec, nullptr);
-  };
   const behaviors::ApproachBall approach = flc(s.scenario->task.flc_path);
   const behaviors::ApproachBall dribble = flc(s.scenario->task.dribble_flc_path);
   const RobotConfig c = scenario::controller_config(*s.scenario);
@@ -178,12 +180,10 @@ TEST(Lockstep, TheInterceptScenarioMeetsTheRollingBall) {
   ASSERT_TRUE(s.scenario) << s.errors.at(0);
   auto robot = sim::load_robot(s.scenario->model_path);
   ASSERT_TRUE(robot.robot);
-  auto f = fuzzy::read_fll_file(s.scenario->task.flc_path);
-  ASSERT_TRUE(f.spec);
   const RobotConfig c = scenario::controller_config(*s.scenario);
   EXPECT_EQ(c.behavior.task, behaviors::Task::kIntercept);
-  const RunResult r = run_lockstep(*s.scenario, *robot.robot, c,
-                                   *behaviors::ApproachBall::build(*f.spec, nullptr), {});
+  const RunResult r =
+      run_lockstep(*s.scenario, *robot.robot, c, flc(s.scenario->task.flc_path), {});
   EXPECT_TRUE(r.success);
   EXPECT_TRUE(r.arrived);
   EXPECT_FALSE(r.fell);
@@ -200,11 +200,6 @@ TEST(Lockstep, TheBlockScenariosGoalieKeepsTheShotOutStandingItDoesNot) {
   ASSERT_TRUE(s.scenario) << s.errors.at(0);
   auto robot = sim::load_robot(s.scenario->model_path);
   ASSERT_TRUE(robot.robot);
-  auto flc = [](const std::string& path) {
-    auto f = fuzzy::read_fll_file(path);
-    EXPECT_TRUE(f.spec) << path;
-    return *behaviors::ApproachBall::build(*f.spec, nullptr);
-  };
   const RobotConfig c = scenario::controller_config(*s.scenario);
   RunOptions o;
   o.record_samples = true;

@@ -12,6 +12,11 @@ ScenarioLoad parse(const std::string& text) {
   return parse_scenario(text, "s.toml", "/base", "/default.urdf");
 }
 
+// The first error of a load ("" when it read).
+std::string first(const ScenarioLoad& r) {
+  return r.errors.empty() ? std::string() : r.errors[0];
+}
+
 TEST(Scenario, ShippedWalkScenarioLoads) {
   const auto r = load_scenario(std::string(QF_SOURCE_DIR) + "/config/walk.toml", "unused");
   ASSERT_TRUE(r.scenario) << r.errors[0];
@@ -35,7 +40,6 @@ TEST(Scenario, DefaultsWhereTheFileIsSilent) {
 }
 
 TEST(Scenario, ErrorsNameTheLineAndTheKey) {
-  auto first = [](const ScenarioLoad& r) { return r.errors.empty() ? std::string() : r.errors[0]; };
   EXPECT_EQ(first(parse("seconds = 2\n[camera]\nball_dropout = 1.5\n")),
             "s.toml:3: camera.ball_dropout: expected a number in [0, 1] (probability)");
   EXPECT_EQ(first(parse("[physics]\nstep_s = \"fast\"\n")),
@@ -79,7 +83,6 @@ TEST(Scenario, EveryBadKeyIsReportedNotOnlyTheFirst) {
 }
 
 TEST(Scenario, ADribbleNamesItsTargetAndItsFlc) {
-  auto first = [](const ScenarioLoad& r) { return r.errors.empty() ? std::string() : r.errors[0]; };
   EXPECT_EQ(first(parse("[task]\nkind = \"dribble\"\n")),
             "s.toml: task.dribble_flc: expected the Dribble FLC's FLL file (task kind "
             "\"dribble\"; config/dribble.fll is the hand-crafted one)");
@@ -102,7 +105,6 @@ TEST(Scenario, ADribbleNamesItsTargetAndItsFlc) {
 }
 
 TEST(Scenario, ABlockIsAShotRollingAtTheGoalieWithItsEndAndItsHead) {
-  auto first = [](const ScenarioLoad& r) { return r.errors.empty() ? std::string() : r.errors[0]; };
   EXPECT_EQ(first(parse("[ball]\nvx_mm_s = 2e4\n")),
             "s.toml:2: ball.vx_mm_s: expected a number in [-10000, 10000] mm/s");
   EXPECT_EQ(first(parse("[task]\nkind = \"block\"\nrest_s = -1\n")),
