@@ -41,7 +41,8 @@ TrialSet random_trials(const sim::FieldSpec& field, int n, uint64_t seed) {
 }
 
 TrialSet random_trials(const scenario::Scenario& sc, int n, uint64_t seed) {
-  if (sc.task.kind != scenario::TaskSpec::Kind::kBlock) return random_trials(sc.world.field, n, seed);
+  if (sc.task.kind != scenario::TaskSpec::Kind::kBlock)
+    return random_trials(sc.world.field, n, seed);
   TrialSet t;
   t.starts = random_shots(sc.world.field, sc.world.ball, sc.world.physics.gravity_m_s2, n, seed);
   for (int i = 0; i < n; ++i)

@@ -184,14 +184,15 @@ TEST(Env, TheBlockTasksShotsScoreIntoAnEmptyGoalAndTheOdeEnvJudgesTheSave) {
   const TrialResult kept = env.run(*block, centre, 1);
   EXPECT_TRUE(kept.success);
   EXPECT_TRUE(kept.outcome.success);
-  EXPECT_EQ(kept.outcome.dist_excess_mm + kept.outcome.theta_excess_deg +
-                kept.outcome.alpha_excess_deg,
-            0);
+  EXPECT_EQ(
+      kept.outcome.dist_excess_mm + kept.outcome.theta_excess_deg + kept.outcome.alpha_excess_deg,
+      0);
   // 0.22 m to the robot's left at the goal line: the robot standing lets it in.
   const Start wide = shot(0.22);
   auto stand_fll = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/block_stand.fll");
   ASSERT_TRUE(stand_fll.spec);
-  const TrialResult in = env.run(*behaviors::ApproachBall::build(*stand_fll.spec, nullptr), wide, 1);
+  const TrialResult in =
+      env.run(*behaviors::ApproachBall::build(*stand_fll.spec, nullptr), wide, 1);
   EXPECT_FALSE(in.success);
   EXPECT_FALSE(in.outcome.success);
 }
