@@ -138,7 +138,7 @@ HeadMode Attacker::head_mode(HeadMode wanted, int64_t utime) noexcept {
       glancing_ = false;
       glance_end_utime_ = utime;
     }
-  } else if ((wanted == HeadMode::kTrackBall) && map_.ball().known &&
+  } else if (wanted == HeadMode::kTrackBall && p_.task != Task::kBlock && map_.ball().known &&
              map_.ball().distance_m() < p_.glance_within_m &&
              (!goal.known || goal.age_s > p_.glance_goal_age_s) &&
              seconds(utime - glance_end_utime_) > p_.glance_goal_age_s) {
@@ -167,8 +167,8 @@ bool Attacker::landmark_glance(HeadMode wanted, int64_t utime) noexcept {
     return landmark_glancing_;
   }
   const Landmark& ball = map_.ball();
-  if (wanted != HeadMode::kTrackBall || state_ == State::kKick || !ball.known ||
-      ball.distance_m() < p_.landmark_glance_beyond_m ||
+  if (wanted != HeadMode::kTrackBall || state_ == State::kKick || p_.task == Task::kBlock ||
+      !ball.known || ball.distance_m() < p_.landmark_glance_beyond_m ||
       seconds(utime - landmark_glance_end_utime_) < p_.landmark_glance_after_s)
     return false;
   const localisation::PoseEstimate pose = loc_.pose();

@@ -55,7 +55,9 @@ Landmark meeting_point(const LocalMap& map, const InterceptParams& p) noexcept {
   if (!out.known || !(p.max_lead_s > 0) || !(p.walk_speed_m_s > 0)) return out;
   const BallMotion m = map.ball_motion();
   const double speed = std::hypot(m.vx_m_s, m.vy_m_s);
-  if (!m.known || speed < p.min_speed_m_s || speed < p.min_speed_se * m.velocity_se_m_s) return out;
+  if (!m.known || !(speed > 0) || speed < p.min_speed_m_s ||
+      speed < p.min_speed_se * m.velocity_se_m_s)
+    return out;
   const double stop_s = p.ball_decel_m_s2 > 0 ? speed / p.ball_decel_m_s2 : 1e9;
   const double step = std::fmax(p.lead_step_s, 0.01);
   const int n = static_cast<int>(std::ceil(std::fmin(p.max_lead_s, 60.0) / step));

@@ -306,15 +306,15 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         bx > pose.x_m)
       return attacking();
   }
-  if (r == Role::kGoalie && block_ && a.map().ball().known) {
-    // A shot coming at the goalie: the Block FLC steps into its path.
+  if (r == Role::kGoalie && block_ && at_place_ && a.map().ball().known) {
+    // A shot coming at the goalie standing on its place (walking, the commanded-walk
+    // odometry makes a still ball seem to roll): the Block FLC steps into its path.
     const FlcInputs in = block_inputs(a.map(), a.params().block);
     if (in.ball_px < a.params().block.never_s) {
       const Decision d = block_->decide(in);
       if (block_->last().ok()) {
         ++blocks_;
         intention_ = Intention::kGoToBall;  // meeting it
-        at_place_ = false;
         return d.command;
       }
     }

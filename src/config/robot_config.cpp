@@ -114,9 +114,9 @@ Schema robot_schema(runtime::RobotConfig& c) {
                         .number("goal_forget_s", m.goal_forget_s, 0, 600, "s")
                         .number("ball_z_m", m.ball_z_m, -1, 1, "m")
                         .number("velocity_window_s", m.velocity_window_s, 0.01, 10, "s")
-                        .integer("velocity_min_sightings", m.velocity_min_sightings, 2,
+                        .integer("velocity_min_sightings", m.velocity_min_sightings, 3,
                                  behaviors::LocalMap::kSightings)
-                        .number("velocity_min_span_s", m.velocity_min_span_s, 0, 10, "s"))
+                        .number("velocity_min_span_s", m.velocity_min_span_s, 0.01, 10, "s"))
       .table("head_geometry", Schema()
                                   .number("neck_x_m", g.neck_x_m, -1, 1, "m")
                                   .number("neck_z_m", g.neck_z_m, -1, 1, "m")

@@ -59,8 +59,8 @@ void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
     case scenario::TaskSpec::Kind::kDribble:
       r.success = !r.fell && r.arrived;
       break;
-    case scenario::TaskSpec::Kind::kBlock:
-      r.success = !r.fell && !r.conceded;
+    case scenario::TaskSpec::Kind::kBlock:  // the shot over (at rest or out), not in
+      r.success = !r.fell && r.arrived && !r.conceded;
       break;
     case scenario::TaskSpec::Kind::kIntercept:
       r.success = !r.fell && r.arrived;

@@ -344,6 +344,10 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
     out.errors.push_back(source +
                          ": task.dribble_flc: expected the Dribble FLC's FLL file (task kind "
                          "\"dribble\"; config/dribble.fll is the hand-crafted one)");
+  if (out.errors.empty() && s.task.kind == TaskSpec::Kind::kBlock && s.task.flc_path.empty())
+    out.errors.push_back(source +
+                         ": task.flc: expected the Block FLC's FLL file (task kind \"block\"; "
+                         "config/block.fll is the hand-crafted one)");
   if (out.errors.empty()) out.scenario = std::move(s);
   return out;
 }

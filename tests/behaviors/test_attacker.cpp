@@ -394,6 +394,27 @@ std::vector<AttackerOutput> block_run(const Eigen::Vector2d& ball, const Eigen::
   return out;
 }
 
+TEST(HeadController, AFarFirstScanBeginsWithTheFarSweepFromTheCentreLeftward) {
+  const LocalMap map;
+  auto after = [&](bool far_first, double seconds) {
+    HeadParams p;
+    p.scan_far_first = far_first;
+    HeadController h(p);
+    HeadAngles a;
+    for (int i = 0; i * 0.008 < seconds; ++i)
+      a = h.step(HeadMode::kScan, i * 0.008, map, 0.008);
+    return a;
+  };
+  const HeadParams p;
+  const HeadAngles far = after(true, 0.5);
+  EXPECT_NEAR(far.tilt_rad, p.scan_tilt_far_rad, 1e-9);  // there within the slew limit
+  EXPECT_GT(far.pan_rad, 0.5);                           // sweeping out to the left
+  EXPECT_LT(far.pan_rad, 0.8);                           // from the centre (wave at 0.5 s: 0.725)
+  const HeadAngles near = after(false, 0.5);             // the attacker's: near, from the right
+  EXPECT_LT(near.tilt_rad, -0.7);
+  EXPECT_LT(near.pan_rad, -0.5);
+}
+
 TEST(Attacker, TheGoalieStepsIntoTheBallsPathAndStandsWhileItLooks) {
   // Rolling at 1 m/s from 3 m out, to pass 0.3 m to the robot's left: once the velocity is
   // known, side steps to the left.

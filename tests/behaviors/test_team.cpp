@@ -251,9 +251,10 @@ TEST(TeamPlayer, TheDefenderPlaysANearBallOnlyFromItsGoalsSide) {
   EXPECT_EQ(defender_decides(0.0, 0.0).second, Intention::kPosition);  // clearing off
 }
 
-// The goalie with a Block FLC: a shot rolling at it, to pass on its left, is met with side
-// steps (the FLC's command, not the walk to its place); the ball lying still in front of the
-// goal, it keeps to its place as before. Without a Block FLC it never steps for a shot.
+// The goalie with a Block FLC, standing on its place: a shot rolling at it, to pass on its
+// left, is met with side steps (the FLC's command, not the walk to its place); the ball lying
+// still, it keeps to its place as before. Without a Block FLC it never steps for a shot; nor
+// before it knows it is on its place (its first decision).
 TEST(TeamPlayer, TheGoalieWithABlockFlcStepsIntoAShotsPath) {
   auto r = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/block.fll");
   ASSERT_TRUE(r.spec.has_value());
@@ -263,12 +264,12 @@ TEST(TeamPlayer, TheGoalieWithABlockFlcStepsIntoAShotsPath) {
     Attacker a(AttackerParams{}, flc);
     a.restart(-2.45, 0, 0, 0);  // on its place, facing the field
     const AttackerParams ap;
-    for (int k = 0; k < 40; ++k) {  // 40 frames at 30/s of a ball from (2.5, 0.6) m
+    for (int k = 0; k < 40; ++k) {  // 40 frames at 30/s of a ball from 2.5 m ahead
       const double t = k / 30.0;
       AttackerInput in;
       in.utime = static_cast<int64_t>(t * 1e6);
-      VisionFrame f = test::see(ap.map, a.head_targets(),
-                                Eigen::Vector3d(2.5 + v.x() * t, 0.6 + v.y() * t, -0.07));
+      VisionFrame f =
+          test::see(ap.map, a.head_targets(), Eigen::Vector3d(2.5 + v.x() * t, v.y() * t, -0.07));
       f.utime = in.utime;
       f.frame = k;
       in.vision = f;
@@ -277,15 +278,17 @@ TEST(TeamPlayer, TheGoalieWithABlockFlcStepsIntoAShotsPath) {
     TeamParams p;
     p.number = 1;
     TeamPlayer t(p, with);
+    t.decide(a, gait::StepCommand::kMoveForward, 1390000);  // finds itself on its place
+    EXPECT_EQ(t.blocks(), 0);
     const gait::StepCommand c = t.decide(a, gait::StepCommand::kMoveForward, 1400000);
     EXPECT_EQ(t.role(), Role::kGoalie);
     return std::make_pair(c, t.blocks());
   };
-  // Coming at 1 m/s to pass 0.35 m to its left (0.6 - 0.1 x 2.5).
-  const auto [c, n] = goalie_decides({-1.0, -0.1}, &block);
+  // Coming at 1 m/s to pass 0.35 m to its left (0.14 x 2.5).
+  const auto [c, n] = goalie_decides({-1.0, 0.14}, &block);
   EXPECT_EQ(c, gait::StepCommand::kSideLeft);
   EXPECT_EQ(n, 1);
-  EXPECT_EQ(goalie_decides({-1.0, -0.1}, nullptr).second, 0);
+  EXPECT_EQ(goalie_decides({-1.0, 0.14}, nullptr).second, 0);
   // Lying still: not a shot, the place as before.
   const auto [c0, n0] = goalie_decides({0, 0}, &block);
   EXPECT_EQ(n0, 0);

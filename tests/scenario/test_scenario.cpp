@@ -109,9 +109,12 @@ TEST(Scenario, ABlockIsAShotRollingAtTheGoalieWithItsEndAndItsHead) {
             "s.toml:2: ball.vx_mm_s: expected a number in [-10000, 10000] mm/s");
   EXPECT_EQ(first(parse("[task]\nkind = \"block\"\nrest_s = -1\n")),
             "s.toml:3: task.rest_s: expected a number in [0, 60] s");
+  EXPECT_EQ(first(parse("[task]\nkind = \"block\"\n")),
+            "s.toml: task.flc: expected the Block FLC's FLL file (task kind \"block\"; "
+            "config/block.fll is the hand-crafted one)");
   const auto r = parse(
       "[ball]\nx_mm = 300\nvx_mm_s = -1452\nvy_mm_s = -169\n[task]\nkind = \"block\"\n"
-      "rest_speed_mm_s = 20\nrest_s = 1\n");
+      "flc = \"b.fll\"\nrest_speed_mm_s = 20\nrest_s = 1\n");
   ASSERT_TRUE(r.scenario) << r.errors[0];
   EXPECT_EQ(r.scenario->task.kind, TaskSpec::Kind::kBlock);
   EXPECT_STREQ(to_string(r.scenario->task.kind), "block");

@@ -21,7 +21,8 @@ struct LocalMapParams {
   double goal_forget_s = 20.0;  // older than this: the goal is unknown
   double ball_z_m = -0.07;      // the ball's centre below the body centre: prior, m
   // The ball's motion (ball_motion()): a straight-line fit over the raw sightings of the last
-  // velocity_window_s, known from velocity_min_sightings spanning velocity_min_span_s.
+  // velocity_window_s (of the LocalMap::kSightings kept: 0.8 s at 30 frames/s), known from
+  // velocity_min_sightings (at least 3) spanning velocity_min_span_s.
   double velocity_window_s = 0.6;
   int velocity_min_sightings = 6;
   double velocity_min_span_s = 0.25;

@@ -124,7 +124,8 @@ struct RunResult {
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 /// The task's verdict on a finished run: walk: did not fall; attack: scored; approach: did
 /// not fall and ended in the success region; dribble: the ball reached the target and the
-/// robot did not fall; block: the shot did not go in and the robot did not fall; intercept:
+/// robot did not fall; block: the shot is over and did not go in, and the robot did not fall;
+/// intercept:
 /// the robot met the ball and did not fall. Sets r.success.
 void judge(RunResult& r, const scenario::TaskSpec& task) noexcept;
 /// The task is over: scored (attack, unless task.kickoffs), arrived (approach; dribble: the

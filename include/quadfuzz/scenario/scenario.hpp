@@ -97,8 +97,9 @@ struct TaskSpec {
   std::string dribble_flc_path;
   // kBlock: keep the shot (the ball rolling at the start, [ball] vx_mm_s, vy_mm_s) out of the
   // own goal (at -x); the shot is over when the ball is in that goal, out of play, or has
-  // rolled slower than rest_speed for rest_s; success when it did not go in and the robot
-  // did not fall. The task's FLC (`flc`) is the Block FLC (behaviors::block_inputs).
+  // rolled slower than rest_speed for rest_s; success when it is over, did not go in, and the
+  // robot did not fall. The task's FLC (`flc`, required) is the Block FLC
+  // (behaviors::block_inputs).
   double rest_speed_m_s = 0.03, rest_s = 0.5;
   // kIntercept: meet the ball (rolling at the start: [ball] vx_mm_s, vy_mm_s); success when
   // it comes within meet_radius of the robot's body centre (the run then ends) without a fall.
