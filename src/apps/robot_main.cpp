@@ -90,16 +90,11 @@ int main(int argc, char** argv) {
       if (!r.scenario) apps::fail_and_exit("quadfuzz-robot", r.errors);
       base = scenario::controller_config(*r.scenario, base);
       if (task_opt->count() == 0) task = scenario::to_string(r.scenario->task.kind);
-      using Kind = scenario::TaskSpec::Kind;
-      const Kind kind = r.scenario->task.kind;
-      if (kind == Kind::kDribble || kind == Kind::kBlock || kind == Kind::kIntercept)
-        apps::fail_and_exit(
-            "quadfuzz-robot",
-            {scenario_path + ": task.kind: \"" + scenario::to_string(kind) +
-             "\" is not in the distributed mode yet (" +
-             (kind == Kind::kDribble ? "no Dribble FLC here"
-                                     : "the distributed simulator does not judge it") +
-             "); quadfuzz sim runs it in lockstep"});
+      if (const char* why = scenario::lockstep_only_reason(r.scenario->task.kind))
+        apps::fail_and_exit("quadfuzz-robot", {scenario_path + ": task.kind: \"" +
+                                               scenario::to_string(r.scenario->task.kind) +
+                                               "\" is not in the distributed mode yet (" + why +
+                                               "); quadfuzz sim runs it in lockstep"});
       if (delay_opt->count() == 0) delay_steps = r.scenario->task.delay_steps;
       if (flc_opt->count() == 0 && !r.scenario->task.flc_path.empty())
         flc = r.scenario->task.flc_path;

@@ -41,15 +41,9 @@ void check_scenario_or_exit(const std::string& program, const scenario::Scenario
   } catch (const std::runtime_error& e) {
     fail_and_exit(program, {where + e.what()});
   }
-  using Kind = scenario::TaskSpec::Kind;
-  if (distributed && (s.task.kind == Kind::kDribble || s.task.kind == Kind::kBlock ||
-                      s.task.kind == Kind::kIntercept))
-    fail_and_exit(
-        program,
-        {where + "task.kind: \"" + scenario::to_string(s.task.kind) + "\" runs in lockstep only (" +
-         (s.task.kind == Kind::kDribble ? "quadfuzz-robot has no Dribble FLC yet"
-                                        : "the distributed simulator does not judge it yet") +
-         "); run it without --lcm-url"});
+  if (const char* why = scenario::lockstep_only_reason(s.task.kind); distributed && why)
+    fail_and_exit(program, {where + "task.kind: \"" + scenario::to_string(s.task.kind) +
+                            "\" runs in lockstep only (" + why + "); run it without --lcm-url"});
   if (distributed) return;
   std::vector<std::string> errors;
   for (const std::string& key : s.faults.distributed_only_keys())

@@ -80,19 +80,18 @@ bool LocalMap::observe(const VisionFrame& v) noexcept {
 void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
   // A point fixed in the world, seen from the moved body: translate back, rotate by -dtheta.
   const double c = std::cos(o.dtheta_rad), s = std::sin(o.dtheta_rad);
+  auto carry = [&](double& px, double& py) {
+    const double x = px - o.dx_m, y = py - o.dy_m;
+    px = c * x + s * y;
+    py = -s * x + c * y;
+  };
   for (Landmark* l : {&ball_, &goal_}) {
     if (!l->known) continue;
-    const double x = l->x_m - o.dx_m, y = l->y_m - o.dy_m;
-    l->x_m = c * x + s * y;
-    l->y_m = -s * x + c * y;
+    carry(l->x_m, l->y_m);
     l->age_s += dt_s;
   }
-  for (int i = 0; i < num_sightings_; ++i) {
-    Sighting& p = sightings_[static_cast<size_t>(i)];
-    const double x = p.x_m - o.dx_m, y = p.y_m - o.dy_m;
-    p.x_m = c * x + s * y;
-    p.y_m = -s * x + c * y;
-  }
+  for (int i = 0; i < num_sightings_; ++i)  // the raw ball sightings, the same way
+    carry(sightings_[static_cast<size_t>(i)].x_m, sightings_[static_cast<size_t>(i)].y_m);
   clock_s_ += dt_s;
   if (ball_.known && ball_.age_s > p_.ball_forget_s) ball_.known = false;
   if (goal_.known && goal_.age_s > p_.goal_forget_s) goal_.known = false;

@@ -30,24 +30,26 @@ uint64_t seed_of(uint64_t seed, uint64_t a, uint64_t b = 0, uint64_t c = 0) {
 // but exactly behind.
 constexpr double kPlausibleLo[3] = {-80, 8, -170}, kPlausibleHi[3] = {80, 60, 170};
 
+// The starts, each with its noise seed seed * 1000003 + i.
+TrialSet with_seeds(std::vector<Start> starts, uint64_t seed) {
+  TrialSet t;
+  t.starts = std::move(starts);
+  for (size_t i = 0; i < t.starts.size(); ++i)
+    t.seeds.push_back(seed * 1000003u + static_cast<uint64_t>(i));
+  return t;
+}
+
 }  // namespace
 
 TrialSet random_trials(const sim::FieldSpec& field, int n, uint64_t seed) {
-  TrialSet t;
-  t.starts = random_starts(field, n, seed);
-  for (int i = 0; i < n; ++i)
-    t.seeds.push_back(seed * 1000003u + static_cast<uint64_t>(i));
-  return t;
+  return with_seeds(random_starts(field, n, seed), seed);
 }
 
 TrialSet random_trials(const scenario::Scenario& sc, int n, uint64_t seed) {
   if (sc.task.kind != scenario::TaskSpec::Kind::kBlock)
     return random_trials(sc.world.field, n, seed);
-  TrialSet t;
-  t.starts = random_shots(sc.world.field, sc.world.ball, sc.world.physics.gravity_m_s2, n, seed);
-  for (int i = 0; i < n; ++i)
-    t.seeds.push_back(seed * 1000003u + static_cast<uint64_t>(i));
-  return t;
+  return with_seeds(
+      random_shots(sc.world.field, sc.world.ball, sc.world.physics.gravity_m_s2, n, seed), seed);
 }
 
 behaviors::ApproachBall approach_of(const fuzzy::FlcSpec& flc) {

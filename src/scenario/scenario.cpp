@@ -58,6 +58,21 @@ const char* to_string(TaskSpec::Kind k) {
   return "?";
 }
 
+const char* lockstep_only_reason(TaskSpec::Kind k) {
+  switch (k) {
+    case TaskSpec::Kind::kDribble:
+      return "quadfuzz-robot has no Dribble FLC yet";
+    case TaskSpec::Kind::kBlock:
+    case TaskSpec::Kind::kIntercept:
+      return "the distributed simulator does not judge it yet";
+    case TaskSpec::Kind::kWalk:
+    case TaskSpec::Kind::kAttack:
+    case TaskSpec::Kind::kApproach:
+      break;
+  }
+  return nullptr;
+}
+
 std::vector<std::string> FaultSpec::distributed_only_keys() const {
   std::vector<std::string> keys;
   const std::pair<const char*, double> rates[] = {{"bus_drop", bus_drop},

@@ -150,6 +150,8 @@ qf_hostile(eval_step_dribble "dribble.toml: task kind \"dribble\": --env step ha
 # So does the block task (a shot at the goalie: its step model has no rolling ball).
 qf_hostile(sim_distributed_block "block.toml: task.kind: \"block\" runs in lockstep only"
            "${sim_cmd};--scenario;${PROJECT_SOURCE_DIR}/config/block.toml;--lcm-url;memq://")
+qf_hostile(robot_intercept "intercept.toml: task.kind: \"intercept\" is not in the distributed mode yet (the distributed simulator does not judge it yet)"
+           "$<TARGET_FILE:quadfuzz-robot>;--scenario;${PROJECT_SOURCE_DIR}/config/intercept.toml;--lcm-url;memq://;--seconds;1")
 qf_hostile(eval_step_block "block.toml: task kind \"block\": --env step has no rolling ball"
            "$<TARGET_FILE:quadfuzz>;eval;--scenario;${PROJECT_SOURCE_DIR}/config/block.toml;--env;step;--starts;${PROJECT_SOURCE_DIR}/config/starts_100_shots.csv")
 # A starts row of 6 numbers: neither a start (5) nor a shot (7).

@@ -40,6 +40,21 @@ Rig load(const std::string& name, const std::string& flc = "") {
   return {*s.scenario, *r.robot, c, *a};
 }
 
+// A scenario of config/, its robot, and the controller the programs build for it
+// (scenario::controller_config: its task, its world's ball, goal and camera).
+struct TaskRig {
+  scenario::Scenario scenario;
+  sim::RobotDescription robot;
+  RobotConfig config;
+};
+TaskRig task_rig(const std::string& name) {
+  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/" + name, "");
+  EXPECT_TRUE(s.scenario) << (s.errors.empty() ? "" : s.errors[0]);
+  auto r = sim::load_robot(s.scenario->model_path);
+  EXPECT_TRUE(r.robot);
+  return {*s.scenario, *r.robot, scenario::controller_config(*s.scenario)};
+}
+
 // An FLL file's FLC, built for the behaviours.
 behaviors::ApproachBall flc(const std::string& path) {
   auto f = fuzzy::read_fll_file(path);
@@ -137,23 +152,20 @@ TEST(Lockstep, TheAttackersPoseEstimateFollowsTheTruthAndFindsItselfAfterAKidnap
 // into the target's 300 mm (with this seed in 60 steps). Without a Dribble FLC the FSM
 // never leaves ApproachBall, whose FLC stops at the ball: in the same steps no arrival.
 TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
-  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/dribble.toml", "");
-  ASSERT_TRUE(s.scenario) << s.errors.at(0);
-  auto robot = sim::load_robot(s.scenario->model_path);
-  ASSERT_TRUE(robot.robot);
-  const behaviors::ApproachBall approach = flc(s.scenario->task.flc_path);
-  const behaviors::ApproachBall dribble = flc(s.scenario->task.dribble_flc_path);
-  const RobotConfig c = scenario::controller_config(*s.scenario);
+  const TaskRig t = task_rig("dribble.toml");
+  const behaviors::ApproachBall approach = flc(t.scenario.task.flc_path);
+  const behaviors::ApproachBall dribble = flc(t.scenario.task.dribble_flc_path);
+  const RobotConfig& c = t.config;
   RunOptions o;
   o.record_samples = true;
   o.task_flc = &dribble;
-  const RunResult r = run_lockstep(*s.scenario, *robot.robot, c, approach, o);
+  const RunResult r = run_lockstep(t.scenario, t.robot, c, approach, o);
   EXPECT_TRUE(r.success);
   EXPECT_TRUE(r.arrived);
   EXPECT_FALSE(r.fell);
-  EXPECT_LE(r.ball_to_target_min_m, s.scenario->task.target_radius_m);
-  const double ball_start = std::hypot(s.scenario->ball.x() - s.scenario->task.target_x_m,
-                                       s.scenario->ball.y() - s.scenario->task.target_y_m);
+  EXPECT_LE(r.ball_to_target_min_m, t.scenario.task.target_radius_m);
+  const double ball_start = std::hypot(t.scenario.ball.x() - t.scenario.task.target_x_m,
+                                       t.scenario.ball.y() - t.scenario.task.target_y_m);
   EXPECT_GT(ball_start, 0.7);  // it had to be carried
   int dribbling = 0;
   for (const StepSample& x : r.samples)
@@ -161,11 +173,11 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   EXPECT_GE(dribbling, 3);
   EXPECT_EQ(r.samples.back().state, behaviors::State::kDribble);
 
-  scenario::Scenario same = *s.scenario;
+  scenario::Scenario same = t.scenario;
   same.task.max_steps = r.steps;
   RunOptions without;
   without.record_samples = true;
-  const RunResult n = run_lockstep(same, *robot.robot, c, approach, without);
+  const RunResult n = run_lockstep(same, t.robot, c, approach, without);
   EXPECT_FALSE(n.arrived);
   EXPECT_FALSE(n.success);
   for (const StepSample& x : n.samples)
@@ -176,19 +188,15 @@ TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
 // 2 m from the robot; the plain approach (the default, no lead) meets it, and the run ends
 // there.
 TEST(Lockstep, TheInterceptScenarioMeetsTheRollingBall) {
-  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/intercept.toml", "");
-  ASSERT_TRUE(s.scenario) << s.errors.at(0);
-  auto robot = sim::load_robot(s.scenario->model_path);
-  ASSERT_TRUE(robot.robot);
-  const RobotConfig c = scenario::controller_config(*s.scenario);
+  const TaskRig t = task_rig("intercept.toml");
+  const RobotConfig& c = t.config;
   EXPECT_EQ(c.behavior.task, behaviors::Task::kIntercept);
-  const RunResult r =
-      run_lockstep(*s.scenario, *robot.robot, c, flc(s.scenario->task.flc_path), {});
+  const RunResult r = run_lockstep(t.scenario, t.robot, c, flc(t.scenario.task.flc_path), {});
   EXPECT_TRUE(r.success);
   EXPECT_TRUE(r.arrived);
   EXPECT_FALSE(r.fell);
-  EXPECT_LE(r.ball_to_robot_min_m, s.scenario->task.meet_radius_m);
-  EXPECT_LT(r.steps, s.scenario->task.max_steps);  // it ended on meeting, not on the budget
+  EXPECT_LE(r.ball_to_robot_min_m, t.scenario.task.meet_radius_m);
+  EXPECT_LT(r.steps, t.scenario.task.max_steps);  // it ended on meeting, not on the budget
 }
 
 // Task "block" from its scenario (config/block.toml): a shot rolls from 3 m out to pass
@@ -196,14 +204,11 @@ TEST(Lockstep, TheInterceptScenarioMeetsTheRollingBall) {
 // path and keeps it out; the same robot with every rule STOP (config/block_stand.fll) lets
 // it in; with the robot out of the way it goes in too (the shot is one that scores).
 TEST(Lockstep, TheBlockScenariosGoalieKeepsTheShotOutStandingItDoesNot) {
-  auto s = scenario::load_scenario(QF_SOURCE_DIR "/config/block.toml", "");
-  ASSERT_TRUE(s.scenario) << s.errors.at(0);
-  auto robot = sim::load_robot(s.scenario->model_path);
-  ASSERT_TRUE(robot.robot);
-  const RobotConfig c = scenario::controller_config(*s.scenario);
+  const TaskRig t = task_rig("block.toml");
+  const RobotConfig& c = t.config;
   RunOptions o;
   o.record_samples = true;
-  const RunResult r = run_lockstep(*s.scenario, *robot.robot, c, flc(s.scenario->task.flc_path), o);
+  const RunResult r = run_lockstep(t.scenario, t.robot, c, flc(t.scenario.task.flc_path), o);
   EXPECT_TRUE(r.success);
   EXPECT_TRUE(r.arrived);  // the shot is over: the ball at rest or out, not in
   EXPECT_FALSE(r.conceded);
@@ -218,13 +223,13 @@ TEST(Lockstep, TheBlockScenariosGoalieKeepsTheShotOutStandingItDoesNot) {
   EXPECT_GT(r.end.body.translation().y(), 0.05);  // it moved left, into the ball's path
 
   const RunResult n =
-      run_lockstep(*s.scenario, *robot.robot, c, flc(QF_SOURCE_DIR "/config/block_stand.fll"), o);
+      run_lockstep(t.scenario, t.robot, c, flc(QF_SOURCE_DIR "/config/block_stand.fll"), o);
   EXPECT_TRUE(n.conceded);
   EXPECT_FALSE(n.success);
   EXPECT_TRUE(n.arrived);
-  scenario::Scenario away = *s.scenario;
+  scenario::Scenario away = t.scenario;
   away.robot = {0.0, 1.5, 0.0};
-  EXPECT_TRUE(run_lockstep(away, *robot.robot, c, flc(s.scenario->task.flc_path), o).conceded);
+  EXPECT_TRUE(run_lockstep(away, t.robot, c, flc(t.scenario.task.flc_path), o).conceded);
 }
 
 TEST(Lockstep, WithTheHandCraftedFlcTheAttackerPassesThroughAllFourStates) {

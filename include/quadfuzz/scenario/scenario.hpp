@@ -107,6 +107,9 @@ struct TaskSpec {
   PayoffSpec payoff;  // [payoff]
 };
 const char* to_string(TaskSpec::Kind k);
+/// Why the distributed mode (quadfuzz sim --lcm-url, quadfuzz-robot) cannot run a task yet;
+/// nullptr when it can.
+const char* lockstep_only_reason(TaskSpec::Kind k);
 
 /// Faults injected into a run (docs/reliability.md), between the simulated body and the
 /// controller, in lockstep and in the distributed mode alike (runtime::SimBody applies
