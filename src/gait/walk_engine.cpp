@@ -16,6 +16,27 @@ RobotModel sane(const RobotModel& m) {
 
 }  // namespace
 
+BodyVelocity stance_velocity(const PatternGenerator& pattern, double duty, int t,
+                             const BodyVelocity& before, const BodyVelocity& now) noexcept {
+  const int cycle = pattern.cycle_ticks();
+  const int liftoff = static_cast<int>(std::lround(duty * cycle));
+  BodyVelocity sum{};
+  int n = 0;
+  for (Leg l : kAllLegs) {
+    const int lt = (t + pattern.offset_ticks(l)) % cycle;
+    if (lt >= liftoff) continue;  // in swing
+    // This stance began lt ticks ago; the leg lifted off (cycle - liftoff) ticks before
+    // that, in this cycle (at or after tick 0) or in the last.
+    const BodyVelocity& v = t - lt - (cycle - liftoff) >= 0 ? now : before;
+    sum.vx_m_s += v.vx_m_s;
+    sum.vy_m_s += v.vy_m_s;
+    sum.yaw_rad_s += v.yaw_rad_s;
+    ++n;
+  }
+  if (n == 0) return {};
+  return {sum.vx_m_s / n, sum.vy_m_s / n, sum.yaw_rad_s / n};
+}
+
 std::vector<std::string> WalkEngine::check(const RobotModel& model, const GaitParams& params) {
   std::vector<std::string> errors = model.validate();
   for (auto& e : params.validate())
@@ -92,7 +113,11 @@ WalkOutput WalkEngine::step(const WalkInput& in) noexcept {
       limit_velocity(params_, in.velocity ? *in.velocity : command_velocity(params_, cmd), home_);
   const int cycle = pattern_.cycle_ticks();
   // Once per cycle the executed velocity moves toward the command by a bounded step.
-  if (pattern_.tick() % cycle == 0) velocity_ = blend_toward(params_, velocity_, wanted);
+  const int t = static_cast<int>(pattern_.tick() % cycle);
+  if (t == 0) {
+    before_ = velocity_;
+    velocity_ = blend_toward(params_, velocity_, wanted);
+  }
   const bool standing = velocity_ == BodyVelocity{} && wanted == BodyVelocity{};
   const int liftoff_tick = static_cast<int>(std::lround(params_.duty * cycle));
 
@@ -135,6 +160,7 @@ WalkOutput WalkEngine::step(const WalkInput& in) noexcept {
   out.clipped = clipper_.clip(target, out.joints);
   out.plan_rejected = rejected;
   out.velocity = velocity_;
+  out.stance_velocity = stance_velocity(pattern_, params_.duty, t, before_, velocity_);
   out.tick = pattern_.tick();
   pattern_.advance();
   return out;

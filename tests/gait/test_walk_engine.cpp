@@ -105,6 +105,66 @@ TEST(WalkEngine, StrideEqualsSpeedTimesStanceTime) {
   EXPECT_NEAR(start.y() - end.y(), 0, 1e-12);
 }
 
+// The odometry the engine reports is what its paws on the ground do: at every tick the mean
+// over the stance legs of the body velocity their strokes carry (a paw in stance moves at
+// -v relative to the body when the body does not turn), in the trot and in the walk, while
+// the commands change every cycle; and a trot's new velocity reaches the ground half a
+// cycle after it is blended.
+TEST(WalkEngine, TheStanceVelocityIsWhatThePawsOnTheGroundDo) {
+  const StepCommand straight[] = {StepCommand::kMoveForward, StepCommand::kBackward,
+                                  StepCommand::kSideLeft, StepCommand::kSideRight,
+                                  StepCommand::kStop};
+  for (GaitPattern pattern : {GaitPattern::kTrot, GaitPattern::kWalk}) {
+    GaitParams p;
+    p.pattern = pattern;
+    if (pattern == GaitPattern::kWalk) p.duty = 0.75;
+    WalkEngine w(RobotModel{}, p);
+    const int liftoff = static_cast<int>(std::lround(p.duty * p.cycle_ticks));
+    std::mt19937 rng(7);
+    StepCommand c = StepCommand::kStop;
+    int moving_ticks = 0;
+    for (int t = 0; t < 40 * p.cycle_ticks; ++t) {
+      if (t % p.cycle_ticks == 0) c = straight[rng() % 5];
+      double sx = 0, sy = 0;
+      int n = 0;
+      std::array<int, kNumLegs> lt{};
+      for (Leg l : kAllLegs) {
+        lt[static_cast<size_t>(index(l))] = w.pattern().leg_tick(l);
+        const int k = lt[static_cast<size_t>(index(l))];
+        if (k > 0 && k < liftoff) {  // in stance: its stroke as of before this tick
+          const Vec3 v = w.paw(l).velocity / p.cycle_s();
+          sx -= v.x();
+          sy -= v.y();
+          ++n;
+        }
+      }
+      const WalkOutput o = w.step(cmd(c));
+      for (Leg l : kAllLegs)
+        if (lt[static_cast<size_t>(index(l))] == 0) {  // touched down this tick
+          const Vec3 v = w.paw(l).velocity / p.cycle_s();
+          sx -= v.x();
+          sy -= v.y();
+          ++n;
+        }
+      ASSERT_GT(n, 0);
+      ASSERT_NEAR(o.stance_velocity.vx_m_s, sx / n, 1e-12) << "tick " << t;
+      ASSERT_NEAR(o.stance_velocity.vy_m_s, sy / n, 1e-12) << "tick " << t;
+      ASSERT_EQ(o.stance_velocity.yaw_rad_s, 0.0);
+      moving_ticks += std::fabs(o.stance_velocity.vx_m_s) + std::fabs(o.stance_velocity.vy_m_s) > 0;
+    }
+    EXPECT_GT(moving_ticks, 10 * p.cycle_ticks);  // the commands did move it
+  }
+  // From standing, MF in a trot: the blend at the cycle's start, the ground half a cycle on.
+  const GaitParams p;
+  WalkEngine w(RobotModel{}, p);
+  for (int t = 0; t < p.cycle_ticks; ++t) {
+    const WalkOutput o = w.step(cmd(StepCommand::kMoveForward));
+    EXPECT_GT(o.velocity.vx_m_s, 0);
+    EXPECT_EQ(o.stance_velocity.vx_m_s, t < p.cycle_ticks / 2 ? 0.0 : o.velocity.vx_m_s)
+        << "tick " << t;
+  }
+}
+
 // A tilted body (nose down) stands its paws on the ground it sees rising toward the front,
 // front and hind paws at their own neutral points, and strokes along that ground.
 TEST(WalkEngine, ATiltedBodyStandsAndStrokesAlongTheGround) {

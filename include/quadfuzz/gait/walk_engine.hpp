@@ -35,10 +35,21 @@ struct WalkOutput {
   int clipped = 0;                     // joints clipped this tick
   bool plan_rejected = false;          // an IK failure this tick: the previous targets were held
   IkStatus ik_status = IkStatus::kOk;  // why, for the first failing leg
-  BodyVelocity velocity;               // the body velocity being executed
+  BodyVelocity velocity;               // the body velocity being executed (blended command)
+  BodyVelocity stance_velocity;        // what the paws on the ground do: the gait's odometry
   std::array<bool, kNumLegs> on_ground{};
   int64_t tick = 0;
 };
+
+/// The body velocity the paws in stance move the body with at tick `t` (0 .. cycle - 1) of
+/// a cycle whose start blended the executed velocity from `before` to `now`: the mean over
+/// the legs in stance of the velocity each latched at its lift-off (WalkEngine::step: a leg
+/// that lifted off in this cycle walks with `now`, one that lifted off before with
+/// `before`). The gait's odometry: a new velocity reaches the ground only when the legs that
+/// latched it touch down, half a cycle after the blend in a trot. Lift-off is at tick
+/// round(duty x cycle) of a leg's own cycle.
+BodyVelocity stance_velocity(const PatternGenerator& pattern, double duty, int t,
+                             const BodyVelocity& before, const BodyVelocity& now) noexcept;
 
 class WalkEngine {
  public:
@@ -72,6 +83,7 @@ class WalkEngine {
   std::array<Vec3, kNumLegs> home_;
   JointClipper clipper_;
   BodyVelocity velocity_{};  // executed (blended) body velocity
+  BodyVelocity before_{};    // ... and the one before this cycle's blend
   std::array<LocusParams, kNumLegs> current_{}, next_{};
   JointArray last_safe_{};
   uint32_t unreachable_ticks_ = 0;
