@@ -79,13 +79,29 @@ void add_identify_command(CLI::App& app) {
                                       {"sd_dy_mm", std::sqrt(s.cov(1, 1)) * 1e3},
                                       {"sd_dtheta_deg", std::sqrt(s.cov(2, 2)) * 180 / M_PI}};
       }
+      const auto fit = [](const learning::OdometryFit& f) {
+        nlohmann::json rows = nlohmann::json::array();
+        for (int i = 0; i < 3; ++i)
+          rows.push_back({f.matrix(i, 0), f.matrix(i, 1), f.matrix(i, 2)});
+        const auto rms = [](const Eigen::Vector3d& v) {
+          return nlohmann::json{
+              {"dx_mm", v(0) * 1e3}, {"dy_mm", v(1) * 1e3}, {"dtheta_deg", v(2) * 180 / M_PI}};
+        };
+        return nlohmann::json{{"steps", f.steps},
+                              {"rms_error", rms(f.rms_raw)},
+                              {"scale_matrix", rows},
+                              {"rms_error_scaled", rms(f.rms_fitted)}};
+      };
+      const nlohmann::json odometry{{"stance", fit(r.stance_odometry)},
+                                    {"commanded", fit(r.commanded_odometry)}};
       std::cout << nlohmann::json{{"steps", r.model.total()},
                                   {"falls", r.falls},
                                   {"runs", r.runs},
                                   {"sim_time_s", r.sim_time_s},
                                   {"wall_time_s", r.wall_time_s},
                                   {"out", o->out},
-                                  {"per_command", per}}
+                                  {"per_command", per},
+                                  {"odometry", odometry}}
                        .dump(2)
                 << "\n";
     }

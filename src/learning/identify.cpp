@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "quadfuzz/behaviors/perception.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
 #include "quadfuzz/sim/world.hpp"
 
@@ -23,6 +24,36 @@ Eigen::Vector3d displacement(const Pose2& a, const Pose2& b) {
   const double c = std::cos(a.heading), s = std::sin(a.heading);
   const double dx = b.x - a.x, dy = b.y - a.y;
   return {c * dx + s * dy, -s * dx + c * dy, std::remainder(b.heading - a.heading, 2 * M_PI)};
+}
+
+// One tick's odometry added to a step's (in the body frame at the step's start).
+void integrate(Pose2& p, const behaviors::Odometry& o) {
+  const double c = std::cos(p.heading), s = std::sin(p.heading);
+  p = {p.x + c * o.dx_m - s * o.dy_m, p.y + s * o.dx_m + c * o.dy_m, p.heading + o.dtheta_rad};
+}
+
+// The least-squares A of d ~ A o over the recorded steps, and the residuals' RMS.
+OdometryFit fit_odometry(const std::vector<Eigen::Vector3d>& odo,
+                         const std::vector<Eigen::Vector3d>& truth) {
+  OdometryFit f;
+  f.steps = static_cast<int>(odo.size());
+  if (odo.empty()) return f;
+  Eigen::Matrix3d oo = Eigen::Matrix3d::Zero(), do_ = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < odo.size(); ++i) {
+    oo += odo[i] * odo[i].transpose();
+    do_ += truth[i] * odo[i].transpose();
+  }
+  // Too few kinds of step (a model of one command) leave oo singular: keep A = I.
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(oo);
+  if (lu.rank() == 3) f.matrix = do_ * lu.inverse();
+  for (size_t i = 0; i < odo.size(); ++i) {
+    f.rms_raw += (truth[i] - odo[i]).cwiseAbs2();
+    f.rms_fitted += (truth[i] - f.matrix * odo[i]).cwiseAbs2();
+  }
+  const double n = static_cast<double>(odo.size());
+  f.rms_raw = (f.rms_raw / n).cwiseSqrt();
+  f.rms_fitted = (f.rms_fitted / n).cwiseSqrt();
+  return f;
 }
 
 }  // namespace
@@ -46,6 +77,7 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
   const auto t0 = std::chrono::steady_clock::now();
   int recorded = 0;
   int64_t seq = 0;
+  std::vector<Eigen::Vector3d> stance_steps, commanded_steps, true_steps;
   while (recorded < o.steps) {
     runtime::MotionNode node(mc);
     world.reset(sc.robot, node.walk().stance_pose(), ball_away);
@@ -58,13 +90,18 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
       const auto command =
           settling ? gait::StepCommand::kStop : static_cast<gait::StepCommand>(pick(rng));
       const Pose2 start = pose_of(world.truth());
+      Pose2 stance, commanded;  // the odometries over this step, body frame at its start
       for (int tick = 0; tick < mc.gait.cycle_ticks && !fell; ++tick) {
         runtime::MotionInput in;
         in.utime = world.utime();
         in.command = runtime::StepCommandIn{in.utime, static_cast<int32_t>(seq++), command};
-        world.set_targets(node.step(in).walk.joints);
+        const runtime::MotionOutput out = node.step(in);
+        world.set_targets(out.walk.joints);
         for (int k = 0; k < per_tick; ++k)
           world.step();
+        // The velocities this tick executed, as the robot's odometry takes them.
+        integrate(stance, behaviors::odometry_over(out.walk.stance_velocity, mc.gait.tick_s));
+        integrate(commanded, behaviors::odometry_over(out.walk.velocity, mc.gait.tick_s));
         fell = world.truth().fell || world.diverged();
       }
       res.sim_time_s += mc.gait.cycle_s();
@@ -79,11 +116,16 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
         else
           res.model.add(previous, command, d);
         ++recorded;
+        stance_steps.emplace_back(stance.x, stance.y, stance.heading);
+        commanded_steps.emplace_back(commanded.x, commanded.y, commanded.heading);
+        true_steps.push_back(d);
       }
       before = previous;
       previous = command;
     }
   }
+  res.stance_odometry = fit_odometry(stance_steps, true_steps);
+  res.commanded_odometry = fit_odometry(commanded_steps, true_steps);
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

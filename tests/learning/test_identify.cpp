@@ -52,6 +52,21 @@ TEST(Identify, EveryCommandMovesItsWayAndASeedRepeats) {
   ASSERT_GE(back.count, 2);
   EXPECT_GT(mf.mean(0), 0.03);
   EXPECT_LT(back.mean(0), -0.01);
+  // The odometries against the truth, step by step (docs/localisation.md, "The odometry";
+  // 2000 steps: stance 9 mm, 5 mm, 2.1 deg; commanded 24 mm, 12 mm, 7.9 deg): the paws on
+  // the ground follow the body two to four times closer than the commanded velocity, which
+  // runs half a cycle ahead of it.
+  const OdometryFit& st = r.stance_odometry;
+  const OdometryFit& cm = r.commanded_odometry;
+  EXPECT_EQ(st.steps, 360);
+  EXPECT_EQ(cm.steps, 360);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(st.rms_raw(k), 0.6 * cm.rms_raw(k)) << k;
+    EXPECT_LE(st.rms_fitted(k), st.rms_raw(k)) << k;  // least squares never fits worse than I
+  }
+  EXPECT_LT(st.rms_raw(0), 0.015);
+  EXPECT_LT(st.rms_raw(2), 4 * M_PI / 180);
+  EXPECT_NEAR(st.matrix(0, 0), 0.9, 0.1);  // the body makes about 90 % of the paws' stroke
   const IdentifyResult again = identify(g.scenario, g.robot, o);
   EXPECT_EQ(again.model.to_toml(), r.model.to_toml());
 }

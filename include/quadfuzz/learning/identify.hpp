@@ -3,7 +3,9 @@
 // step's start) goes into a StepModel under (previous command, command), and with order 2
 // also under (the command before that, previous, command). The robot walks
 // from the scenario's start and is put back there every `steps_per_run` steps (so it stays
-// clear of the goals), and after a fall (that step is dropped and counted).
+// clear of the goals), and after a fall (that step is dropped and counted). Each step's
+// odometry (the gait's executed velocity integrated as the robot does) is recorded beside
+// its true displacement, for the odometry's calibration (OdometryFit).
 #pragma once
 
 #include <cstdint>
@@ -24,8 +26,21 @@ struct IdentifyOptions {
   gait::GaitParams gait;    // the gait the model is of
 };
 
+/// How well an odometry follows the body: the least-squares matrix A with (true step) ~ A
+/// (odometry's step), both [dx_m, dy_m, dtheta_rad] over one gait cycle in the body frame
+/// at its start, the odometry a velocity of the gait integrated tick by tick as the robot
+/// does (behaviors::odometry_over), and the residuals' RMS as it is (A = I) and scaled by A,
+/// per component.
+struct OdometryFit {
+  Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d rms_raw = Eigen::Vector3d::Zero(), rms_fitted = Eigen::Vector3d::Zero();
+  int steps = 0;
+};
+
 struct IdentifyResult {
   StepModel model;
+  OdometryFit stance_odometry;     // the paws on the ground (WalkOutput::stance_velocity)
+  OdometryFit commanded_odometry;  // the commanded velocity (WalkOutput::velocity)
   int falls = 0;
   int runs = 0;
   double sim_time_s = 0, wall_time_s = 0;
