@@ -203,7 +203,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
   }
   const double dt = in.utime > last_utime_ ? seconds(in.utime - last_utime_) : 0.0;
   last_utime_ = in.utime;
-  map_.propagate(in.odometry, dt);
+  map_.propagate(p_.map.odometry == MapOdometry::kStance ? in.odometry : in.commanded, dt);
   loc_.move(in.odometry);
   if (in.vision) {
     if (map_.observe(*in.vision)) {

@@ -116,7 +116,10 @@ Schema robot_schema(runtime::RobotConfig& c) {
                         .number("velocity_window_s", m.velocity_window_s, 0.01, 10, "s")
                         .integer("velocity_min_sightings", m.velocity_min_sightings, 3,
                                  behaviors::LocalMap::kSightings)
-                        .number("velocity_min_span_s", m.velocity_min_span_s, 0.01, 10, "s"))
+                        .number("velocity_min_span_s", m.velocity_min_span_s, 0.01, 10, "s")
+                        .choice("odometry", m.odometry,
+                                {{"commanded", behaviors::MapOdometry::kCommanded},
+                                 {"stance", behaviors::MapOdometry::kStance}}))
       .table("head_geometry", Schema()
                                   .number("neck_x_m", g.neck_x_m, -1, 1, "m")
                                   .number("neck_z_m", g.neck_z_m, -1, 1, "m")

@@ -211,7 +211,10 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
   behaviors::HeadAngles head{};  // the measured head: last tick's targets
   StepCommand executing = StepCommand::kStop, previous = StepCommand::kStop,
               before = StepCommand::kStop;
-  gait::BodyVelocity velocity{};  // the gait's blended velocity: the robot's odometry
+  // The gait's commanded (blended) velocity and the one before this cycle's blend; the
+  // velocity of its paws on the ground (the body's, as the walk engine reports it).
+  gait::BodyVelocity velocity{}, before_blend{}, stance{};
+  const gait::PatternGenerator pattern(gp.cycle_ticks, gp.pattern);
   Eigen::Vector2d tick_move = Eigen::Vector2d::Zero();  // this step's motion per tick
   double tick_turn = 0;
   int64_t frames = 0;
@@ -227,7 +230,8 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
     behaviors::AttackerInput in;
     in.utime = utime;
     in.decide = decide;
-    in.odometry = behaviors::odometry_over(velocity, dt);
+    in.odometry = behaviors::odometry_over(stance, dt);
+    in.commanded = behaviors::odometry_over(velocity, dt);
     if (utime >= camera.frame_utime(frames)) {
       const sim::Pose cam =
           camera_in_field({p_.body_height_m, p_.body_pitch_rad}, geom, x, y, heading, head);
@@ -250,9 +254,14 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
       const Eigen::Vector2d straight = chord_matrix(d.z()).inverse() * d.head<2>();
       tick_turn = d.z() / tps;
       tick_move = chord_matrix(tick_turn) * straight / tps;
+      before_blend = velocity;
       velocity = gait::blend_toward(
           gp, velocity, gait::limit_velocity(gp, gait::command_velocity(gp, executing), homes_));
     }
+    // This tick's paws on the ground (the robot's next tick reads them).
+    stance =
+        gait::stance_velocity(pattern, gp.duty, static_cast<int>((k % tps) * gp.cycle_ticks / tps),
+                              before_blend, velocity);
     head = out.head;
     const double ch = std::cos(heading), sh = std::sin(heading);
     x += ch * tick_move.x() - sh * tick_move.y();

@@ -65,8 +65,9 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   behaviors::AttackerInput ai;
   ai.utime = in.utime;
   ai.vision = in.vision;
-  // Odometry from what the gait executed: the commanded body velocity over one tick.
+  // Odometry from what the gait executed: its paws on the ground over the last tick.
   ai.odometry = behaviors::odometry_over(velocity_, dt);
+  ai.commanded = behaviors::odometry_over(commanded_, dt);
   ai.decide = tick_ >= static_cast<int64_t>(config_.settle_cycles) * cycle && tick_ % cycle == 0;
   const behaviors::AttackerOutput ao = attacker_.step(ai);
 
@@ -92,7 +93,8 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   mi.command = out.sent;
   if (!config_.fixed_command) mi.head_rad = {ao.head.tilt_rad, ao.head.pan_rad, ao.head.nod_rad};
   out.motion = motion_.step(mi);
-  velocity_ = out.motion.walk.velocity;
+  velocity_ = out.motion.walk.stance_velocity;
+  commanded_ = out.motion.walk.velocity;
   last_out_ = out;
   return out;
 }

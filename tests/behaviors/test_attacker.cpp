@@ -177,6 +177,30 @@ TEST(Attacker, ShortDropoutsKeepTheStateAndALostBallSendsItBackToLooking) {
   EXPECT_EQ(r.attacker.recent_transition(1).to, State::kLookForBall);
 }
 
+// The map carries the ball along the odometry its parameters choose: the commanded walk
+// (the default: what the learned FLCs were made with) or the paws on the ground.
+TEST(Attacker, TheMapCarriesTheBallAlongTheChosenOdometry) {
+  for (MapOdometry which : {MapOdometry::kCommanded, MapOdometry::kStance}) {
+    AttackerParams p;
+    p.map.odometry = which;
+    Rig r(p);
+    r.step(kFarBall);
+    ASSERT_TRUE(r.attacker.map().ball().known);
+    const double x0 = r.attacker.map().ball().x_m;
+    // Ten ticks without a frame: the paws say 10 mm forward a tick, the command 4 mm.
+    for (int i = 0; i < 10; ++i) {
+      AttackerInput in;
+      in.utime = r.utime;
+      in.odometry = {0.010, 0, 0};
+      in.commanded = {0.004, 0, 0};
+      r.utime += 8000;
+      r.attacker.step(in);
+    }
+    EXPECT_NEAR(x0 - r.attacker.map().ball().x_m, which == MapOdometry::kStance ? 0.10 : 0.04,
+                1e-9);
+  }
+}
+
 TEST(Attacker, NearTheBallFacingTheGoalItKicksThenApproachesAgain) {
   Rig r;
   int kick_steps = 0;

@@ -39,7 +39,7 @@ TEST(RobotConfig, AFileChangesWhatItNamesOnTheBase) {
   base.delay_steps = 2;
   const RobotConfigLoad r = parse_robot_config(
       "settle_cycles = 3\n[attacker]\nnear_m = 0.3\nkick_steps = 5\n[head]\nmax_rate_rad_s = 2.0\n"
-      "[map]\nball_forget_s = 6\n[head_geometry]\ncamera_x_m = 0.08\n"
+      "[map]\nball_forget_s = 6\nodometry = \"stance\"\n[head_geometry]\ncamera_x_m = 0.08\n"
       "[safety]\ntilt_guard_deg = 10\ntilt_reaction = \"BACKWARD\"\n",
       "r.toml", base);
   ASSERT_TRUE(r.config) << r.errors.at(0);
@@ -49,6 +49,7 @@ TEST(RobotConfig, AFileChangesWhatItNamesOnTheBase) {
   EXPECT_EQ(c.behavior.kick_steps, 5);
   EXPECT_DOUBLE_EQ(c.behavior.head.max_rate_rad_s, 2.0);
   EXPECT_DOUBLE_EQ(c.behavior.map.ball_forget_s, 6.0);
+  EXPECT_EQ(c.behavior.map.odometry, behaviors::MapOdometry::kStance);
   EXPECT_DOUBLE_EQ(c.behavior.map.head.camera_x_m, 0.08);
   EXPECT_DOUBLE_EQ(c.behavior.far_m, 0.9);  // the base's, not the default's
   EXPECT_EQ(c.delay_steps, 2);
@@ -76,6 +77,8 @@ TEST(RobotConfig, BadFilesAreNamedByLineAndKey) {
   EXPECT_EQ(first("[head]\nmin_tilt_rad = 0.1\n"),
             "r.toml: head.min_tilt_rad (0.100000) must be below head.max_tilt_rad (0.050000)");
   EXPECT_EQ(first("[gait]\ntick_s = 0.01\n").rfind("r.toml:1: gait: unknown key", 0), 0u);
+  EXPECT_EQ(first("[map]\nodometry = \"legs\"\n"),
+            "r.toml:2: map.odometry: expected \"commanded\" or \"stance\"");
   EXPECT_EQ(first("[map\n").rfind("r.toml:1: ", 0), 0u);
   const RobotConfigLoad missing = load_robot_config("/nonexistent/robot.toml");
   EXPECT_FALSE(missing.config);

@@ -134,7 +134,7 @@ TEST(Lockstep, TheAttackersPoseEstimateFollowsTheTruthAndFindsItselfAfterAKidnap
       r.loc.samples, r.loc.median_m * 1e3, r.loc.p95_m * 1e3, r.loc.median_heading_rad * 180 / M_PI,
       r.loc.p95_heading_rad * 180 / M_PI);
   EXPECT_EQ(r.loc.samples, r.steps);
-  EXPECT_LT(r.loc.median_m, 0.25);  // measured 0.15 m (the target is 0.1 m: not met)
+  EXPECT_LT(r.loc.median_m, 0.25);  // measured 0.12 m (the target is 0.1 m: not met)
   EXPECT_LT(r.loc.median_heading_rad, 6 * M_PI / 180);
   EXPECT_EQ(r.kidnapped_at_s, -1);
   EXPECT_GT(r.last_record.landmarks_used, 300);

@@ -117,8 +117,10 @@ struct DecisionRecord {
 struct AttackerInput {
   int64_t utime = 0;
   std::optional<VisionFrame> vision;  // a new exposure since the last tick
-  Odometry odometry;                  // the body's motion since the last tick
-  bool decide = false;                // a step boundary: choose the next command
+  Odometry odometry;    // the body's motion since the last tick: the gait's paws on the ground
+  Odometry commanded;   // the gait's commanded (blended) velocity over that tick: half a cycle
+                        // ahead of the body in a trot (LocalMapParams::odometry chooses)
+  bool decide = false;  // a step boundary: choose the next command
 };
 
 struct AttackerOutput {

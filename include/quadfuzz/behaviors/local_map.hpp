@@ -11,6 +11,12 @@
 
 namespace quadfuzz::behaviors {
 
+/// The motion the map carries its objects along (AttackerInput): the gait's paws on the
+/// ground, or its commanded velocity, half a cycle ahead of the body in a trot -- what the
+/// shipped learned FLCs and the behaviours' thresholds were made with (docs/localisation.md
+/// §2 has both measured).
+enum class MapOdometry : uint8_t { kCommanded, kStance };
+
 struct LocalMapParams {
   double ball_diameter_m = 0.084;
   double goal_width_m = 0.8;
@@ -26,6 +32,7 @@ struct LocalMapParams {
   double velocity_window_s = 0.6;
   int velocity_min_sightings = 6;
   double velocity_min_span_s = 0.25;
+  MapOdometry odometry = MapOdometry::kCommanded;
   HeadGeometry head;
   friend bool operator==(const LocalMapParams&, const LocalMapParams&) = default;
 };

@@ -100,7 +100,8 @@ class RobotController {
   int32_t decisions_ = 0;
   uint32_t seq_ = 0;  // wraps modulo 2^32 (step_command_t.seq is its int32 image)
   gait::StepCommand executing_ = gait::StepCommand::kStop;
-  gait::BodyVelocity velocity_;  // executed last tick (the odometry of this tick)
+  gait::BodyVelocity velocity_;   // the paws on the ground last tick (the odometry of this tick)
+  gait::BodyVelocity commanded_;  // the gait's commanded (blended) velocity last tick
   // The tilt guard: the pitch (nose up) and roll while standing, and the guard's hold.
   void guard_tilt(const std::array<double, 3>& accel) noexcept;
   double stand_pitch_rad_ = 0, stand_roll_rad_ = 0;
