@@ -38,7 +38,9 @@ void add_identify_command(CLI::App& app) {
       ->check(CLI::IsMember({1, 2}));
   add_gait_option(*cmd, o->gait);
   cmd->add_option("--out", o->out, "write the model here (TOML; default: stdout)");
-  cmd->add_flag("--json", o->json, "print a JSON summary (per-command means, mm and deg)");
+  cmd->add_flag(
+      "--json", o->json,
+      "print a JSON summary (per-command means, mm and deg; the odometries' error a step)");
   cmd->callback([o] {
     const scenario::Scenario sc = load_scenario_or_exit("quadfuzz identify", o->scenario);
     check_scenario_or_exit("quadfuzz identify", sc, o->scenario);

@@ -4,8 +4,9 @@
 // also under (the command before that, previous, command). The robot walks
 // from the scenario's start and is put back there every `steps_per_run` steps (so it stays
 // clear of the goals), and after a fall (that step is dropped and counted). Each step's
-// odometry (the gait's executed velocity integrated as the robot does) is recorded beside
-// its true displacement, for the odometry's calibration (OdometryFit).
+// two odometries (the paws on the ground and the commanded velocity, integrated as the robot
+// does) are recorded beside its true displacement: how well each follows the body
+// (OdometryFit).
 #pragma once
 
 #include <cstdint>
