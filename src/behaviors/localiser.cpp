@@ -12,10 +12,7 @@ void Localiser::move(const Odometry& o) noexcept {
   if (!p_.enabled || !std::isfinite(o.dx_m) || !std::isfinite(o.dy_m) ||
       !std::isfinite(o.dtheta_rad))
     return;
-  const double c = std::cos(pending_.dtheta_rad), s = std::sin(pending_.dtheta_rad);
-  pending_.dx_m += c * o.dx_m - s * o.dy_m;
-  pending_.dy_m += s * o.dx_m + c * o.dy_m;
-  pending_.dtheta_rad += o.dtheta_rad;
+  pending_ = followed_by(pending_, o);
 }
 
 void Localiser::reset_to(double x_m, double y_m, double heading_rad, double sigma_m,

@@ -37,6 +37,12 @@ Odometry odometry_over(const gait::BodyVelocity& v, double dt_s) noexcept {
   return {(c * v.vx_m_s - s * v.vy_m_s) * dt_s, (s * v.vx_m_s + c * v.vy_m_s) * dt_s, dth};
 }
 
+Odometry followed_by(const Odometry& first, const Odometry& then) noexcept {
+  const double c = std::cos(first.dtheta_rad), s = std::sin(first.dtheta_rad);
+  return {first.dx_m + c * then.dx_m - s * then.dy_m, first.dy_m + s * then.dx_m + c * then.dy_m,
+          first.dtheta_rad + then.dtheta_rad};
+}
+
 bool is_valid(const VisionFrame& v) noexcept {
   if (!finite(v.head.tilt_rad) || !finite(v.head.pan_rad) || !finite(v.head.nod_rad)) return false;
   if (v.ball_seen && (!finite(v.ball_px) || v.ball_px < kMinBallPx || !finite(v.ball.bearing_rad) ||

@@ -23,7 +23,7 @@ BodyVelocity stance_velocity(const PatternGenerator& pattern, double duty, int t
   BodyVelocity sum{};
   int n = 0;
   for (Leg l : kAllLegs) {
-    const int lt = (t + pattern.offset_ticks(l)) % cycle;
+    const int lt = pattern.leg_tick_at(l, t);
     if (lt >= liftoff) continue;  // in swing
     // This stance began lt ticks ago; the leg lifted off (cycle - liftoff) ticks before
     // that, in this cycle (at or after tick 0) or in the last.

@@ -26,12 +26,6 @@ Eigen::Vector3d displacement(const Pose2& a, const Pose2& b) {
   return {c * dx + s * dy, -s * dx + c * dy, std::remainder(b.heading - a.heading, 2 * M_PI)};
 }
 
-// One tick's odometry added to a step's (in the body frame at the step's start).
-void integrate(Pose2& p, const behaviors::Odometry& o) {
-  const double c = std::cos(p.heading), s = std::sin(p.heading);
-  p = {p.x + c * o.dx_m - s * o.dy_m, p.y + s * o.dx_m + c * o.dy_m, p.heading + o.dtheta_rad};
-}
-
 // The least-squares A of d ~ A o over the recorded steps, and the residuals' RMS.
 OdometryFit fit_odometry(const std::vector<Eigen::Vector3d>& odo,
                          const std::vector<Eigen::Vector3d>& truth) {
@@ -90,7 +84,7 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
       const auto command =
           settling ? gait::StepCommand::kStop : static_cast<gait::StepCommand>(pick(rng));
       const Pose2 start = pose_of(world.truth());
-      Pose2 stance, commanded;  // the odometries over this step, body frame at its start
+      behaviors::Odometry stance, commanded;  // the odometries over this step
       for (int tick = 0; tick < mc.gait.cycle_ticks && !fell; ++tick) {
         runtime::MotionInput in;
         in.utime = world.utime();
@@ -100,8 +94,10 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
         for (int k = 0; k < per_tick; ++k)
           world.step();
         // The velocities this tick executed, as the robot's odometry takes them.
-        integrate(stance, behaviors::odometry_over(out.walk.stance_velocity, mc.gait.tick_s));
-        integrate(commanded, behaviors::odometry_over(out.walk.velocity, mc.gait.tick_s));
+        stance = behaviors::followed_by(
+            stance, behaviors::odometry_over(out.walk.stance_velocity, mc.gait.tick_s));
+        commanded = behaviors::followed_by(
+            commanded, behaviors::odometry_over(out.walk.velocity, mc.gait.tick_s));
         fell = world.truth().fell || world.diverged();
       }
       res.sim_time_s += mc.gait.cycle_s();
@@ -116,8 +112,8 @@ IdentifyResult identify(const scenario::Scenario& sc, const sim::RobotDescriptio
         else
           res.model.add(previous, command, d);
         ++recorded;
-        stance_steps.emplace_back(stance.x, stance.y, stance.heading);
-        commanded_steps.emplace_back(commanded.x, commanded.y, commanded.heading);
+        stance_steps.emplace_back(stance.dx_m, stance.dy_m, stance.dtheta_rad);
+        commanded_steps.emplace_back(commanded.dx_m, commanded.dy_m, commanded.dtheta_rad);
         true_steps.push_back(d);
       }
       before = previous;

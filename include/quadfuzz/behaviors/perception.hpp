@@ -63,9 +63,13 @@ struct Odometry {
   double dx_m = 0, dy_m = 0, dtheta_rad = 0;
 };
 
-/// The body's motion over dt_s at a constant body velocity (the gait's commanded one: the
-/// robot's odometry), integrated at the interval's middle heading.
+/// The body's motion over dt_s at a constant body velocity (the gait's: the robot's
+/// odometry), integrated at the interval's middle heading.
 Odometry odometry_over(const gait::BodyVelocity& v, double dt_s) noexcept;
+
+/// The motion `first` then `then` (`then` in the body frame at `first`'s end), in the body
+/// frame at `first`'s start.
+Odometry followed_by(const Odometry& first, const Odometry& then) noexcept;
 
 /// The head chain's offsets (defaults: models/quadfuzz_ers7.urdf), body frame at zero, m.
 struct HeadGeometry {

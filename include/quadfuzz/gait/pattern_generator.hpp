@@ -24,8 +24,10 @@ class PatternGenerator {
   int cycle_ticks() const noexcept { return cycle_ticks_; }
   GaitPattern pattern() const noexcept { return pattern_; }
   /// The leg's tick within its own cycle, 0 .. cycle_ticks - 1 (its stance starts at 0).
-  int leg_tick(Leg l) const noexcept {
-    return static_cast<int>((tick_ + offset_[static_cast<size_t>(index(l))]) % cycle_ticks_);
+  int leg_tick(Leg l) const noexcept { return leg_tick_at(l, tick_); }
+  /// The same at another tick of the gait's clock.
+  int leg_tick_at(Leg l, int64_t tick) const noexcept {
+    return static_cast<int>((tick + offset_[static_cast<size_t>(index(l))]) % cycle_ticks_);
   }
   /// The leg's phase in [0, 1).
   double phase(Leg l) const noexcept {
