@@ -58,6 +58,8 @@ const char* to_string(RunClass c) noexcept {
       return "wrong_side";
     case RunClass::kOutOfSteps:
       return "out_of_steps";
+    case RunClass::kOutOfPlay:
+      return "out_of_play";
   }
   return "?";
 }
@@ -106,6 +108,8 @@ Diagnosis diagnose(const runtime::RunResult& run, const scenario::Scenario& sc) 
     d.run_class = RunClass::kSuccess;
   else if (run.fell)
     d.run_class = RunClass::kFell;
+  else if (run.out_of_play)
+    d.run_class = RunClass::kOutOfPlay;
   else if (last_state == behaviors::State::kLookForBall)
     d.run_class = RunClass::kLostBall;
   else if (run.final.dist_m > task.success_dist_m)

@@ -68,10 +68,12 @@ void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
   }
 }
 
-bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept {
+bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell,
+               bool out_of_play) noexcept {
   using Kind = scenario::TaskSpec::Kind;
-  // With kick-offs a goal is not the end: the body puts the ball back on its spot.
-  return (task.kind == Kind::kAttack && scored && !task.kickoffs) ||
+  // With kick-offs neither a goal nor a ball out of play is the end: the body puts the ball
+  // back on its spot.
+  return (task.kind == Kind::kAttack && (scored || out_of_play) && !task.kickoffs) ||
          ((task.kind == Kind::kApproach || task.kind == Kind::kDribble ||
            task.kind == Kind::kBlock || task.kind == Kind::kIntercept) &&
           arrived) ||
@@ -96,6 +98,7 @@ class LockstepDriver {
   std::vector<StepSample>& samples() { return samples_; }
   bool arrived() const { return arrived_; }
   bool conceded() const { return conceded_; }
+  bool out_of_play() const { return out_of_play_; }
   double ball_to_robot_min_m() const { return ball_robot_min_m_; }
   double ball_to_target_min_m() const { return ball_target_min_m_; }
   void attach(const SimBody& body) { body_ = &body; }
@@ -124,6 +127,11 @@ class LockstepDriver {
       arrived_ = arrived_ || d <= task_.target_radius_m;
     }
     if (task_.kind == scenario::TaskSpec::Kind::kBlock && body_) judge_shot(now);
+    if (task_.kind == scenario::TaskSpec::Kind::kAttack && !task_.kickoffs && body_ &&
+        !body_->truth().scored)
+      out_of_play_ = out_of_play_ || sim::ball_out_of_play(body_->world().spec().field,
+                                                           body_->world().spec().ball.radius_m,
+                                                           body_->truth().ball);
     if (task_.kind == scenario::TaskSpec::Kind::kIntercept && body_) {
       const sim::Truth& t = body_->truth();
       const double d = (t.ball - t.body.translation()).head<2>().norm();
@@ -151,7 +159,7 @@ class LockstepDriver {
   void truth(const truth_t& m) { log_.publish(channels::kTruth, m); }
 
   bool ended(const RunResult& r) const {
-    return opt_.stop_at_end && task_over(task_, r.scored, arrived_, r.fell);
+    return opt_.stop_at_end && task_over(task_, r.scored, arrived_, r.fell, out_of_play_);
   }
   int64_t nonfinite_targets() const { return nonfinite_targets_; }
 
@@ -242,7 +250,7 @@ class LockstepDriver {
   const SimBody* body_ = nullptr;
   std::optional<behaviors::VisionFrame> pending_;
   std::vector<StepSample> samples_;
-  bool arrived_ = false, conceded_ = false;
+  bool arrived_ = false, conceded_ = false, out_of_play_ = false;
   int64_t rest_since_us_ = -1;    // block: the ball slower than task.rest_speed since
   double ball_robot_min_m_ = -1;  // intercept: the ball's closest approach to the body
   double ball_target_min_m_ = -1;
@@ -282,6 +290,7 @@ RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription
   res.tick_max_us = static_cast<double>(tick_ns.max_ns()) * 1e-3;
   res.arrived = driver.arrived();
   res.conceded = driver.conceded();
+  res.out_of_play = driver.out_of_play();
   res.ball_to_robot_min_m = driver.ball_to_robot_min_m();
   res.ball_to_target_min_m = driver.ball_to_target_min_m();
   res.steps = driver.controller().decisions();

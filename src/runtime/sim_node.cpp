@@ -121,7 +121,9 @@ void SimNodeDriver::truth(const truth_t& m) {
 }
 
 bool SimNodeDriver::ended(const RunResult& r) const {
-  return task_over(task_, r.scored, false, false);  // a goal (a fall does not stop the node)
+  // A goal (a fall does not stop the node, nor a ball out of play: it has no referee either,
+  // and a distributed run plays on).
+  return task_over(task_, r.scored, false, false, false);
 }
 
 RunResult run_sim_node(const scenario::Scenario& sc, const sim::RobotDescription& robot,

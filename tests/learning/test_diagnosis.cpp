@@ -142,6 +142,11 @@ TEST(Diagnosis, AFallComesFirstAndTheAttackIsJudgedByTheGoal) {
   sc.task.kind = scenario::TaskSpec::Kind::kAttack;
   r.fell = false;
   EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kOutOfSteps);  // in position, no goal
+  r.out_of_play = true;  // the ball went out, which ended the run
+  EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kOutOfPlay);
+  r.fell = true;
+  EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kFell);
+  r.fell = r.out_of_play = false;
   r.scored = true;
   EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kSuccess);
 }

@@ -119,6 +119,25 @@ TEST(Lockstep, TheAttackerScoresFromThePapersStartWithinTheStepBudget) {
   attack_scores(load("attacker.toml"));
 }
 
+// No referee puts a ball back in the attack (without kick-offs): a ball out of play ends the
+// run, not scored (the robot would otherwise chase it behind the goal line into the goal's
+// frame). A ball wholly over the touch line ends it at once; on the line it plays on.
+TEST(Lockstep, AnAttackEndsWhenTheBallIsOutOfPlay) {
+  Rig s = load("attacker.toml");
+  const double r = s.scenario.world.ball.radius_m;
+  s.scenario.seconds = 3.0;
+  s.scenario.ball = sim::Vec3(1.0, s.scenario.world.field.width_m / 2 + r + 0.02, r);
+  const RunResult out = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  EXPECT_TRUE(out.out_of_play);
+  EXPECT_FALSE(out.scored);
+  EXPECT_FALSE(out.success);
+  EXPECT_LT(out.sim_time_s, 0.1);
+  s.scenario.ball = sim::Vec3(1.0, s.scenario.world.field.width_m / 2, r);  // on the line
+  const RunResult in = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  EXPECT_FALSE(in.out_of_play);
+  EXPECT_NEAR(in.sim_time_s, 3.0, 0.01);
+}
+
 // The hand-crafted FLC reaches the ball off the line to the goal and the attacker aligns
 // before it kicks: the paper's whole sequence, all four states. (With this seed the learned
 // FLC comes in behind the ball and kicks without aligning.)

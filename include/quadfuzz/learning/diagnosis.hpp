@@ -20,6 +20,7 @@ namespace quadfuzz::learning {
 enum class RunClass : uint8_t {
   kSuccess,     // approach: ended within the success test; attack: scored
   kFell,        // the body fell
+  kOutOfPlay,   // attack only: the ball went out of play, which ended the run
   kLostBall,    // ended in LookForBall: the ball was out of sight and memory
   kFar,         // ended farther from the ball than the success distance
   kFarPushed,   // ... and the robot had pushed the ball far away (pushed_m > 0.5 m)
@@ -27,7 +28,7 @@ enum class RunClass : uint8_t {
   kWrongSide,   // near and facing the ball, but not behind it: |alpha| beyond the test
   kOutOfSteps,  // attack only: the step budget ran out with none of the above
 };
-inline constexpr int kNumRunClasses = 8;
+inline constexpr int kNumRunClasses = 9;
 const char* to_string(RunClass c) noexcept;
 
 struct Diagnosis {

@@ -82,6 +82,9 @@ struct RunResult {
   // target's radius; block, the shot is over. Dribble: the ball's closest approach to the
   // target, m (-1: other tasks).
   bool conceded = false;  // block: the ball went into the own goal
+  // attack without kick-offs: the ball went out of play (wholly over a touch line or a goal
+  // line outside the opponent goal), which ends the run -- no referee puts it back
+  bool out_of_play = false;
   // Intercept: the ball's closest approach to the robot's body centre, m (-1: other tasks).
   double ball_to_robot_min_m = -1;
   double ball_to_target_min_m = -1;
@@ -128,10 +131,11 @@ void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);
 /// intercept:
 /// the robot met the ball and did not fall. Sets r.success.
 void judge(RunResult& r, const scenario::TaskSpec& task) noexcept;
-/// The task is over: scored (attack, unless task.kickoffs), arrived (approach; dribble: the
-/// ball reached the target; block: the shot is over; intercept: the robot met the ball) or
-/// fell (any but walk).
-bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell) noexcept;
+/// The task is over: scored or the ball out of play (attack, unless task.kickoffs), arrived
+/// (approach; dribble: the ball reached the target; block: the shot is over; intercept: the
+/// robot met the ball) or fell (any but walk).
+bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool fell,
+               bool out_of_play) noexcept;
 
 /// Runs `scenario` with the controller until its time, its step budget or (with
 /// stop_at_end) the end of its task. Throws std::runtime_error if the log cannot be
