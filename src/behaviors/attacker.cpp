@@ -134,7 +134,8 @@ HeadMode Attacker::head_mode(HeadMode wanted, int64_t utime) noexcept {
     const bool seen = goal.known && goal.age_s < 0.05;
     // An unknown goal is searched for with a sweep, which takes longer than a look.
     const double max_s = glance_for_unknown_ ? p_.glance_search_s : p_.glance_max_s;
-    if (t >= max_s || (t >= p_.glance_min_s && seen) || wanted == HeadMode::kScan) {
+    if (t >= max_s || (t >= p_.glance_min_s && seen) || wanted == HeadMode::kScan ||
+        wanted == HeadMode::kScanFar) {
       glancing_ = false;
       glance_end_utime_ = utime;
     }

@@ -86,8 +86,14 @@ Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
   if (map.ball().known) {
     last_seen_left_ = map.ball().y_m >= 0;
     last_seen_close_ = map.ball().distance_m() < p_.too_close_m;
+    last_seen_m_ = map.ball().distance_m();
+    seen_ = true;
   }
   Decision d{StepCommand::kStop, HeadMode::kScan};
+  if (p_.near_search_within_m > 0 && (!seen_ || last_seen_m_ > p_.near_search_within_m))
+    d.head = HeadMode::kScanFar;
+  const Landmark& b = map.ball();
+  if (b.known && b.age_s < t && b.age_s < p_.glimpse_look_s) d.head = HeadMode::kTrackBall;
   if (t < p_.scan_before_turn_s && last_seen_close_) d.command = StepCommand::kBackward;
   if (t >= p_.scan_before_turn_s)
     d.command = last_seen_left_ ? StepCommand::kTurnLeft : StepCommand::kTurnRight;

@@ -22,6 +22,8 @@ const char* to_string(HeadMode m) noexcept {
       return "look-at-goal";
     case HeadMode::kLookAtLandmark:
       return "look-at-landmark";
+    case HeadMode::kScanFar:
+      return "scan-far";
   }
   return "?";
 }
@@ -41,6 +43,14 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
       const bool far = std::fmod(std::fmax(t, 0.0), 2 * p_.scan_period_s) >= p_.scan_period_s;
       want.pan_rad = p_.scan_pan_rad * tri;
       want.tilt_rad = far ? p_.scan_tilt_far_rad : p_.scan_tilt_near_rad;
+      break;
+    }
+    case HeadMode::kScanFar: {  // the same wave from the centre rising, at the far tilt only
+      const double half = p_.scan_period_s / 2;
+      const double phase =
+          std::fmod(std::fmax(t, 0.0) + 0.25 * p_.scan_period_s, p_.scan_period_s) / half;
+      want.pan_rad = p_.scan_pan_rad * (phase < 1 ? 2 * phase - 1 : 3 - 2 * phase);
+      want.tilt_rad = p_.scan_tilt_far_rad;
       break;
     }
     case HeadMode::kTrackBall:

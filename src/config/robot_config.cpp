@@ -76,7 +76,9 @@ Schema robot_schema(runtime::RobotConfig& c) {
       .table("look_for_ball",
              Schema()
                  .number("scan_before_turn_s", a.look.scan_before_turn_s, 0, 60, "s")
-                 .number("too_close_m", a.look.too_close_m, 0, 10, "m"))
+                 .number("too_close_m", a.look.too_close_m, 0, 10, "m")
+                 .number("glimpse_look_s", a.look.glimpse_look_s, 0, 60, "s")
+                 .number("near_search_within_m", a.look.near_search_within_m, 0, 100, "m"))
       .table("align_to_goal", Schema()
                                   .number("face_ball_deg", a.align.face_ball_deg, 0, 180, "deg")
                                   .number("close_in_m", a.align.close_in_m, 0, 10, "m")

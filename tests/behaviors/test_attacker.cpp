@@ -84,6 +84,59 @@ TEST(Attacker, LooksForTheBallByScanningThenTurning) {
   EXPECT_EQ(r.attacker.num_transitions(), 0);
 }
 
+// A ball seen in one frame while the head sweeps (a glimpse: gone before the decision) is
+// looked at where the map carries it for glimpse_look_s, not swept past; without the key
+// the sweep goes on.
+TEST(Attacker, ABallGlimpsedDuringTheSearchIsLookedAtNotSweptPast) {
+  const Eigen::Vector3d ball(1.2, 0.9, -0.07);  // 37 deg to the left
+  auto after_glimpse = [&](double glimpse_look_s, int steps) {
+    AttackerParams p;
+    p.look.glimpse_look_s = glimpse_look_s;
+    Rig r(p);
+    r.step(std::nullopt);
+    for (int i = 0; i < 48; ++i)  // one exposure with the ball, 4 ticks into the step
+      r.tick_once(i == 4 ? std::optional<Eigen::Vector3d>(ball) : std::nullopt, std::nullopt,
+                  i == 0);
+    for (int s = 0; s < steps; ++s)
+      r.step(std::nullopt);
+    EXPECT_EQ(r.attacker.state(), State::kLookForBall);  // not seen lately enough to approach
+    return std::make_pair(r.attacker.head_mode(), r.attacker.head_targets());
+  };
+  const auto [looking, at] = after_glimpse(1.0, 2);
+  EXPECT_EQ(looking, HeadMode::kTrackBall);
+  EXPECT_NEAR(at.pan_rad, std::atan2(ball.y(), ball.x()), 0.1);  // there at the slew limit
+  EXPECT_EQ(after_glimpse(1.0, 3).first, HeadMode::kScan);       // not found again within 1 s
+  EXPECT_EQ(after_glimpse(0.0, 1).first, HeadMode::kScan);       // the key's default: sweep on
+}
+
+// With near_search_within_m a ball never seen, or lost far away, is searched for with far
+// sweeps only; one lost near the paws with the near and far sweeps (it may be under the chin).
+TEST(Attacker, TheSearchSweepsFarUnlessTheBallWasLostNear) {
+  AttackerParams p;
+  p.look.near_search_within_m = 0.6;
+  auto lost_at = [&](std::optional<Eigen::Vector3d> ball) {
+    Rig r(p);
+    if (ball) {
+      r.step(*ball);
+      r.step(*ball);
+      EXPECT_NE(r.attacker.state(), State::kLookForBall);
+      for (int s = 0; s < 6 && r.attacker.state() != State::kLookForBall; ++s)
+        r.step(std::nullopt);  // lost: after ball_lost_s (1.5 s)
+    }
+    r.step(std::nullopt);
+    EXPECT_EQ(r.attacker.state(), State::kLookForBall);
+    return std::make_pair(r.attacker.head_mode(), r.attacker.head_targets());
+  };
+  const HeadParams h;
+  const auto [never, never_head] = lost_at(std::nullopt);
+  EXPECT_EQ(never, HeadMode::kScanFar);
+  EXPECT_NEAR(never_head.tilt_rad, h.scan_tilt_far_rad, 1e-9);
+  EXPECT_EQ(lost_at(kFarBall).first, HeadMode::kScanFar);
+  EXPECT_EQ(lost_at(kNearBall).first, HeadMode::kScan);
+  p.look.near_search_within_m = 0;  // the default: near and far sweeps always
+  EXPECT_EQ(lost_at(std::nullopt).first, HeadMode::kScan);
+}
+
 TEST(Attacker, FindsTheBallThenApproachesItWithTheFlc) {
   Rig r;
   r.step(std::nullopt);
@@ -437,6 +490,30 @@ TEST(HeadController, AFarFirstScanBeginsWithTheFarSweepFromTheCentreLeftward) {
   const HeadAngles near = after(false, 0.5);             // the attacker's: near, from the right
   EXPECT_LT(near.tilt_rad, -0.7);
   EXPECT_LT(near.pan_rad, -0.5);
+}
+
+TEST(HeadController, AFarScanSweepsFromTheCentreLeftwardAtTheFarTiltOnly) {
+  const LocalMap map;
+  const HeadParams p;
+  HeadController h(p);
+  double min_tilt = 0, max_tilt = -10, min_pan = 0, max_pan = 0;
+  for (int i = 0; i * 0.008 < 12; ++i) {  // three periods
+    const HeadAngles a = h.step(HeadMode::kScanFar, i * 0.008, map, 0.008);
+    if (i * 0.008 > 0.8) {  // the tilt there from the start within the slew limit
+      min_tilt = std::min(min_tilt, a.tilt_rad);
+      max_tilt = std::max(max_tilt, a.tilt_rad);
+    }
+    min_pan = std::min(min_pan, a.pan_rad);
+    max_pan = std::max(max_pan, a.pan_rad);
+    if (i == 62) {  // 0.5 s: on the way out to the left from the centre (the wave: 0.725)
+      EXPECT_GT(a.pan_rad, 0.5);
+      EXPECT_LT(a.pan_rad, 0.8);
+    }
+  }
+  EXPECT_NEAR(min_tilt, p.scan_tilt_far_rad, 1e-9);
+  EXPECT_NEAR(max_tilt, p.scan_tilt_far_rad, 1e-9);
+  EXPECT_LT(min_pan, -1.3);
+  EXPECT_GT(max_pan, 1.3);
 }
 
 TEST(Attacker, TheGoalieStepsIntoTheBallsPathAndStandsWhileItLooks) {

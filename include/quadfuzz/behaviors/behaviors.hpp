@@ -35,10 +35,16 @@ double wrap_angle(double a) noexcept;
 
 /// LookForBall: scan with the head for one sweep, then turn the body toward the side the
 /// ball was last seen on (left if never), still scanning. A ball lost very close is
-/// likely under the camera: back off during the first sweep.
+/// likely under the camera: back off during the first sweep. A ball glimpsed during the
+/// search (seen since it began, but not in the last frames: the sweep went past it) is
+/// looked at where the map carries it, for up to `glimpse_look_s` after the sighting,
+/// rather than swept past again. A ball never seen, or last seen beyond `near_search_within_m`
+/// (when that is > 0), is searched for with far sweeps only (HeadMode::kScanFar).
 struct LookForBallParams {
   double scan_before_turn_s = 4.0;  // one head sweep
   double too_close_m = 0.35;        // lost this close: under the camera -- back off while scanning
+  double glimpse_look_s = 0.0;      // look at a glimpsed ball this long (0: sweep on)
+  double near_search_within_m = 0;  // last seen within this: near and far sweeps (0: always)
   friend bool operator==(const LookForBallParams&, const LookForBallParams&) = default;
 };
 class LookForBall {
@@ -51,6 +57,8 @@ class LookForBall {
   Params p_;
   bool last_seen_left_ = true;
   bool last_seen_close_ = false;
+  bool seen_ = false;       // the ball was ever in the map
+  double last_seen_m_ = 0;  // at this distance
 };
 
 /// ApproachBall: the fuzzy controller. The result of the last decision is kept for the

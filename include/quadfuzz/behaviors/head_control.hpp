@@ -1,8 +1,8 @@
 // Head control: where the camera looks. Tracking keeps the ball (as the local map has it)
-// on the camera's axis; scanning sweeps the pan range at two tilts; looking at the goal
-// raises the head toward the goal's remembered bearing (sweeping the horizon if unknown);
-// looking at a landmark points the camera along a body-frame direction the caller sets (the
-// attacker's landmark glances for the pose). The targets move at a bounded rate, so a mode
+// on the camera's axis; scanning sweeps the pan range at two tilts (or at the far one only);
+// looking at the goal raises the head toward the goal's remembered bearing (sweeping the horizon if
+// unknown); looking at a landmark points the camera along a body-frame direction the caller sets
+// (the attacker's landmark glances for the pose). The targets move at a bounded rate, so a mode
 // change never jerks the head.
 #pragma once
 
@@ -11,7 +11,10 @@
 
 namespace quadfuzz::behaviors {
 
-enum class HeadMode : uint8_t { kScan, kTrackBall, kLookAtGoal, kLookAtLandmark };
+// kScan alternates near and far sweeps (for a ball lost near the paws: it may be under the
+// chin); kScanFar sweeps at the far tilt only, from the centre out to the left (the far
+// sweep sees the floor from about 0.35 m on, the near one only what is under the chin).
+enum class HeadMode : uint8_t { kScan, kTrackBall, kLookAtGoal, kLookAtLandmark, kScanFar };
 const char* to_string(HeadMode m) noexcept;
 
 struct HeadParams {
