@@ -217,3 +217,15 @@ add_test(NAME soak.distributed_pair_20_seconds
                  $<TARGET_FILE_DIR:quadfuzz> --seconds 20 --check)
 set_tests_properties(soak.attacker_lockstep_10_minutes soak.distributed_pair_20_seconds
                      PROPERTIES LABELS soak TIMEOUT 120)
+# tools/approach-bound on starts whose estimate is known by hand: in the success region (0);
+# 2 m behind the ball on its line to the goal, facing it (1550 mm to walk at 61.7 mm a step:
+# 25.1); the same facing away (one sweep, 7.8 steps, the turn that brings the ball within the
+# head's reach, 2.8, the rest of the half turn, 7.3, and the walk: 43.0). A bad row is named.
+add_test(NAME tools.approach_bound_estimates_known_starts
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${PROJECT_SOURCE_DIR}/tools/approach-bound;${here}/bound_starts.csv;--per-start"
+                 -DEXPECTED=${here}/bound_expected.csv -P ${cmp})
+add_test(NAME tools.approach_bound_names_a_bad_row
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${PROJECT_SOURCE_DIR}/tools/approach-bound;${here}/bad_starts.csv"
+                 -DEXIT=1 "-DSTDERR_HAS=bad_starts.csv:3: expected numbers in x_mm,y_mm,heading_deg,ball_x_mm,ball_y_mm" -P ${cmp})
+set_tests_properties(tools.approach_bound_estimates_known_starts tools.approach_bound_names_a_bad_row
+                     PROPERTIES LABELS cli)
