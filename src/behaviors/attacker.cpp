@@ -1,5 +1,6 @@
 #include "quadfuzz/behaviors/attacker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "quadfuzz/core/check.hpp"
@@ -62,6 +63,16 @@ FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcep
   return in;
 }
 
+double Attacker::aim_deg() const noexcept {
+  const Landmark& goal = map_.goal();
+  const Landmark& ball = map_.ball();
+  const double half = 0.5 * p_.map.goal_width_m - p_.aim_margin_m;
+  if (!(p_.aim_margin_m >= 0) || !goal.known || !ball.known || !(half > 0)) return p_.aligned_deg;
+  const double to_goal = std::hypot(goal.x_m - ball.x_m, goal.y_m - ball.y_m);
+  const double aim = std::atan2(half, to_goal) * 180 / M_PI;
+  return std::clamp(aim, std::fmin(p_.aim_min_deg, p_.aligned_deg), p_.aligned_deg);
+}
+
 void Attacker::restart(double x_m, double y_m, double heading_rad, int64_t utime) noexcept {
   loc_.reset_to(x_m, y_m, heading_rad, 0.1, 0.1);
   map_.reset();
@@ -104,7 +115,7 @@ State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
     const bool lined_up = facing && std::fabs(in.alpha_deg) <= p_.aligned_deg;
     return dist < p_.near_m && (lined_up || stood) ? State::kDribble : State::kApproachBall;
   }
-  const bool aligned = map_.goal().known && std::fabs(in.alpha_deg) <= p_.aligned_deg;
+  const bool aligned = map_.goal().known && std::fabs(in.alpha_deg) <= aim_deg();
   switch (s) {
     case State::kApproachBall:
       // Near the ball: kick when lined up with the goal, otherwise orbit (also while the

@@ -60,6 +60,8 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .number("far_m", a.far_m, 0, 10, "m")
                  .number("facing_ball_deg", a.facing_ball_deg, 0, 180, "deg")
                  .number("aligned_deg", a.aligned_deg, 0, 180, "deg")
+                 .number("aim_margin_m", a.aim_margin_m, -1, 10, "m")
+                 .number("aim_min_deg", a.aim_min_deg, 0, 180, "deg")
                  .integer("kick_steps", a.kick_steps, 1, 100)
                  .integer("stand_hand_over_steps", a.stand_hand_over_steps, 0, 1000)
                  .number("unknown_goal_alpha_deg", a.unknown_goal_alpha_deg, -180, 180, "deg")

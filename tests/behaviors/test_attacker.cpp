@@ -285,6 +285,27 @@ TEST(Attacker, NearTheBallWithTheGoalOffToOneSideItOrbits) {
   EXPECT_EQ(r.attacker.state(), State::kKick);
 }
 
+// With aim_margin_m the kick waits until the ball's path from it to the goal passes within
+// the goal's opening less the margin: the goal 10 deg off the ball's line is inside 25 deg
+// (aligned_deg) but, 2.7 m from the ball, outside the 6.4 deg of a 0.8 m goal less 0.1 m a
+// side; 1 m from the ball the same 10 deg are within its 16.7.
+TEST(Attacker, AimingAtTheGoalsOpeningTheKickWaitsForTheAngleTheGoalLeaves) {
+  auto state_after = [](double margin_m, double goal_from_ball_m) {
+    AttackerParams p;
+    p.aim_margin_m = margin_m;
+    Rig r(p);
+    const double a = 10 * M_PI / 180;
+    const Eigen::Vector3d goal =
+        kNearBall + goal_from_ball_m * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+    for (int s = 0; s < 3; ++s)
+      r.step(kNearBall, goal);
+    return r.attacker.state();
+  };
+  EXPECT_EQ(state_after(-1, 2.7), State::kKick);  // the default: aligned_deg
+  EXPECT_EQ(state_after(0.1, 2.7), State::kAlignToGoal);
+  EXPECT_EQ(state_after(0.1, 1.0), State::kKick);
+}
+
 // The learned FLC fires no rule for a ball under the chin (its Large set ends before the
 // size's range does), so it stands; 22 deg off the axis is not "facing" (20), so without
 // the hand-over the FSM waited there for ever (seen in ODE: 70 s standing at the ball).

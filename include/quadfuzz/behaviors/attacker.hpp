@@ -48,7 +48,12 @@ struct AttackerParams {
   double far_m = 0.65;          // ... and leave them beyond this one (hysteresis)
   double facing_ball_deg = 20;  // |theta| within this to align or kick
   double aligned_deg = 25;      // |alpha| within this: aligned, kick; beyond: align
-  int kick_steps = 8;           // steps of a fast-walk kick
+  // Aiming at the goal's opening (attack): with aim_margin_m >= 0 the kick waits for |alpha|
+  // within the angle, from the ball, of the goal's half width less the margin (the map's
+  // goal and ball), at least aim_min_deg and at most aligned_deg; negative: aligned_deg.
+  double aim_margin_m = -1;
+  double aim_min_deg = 6;
+  int kick_steps = 8;  // steps of a fast-walk kick
   // After this many decisions in a row standing within near_m (the approach FLC's STOP, or
   // no rule firing: the learned FLC's sets end before a ball under the chin) ApproachBall
   // hands over to AlignToGoal even when the ball is further off the axis than
@@ -167,6 +172,8 @@ class Attacker {
   FlcInputs inputs(const localisation::PoseEstimate& pose) const noexcept;
   void enter(State s, int64_t utime) noexcept;
   HeadMode head_mode(HeadMode wanted, int64_t utime) noexcept;
+  /// The |alpha| within which the attack kicks (aligned_deg, or the goal's opening).
+  double aim_deg() const noexcept;
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;
 
   AttackerParams p_;
