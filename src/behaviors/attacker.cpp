@@ -76,6 +76,7 @@ double Attacker::aim_deg() const noexcept {
 void Attacker::restart(double x_m, double y_m, double heading_rad, int64_t utime) noexcept {
   loc_.reset_to(x_m, y_m, heading_rad, 0.1, 0.1);
   map_.reset();
+  look_.forget_sightings();
   if (state_ != State::kLookForBall) enter(State::kLookForBall, utime);
 }
 

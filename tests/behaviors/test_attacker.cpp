@@ -114,7 +114,7 @@ TEST(Attacker, ABallGlimpsedDuringTheSearchIsLookedAtNotSweptPast) {
 TEST(Attacker, TheSearchSweepsFarUnlessTheBallWasLostNear) {
   AttackerParams p;
   p.look.near_search_within_m = 0.6;
-  auto lost_at = [&](std::optional<Eigen::Vector3d> ball) {
+  auto lost_at = [&](std::optional<Eigen::Vector3d> ball, bool kick_off = false) {
     Rig r(p);
     if (ball) {
       r.step(*ball);
@@ -123,6 +123,7 @@ TEST(Attacker, TheSearchSweepsFarUnlessTheBallWasLostNear) {
       for (int s = 0; s < 6 && r.attacker.state() != State::kLookForBall; ++s)
         r.step(std::nullopt);  // lost: after ball_lost_s (1.5 s)
     }
+    if (kick_off) r.attacker.restart(0, 0, 0, r.utime);  // the map reset: never seen again
     r.step(std::nullopt);
     EXPECT_EQ(r.attacker.state(), State::kLookForBall);
     return std::make_pair(r.attacker.head_mode(), r.attacker.head_targets());
@@ -133,6 +134,7 @@ TEST(Attacker, TheSearchSweepsFarUnlessTheBallWasLostNear) {
   EXPECT_NEAR(never_head.tilt_rad, h.scan_tilt_far_rad, 1e-9);
   EXPECT_EQ(lost_at(kFarBall).first, HeadMode::kScanFar);
   EXPECT_EQ(lost_at(kNearBall).first, HeadMode::kScan);
+  EXPECT_EQ(lost_at(kNearBall, true).first, HeadMode::kScanFar);
   p.look.near_search_within_m = 0;  // the default: near and far sweeps always
   EXPECT_EQ(lost_at(std::nullopt).first, HeadMode::kScan);
 }

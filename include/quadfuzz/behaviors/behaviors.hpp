@@ -52,6 +52,8 @@ class LookForBall {
   using Params = LookForBallParams;
   explicit LookForBall(const Params& p = {}) noexcept : p_(p) {}
   Decision decide(const LocalMap& map, double time_in_state_s) noexcept;
+  /// The map was reset (a kick-off): the ball counts as never seen for the far search.
+  void forget_sightings() noexcept { seen_ = false; }
 
  private:
   Params p_;
