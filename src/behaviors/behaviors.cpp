@@ -85,7 +85,6 @@ FlcInputs flc_inputs_toward(const LocalMap& map, const Landmark& point,
 Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
   if (map.ball().known) {
     last_seen_left_ = map.ball().y_m >= 0;
-    last_seen_close_ = map.ball().distance_m() < p_.too_close_m;
     last_seen_m_ = map.ball().distance_m();
     seen_ = true;
   }
@@ -94,7 +93,8 @@ Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
     d.head = HeadMode::kScanFar;
   const Landmark& b = map.ball();
   if (b.known && b.age_s < t && b.age_s < p_.glimpse_look_s) d.head = HeadMode::kTrackBall;
-  if (t < p_.scan_before_turn_s && last_seen_close_) d.command = StepCommand::kBackward;
+  const bool last_seen_close = last_seen_m_ < p_.too_close_m;
+  if (t < p_.scan_before_turn_s && last_seen_close) d.command = StepCommand::kBackward;
   if (t >= p_.scan_before_turn_s)
     d.command = last_seen_left_ ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
   return d;

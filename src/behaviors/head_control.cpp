@@ -10,6 +10,12 @@ double approach(double from, double to, double max_step) {
   return from + std::clamp(to - from, -max_step, max_step);
 }
 
+// The scans' pan wave at time t: a triangle -1..1..-1 over one period, at -1 at t = 0.
+double sweep_wave(double t, double period) {
+  const double phase = std::fmod(std::fmax(t, 0.0), period) / (period / 2);  // 0..2
+  return phase < 1 ? 2 * phase - 1 : 3 - 2 * phase;
+}
+
 }  // namespace
 
 const char* to_string(HeadMode m) noexcept {
@@ -37,22 +43,16 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
       // A triangle wave in pan; the tilt alternates between near and far sweeps. Far first:
       // started where the wave crosses the centre rising, in a far sweep.
       if (p_.scan_far_first) t += 1.25 * p_.scan_period_s;
-      const double half = p_.scan_period_s / 2;
-      const double phase = std::fmod(std::fmax(t, 0.0), p_.scan_period_s) / half;  // 0..2
-      const double tri = phase < 1 ? 2 * phase - 1 : 3 - 2 * phase;                // -1..1..-1
       const bool far = std::fmod(std::fmax(t, 0.0), 2 * p_.scan_period_s) >= p_.scan_period_s;
-      want.pan_rad = p_.scan_pan_rad * tri;
+      want.pan_rad = p_.scan_pan_rad * sweep_wave(t, p_.scan_period_s);
       want.tilt_rad = far ? p_.scan_tilt_far_rad : p_.scan_tilt_near_rad;
       break;
     }
-    case HeadMode::kScanFar: {  // the same wave from the centre rising, at the far tilt only
-      const double half = p_.scan_period_s / 2;
-      const double phase =
-          std::fmod(std::fmax(t, 0.0) + 0.25 * p_.scan_period_s, p_.scan_period_s) / half;
-      want.pan_rad = p_.scan_pan_rad * (phase < 1 ? 2 * phase - 1 : 3 - 2 * phase);
+    case HeadMode::kScanFar:  // the same wave from the centre rising, at the far tilt only
+      want.pan_rad = p_.scan_pan_rad *
+                     sweep_wave(std::fmax(t, 0.0) + 0.25 * p_.scan_period_s, p_.scan_period_s);
       want.tilt_rad = p_.scan_tilt_far_rad;
       break;
-    }
     case HeadMode::kTrackBall:
       if (map.ball().known) want = point_head(map.ball_from_camera(target_), 0);
       break;

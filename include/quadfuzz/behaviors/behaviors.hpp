@@ -3,6 +3,7 @@
 // map are SI; ApproachBall converts to the FLC's units (deg, px) at its edge.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -58,9 +59,8 @@ class LookForBall {
  private:
   Params p_;
   bool last_seen_left_ = true;
-  bool last_seen_close_ = false;
-  bool seen_ = false;       // the ball was ever in the map
-  double last_seen_m_ = 0;  // at this distance
+  bool seen_ = false;  // the ball was in the map since the start or the last kick-off
+  double last_seen_m_ = std::numeric_limits<double>::infinity();  // where it was last
 };
 
 /// ApproachBall: the fuzzy controller. The result of the last decision is kept for the
