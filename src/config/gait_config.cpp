@@ -40,7 +40,21 @@ Schema gait_schema(gait::GaitParams& p) {
                            .number("max_stroke_m", p.max_stroke_m, 0, 0.5, "m"))
       .table("blending", Schema()
                              .number("max_dv_m_s", p.max_dv_m_s, 0, 2, "m/s")
-                             .number("max_dyaw_rad_s", p.max_dyaw_rad_s, 0, 10, "rad/s"));
+                             .number("max_dyaw_rad_s", p.max_dyaw_rad_s, 0, 10, "rad/s"))
+      .table("kick", Schema()
+                         .integer("shift_ticks", p.kick.shift_ticks, 1, 250)
+                         .integer("lift_ticks", p.kick.lift_ticks, 1, 250)
+                         .integer("strike_ticks", p.kick.strike_ticks, 1, 250)
+                         .integer("hold_ticks", p.kick.hold_ticks, 1, 250)
+                         .integer("lower_ticks", p.kick.lower_ticks, 1, 250)
+                         .integer("unshift_ticks", p.kick.unshift_ticks, 1, 250)
+                         .number("shift_x_m", p.kick.shift_x_m, -0.1, 0.1, "m")
+                         .number("shift_y_m", p.kick.shift_y_m, -0.1, 0.1, "m")
+                         .number("windup_x_m", p.kick.windup_x_m, -0.3, 0.3, "m")
+                         .number("lift_z_m", p.kick.lift_z_m, 0, 0.2, "m")
+                         .number("strike_x_m", p.kick.strike_x_m, -0.3, 0.3, "m")
+                         .number("strike_z_m", p.kick.strike_z_m, 0, 0.2, "m")
+                         .number("paw_y_m", p.kick.paw_y_m, 0, 0.2, "m"));
   return root;
 }
 
@@ -111,7 +125,21 @@ std::string gait_params_toml(const gait::GaitParams& p, const std::string& heade
     << "max_stroke_m = " << shortest(p.max_stroke_m) << "\n"
     << "\n[blending]  # the executed velocity's largest change per cycle\n"
     << "max_dv_m_s = " << shortest(p.max_dv_m_s) << "\n"
-    << "max_dyaw_rad_s = " << shortest(p.max_dyaw_rad_s) << "\n";
+    << "max_dyaw_rad_s = " << shortest(p.max_dyaw_rad_s) << "\n"
+    << "\n[kick]  # the paw kick (KICK_LEFT, KICK_RIGHT): phases in ticks, points in m\n"
+    << "shift_ticks = " << p.kick.shift_ticks << "\n"
+    << "lift_ticks = " << p.kick.lift_ticks << "\n"
+    << "strike_ticks = " << p.kick.strike_ticks << "\n"
+    << "hold_ticks = " << p.kick.hold_ticks << "\n"
+    << "lower_ticks = " << p.kick.lower_ticks << "\n"
+    << "unshift_ticks = " << p.kick.unshift_ticks << "\n"
+    << "shift_x_m = " << shortest(p.kick.shift_x_m) << "\n"
+    << "shift_y_m = " << shortest(p.kick.shift_y_m) << "  # toward the kicking side\n"
+    << "windup_x_m = " << shortest(p.kick.windup_x_m) << "  # from the body centre\n"
+    << "lift_z_m = " << shortest(p.kick.lift_z_m) << "  # above the ground\n"
+    << "strike_x_m = " << shortest(p.kick.strike_x_m) << "\n"
+    << "strike_z_m = " << shortest(p.kick.strike_z_m) << "  # above the ground\n"
+    << "paw_y_m = " << shortest(p.kick.paw_y_m) << "  # the kicking paw, out of the body's axis\n";
   return f.str();
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace quadfuzz::gait {
 
@@ -49,6 +50,20 @@ std::vector<std::string> GaitParams::validate() const {
   positive(max_stroke_m, "max_stroke_m", "m");
   positive(max_dv_m_s, "max_dv_m_s", "m/s");
   positive(max_dyaw_rad_s, "max_dyaw_rad_s", "rad/s");
+  for (const auto& [ticks, name] :
+       {std::pair{kick.shift_ticks, "shift_ticks"}, std::pair{kick.lift_ticks, "lift_ticks"},
+        std::pair{kick.strike_ticks, "strike_ticks"}, std::pair{kick.hold_ticks, "hold_ticks"},
+        std::pair{kick.lower_ticks, "lower_ticks"}, std::pair{kick.unshift_ticks, "unshift_ticks"}})
+    if (ticks < 1 || ticks > 250)
+      e.push_back(std::string("gait.kick.") + name + ": expected 1..250 ticks");
+  for (const auto& [v, name] :
+       {std::pair{kick.shift_x_m, "shift_x_m"}, std::pair{kick.shift_y_m, "shift_y_m"},
+        std::pair{kick.windup_x_m, "windup_x_m"}, std::pair{kick.strike_x_m, "strike_x_m"}})
+    if (!std::isfinite(v))
+      e.push_back(std::string("gait.kick.") + name + ": expected a finite value (m)");
+  non_negative(kick.lift_z_m, "kick.lift_z_m", "m");
+  non_negative(kick.strike_z_m, "kick.strike_z_m", "m");
+  positive(kick.paw_y_m, "kick.paw_y_m", "m");
   return e;
 }
 
@@ -71,6 +86,8 @@ BodyVelocity command_velocity(const GaitParams& p, StepCommand c) noexcept {
     case StepCommand::kSideRight:
       return {0, -p.sideways_m_s, 0};
     case StepCommand::kStop:
+    case StepCommand::kKickLeft:  // a kick is no walk: the engine runs it (KickParams)
+    case StepCommand::kKickRight:
       break;
   }
   return {};

@@ -6,8 +6,9 @@
 namespace quadfuzz::gait {
 
 const char* to_string(StepCommand c) noexcept {
-  static constexpr const char* kNames[] = {"MF",       "LF",   "RF",        "LT",        "RT",
-                                           "BACKWARD", "STOP", "SIDE_LEFT", "SIDE_RIGHT"};
+  static constexpr const char* kNames[] = {"MF",         "LF",        "RF",        "LT",
+                                           "RT",         "BACKWARD",  "STOP",      "SIDE_LEFT",
+                                           "SIDE_RIGHT", "KICK_LEFT", "KICK_RIGHT"};
   return is_valid(c) ? kNames[static_cast<int>(c)] : "?";
 }
 

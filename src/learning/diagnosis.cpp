@@ -28,6 +28,8 @@ StepCommand opposite(StepCommand c) noexcept {
     case StepCommand::kSideRight:
       return StepCommand::kSideLeft;
     case StepCommand::kStop:
+    case StepCommand::kKickLeft:
+    case StepCommand::kKickRight:
       break;
   }
   return StepCommand::kStop;
@@ -83,7 +85,7 @@ Diagnosis diagnose(const runtime::RunResult& run, const scenario::Scenario& sc) 
   for (size_t i = 0; i < run.samples.size(); ++i) {
     const runtime::StepSample& s = run.samples[i];
     ++d.steps_in_state[static_cast<size_t>(s.state)];
-    if (gait::is_valid(s.command)) ++d.commands[static_cast<size_t>(s.command)];
+    if (gait::is_walk(s.command)) ++d.commands[static_cast<size_t>(s.command)];
     const runtime::FinalState st = state_at(s, sc.world.field);
     d.closest_m = std::min(d.closest_m, st.dist_m);
     d.steps_in_success += runtime::in_success_region(task, st);

@@ -221,6 +221,54 @@ TEST(Walking, BackwardWalksBackAndStopStops) {
   EXPECT_LT(std::fabs(s.yaw_deg_s), 0.5);
 }
 
+// The paw kick (gait::KickParams) in ODE: a ball at rest against the chest, in front of the
+// kicking paw, goes well over a metre nearly straight ahead, and the robot stays up. With the
+// joints' speed limits of the URDF: about 1.2 m/s off the paw, where the trot's push moves
+// the ball at walking speed (0.16 m/s).
+struct Kicked {
+  double forward_m = 0, left_m = 0, top_speed_m_s = 0;
+  bool fell = false;
+  uint32_t kicks = 0;
+};
+Kicked paw_kick(gait::StepCommand kick, double ball_y_m) {
+  const RobotDescription r = robot();
+  WorldSpec spec;
+  World w(r, spec);
+  gait::WalkEngine engine(gait::RobotModel{}, gait::GaitParams{});
+  w.reset({0, 0, 0}, engine.stance_pose(), {0.155, ball_y_m, spec.ball.radius_m});
+  const int per_tick = physics_steps_per_tick(spec.physics.step_s, 0.008);
+  Kicked out;
+  for (int tick = 0; tick < 125 * 5; ++tick) {
+    gait::WalkInput in;
+    in.command = tick < 50 ? gait::StepCommand::kStop : kick;
+    in.head_rad = {-0.5, 0, 0.3};  // looking down at the ball
+    w.set_targets(engine.step(in).joints);
+    for (int i = 0; i < per_tick; ++i) {
+      w.step();
+      const Truth t = w.truth();
+      out.fell = out.fell || t.fell;
+      out.top_speed_m_s = std::max(out.top_speed_m_s, t.ball_velocity.head<2>().norm());
+    }
+  }
+  const Truth t = w.truth();
+  out.forward_m = t.ball.x() - 0.155;  // the robot stands where it was, facing +x
+  out.left_m = t.ball.y() - ball_y_m;
+  out.kicks = engine.kicks();
+  return out;
+}
+
+TEST(PawKick, SendsABallInFrontOfThePawOverAMetreNearlyStraight) {
+  for (const double side : {1.0, -1.0}) {
+    const Kicked k = paw_kick(
+        side > 0 ? gait::StepCommand::kKickLeft : gait::StepCommand::kKickRight, side * 0.04);
+    EXPECT_EQ(k.kicks, 1u);
+    EXPECT_FALSE(k.fell);
+    EXPECT_GT(k.forward_m, 1.2) << side;
+    EXPECT_GT(k.top_speed_m_s, 1.0) << side;
+    EXPECT_LT(std::fabs(std::atan2(k.left_m, k.forward_m)), 10.0 * M_PI / 180) << side;
+  }
+}
+
 TEST(World, RunsAreBitIdenticalForTheSameSeed) {
   const StandRun a = stand(3.0, 7), b = stand(3.0, 7);
   ASSERT_EQ(a.truth.size(), b.truth.size());

@@ -9,6 +9,30 @@
 
 namespace quadfuzz::gait {
 
+/// The paw kick (KICK_LEFT, KICK_RIGHT; docs/architecture.md §3): the paws, in the body frame,
+/// go through six phases of whole ticks, each a straight line from where the last ended --
+/// shift: every paw moves by (shift_x_m, shift_y_m toward the kicking side) from where it was,
+/// which moves the body's weight over the three paws that stay down; lift: the kicking paw to
+/// the wind-up point (windup_x_m from the body centre, paw_y_m out, lift_z_m above the
+/// ground); strike: to (strike_x_m, paw_y_m, strike_z_m above the ground), through the
+/// height of a ball's centre, as fast as the joints' speed limits let it; hold there; lower:
+/// back to its shifted neutral point; unshift: every paw to its neutral point. The robot then
+/// stands until the next cycle boundary, where the walk resumes from standing. The kick's
+/// ball is in front of the kicking paw: centre about paw_y_m - shift_y_m from the body's
+/// axis, against the chest (measured in ODE: docs/behaviours.md, "The paw kick").
+struct KickParams {
+  int shift_ticks = 20, lift_ticks = 12, strike_ticks = 10, hold_ticks = 12, lower_ticks = 20,
+      unshift_ticks = 22;
+  double shift_x_m = 0.015, shift_y_m = 0.02;
+  double windup_x_m = 0.075, lift_z_m = 0.035;
+  double strike_x_m = 0.15, strike_z_m = 0.045;
+  double paw_y_m = 0.065;
+  int ticks() const {
+    return shift_ticks + lift_ticks + strike_ticks + hold_ticks + lower_ticks + unshift_ticks;
+  }
+  friend bool operator==(const KickParams&, const KickParams&) = default;
+};
+
 // The defaults are the hand-tuned trot the behaviours and the learned FLCs were made with
 // (config/gait.toml); config/gait_learned.toml is the learned, faster gait (quadfuzz learn-gait;
 // docs/learning.md, "A learned walk").
@@ -46,6 +70,8 @@ struct GaitParams {
   double max_stroke_m = 0.075;  // no paw strokes farther than this over one stance
   // Blending: per cycle, the velocity changes by at most these amounts.
   double max_dv_m_s = 0.12, max_dyaw_rad_s = 1.0;
+
+  KickParams kick;
 
   double cycle_s() const { return tick_s * cycle_ticks; }
   double stance_s() const { return cycle_s() * duty; }

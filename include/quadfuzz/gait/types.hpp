@@ -36,7 +36,8 @@ constexpr int joint_index(Leg l, int j) {
 using JointArray = std::array<double, kNumJoints>;  // rad, in the order above
 using LegAngles = std::array<double, 3>;            // J1, J2, J3 of one leg, rad
 
-/// One-step commands, the values of step_command_t's codes.
+/// One-step commands, the values of step_command_t's codes: the nine walking commands, then
+/// the two paw kicks (a motion of about two gait cycles with one front paw: KickParams).
 enum class StepCommand : int8_t {
   kMoveForward = 0,
   kLeftForward = 1,
@@ -47,10 +48,19 @@ enum class StepCommand : int8_t {
   kStop = 6,
   kSideLeft = 7,
   kSideRight = 8,
+  kKickLeft = 9,
+  kKickRight = 10,
 };
-inline constexpr int kNumStepCommands = 9;
+inline constexpr int kNumStepCommands = 9;  // the walking commands, 0 .. 8
+inline constexpr int kNumCommands = 11;     // with the kicks
 constexpr bool is_valid(StepCommand c) {
+  return static_cast<int>(c) >= 0 && static_cast<int>(c) < kNumCommands;
+}
+constexpr bool is_walk(StepCommand c) {
   return static_cast<int>(c) >= 0 && static_cast<int>(c) < kNumStepCommands;
+}
+constexpr bool is_kick(StepCommand c) {
+  return c == StepCommand::kKickLeft || c == StepCommand::kKickRight;
 }
 const char* to_string(StepCommand c) noexcept;
 
