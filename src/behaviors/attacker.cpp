@@ -94,6 +94,7 @@ void Attacker::enter(State s, int64_t utime) noexcept {
   entered_utime_ = utime;
   kick_steps_done_ = 0;
   approach_stands_ = 0;
+  kick_.begin();
 }
 
 State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
@@ -129,6 +130,7 @@ State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
       if (dist > p_.far_m) return State::kApproachBall;
       return aligned && facing ? State::kKick : s;
     case State::kKick:
+      if (kick_.busy()) return s;  // a paw kick on its way
       return kick_steps_done_ >= p_.kick_steps || dist > p_.far_m ? State::kApproachBall : s;
     case State::kLookForBall:
     case State::kDribble:  // Task::kDribble's only

@@ -167,8 +167,41 @@ Decision AlignToGoal::decide(const LocalMap& map) const noexcept {
   return d;
 }
 
-Decision Kick::decide(const LocalMap& map) const noexcept {
-  const double theta = map.ball().bearing_rad() * kDeg;
+Decision Kick::decide(const LocalMap& map) noexcept {
+  if (wait_ > 0) {
+    --wait_;
+    return {StepCommand::kStop, HeadMode::kTrackBall};
+  }
+  const Landmark& ball = map.ball();
+  if (p_.paw && setup_ < p_.paw_setup_steps && ball.known && map.goal().known &&
+      std::fabs(map.goal().bearing_rad()) * kDeg <= p_.paw_aim_deg &&
+      ball.distance_m() < p_.paw_setup_m) {
+    ++setup_;
+    if (stood_ < p_.paw_stand_steps) {
+      ++stood_;
+      return {StepCommand::kStop, HeadMode::kTrackBall};
+    }
+    stood_ = 0;
+    const double y = std::fabs(ball.y_m);
+    const bool left = ball.y_m > 0;
+    StepCommand c;
+    if (ball.x_m > p_.paw_x_max_m)
+      c = StepCommand::kMoveForward;
+    else if (ball.x_m < p_.paw_x_min_m)
+      c = StepCommand::kBackward;
+    else if (y < p_.paw_y_min_m)  // too central: step away from the ball's side
+      c = left ? StepCommand::kSideRight : StepCommand::kSideLeft;
+    else if (y > p_.paw_y_max_m)
+      c = left ? StepCommand::kSideLeft : StepCommand::kSideRight;
+    else {
+      wait_ = p_.paw_wait_steps;
+      setup_ = p_.paw_setup_steps;  // done: no more setting up in this state
+      ++paw_kicks_;
+      c = left ? StepCommand::kKickLeft : StepCommand::kKickRight;
+    }
+    return {c, HeadMode::kTrackBall};
+  }
+  const double theta = ball.bearing_rad() * kDeg;
   Decision d{StepCommand::kMoveForward, HeadMode::kTrackBall};
   if (theta > p_.steer_deg) d.command = StepCommand::kLeftForward;
   if (theta < -p_.steer_deg) d.command = StepCommand::kRightForward;

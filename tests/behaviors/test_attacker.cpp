@@ -620,3 +620,86 @@ TEST(ApproachBall, RejectsOutputsThatAreNotCommands) {
 
 }  // namespace
 }  // namespace quadfuzz::behaviors
+
+namespace quadfuzz::behaviors {
+namespace {
+
+// A map with the ball at (x, y) in the body frame and the goal `goal_bearing_deg` off the
+// body's axis, 2.5 m away, each from one exact exposure.
+LocalMap map_with_ball(double x, double y, double goal_bearing_deg = 0) {
+  const LocalMapParams p;
+  LocalMap m(p);
+  const Eigen::Vector3d ball(x, y, -0.07);
+  const Eigen::Vector3d d = ball - test::camera_in_body(p.head, {});
+  const HeadAngles h =
+      point_head({std::atan2(d.y(), d.x()), std::atan2(d.z(), d.head<2>().norm())}, 0);
+  const double g = goal_bearing_deg * M_PI / 180;
+  m.observe(test::see(p, h, ball, true, {2.5 * std::cos(g), 2.5 * std::sin(g), 0}));
+  return m;
+}
+
+TEST(Kick, ThePawKickStandsThenKicksWithThePawInFrontOfTheBallThenWaits) {
+  KickParams p;
+  p.paw = true;
+  for (const double side : {1.0, -1.0}) {
+    Kick k(p);
+    const LocalMap m = map_with_ball(0.15, side * 0.04);
+    for (int s = 0; s < p.paw_stand_steps; ++s)
+      EXPECT_EQ(k.decide(m).command, StepCommand::kStop) << s;
+    EXPECT_EQ(k.decide(m).command, side > 0 ? StepCommand::kKickLeft : StepCommand::kKickRight);
+    EXPECT_EQ(k.paw_kicks(), 1u);
+    for (int s = 0; s < p.paw_wait_steps; ++s) {
+      EXPECT_TRUE(k.busy());
+      EXPECT_EQ(k.decide(m).command, StepCommand::kStop) << s;
+    }
+    EXPECT_FALSE(k.busy());
+    // One paw kick a state: then the walk kick, steering to the ball 15 degrees off.
+    EXPECT_EQ(k.decide(m).command,
+              side > 0 ? StepCommand::kLeftForward : StepCommand::kRightForward);
+    k.begin();  // the next Kick state
+    EXPECT_EQ(k.decide(m).command, StepCommand::kStop);
+  }
+}
+
+TEST(Kick, ABallOutsideThePawsBoxIsSteppedToThenTheWalkKickAfterTheSetUpSteps) {
+  KickParams p;
+  p.paw = true;
+  auto after_stand = [&](double x, double y) {
+    Kick k(p);
+    const LocalMap m = map_with_ball(x, y);
+    for (int s = 0; s < p.paw_stand_steps; ++s)
+      k.decide(m);
+    return k.decide(m).command;
+  };
+  EXPECT_EQ(after_stand(0.25, 0.04), StepCommand::kMoveForward);  // too far
+  EXPECT_EQ(after_stand(0.11, 0.04), StepCommand::kBackward);     // too near
+  EXPECT_EQ(after_stand(0.15, 0.01), StepCommand::kSideRight);    // too central, on the left
+  EXPECT_EQ(after_stand(0.15, -0.01), StepCommand::kSideLeft);
+  EXPECT_EQ(after_stand(0.15, 0.09), StepCommand::kSideLeft);  // too far out: toward it
+  EXPECT_EQ(after_stand(0.15, -0.09), StepCommand::kSideRight);
+  // A ball the steps never bring into the box: paw_setup_steps decisions, then the walk.
+  Kick k(p);
+  const LocalMap m = map_with_ball(0.25, 0.0);
+  for (int s = 0; s < p.paw_setup_steps; ++s) {
+    EXPECT_TRUE(s == 0 || k.busy()) << s;
+    k.decide(m);
+  }
+  EXPECT_FALSE(k.busy());
+  EXPECT_EQ(k.decide(m).command, StepCommand::kMoveForward);
+  EXPECT_EQ(k.paw_kicks(), 0u);
+}
+
+TEST(Kick, OffOrWithTheGoalAsideOrTheBallFarItIsThePapersWalkKick) {
+  KickParams p;
+  Kick off(p);  // the default: the paper's
+  EXPECT_EQ(off.decide(map_with_ball(0.15, 0.04)).command, StepCommand::kLeftForward);
+  p.paw = true;
+  Kick aside(p);
+  EXPECT_EQ(aside.decide(map_with_ball(0.15, 0.04, 40)).command, StepCommand::kLeftForward);
+  Kick far(p);
+  EXPECT_EQ(far.decide(map_with_ball(0.5, 0.0)).command, StepCommand::kMoveForward);
+  EXPECT_EQ(aside.paw_kicks() + far.paw_kicks(), 0u);
+}
+
+}  // namespace
+}  // namespace quadfuzz::behaviors

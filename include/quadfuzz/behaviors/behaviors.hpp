@@ -169,16 +169,41 @@ FlcInputs flc_inputs_toward(const LocalMap& map, const Landmark& point,
 /// Kick: a fast-walk kick -- full speed into the ball, steering to keep it centred.
 struct KickParams {
   double steer_deg = 12;  // steer (LF/RF) when the ball is further off centre
+  // The paw kick (the gait's KICK_LEFT / KICK_RIGHT), with `paw`: with the goal known within
+  // paw_aim_deg of straight ahead and the ball nearer than paw_setup_m, the robot stands
+  // (STOP for paw_stand_steps decisions: the walk comes to rest), then kicks with the paw the
+  // map puts the ball in front of -- its centre paw_x_min_m..paw_x_max_m ahead of the body
+  // centre and paw_y_min_m..paw_y_max_m beside the axis -- and stands paw_wait_steps
+  // decisions while the kick runs; a ball outside that box is stepped to (one MF, BACKWARD or
+  // side step, then standing again), for at most paw_setup_steps decisions, after which the
+  // fast-walk kick plays on. Off: the paper's fast-walk kick only.
+  bool paw = false;
+  double paw_setup_m = 0.35;
+  int paw_stand_steps = 1;
+  double paw_x_min_m = 0.13, paw_x_max_m = 0.165;
+  double paw_y_min_m = 0.02, paw_y_max_m = 0.065;
+  double paw_aim_deg = 20;
+  int paw_wait_steps = 4;
+  int paw_setup_steps = 9;
   friend bool operator==(const KickParams&, const KickParams&) = default;
 };
 class Kick {
  public:
   using Params = KickParams;
   explicit Kick(const Params& p = {}) noexcept : p_(p) {}
-  Decision decide(const LocalMap& map) const noexcept;
+  Decision decide(const LocalMap& map) noexcept;
+  /// A new kick (the state entered): forget the last one's standing and stepping.
+  void begin() noexcept { wait_ = stood_ = setup_ = 0; }
+  /// Setting up or running a paw kick (the state should not end meanwhile).
+  bool busy() const noexcept { return wait_ > 0 || (setup_ > 0 && setup_ < p_.paw_setup_steps); }
+  uint32_t paw_kicks() const noexcept { return paw_kicks_; }  // decided
 
  private:
   Params p_;
+  int wait_ = 0;   // decisions left standing for the kick decided
+  int stood_ = 0;  // STOPs in a row while setting up
+  int setup_ = 0;  // decisions spent setting up this kick
+  uint32_t paw_kicks_ = 0;
 };
 
 }  // namespace quadfuzz::behaviors
