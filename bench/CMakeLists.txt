@@ -36,3 +36,9 @@ add_executable(gait_soak gait_soak.cpp)
 target_link_libraries(gait_soak PRIVATE quadfuzz::sim quadfuzz::runtime quadfuzz::config CLI11::CLI11)
 target_compile_definitions(gait_soak PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 qf_warnings(gait_soak)
+
+# The paw kick's reach in ODE by where the ball lies (docs/behaviours.md §5).
+add_executable(paw_kick_reach paw_kick_reach.cpp)
+target_link_libraries(paw_kick_reach PRIVATE quadfuzz::sim quadfuzz::gait quadfuzz::config CLI11::CLI11)
+target_compile_definitions(paw_kick_reach PRIVATE QF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+qf_warnings(paw_kick_reach)
