@@ -116,11 +116,13 @@ nlohmann::json run_record(size_t i, const scenario::Scenario& sc, const runtime:
                            {"solver_messages", solver_messages},
                            {"diagnosis", std::move(why)}};
   record.update(localisation_json(r));
-  if (sc.task.kind == scenario::TaskSpec::Kind::kDribble)  // "arrived": the ball got there
+  if (sc.task.kind == scenario::TaskSpec::Kind::kDribble ||
+      sc.task.kind == scenario::TaskSpec::Kind::kPass)  // "arrived": the ball got there
     record["ball_to_target_min_mm"] = r.ball_to_target_min_m * 1e3;
   if (sc.task.kind == scenario::TaskSpec::Kind::kBlock)  // "arrived": the shot is over
     record["conceded"] = r.conceded;
-  if (sc.task.kind == scenario::TaskSpec::Kind::kAttack)  // no referee: the run ends there
+  if (sc.task.kind == scenario::TaskSpec::Kind::kAttack ||
+      sc.task.kind == scenario::TaskSpec::Kind::kPass)  // no referee: the run ends there
     record["out_of_play"] = r.out_of_play;
   if (sc.task.kind == scenario::TaskSpec::Kind::kIntercept)  // "arrived": met the ball
     record["ball_to_robot_min_mm"] = r.ball_to_robot_min_m * 1e3;

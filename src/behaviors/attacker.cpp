@@ -56,8 +56,8 @@ FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcep
   if (p_.task == Task::kIntercept)
     return flc_inputs_toward(map_, meeting_point(map_, p_.intercept), p_.unknown_goal_alpha_deg);
   FlcInputs in = flc_inputs(map_, p_.unknown_goal_alpha_deg);
-  if (p_.task == Task::kDribble) {
-    const double target = bearing_from(pose, p_.dribble_target_x_m, p_.dribble_target_y_m);
+  if (p_.task == Task::kDribble || p_.task == Task::kPass) {
+    const double target = bearing_from(pose, p_.target_x_m, p_.target_y_m);
     in.alpha_deg = wrap_angle(target - map_.ball().bearing_rad()) * 180 / M_PI;
   }
   return in;
@@ -67,7 +67,9 @@ double Attacker::aim_deg() const noexcept {
   const Landmark& goal = map_.goal();
   const Landmark& ball = map_.ball();
   const double half = 0.5 * p_.map.goal_width_m - p_.aim_margin_m;
-  if (!(p_.aim_margin_m >= 0) || !goal.known || !ball.known || !(half > 0)) return p_.aligned_deg;
+  if (!(p_.aim_margin_m >= 0) || p_.task == Task::kPass || !goal.known || !ball.known ||
+      !(half > 0))
+    return p_.aligned_deg;
   const double to_goal = std::hypot(goal.x_m - ball.x_m, goal.y_m - ball.y_m);
   const double aim = std::atan2(half, to_goal) * 180 / M_PI;
   return std::clamp(aim, std::fmin(p_.aim_min_deg, p_.aligned_deg), p_.aligned_deg);
@@ -117,7 +119,9 @@ State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
     const bool lined_up = facing && std::fabs(in.alpha_deg) <= p_.aligned_deg;
     return dist < p_.near_m && (lined_up || stood) ? State::kDribble : State::kApproachBall;
   }
-  const bool aligned = map_.goal().known && std::fabs(in.alpha_deg) <= aim_deg();
+  // The attack aims at the map's goal, the pass at the team-mate by the pose.
+  const bool aim_known = p_.task == Task::kPass || map_.goal().known;
+  const bool aligned = aim_known && std::fabs(in.alpha_deg) <= aim_deg();
   switch (s) {
     case State::kApproachBall:
       // Near the ball: kick when lined up with the goal, otherwise orbit (also while the
@@ -279,10 +283,14 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         break;
       }
       case State::kAlignToGoal:
-        d = align_.decide(map_);
+        d = p_.task == Task::kPass ? align_.decide(map_, flc_in, true) : align_.decide(map_);
         break;
       case State::kKick:
-        d = kick_.decide(map_);
+        // The pass aims at the team-mate: alpha is its direction from the ball's.
+        d = p_.task == Task::kPass
+                ? kick_.decide(map_, true,
+                               flc_in.alpha_deg + map_.ball().bearing_rad() * 180 / M_PI)
+                : kick_.decide(map_);
         ++kick_steps_done_;
         break;
     }

@@ -152,7 +152,11 @@ Decision ApproachBall::decide(const FlcInputs& inputs) noexcept {
 }
 
 Decision AlignToGoal::decide(const LocalMap& map) const noexcept {
-  const FlcInputs in = flc_inputs(map);
+  return decide(map, flc_inputs(map), map.goal().known);
+}
+
+Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in,
+                             bool aim_known) const noexcept {
   Decision d{StepCommand::kStop, HeadMode::kTrackBall};
   if (std::fabs(in.theta_deg) > p_.face_ball_deg)
     d.command = turn_toward(map.ball().bearing_rad());
@@ -162,20 +166,22 @@ Decision AlignToGoal::decide(const LocalMap& map) const noexcept {
     d.command = StepCommand::kBackward;
   else  // goal left of the ball: circle clockwise (step right), and the other way round;
         // while the goal is unknown, circle clockwise to look for it
-    d.command =
-        !map.goal().known || in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;
+    d.command = !aim_known || in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;
   return d;
 }
 
 Decision Kick::decide(const LocalMap& map) noexcept {
+  return decide(map, map.goal().known, map.goal().bearing_rad() * kDeg);
+}
+
+Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_deg) noexcept {
   if (wait_ > 0) {
     --wait_;
     return {StepCommand::kStop, HeadMode::kTrackBall};
   }
   const Landmark& ball = map.ball();
-  if (p_.paw && setup_ < p_.paw_setup_steps && ball.known && map.goal().known &&
-      std::fabs(map.goal().bearing_rad()) * kDeg <= p_.paw_aim_deg &&
-      ball.distance_m() < p_.paw_setup_m) {
+  if (p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known &&
+      std::fabs(aim_bearing_deg) <= p_.paw_aim_deg && ball.distance_m() < p_.paw_setup_m) {
     ++setup_;
     if (stood_ < p_.paw_stand_steps) {
       ++stood_;

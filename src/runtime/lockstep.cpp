@@ -63,6 +63,7 @@ void judge(RunResult& r, const scenario::TaskSpec& task) noexcept {
       r.success = !r.fell && r.arrived && !r.conceded;
       break;
     case scenario::TaskSpec::Kind::kIntercept:
+    case scenario::TaskSpec::Kind::kPass:
       r.success = !r.fell && r.arrived;
       break;
   }
@@ -74,8 +75,10 @@ bool task_over(const scenario::TaskSpec& task, bool scored, bool arrived, bool f
   // With kick-offs neither a goal nor a ball out of play is the end: the body puts the ball
   // back on its spot.
   return (task.kind == Kind::kAttack && (scored || out_of_play) && !task.kickoffs) ||
+         (task.kind == Kind::kPass && out_of_play) ||
          ((task.kind == Kind::kApproach || task.kind == Kind::kDribble ||
-           task.kind == Kind::kBlock || task.kind == Kind::kIntercept) &&
+           task.kind == Kind::kBlock || task.kind == Kind::kIntercept ||
+           task.kind == Kind::kPass) &&
           arrived) ||
          (task.kind != Kind::kWalk && fell);
 }
@@ -120,14 +123,18 @@ class LockstepDriver {
     pending_.reset();
     in.accel_m_s2 = {js.accel_m_s2[0], js.accel_m_s2[1], js.accel_m_s2[2]};
     const RobotOutput out = ctl_->step(in);
-    if (task_.kind == scenario::TaskSpec::Kind::kDribble && body_) {
-      const Eigen::Vector3d& b = body_->truth().ball;
-      const double d = std::hypot(b.x() - task_.target_x_m, b.y() - task_.target_y_m);
+    const bool pass = task_.kind == scenario::TaskSpec::Kind::kPass;
+    if ((task_.kind == scenario::TaskSpec::Kind::kDribble || pass) && body_) {
+      const sim::Truth& t = body_->truth();
+      const double d = std::hypot(t.ball.x() - task_.target_x_m, t.ball.y() - task_.target_y_m);
       if (ball_target_min_m_ < 0 || d < ball_target_min_m_) ball_target_min_m_ = d;
-      arrived_ = arrived_ || d <= task_.target_radius_m;
+      // A pass arrives kicked: the robot away from the ball.
+      const bool released =
+          !pass || (t.ball - t.body.translation()).head<2>().norm() >= task_.release_m;
+      arrived_ = arrived_ || (d <= task_.target_radius_m && released);
     }
     if (task_.kind == scenario::TaskSpec::Kind::kBlock && body_) judge_shot(now);
-    if (task_.kind == scenario::TaskSpec::Kind::kAttack && !task_.kickoffs && body_ &&
+    if ((task_.kind == scenario::TaskSpec::Kind::kAttack || pass) && !task_.kickoffs && body_ &&
         !body_->truth().scored)
       out_of_play_ = out_of_play_ || sim::ball_out_of_play(body_->world().spec().field,
                                                            body_->world().spec().ball.radius_m,

@@ -54,6 +54,8 @@ const char* to_string(TaskSpec::Kind k) {
       return "block";
     case TaskSpec::Kind::kIntercept:
       return "intercept";
+    case TaskSpec::Kind::kPass:
+      return "pass";
   }
   return "?";
 }
@@ -64,6 +66,7 @@ const char* lockstep_only_reason(TaskSpec::Kind k) {
       return "quadfuzz-robot has no Dribble FLC yet";
     case TaskSpec::Kind::kBlock:
     case TaskSpec::Kind::kIntercept:
+    case TaskSpec::Kind::kPass:
       return "the distributed simulator does not judge it yet";
     case TaskSpec::Kind::kWalk:
     case TaskSpec::Kind::kAttack:
@@ -263,7 +266,8 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                                   {"approach", TaskSpec::Kind::kApproach},
                                   {"dribble", TaskSpec::Kind::kDribble},
                                   {"block", TaskSpec::Kind::kBlock},
-                                  {"intercept", TaskSpec::Kind::kIntercept}})
+                                  {"intercept", TaskSpec::Kind::kIntercept},
+                                  {"pass", TaskSpec::Kind::kPass}})
                          .integer("max_steps", k.max_steps, 0, 100000)
                          .path("flc", k.flc_path, base_dir)
                          .integer("delay_steps", k.delay_steps, 0, 8)
@@ -278,7 +282,8 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                          .path("dribble_flc", k.dribble_flc_path, base_dir)
                          .number("rest_speed_mm_s", k.rest_speed_m_s, 0, 1e4, "mm/s", kMm)
                          .number("rest_s", k.rest_s, 0, 60, "s")
-                         .number("meet_radius_mm", k.meet_radius_m, 1, 1e4, "mm", kMm))
+                         .number("meet_radius_mm", k.meet_radius_m, 1, 1e4, "mm", kMm)
+                         .number("release_mm", k.release_m, 0, 1e4, "mm", kMm))
       .table("payoff", Schema()
                            .choice("form", w.form,
                                    {{"paper", PayoffSpec::Form::kPaper},
@@ -390,12 +395,13 @@ runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotCo
                     : s.task.kind == TaskSpec::Kind::kDribble   ? behaviors::Task::kDribble
                     : s.task.kind == TaskSpec::Kind::kBlock     ? behaviors::Task::kBlock
                     : s.task.kind == TaskSpec::Kind::kIntercept ? behaviors::Task::kIntercept
+                    : s.task.kind == TaskSpec::Kind::kPass      ? behaviors::Task::kPass
                                                                 : behaviors::Task::kAttack;
   // A goalie, and a robot to meet a rolling ball, look out for it first.
   if (s.task.kind == TaskSpec::Kind::kBlock || s.task.kind == TaskSpec::Kind::kIntercept)
     c.behavior.head.scan_far_first = true;
-  c.behavior.dribble_target_x_m = s.task.target_x_m;
-  c.behavior.dribble_target_y_m = s.task.target_y_m;
+  c.behavior.target_x_m = s.task.target_x_m;
+  c.behavior.target_y_m = s.task.target_y_m;
   c.behavior.map.focal_px = s.camera.focal_px;
   c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
   c.behavior.map.goal_width_m = s.world.field.goal_width_m;

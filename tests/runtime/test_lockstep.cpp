@@ -138,6 +138,29 @@ TEST(Lockstep, AnAttackEndsWhenTheBallIsOutOfPlay) {
   EXPECT_NEAR(in.sim_time_s, 3.0, 0.01);
 }
 
+// A pass arrives with the ball at the team-mate and the robot away from it (kicked, not
+// carried): a ball lying at the mate from the start counts at once with the robot 1 m off,
+// and not at all with the robot beside it.
+TEST(Lockstep, APassCountsTheBallAtTheMateOnlyWithTheRobotAwayFromIt) {
+  Rig s = load("pass.toml");
+  s.config = scenario::controller_config(s.scenario, s.config);
+  EXPECT_EQ(s.config.behavior.task, behaviors::Task::kPass);
+  s.scenario.seconds = 1.0;
+  const double r = s.scenario.world.ball.radius_m;
+  const double mx = s.scenario.task.target_x_m, my = s.scenario.task.target_y_m;
+  s.scenario.ball = sim::Vec3(mx + 0.2, my, r);
+  s.scenario.robot = {mx + 1.2, my, M_PI};
+  const RunResult away = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  EXPECT_TRUE(away.arrived);
+  EXPECT_TRUE(away.success);
+  EXPECT_LT(away.sim_time_s, 0.1);
+  s.scenario.robot = {mx + 0.5, my, 0.0};  // 0.3 m from the ball, facing away
+  const RunResult beside = run_lockstep(s.scenario, s.robot, s.config, s.flc, {});
+  EXPECT_FALSE(beside.arrived);
+  EXPECT_FALSE(beside.success);
+  EXPECT_NEAR(beside.sim_time_s, 1.0, 0.01);
+}
+
 // The hand-crafted FLC reaches the ball off the line to the goal and the attacker aligns
 // before it kicks: the paper's whole sequence, all four states. (With this seed the learned
 // FLC comes in behind the ball and kicks without aligning.)

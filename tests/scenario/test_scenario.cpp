@@ -78,7 +78,7 @@ TEST(Scenario, EveryBadKeyIsReportedNotOnlyTheFirst) {
   EXPECT_EQ(r.errors[1], "s.toml:2: camera.rate_hz: expected a number in [1, 1000] Hz");
   EXPECT_EQ(r.errors[2],
             "s.toml:5: task.kind: expected \"walk\", \"attack\", \"approach\", \"dribble\", "
-            "\"block\" or \"intercept\"");
+            "\"block\", \"intercept\" or \"pass\"");
   EXPECT_EQ(parse("camera = 3\n").errors.at(0), "s.toml:1: camera: expected a table ([camera])");
 }
 
@@ -100,8 +100,22 @@ TEST(Scenario, ADribbleNamesItsTargetAndItsFlc) {
   EXPECT_EQ(std::filesystem::path(r.scenario->task.dribble_flc_path).filename(), "d.fll");
   const runtime::RobotConfig c = controller_config(*r.scenario, {});
   EXPECT_EQ(c.behavior.task, behaviors::Task::kDribble);
-  EXPECT_DOUBLE_EQ(c.behavior.dribble_target_x_m, 1.5);
-  EXPECT_DOUBLE_EQ(c.behavior.dribble_target_y_m, -0.4);
+  EXPECT_DOUBLE_EQ(c.behavior.target_x_m, 1.5);
+  EXPECT_DOUBLE_EQ(c.behavior.target_y_m, -0.4);
+}
+
+TEST(Scenario, APassNamesItsMateAndTheReleaseDistance) {
+  EXPECT_EQ(first(parse("[task]\nkind = \"pass\"\nrelease_mm = -1\n")),
+            "s.toml:3: task.release_mm: expected a number in [0, 10000] mm");
+  const auto r =
+      parse("[task]\nkind = \"pass\"\ntarget_x_mm = 200\ntarget_y_mm = 900\nrelease_mm = 600\n");
+  ASSERT_TRUE(r.scenario) << r.errors[0];
+  EXPECT_EQ(r.scenario->task.kind, TaskSpec::Kind::kPass);
+  EXPECT_DOUBLE_EQ(r.scenario->task.release_m, 0.6);
+  const runtime::RobotConfig c = controller_config(*r.scenario, {});
+  EXPECT_EQ(c.behavior.task, behaviors::Task::kPass);
+  EXPECT_DOUBLE_EQ(c.behavior.target_x_m, 0.2);
+  EXPECT_DOUBLE_EQ(c.behavior.target_y_m, 0.9);
 }
 
 TEST(Scenario, ABlockIsAShotRollingAtTheGoalieWithItsEndAndItsHead) {

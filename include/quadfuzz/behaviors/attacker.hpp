@@ -38,7 +38,7 @@ const char* to_string(State s) noexcept;
 /// keeping a shot out of the own goal (the goalie: LookForBall, standing, -> Block), or
 /// meeting a rolling ball (LookForBall -> ApproachBall toward where the ball will be:
 /// meeting_point).
-enum class Task : uint8_t { kAttack, kApproach, kDribble, kBlock, kIntercept };
+enum class Task : uint8_t { kAttack, kApproach, kDribble, kBlock, kIntercept, kPass };
 
 struct AttackerParams {
   Task task = Task::kAttack;
@@ -78,9 +78,12 @@ struct AttackerParams {
   double landmark_glance_sigma_m = 0.3;  // ... or when the estimate's spread is wider than this
   double landmark_glance_beyond_m = 0.8;
   double landmark_glance_max_s = 0.6;
-  double dribble_target_x_m = 2.0, dribble_target_y_m = 0;  // Task::kDribble, field frame
-  BlockParams block;                                        // Task::kBlock's inputs
-  InterceptParams intercept;                                // Task::kIntercept's lead
+  // The task's target, field frame: where Task::kDribble walks the ball, the team-mate
+  // Task::kPass kicks it to (its alpha, AlignToGoal's and the kick's aim: the target's
+  // direction by the pose, as the dribble's).
+  double target_x_m = 2.0, target_y_m = 0;
+  BlockParams block;          // Task::kBlock's inputs
+  InterceptParams intercept;  // Task::kIntercept's lead
   LookForBall::Params look;
   AlignToGoal::Params align;
   Kick::Params kick;

@@ -73,7 +73,15 @@ const char* to_string(PayoffSpec::Form f);
 /// What the controller is to do in the scenario, and when a run has succeeded. Plain data:
 /// the runners interpret it (the simulator itself does not).
 struct TaskSpec {
-  enum class Kind { kWalk, kAttack, kApproach, kDribble, kBlock, kIntercept } kind = Kind::kWalk;
+  enum class Kind {
+    kWalk,
+    kAttack,
+    kApproach,
+    kDribble,
+    kBlock,
+    kIntercept,
+    kPass
+  } kind = Kind::kWalk;
   int max_steps = 0;     // decisions (one per step); 0: bounded by `seconds` only
   std::string flc_path;  // the approach-ball FLC (resolved); empty: none given
   int delay_steps = 1;   // the one-step actuation delay
@@ -104,6 +112,11 @@ struct TaskSpec {
   // kIntercept: meet the ball (rolling at the start: [ball] vx_mm_s, vy_mm_s); success when
   // it comes within meet_radius of the robot's body centre (the run then ends) without a fall.
   double meet_radius_m = 0.25;
+  // kPass: kick the ball to a team-mate at (target_x, target_y) (field frame, given to the
+  // robot as an input); success when the ball's centre comes within target_radius of it
+  // while the robot is at least release from the ball (kicked, not carried), without a fall.
+  // The run also ends when the ball goes out of play.
+  double release_m = 0.5;
   PayoffSpec payoff;  // [payoff]
 };
 const char* to_string(TaskSpec::Kind k);
