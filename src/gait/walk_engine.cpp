@@ -206,8 +206,7 @@ WalkOutput WalkEngine::step(const WalkInput& in) noexcept {
   const bool standing = velocity_ == BodyVelocity{} && wanted == BodyVelocity{};
   const int liftoff_tick = static_cast<int>(std::lround(params_.duty * cycle));
 
-  JointArray target{};
-  bool rejected = false;
+  std::array<Vec3, kNumLegs> paws{};
   for (Leg l : kAllLegs) {
     const auto i = static_cast<size_t>(index(l));
     const int lt = pattern_.leg_tick(l);
@@ -222,7 +221,23 @@ WalkOutput WalkEngine::step(const WalkInput& in) noexcept {
     }
     const PawState ps = paw_at(current_[i], next_[i], static_cast<double>(lt) / cycle);
     out.on_ground[i] = ps.on_ground;
-    const IkResult ik = kin_[i].inverse(ps.position);
+    paws[i] = ps.position;
+  }
+  plan(paws, in, out);
+  out.velocity = velocity_;
+  out.stance_velocity = stance_velocity(pattern_, params_.duty, t, before_, velocity_);
+  out.tick = pattern_.tick();
+  pattern_.advance();
+  return out;
+}
+
+void WalkEngine::plan(const std::array<Vec3, kNumLegs>& paws, const WalkInput& in,
+                      WalkOutput& out) noexcept {
+  JointArray target{};
+  bool rejected = false;
+  for (Leg l : kAllLegs) {
+    const auto i = static_cast<size_t>(index(l));
+    const IkResult ik = kin_[i].inverse(paws[i]);
     if (!ik.ok()) {
       if (!rejected) out.ik_status = ik.status;
       rejected = true;
@@ -244,11 +259,6 @@ WalkOutput WalkEngine::step(const WalkInput& in) noexcept {
   target[kHeadNod] = in.head_rad[2];
   out.clipped = clipper_.clip(target, out.joints);
   out.plan_rejected = rejected;
-  out.velocity = velocity_;
-  out.stance_velocity = stance_velocity(pattern_, params_.duty, t, before_, velocity_);
-  out.tick = pattern_.tick();
-  pattern_.advance();
-  return out;
 }
 
 WalkOutput WalkEngine::kick_step(const WalkInput& in, int t, int cycle) noexcept {
@@ -261,33 +271,8 @@ WalkOutput WalkEngine::kick_step(const WalkInput& in, int t, int cycle) noexcept
     kp.paws = home_;  // the tail: standing until the cycle ends
     kp.on_ground.fill(true);
   }
-  JointArray target{};
-  bool rejected = false;
-  for (Leg l : kAllLegs) {
-    const auto i = static_cast<size_t>(index(l));
-    out.on_ground[i] = kp.on_ground[i];
-    const IkResult ik = kin_[i].inverse(kp.paws[i]);
-    if (!ik.ok()) {
-      if (!rejected) out.ik_status = ik.status;
-      rejected = true;
-      continue;
-    }
-    for (int j = 0; j < 3; ++j)
-      target[static_cast<size_t>(joint_index(l, j))] = ik.q[static_cast<size_t>(j)];
-  }
-  if (rejected) {
-    ++unreachable_ticks_;
-    for (int j = 0; j < kNumLegJoints; ++j)
-      target[static_cast<size_t>(j)] = last_safe_[static_cast<size_t>(j)];
-  } else {
-    for (int j = 0; j < kNumLegJoints; ++j)
-      last_safe_[static_cast<size_t>(j)] = target[static_cast<size_t>(j)];
-  }
-  target[kHeadTilt] = in.head_rad[0];
-  target[kHeadPan] = in.head_rad[1];
-  target[kHeadNod] = in.head_rad[2];
-  out.clipped = clipper_.clip(target, out.joints);
-  out.plan_rejected = rejected;
+  out.on_ground = kp.on_ground;
+  plan(kp.paws, in, out);
   out.tick = pattern_.tick();
   ++kick_tick_;
   if (kick_tick_ >= params_.kick.ticks() && t == cycle - 1) {

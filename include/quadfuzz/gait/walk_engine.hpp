@@ -102,6 +102,9 @@ class WalkEngine {
  private:
   LocusParams locus_for(Leg l, const BodyVelocity& v, bool lift) const noexcept;
   WalkOutput kick_step(const WalkInput& in, int t, int cycle) noexcept;
+  /// The tick's paw positions (and the head's targets) to clipped joint targets in `out`; an
+  /// unreachable paw holds the last safe targets.
+  void plan(const std::array<Vec3, kNumLegs>& paws, const WalkInput& in, WalkOutput& out) noexcept;
   struct KickFit {  // the first tick of a kick out of reach, if any
     bool ok = true, left = true;
     int tick = 0, leg = 0;
