@@ -5,15 +5,12 @@
 
 #include "../support/alloc_counter.hpp"
 #include "quadfuzz/gait/walk_engine.hpp"
+#include "walk_input.hpp"
 
 namespace quadfuzz::gait {
 namespace {
 
-WalkInput command_in(StepCommand c) {
-  WalkInput in;
-  in.command = c;
-  return in;
-}
+using test::cmd;
 
 TEST(KickPose, StartsAndEndsStandingAndStrikesThroughTheStrikePoint) {
   const RobotModel model;
@@ -68,14 +65,14 @@ TEST(WalkEngineKick, FromStandingItKicksAtTheNextCycleForWholeCyclesOncePerReque
   ASSERT_EQ(e.kick_problem(), "");
   const int cycle = gp.cycle_ticks;
   for (int k = 0; k < cycle + 5; ++k)
-    EXPECT_FALSE(e.step(command_in(StepCommand::kStop)).kicking);  // 5 ticks into a cycle
+    EXPECT_FALSE(e.step(cmd(StepCommand::kStop)).kicking);  // 5 ticks into a cycle
   // Held from here: the kick starts at the next cycle boundary and lasts its ticks rounded
   // up to whole cycles.
   const int kick_cycles = (gp.kick.ticks() + cycle - 1) / cycle;
   int64_t first = -1, last = -1, n = 0;
   quadfuzz::test::AllocCounter::start();
   for (int k = 0; k < 6 * cycle; ++k) {
-    const WalkOutput o = e.step(command_in(StepCommand::kKickLeft));
+    const WalkOutput o = e.step(cmd(StepCommand::kKickLeft));
     if (!o.kicking) continue;
     if (first < 0) first = o.tick;
     last = o.tick;
@@ -88,14 +85,14 @@ TEST(WalkEngineKick, FromStandingItKicksAtTheNextCycleForWholeCyclesOncePerReque
   EXPECT_EQ(last - first + 1, kick_cycles * cycle);
   EXPECT_EQ(e.kicks(), 1u);  // held: once
   // Another command between, then a kick again: a second kick.
-  e.step(command_in(StepCommand::kStop));
+  e.step(cmd(StepCommand::kStop));
   for (int k = 0; k < 4 * cycle; ++k)
-    e.step(command_in(StepCommand::kKickRight));
+    e.step(cmd(StepCommand::kKickRight));
   EXPECT_EQ(e.kicks(), 2u);
   // After it the walk goes on: MF moves the paws again.
   for (int k = 0; k < 2 * cycle; ++k)
-    e.step(command_in(StepCommand::kMoveForward));
-  EXPECT_GT(e.step(command_in(StepCommand::kMoveForward)).velocity.vx_m_s, 0.0);
+    e.step(cmd(StepCommand::kMoveForward));
+  EXPECT_GT(e.step(cmd(StepCommand::kMoveForward)).velocity.vx_m_s, 0.0);
 }
 
 TEST(WalkEngineKick, WhileWalkingItStandsFirstAndAWalkCommandCancelsIt) {
@@ -104,12 +101,11 @@ TEST(WalkEngineKick, WhileWalkingItStandsFirstAndAWalkCommandCancelsIt) {
   const int cycle = gp.cycle_ticks;
   WalkEngine e(model, gp);
   for (int k = 0; k < 4 * cycle; ++k)
-    e.step(command_in(StepCommand::kMoveForward));
+    e.step(cmd(StepCommand::kMoveForward));
   // One step of KICK, then STOP: the kick waits for a whole cycle standing, then runs.
   int first_kick = -1;
   for (int k = 0; k < 8 * cycle; ++k) {
-    const WalkOutput o =
-        e.step(command_in(k < cycle ? StepCommand::kKickLeft : StepCommand::kStop));
+    const WalkOutput o = e.step(cmd(k < cycle ? StepCommand::kKickLeft : StepCommand::kStop));
     if (o.kicking && first_kick < 0) {
       first_kick = k;
       EXPECT_EQ(o.velocity, BodyVelocity{});
@@ -123,10 +119,10 @@ TEST(WalkEngineKick, WhileWalkingItStandsFirstAndAWalkCommandCancelsIt) {
   // KICK, then MF before the robot stood: no kick.
   WalkEngine w(model, gp);
   for (int k = 0; k < 4 * cycle; ++k)
-    w.step(command_in(StepCommand::kMoveForward));
-  w.step(command_in(StepCommand::kKickRight));
+    w.step(cmd(StepCommand::kMoveForward));
+  w.step(cmd(StepCommand::kKickRight));
   for (int k = 0; k < 8 * cycle; ++k)
-    EXPECT_FALSE(w.step(command_in(StepCommand::kMoveForward)).kicking);
+    EXPECT_FALSE(w.step(cmd(StepCommand::kMoveForward)).kicking);
   EXPECT_EQ(w.kicks(), 0u);
 }
 
@@ -139,7 +135,7 @@ TEST(WalkEngineKick, AGaitTheKickDoesNotFitAnswersAKickWithStop) {
   EXPECT_NE(e.kick_problem().find("gait.kick: the left kick's tick"), std::string::npos)
       << e.kick_problem();
   for (int k = 0; k < 6 * gp.cycle_ticks; ++k) {
-    const WalkOutput o = e.step(command_in(StepCommand::kKickLeft));
+    const WalkOutput o = e.step(cmd(StepCommand::kKickLeft));
     EXPECT_FALSE(o.kicking);
     EXPECT_EQ(o.velocity, BodyVelocity{});
   }

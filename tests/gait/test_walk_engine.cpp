@@ -7,15 +7,12 @@
 
 #include "../support/alloc_counter.hpp"
 #include "quadfuzz/gait/walk_engine.hpp"
+#include "walk_input.hpp"
 
 namespace quadfuzz::gait {
 namespace {
 
-WalkInput cmd(StepCommand c) {
-  WalkInput in;
-  in.command = c;
-  return in;
-}
+using test::cmd;
 
 TEST(PatternGenerator, TrotDiagonalsInPhasePairsInAntiphase) {
   PatternGenerator pg(60, GaitPattern::kTrot);
