@@ -1,6 +1,7 @@
 // A soak of the trot in ODE: for each seed, 30 s (default) of one-step commands drawn at
 // random from a range, every step, with the head held at a tilt or swept at a given rate;
-// counts falls. The walking tests run single commands for seconds; this is the long run.
+// counts falls (and the paw kicks begun, when codes 9 and 10, KICK_LEFT and KICK_RIGHT, are
+// drawn). The walking tests run single commands for seconds; this is the long run.
 //
 //   gait_soak [--seeds N] [--seconds S] [--first-cmd C] [--last-cmd C] [--tilt RAD]
 //             [--head-rate RAD_S] [--urdf FILE] [--gait FILE | --stance-height M ...]
@@ -26,8 +27,10 @@ int main(int argc, char** argv) {
   std::string urdf = QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf";
   app.add_option("--seeds", seeds)->check(CLI::PositiveNumber);
   app.add_option("--seconds", seconds)->check(CLI::PositiveNumber);
-  app.add_option("--first-cmd", first, "first step_command_t code drawn")->check(CLI::Range(0, 8));
-  app.add_option("--last-cmd", last, "last code drawn")->check(CLI::Range(0, 8));
+  app.add_option("--first-cmd", first, "first step_command_t code drawn (9, 10: the kicks)")
+      ->check(CLI::Range(0, gait::kNumCommands - 1));
+  app.add_option("--last-cmd", last, "last code drawn")
+      ->check(CLI::Range(0, gait::kNumCommands - 1));
   app.add_option("--tilt", tilt, "head tilt held (or the start of the sweep), rad");
   app.add_option("--head-rate", head_rate, "head sweep slew rate, rad/s (0: held)");
   app.add_option("--urdf", urdf)->check(CLI::ExistingFile);
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
   }
   int falls = 0;
   double fall_time = 0;
+  uint32_t kicks = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     sim::WorldSpec ws;
     ws.seed = static_cast<uint64_t>(seed);
@@ -124,10 +128,11 @@ int main(int argc, char** argv) {
         break;
       }
     }
+    kicks += node.walk().kicks();
   }
   std::printf(
       "{\"seeds\": %d, \"seconds\": %g, \"commands\": [%d, %d], \"tilt_rad\": %g, "
-      "\"head_rate_rad_s\": %g, \"falls\": %d, \"mean_fall_time_s\": %g}\n",
-      seeds, seconds, first, last, tilt, head_rate, falls, falls ? fall_time / falls : 0.0);
+      "\"head_rate_rad_s\": %g, \"falls\": %d, \"mean_fall_time_s\": %g, \"kicks\": %u}\n",
+      seeds, seconds, first, last, tilt, head_rate, falls, falls ? fall_time / falls : 0.0, kicks);
   return 0;
 }
