@@ -77,7 +77,6 @@ runtime::FinalState state_at(const runtime::StepSample& s, const sim::FieldSpec&
 Diagnosis diagnose(const runtime::RunResult& run, const scenario::Scenario& sc) {
   Diagnosis d;
   const scenario::TaskSpec& task = sc.task;
-  const bool approach = task.kind == scenario::TaskSpec::Kind::kApproach;
   d.ball_moved_m = (run.end.ball - run.start.ball).head<2>().norm();
   d.closest_m = run.final.dist_m;
   bool found = false;
@@ -106,7 +105,9 @@ Diagnosis diagnose(const runtime::RunResult& run, const scenario::Scenario& sc) 
   }
   d.passed_success = d.steps_in_success > 0 && !runtime::in_success_region(task, run.final);
   const behaviors::State last_state = run.last_record.state;  // the FSM's at its last decision
-  if (approach ? run.success : run.scored)
+  // The attack by its goal; every other task by its own judgement (the approach's region, the
+  // dribble's or the pass's arrival, the block's save, the intercept's meeting).
+  if (task.kind == scenario::TaskSpec::Kind::kAttack ? run.scored : run.success)
     d.run_class = RunClass::kSuccess;
   else if (run.fell)
     d.run_class = RunClass::kFell;

@@ -149,6 +149,13 @@ TEST(Diagnosis, AFallComesFirstAndTheAttackIsJudgedByTheGoal) {
   r.fell = r.out_of_play = false;
   r.scored = true;
   EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kSuccess);
+  // A task judged by its own arrival (a pass, a dribble) is a success when it says so.
+  sc.task.kind = scenario::TaskSpec::Kind::kPass;
+  r.scored = false;
+  r.success = true;
+  EXPECT_EQ(diagnose(r, sc).run_class, RunClass::kSuccess);
+  r.success = false;
+  EXPECT_NE(diagnose(r, sc).run_class, RunClass::kSuccess);
 }
 
 TEST(Diagnosis, EveryClassHasAName) {
