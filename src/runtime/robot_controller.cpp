@@ -13,6 +13,11 @@ std::vector<std::string> RobotConfig::validate() const {
   if (!(tilt_guard_rad >= 0)) e.push_back("safety.tilt_guard_deg: expected >= 0");
   if (tilt_hold_steps < 1) e.push_back("safety.tilt_hold_steps: expected >= 1");
   if (!(body_silence_s >= 0)) e.push_back("safety.body_silence_s: expected >= 0 s");
+  // The paw kick asked of a gait it does not fit would be a STOP at every kick.
+  if (e.empty() && behavior.kick.paw)
+    if (const std::string why = gait::WalkEngine(motion.model, motion.gait).kick_problem();
+        !why.empty())
+      e.push_back("kick.paw: expected a gait the paw kick fits; " + why);
   return e;
 }
 

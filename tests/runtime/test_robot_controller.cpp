@@ -22,6 +22,24 @@ RobotConfig config(int delay, std::optional<gait::StepCommand> fixed) {
   return c;
 }
 
+// The paw kick with a gait it does not fit (a kick of every command's STOP) is named, not
+// run; without the paw kick the same gait is fine.
+TEST(RobotConfig, ThePawKickWithAGaitItDoesNotFitIsAnError) {
+  RobotConfig c;
+  c.behavior.kick.paw = true;
+  EXPECT_TRUE(c.validate().empty());
+  c.motion.gait.kick.strike_x_m = 0.30;  // beyond the leg's reach
+  const auto e = c.validate();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].rfind("kick.paw: expected a gait the paw kick fits; gait.kick: the left kick's "
+                       "tick ",
+                       0),
+            0u)
+      << e[0];
+  c.behavior.kick.paw = false;
+  EXPECT_TRUE(c.validate().empty());
+}
+
 TEST(RobotController, DecidesOncePerCycleAfterSettlingAndDelaysByOneStep) {
   RobotController ctl(config(1, gait::StepCommand::kMoveForward), shipped_flc());
   const int cycle = ctl.config().motion.gait.cycle_ticks;
