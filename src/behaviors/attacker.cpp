@@ -119,9 +119,7 @@ State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
     const bool lined_up = facing && std::fabs(in.alpha_deg) <= p_.aligned_deg;
     return dist < p_.near_m && (lined_up || stood) ? State::kDribble : State::kApproachBall;
   }
-  // The attack aims at the map's goal, the pass at the team-mate by the pose.
-  const bool aim_known = p_.task == Task::kPass || map_.goal().known;
-  const bool aligned = aim_known && std::fabs(in.alpha_deg) <= aim_deg();
+  const bool aligned = aim_known() && std::fabs(in.alpha_deg) <= aim_deg();
   switch (s) {
     case State::kApproachBall:
       // Near the ball: kick when lined up with the goal, otherwise orbit (also while the
@@ -283,14 +281,13 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         break;
       }
       case State::kAlignToGoal:
-        d = p_.task == Task::kPass ? align_.decide(map_, flc_in, true) : align_.decide(map_);
+        d = align_.decide(map_, flc_in, aim_known());
         break;
       case State::kKick:
-        // The pass aims at the team-mate: alpha is its direction from the ball's.
-        d = p_.task == Task::kPass
-                ? kick_.decide(map_, true,
-                               flc_in.alpha_deg + map_.ball().bearing_rad() * 180 / M_PI)
-                : kick_.decide(map_);
+        // The attack aims at the map's goal, the pass at the team-mate by the pose.
+        d = kick_.decide(map_, aim_known(),
+                         p_.task == Task::kPass ? bearing_from(pose, p_.target_x_m, p_.target_y_m)
+                                                : map_.goal().bearing_rad());
         ++kick_steps_done_;
         break;
     }

@@ -151,10 +151,6 @@ Decision ApproachBall::decide(const FlcInputs& inputs) noexcept {
   return d;
 }
 
-Decision AlignToGoal::decide(const LocalMap& map) const noexcept {
-  return decide(map, flc_inputs(map), map.goal().known);
-}
-
 Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in,
                              bool aim_known) const noexcept {
   Decision d{StepCommand::kStop, HeadMode::kTrackBall};
@@ -171,17 +167,17 @@ Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in,
 }
 
 Decision Kick::decide(const LocalMap& map) noexcept {
-  return decide(map, map.goal().known, map.goal().bearing_rad() * kDeg);
+  return decide(map, map.goal().known, map.goal().bearing_rad());
 }
 
-Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_deg) noexcept {
+Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_rad) noexcept {
   if (wait_ > 0) {
     --wait_;
     return {StepCommand::kStop, HeadMode::kTrackBall};
   }
   const Landmark& ball = map.ball();
   if (p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known &&
-      std::fabs(aim_bearing_deg) <= p_.paw_aim_deg && ball.distance_m() < p_.paw_setup_m) {
+      std::fabs(aim_bearing_rad) * kDeg <= p_.paw_aim_deg && ball.distance_m() < p_.paw_setup_m) {
     ++setup_;
     if (stood_ < p_.paw_stand_steps) {
       ++stood_;

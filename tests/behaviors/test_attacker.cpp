@@ -700,9 +700,10 @@ TEST(Kick, OffOrWithTheGoalAsideOrTheBallFarItIsThePapersWalkKick) {
   EXPECT_EQ(far.decide(map_with_ball(0.5, 0.0)).command, StepCommand::kMoveForward);
   // Aiming at another target (a pass): its bearing, not the map's goal's, gates the kick.
   Kick pass(p);
-  const LocalMap m = map_with_ball(0.15, 0.04, 40);                  // the goal 40 deg off
-  EXPECT_EQ(pass.decide(m, true, 5.0).command, StepCommand::kStop);  // the mate 5 deg off
-  EXPECT_EQ(pass.decide(m, true, 5.0).command, StepCommand::kKickLeft);
+  const LocalMap m = map_with_ball(0.15, 0.04, 40);  // the goal 40 deg off
+  const double mate = 5 * M_PI / 180;                // the mate 5 deg off
+  EXPECT_EQ(pass.decide(m, true, mate).command, StepCommand::kStop);
+  EXPECT_EQ(pass.decide(m, true, mate).command, StepCommand::kKickLeft);
   Kick unknown(p);
   EXPECT_EQ(unknown.decide(map_with_ball(0.15, 0.04), false, 0.0).command,
             StepCommand::kLeftForward);

@@ -177,6 +177,9 @@ class Attacker {
   HeadMode head_mode(HeadMode wanted, int64_t utime) noexcept;
   /// The |alpha| within which the attack kicks (aligned_deg, or the goal's opening).
   double aim_deg() const noexcept;
+  /// Whether the kick's aim is known: the attack aims at the map's goal, the pass at the
+  /// team-mate, whose place the pose always gives.
+  bool aim_known() const noexcept { return p_.task == Task::kPass || map_.goal().known; }
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;
 
   AttackerParams p_;

@@ -115,10 +115,8 @@ class AlignToGoal {
  public:
   using Params = AlignToGoalParams;
   explicit AlignToGoal(const Params& p = {}) noexcept : p_(p) {}
-  /// Aligning ball and the map's goal.
-  Decision decide(const LocalMap& map) const noexcept;
-  /// Aligning ball and another aim: `in` with its alpha (the aim's direction relative to the
-  /// ball's), known or not.
+  /// Aligning ball and the aim (the attack's: the map's goal; the pass's: the team-mate): `in`
+  /// with its alpha (the aim's direction relative to the ball's), known or not.
   Decision decide(const LocalMap& map, const FlcInputs& in, bool aim_known) const noexcept;
 
  private:
@@ -197,8 +195,8 @@ class Kick {
   explicit Kick(const Params& p = {}) noexcept : p_(p) {}
   /// Aiming at the map's goal.
   Decision decide(const LocalMap& map) noexcept;
-  /// Aiming at a target `aim_bearing_deg` off the body's axis (when `aim_known`).
-  Decision decide(const LocalMap& map, bool aim_known, double aim_bearing_deg) noexcept;
+  /// Aiming at a target `aim_bearing_rad` off the body's axis (when `aim_known`).
+  Decision decide(const LocalMap& map, bool aim_known, double aim_bearing_rad) noexcept;
   /// A new kick (the state entered): forget the last one's standing and stepping.
   void begin() noexcept { wait_ = stood_ = setup_ = 0; }
   /// Setting up or running a paw kick (the state should not end meanwhile).
