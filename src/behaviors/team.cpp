@@ -125,7 +125,9 @@ bool TeamPlayer::team_ball(const Attacker& a, const Pose& pose, int64_t utime, d
   for (int i = 1; i <= TeamModel::kMaxTeam; ++i) {
     const TeamMessage* m = model_.mate(i, utime);
     if (!m || !m->ball_known) continue;
-    const double age = m->ball_age_s + static_cast<double>(utime - m->utime) * 1e-6;
+    // Aged on this robot's clock from when it was heard: a sender's utime is its own clock's
+    // (robots' clocks are not synchronised; the time in the air, 50-80 ms, is not counted).
+    const double age = m->ball_age_s + static_cast<double>(utime - model_.heard_utime(i)) * 1e-6;
     if (age < best_age) {
       best_age = age;
       x_m = m->ball_x_m;

@@ -89,6 +89,10 @@ class TeamModel {
   Rejection hear(const TeamMessage& m, int64_t utime) noexcept;
   /// A mate's last message while fresh (heard within mate_timeout_s), or null.
   const TeamMessage* mate(int number, int64_t utime) const noexcept;
+  /// When (this robot's clock) the kept message of `number` was heard; 0 if none.
+  int64_t heard_utime(int number) const noexcept {
+    return number < 1 || number > kMaxTeam ? 0 : slots_[static_cast<size_t>(number)].heard_utime;
+  }
   int fresh_mates(int64_t utime) const noexcept;
   int32_t heard() const noexcept { return heard_; }
   int32_t rejected() const noexcept { return rejected_; }
@@ -158,6 +162,8 @@ class TeamPlayer {
   int32_t unsticks() const noexcept { return unsticks_; }
   /// The goalie's decisions taken by the Block FLC (a shot coming).
   int32_t blocks() const noexcept { return blocks_; }
+  /// Its messages so far (message() calls).
+  int32_t messages_sent() const noexcept { return seq_; }
 
  private:
   Role default_role() const noexcept;
