@@ -24,7 +24,7 @@ add_executable(quadfuzz-robot robot_main.cpp robot_setup.cpp data_dir.cpp)
 target_link_libraries(quadfuzz-robot PRIVATE quadfuzz::runtime_lcm quadfuzz::config CLI11::CLI11
                                              nlohmann_json::nlohmann_json)
 if(NOT QF_CORE_ONLY)  # on the host it also reads scenario files (--scenario)
-  target_link_libraries(quadfuzz-robot PRIVATE quadfuzz::scenario)
+  target_link_libraries(quadfuzz-robot PRIVATE quadfuzz::scenario quadfuzz::match)
   target_compile_definitions(quadfuzz-robot PRIVATE QF_ROBOT_READS_SCENARIOS)
 endif()
 qf_warnings(quadfuzz-robot)

@@ -1,6 +1,10 @@
 #include "match_command.hpp"
 
+#include <lcm/lcm.h>
+
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,40 +16,51 @@
 namespace quadfuzz::apps {
 namespace {
 
+std::atomic<bool> g_stop{false};
+void on_signal(int) {
+  g_stop.store(true);
+}
+
 struct MatchOptions {
-  std::string scenario, flc, robot_config, gait, log, paths;
+  std::string scenario, flc, robot_config, gait, log, paths, lcm_url;
   double seconds = 0;
   uint64_t seed = 1;
   double loss = -1;
   bool json = false, seconds_given = false, seed_given = false;
 };
 
-nlohmann::json robot_json(const match::RobotFigures& f) {
+nlohmann::json robot_json(const match::RobotFigures& f, bool distributed) {
   nlohmann::json roles;
   for (int r = 0; r < behaviors::kNumRoles; ++r)
     roles[behaviors::to_string(static_cast<behaviors::Role>(r))] = f.role_s[static_cast<size_t>(r)];
-  return {{"team", match::team_name(f.team)},
-          {"number", f.number},
-          {"coordinated", f.coordinated},
-          {"role_s", roles},
-          {"role_switches", f.role_switches},
-          {"unsticks", f.unsticks},
-          {"falls", f.falls},
-          {"goal_removals", f.goal_removals},
-          {"blocks", f.blocks},
-          {"distance_m", f.distance_m},
-          {"idle_max_s", f.idle_max_s},
-          {"messages_heard", f.messages_heard},
-          {"messages_rejected", f.messages_rejected},
-          {"decisions", f.decisions},
-          {"loc_median_error_mm", f.loc_median_m * 1e3}};
+  nlohmann::json j = {{"team", match::team_name(f.team)},
+                      {"number", f.number},
+                      {"coordinated", f.coordinated},
+                      {"role_s", roles},
+                      {"role_switches", f.role_switches},
+                      {"unsticks", f.unsticks},
+                      {"falls", f.falls},
+                      {"goal_removals", f.goal_removals},
+                      {"blocks", f.blocks},
+                      {"distance_m", f.distance_m},
+                      {"idle_max_s", f.idle_max_s},
+                      {"messages_heard", f.messages_heard},
+                      {"messages_rejected", f.messages_rejected},
+                      {"decisions", f.decisions},
+                      {"loc_median_error_mm", f.loc_median_m * 1e3}};
+  if (distributed)
+    j["bus"] = {{"targets_received", f.targets_received},
+                {"targets_rejected", f.targets_rejected},
+                {"behaviors_rejected", f.behaviors_rejected},
+                {"team_rejected", f.team_rejected}};
+  return j;
 }
 
 nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r,
                           const std::string& flc) {
   nlohmann::json robots = nlohmann::json::array();
   for (const match::RobotFigures& f : r.robots)
-    robots.push_back(robot_json(f));
+    robots.push_back(robot_json(f, r.distributed));
   // Who touched the ball last before each goal: an own goal when its team conceded it.
   nlohmann::json touches = nlohmann::json::array();
   for (size_t g = 0; g < r.goal_touchers.size(); ++g) {
@@ -61,6 +76,7 @@ nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r
                        {"own_goal", f.team != r.goal_teams[g]}});
   }
   return {{"match", m.name},
+          {"mode", r.distributed ? "distributed" : "lockstep"},
           {"seed", m.seed},
           {"flc", flc},
           {"robots", robots},
@@ -80,7 +96,23 @@ nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r
           {"messages_lost", r.messages_lost},
           {"radio_loss", m.radio.loss},
           {"mates_touching_s", {r.mates_touching_s[0], r.mates_touching_s[1]}},
-          {"chase_together_max_s", {r.chase_together_max_s[0], r.chase_together_max_s[1]}}};
+          {"chase_together_max_s", {r.chase_together_max_s[0], r.chase_together_max_s[1]}},
+          {"overruns", r.overruns}};
+}
+
+match::MatchResult run_distributed(const MatchOptions& o, const match::MatchSpec& m,
+                                   const sim::RobotDescription& robot, const gait::GaitParams& gait,
+                                   const match::MatchOptions& mo) {
+  lcm_t* bus = lcm_create(o.lcm_url.c_str());
+  if (!bus) {
+    std::cerr << "quadfuzz match: cannot open LCM at '" << o.lcm_url
+              << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
+    throw CLI::RuntimeError(2);
+  }
+  std::unique_ptr<lcm_t, decltype(&lcm_destroy)> owner(bus, &lcm_destroy);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  return match::run_match_node(m, robot, gait, bus, mo, &g_stop);
 }
 
 void run(const MatchOptions& o) {
@@ -107,7 +139,8 @@ void run(const MatchOptions& o) {
   mo.paths_path = o.paths;
   match::MatchResult r;
   try {
-    r = match::run_match(m, robot, cfg, flc, mo);
+    r = o.lcm_url.empty() ? match::run_match(m, robot, cfg, flc, mo)
+                          : run_distributed(o, m, robot, cfg.motion.gait, mo);
   } catch (const std::runtime_error& e) {
     std::cerr << program << ": " << e.what() << "\n";
     throw CLI::RuntimeError(3);
@@ -116,11 +149,12 @@ void run(const MatchOptions& o) {
     std::cout << match_json(m, r, flc_path).dump(2) << "\n";
     return;
   }
-  std::cout << program << ": " << m.name << " seed " << m.seed << ": red " << r.goals[0] << " - "
-            << r.goals[1] << " blue after " << r.sim_time_s << " s simulated (" << r.wall_time_s
-            << " s wall, " << r.sim_time_s / r.wall_time_s << " x real time); " << r.falls
-            << " falls, " << r.outs << " outs, " << r.messages_sent << " team messages ("
-            << r.messages_lost << " of " << r.message_copies << " copies lost)\n";
+  std::cout << program << ": " << m.name << (r.distributed ? " (distributed)" : "") << " seed "
+            << m.seed << ": red " << r.goals[0] << " - " << r.goals[1] << " blue after "
+            << r.sim_time_s << " s simulated (" << r.wall_time_s << " s wall, "
+            << r.sim_time_s / r.wall_time_s << " x real time); " << r.falls << " falls, " << r.outs
+            << " outs, " << r.messages_sent << " team messages (" << r.messages_lost << " of "
+            << r.message_copies << " copies lost)\n";
 }
 
 }  // namespace
@@ -137,9 +171,9 @@ void add_match_command(CLI::App& app) {
                   "match file (TOML: [match] scenario, seconds, halves; [radio] loss, delay; "
                   "[red] and [blue] robots and coordinated)")
       ->required();
-  cmd->add_option("--flc", o->flc,
-                  "approach-ball FLC (FLL); default: the match scenario's, else "
-                  "config/approach_learned.fll");
+  auto* flc_opt = cmd->add_option("--flc", o->flc,
+                                  "approach-ball FLC (FLL); default: the match scenario's, else "
+                                  "config/approach_learned.fll");
   add_robot_config_option(*cmd, o->robot_config);
   add_gait_option(*cmd, o->gait);
   auto* seconds = cmd->add_option("--seconds", o->seconds, "time of play, s (both halves)")
@@ -153,6 +187,12 @@ void add_match_command(CLI::App& app) {
                   "replays it)");
   cmd->add_option("--paths", o->paths,
                   "write every robot's and the ball's path as CSV (tools/plot-match draws it)");
+  cmd->add_option("--lcm-url", o->lcm_url,
+                  "distributed mode: this process the world, the cameras, the game controller "
+                  "and the wireless, paced in real time; every robot's controller its own "
+                  "program on this LCM bus (quadfuzz-robot --match FILE --team T --number N, "
+                  "which takes the FLC; tools/match-distributed starts them all)")
+      ->excludes(flc_opt);
   cmd->add_flag("--json", o->json, "print a JSON summary");
   cmd->callback([o, seconds, seed] {
     o->seconds_given = seconds->count() > 0;

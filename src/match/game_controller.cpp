@@ -40,6 +40,7 @@ void GameController::kick_off(sim::World& w, int team) {
   state_ = game_state_t::SET;
   set_until_us_ = w.utime() + static_cast<int64_t>(std::llround(spec_.set_s * 1e6));
   kickoff_taken_ = false;
+  ++kickoffs_;
   changed_ = true;
 }
 
@@ -136,6 +137,7 @@ void GameController::after_step(sim::World& w) {
       fallen_since_[i] = now;
       ++falls_;
       ++falls_of_[i];
+      changed_ = true;  // game_state_t.held
     }
     if (fallen_since_[i] >= 0 &&
         static_cast<double>(now - fallen_since_[i]) >= spec_.fallen_s * 1e6) {
@@ -149,6 +151,7 @@ void GameController::after_step(sim::World& w) {
       w.stand_robot(static_cast<int>(i), {at.x(), at.y(), t.heading_rad}, stance_);
       truths_[i] = w.truth(static_cast<int>(i));
       fallen_since_[i] = -1;
+      changed_ = true;
     }
   }
   if (state_ != game_state_t::PLAYING) return;
@@ -202,6 +205,9 @@ game_state_t GameController::message(int64_t utime) {
   m.score[1] = static_cast<int16_t>(goals_[1]);
   m.goals = goals_[0] + goals_[1];
   m.outs = outs_;
+  m.kickoffs = kickoffs_;
+  for (size_t i = 0; i < team_of_.size(); ++i)
+    m.held[team_of_[i]][number_of_[i] - 1] = fallen(static_cast<int>(i));
   changed_ = false;
   return m;
 }

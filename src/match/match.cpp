@@ -8,11 +8,15 @@
 #include <memory>
 #include <stdexcept>
 
+#include "bus_robots.hpp"
+#include "match_robots.hpp"
 #include "quadfuzz/config/toml_reader.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
+#include "quadfuzz/gait/walk_engine.hpp"
 #include "quadfuzz/lcmtypes/channels.hpp"
 #include "quadfuzz/lcmtypes/validate.hpp"
 #include "quadfuzz/match/game_controller.hpp"
+#include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/messages.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
 #include "quadfuzz/sim/camera.hpp"
@@ -218,30 +222,65 @@ void TeamRadio::deliver(int64_t utime, const std::function<void(int, const team_
   }
 }
 
+// --- the players ---------------------------------------------------------------------------
+
+PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base, int team,
+                         int number) {
+  const sim::FieldSpec& f = spec.scenario.world.field;
+  const TeamSpec& t = spec.teams[static_cast<size_t>(team)];
+  PlayerSetup s;
+  s.team = team;
+  s.number = number;
+  s.field = team == kRed ? f : turned_field(f);
+  s.config = base;
+  s.config.behavior.task = behaviors::Task::kAttack;
+  s.config.behavior.localiser.field = scenario::field_map(s.field);
+  behaviors::TeamParams& tp = s.team_params;
+  tp.team = static_cast<int8_t>(team);
+  tp.number = static_cast<int8_t>(number);
+  tp.team_size = kPlaces;
+  tp.coordinated = t.coordinated;
+  tp.supporter_x_m = t.supporter_x_m;
+  tp.avoid_ball_m = t.avoid_ball_m;
+  tp.defender_clear_m = t.defender_clear_m;
+  tp.send_every_s = spec.radio.send_every_s;
+  tp.field_length_m = f.length_m;
+  tp.field_width_m = f.width_m;
+  s.goalie_block = t.goalie_block ? &*t.goalie_block : nullptr;
+  return s;
+}
+
+bool RefereeListener::hear(const game_state_t& m, sim::RobotPose2D& place) noexcept {
+  ++messages_;
+  stand_ = m.state != game_state_t::PLAYING || m.held[team_][number_ - 1] != 0;
+  if (m.kickoffs == kickoffs_) return false;
+  kickoffs_ = m.kickoffs;
+  place = kickoff_place(field_, number_, m.kickoff_team == team_);
+  return true;
+}
+
 // --- the match -----------------------------------------------------------------------------
 
 namespace {
 
+// The simulator's side of a robot: its camera, its figures, what its last decision said.
 struct Player {
   int team = 0, number = 0;
   sim::FieldSpec field;  // as the robot's team sees it
-  std::unique_ptr<runtime::RobotController> ctl;
-  std::unique_ptr<behaviors::TeamPlayer> team_layer;
   std::unique_ptr<sim::Camera> camera;
-  std::optional<behaviors::VisionFrame> pending;
   RobotFigures fig;
   // idle: where it was when it last moved (or waited on purpose), and when
   double anchor_x = 0, anchor_y = 0, anchor_heading = 0;
   int64_t anchor_utime = 0;
   double last_x = 0, last_y = 0;
-  std::string truth_channel;
+  std::string truth_channel, team_channel;
   std::vector<double> loc_err_m;
-  gait::StepCommand decided = gait::StepCommand::kStop;  // the last decision, the team's
+  // From its last decision (behavior_t): the team layer's role and intention, the FSM's
+  // state, the command it decided, the tilt guard's trips, its team layer's counters.
+  behavior_t last{};
+  behaviors::Role role = behaviors::Role::kAttacker;
+  behaviors::Intention intention = behaviors::Intention::kSearch;
 };
-
-std::string robot_channel(const char* base, int team, int number) {
-  return std::string(base) + "_" + (team == kRed ? "R" : "B") + std::to_string(number);
-}
 
 // The other robots as `self`'s camera sees them: cylinders in its team's frame, from every
 // robot's body position (red's frame, this frame's).
@@ -256,249 +295,334 @@ std::vector<sim::RobotObstacle> obstacles_for(const std::vector<sim::Vec3>& bodi
   return out;
 }
 
-runtime::RobotConfig config_for(const runtime::RobotConfig& base, const sim::FieldSpec& field) {
-  runtime::RobotConfig c = base;
-  c.behavior.task = behaviors::Task::kAttack;
-  c.behavior.localiser.field = scenario::field_map(field);
-  return c;
+// The robots' controllers in this process (lockstep): each a RobotController with its team
+// layer, stepped by the simulator's clock.
+class InProcessRobots final : public detail::MatchRobots {
+ public:
+  InProcessRobots(const MatchSpec& spec, const runtime::RobotConfig& config,
+                  const behaviors::ApproachBall& approach) {
+    for (int team : {kRed, kBlue})
+      for (int number : spec.teams[static_cast<size_t>(team)].numbers) {
+        const PlayerSetup s = player_setup(spec, config, team, number);
+        Robot r;
+        r.ctl = std::make_unique<runtime::RobotController>(s.config, approach);
+        r.team = std::make_unique<behaviors::TeamPlayer>(s.team_params, s.goalie_block);
+        r.ctl->set_team(r.team.get());
+        rs_.push_back(std::move(r));
+      }
+  }
+  gait::JointArray stance() const { return rs_.front().ctl->motion().walk().stance_pose(); }
+
+  void begin_tick(int64_t) override {}
+  void game_state(const game_state_t&) override {}  // the referee tells them directly
+  void kickoff(int i, const sim::RobotPose2D& place, int64_t utime) override {
+    at(i).ctl->restart(place.x_m, place.y_m, place.heading_rad, utime);
+  }
+  void vision(int i, const behaviors::VisionFrame& f) override { at(i).pending = f; }
+  bool tick(int i, const sim::JointState& js, bool stand, int64_t utime,
+            gait::JointArray& targets) override {
+    Robot& r = at(i);
+    runtime::RobotInput in;
+    in.utime = utime;
+    in.vision = r.pending;
+    r.pending.reset();
+    in.accel_m_s2 = js.accel_m_s2;
+    in.stand = stand;
+    const runtime::RobotOutput out = r.ctl->step(in);
+    targets = out.motion.walk.joints;
+    r.decided = out.decided;
+    r.due = r.team->params().coordinated && r.team->message_due(utime);
+    return true;
+  }
+  std::optional<behavior_t> decision(int i) override {
+    Robot& r = at(i);
+    if (!r.decided) return std::nullopt;
+    r.decided = false;
+    return runtime::behavior_message(*r.ctl, 0);
+  }
+  void sent(int64_t utime, const std::function<void(int, const team_t&)>& take) override {
+    for (size_t i = 0; i < rs_.size(); ++i)
+      if (rs_[i].due) {
+        rs_[i].due = false;
+        take(static_cast<int>(i),
+             runtime::to_message(rs_[i].team->message(rs_[i].ctl->attacker(), utime)));
+      }
+  }
+  void hear(int i, const team_t& m, int64_t utime) override {
+    at(i).team->hear(runtime::from_message(m), utime);  // counted
+  }
+
+ private:
+  struct Robot {
+    std::unique_ptr<runtime::RobotController> ctl;
+    std::unique_ptr<behaviors::TeamPlayer> team;
+    std::optional<behaviors::VisionFrame> pending;
+    bool decided = false, due = false;
+  };
+  Robot& at(int i) { return rs_[static_cast<size_t>(i)]; }
+  std::vector<Robot> rs_;
+};
+
+// One match: the world, the game controller, the wireless and the figures, a controller
+// tick at a time, whoever the robots are.
+class Play {
+ public:
+  Play(const MatchSpec& spec, const sim::RobotDescription& robot, const gait::JointArray& stance,
+       double tick_s, detail::MatchRobots& robots, const MatchOptions& opt)
+      : spec_(spec),
+        sc_(spec.scenario),
+        opt_(opt),
+        robots_(robots),
+        world_(robot, sc_.world, spec.robots()),
+        radio_(spec.radio, sc_.world.seed ^ 0x5eed7ea3ull),
+        log_(opt.log_path, nullptr),
+        tick_s_(tick_s),
+        per_tick_(sim::physics_steps_per_tick(sc_.world.physics.step_s, tick_s)),
+        paths_every_us_(static_cast<int64_t>(std::llround(opt.paths_every_s * 1e6))),
+        end_us_(static_cast<int64_t>(std::llround(
+            (spec.seconds + (spec.halves + 8) * spec.set_s + 600) * 1e6))) {  // never reached
+    std::vector<int> team_of, number_of;
+    for (int team : {kRed, kBlue})
+      for (int number : spec.teams[static_cast<size_t>(team)].numbers) {
+        Player p;
+        p.team = team;
+        p.number = number;
+        p.field = team == kRed ? sc_.world.field : turned_field(sc_.world.field);
+        // Every robot's camera its own stream: the run's seed mixed with its index.
+        p.camera = std::make_unique<sim::Camera>(
+            sc_.camera,
+            sim::Camera::seed_for(sc_.world.seed + 0x100 * static_cast<uint64_t>(ps_.size())));
+        p.fig.team = team;
+        p.fig.number = number;
+        p.fig.coordinated = spec.teams[static_cast<size_t>(team)].coordinated;
+        p.truth_channel = channels::robot_channel(channels::kTruth, team, number);
+        p.team_channel = channels::robot_channel(channels::kTeam, team, number);
+        mates_[static_cast<size_t>(team)].push_back(static_cast<int>(ps_.size()));
+        team_of.push_back(team);
+        number_of.push_back(number);
+        ps_.push_back(std::move(p));
+      }
+    game_ = std::make_unique<GameController>(spec, team_of, number_of, stance);
+    std::vector<sim::RobotPose2D> starts;  // the first kick-off's places
+    for (size_t i = 0; i < ps_.size(); ++i)
+      starts.push_back(to_team(ps_[i].team, game_->place_of(static_cast<int>(i))));
+    world_.reset(starts, stance, sim::Vec3(0, 0, 0));
+    game_->start(world_);
+    if (!opt.paths_path.empty()) {
+      paths_.open(opt.paths_path);
+      if (!paths_) throw std::runtime_error(opt.paths_path + ": cannot open for writing");
+      paths_ << "time_s,who,team,number,x_mm,y_mm,heading_deg,role,state,command,tilt_trips\n";
+    }
+  }
+
+  /// One controller tick; false when the match is over.
+  bool tick();
+  MatchResult finish(std::chrono::steady_clock::time_point started);
+
+ private:
+  void decisions(int64_t t);
+  void physics_step();
+  void tick_figures();
+
+  const MatchSpec& spec_;
+  const scenario::Scenario& sc_;
+  const MatchOptions& opt_;
+  detail::MatchRobots& robots_;
+  sim::World world_;
+  std::vector<Player> ps_;
+  std::array<std::vector<int>, 2> mates_;  // each team's robots' indices
+  std::unique_ptr<GameController> game_;
+  TeamRadio radio_;
+  runtime::LogPublisher log_;
+  std::ofstream paths_;
+  double tick_s_;
+  int per_tick_;
+  int64_t paths_every_us_, end_us_;
+  static constexpr int64_t kTruthEveryUs = 40000;  // 25 Hz per robot in the log
+  int64_t frames_ = 0, next_paths_us_ = 0, next_truth_us_ = 0, next_state_us_ = 0, ticks_ = 0;
+  std::array<double, 2> chase_run_s_{};
+  MatchResult res_;
+};
+
+bool Play::tick() {
+  if (game_->finished() || world_.utime() >= end_us_) return false;
+  const int64_t now = world_.utime();
+  robots_.begin_tick(now);
+  if (game_->take_kickoff())
+    for (size_t i = 0; i < ps_.size(); ++i)
+      robots_.kickoff(static_cast<int>(i), game_->place_of(static_cast<int>(i)), now);
+  if (game_->changed() || now >= next_state_us_) {
+    const game_state_t m = game_->message(now);
+    log_.publish(channels::kGameState, m);
+    robots_.game_state(m);
+    next_state_us_ = now + 500000;
+  }
+  // The wireless: what is due reaches its receivers before their decisions.
+  radio_.deliver(now, [&](int to, const team_t& m) { robots_.hear(to, m, now); });
+  for (int step = 0; step < per_tick_; ++step) {
+    const int64_t t = world_.utime();
+    if (t >= ps_.front().camera->frame_utime(frames_)) {
+      std::vector<sim::Vec3> bodies;
+      for (size_t i = 0; i < ps_.size(); ++i)
+        bodies.push_back(world_.truth(static_cast<int>(i)).body.translation());
+      for (size_t i = 0; i < ps_.size(); ++i) {
+        Player& p = ps_[i];
+        const int r = static_cast<int>(i);
+        const sim::VisionReading v = p.camera->observe(
+            to_team(p.team, world_.frame_pose(r, "camera")), to_team(p.team, world_.truth(r).ball),
+            sc_.world.ball.radius_m, p.field, t, obstacles_for(bodies, ps_, i));
+        robots_.vision(r,
+                       runtime::vision_frame(v, runtime::head_angles(world_.joints(r)), frames_));
+      }
+      ++frames_;
+    }
+    if (step == 0) {
+      for (size_t i = 0; i < ps_.size(); ++i) {
+        const int r = static_cast<int>(i);
+        gait::JointArray targets;
+        if (robots_.tick(r, world_.joints(r), !game_->playing() || game_->fallen(r), t, targets))
+          world_.set_targets(r, targets);
+      }
+      decisions(t);
+    }
+    physics_step();
+  }
+  ++ticks_;
+  tick_figures();
+  return true;
 }
 
-}  // namespace
+// The robots' decisions (their figures) and their team messages onto the wireless.
+void Play::decisions(int64_t t) {
+  for (size_t i = 0; i < ps_.size(); ++i) {
+    const std::optional<behavior_t> b = robots_.decision(static_cast<int>(i));
+    if (!b) continue;
+    Player& p = ps_[i];
+    ++p.fig.decisions;
+    p.last = *b;
+    if (b->role >= 0) p.role = static_cast<behaviors::Role>(b->role);
+    if (b->intention >= 0) p.intention = static_cast<behaviors::Intention>(b->intention);
+    const sim::Vec3 truth =
+        to_team(p.team, sim::Vec3(world_.truth(static_cast<int>(i)).body.translation()));
+    p.loc_err_m.push_back(std::hypot(b->x_m - truth.x(), b->y_m - truth.y()));
+  }
+  robots_.sent(t, [&](int from, const team_t& m) {
+    log_.publish(ps_[static_cast<size_t>(from)].team_channel.c_str(), m);
+    std::vector<int> to;
+    for (int j : mates_[static_cast<size_t>(ps_[static_cast<size_t>(from)].team)])
+      if (j != from) to.push_back(j);
+    radio_.send(m, to, t);
+  });
+}
 
-MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
-                      const runtime::RobotConfig& config, const behaviors::ApproachBall& approach,
-                      const MatchOptions& opt) {
-  const auto started = std::chrono::steady_clock::now();
-  const scenario::Scenario& sc = spec.scenario;
-  const int n = spec.robots();
-  sim::World world(robot, sc.world, n);
-  std::vector<Player> ps;
-  std::vector<int> team_of, number_of;
-  for (int team : {kRed, kBlue})
-    for (int number : spec.teams[static_cast<size_t>(team)].numbers) {
-      Player p;
-      p.team = team;
-      p.number = number;
-      p.field = team == kRed ? sc.world.field : turned_field(sc.world.field);
-      p.ctl = std::make_unique<runtime::RobotController>(config_for(config, p.field), approach);
-      behaviors::TeamParams tp;
-      tp.team = static_cast<int8_t>(team);
-      tp.number = static_cast<int8_t>(number);
-      tp.team_size = kPlaces;
-      tp.coordinated = spec.teams[static_cast<size_t>(team)].coordinated;
-      tp.supporter_x_m = spec.teams[static_cast<size_t>(team)].supporter_x_m;
-      tp.avoid_ball_m = spec.teams[static_cast<size_t>(team)].avoid_ball_m;
-      tp.defender_clear_m = spec.teams[static_cast<size_t>(team)].defender_clear_m;
-      tp.send_every_s = spec.radio.send_every_s;
-      tp.field_length_m = sc.world.field.length_m;
-      tp.field_width_m = sc.world.field.width_m;
-      const auto& block = spec.teams[static_cast<size_t>(team)].goalie_block;
-      p.team_layer = std::make_unique<behaviors::TeamPlayer>(tp, block ? &*block : nullptr);
-      p.ctl->set_team(p.team_layer.get());
-      // Every robot's camera its own stream: the run's seed mixed with its index.
-      p.camera = std::make_unique<sim::Camera>(
-          sc.camera,
-          sim::Camera::seed_for(sc.world.seed + 0x100 * static_cast<uint64_t>(ps.size())));
-      p.fig.team = team;
-      p.fig.number = number;
-      p.fig.coordinated = tp.coordinated;
-      p.truth_channel = robot_channel(channels::kTruth, team, number);
-      team_of.push_back(team);
-      number_of.push_back(number);
-      ps.push_back(std::move(p));
-    }
-  const sim::JointArray stance = ps.front().ctl->motion().walk().stance_pose();
-  GameController game(spec, team_of, number_of, stance);
-  std::vector<sim::RobotPose2D> starts;  // the first kick-off's places
-  for (size_t i = 0; i < ps.size(); ++i)
-    starts.push_back(to_team(ps[i].team, game.place_of(static_cast<int>(i))));
-  world.reset(starts, stance, sim::Vec3(0, 0, 0));
-  game.start(world);
-  TeamRadio radio(spec.radio, sc.world.seed ^ 0x5eed7ea3ull);
-  runtime::LogPublisher log(opt.log_path, nullptr);
-  std::ofstream paths;
-  if (!opt.paths_path.empty()) {
-    paths.open(opt.paths_path);
-    if (!paths) throw std::runtime_error(opt.paths_path + ": cannot open for writing");
-    paths << "time_s,who,team,number,x_mm,y_mm,heading_deg,role,state,command,tilt_trips\n";
+void Play::physics_step() {
+  world_.step();
+  if (world_.diverged())
+    throw std::runtime_error("the simulation diverged at " +
+                             std::to_string(static_cast<double>(world_.utime()) * 1e-6) + " s");
+  const size_t goals_before = game_->goal_touchers().size();
+  game_->after_step(world_);
+  if (game_->goal_touchers().size() > goals_before) {  // the role it held when it touched
+    const int by = game_->goal_touchers().back();
+    res_.goal_toucher_roles.push_back(by < 0 ? behaviors::Role::kAttacker
+                                             : ps_[static_cast<size_t>(by)].role);
   }
-  const double tick_s = config.motion.gait.tick_s;
-  const int per_tick = sim::physics_steps_per_tick(sc.world.physics.step_s, tick_s);
-  const int64_t paths_every_us = static_cast<int64_t>(std::llround(opt.paths_every_s * 1e6));
-  const int64_t truth_every_us = 40000;  // 25 Hz per robot in the log
-  int64_t frames = 0, next_paths_us = 0, next_truth_us = 0, next_state_us = 0;
-  const int64_t end_us = static_cast<int64_t>(std::llround(
-      (spec.seconds + (spec.halves + 8) * spec.set_s + 600) * 1e6));  // a bound, never reached
-  std::array<double, 2> chase_run_s{};
-  std::array<std::vector<int>, 2> mates;  // each team's robots' indices
-  for (size_t i = 0; i < ps.size(); ++i)
-    mates[static_cast<size_t>(ps[i].team)].push_back(static_cast<int>(i));
-  MatchResult res;
-  int64_t tick = 0;
-  while (!game.finished() && world.utime() < end_us) {
-    const int64_t now = world.utime();
-    if (game.take_kickoff())
-      for (size_t i = 0; i < ps.size(); ++i) {
-        const sim::RobotPose2D place = game.place_of(static_cast<int>(i));
-        ps[i].ctl->restart(place.x_m, place.y_m, place.heading_rad, now);
-      }
-    if (game.changed() || now >= next_state_us) {
-      log.publish(channels::kGameState, game.message(now));
-      next_state_us = now + 500000;
-    }
-    // The wireless: what is due reaches its receivers before their decisions.
-    radio.deliver(now, [&](int to, const team_t& m) {
-      ps[static_cast<size_t>(to)].team_layer->hear(runtime::from_message(m), now);  // counted
-    });
-    for (int step = 0; step < per_tick; ++step) {
-      const int64_t t = world.utime();
-      if (t >= ps.front().camera->frame_utime(frames)) {
-        std::vector<sim::Vec3> bodies;
-        for (size_t i = 0; i < ps.size(); ++i)
-          bodies.push_back(world.truth(static_cast<int>(i)).body.translation());
-        for (size_t i = 0; i < ps.size(); ++i) {
-          Player& p = ps[i];
-          const int r = static_cast<int>(i);
-          const sim::VisionReading v = p.camera->observe(
-              to_team(p.team, world.frame_pose(r, "camera")), to_team(p.team, world.truth(r).ball),
-              sc.world.ball.radius_m, p.field, t, obstacles_for(bodies, ps, i));
-          p.pending = runtime::vision_frame(v, runtime::head_angles(world.joints(r)), frames);
-        }
-        ++frames;
-      }
-      if (step == 0) {
-        for (size_t i = 0; i < ps.size(); ++i) {
-          Player& p = ps[i];
-          const int r = static_cast<int>(i);
-          const sim::JointState js = world.joints(r);
-          runtime::RobotInput in;
-          in.utime = t;
-          in.vision = p.pending;
-          p.pending.reset();
-          in.accel_m_s2 = js.accel_m_s2;
-          in.stand = !game.playing() || game.fallen(r);
-          const runtime::RobotOutput out = p.ctl->step(in);
-          world.set_targets(r, out.motion.walk.joints);
-          if (out.decided) {
-            ++p.fig.decisions;
-            p.decided = out.decided_command;
-            const localisation::PoseEstimate e = p.ctl->attacker().localiser().pose();
-            const sim::Vec3 truth = to_team(p.team, sim::Vec3(world.truth(r).body.translation()));
-            p.loc_err_m.push_back(std::hypot(e.x_m - truth.x(), e.y_m - truth.y()));
-          }
-          if (p.fig.coordinated && p.team_layer->message_due(t)) {
-            const team_t m = runtime::to_message(p.team_layer->message(p.ctl->attacker(), t));
-            log.publish(channels::kTeam, m);
-            std::vector<int> to;
-            for (int j : mates[static_cast<size_t>(p.team)])
-              if (j != r) to.push_back(j);
-            radio.send(m, to, t);
-          }
-        }
-      }
-      world.step();
-      if (world.diverged())
-        throw std::runtime_error("the simulation diverged at " +
-                                 std::to_string(static_cast<double>(world.utime()) * 1e-6) + " s");
-      const size_t goals_before = game.goal_touchers().size();
-      game.after_step(world);
-      if (game.goal_touchers().size() > goals_before) {  // the role it held when it touched
-        const int by = game.goal_touchers().back();
-        res.goal_toucher_roles.push_back(by < 0 ? behaviors::Role::kAttacker
-                                                : ps[static_cast<size_t>(by)].team_layer->role());
-      }
-      // Team-mates touching.
-      for (int team : {kRed, kBlue}) {
-        const std::vector<int>& m = mates[static_cast<size_t>(team)];
-        bool touch = false;
-        for (size_t a = 0; a < m.size() && !touch; ++a)
-          for (size_t b = a + 1; b < m.size() && !touch; ++b)
-            touch = world.touching(m[a], m[b]);
-        if (touch) res.mates_touching_s[static_cast<size_t>(team)] += sc.world.physics.step_s;
-      }
-    }
-    ++tick;
-    const int64_t after = world.utime();
-    // Per tick: roles, chasing together, idleness, distance.
-    std::array<int, 2> attackers{};
-    for (size_t i = 0; i < ps.size(); ++i) {
-      Player& p = ps[i];
-      const sim::Truth tr = world.truth(static_cast<int>(i));
-      const double x = tr.body.translation().x(), y = tr.body.translation().y();
-      if (tick > 1) p.fig.distance_m += std::hypot(x - p.last_x, y - p.last_y);
-      p.last_x = x;
-      p.last_y = y;
-      if (!game.playing()) {
-        p.anchor_utime = after;
-        continue;
-      }
-      const behaviors::Role role = p.team_layer->role();
-      p.fig.role_s[static_cast<size_t>(role)] += tick_s;
-      if (role == behaviors::Role::kAttacker && !game.fallen(static_cast<int>(i)))
-        ++attackers[static_cast<size_t>(p.team)];
-      const bool moved =
-          std::hypot(x - p.anchor_x, y - p.anchor_y) > 0.1 ||
-          std::fabs(std::remainder(tr.heading_rad - p.anchor_heading, 2 * M_PI)) > 15 * M_PI / 180;
-      // Not idle: moving, waiting at its place on purpose, or down (the referee stands it up).
-      if (moved || p.team_layer->intention() == behaviors::Intention::kWait ||
-          game.fallen(static_cast<int>(i))) {
-        p.anchor_x = x;
-        p.anchor_y = y;
-        p.anchor_heading = tr.heading_rad;
-        p.anchor_utime = after;
-      }
-      p.fig.idle_max_s =
-          std::max(p.fig.idle_max_s, static_cast<double>(after - p.anchor_utime) * 1e-6);
-    }
-    for (int team : {kRed, kBlue}) {
-      double& run = chase_run_s[static_cast<size_t>(team)];
-      run = game.playing() && attackers[static_cast<size_t>(team)] >= 2 ? run + tick_s : 0.0;
-      res.chase_together_max_s[static_cast<size_t>(team)] =
-          std::max(res.chase_together_max_s[static_cast<size_t>(team)], run);
-    }
-    if (!opt.log_path.empty() && after >= next_truth_us) {
-      for (size_t i = 0; i < ps.size(); ++i)
-        log.publish(ps[i].truth_channel.c_str(),
-                    runtime::truth_message(world.truth(static_cast<int>(i))));
-      next_truth_us = after + truth_every_us;
-    }
-    if (paths.is_open() && after >= next_paths_us) {
-      const double ts = static_cast<double>(after) * 1e-6;
-      const sim::Vec3 b = world.truth().ball;
-      paths << ts << ",ball,,," << b.x() * 1e3 << ',' << b.y() * 1e3 << ",,,,,\n";
-      for (size_t i = 0; i < ps.size(); ++i) {
-        const sim::Truth tr = world.truth(static_cast<int>(i));
-        paths << ts << ",robot," << team_name(ps[i].team) << ',' << ps[i].number << ','
-              << tr.body.translation().x() * 1e3 << ',' << tr.body.translation().y() * 1e3 << ','
-              << tr.heading_rad * 180 / M_PI << ','
-              << behaviors::to_string(ps[i].team_layer->role()) << ','
-              << behaviors::to_string(ps[i].ctl->attacker().state()) << ','
-              << gait::to_string(ps[i].decided) << ',' << ps[i].ctl->tilt_trips() << '\n';
-      }
-      next_paths_us = after + paths_every_us;
-    }
+  // Team-mates touching.
+  for (int team : {kRed, kBlue}) {
+    const std::vector<int>& m = mates_[static_cast<size_t>(team)];
+    bool touch = false;
+    for (size_t a = 0; a < m.size() && !touch; ++a)
+      for (size_t b = a + 1; b < m.size() && !touch; ++b)
+        touch = world_.touching(m[a], m[b]);
+    if (touch) res_.mates_touching_s[static_cast<size_t>(team)] += sc_.world.physics.step_s;
   }
-  log.publish(channels::kGameState, game.message(world.utime()));
-  res.goals = game.goals();
-  res.outs = game.outs();
-  res.falls = game.falls();
-  res.goal_times_s = game.goal_times_s();
-  res.goal_teams = game.goal_teams();
-  res.goal_touchers = game.goal_touchers();
-  res.sim_time_s = static_cast<double>(world.utime()) * 1e-6;
-  res.messages_sent = radio.sent();
-  res.message_copies = radio.copies();
-  res.messages_lost = radio.lost();
-  for (size_t i = 0; i < ps.size(); ++i) {
-    RobotFigures f = ps[i].fig;
-    f.role_switches = ps[i].team_layer->role_switches();
-    f.unsticks = ps[i].team_layer->unsticks();
-    f.messages_heard = ps[i].team_layer->model().heard();
-    f.messages_rejected = ps[i].team_layer->model().rejected();
-    f.falls = game.falls_of(static_cast<int>(i));
-    f.goal_removals = game.goal_removals_of(static_cast<int>(i));
-    f.blocks = ps[i].team_layer->blocks();
-    std::vector<double> e = ps[i].loc_err_m;
+}
+
+// Per tick: roles, chasing together, idleness, distance; the log's truth and the paths.
+void Play::tick_figures() {
+  const int64_t after = world_.utime();
+  std::array<int, 2> attackers{};
+  for (size_t i = 0; i < ps_.size(); ++i) {
+    Player& p = ps_[i];
+    const sim::Truth tr = world_.truth(static_cast<int>(i));
+    const double x = tr.body.translation().x(), y = tr.body.translation().y();
+    if (ticks_ > 1) p.fig.distance_m += std::hypot(x - p.last_x, y - p.last_y);
+    p.last_x = x;
+    p.last_y = y;
+    if (!game_->playing()) {
+      p.anchor_utime = after;
+      continue;
+    }
+    p.fig.role_s[static_cast<size_t>(p.role)] += tick_s_;
+    if (p.role == behaviors::Role::kAttacker && !game_->fallen(static_cast<int>(i)))
+      ++attackers[static_cast<size_t>(p.team)];
+    const bool moved =
+        std::hypot(x - p.anchor_x, y - p.anchor_y) > 0.1 ||
+        std::fabs(std::remainder(tr.heading_rad - p.anchor_heading, 2 * M_PI)) > 15 * M_PI / 180;
+    // Not idle: moving, waiting at its place on purpose, or down (the referee stands it up).
+    if (moved || p.intention == behaviors::Intention::kWait || game_->fallen(static_cast<int>(i))) {
+      p.anchor_x = x;
+      p.anchor_y = y;
+      p.anchor_heading = tr.heading_rad;
+      p.anchor_utime = after;
+    }
+    p.fig.idle_max_s =
+        std::max(p.fig.idle_max_s, static_cast<double>(after - p.anchor_utime) * 1e-6);
+  }
+  for (int team : {kRed, kBlue}) {
+    double& run = chase_run_s_[static_cast<size_t>(team)];
+    run = game_->playing() && attackers[static_cast<size_t>(team)] >= 2 ? run + tick_s_ : 0.0;
+    res_.chase_together_max_s[static_cast<size_t>(team)] =
+        std::max(res_.chase_together_max_s[static_cast<size_t>(team)], run);
+  }
+  if (!opt_.log_path.empty() && after >= next_truth_us_) {
+    for (size_t i = 0; i < ps_.size(); ++i)
+      log_.publish(ps_[i].truth_channel.c_str(),
+                   runtime::truth_message(world_.truth(static_cast<int>(i))));
+    next_truth_us_ = after + kTruthEveryUs;
+  }
+  if (paths_.is_open() && after >= next_paths_us_) {
+    const double ts = static_cast<double>(after) * 1e-6;
+    const sim::Vec3 b = world_.truth().ball;
+    paths_ << ts << ",ball,,," << b.x() * 1e3 << ',' << b.y() * 1e3 << ",,,,,\n";
+    for (size_t i = 0; i < ps_.size(); ++i) {
+      const Player& p = ps_[i];
+      const sim::Truth tr = world_.truth(static_cast<int>(i));
+      paths_ << ts << ",robot," << team_name(p.team) << ',' << p.number << ','
+             << tr.body.translation().x() * 1e3 << ',' << tr.body.translation().y() * 1e3 << ','
+             << tr.heading_rad * 180 / M_PI << ',' << behaviors::to_string(p.role) << ','
+             << behaviors::to_string(static_cast<behaviors::State>(p.last.state)) << ','
+             << gait::to_string(static_cast<gait::StepCommand>(p.last.command)) << ','
+             << p.last.tilt_trips << '\n';
+    }
+    next_paths_us_ = after + paths_every_us_;
+  }
+}
+
+MatchResult Play::finish(std::chrono::steady_clock::time_point started) {
+  log_.publish(channels::kGameState, game_->message(world_.utime()));
+  MatchResult res = res_;
+  res.goals = game_->goals();
+  res.outs = game_->outs();
+  res.falls = game_->falls();
+  res.goal_times_s = game_->goal_times_s();
+  res.goal_teams = game_->goal_teams();
+  res.goal_touchers = game_->goal_touchers();
+  res.sim_time_s = static_cast<double>(world_.utime()) * 1e-6;
+  res.messages_sent = radio_.sent();
+  res.message_copies = radio_.copies();
+  res.messages_lost = radio_.lost();
+  for (size_t i = 0; i < ps_.size(); ++i) {
+    const Player& p = ps_[i];
+    RobotFigures f = p.fig;
+    f.role_switches = p.last.role_switches;
+    f.unsticks = p.last.unsticks;
+    f.messages_heard = p.last.team_heard;
+    f.messages_rejected = p.last.team_rejected;
+    f.blocks = p.last.blocks;
+    f.falls = game_->falls_of(static_cast<int>(i));
+    f.goal_removals = game_->goal_removals_of(static_cast<int>(i));
+    std::vector<double> e = p.loc_err_m;
     if (!e.empty()) {
       std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
       f.loc_median_m = e[e.size() / 2];
@@ -507,6 +631,44 @@ MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
   }
   res.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return res;
+}
+
+}  // namespace
+
+MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
+                      const runtime::RobotConfig& config, const behaviors::ApproachBall& approach,
+                      const MatchOptions& opt) {
+  const auto started = std::chrono::steady_clock::now();
+  InProcessRobots robots(spec, config, approach);
+  Play play(spec, robot, robots.stance(), config.motion.gait.tick_s, robots, opt);
+  while (play.tick()) {
+  }
+  return play.finish(started);
+}
+
+MatchResult run_match_node(const MatchSpec& spec, const sim::RobotDescription& robot,
+                           const gait::GaitParams& gait, lcm_t* bus, const MatchOptions& opt,
+                           const std::atomic<bool>* stop) {
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<std::pair<int, int>> who;
+  for (int team : {kRed, kBlue})
+    for (int number : spec.teams[static_cast<size_t>(team)].numbers)
+      who.emplace_back(team, number);
+  detail::BusRobots robots(bus, who);
+  Play play(spec, robot, gait::WalkEngine(gait::RobotModel{}, gait).stance_pose(), gait.tick_s,
+            robots, opt);
+  runtime::FixedRateLoop loop(static_cast<int64_t>(std::llround(gait.tick_s * 1e9)));
+  std::atomic<bool> over{false};
+  loop.run(
+      [&](uint64_t) {
+        if (!play.tick() || (stop && stop->load(std::memory_order_relaxed))) over = true;
+      },
+      over);
+  MatchResult res = play.finish(started);
+  res.distributed = true;
+  res.overruns = static_cast<int64_t>(loop.stats().overruns);
+  robots.figures(res.robots);
   return res;
 }
 

@@ -9,17 +9,45 @@
 
 namespace quadfuzz::runtime {
 
-LcmRobotTransport::LcmRobotTransport(const std::string& url) : lcm_(lcm_create(url.c_str())) {
+RobotChannels RobotChannels::single() {
+  RobotChannels c;
+  c.vision = channels::kVision;
+  c.joint_state = channels::kJointState;
+  c.joint_targets = channels::kJointTargets;
+  c.step_command = channels::kStepCommand;
+  c.behavior = channels::kBehavior;
+  return c;
+}
+
+RobotChannels RobotChannels::match(int team, int number) {
+  auto own = [&](const char* base) { return channels::robot_channel(base, team, number); };
+  RobotChannels c;
+  c.vision = own(channels::kVision);
+  c.joint_state = own(channels::kJointState);
+  c.joint_targets = own(channels::kJointTargets);
+  c.step_command = own(channels::kStepCommand);
+  c.behavior = own(channels::kBehavior);
+  c.team_out = own(channels::kTeam);
+  c.team_in = own(channels::kTeamIn);
+  c.game_state = channels::kGameState;
+  return c;
+}
+
+LcmRobotTransport::LcmRobotTransport(const std::string& url, const RobotChannels& ch)
+    : ch_(ch), lcm_(lcm_create(url.c_str())) {
   if (lcm_) {
-    sub_ = lcm_subscribe(lcm_, channels::kVision, &on_vision, this);
-    joint_state_sub_ = lcm_subscribe(lcm_, channels::kJointState, &on_joint_state, this);
+    sub_ = lcm_subscribe(lcm_, ch_.vision.c_str(), &on_vision, this);
+    joint_state_sub_ = lcm_subscribe(lcm_, ch_.joint_state.c_str(), &on_joint_state, this);
+    if (!ch_.team_in.empty()) team_sub_ = lcm_subscribe(lcm_, ch_.team_in.c_str(), &on_team, this);
+    if (!ch_.game_state.empty())
+      game_state_sub_ = lcm_subscribe(lcm_, ch_.game_state.c_str(), &on_game_state, this);
   }
 }
 
 LcmRobotTransport::~LcmRobotTransport() {
   stop();
-  if (lcm_ && sub_) lcm_unsubscribe(lcm_, sub_);
-  if (lcm_ && joint_state_sub_) lcm_unsubscribe(lcm_, joint_state_sub_);
+  for (lcm_subscription_t* s : {sub_, joint_state_sub_, team_sub_, game_state_sub_})
+    if (lcm_ && s) lcm_unsubscribe(lcm_, s);
   if (lcm_) lcm_destroy(lcm_);
 }
 
@@ -48,6 +76,27 @@ void LcmRobotTransport::on_joint_state(const lcm_recv_buf_t* rbuf, const char*, 
   t->accel_.write({m.accel_m_s2[0], m.accel_m_s2[1], m.accel_m_s2[2]});
 }
 
+void LcmRobotTransport::on_team(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+  auto* t = static_cast<LcmRobotTransport*>(self);
+  team_t m{};
+  if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
+    t->bad_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  // The team model judges the sender (team, number, sequence) and counts what it refuses.
+  if (!t->team_in_.push(from_message(m))) t->team_dropped_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void LcmRobotTransport::on_game_state(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+  auto* t = static_cast<LcmRobotTransport*>(self);
+  game_state_t m{};
+  if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
+    t->bad_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  t->game_state_.write(m);
+}
+
 void LcmRobotTransport::start() {
   if (!lcm_ || running_.exchange(true)) return;
   io_ = std::thread([this] { io_loop(); });
@@ -59,9 +108,9 @@ void LcmRobotTransport::stop() {
 }
 
 template <class Msg>
-void LcmRobotTransport::publish(const char* channel, const Msg& m) {
+void LcmRobotTransport::publish(const std::string& channel, const Msg& m) {
   const int n = msg::encode(m, buf_);
-  if (n > 0 && lcm_publish(lcm_, channel, buf_.data(), static_cast<unsigned>(n)) == 0)
+  if (n > 0 && lcm_publish(lcm_, channel.c_str(), buf_.data(), static_cast<unsigned>(n)) == 0)
     published_.fetch_add(1, std::memory_order_relaxed);
 }
 
@@ -70,17 +119,19 @@ void LcmRobotTransport::io_loop() {
   TargetsOut t;
   StepCommandIn c;
   behavior_t b{};
+  team_t team{};
   while (running_.load(std::memory_order_relaxed)) {
     pollfd p{fd, POLLIN, 0};
     if (poll(&p, 1, 1) > 0 && (p.revents & POLLIN)) lcm_handle(lcm_);
-    if (commands_.read(c)) publish(channels::kStepCommand, to_message(c));
+    if (commands_.read(c)) publish(ch_.step_command, to_message(c));
     if (targets_.read(t)) {
       gait::WalkOutput w;
       w.joints = t.position_rad;
       w.clipped = t.clipped;
-      publish(channels::kJointTargets, to_message(t.utime, t.seq, w));
+      publish(ch_.joint_targets, to_message(t.utime, t.seq, w));
     }
-    if (behavior_.read(b)) publish(channels::kBehavior, b);
+    if (behavior_.read(b)) publish(ch_.behavior, b);
+    if (team_out_.read(team) && !ch_.team_out.empty()) publish(ch_.team_out, team);
   }
 }
 

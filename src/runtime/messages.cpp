@@ -134,6 +134,27 @@ behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) 
   return m;
 }
 
+behavior_t behavior_message(const RobotController& c, int32_t bad_messages) noexcept {
+  const behaviors::DecisionRecord& r = c.attacker().record();
+  behavior_t m = to_message(r, bad_messages);
+  m.tilt_trips = c.tilt_trips();
+  m.x_m = r.pose.x_m;
+  m.y_m = r.pose.y_m;
+  m.heading_rad = r.pose.heading_rad;
+  m.pose_sigma_m = r.pose.sigma_m;
+  m.role = m.intention = -1;
+  if (const behaviors::TeamPlayer* t = c.team()) {
+    m.role = static_cast<int8_t>(t->role());
+    m.intention = static_cast<int8_t>(t->intention());
+    m.role_switches = t->role_switches();
+    m.unsticks = t->unsticks();
+    m.team_heard = t->model().heard();
+    m.team_rejected = t->model().rejected();
+    m.blocks = t->blocks();
+  }
+  return m;
+}
+
 joint_targets_t to_message(int64_t utime, int32_t seq, const gait::WalkOutput& w) noexcept {
   joint_targets_t m{};
   m.utime = utime;

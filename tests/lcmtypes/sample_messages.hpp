@@ -65,6 +65,8 @@ inline game_state_t sample_game_state() {
   m.score[1] = 1;
   m.goals = 3;
   m.outs = 4;
+  m.kickoffs = 4;
+  m.held[1][2] = 1;  // blue's number 3
   return m;
 }
 
@@ -138,6 +140,18 @@ inline behavior_t sample_behavior() {
   m.stale_vision = 3;
   m.bad_messages = 4;
   m.stale_frames = 5;
+  m.tilt_trips = 6;
+  m.x_m = -1.25;
+  m.y_m = 0.5;
+  m.heading_rad = 0.75;
+  m.pose_sigma_m = 0.125;
+  m.role = team_t::SUPPORTER;
+  m.intention = team_t::POSITION;
+  m.role_switches = 7;
+  m.unsticks = 8;
+  m.team_heard = 90;
+  m.team_rejected = 10;
+  m.blocks = 11;
   return m;
 }
 

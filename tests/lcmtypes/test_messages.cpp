@@ -76,6 +76,10 @@ void expect_same(const game_state_t& a, const game_state_t& b) {
   EXPECT_EQ(a.score[1], b.score[1]);
   EXPECT_EQ(a.goals, b.goals);
   EXPECT_EQ(a.outs, b.outs);
+  EXPECT_EQ(a.kickoffs, b.kickoffs);
+  for (int t = 0; t < 2; ++t)
+    for (int n = 0; n < 4; ++n)
+      EXPECT_EQ(a.held[t][n], b.held[t][n]) << "team " << t << " number " << n + 1;
 }
 void expect_same(const step_command_t& a, const step_command_t& b) {
   EXPECT_EQ(a.utime, b.utime);
@@ -133,6 +137,18 @@ void expect_same(const behavior_t& a, const behavior_t& b) {
   EXPECT_EQ(a.stale_vision, b.stale_vision);
   EXPECT_EQ(a.bad_messages, b.bad_messages);
   EXPECT_EQ(a.stale_frames, b.stale_frames);
+  EXPECT_EQ(a.tilt_trips, b.tilt_trips);
+  EXPECT_EQ(a.x_m, b.x_m);
+  EXPECT_EQ(a.y_m, b.y_m);
+  EXPECT_EQ(a.heading_rad, b.heading_rad);
+  EXPECT_EQ(a.pose_sigma_m, b.pose_sigma_m);
+  EXPECT_EQ(a.role, b.role);
+  EXPECT_EQ(a.intention, b.intention);
+  EXPECT_EQ(a.role_switches, b.role_switches);
+  EXPECT_EQ(a.unsticks, b.unsticks);
+  EXPECT_EQ(a.team_heard, b.team_heard);
+  EXPECT_EQ(a.team_rejected, b.team_rejected);
+  EXPECT_EQ(a.blocks, b.blocks);
 }
 void expect_same(const learning_t& a, const learning_t& b) {
   EXPECT_EQ(a.utime, b.utime);
@@ -338,6 +354,33 @@ TEST(Validation, RejectsABadTeamOrGameMessageNamingItsField) {
   g = test::sample_game_state();
   g.score[1] = -1;
   EXPECT_NE(std::string(msg::validate(g)).find("score"), std::string::npos);
+  g = test::sample_game_state();
+  g.kickoffs = -1;
+  EXPECT_NE(std::string(msg::validate(g)).find("kickoffs"), std::string::npos);
+  g = test::sample_game_state();
+  g.held[0][3] = 2;
+  EXPECT_NE(std::string(msg::validate(g)).find("game_state_t.held"), std::string::npos);
+  // behavior_t's team layer and pose: -1 means no team layer; below that, or a code beyond
+  // the last, or a pose that is not finite, is named.
+  auto behavior = [](auto change) {
+    behavior_t m = test::sample_behavior();
+    change(m);
+    const char* e = msg::validate(m);
+    return std::string(e ? e : "");
+  };
+  EXPECT_EQ(behavior([](behavior_t& m) { m.role = m.intention = -1; }), "");
+  EXPECT_NE(behavior([](behavior_t& m) { m.role = -2; }).find("behavior_t.role"),
+            std::string::npos);
+  EXPECT_NE(behavior([](behavior_t& m) {
+              m.intention = team_t::NUM_INTENTIONS;
+            }).find("behavior_t.intention"),
+            std::string::npos);
+  EXPECT_NE(behavior([](behavior_t& m) { m.y_m = INFINITY; }).find("behavior_t.x_m/y_m"),
+            std::string::npos);
+  EXPECT_NE(behavior([](behavior_t& m) { m.pose_sigma_m = -0.1; }).find("pose_sigma_m"),
+            std::string::npos);
+  EXPECT_NE(behavior([](behavior_t& m) { m.team_rejected = -1; }).find("team counters"),
+            std::string::npos);
 }
 
 TEST(Validation, RejectsNonBooleanAndBadCounters) {

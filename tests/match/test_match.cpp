@@ -199,6 +199,50 @@ TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
   EXPECT_EQ(m.outs, 1);
 }
 
+// The distributed mode's robot hears the game controller: it stands until play is on and
+// while the referee holds it, and restarts from its kick-off place at each kick-off (once,
+// however often the state is repeated). Its set-up is its team's: blue's field turned.
+TEST(RefereeListener, StandsUntilPlayAndRestartsFromItsPlaceAtEachKickoff) {
+  Rig r = rig({1, 2}, {2}, 60);
+  sim::World w(r.robot, r.spec.scenario.world, 3);
+  const sim::JointArray stance = reset_anywhere(w);
+  GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
+  const PlayerSetup red2 = player_setup(r.spec, runtime::RobotConfig{}, kRed, 2);
+  const PlayerSetup blue2 = player_setup(r.spec, runtime::RobotConfig{}, kBlue, 2);
+  EXPECT_EQ(red2.team_params.number, 2);
+  EXPECT_EQ(blue2.team_params.team, kBlue);
+  EXPECT_EQ(blue2.field.opponent_goal, r.spec.scenario.world.field.own_goal);
+  EXPECT_EQ(blue2.config.behavior.task, behaviors::Task::kAttack);
+  RefereeListener red(red2.field, kRed, 2), blue(blue2.field, kBlue, 2);
+  EXPECT_TRUE(red.stand());  // nothing heard yet
+  sim::RobotPose2D place{9, 9, 9};
+  g.start(w);
+  game_state_t m = g.message(w.utime());
+  ASSERT_EQ(m.state, game_state_t::SET);
+  ASSERT_TRUE(red.hear(m, place));  // red kicks off: its 2 behind the ball
+  EXPECT_NEAR(place.x_m, -0.35, 1e-9);
+  EXPECT_TRUE(red.stand());
+  EXPECT_FALSE(red.hear(m, place));  // the same kick-off again: no second restart
+  ASSERT_TRUE(blue.hear(m, place));  // blue's 2 outside the circle, its own frame
+  EXPECT_NEAR(place.x_m, -0.9, 1e-9);
+  play(w, g, static_cast<int>(r.spec.set_s / 0.008) + 1);
+  m = g.message(w.utime());
+  EXPECT_FALSE(red.hear(m, place));
+  EXPECT_FALSE(red.stand());  // play is on
+  m.held[kRed][1] = 1;        // the referee has red's 2 in hand
+  red.hear(m, place);
+  EXPECT_TRUE(red.stand());
+  ASSERT_TRUE(w.place_ball(sim::Vec3(2.85, 0, 0)));  // red scores: blue kicks off
+  play(w, g, 1);
+  m = g.message(w.utime());
+  ASSERT_TRUE(red.hear(m, place));
+  EXPECT_NEAR(place.x_m, -0.9, 1e-9);
+  ASSERT_TRUE(blue.hear(m, place));
+  EXPECT_NEAR(place.x_m, -0.35, 1e-9);
+  EXPECT_TRUE(red.stand());
+  EXPECT_EQ(red.messages(), 5);
+}
+
 // A robot inside a goal (it cannot turn between the walls) is taken out after in_goal_s:
 // 0.5 m in front of the line, facing the field; one outside is left alone; in_goal_s = 0
 // never takes one out.

@@ -54,6 +54,9 @@ qf_add_process_test(distributed_sim_and_robot test_distributed_robot.cpp)
 # ... over a faulty bus with a stalled simulator; and under a flood of garbage on every channel
 qf_add_process_test(distributed_bus_faults test_distributed_faults.cpp LABELS fault)
 qf_add_process_test(distributed_flood test_distributed_flood.cpp LABELS fault)
+# a 2 v 2 match: the simulator and four quadfuzz-robot programs
+# (its threads are the pair's and the queue's, which test_runtime runs under tsan)
+qf_add_process_test(distributed_match test_distributed_match.cpp LABELS match)
 
 # The lockstep runtime: the ODE world and the whole controller (behaviours + gait).
 qf_add_test(test_lockstep SOURCES test_lockstep.cpp DEPS quadfuzz::lockstep LABELS runtime)

@@ -1,5 +1,5 @@
-// Runtime: histograms, the triple buffer, the fixed-rate loop's bookkeeping, and the motion
-// node's watchdog and sequence checks.
+// Runtime: histograms, the triple buffer, the bounded queue, the fixed-rate loop's bookkeeping, and
+// the motion node's watchdog and sequence checks.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,6 +9,7 @@
 #include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
+#include "quadfuzz/runtime/spsc_queue.hpp"
 #include "quadfuzz/runtime/triple_buffer.hpp"
 
 namespace quadfuzz::runtime {
@@ -60,6 +61,43 @@ TEST(TripleBuffer, ReaderSeesWholeNewestValuesInOrder) {
   }
   writer.join();
   EXPECT_GT(reads, 0u);
+}
+
+TEST(SpscQueue, KeepsEveryValueInOrderAndRefusesWhenFull) {
+  SpscQueue<Pair, 3> q;
+  Pair p;
+  EXPECT_FALSE(q.pop(p));
+  EXPECT_TRUE(q.push({1, 1}));
+  EXPECT_TRUE(q.push({2, 2}));
+  EXPECT_TRUE(q.push({3, 3}));
+  EXPECT_FALSE(q.push({4, 4}));  // full: refused, the three kept
+  for (uint64_t want : {1u, 2u, 3u}) {
+    ASSERT_TRUE(q.pop(p));
+    EXPECT_EQ(p.a, want);
+  }
+  EXPECT_FALSE(q.pop(p));
+  EXPECT_TRUE(q.push({5, 5}));  // round the ring
+  ASSERT_TRUE(q.pop(p));
+  EXPECT_EQ(p.a, 5u);
+
+  // Across threads: every value pushed is popped once, whole and in order.
+  SpscQueue<Pair, 8> ring;
+  constexpr uint64_t kN = 100000;
+  std::thread writer([&] {
+    for (uint64_t i = 1; i <= kN; ++i)
+      while (!ring.push({i, i})) {
+      }
+  });
+  uint64_t next = 1;
+  while (next <= kN) {
+    if (ring.pop(p)) {
+      ASSERT_EQ(p.a, p.b) << "torn value";
+      ASSERT_EQ(p.a, next) << "lost or reordered";
+      ++next;
+    }
+  }
+  writer.join();
+  EXPECT_FALSE(ring.pop(p));
 }
 
 TEST(FixedRateLoop, RunsTheTicksAndCountsOverruns) {

@@ -158,8 +158,19 @@ inline ValidationError validate(const behavior_t& m) noexcept {
   if (m.command < 0 || m.command >= step_command_t::NUM_COMMANDS)
     return "behavior_t.command: expected a command code 0..10";
   if (m.nan_inputs < 0 || m.no_rule_fired < 0 || m.stale_vision < 0 || m.bad_messages < 0 ||
-      m.stale_frames < 0)
+      m.stale_frames < 0 || m.tilt_trips < 0)
     return "behavior_t fault counters: expected >= 0";
+  if (!finite(m.x_m) || !finite(m.y_m) || !finite(m.heading_rad))
+    return "behavior_t.x_m/y_m/heading_rad: expected finite values";
+  if (!finite(m.pose_sigma_m) || m.pose_sigma_m < 0)
+    return "behavior_t.pose_sigma_m: expected finite >= 0 m";
+  if (m.role < -1 || m.role >= team_t::NUM_ROLES)
+    return "behavior_t.role: expected -1 (no team layer) or a role code 0..3";
+  if (m.intention < -1 || m.intention >= team_t::NUM_INTENTIONS)
+    return "behavior_t.intention: expected -1 (no team layer) or an intention code 0..4";
+  if (m.role_switches < 0 || m.unsticks < 0 || m.team_heard < 0 || m.team_rejected < 0 ||
+      m.blocks < 0)
+    return "behavior_t team counters: expected >= 0";
   return nullptr;
 }
 
@@ -205,8 +216,11 @@ inline ValidationError validate(const game_state_t& m) noexcept {
     return "game_state_t.seconds_left: expected finite >= 0 s";
   if (m.kickoff_team != team_t::RED && m.kickoff_team != team_t::BLUE)
     return "game_state_t.kickoff_team: expected RED (0) or BLUE (1)";
-  if (m.score[0] < 0 || m.score[1] < 0 || m.goals < 0 || m.outs < 0)
-    return "game_state_t.score/goals/outs: expected >= 0";
+  if (m.score[0] < 0 || m.score[1] < 0 || m.goals < 0 || m.outs < 0 || m.kickoffs < 0)
+    return "game_state_t.score/goals/outs/kickoffs: expected >= 0";
+  for (const auto& team : m.held)
+    for (int8_t h : team)
+      if (!detail::is_bool(h)) return "game_state_t.held: expected booleans (0 or 1)";
   return nullptr;
 }
 

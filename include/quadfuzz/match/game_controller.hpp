@@ -74,7 +74,7 @@ class GameController {
   double half_played_s_ = 0;
   bool kickoff_taken_ = true, changed_ = true;
   std::array<int, 2> goals_{};
-  int outs_ = 0, falls_ = 0;
+  int outs_ = 0, falls_ = 0, kickoffs_ = 0;
   int32_t seq_ = 0;
   std::vector<double> goal_times_s_;
   std::vector<int> goal_teams_, goal_touchers_;

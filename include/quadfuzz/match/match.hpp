@@ -2,18 +2,22 @@
 // robot its own controller (the attacker with its team layer), camera and noise stream;
 // team messages (team_t) between team-mates through a simulated wireless with loss and
 // delay; a game controller that starts and restarts play, counts goals and puts the ball
-// back when it leaves the pitch. Lockstep: one process, the simulator is the clock,
-// deterministic for a seed. Host side.
+// back when it leaves the pitch. Lockstep (run_match): one process, the simulator is the
+// clock, deterministic for a seed. Distributed (run_match_node): the world, the game
+// controller and the wireless in one process paced by the wall clock, every robot's
+// controller its own program on LCM (quadfuzz-robot --match; RefereeListener). Host side.
 //
 // Frames: the simulator's field frame is red's (+x toward the goal red attacks, the
 // sky-blue one); blue's robots work in their own frame, turned 180 deg (+x toward the
 // yellow goal): their cameras, maps, localisers and messages never see red's frame.
 #pragma once
 
+#include <lcm/lcm.h>
 #include <quadfuzz/game_state_t.hpp>
 #include <quadfuzz/team_t.hpp>
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -87,6 +91,40 @@ sim::RobotPose2D to_team(int team, const sim::RobotPose2D& p);
 sim::Vec3 to_team(int team, const sim::Vec3& p);
 sim::Pose to_team(int team, const sim::Pose& p);
 
+/// What robot `number` of `team` plays with: its team's view of the field, the controller's
+/// configuration (`base` with the attack task and that field's landmarks), its team layer's
+/// parameters and its goalie's Block FLC (in `spec`; null if none). Both modes build their
+/// robots with it.
+struct PlayerSetup {
+  int team = kRed, number = 2;
+  sim::FieldSpec field;  // as the robot's team sees it
+  runtime::RobotConfig config;
+  behaviors::TeamParams team_params;
+  const behaviors::ApproachBall* goalie_block = nullptr;
+};
+PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base, int team,
+                         int number);
+
+/// A robot's side of the game controller (the distributed mode's robots): from the
+/// game_state_t it hears, whether to stand (before the first one, while play is not on and
+/// while the referee holds it) and, when the kick-offs grow, its kick-off place to restart
+/// from (its team's frame). No heap.
+class RefereeListener {
+ public:
+  RefereeListener(const sim::FieldSpec& field, int team, int number) noexcept
+      : field_(field), team_(team), number_(number) {}
+  /// Takes a validated message; true and `place` when the robot is to restart from it.
+  bool hear(const game_state_t& m, sim::RobotPose2D& place) noexcept;
+  bool stand() const noexcept { return stand_; }
+  int32_t messages() const noexcept { return messages_; }
+
+ private:
+  sim::FieldSpec field_;
+  int team_, number_;
+  bool stand_ = true;
+  int32_t kickoffs_ = 0, messages_ = 0;
+};
+
 /// The league's wireless between team-mates: each message reaches each team-mate unless lost,
 /// after its delay; encoded as team_t on the wire. Deterministic for a seed.
 class TeamRadio {
@@ -130,6 +168,11 @@ struct RobotFigures {
   int32_t messages_heard = 0, messages_rejected = 0;
   int32_t decisions = 0;
   double loc_median_m = 0;  // its pose estimate against the truth (its team's frame), per decision
+  // The distributed mode's bus, per robot: its joint targets taken and refused (decoding or
+  // sequence), its behavior_t refused, its team messages refused (a sender other than the
+  // robot on its channel, or bad encoding).
+  int64_t targets_received = 0, targets_rejected = 0;
+  int32_t behaviors_rejected = 0, team_rejected = 0;
 };
 
 struct MatchResult {
@@ -148,6 +191,8 @@ struct MatchResult {
   std::vector<int> goal_touchers;
   std::vector<behaviors::Role> goal_toucher_roles;
   int falls = 0;
+  bool distributed = false;  // run_match_node's
+  int64_t overruns = 0;      // the distributed mode's: ticks that ran past their period
 };
 
 struct MatchOptions {
@@ -161,5 +206,17 @@ struct MatchOptions {
 MatchResult run_match(const MatchSpec& spec, const sim::RobotDescription& robot,
                       const runtime::RobotConfig& config, const behaviors::ApproachBall& approach,
                       const MatchOptions& options = {});
+
+/// The distributed mode: plays the match with every robot's controller a program on `bus`
+/// (quadfuzz-robot --match FILE --team T --number N; lcmtypes/channels.hpp names each
+/// robot's channels), this process the world, the cameras, the game controller and the
+/// wireless (the robots' team_t relayed to their team-mates with the match's loss and
+/// delay), paced in real time at the gait's tick. The robots start in `gait`'s stance (the
+/// controllers'). A robot with no program stands where it was put. Stops early when `stop`
+/// is set. Throws as run_match does.
+MatchResult run_match_node(const MatchSpec& spec, const sim::RobotDescription& robot,
+                           const gait::GaitParams& gait, lcm_t* bus,
+                           const MatchOptions& options = {},
+                           const std::atomic<bool>* stop = nullptr);
 
 }  // namespace quadfuzz::match

@@ -12,6 +12,7 @@
 #include "quadfuzz/behaviors/team.hpp"
 #include "quadfuzz/gait/walk_engine.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
+#include "quadfuzz/runtime/robot_controller.hpp"
 
 namespace quadfuzz::runtime {
 
@@ -21,6 +22,9 @@ behaviors::TeamMessage from_message(const team_t& m) noexcept;
 team_t to_message(const behaviors::TeamMessage& m) noexcept;
 vision_t to_message(const behaviors::VisionFrame& v) noexcept;
 behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) noexcept;
+/// The controller's last decision as behavior_t: the record's fields, the pose estimate, the
+/// tilt guard's trips and, with a team layer, its role, intention and counters.
+behavior_t behavior_message(const RobotController& c, int32_t bad_messages) noexcept;
 joint_targets_t to_message(int64_t utime, int32_t seq, const gait::WalkOutput& w) noexcept;
 step_command_t to_message(const StepCommandIn& c) noexcept;
 

@@ -74,6 +74,7 @@ class RobotController {
   /// attacker's command when it attacks and gives its role's otherwise. Not owned; null: the
   /// lone attacker.
   void set_team(behaviors::TeamPlayer* team) noexcept { team_ = team; }
+  const behaviors::TeamPlayer* team() const noexcept { return team_; }
   /// A kick-off restart (Attacker::restart) in the controller's own field frame.
   void restart(double x_m, double y_m, double heading_rad, int64_t utime) noexcept {
     attacker_.restart(x_m, y_m, heading_rad, utime);
