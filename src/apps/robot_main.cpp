@@ -35,7 +35,8 @@ void on_signal(int) {
 // The counters and timing printed when the program ends.
 nlohmann::json summary(const quadfuzz::runtime::TimingStats& s,
                        const quadfuzz::runtime::RobotController& ctl,
-                       const quadfuzz::runtime::LcmRobotTransport& transport, int32_t game_states) {
+                       const quadfuzz::runtime::LcmRobotTransport& transport, int32_t game_states,
+                       const std::array<int32_t, 6>& refused) {
   const auto& r = ctl.attacker().record();
   nlohmann::json j = {
       {"ticks", s.ticks},
@@ -61,6 +62,12 @@ nlohmann::json summary(const quadfuzz::runtime::TimingStats& s,
                        {"messages_sent", t->messages_sent()},
                        {"messages_heard", t->model().heard()},
                        {"messages_rejected", t->model().rejected()},
+                       // why (the team model's reasons)
+                       {"rejected_other_team", refused[1]},
+                       {"rejected_unknown_robot", refused[2]},
+                       {"rejected_own_number", refused[3]},
+                       {"rejected_stale", refused[4]},
+                       {"rejected_bad", refused[5]},
                        {"messages_dropped", transport.team_dropped()},  // the loop was behind
                        {"game_states", game_states}};
   return j;
@@ -176,6 +183,7 @@ int main(int argc, char** argv) {
     auto ctl = std::make_unique<runtime::RobotController>(cfg, approach);
     ctl->set_team(team_layer.get());
     int32_t game_states = 0;
+    std::array<int32_t, 6> refused{};  // team messages by behaviors::Rejection
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     transport.start();
@@ -202,8 +210,8 @@ int main(int argc, char** argv) {
           }
 #endif
           behaviors::TeamMessage heard;
-          while (team_layer && transport.poll_team(heard))
-            team_layer->hear(heard, in.utime);  // judged and counted by the team model
+          while (team_layer && transport.poll_team(heard))  // judged by the team model
+            ++refused[static_cast<size_t>(team_layer->hear(heard, in.utime))];
           const runtime::RobotOutput out = ctl->step(in);
           if (team_layer && team_layer->params().coordinated && team_layer->message_due(in.utime))
             transport.post_team(
@@ -221,7 +229,7 @@ int main(int argc, char** argv) {
         },
         g_stop, max_ticks);
     transport.stop();
-    const nlohmann::json j = summary(loop.stats(), *ctl, transport, game_states);
+    const nlohmann::json j = summary(loop.stats(), *ctl, transport, game_states, refused);
     std::cout << j.dump(2) << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
