@@ -41,6 +41,7 @@ nlohmann::json robot_json(const match::RobotFigures& f, bool distributed) {
                       {"unsticks", f.unsticks},
                       {"falls", f.falls},
                       {"goal_removals", f.goal_removals},
+                      {"partings", f.partings},
                       {"blocks", f.blocks},
                       {"distance_m", f.distance_m},
                       {"idle_max_s", f.idle_max_s},

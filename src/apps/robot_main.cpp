@@ -110,12 +110,15 @@ int main(int argc, char** argv) {
           ->check(CLI::ExistingFile)
           ->excludes("--scenario")
           ->excludes(task_opt);
-  app.add_option("--team", team_name, "the match's team this robot plays for: red or blue")
-      ->check(CLI::IsMember({"red", "blue"}))
-      ->needs(match_opt);
-  app.add_option("--number", number, "its player number in the team, 1..4 (1: the goalie)")
-      ->check(CLI::Range(1, 4))
-      ->needs(match_opt);
+  auto* team_opt =
+      app.add_option("--team", team_name, "the match's team this robot plays for: red or blue")
+          ->check(CLI::IsMember({"red", "blue"}))
+          ->needs(match_opt);
+  auto* number_opt =
+      app.add_option("--number", number, "its player number in the team, 1..4 (1: the goalie)")
+          ->check(CLI::Range(1, 4))
+          ->needs(match_opt);
+  match_opt->needs(team_opt)->needs(number_opt);
 #endif
   app.add_option("--seconds", seconds, "stop after this long (0: run until a signal)")
       ->check(apps::non_negative_number());

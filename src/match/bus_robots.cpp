@@ -68,7 +68,7 @@ void BusRobots::receive(const Sub& s, const void* data, int size) {
         ++r.behaviors_rejected;
         return;
       }
-      r.decided = m;
+      r.decided.push_back(m);
       return;
     }
     case Kind::kTeam: {
@@ -117,8 +117,10 @@ bool BusRobots::tick(int i, const sim::JointState& js, bool, int64_t utime,
 }
 
 std::optional<behavior_t> BusRobots::decision(int i) {
-  std::optional<behavior_t> d;
-  std::swap(d, rs_[static_cast<size_t>(i)].decided);
+  std::deque<behavior_t>& q = rs_[static_cast<size_t>(i)].decided;
+  if (q.empty()) return std::nullopt;
+  const behavior_t d = q.front();
+  q.pop_front();
   return d;
 }
 

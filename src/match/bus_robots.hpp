@@ -56,7 +56,7 @@ class BusRobots final : public MatchRobots {
     runtime::SequenceGate gate{kTargetsTimeoutUs};
     bool fresh = false;
     gait::JointArray latest{};
-    std::optional<behavior_t> decided;
+    std::deque<behavior_t> decided;
     std::vector<team_t> sent;
     int64_t targets_received = 0, targets_rejected = 0;
     int32_t behaviors_rejected = 0, team_rejected = 0;

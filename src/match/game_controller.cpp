@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 namespace quadfuzz::match {
 
@@ -16,9 +18,18 @@ GameController::GameController(const MatchSpec& spec, std::vector<int> team_of,
       fallen_since_(team_of_.size(), -1),
       falls_of_(team_of_.size(), 0),
       in_goal_since_(team_of_.size(), -1),
-      removals_of_(team_of_.size(), 0) {
+      removals_of_(team_of_.size(), 0),
+      still_at_(team_of_.size(), Eigen::Vector3d::Zero()),
+      caught_since_(team_of_.size(), -1),
+      partings_of_(team_of_.size(), 0) {
   if (team_of_.size() != number_of_.size())
     throw std::invalid_argument("GameController: one team and one number per robot");
+  for (size_t i = 0; i < team_of_.size(); ++i)
+    if ((team_of_[i] != kRed && team_of_[i] != kBlue) || number_of_[i] < 1 ||
+        number_of_[i] > kPlaces)
+      throw std::invalid_argument("GameController: robot " + std::to_string(i) +
+                                  ": expected team red or blue and a number 1.." +
+                                  std::to_string(kPlaces));
 }
 
 sim::RobotPose2D GameController::place_of(int i) const {
@@ -33,6 +44,7 @@ void GameController::kick_off(sim::World& w, int team) {
     w.stand_robot(static_cast<int>(i), to_team(team_of_[i], own), stance_);  // red's = sim's
     fallen_since_[i] = -1;
     in_goal_since_[i] = -1;
+    caught_since_[i] = -1;
   }
   if (!w.place_ball(sim::Vec3(0, 0, 0)))
     throw std::runtime_error("kick-off: a robot's place is within 0.3 m of the centre spot");
@@ -115,6 +127,85 @@ void GameController::take_out_of_goals(sim::World& w, int64_t now) {
   }
 }
 
+// Robots lock together (seen: two back to back, their centres 110 mm apart, both turning on
+// the spot without turning for 55 s) or stand over the ball with it under the chin (47 s in
+// LookForBall, the ball out of sight), and neither has a way out; a referee's hands part
+// them. A robot that has not moved 0.1 m nor turned 15 deg for stuck_s while another robot's
+// centre is within kNearRobotM of its own (closer than a body's length: in contact) or the
+// ball within kOverBallM, is moved kPartM away from them (the other robot, the ball), facing
+// as it did, to the first of five directions clear of the ball (0.35 m) and of the other
+// robots (0.3 m), inside the lines.
+void GameController::part_stuck_robots(sim::World& w, int64_t now) {
+  constexpr double kNearRobotM = 0.25, kOverBallM = 0.15, kPartM = 0.3;
+  constexpr double kBallClearM = 0.35, kRobotClearM = 0.3;
+  constexpr double kMovedM = 0.1, kTurnedRad = 15 * M_PI / 180;
+  if (spec_.stuck_s <= 0) return;
+  const Eigen::Vector2d ball = w.truth().ball.head<2>();
+  const double hx = field_.length_m / 2 - 0.2, hy = field_.width_m / 2 - 0.2;
+  // First who is due, and away from what (the other robots near it, the ball under it), all
+  // from where they stand now: two robots stuck together are parted both, each from the other.
+  std::vector<std::pair<size_t, Eigen::Vector2d>> due;
+  for (size_t i = 0; i < team_of_.size(); ++i) {
+    const sim::Truth& t = truths_[i];
+    const Eigen::Vector2d at = t.body.translation().head<2>();
+    const bool moved =
+        (at - still_at_[i].head<2>()).norm() > kMovedM ||
+        std::fabs(std::remainder(t.heading_rad - still_at_[i].z(), 2 * M_PI)) > kTurnedRad;
+    if (moved || fallen_since_[i] >= 0) {
+      still_at_[i] = {at.x(), at.y(), t.heading_rad};
+      caught_since_[i] = -1;
+      continue;
+    }
+    Eigen::Vector2d away = Eigen::Vector2d::Zero();
+    bool caught = false;
+    for (size_t j = 0; j < team_of_.size(); ++j) {
+      const Eigen::Vector2d d = at - truths_[j].body.translation().head<2>();
+      if (j == i || d.norm() >= kNearRobotM) continue;
+      caught = true;
+      away += d.norm() > 1e-6 ? d.normalized() : Eigen::Vector2d(1, 0);
+    }
+    if ((at - ball).norm() < kOverBallM) {
+      caught = true;
+      away += (at - ball).norm() > 1e-6 ? (at - ball).normalized() : Eigen::Vector2d(1, 0);
+    }
+    if (!caught) {
+      caught_since_[i] = -1;
+      continue;
+    }
+    if (caught_since_[i] < 0) caught_since_[i] = now;
+    if (static_cast<double>(now - caught_since_[i]) < spec_.stuck_s * 1e6) continue;
+    if (away.norm() < 1e-6)  // held from both sides alike: backwards
+      away = Eigen::Vector2d(-std::cos(t.heading_rad), -std::sin(t.heading_rad));
+    due.emplace_back(i, away.normalized());
+  }
+  for (const auto& [i, away] : due) {
+    const sim::Truth& t = truths_[i];
+    const Eigen::Vector2d at = t.body.translation().head<2>();
+    // Over the ball, far enough that the ball is clear of it.
+    const double part = std::max(kPartM, kBallClearM + 0.05 - (at - ball).norm());
+    std::optional<Eigen::Vector2d> place;
+    for (const double turn : {0.0, M_PI / 3, -M_PI / 3, 2 * M_PI / 3, -2 * M_PI / 3}) {
+      const Eigen::Vector2d dir = Eigen::Rotation2Dd(turn) * away;
+      const Eigen::Vector2d p(std::clamp(at.x() + part * dir.x(), -hx, hx),
+                              std::clamp(at.y() + part * dir.y(), -hy, hy));
+      bool clear = (p - ball).norm() >= kBallClearM;
+      for (size_t j = 0; j < team_of_.size() && clear; ++j)
+        clear = j == i || (truths_[j].body.translation().head<2>() - p).norm() >= kRobotClearM;
+      if (clear) {
+        place = p;
+        break;
+      }
+    }
+    if (!place) continue;  // nowhere clear now: the next step tries again
+    const double heading = t.heading_rad;
+    w.stand_robot(static_cast<int>(i), {place->x(), place->y(), heading}, stance_);
+    truths_[i] = w.truth(static_cast<int>(i));
+    still_at_[i] = {place->x(), place->y(), heading};
+    caught_since_[i] = -1;
+    ++partings_of_[i];
+  }
+}
+
 void GameController::after_step(sim::World& w) {
   const int64_t now = w.utime();
   const double dt = spec_.scenario.world.physics.step_s;
@@ -156,6 +247,7 @@ void GameController::after_step(sim::World& w) {
   }
   if (state_ != game_state_t::PLAYING) return;
   take_out_of_goals(w, now);
+  part_stuck_robots(w, now);
   half_played_s_ += dt;
   const sim::Vec3 ball = w.truth().ball;
   const double r = spec_.scenario.world.ball.radius_m;

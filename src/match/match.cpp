@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -92,7 +93,8 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
                           .integer("halves", m.halves, 1, 2)
                           .number("set_s", m.set_s, 0, 60, "s")
                           .number("fallen_s", m.fallen_s, 0, 60, "s")
-                          .number("in_goal_s", m.in_goal_s, 0, 60, "s"))
+                          .number("in_goal_s", m.in_goal_s, 0, 60, "s")
+                          .number("stuck_s", m.stuck_s, 0, 60, "s"))
       .table("radio", Schema()
                           .number("loss", m.radio.loss, 0, 1)
                           .number("delay_ms", delay_ms, 0, 5000, "ms")
@@ -252,7 +254,11 @@ PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base
 
 bool RefereeListener::hear(const game_state_t& m, sim::RobotPose2D& place) noexcept {
   ++messages_;
-  stand_ = m.state != game_state_t::PLAYING || m.held[team_][number_ - 1] != 0;
+  if (messages_ > 1 && m.seq < seq_) kickoffs_ = -1;  // a new game controller: a new game
+  seq_ = m.seq;
+  const bool held = team_ >= 0 && team_ < 2 && number_ >= 1 && number_ <= kPlaces &&
+                    m.held[team_][number_ - 1] != 0;
+  stand_ = m.state != game_state_t::PLAYING || held;
   if (m.kickoffs == kickoffs_) return false;
   kickoffs_ = m.kickoffs;
   place = kickoff_place(field_, number_, m.kickoff_team == team_);
@@ -277,7 +283,11 @@ struct Player {
   std::vector<double> loc_err_m;
   // From its last decision (behavior_t): the team layer's role and intention, the FSM's
   // state, the command it decided, the tilt guard's trips, its team layer's counters.
-  behavior_t last{};
+  behavior_t last = [] {
+    behavior_t b{};
+    b.command = static_cast<int8_t>(gait::StepCommand::kStop);
+    return b;
+  }();
   behaviors::Role role = behaviors::Role::kAttacker;
   behaviors::Intention intention = behaviors::Intention::kSearch;
 };
@@ -494,18 +504,17 @@ bool Play::tick() {
 
 // The robots' decisions (their figures) and their team messages onto the wireless.
 void Play::decisions(int64_t t) {
-  for (size_t i = 0; i < ps_.size(); ++i) {
-    const std::optional<behavior_t> b = robots_.decision(static_cast<int>(i));
-    if (!b) continue;
-    Player& p = ps_[i];
-    ++p.fig.decisions;
-    p.last = *b;
-    if (b->role >= 0) p.role = static_cast<behaviors::Role>(b->role);
-    if (b->intention >= 0) p.intention = static_cast<behaviors::Intention>(b->intention);
-    const sim::Vec3 truth =
-        to_team(p.team, sim::Vec3(world_.truth(static_cast<int>(i)).body.translation()));
-    p.loc_err_m.push_back(std::hypot(b->x_m - truth.x(), b->y_m - truth.y()));
-  }
+  for (size_t i = 0; i < ps_.size(); ++i)
+    while (const std::optional<behavior_t> b = robots_.decision(static_cast<int>(i))) {
+      Player& p = ps_[i];
+      ++p.fig.decisions;
+      p.last = *b;
+      if (b->role >= 0) p.role = static_cast<behaviors::Role>(b->role);
+      if (b->intention >= 0) p.intention = static_cast<behaviors::Intention>(b->intention);
+      const sim::Vec3 truth =
+          to_team(p.team, sim::Vec3(world_.truth(static_cast<int>(i)).body.translation()));
+      p.loc_err_m.push_back(std::hypot(b->x_m - truth.x(), b->y_m - truth.y()));
+    }
   robots_.sent(t, [&](int from, const team_t& m) {
     log_.publish(ps_[static_cast<size_t>(from)].team_channel.c_str(), m);
     std::vector<int> to;
@@ -622,6 +631,7 @@ MatchResult Play::finish(std::chrono::steady_clock::time_point started) {
     f.blocks = p.last.blocks;
     f.falls = game_->falls_of(static_cast<int>(i));
     f.goal_removals = game_->goal_removals_of(static_cast<int>(i));
+    f.partings = game_->partings_of(static_cast<int>(i));
     std::vector<double> e = p.loc_err_m;
     if (!e.empty()) {
       std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
@@ -660,11 +670,18 @@ MatchResult run_match_node(const MatchSpec& spec, const sim::RobotDescription& r
             robots, opt);
   runtime::FixedRateLoop loop(static_cast<int64_t>(std::llround(gait.tick_s * 1e9)));
   std::atomic<bool> over{false};
+  std::exception_ptr failed;  // the loop runs its tick noexcept: an error ends it, then throws
   loop.run(
       [&](uint64_t) {
-        if (!play.tick() || (stop && stop->load(std::memory_order_relaxed))) over = true;
+        try {
+          if (!play.tick() || (stop && stop->load(std::memory_order_relaxed))) over = true;
+        } catch (...) {
+          failed = std::current_exception();
+          over = true;
+        }
       },
       over);
+  if (failed) std::rethrow_exception(failed);
   MatchResult res = play.finish(started);
   res.distributed = true;
   res.overruns = static_cast<int64_t>(loop.stats().overruns);

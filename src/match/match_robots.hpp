@@ -32,7 +32,7 @@ class MatchRobots {
   /// true and its joint targets when it has new ones.
   virtual bool tick(int i, const sim::JointState& js, bool stand, int64_t utime,
                     gait::JointArray& targets) = 0;
-  /// Robot i's decision since the last call (behavior_t), if it took one.
+  /// Robot i's decisions since the last call (behavior_t), one per call, oldest first.
   virtual std::optional<behavior_t> decision(int i) = 0;
   /// The team messages the robots sent since the last call, in the robots' order.
   virtual void sent(int64_t utime, const std::function<void(int from, const team_t&)>& take) = 0;

@@ -137,6 +137,7 @@ behavior_t to_message(const behaviors::DecisionRecord& r, int32_t bad_messages) 
 behavior_t behavior_message(const RobotController& c, int32_t bad_messages) noexcept {
   const behaviors::DecisionRecord& r = c.attacker().record();
   behavior_t m = to_message(r, bad_messages);
+  m.command = static_cast<int8_t>(c.last_decided());  // the team's and the referee's say too
   m.tilt_trips = c.tilt_trips();
   m.x_m = r.pose.x_m;
   m.y_m = r.pose.y_m;

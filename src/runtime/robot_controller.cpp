@@ -81,7 +81,7 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
     out.decided = true;
     gait::StepCommand c = config_.fixed_command ? *config_.fixed_command : ao.command;
     if (team_ && !config_.fixed_command) c = team_->decide(attacker_, c, in.utime);
-    out.decided_command = in.stand ? gait::StepCommand::kStop : c;
+    out.decided_command = last_decided_ = in.stand ? gait::StepCommand::kStop : c;
     executing_ = delay_.push(out.decided_command);
     ++decisions_;
     out.sent_new = true;

@@ -241,6 +241,12 @@ TEST(RefereeListener, StandsUntilPlayAndRestartsFromItsPlaceAtEachKickoff) {
   EXPECT_NEAR(place.x_m, -0.35, 1e-9);
   EXPECT_TRUE(red.stand());
   EXPECT_EQ(red.messages(), 5);
+  // A game controller started again (its sequence back at the start) is a new game, even
+  // where its count of kick-offs happens to be the one last heard.
+  game_state_t again = m;
+  again.seq = 0;
+  EXPECT_TRUE(red.hear(again, place));
+  EXPECT_FALSE(red.hear(again, place));
 }
 
 // A robot inside a goal (it cannot turn between the walls) is taken out after in_goal_s:
@@ -272,6 +278,41 @@ TEST(GameController, TakesARobotOutOfAGoalAfterAWhile) {
     }
     EXPECT_NEAR(w.truth(2).body.translation().x(), -1.0, 0.1);
     EXPECT_EQ(g.goal_removals_of(2), 0);
+  }
+}
+
+// Two robots standing still in contact (side by side, their centres 0.2 m apart) are parted
+// after stuck_s: each moved 0.3 m away from the other; a robot standing still on its own is
+// left where it is; stuck_s = 0 never parts them.
+TEST(GameController, PartsRobotsStuckTogetherAfterAWhile) {
+  for (const double stuck_s : {5.0, 0.0}) {
+    Rig r = rig({1, 2}, {2}, 60);
+    r.spec.stuck_s = stuck_s;
+    r.spec.set_s = 0.1;
+    sim::World w(r.robot, r.spec.scenario.world, 3);
+    const sim::JointArray stance = reset_anywhere(w);
+    GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
+    g.start(w);
+    play(w, g, static_cast<int>(r.spec.set_s / 0.008) + 1);
+    ASSERT_TRUE(g.playing());
+    w.stand_robot(0, {-1.5, -1.0, 0.0}, stance);  // alone, far from the ball at the spot
+    w.stand_robot(1, {1.0, -0.1, 0.0}, stance);   // red's 2 and blue's 2 side by side
+    w.stand_robot(2, {1.0, 0.1, 0.0}, stance);
+    play(w, g, static_cast<int>(4.0 / 0.008));
+    EXPECT_NEAR(w.truth(1).body.translation().y(), -0.1, 0.05);  // not yet
+    play(w, g, static_cast<int>(2.0 / 0.008));
+    if (stuck_s > 0) {
+      EXPECT_NEAR(w.truth(1).body.translation().y(), -0.4, 0.05);  // 0.3 m apart each way
+      EXPECT_NEAR(w.truth(2).body.translation().y(), 0.4, 0.05);
+      EXPECT_NEAR(w.truth(1).heading_rad, 0.0, 0.1);  // facing as they did
+      EXPECT_EQ(g.partings_of(1), 1);
+      EXPECT_EQ(g.partings_of(2), 1);
+    } else {
+      EXPECT_NEAR(w.truth(1).body.translation().y(), -0.1, 0.05);
+      EXPECT_EQ(g.partings_of(1), 0);
+    }
+    EXPECT_NEAR(w.truth(0).body.translation().x(), -1.5, 0.05);
+    EXPECT_EQ(g.partings_of(0), 0);
   }
 }
 

@@ -2,7 +2,8 @@
 // robots put on their places, the ball on the centre spot, SET for a while, then PLAYING),
 // goals for either side (sim::ball_in_goal at both ends), the ball out of play put back at
 // its throw-in point, halves, the score, and fallen robots stood up where they lie (clear of
-// the ball), and robots wedged inside a goal taken out. It acts
+// the ball), robots wedged inside a goal taken out, and robots stuck on another robot or
+// over the ball parted. It acts
 // on the world as the league's referees did with their hands, and tells the robots the
 // game's state (game_state_t). Host side.
 #pragma once
@@ -57,11 +58,14 @@ class GameController {
   const std::vector<int>& goal_touchers() const { return goal_touchers_; }
   /// Times robot i was taken out of a goal (see after_step).
   int goal_removals_of(int i) const { return removals_of_[static_cast<size_t>(i)]; }
+  /// Times robot i was parted from a robot or the ball it was stuck on (see after_step).
+  int partings_of(int i) const { return partings_of_[static_cast<size_t>(i)]; }
 
  private:
   void kick_off(sim::World& w, int team);
   void throw_in(const sim::World& w);
   void take_out_of_goals(sim::World& w, int64_t now);
+  void part_stuck_robots(sim::World& w, int64_t now);
 
   MatchSpec spec_;
   sim::FieldSpec field_;
@@ -83,6 +87,10 @@ class GameController {
   std::vector<sim::Truth> truths_;      // every robot's, this step (after_step)
   std::vector<int64_t> in_goal_since_;  // -1: not inside a goal
   std::vector<int> removals_of_;
+  // Stuck robots: where each last moved (x, y, heading) and since when it has stood caught.
+  std::vector<Eigen::Vector3d> still_at_;
+  std::vector<int64_t> caught_since_;  // -1: moving, or not caught
+  std::vector<int> partings_of_;
   // A throw-in waiting for its point to be clear of robots: the points to try, in order.
   std::vector<sim::Vec3> throw_in_points_;
   size_t throw_in_next_ = 0;

@@ -61,6 +61,8 @@ struct MatchSpec {
   double set_s = 2;      // robots stand still this long before each kick-off
   double fallen_s = 3;   // a fallen robot is stood up where it lies after this long
   double in_goal_s = 2;  // a robot inside a goal is taken out after this long (0: never)
+  double stuck_s = 5;    // a robot stuck on another or over the ball is parted after this long
+                         // (0: never)
   RadioSpec radio;
   std::array<TeamSpec, 2> teams;
   uint64_t seed = 1;
@@ -122,7 +124,7 @@ class RefereeListener {
   sim::FieldSpec field_;
   int team_, number_;
   bool stand_ = true;
-  int32_t kickoffs_ = 0, messages_ = 0;
+  int32_t kickoffs_ = 0, messages_ = 0, seq_ = 0;
 };
 
 /// The league's wireless between team-mates: each message reaches each team-mate unless lost,
@@ -160,8 +162,9 @@ struct RobotFigures {
   int32_t unsticks = 0;  // times it backed off, stuck on the way to its place
   int32_t falls = 0;
   int32_t goal_removals = 0;  // times the referee took it out of a goal
-  int32_t blocks = 0;         // the goalie's decisions by its Block FLC
-  double distance_m = 0;      // walked
+  int32_t partings = 0;   // times the referee parted it from a robot or the ball it was stuck on
+  int32_t blocks = 0;     // the goalie's decisions by its Block FLC
+  double distance_m = 0;  // walked
   // The longest stretch without moving 0.1 m or turning 15 deg while play was on, not counting
   // the time waiting at its place on purpose (Intention::kWait) or lying fallen.
   double idle_max_s = 0;

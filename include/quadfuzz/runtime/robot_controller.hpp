@@ -84,6 +84,8 @@ class RobotController {
   const MotionNode& motion() const noexcept { return motion_; }
   int64_t ticks() const noexcept { return tick_; }
   int32_t decisions() const noexcept { return decisions_; }
+  /// The last decision's command (after the team layer and `stand`); STOP before the first.
+  gait::StepCommand last_decided() const noexcept { return last_decided_; }
   /// Times the tilt guard took over.
   int32_t tilt_trips() const noexcept { return tilt_trips_; }
   /// Times the body watchdog held (a silence of the trunk's readings), and the ticks held.
@@ -101,6 +103,7 @@ class RobotController {
   int32_t decisions_ = 0;
   uint32_t seq_ = 0;  // wraps modulo 2^32 (step_command_t.seq is its int32 image)
   gait::StepCommand executing_ = gait::StepCommand::kStop;
+  gait::StepCommand last_decided_ = gait::StepCommand::kStop;
   gait::BodyVelocity velocity_;   // the paws on the ground last tick (the odometry of this tick)
   gait::BodyVelocity commanded_;  // the gait's commanded (blended) velocity last tick
   // The tilt guard: the pitch (nose up) and roll while standing, and the guard's hold.
