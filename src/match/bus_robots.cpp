@@ -13,23 +13,17 @@ namespace quadfuzz::match::detail {
 
 BusRobots::BusRobots(lcm_t* bus, const std::vector<std::pair<int, int>>& who) : bus_(bus) {
   for (const auto& [team, number] : who) {
-    auto own = [&](const char* base) { return channels::robot_channel(base, team, number); };
     Robot r;
     r.team = team;
     r.number = number;
-    r.vision = own(channels::kVision);
-    r.joint_state = own(channels::kJointState);
-    r.joint_targets = own(channels::kJointTargets);
-    r.behavior = own(channels::kBehavior);
-    r.team_out = own(channels::kTeam);
-    r.team_in = own(channels::kTeamIn);
+    r.ch = runtime::RobotChannels::match(team, number);  // the robot program's own
     rs_.push_back(std::move(r));
   }
   for (size_t i = 0; i < rs_.size(); ++i) {
     const Robot& r = rs_[i];
     for (const auto& [channel, kind] :
-         {std::pair{&r.joint_targets, Kind::kTargets}, std::pair{&r.behavior, Kind::kBehavior},
-          std::pair{&r.team_out, Kind::kTeam}}) {
+         {std::pair{&r.ch.joint_targets, Kind::kTargets},
+          std::pair{&r.ch.behavior, Kind::kBehavior}, std::pair{&r.ch.team_out, Kind::kTeam}}) {
       Sub& s = subs_.emplace_back(Sub{this, static_cast<int>(i), kind});
       s.sub = lcm_subscribe(bus_, channel->c_str(), &BusRobots::on_message, &s);
     }
@@ -103,13 +97,13 @@ void BusRobots::game_state(const game_state_t& m) {
 }
 
 void BusRobots::vision(int i, const behaviors::VisionFrame& frame) {
-  publish(rs_[static_cast<size_t>(i)].vision, runtime::to_message(frame));
+  publish(rs_[static_cast<size_t>(i)].ch.vision, runtime::to_message(frame));
 }
 
 bool BusRobots::tick(int i, const sim::JointState& js, bool, int64_t utime,
                      gait::JointArray& targets) {
   Robot& r = rs_[static_cast<size_t>(i)];
-  publish(r.joint_state, runtime::joint_state_message(utime, js));
+  publish(r.ch.joint_state, runtime::joint_state_message(utime, js));
   if (!r.fresh) return false;
   r.fresh = false;
   targets = r.latest;
@@ -133,7 +127,7 @@ void BusRobots::sent(int64_t, const std::function<void(int, const team_t&)>& tak
 }
 
 void BusRobots::hear(int i, const team_t& m, int64_t) {
-  publish(rs_[static_cast<size_t>(i)].team_in, m);
+  publish(rs_[static_cast<size_t>(i)].ch.team_in, m);
 }
 
 void BusRobots::figures(std::vector<RobotFigures>& robots) const {

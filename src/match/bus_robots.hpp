@@ -15,6 +15,7 @@
 
 #include "match_robots.hpp"
 #include "quadfuzz/match/match.hpp"
+#include "quadfuzz/runtime/lcm_robot_transport.hpp"
 #include "quadfuzz/runtime/sequence_gate.hpp"
 
 namespace quadfuzz::match::detail {
@@ -52,7 +53,7 @@ class BusRobots final : public MatchRobots {
   };
   struct Robot {
     int team = 0, number = 0;
-    std::string vision, joint_state, joint_targets, behavior, team_out, team_in;
+    runtime::RobotChannels ch;  // the robot program's own (lcmtypes/channels.hpp)
     runtime::SequenceGate gate{kTargetsTimeoutUs};
     bool fresh = false;
     gait::JointArray latest{};

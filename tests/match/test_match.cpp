@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <memory>
 
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/gait/walk_engine.hpp"
@@ -249,20 +251,35 @@ TEST(RefereeListener, StandsUntilPlayAndRestartsFromItsPlaceAtEachKickoff) {
   EXPECT_FALSE(red.hear(again, place));
 }
 
+// The referee's three robots (red's 1 and 2, blue's 2) somewhere on the pitch, play on
+// (after a SET of 0.1 s), the match first changed by `tune`.
+struct Refereed {
+  explicit Refereed(const std::function<void(MatchSpec&)>& tune) : r(rig({1, 2}, {2}, 60)) {
+    tune(r.spec);
+    r.spec.set_s = 0.1;
+    w = std::make_unique<sim::World>(r.robot, r.spec.scenario.world, 3);
+    stance = reset_anywhere(*w);
+    g = std::make_unique<GameController>(r.spec, std::vector<int>{kRed, kRed, kBlue},
+                                         std::vector<int>{1, 2, 2}, stance);
+    g->start(*w);
+    play(*w, *g, static_cast<int>(r.spec.set_s / 0.008) + 1);
+    EXPECT_TRUE(g->playing());
+  }
+  Rig r;
+  std::unique_ptr<sim::World> w;
+  sim::JointArray stance{};
+  std::unique_ptr<GameController> g;
+};
+
 // A robot inside a goal (it cannot turn between the walls) is taken out after in_goal_s:
 // 0.5 m in front of the line, facing the field; one outside is left alone; in_goal_s = 0
 // never takes one out.
 TEST(GameController, TakesARobotOutOfAGoalAfterAWhile) {
   for (const double in_goal_s : {2.0, 0.0}) {
-    Rig r = rig({1, 2}, {2}, 60);
-    r.spec.in_goal_s = in_goal_s;
-    r.spec.set_s = 0.1;
-    sim::World w(r.robot, r.spec.scenario.world, 3);
-    const sim::JointArray stance = reset_anywhere(w);
-    GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
-    g.start(w);
-    play(w, g, static_cast<int>(r.spec.set_s / 0.008) + 1);
-    ASSERT_TRUE(g.playing());
+    Refereed f([&](MatchSpec& m) { m.in_goal_s = in_goal_s; });
+    sim::World& w = *f.w;
+    GameController& g = *f.g;
+    const sim::JointArray& stance = f.stance;
     w.stand_robot(1, {2.8, 0.1, 0.0}, stance);    // red's 2 inside the sky-blue goal
     w.stand_robot(2, {-1.0, -1.0, 0.0}, stance);  // blue's 2 on the pitch
     play(w, g, static_cast<int>(1.5 / 0.008));
@@ -286,15 +303,10 @@ TEST(GameController, TakesARobotOutOfAGoalAfterAWhile) {
 // left where it is; stuck_s = 0 never parts them.
 TEST(GameController, PartsRobotsStuckTogetherAfterAWhile) {
   for (const double stuck_s : {5.0, 0.0}) {
-    Rig r = rig({1, 2}, {2}, 60);
-    r.spec.stuck_s = stuck_s;
-    r.spec.set_s = 0.1;
-    sim::World w(r.robot, r.spec.scenario.world, 3);
-    const sim::JointArray stance = reset_anywhere(w);
-    GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
-    g.start(w);
-    play(w, g, static_cast<int>(r.spec.set_s / 0.008) + 1);
-    ASSERT_TRUE(g.playing());
+    Refereed f([&](MatchSpec& m) { m.stuck_s = stuck_s; });
+    sim::World& w = *f.w;
+    GameController& g = *f.g;
+    const sim::JointArray& stance = f.stance;
     w.stand_robot(0, {-1.5, -1.0, 0.0}, stance);  // alone, far from the ball at the spot
     w.stand_robot(1, {1.0, -0.1, 0.0}, stance);   // red's 2 and blue's 2 side by side
     w.stand_robot(2, {1.0, 0.1, 0.0}, stance);
