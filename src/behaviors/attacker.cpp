@@ -95,7 +95,7 @@ void Attacker::enter(State s, int64_t utime) noexcept {
   state_ = s;
   entered_utime_ = utime;
   kick_steps_done_ = 0;
-  approach_stands_ = 0;
+  approach_stands_ = far_stands_ = 0;
   kick_.begin();
 }
 
@@ -278,6 +278,15 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         r.done = p_.task == Task::kApproach && res.ok() && d.command == StepCommand::kStop;
         const bool near = map_.ball().distance_m() < p_.near_m;
         approach_stands_ = d.command == StepCommand::kStop && near ? approach_stands_ + 1 : 0;
+        // Standing far from the ball (STOP, or no rule: the learned FLC's theta sets end
+        // before the head's pan does, so a ball at the side fires nothing): turn to it.
+        const bool far_stand = state_ == State::kApproachBall && !near &&
+                               (!res.ok() || d.command == StepCommand::kStop);
+        far_stands_ = far_stand ? far_stands_ + 1 : 0;
+        if (p_.far_stand_turn_steps > 0 && far_stands_ >= p_.far_stand_turn_steps) {
+          d.command = r.flc.theta_deg >= 0 ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
+          ++far_stand_turns_;
+        }
         break;
       }
       case State::kAlignToGoal:

@@ -337,6 +337,35 @@ TEST(Attacker, AnApproachThatStandsNearTheBallOffTheAxisHandsOverToAlignToGoal) 
   }
 }
 
+// A ball 1 m away at the robot's left side: the head pans to it, beyond where the learned
+// FLC's Left set for theta ends (88.6 deg; its Right set reaches -90), so no rule fires and
+// the approach stands (seen in matches for 10-14 s). With far_stand_turn_steps the robot
+// turns toward it after that many such decisions; without, it stands.
+TEST(Attacker, AnApproachThatStandsFarFromTheBallTurnsToIt) {
+  const ApproachBall learned = shipped_flc(QF_SOURCE_DIR "/config/approach_learned.fll");
+  const double side = 1.0;  // left
+  for (const int turn_after : {2, 0}) {
+    SCOPED_TRACE(testing::Message() << "turn after " << turn_after);
+    AttackerParams p;
+    p.far_stand_turn_steps = turn_after;
+    Rig r(p, learned);
+    const Eigen::Vector3d ball(-0.05, side * 1.0, -0.07);  // 93 deg to the side
+    std::vector<StepCommand> commands;
+    for (int s = 0; s < 6; ++s)
+      commands.push_back(r.step(ball).command);
+    ASSERT_EQ(r.attacker.state(), State::kApproachBall);
+    EXPECT_GT(std::fabs(r.attacker.record().flc.theta_deg), 85);  // past the sets' ends
+    EXPECT_FALSE(r.attacker.record().rule_fired);
+    if (turn_after > 0) {
+      EXPECT_EQ(commands.back(), side > 0 ? StepCommand::kTurnLeft : StepCommand::kTurnRight);
+      EXPECT_GT(r.attacker.far_stand_turns(), 0);
+    } else {
+      EXPECT_EQ(commands.back(), StepCommand::kStop);
+      EXPECT_EQ(r.attacker.far_stand_turns(), 0);
+    }
+  }
+}
+
 TEST(Attacker, ApproachTaskEndsWhenTheFlcStopsAtTheBall) {
   AttackerParams p;
   p.task = Task::kApproach;

@@ -60,6 +60,12 @@ struct AttackerParams {
   // facing_ball_deg. 0: never, the FSM waits for facing and an FLC that stops there stands
   // still (the earlier form; seen in ODE standing 70 s at the ball).
   int stand_hand_over_steps = 8;
+  // After this many decisions in a row of ApproachBall's FLC standing (STOP, or no rule
+  // firing) with the ball beyond near_m, the robot turns toward the ball instead (by theta's
+  // sign) until the FLC answers otherwise. The learned FLC's theta sets end before the
+  // head's pan does: a ball about 90 deg to the side fires no rule. 0: never (the earlier
+  // form; seen in matches standing 10-14 s, 1.1-1.8 m from a ball at its side).
+  int far_stand_turn_steps = 2;
   // The FLC's alpha while the map has no goal (flc_inputs): 0, the paper's; 180: behind.
   double unknown_goal_alpha_deg = 0;
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
@@ -162,6 +168,8 @@ class Attacker {
   /// Transitions since start, and the i-th most recent one (0: the last; i < the
   /// smaller of num_transitions() and kTransitionLog).
   int32_t num_transitions() const noexcept { return num_transitions_; }
+  /// Decisions ApproachBall turned to a ball far away where its FLC stood (far_stand_turn_steps).
+  int32_t far_stand_turns() const noexcept { return far_stand_turns_; }
   /// Landmark glances begun since start.
   int32_t landmark_glances() const noexcept { return landmark_glances_; }
   Transition recent_transition(int i) const noexcept;
@@ -195,7 +203,9 @@ class Attacker {
   int64_t entered_utime_ = 0;
   bool started_ = false;
   int kick_steps_done_ = 0;
-  int approach_stands_ = 0;  // the approach FLC's decisions in a row to stand near the ball
+  int approach_stands_ = 0;      // the approach FLC's decisions in a row to stand near the ball
+  int far_stands_ = 0;           // ... to stand far from it (AttackerParams::far_stand_turn_steps)
+  int32_t far_stand_turns_ = 0;  // decisions turned to the ball for it
   int64_t last_vision_utime_ = 0;
   bool have_vision_ = false;
   // head mode bookkeeping (for the scan phase and the glances)
