@@ -379,8 +379,7 @@ class Play {
  public:
   Play(const MatchSpec& spec, const sim::RobotDescription& robot, const gait::JointArray& stance,
        double tick_s, detail::MatchRobots& robots, const MatchOptions& opt)
-      : spec_(spec),
-        sc_(spec.scenario),
+      : sc_(spec.scenario),
         opt_(opt),
         robots_(robots),
         world_(robot, sc_.world, spec.robots()),
@@ -434,7 +433,6 @@ class Play {
   void physics_step();
   void tick_figures();
 
-  const MatchSpec& spec_;
   const scenario::Scenario& sc_;
   const MatchOptions& opt_;
   detail::MatchRobots& robots_;
