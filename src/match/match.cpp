@@ -509,6 +509,7 @@ void Play::decisions(int64_t t) {
       p.last = *b;
       if (b->role >= 0) p.role = static_cast<behaviors::Role>(b->role);
       if (b->intention >= 0) p.intention = static_cast<behaviors::Intention>(b->intention);
+      if (!b->pose_valid) continue;
       const sim::Vec3 truth =
           to_team(p.team, sim::Vec3(world_.truth(static_cast<int>(i)).body.translation()));
       p.loc_err_m.push_back(std::hypot(b->x_m - truth.x(), b->y_m - truth.y()));

@@ -170,35 +170,15 @@ class LockstepDriver {
   }
   int64_t nonfinite_targets() const { return nonfinite_targets_; }
 
-  RunResult::Localisation localisation() const {
-    RunResult::Localisation l = loc_;
-    auto pick = [](std::vector<double> v, double q) {
-      if (v.empty()) return 0.0;
-      const size_t k =
-          std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
-      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-      return v[k];
-    };
-    l.samples = static_cast<int32_t>(loc_err_.size());
-    l.median_m = pick(loc_err_, 0.5);
-    l.p95_m = pick(loc_err_, 0.95);
-    l.median_heading_rad = pick(loc_heading_err_, 0.5);
-    l.p95_heading_rad = pick(loc_heading_err_, 0.95);
-    return l;
-  }
+  RunResult::Localisation localisation() const { return pose_judge_.result(); }
 
  private:
   // The controller's pose against the truth at a decision; after a kidnap, the recovery.
   void judge_pose(const localisation::PoseEstimate& e, int64_t now) {
     const sim::Truth& t = body_->truth();
-    const double err =
-        std::hypot(e.x_m - t.body.translation().x(), e.y_m - t.body.translation().y());
-    const double heading_err = std::fabs(std::remainder(e.heading_rad - t.heading_rad, 2 * M_PI));
-    loc_err_.push_back(err);
-    loc_heading_err_.push_back(heading_err);
-    const double kidnapped_at = body_->result().kidnapped_at_s;
-    if (kidnapped_at >= 0 && loc_.recovery_s < 0 && err < 0.3 && heading_err < 15 * M_PI / 180)
-      loc_.recovery_s = static_cast<double>(now) * 1e-6 - kidnapped_at;
+    pose_judge_.judge(e.x_m, e.y_m, e.heading_rad,
+                      {t.body.translation().x(), t.body.translation().y(), t.heading_rad},
+                      body_->result().kidnapped_at_s, now);
   }
 
   // The block task's shot: in the own goal (the field is symmetric: the opponent goal's test
@@ -262,11 +242,37 @@ class LockstepDriver {
   double ball_robot_min_m_ = -1;  // intercept: the ball's closest approach to the body
   double ball_target_min_m_ = -1;
   int64_t nonfinite_targets_ = 0;
-  std::vector<double> loc_err_, loc_heading_err_;
-  RunResult::Localisation loc_;
+  PoseJudge pose_judge_;
 };
 
 }  // namespace
+
+void PoseJudge::judge(double x_m, double y_m, double heading_rad, const sim::RobotPose2D& truth,
+                      double kidnapped_at_s, int64_t now) {
+  const double err = std::hypot(x_m - truth.x_m, y_m - truth.y_m);
+  const double heading_err = std::fabs(std::remainder(heading_rad - truth.heading_rad, 2 * M_PI));
+  err_m_.push_back(err);
+  heading_err_rad_.push_back(heading_err);
+  if (kidnapped_at_s >= 0 && recovery_s_ < 0 && err < 0.3 && heading_err < 15 * M_PI / 180)
+    recovery_s_ = static_cast<double>(now) * 1e-6 - kidnapped_at_s;
+}
+
+RunResult::Localisation PoseJudge::result() const {
+  auto pick = [](std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+  };
+  RunResult::Localisation l;
+  l.samples = static_cast<int32_t>(err_m_.size());
+  l.median_m = pick(err_m_, 0.5);
+  l.p95_m = pick(err_m_, 0.95);
+  l.median_heading_rad = pick(heading_err_rad_, 0.5);
+  l.p95_heading_rad = pick(heading_err_rad_, 0.95);
+  l.recovery_s = recovery_s_;
+  return l;
+}
 
 RunResult run_lockstep(const scenario::Scenario& sc, const sim::RobotDescription& robot,
                        const RobotConfig& config, const behaviors::ApproachBall& approach,

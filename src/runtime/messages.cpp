@@ -139,10 +139,13 @@ behavior_t behavior_message(const RobotController& c, int32_t bad_messages) noex
   behavior_t m = to_message(r, bad_messages);
   m.command = static_cast<int8_t>(c.last_decided());  // the team's and the referee's say too
   m.tilt_trips = c.tilt_trips();
-  m.x_m = r.pose.x_m;
-  m.y_m = r.pose.y_m;
-  m.heading_rad = r.pose.heading_rad;
-  m.pose_sigma_m = r.pose.sigma_m;
+  m.pose_valid = c.attacker().localiser().enabled();
+  if (m.pose_valid) {
+    m.x_m = r.pose.x_m;
+    m.y_m = r.pose.y_m;
+    m.heading_rad = r.pose.heading_rad;
+    m.pose_sigma_m = r.pose.sigma_m;
+  }
   m.role = m.intention = -1;
   if (const behaviors::TeamPlayer* t = c.team()) {
     m.role = static_cast<int8_t>(t->role());

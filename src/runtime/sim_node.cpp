@@ -21,6 +21,7 @@ SimNodeDriver::SimNodeDriver(lcm_t* bus, LogPublisher& log, const scenario::Scen
     : bus_(bus),
       log_(log),
       task_(sc.task),
+      kidnap_at_s_(sc.faults.kidnap_at_s),
       out_faults_(sc.faults, sc.world.seed, 1),
       in_faults_(sc.faults, sc.world.seed, 2) {
   if (bus_) {
@@ -59,6 +60,12 @@ void SimNodeDriver::receive(const std::string& channel, const void* data, int si
       return;
     }
     ++counters_.decisions;
+    // The estimate against the truth last published (about 100 Hz: within 10 ms of it).
+    if (m.pose_valid && have_truth_) {
+      const double now_s = static_cast<double>(now_us_) * 1e-6;
+      pose_judge_.judge(m.x_m, m.y_m, m.heading_rad, truth_,
+                        kidnap_at_s_ >= 0 && now_s >= kidnap_at_s_ ? kidnap_at_s_ : -1.0, now_us_);
+    }
     counters_.controller_bad_messages = m.bad_messages;
     counters_.controller_stale_frames = m.stale_frames;
     counters_.controller_stale_vision = m.stale_vision;
@@ -117,6 +124,8 @@ TickTargets SimNodeDriver::targets(const joint_state_t& js, gait::JointArray& ta
 }
 
 void SimNodeDriver::truth(const truth_t& m) {
+  truth_ = {m.robot_x_m, m.robot_y_m, m.robot_heading_rad};
+  have_truth_ = true;
   send(channels::kTruth, m);
 }
 
@@ -155,6 +164,7 @@ RunResult run_sim_node(const scenario::Scenario& sc, const sim::RobotDescription
   counters = driver.counters();
   counters.paused_s = paused_s;
   RunResult res = body.finish(t0);
+  res.loc = driver.localisation();
   res.steps = static_cast<int32_t>(counters.decisions);
   judge(res, sc.task);
   return res;

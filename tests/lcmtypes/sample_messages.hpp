@@ -141,6 +141,7 @@ inline behavior_t sample_behavior() {
   m.bad_messages = 4;
   m.stale_frames = 5;
   m.tilt_trips = 6;
+  m.pose_valid = 1;
   m.x_m = -1.25;
   m.y_m = 0.5;
   m.heading_rad = 0.75;

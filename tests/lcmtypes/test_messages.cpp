@@ -138,6 +138,7 @@ void expect_same(const behavior_t& a, const behavior_t& b) {
   EXPECT_EQ(a.bad_messages, b.bad_messages);
   EXPECT_EQ(a.stale_frames, b.stale_frames);
   EXPECT_EQ(a.tilt_trips, b.tilt_trips);
+  EXPECT_EQ(a.pose_valid, b.pose_valid);
   EXPECT_EQ(a.x_m, b.x_m);
   EXPECT_EQ(a.y_m, b.y_m);
   EXPECT_EQ(a.heading_rad, b.heading_rad);

@@ -36,6 +36,12 @@ TEST(Distributed, SimAndRobotPlayTheAttackerScenarioOverUdpm) {
   EXPECT_GT(run.seen.approaching, 5);
   // From (-1950, -1120) mm the ball at (1000, 300) mm is 3.27 m away: at least 0.8 m closer.
   EXPECT_LT(s["final_dist_mm"].get<double>(), 3270 - 800);
+  // The simulator judges the robot's pose estimate from its behavior_t, as lockstep does
+  // (the paper's start in lockstep: about 120 mm).
+  EXPECT_GT(s["loc_samples"].get<int>(), 20);
+  EXPECT_LT(s["loc_median_error_mm"].get<double>(), 400);
+  std::printf("distributed robot: pose error median %.0f mm over %d decisions\n",
+              s["loc_median_error_mm"].get<double>(), s["loc_samples"].get<int>());
 }
 
 }  // namespace

@@ -160,6 +160,7 @@ inline ValidationError validate(const behavior_t& m) noexcept {
   if (m.nan_inputs < 0 || m.no_rule_fired < 0 || m.stale_vision < 0 || m.bad_messages < 0 ||
       m.stale_frames < 0 || m.tilt_trips < 0)
     return "behavior_t fault counters: expected >= 0";
+  if (!is_bool(m.pose_valid)) return "behavior_t.pose_valid: expected a boolean";
   if (!finite(m.x_m) || !finite(m.y_m) || !finite(m.heading_rad))
     return "behavior_t.x_m/y_m/heading_rad: expected finite values";
   if (!finite(m.pose_sigma_m) || m.pose_sigma_m < 0)

@@ -122,6 +122,22 @@ struct RunResult {
   double tick_p50_us = 0, tick_p99_us = 0, tick_max_us = 0;
 };
 
+/// The controller's pose estimate against the truth, once a decision, into
+/// RunResult::Localisation: both runtimes judge it (the distributed simulator from the
+/// estimate in behavior_t).
+class PoseJudge {
+ public:
+  /// The estimate (x, y, heading) at simulated time `now` against the truth then;
+  /// `kidnapped_at_s` < 0 if the robot has not been carried off (yet).
+  void judge(double x_m, double y_m, double heading_rad, const sim::RobotPose2D& truth,
+             double kidnapped_at_s, int64_t now);
+  RunResult::Localisation result() const;
+
+ private:
+  std::vector<double> err_m_, heading_err_rad_;
+  double recovery_s_ = -1;
+};
+
 /// Folds one physics step's ground truth into a run's result (heading, falls, goals, the
 /// first motion of 5 mm): the simulated body's (runtime/sim_body.hpp).
 void track_truth(RunResult& r, HeadingUnwrap& heading, const sim::Truth& t);

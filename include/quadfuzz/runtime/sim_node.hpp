@@ -4,7 +4,8 @@
 // receives (from quadfuzz-robot or `quadfuzz motion`): decoded and validated, then taken in
 // sequence (runtime/sequence_gate.hpp: a late or repeated one is ignored, a gap counted, a
 // restarted sender taken after 0.5 s without targets). behavior_t is counted as the
-// controller's decisions and its fault counters kept for the summary. The scenario's bus
+// controller's decisions, its fault counters kept for the summary and its pose estimate
+// judged against the truth (RunResult::loc, as lockstep's). The scenario's bus
 // faults (runtime/bus_faults.hpp) sit between the node and the bus in both directions, and
 // its simulator pause stops physics and messages for a while. Host side.
 #pragma once
@@ -18,6 +19,7 @@
 #include "quadfuzz/gait/gait_params.hpp"
 #include "quadfuzz/gait/types.hpp"
 #include "quadfuzz/runtime/bus_faults.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/sequence_gate.hpp"
 #include "quadfuzz/runtime/sim_body.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
@@ -55,6 +57,8 @@ class SimNodeDriver {
   /// the delayed messages whose time has come.
   void drain();
   SimNodeCounters counters() const;
+  /// The controller's pose estimates (its behavior_t) against the truth.
+  RunResult::Localisation localisation() const { return pose_judge_.result(); }
 
   /// The sequence gate's silence after which a sender is taken as restarted, us.
   static constexpr int64_t kTargetsTimeoutUs = 500'000;
@@ -70,6 +74,7 @@ class SimNodeDriver {
   lcm_t* bus_;
   LogPublisher& log_;
   const scenario::TaskSpec& task_;
+  double kidnap_at_s_;  // the scenario's kidnap, s (< 0: none)
   BusFaults out_faults_, in_faults_;
   SequenceGate gate_{kTargetsTimeoutUs};
   lcm_subscription_t* targets_sub_ = nullptr;
@@ -79,6 +84,9 @@ class SimNodeDriver {
   gait::JointArray latest_{};
   std::vector<unsigned char> buf_;
   SimNodeCounters counters_;
+  sim::RobotPose2D truth_;  // the last truth published
+  bool have_truth_ = false;
+  PoseJudge pose_judge_;
 };
 
 /// Runs the node for the scenario's time (or until an attacking robot scores), paced in real
