@@ -86,6 +86,14 @@ void GameController::throw_in(const sim::World& w) {
   changed_ = true;
 }
 
+bool GameController::clear_for(size_t i, const Eigen::Vector2d& p,
+                               const Eigen::Vector2d& ball) const {
+  if ((p - ball).norm() < kBallClearM) return false;
+  for (size_t j = 0; j < team_of_.size(); ++j)
+    if (j != i && (truths_[j].body.translation().head<2>() - p).norm() < kRobotClearM) return false;
+  return true;
+}
+
 // A robot whose body is behind a goal line between the goal's walls cannot turn there, and
 // the paper's attacker has no way out (robots sat in a goal for over a minute): after
 // in_goal_s the referee takes it out, 0.5 m in front of the line, facing the field, clear of
@@ -111,15 +119,11 @@ void GameController::take_out_of_goals(sim::World& w, int64_t now) {
         Eigen::Vector2d(x, y), Eigen::Vector2d(x, y + 0.45), Eigen::Vector2d(x, y - 0.45),
         Eigen::Vector2d(x - side * 0.45, y), Eigen::Vector2d(x, y + (y > 0 ? -0.9 : 0.9))};
     Eigen::Vector2d place = tries[0];
-    for (const Eigen::Vector2d& p : tries) {
-      bool clear = (p - ball).norm() >= 0.35;
-      for (size_t j = 0; j < team_of_.size() && clear; ++j)
-        clear = j == i || (truths_[j].body.translation().head<2>() - p).norm() >= 0.3;
-      if (clear) {
+    for (const Eigen::Vector2d& p : tries)
+      if (clear_for(i, p, ball)) {
         place = p;
         break;
       }
-    }
     w.stand_robot(static_cast<int>(i), {place.x(), place.y(), side > 0 ? M_PI : 0.0}, stance_);
     truths_[i] = w.truth(static_cast<int>(i));
     in_goal_since_[i] = -1;
@@ -137,7 +141,6 @@ void GameController::take_out_of_goals(sim::World& w, int64_t now) {
 // robots (0.3 m), inside the lines.
 void GameController::part_stuck_robots(sim::World& w, int64_t now) {
   constexpr double kNearRobotM = 0.25, kOverBallM = 0.15, kPartM = 0.3;
-  constexpr double kBallClearM = 0.35, kRobotClearM = 0.3;
   constexpr double kMovedM = 0.1, kTurnedRad = 15 * M_PI / 180;
   if (spec_.stuck_s <= 0) return;
   const Eigen::Vector2d ball = w.truth().ball.head<2>();
@@ -188,10 +191,7 @@ void GameController::part_stuck_robots(sim::World& w, int64_t now) {
       const Eigen::Vector2d dir = Eigen::Rotation2Dd(turn) * away;
       const Eigen::Vector2d p(std::clamp(at.x() + part * dir.x(), -hx, hx),
                               std::clamp(at.y() + part * dir.y(), -hy, hy));
-      bool clear = (p - ball).norm() >= kBallClearM;
-      for (size_t j = 0; j < team_of_.size() && clear; ++j)
-        clear = j == i || (truths_[j].body.translation().head<2>() - p).norm() >= kRobotClearM;
-      if (clear) {
+      if (clear_for(i, p, ball)) {
         place = p;
         break;
       }
@@ -215,9 +215,8 @@ void GameController::after_step(sim::World& w) {
     changed_ = true;
   }
   // Falls: a robot down for fallen_s is stood up where it lies, facing as it did -- but not
-  // over the ball: within kClearM of it, it is moved out to kClearM along the line from the
-  // ball (stood over the ball it rested on it, its paws off the ground, for 50 s).
-  constexpr double kClearM = 0.35;
+  // over the ball: within kBallClearM of it, it is moved out to kBallClearM along the line
+  // from the ball (stood over the ball it rested on it, its paws off the ground, for 50 s).
   // Every robot's truth once a step (falls and goals read it), again only for one moved.
   truths_.resize(team_of_.size());
   for (size_t i = 0; i < team_of_.size(); ++i)
@@ -234,10 +233,10 @@ void GameController::after_step(sim::World& w) {
         static_cast<double>(now - fallen_since_[i]) >= spec_.fallen_s * 1e6) {
       Eigen::Vector2d at = t.body.translation().head<2>();
       const Eigen::Vector2d ball = t.ball.head<2>();
-      if ((at - ball).norm() < kClearM) {
+      if ((at - ball).norm() < kBallClearM) {
         const Eigen::Vector2d away =
             (at - ball).norm() > 1e-6 ? (at - ball).normalized() : Eigen::Vector2d(-1, 0);
-        at = ball + kClearM * away;
+        at = ball + kBallClearM * away;
       }
       w.stand_robot(static_cast<int>(i), {at.x(), at.y(), t.heading_rad}, stance_);
       truths_[i] = w.truth(static_cast<int>(i));

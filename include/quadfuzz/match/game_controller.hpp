@@ -66,6 +66,10 @@ class GameController {
   void throw_in(const sim::World& w);
   void take_out_of_goals(sim::World& w, int64_t now);
   void part_stuck_robots(sim::World& w, int64_t now);
+  /// Whether robot i can be put at `p`: kBallClearM from the ball, kRobotClearM from every
+  /// other robot (this step's truths).
+  bool clear_for(size_t i, const Eigen::Vector2d& p, const Eigen::Vector2d& ball) const;
+  static constexpr double kBallClearM = 0.35, kRobotClearM = 0.3;
 
   MatchSpec spec_;
   sim::FieldSpec field_;
