@@ -101,21 +101,6 @@ nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r
           {"overruns", r.overruns}};
 }
 
-match::MatchResult run_distributed(const MatchOptions& o, const match::MatchSpec& m,
-                                   const sim::RobotDescription& robot, const gait::GaitParams& gait,
-                                   const match::MatchOptions& mo) {
-  lcm_t* bus = lcm_create(o.lcm_url.c_str());
-  if (!bus) {
-    std::cerr << "quadfuzz match: cannot open LCM at '" << o.lcm_url
-              << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
-    throw CLI::RuntimeError(2);
-  }
-  std::unique_ptr<lcm_t, decltype(&lcm_destroy)> owner(bus, &lcm_destroy);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  return match::run_match_node(m, robot, gait, bus, mo, &g_stop);
-}
-
 void run(const MatchOptions& o) {
   const char* program = "quadfuzz match";
   match::MatchLoad load = match::load_match(o.scenario, default_model());
@@ -138,10 +123,17 @@ void run(const MatchOptions& o) {
   match::MatchOptions mo;
   mo.log_path = o.log;
   mo.paths_path = o.paths;
+  // The distributed mode's bus, opened before the run (an unopenable one is a set-up error).
+  LcmBus bus(nullptr, &lcm_destroy);
+  if (!o.lcm_url.empty()) {
+    bus = open_lcm_or_exit(program, o.lcm_url);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+  }
   match::MatchResult r;
   try {
-    r = o.lcm_url.empty() ? match::run_match(m, robot, cfg, flc, mo)
-                          : run_distributed(o, m, robot, cfg.motion.gait, mo);
+    r = bus ? match::run_match_node(m, robot, cfg.motion.gait, bus.get(), mo, &g_stop)
+            : match::run_match(m, robot, cfg, flc, mo);
   } catch (const std::runtime_error& e) {
     std::cerr << program << ": " << e.what() << "\n";
     throw CLI::RuntimeError(3);

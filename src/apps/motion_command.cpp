@@ -82,11 +82,7 @@ void add_motion_command(CLI::App& app) {
       throw CLI::RuntimeError(2);
     }
     runtime::LcmMotionTransport transport(o->url);
-    if (!transport.good()) {
-      std::cerr << "quadfuzz motion: cannot open LCM at '" << o->url
-                << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
-      throw CLI::RuntimeError(2);
-    }
+    if (!transport.good()) cannot_open_lcm_and_exit("quadfuzz motion", o->url);
     auto node = std::make_unique<runtime::MotionNode>(cfg);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);

@@ -178,11 +178,7 @@ int main(int argc, char** argv) {
     }
 #endif
     runtime::LcmRobotTransport transport(url, channels);
-    if (!transport.good()) {
-      std::cerr << "quadfuzz-robot: cannot open LCM at '" << url
-                << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
-      return 2;
-    }
+    if (!transport.good()) apps::cannot_open_lcm_and_exit("quadfuzz-robot", url);
     auto ctl = std::make_unique<runtime::RobotController>(cfg, approach);
     ctl->set_team(team_layer.get());
     int32_t game_states = 0;

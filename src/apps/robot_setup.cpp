@@ -15,6 +15,11 @@ void fail_and_exit(const std::string& program, const std::vector<std::string>& e
   throw CLI::RuntimeError(2);
 }
 
+void cannot_open_lcm_and_exit(const std::string& program, const std::string& url) {
+  fail_and_exit(program, {"cannot open LCM at '" + url +
+                          "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)"});
+}
+
 behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll) {
   auto r = fuzzy::read_fll_file(fll);
   if (!r.spec) fail_and_exit(program, r.errors);

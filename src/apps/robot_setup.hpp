@@ -38,6 +38,10 @@ runtime::RobotConfig robot_config_or_exit(const std::string& program, behaviors:
 
 /// The --config option every program that runs the controller has.
 void add_robot_config_option(CLI::App& app, std::string& path);
+/// Prints "<program>: cannot open LCM at 'URL' (no multicast route? ...)" and throws
+/// CLI::RuntimeError(2).
+[[noreturn]] void cannot_open_lcm_and_exit(const std::string& program, const std::string& url);
+
 /// The --gait option of every program that walks.
 void add_gait_option(CLI::App& app, std::string& path);
 

@@ -115,4 +115,10 @@ nlohmann::json localisation_json(const runtime::RunResult& r) {
           {"loc_recovery_s", r.loc.recovery_s}};
 }
 
+LcmBus open_lcm_or_exit(const std::string& program, const std::string& url) {
+  lcm_t* bus = lcm_create(url.c_str());
+  if (!bus) cannot_open_lcm_and_exit(program, url);
+  return LcmBus(bus, &lcm_destroy);
+}
+
 }  // namespace quadfuzz::apps

@@ -4,6 +4,8 @@
 // expected) and end the program with exit status 2.
 #pragma once
 
+#include <lcm/lcm.h>
+
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -67,5 +69,10 @@ void print_progress_bar(const learning::GenerationRow& row, double seconds_left)
 /// loc_samples, loc_median_error_mm, loc_p95_error_mm, loc_median_heading_error_deg,
 /// loc_p95_heading_error_deg, kidnapped_at_s, loc_recovery_s.
 nlohmann::json localisation_json(const runtime::RunResult& r);
+
+/// An LCM bus of the program's own, destroyed with the handle; one that cannot be opened
+/// ends the program (cannot_open_lcm_and_exit).
+using LcmBus = std::unique_ptr<lcm_t, void (*)(lcm_t*)>;
+LcmBus open_lcm_or_exit(const std::string& program, const std::string& url);
 
 }  // namespace quadfuzz::apps

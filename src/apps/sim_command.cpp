@@ -106,14 +106,8 @@ scenario::Scenario scenario_for(const SimOptions& o, bool fixed) {
 runtime::RunResult run_distributed(const SimOptions& o, const scenario::Scenario& sc,
                                    const sim::RobotDescription& robot, const gait::GaitParams& gait,
                                    runtime::SimNodeCounters& node) {
-  lcm_t* bus = lcm_create(o.lcm_url.c_str());
-  if (!bus) {
-    std::cerr << "quadfuzz sim: cannot open LCM at '" << o.lcm_url
-              << "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)\n";
-    throw CLI::RuntimeError(2);
-  }
-  std::unique_ptr<lcm_t, decltype(&lcm_destroy)> owner(bus, &lcm_destroy);
-  return runtime::run_sim_node(sc, robot, gait, bus, o.log, node);
+  const LcmBus bus = open_lcm_or_exit("quadfuzz sim", o.lcm_url);
+  return runtime::run_sim_node(sc, robot, gait, bus.get(), o.log, node);
 }
 
 // This process's resident memory, KiB (Linux: /proc/self/statm); -1 if unknown.

@@ -152,6 +152,9 @@ qf_hostile(sim_distributed_block "block.toml: task.kind: \"block\" runs in locks
            "${sim_cmd};--scenario;${PROJECT_SOURCE_DIR}/config/block.toml;--lcm-url;memq://")
 qf_hostile(robot_intercept "intercept.toml: task.kind: \"intercept\" is not in the distributed mode yet (the distributed simulator does not judge it yet)"
            "$<TARGET_FILE:quadfuzz-robot>;--scenario;${PROJECT_SOURCE_DIR}/config/intercept.toml;--lcm-url;memq://;--seconds;1")
+# A distributed match on a bus that cannot be opened: a set-up error (exit 2), named.
+qf_hostile(match_bad_lcm_url "quadfuzz match: cannot open LCM at 'bogus://x'"
+           "$<TARGET_FILE:quadfuzz>;match;--scenario;${PROJECT_SOURCE_DIR}/config/match_2v2.toml;--lcm-url;bogus://x")
 # A robot program for a number its match's team does not have.
 qf_hostile(robot_match_no_such_number "match_2v2.toml: red.robots: has no number 3 (--number)"
            "$<TARGET_FILE:quadfuzz-robot>;--match;${PROJECT_SOURCE_DIR}/config/match_2v2.toml;--team;red;--number;3;--lcm-url;memq://;--seconds;1")
