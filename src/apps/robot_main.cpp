@@ -181,7 +181,6 @@ int main(int argc, char** argv) {
     if (!transport.good()) apps::cannot_open_lcm_and_exit("quadfuzz-robot", url);
     auto ctl = std::make_unique<runtime::RobotController>(cfg, approach);
     ctl->set_team(team_layer.get());
-    int32_t game_states = 0;
     std::array<int32_t, 6> refused{};  // team messages by behaviors::Rejection
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -205,7 +204,6 @@ int main(int argc, char** argv) {
             if (transport.poll_game_state(gs) && referee->hear(gs, place))
               ctl->restart(place.x_m, place.y_m, place.heading_rad, in.utime);
             in.stand = referee->stand();
-            game_states = referee->messages();
           }
 #endif
           behaviors::TeamMessage heard;
@@ -228,6 +226,10 @@ int main(int argc, char** argv) {
         },
         g_stop, max_ticks);
     transport.stop();
+    int32_t game_states = 0;  // heard from the game controller (a match's)
+#ifdef QF_ROBOT_READS_SCENARIOS
+    if (referee) game_states = referee->messages();
+#endif
     const nlohmann::json j = summary(loop.stats(), *ctl, transport, game_states, refused);
     std::cout << j.dump(2) << "\n";
     return 0;
