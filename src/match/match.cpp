@@ -18,6 +18,7 @@
 #include "quadfuzz/lcmtypes/validate.hpp"
 #include "quadfuzz/match/game_controller.hpp"
 #include "quadfuzz/runtime/fixed_rate_loop.hpp"
+#include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/messages.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
 #include "quadfuzz/sim/camera.hpp"
@@ -280,7 +281,7 @@ struct Player {
   int64_t anchor_utime = 0;
   double last_x = 0, last_y = 0;
   std::string truth_channel, team_channel;
-  std::vector<double> loc_err_m;
+  runtime::PoseJudge pose_judge;  // its estimates against the truth, team frame
   // From its last decision (behavior_t): the team layer's role and intention, the FSM's
   // state, the command it decided, the tilt guard's trips, its team layer's counters.
   behavior_t last = [] {
@@ -510,9 +511,11 @@ void Play::decisions(int64_t t) {
       if (b->role >= 0) p.role = static_cast<behaviors::Role>(b->role);
       if (b->intention >= 0) p.intention = static_cast<behaviors::Intention>(b->intention);
       if (!b->pose_valid) continue;
-      const sim::Vec3 truth =
-          to_team(p.team, sim::Vec3(world_.truth(static_cast<int>(i)).body.translation()));
-      p.loc_err_m.push_back(std::hypot(b->x_m - truth.x(), b->y_m - truth.y()));
+      const sim::Truth t = world_.truth(static_cast<int>(i));
+      const sim::RobotPose2D truth = to_team(
+          p.team,
+          sim::RobotPose2D{t.body.translation().x(), t.body.translation().y(), t.heading_rad});
+      p.pose_judge.judge(b->x_m, b->y_m, b->heading_rad, truth, -1, t.utime);
     }
   robots_.sent(t, [&](int from, const team_t& m) {
     log_.publish(ps_[static_cast<size_t>(from)].team_channel.c_str(), m);
@@ -631,11 +634,7 @@ MatchResult Play::finish(std::chrono::steady_clock::time_point started) {
     f.falls = game_->falls_of(static_cast<int>(i));
     f.goal_removals = game_->goal_removals_of(static_cast<int>(i));
     f.partings = game_->partings_of(static_cast<int>(i));
-    std::vector<double> e = p.loc_err_m;
-    if (!e.empty()) {
-      std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
-      f.loc_median_m = e[e.size() / 2];
-    }
+    f.loc_median_m = p.pose_judge.result().median_m;
     res.robots.push_back(f);
   }
   res.wall_time_s =
