@@ -51,13 +51,17 @@ LcmRobotTransport::~LcmRobotTransport() {
   if (lcm_) lcm_destroy(lcm_);
 }
 
+template <class Msg>
+bool LcmRobotTransport::decode(const lcm_recv_buf_t* rbuf, Msg& m) noexcept {
+  if (msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) return true;
+  bad_.fetch_add(1, std::memory_order_relaxed);  // refused by decoding or validation
+  return false;
+}
+
 void LcmRobotTransport::on_vision(const lcm_recv_buf_t* rbuf, const char*, void* self) {
   auto* t = static_cast<LcmRobotTransport*>(self);
   vision_t m{};
-  if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
-    t->bad_.fetch_add(1, std::memory_order_relaxed);
-    return;
-  }
+  if (!t->decode(rbuf, m)) return;
   t->frames_.fetch_add(1, std::memory_order_relaxed);
   t->vision_.write(from_message(m));
 }
@@ -65,10 +69,7 @@ void LcmRobotTransport::on_vision(const lcm_recv_buf_t* rbuf, const char*, void*
 void LcmRobotTransport::on_joint_state(const lcm_recv_buf_t* rbuf, const char*, void* self) {
   auto* t = static_cast<LcmRobotTransport*>(self);
   joint_state_t m{};
-  if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
-    t->bad_.fetch_add(1, std::memory_order_relaxed);
-    return;
-  }
+  if (!t->decode(rbuf, m)) return;
   // Late or repeated: keep the newer; more than 1 s back is a restarted simulator.
   const int64_t back = t->last_joint_state_utime_ - m.utime;
   if (back >= 0 && back < 1'000'000) return;
@@ -79,10 +80,7 @@ void LcmRobotTransport::on_joint_state(const lcm_recv_buf_t* rbuf, const char*, 
 void LcmRobotTransport::on_team(const lcm_recv_buf_t* rbuf, const char*, void* self) {
   auto* t = static_cast<LcmRobotTransport*>(self);
   team_t m{};
-  if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
-    t->bad_.fetch_add(1, std::memory_order_relaxed);
-    return;
-  }
+  if (!t->decode(rbuf, m)) return;
   // The team model judges the sender (team, number, sequence) and counts what it refuses.
   if (!t->team_in_.push(from_message(m))) t->team_dropped_.fetch_add(1, std::memory_order_relaxed);
 }
@@ -90,10 +88,7 @@ void LcmRobotTransport::on_team(const lcm_recv_buf_t* rbuf, const char*, void* s
 void LcmRobotTransport::on_game_state(const lcm_recv_buf_t* rbuf, const char*, void* self) {
   auto* t = static_cast<LcmRobotTransport*>(self);
   game_state_t m{};
-  if (!msg::decode(rbuf->data, static_cast<int>(rbuf->data_size), m)) {
-    t->bad_.fetch_add(1, std::memory_order_relaxed);
-    return;
-  }
+  if (!t->decode(rbuf, m)) return;
   t->game_state_.write(m);
 }
 

@@ -74,6 +74,9 @@ class LcmRobotTransport {
   static void on_joint_state(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
   static void on_team(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
   static void on_game_state(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
+  /// Decodes and validates a received message; false (counted in bad_messages) if refused.
+  template <class Msg>
+  bool decode(const lcm_recv_buf_t* rbuf, Msg& m) noexcept;
   void io_loop();
   template <class Msg>
   void publish(const std::string& channel, const Msg& m);
