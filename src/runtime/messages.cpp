@@ -28,6 +28,10 @@ behaviors::VisionFrame from_message(const vision_t& m) noexcept {
     const robot_seen_t& r = m.robots[i];
     v.robots[static_cast<size_t>(i)] = {r.team, {r.bearing_rad, r.elevation_rad}, r.size_px};
   }
+  v.num_line_points = std::clamp<int>(m.num_line_points, 0, behaviors::VisionFrame::kMaxLinePoints);
+  for (int i = 0; i < v.num_line_points; ++i)
+    v.line_points[static_cast<size_t>(i)] = {m.line_points[i].bearing_rad,
+                                             m.line_points[i].elevation_rad};
   return v;
 }
 
@@ -102,6 +106,12 @@ vision_t to_message(const behaviors::VisionFrame& v) noexcept {
     const behaviors::RobotSighting& r = v.robots[static_cast<size_t>(i)];
     m.robots[i] = {r.team, r.direction.bearing_rad, r.direction.elevation_rad, r.size_px};
   }
+  static_assert(behaviors::VisionFrame::kMaxLinePoints == vision_t::MAX_LINE_POINTS);
+  m.num_line_points = static_cast<int8_t>(
+      std::clamp(v.num_line_points, 0, static_cast<int>(vision_t::MAX_LINE_POINTS)));
+  for (int i = 0; i < m.num_line_points; ++i)
+    m.line_points[i] = {v.line_points[static_cast<size_t>(i)].bearing_rad,
+                        v.line_points[static_cast<size_t>(i)].elevation_rad};
   return m;
 }
 

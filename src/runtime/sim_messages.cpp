@@ -42,6 +42,11 @@ behaviors::VisionFrame vision_frame(const sim::VisionReading& v, const behaviors
     const sim::RobotReading& r = v.robots[static_cast<size_t>(i)];
     f.robots[static_cast<size_t>(i)] = {r.team, {r.bearing_rad, r.elevation_rad}, r.size_px};
   }
+  static_assert(sim::VisionReading::kMaxLinePoints == behaviors::VisionFrame::kMaxLinePoints);
+  f.num_line_points = v.num_line_points;
+  for (int i = 0; i < v.num_line_points; ++i)
+    f.line_points[static_cast<size_t>(i)] = {v.line_points[static_cast<size_t>(i)].bearing_rad,
+                                             v.line_points[static_cast<size_t>(i)].elevation_rad};
   return f;
 }
 

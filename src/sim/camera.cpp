@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace quadfuzz::sim {
 namespace {
@@ -73,6 +74,107 @@ void add_robots(const CameraSpec& cam, const Pose& camera, const FieldSpec& fiel
     const Vec3 c = camera.inverse() * centre;
     r.robots[static_cast<size_t>(r.num_robots++)] = {o.team, d.bearing, d.elevation,
                                                      cam.focal_px * 2 * o.radius_m / c.x()};
+  }
+}
+
+// Where the camera-frame ray (bearing b, elevation e) meets the ground, if it points below
+// the horizon.
+std::optional<Vec3> ground_hit(const Pose& cam, double b, double e) {
+  const Vec3 d =
+      cam.linear() * Vec3(std::cos(e) * std::cos(b), std::cos(e) * std::sin(b), std::sin(e));
+  if (d.z() >= -1e-9) return std::nullopt;
+  return Vec3(cam.translation() - cam.translation().z() / d.z() * d);
+}
+
+double ground_range(const Pose& cam, const Vec3& p) {
+  return (p - cam.translation()).head<2>().norm();
+}
+
+// Where the ground segment a -> b crosses the segment s (at most once), as a share of a -> b.
+std::optional<double> crossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                               const LineSegment& s) {
+  const Eigen::Vector2d p(s.x0, s.y0), q(s.x1, s.y1), r = b - a, u = q - p;
+  const double den = r.x() * u.y() - r.y() * u.x();
+  if (std::fabs(den) < 1e-12) return std::nullopt;
+  const Eigen::Vector2d w = p - a;
+  const double t = (w.x() * u.y() - w.y() * u.x()) / den, v = (w.x() * r.y() - w.y() * r.x()) / den;
+  if (t < 0 || t > 1 || v < 0 || v > 1) return std::nullopt;
+  return t;
+}
+
+// The white lines' points: per scan column, the ground trace the column sees (a straight
+// segment: the column's rays lie in one plane through the camera), crossed with every line
+// and the centre circle; a crossing counts while the line is min_line_px thick along the
+// column, in view and hidden by no post or robot. The nearest two per column, nearer first.
+void add_line_points(const CameraSpec& cam, const Pose& camera, const FieldSpec& field,
+                     std::span<const RobotObstacle> robots, VisionReading& r) {
+  const int columns = std::clamp(cam.line_columns, 0, CameraSpec::kMaxLineColumns);
+  const auto segments = field.line_segments();
+  for (int k = 0; k < columns; ++k) {
+    const double b = (-0.5 + (k + 0.5) / columns) * cam.hfov_rad;
+    const auto near = ground_hit(camera, b, -cam.vfov_rad / 2);
+    if (!near || ground_range(camera, *near) > cam.max_line_range_m) continue;
+    // The far end: the top of the column, or where the trace reaches the range limit.
+    double lo = -cam.vfov_rad / 2, hi = cam.vfov_rad / 2;
+    auto far = ground_hit(camera, b, hi);
+    if (!far || ground_range(camera, *far) > cam.max_line_range_m) {
+      for (int it = 0; it < 40; ++it) {
+        const double mid = (lo + hi) / 2;
+        const auto g = ground_hit(camera, b, mid);
+        if (g && ground_range(camera, *g) <= cam.max_line_range_m)
+          lo = mid;
+        else
+          hi = mid;
+      }
+      far = ground_hit(camera, b, lo);
+    }
+    if (!far) continue;
+    const Eigen::Vector2d a = near->head<2>(), e = far->head<2>(), t = e - a;
+    const double len = t.norm();
+    if (len < 1e-6) continue;
+    const Eigen::Vector2d along = t / len;
+    std::array<std::pair<double, Eigen::Vector2d>, 8> hits{};  // (share of the trace, tangent)
+    int n = 0;
+    for (const LineSegment& s : segments)
+      if (const auto c = crossing(a, e, s); c && n < 8)
+        hits[static_cast<size_t>(n++)] = {*c,
+                                          Eigen::Vector2d(s.x1 - s.x0, s.y1 - s.y0).normalized()};
+    // The centre circle: |a + t s| = radius.
+    const double rc = field.centre_circle_radius_m, qa = t.squaredNorm(), qb = 2 * a.dot(t),
+                 qc = a.squaredNorm() - rc * rc, disc = qb * qb - 4 * qa * qc;
+    if (rc > 0 && disc > 0)
+      for (double sign : {-1.0, 1.0}) {
+        const double s = (-qb + sign * std::sqrt(disc)) / (2 * qa);
+        if (s >= 0 && s <= 1 && n < 8) {
+          const Eigen::Vector2d p = a + s * t;
+          hits[static_cast<size_t>(n++)] = {s, Eigen::Vector2d(-p.y(), p.x()).normalized()};
+        }
+      }
+    for (int i = 1; i < n; ++i)  // nearest first (a few hits: insertion)
+      for (int j = i;
+           j > 0 && hits[static_cast<size_t>(j)].first < hits[static_cast<size_t>(j - 1)].first;
+           --j)
+        std::swap(hits[static_cast<size_t>(j)], hits[static_cast<size_t>(j - 1)]);
+    int kept = 0;
+    for (int i = 0; i < n && kept < 2 && r.num_line_points < VisionReading::kMaxLinePoints; ++i) {
+      const Eigen::Vector2d p = a + hits[static_cast<size_t>(i)].first * t;
+      const Eigen::Vector2d& tangent = hits[static_cast<size_t>(i)].second;
+      const double sin_cross = std::fabs(along.x() * tangent.y() - along.y() * tangent.x());
+      if (sin_cross < 0.1) continue;  // the column runs along the line: no crossing to find
+      // The painted strip's two edges along the column, and how far apart they look.
+      const double half = field.line_width_m / 2 / sin_cross;
+      const Direction d0 =
+          direction(camera, Vec3(p.x() - half * along.x(), p.y() - half * along.y(), 0));
+      const Direction d1 =
+          direction(camera, Vec3(p.x() + half * along.x(), p.y() + half * along.y(), 0));
+      const Vec3 g(p.x(), p.y(), 0);
+      const Direction d = direction(camera, g);
+      if (cam.focal_px * std::fabs(d1.elevation - d0.elevation) < cam.min_line_px ||
+          !in_view(cam, d) || blocked(camera.translation(), g, field, robots))
+        continue;
+      r.line_points[static_cast<size_t>(r.num_line_points++)] = {d.bearing, d.elevation};
+      ++kept;
+    }
   }
 }
 
@@ -153,6 +255,7 @@ VisionReading observe_exact(const CameraSpec& cam, const Pose& camera, const Vec
       add(LandmarkReading::Kind::kBeacon, b.top, b.bottom, d, size_px);
   }
   add_robots(cam, camera, field, robots, r);
+  add_line_points(cam, camera, field, robots, r);
   return r;
 }
 
@@ -210,6 +313,24 @@ VisionReading Camera::observe(const Pose& camera, const Vec3& ball, double ball_
       r.robots[static_cast<size_t>(i)] = {};
     r.num_robots = seen;
   }
+  // The field lines' points, from their own stream: noise, dropouts, and the odd false one.
+  int lines = 0;
+  for (int i = 0; i < VisionReading::kMaxLinePoints; ++i) {
+    const double drop = u01(line_rng_), eb = n01(line_rng_), ee = n01(line_rng_);
+    if (i >= r.num_line_points || drop < spec_.line_dropout) continue;
+    LinePointReading p = r.line_points[static_cast<size_t>(i)];
+    p.bearing_rad += spec_.line_sigma_rad * eb;
+    p.elevation_rad += spec_.line_sigma_rad * ee;
+    r.line_points[static_cast<size_t>(lines++)] = p;
+  }
+  const double false_line = u01(line_rng_), lb = u01(line_rng_), le = u01(line_rng_);
+  if (spec_.line_columns > 0 && false_line < spec_.line_false_rate &&
+      lines < VisionReading::kMaxLinePoints)
+    r.line_points[static_cast<size_t>(lines++)] = {(lb - 0.5) * spec_.hfov_rad,
+                                                   -le * spec_.vfov_rad / 2};
+  for (int i = lines; i < VisionReading::kMaxLinePoints; ++i)
+    r.line_points[static_cast<size_t>(i)] = {};
+  r.num_line_points = lines;
   return r;
 }
 

@@ -79,6 +79,22 @@ std::vector<Beacon> league_beacons(double x_m, double y_m) {
 
 }  // namespace
 
+std::array<LineSegment, FieldSpec::kNumLineSegments> FieldSpec::line_segments() const {
+  const double hx = length_m / 2, hy = width_m / 2, px = hx - penalty_depth_m,
+               py = penalty_width_m / 2;
+  return {{{hx, -hy, hx, hy},
+           {-hx, -hy, -hx, hy},
+           {-hx, hy, hx, hy},
+           {-hx, -hy, hx, -hy},
+           {0, -hy, 0, hy},
+           {px, -py, px, py},
+           {px, py, hx, py},
+           {px, -py, hx, -py},
+           {-px, -py, -px, py},
+           {-px, py, -hx, py},
+           {-px, -py, -hx, -py}}};
+}
+
 std::optional<FieldSpec> FieldSpec::preset_named(const std::string& name) {
   FieldSpec f;
   f.preset = name;
@@ -87,6 +103,8 @@ std::optional<FieldSpec> FieldSpec::preset_named(const std::string& name) {
     f.length_m = 4.2;
     f.width_m = 2.7;
     f.goal_width_m = 0.6;
+    f.penalty_depth_m = 0.45;
+    f.penalty_width_m = 1.0;
     f.walls = true;
     f.beacons = league_beacons(1.05, 1.5);
     return f;

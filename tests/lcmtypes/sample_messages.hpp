@@ -29,6 +29,9 @@ inline vision_t sample_vision() {
       landmark_t::GOAL, landmark_t::YELLOW, landmark_t::YELLOW, -0.5, -0.03125, 30.75};
   m.num_robots = 1;
   m.robots[0] = {robot_seen_t::BLUE, -0.375, 0.015625, 21.5};
+  m.num_line_points = 2;
+  m.line_points[0] = {-0.1875, -0.4375};
+  m.line_points[1] = {0.046875, -0.28125};
   return m;
 }
 

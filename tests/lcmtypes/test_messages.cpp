@@ -44,6 +44,11 @@ void expect_same(const vision_t& a, const vision_t& b) {
     EXPECT_EQ(a.robots[i].elevation_rad, b.robots[i].elevation_rad) << i;
     EXPECT_EQ(a.robots[i].size_px, b.robots[i].size_px) << i;
   }
+  EXPECT_EQ(a.num_line_points, b.num_line_points);
+  for (int i = 0; i < vision_t::MAX_LINE_POINTS; ++i) {
+    EXPECT_EQ(a.line_points[i].bearing_rad, b.line_points[i].bearing_rad) << i;
+    EXPECT_EQ(a.line_points[i].elevation_rad, b.line_points[i].elevation_rad) << i;
+  }
 }
 
 void expect_same(const team_t& a, const team_t& b) {
@@ -328,6 +333,20 @@ TEST(Validation, RejectsABadLandmarkNamingItsField) {
   EXPECT_NE(bad([](vision_t& m) { m.robots[0].size_px = -1; }).find("robots[].size_px"),
             std::string::npos);
   EXPECT_EQ(bad([](vision_t& m) { m.robots[2].bearing_rad = NAN; }), "");
+  // The field lines' points, likewise.
+  EXPECT_NE(bad([](vision_t& m) { m.num_line_points = 13; }).find("num_line_points"),
+            std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.num_line_points = -1; }).find("num_line_points"),
+            std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) {
+              m.line_points[1].elevation_rad = INFINITY;
+            }).find("line_points[].elevation_rad"),
+            std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) {
+              m.line_points[0].bearing_rad = NAN;
+            }).find("line_points[].bearing_rad"),
+            std::string::npos);
+  EXPECT_EQ(bad([](vision_t& m) { m.line_points[7].bearing_rad = NAN; }), "");
 }
 
 TEST(Validation, RejectsABadTeamOrGameMessageNamingItsField) {

@@ -2,6 +2,7 @@
 // frame, and noise statistics that match their parameters.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "quadfuzz/sim/camera.hpp"
@@ -191,6 +192,114 @@ TEST(Camera, LandmarkNoiseDropoutsAndFalseBeaconsMatchTheirParameters) {
   const double sd = std::sqrt(s2 / seen - (s / seen) * (s / seen));
   EXPECT_NEAR(sd, spec.landmark_bearing_sigma_rad,
               4 * spec.landmark_bearing_sigma_rad / std::sqrt(2.0 * seen));
+}
+
+// A camera 0.2 m up at (x, y) looking along yaw, pitched down by `down` rad.
+Pose camera_down(double x, double y, double yaw, double down) {
+  Pose p = camera_at(x, y, yaw);
+  p.linear() = p.linear() * Eigen::AngleAxisd(down, Vec3::UnitY()).toRotationMatrix();
+  return p;
+}
+
+// Where a camera-frame direction meets the ground, and how far that is from the nearest
+// painted line's middle.
+double off_line(const FieldSpec& f, const Pose& cam, const LinePointReading& p) {
+  const Vec3 d = cam.linear() * Vec3(std::cos(p.elevation_rad) * std::cos(p.bearing_rad),
+                                     std::cos(p.elevation_rad) * std::sin(p.bearing_rad),
+                                     std::sin(p.elevation_rad));
+  if (d.z() >= 0) return 1e9;
+  const Vec3 g = cam.translation() - cam.translation().z() / d.z() * d;
+  double best = std::fabs(g.head<2>().norm() - f.centre_circle_radius_m);
+  for (const LineSegment& s : f.line_segments()) {
+    const Eigen::Vector2d a(s.x0, s.y0), b(s.x1, s.y1), q = g.head<2>();
+    const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * (b - a) - q).norm());
+  }
+  return best;
+}
+
+TEST(Camera, SeesTheFieldLinesWhereTheyLie) {
+  const CameraSpec c;
+  const FieldSpec f;
+  // 0.5 m past the halfway line, looking back at it, 20 deg down: every column crosses it.
+  const Pose cam = camera_down(0.5, 0.6, M_PI, 20 * M_PI / 180);
+  const VisionReading r = observe_exact(c, cam, Vec3(9, 9, 0), kR, f);
+  EXPECT_GE(r.num_line_points, c.line_columns);
+  for (int i = 0; i < r.num_line_points; ++i)
+    EXPECT_LT(off_line(f, cam, r.line_points[static_cast<size_t>(i)]), 1e-6) << i;
+  // The centre circle too, seen from above it.
+  const Pose over = camera_down(0.45, 0, M_PI, 35 * M_PI / 180);
+  const VisionReading o = observe_exact(c, over, Vec3(9, 9, 0), kR, f);
+  int on_circle = 0;
+  for (int i = 0; i < o.num_line_points; ++i) {
+    EXPECT_LT(off_line(f, over, o.line_points[static_cast<size_t>(i)]), 1e-6) << i;
+    const LinePointReading& p = o.line_points[static_cast<size_t>(i)];
+    const Vec3 d = over.linear() * Vec3(std::cos(p.elevation_rad) * std::cos(p.bearing_rad),
+                                        std::cos(p.elevation_rad) * std::sin(p.bearing_rad),
+                                        std::sin(p.elevation_rad));
+    const Vec3 g = over.translation() - over.translation().z() / d.z() * d;
+    on_circle += std::fabs(g.head<2>().norm() - f.centre_circle_radius_m) < 1e-6;
+  }
+  EXPECT_GE(on_circle, 2);
+  // Looking up: no ground in view, no points. Beyond max_line_range_m: none either.
+  EXPECT_EQ(observe_exact(c, camera_down(0.5, 0.6, M_PI, -30 * M_PI / 180), Vec3(9, 9, 0), kR, f)
+                .num_line_points,
+            0);
+  CameraSpec near = c;
+  near.max_line_range_m = 0.3;
+  EXPECT_EQ(observe_exact(near, cam, Vec3(9, 9, 0), kR, f).num_line_points, 0);
+  // Off: none.
+  CameraSpec off = c;
+  off.line_columns = 0;
+  EXPECT_EQ(observe_exact(off, cam, Vec3(9, 9, 0), kR, f).num_line_points, 0);
+  // A robot standing on the line between hides the columns behind it.
+  const RobotObstacle robot[] = {{0.05, 0.6, 0, 0.1, 0.28}};
+  EXPECT_LT(observe_exact(c, cam, Vec3(9, 9, 0), kR, f, robot).num_line_points, r.num_line_points);
+}
+
+TEST(Camera, LinePointNoiseDropoutsAndFalsePointsMatchTheirParameters) {
+  const CameraSpec spec;
+  const FieldSpec f;
+  const Pose cam = camera_down(0.5, 0.6, M_PI, 20 * M_PI / 180);
+  const int exact = observe_exact(spec, cam, Vec3(9, 9, 0), kR, f).num_line_points;
+  const Pose sky = camera_down(0.5, 0.6, M_PI, -30 * M_PI / 180);  // sees no line
+  Camera a(spec, 5), b(spec, 5);
+  const int n = 4000;
+  int kept = 0, false_ones = 0;
+  double s = 0, s2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const VisionReading r = a.observe(cam, Vec3(9, 9, 0), kR, f, k);
+    for (int i = 0; i < r.num_line_points; ++i) {
+      const double e = off_line(f, cam, r.line_points[static_cast<size_t>(i)]);
+      if (e > 0.3) continue;  // a false point, mostly
+      ++kept;
+    }
+    false_ones += b.observe(sky, Vec3(9, 9, 0), kR, f, k).num_line_points;
+  }
+  EXPECT_NEAR(static_cast<double>(kept) / (n * exact), 1 - spec.line_dropout, 0.02);
+  EXPECT_NEAR(static_cast<double>(false_ones) / n, spec.line_false_rate,
+              4 * std::sqrt(spec.line_false_rate * (1 - spec.line_false_rate) / n));
+  // The noise on the angles: a point's elevation about its exact one (no false points, so
+  // that a frame with all its points is the exact frame's points in order).
+  CameraSpec clean = spec;
+  clean.line_false_rate = 0;
+  Camera c(clean, 9);
+  const VisionReading e = observe_exact(spec, cam, Vec3(9, 9, 0), kR, f);
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const VisionReading r = c.observe(cam, Vec3(9, 9, 0), kR, f, k);
+    if (r.num_line_points != e.num_line_points) continue;  // one dropped: pairs unknown
+    for (int i = 0; i < r.num_line_points; ++i) {
+      const double d = r.line_points[static_cast<size_t>(i)].elevation_rad -
+                       e.line_points[static_cast<size_t>(i)].elevation_rad;
+      s += d;
+      s2 += d * d;
+      ++m;
+    }
+  }
+  ASSERT_GT(m, 1000);
+  const double sd = std::sqrt(s2 / m - (s / m) * (s / m));
+  EXPECT_NEAR(sd, spec.line_sigma_rad, 4 * spec.line_sigma_rad / std::sqrt(2.0 * m));
 }
 
 TEST(Camera, TheSameSeedGivesTheSameReadings) {

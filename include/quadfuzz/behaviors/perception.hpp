@@ -56,6 +56,9 @@ struct VisionFrame {
   static constexpr int kMaxRobots = 4;
   std::array<RobotSighting, kMaxRobots> robots{};
   int num_robots = 0;
+  static constexpr int kMaxLinePoints = 12;             // points of the white field lines
+  std::array<Direction, kMaxLinePoints> line_points{};  // in the camera frame
+  int num_line_points = 0;
 };
 
 /// The body's motion over one interval, in the body frame at the interval's start.

@@ -94,6 +94,14 @@ inline ValidationError validate(const vision_t& m) noexcept {
     if (!finite(r.size_px) || r.size_px < 0)
       return "vision_t.robots[].size_px: expected finite >= 0 px";
   }
+  if (m.num_line_points < 0 || m.num_line_points > vision_t::MAX_LINE_POINTS)
+    return "vision_t.num_line_points: expected 0..12";
+  for (int i = 0; i < m.num_line_points; ++i) {
+    const line_point_t& p = m.line_points[i];
+    if (!angle(p.bearing_rad)) return "vision_t.line_points[].bearing_rad: expected a finite angle";
+    if (!angle(p.elevation_rad))
+      return "vision_t.line_points[].elevation_rad: expected a finite angle";
+  }
   return nullptr;
 }
 

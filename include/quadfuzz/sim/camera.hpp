@@ -34,6 +34,16 @@ struct CameraSpec {
   double landmark_bearing_sigma_rad = 0.02, landmark_px_sigma_rel = 0.08;
   double landmark_dropout = 0.1, landmark_false_rate = 0.01;
   double min_landmark_px = 3.0;
+  // The white field lines: line_columns scan columns spread evenly across the image (0: no
+  // line points), each reporting where it crosses a painted line -- at most two crossings,
+  // the nearest first -- while the line is at least min_line_px thick along the column and
+  // within max_line_range_m of the camera; Gaussian noise on both angles, each point missed
+  // with line_dropout, and per frame the chance of one false point (a white robot, a glint)
+  // anywhere in the image's lower half.
+  static constexpr int kMaxLineColumns = 6;
+  int line_columns = 6;
+  double line_sigma_rad = 0.01, line_dropout = 0.1, line_false_rate = 0.05;
+  double min_line_px = 1.5, max_line_range_m = 3.0;
 };
 
 /// A landmark in one frame (vision_t's landmark_t): a beacon by its two colours (top over
@@ -62,6 +72,12 @@ struct RobotObstacle {
   double radius_m = 0.1, height_m = 0.28;
 };
 
+/// A point of a white field line: the direction, in the camera frame, where a scan column
+/// crosses the line's middle.
+struct LinePointReading {
+  double bearing_rad = 0, elevation_rad = 0;
+};
+
 struct VisionReading {
   int64_t utime = 0;
   bool ball_seen = false;
@@ -74,6 +90,9 @@ struct VisionReading {
   static constexpr int kMaxRobots = 4;  // the nearest ones
   std::array<RobotReading, kMaxRobots> robots{};
   int num_robots = 0;
+  static constexpr int kMaxLinePoints = 2 * CameraSpec::kMaxLineColumns;
+  std::array<LinePointReading, kMaxLinePoints> line_points{};  // column by column
+  int num_line_points = 0;
 };
 
 /// What the camera would see without noise (the geometry alone). `robots`: the other robots
@@ -92,7 +111,8 @@ class Camera {
       : spec_(spec),
         rng_(seed),
         landmark_rng_(seed ^ 0x6a09e667f3bcc908ull),
-        robot_rng_(seed ^ 0xbb67ae8584caa73bull) {}
+        robot_rng_(seed ^ 0xbb67ae8584caa73bull),
+        line_rng_(seed ^ 0x3c6ef372fe94f82bull) {}
   VisionReading observe(const Pose& camera_in_field, const Vec3& ball, double ball_radius_m,
                         const FieldSpec& field, int64_t utime,
                         std::span<const RobotObstacle> robots = {});
@@ -107,6 +127,7 @@ class Camera {
   std::mt19937_64 rng_;
   std::mt19937_64 landmark_rng_;  // the landmarks' own: adding them left the ball's noise as it was
   std::mt19937_64 robot_rng_;     // the other robots' sightings' (drawn only in a match)
+  std::mt19937_64 line_rng_;  // the field lines' (adding them left every other stream as it was)
 };
 
 }  // namespace quadfuzz::sim

@@ -30,6 +30,11 @@ struct Beacon {
   double x_m = 0, y_m = 0;
 };
 
+/// A straight painted line on the pitch, along its middle, field frame, m.
+struct LineSegment {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 struct FieldSpec {
   std::string preset = "legged2005";
   double length_m = 5.4, width_m = 3.6;  // between the goal lines / the touch lines
@@ -44,6 +49,15 @@ struct FieldSpec {
                                  {Colour::kYellow, Colour::kPink, -1.35, 1.95}};
   double beacon_radius_m = 0.05, beacon_base_m = 0.2, beacon_band_m = 0.1;
   Colour opponent_goal = Colour::kSkyBlue, own_goal = Colour::kYellow;
+  // The white lines (what the camera reports as line points): the goal and touch lines, the
+  // halfway line, the centre circle and a penalty area before each goal (depth from the goal
+  // line, width across), line_width_m wide.
+  double penalty_depth_m = 0.65, penalty_width_m = 1.3, centre_circle_radius_m = 0.18;
+  double line_width_m = 0.025;
+  static constexpr int kNumLineSegments = 11;
+  /// The straight lines: two goal lines, two touch lines, the halfway line, and three sides
+  /// of each penalty area (the circle is centre_circle_radius_m about the centre spot).
+  std::array<LineSegment, kNumLineSegments> line_segments() const;
   /// legged2004 (about 4.2 x 2.7 m, walls, 0.6 m goals) or legged2005 (5.4 x 3.6 m, none).
   /// legged2005's four beacons stand 1350 mm either side of the halfway line on the
   /// carpet's edge (y = +-1950 mm); looking from the yellow goal (-x) to the sky-blue one,
