@@ -5,8 +5,39 @@
 
 namespace quadfuzz::behaviors {
 
+namespace {
+
+// The filter's table of distances to the lines is built only where it will be used.
+localisation::FilterParams filter_params(const LocaliserParams& p) noexcept {
+  localisation::FilterParams f = p.filter;
+  f.lines = f.lines && p.lines && p.enabled;
+  return f;
+}
+
+}  // namespace
+
 Localiser::Localiser(const LocaliserParams& p, const HeadGeometry& head, double focal_px) noexcept
-    : p_(p), head_(head), focal_px_(focal_px), filter_(p.field, p.filter) {}
+    : p_(p), head_(head), focal_px_(focal_px), filter_(p.field, filter_params(p)) {}
+
+bool Localiser::on_ground(const HeadAngles& head, const Direction& in_camera,
+                          localisation::LinePoint& out) const noexcept {
+  // The ray from the camera in the body frame, turned by the body's tilt into a frame level
+  // with the ground whose origin is on the ground below the body's centre.
+  const Direction d = camera_to_body(head, in_camera);
+  const Point3 c = camera_position(head_, head);
+  const double ce = std::cos(d.elevation_rad);
+  const double vx = ce * std::cos(d.bearing_rad), vy = ce * std::sin(d.bearing_rad),
+               vz = std::sin(d.elevation_rad);
+  const double ct = std::cos(p_.body_tilt_rad), st = std::sin(p_.body_tilt_rad);
+  const double gx = ct * vx + st * vz, gz = -st * vx + ct * vz;
+  const double cx = ct * c.x + st * c.z, cz = -st * c.x + ct * c.z + p_.body_height_m;
+  if (!(gz < -0.02) || !(cz > 0)) return false;  // at or above the horizon
+  const double s = cz / -gz;
+  const double x = cx + s * gx, y = c.y + s * vy;
+  if (!(std::hypot(x, y) <= p_.max_line_range_m)) return false;
+  out = {static_cast<float>(x), static_cast<float>(y)};
+  return true;
+}
 
 void Localiser::move(const Odometry& o) noexcept {
   if (!p_.enabled || !std::isfinite(o.dx_m) || !std::isfinite(o.dy_m) ||
@@ -65,9 +96,22 @@ void Localiser::observe(const VisionFrame& v) noexcept {
     obs[static_cast<size_t>(n++)] = {index, static_cast<float>(bearing),
                                      ranged ? static_cast<float>(std::hypot(px, py)) : 0.0f};
   }
-  if (n == 0) return;
+  std::array<localisation::LinePoint, VisionFrame::kMaxLinePoints> lines;
+  int k = 0;
+  const bool head_ok = std::isfinite(v.head.tilt_rad) && std::isfinite(v.head.pan_rad) &&
+                       std::isfinite(v.head.nod_rad);
+  for (int i = 0; p_.lines && i < v.num_line_points && i < VisionFrame::kMaxLinePoints; ++i) {
+    const Direction& d = v.line_points[static_cast<size_t>(i)];
+    if (!head_ok || !std::isfinite(d.bearing_rad) || !std::isfinite(d.elevation_rad)) {
+      ++counts_.rejected;
+      continue;
+    }
+    if (on_ground(v.head, d, lines[static_cast<size_t>(k)])) ++k;
+  }
+  counts_.line_points += k;
+  if (n == 0 && k == 0) return;
   ++counts_.frames;
-  counts_.used += filter_.update(obs.data(), n);
+  counts_.used += filter_.update(obs.data(), n, lines.data(), k);
 }
 
 localisation::PoseEstimate Localiser::pose() const noexcept {

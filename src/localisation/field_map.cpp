@@ -1,5 +1,8 @@
 #include "quadfuzz/localisation/field_map.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace quadfuzz::localisation {
 
 const char* to_string(Colour c) noexcept {
@@ -28,6 +31,32 @@ bool FieldMap::add(const Landmark& l) noexcept {
   return true;
 }
 
+void FieldMap::set_markings(double penalty_depth_m, double penalty_width_m,
+                            double circle_radius) noexcept {
+  const double hx = length_m / 2, hy = width_m / 2, px = hx - penalty_depth_m,
+               py = penalty_width_m / 2;
+  const FieldLine all[] = {{hx, -hy, hx, hy},   {-hx, -hy, -hx, hy}, {-hx, hy, hx, hy},
+                           {-hx, -hy, hx, -hy}, {0, -hy, 0, hy},     {px, -py, px, py},
+                           {px, py, hx, py},    {px, -py, hx, -py},  {-px, -py, -px, py},
+                           {-px, py, -hx, py},  {-px, -py, -hx, -py}};
+  num_lines = 0;
+  for (const FieldLine& l : all)
+    lines[static_cast<size_t>(num_lines++)] = l;
+  circle_radius_m = circle_radius;
+}
+
+double FieldMap::distance_to_line(double x, double y) const noexcept {
+  double best = circle_radius_m > 0 ? std::fabs(std::hypot(x, y) - circle_radius_m) : 1e9;
+  for (int i = 0; i < num_lines; ++i) {
+    const FieldLine& l = lines[static_cast<size_t>(i)];
+    const double ux = l.x1 - l.x0, uy = l.y1 - l.y0, len2 = ux * ux + uy * uy;
+    const double t =
+        len2 > 0 ? std::clamp(((x - l.x0) * ux + (y - l.y0) * uy) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(x - l.x0 - t * ux, y - l.y0 - t * uy));
+  }
+  return best;
+}
+
 namespace {
 
 FieldMap league_pitch(double length_m, double width_m, double beacon_x_m, double beacon_y_m,
@@ -49,11 +78,15 @@ FieldMap league_pitch(double length_m, double width_m, double beacon_x_m, double
 }  // namespace
 
 FieldMap FieldMap::legged2005() noexcept {
-  return league_pitch(5.4, 3.6, 1.35, 1.95, 0.8);
+  FieldMap m = league_pitch(5.4, 3.6, 1.35, 1.95, 0.8);
+  m.set_markings(0.65, 1.3, 0.18);
+  return m;
 }
 
 FieldMap FieldMap::legged2004() noexcept {
-  return league_pitch(4.2, 2.7, 1.05, 1.5, 0.6);
+  FieldMap m = league_pitch(4.2, 2.7, 1.05, 1.5, 0.6);
+  m.set_markings(0.45, 1.0, 0.18);
+  return m;
 }
 
 }  // namespace quadfuzz::localisation

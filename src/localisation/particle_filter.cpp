@@ -43,7 +43,59 @@ ParticleFilter::ParticleFilter(const FieldMap& map, const FilterParams& params) 
       params_(params),
       n_(std::clamp(params.particles, 1, kMaxParticles)),
       rng_{params.seed} {
+  if (params_.lines && (map_.num_lines > 0 || map_.circle_radius_m > 0)) build_line_table();
   reset_uniform();
+}
+
+void ParticleFilter::build_line_table() noexcept {
+  constexpr float kBeyond = 1.0f;
+  const float w = static_cast<float>(map_.length_m) + 2 * kBeyond;
+  const float h = static_cast<float>(map_.width_m) + 2 * kBeyond;
+  // 5 cm cells, coarser where the pitch would not fit the table.
+  table_cell_ = std::max(0.05f, std::sqrt(w * h / static_cast<float>(kMaxTableCells)) * 1.01f);
+  table_nx_ = std::max(1, static_cast<int>(std::ceil(w / table_cell_)));
+  table_ny_ = std::max(1, static_cast<int>(std::ceil(h / table_cell_)));
+  while (table_nx_ * table_ny_ > kMaxTableCells) {  // rounding's last cell
+    table_cell_ *= 1.01f;
+    table_nx_ = static_cast<int>(std::ceil(w / table_cell_));
+    table_ny_ = static_cast<int>(std::ceil(h / table_cell_));
+  }
+  table_x0_ = -w / 2;
+  table_y0_ = -h / 2;
+  for (int i = 0; i < table_nx_; ++i)
+    for (int j = 0; j < table_ny_; ++j) {
+      const double x = table_x0_ + (static_cast<float>(i) + 0.5f) * table_cell_;
+      const double y = table_y0_ + (static_cast<float>(j) + 0.5f) * table_cell_;
+      const double cm = std::round(100 * map_.distance_to_line(x, y));
+      table_[static_cast<size_t>(i * table_ny_ + j)] =
+          static_cast<uint8_t>(std::clamp(cm, 0.0, 255.0));
+    }
+}
+
+float ParticleFilter::spread() const noexcept {
+  float w = 0, mx = 0, my = 0;
+  for (int i = 0; i < n_; ++i) {
+    const Particle& p = p_[static_cast<size_t>(i)];
+    w += p.w;
+    mx += p.w * p.x;
+    my += p.w * p.y;
+  }
+  if (!(w > 0)) return 1e9f;
+  mx /= w;
+  my /= w;
+  float var = 0;
+  for (int i = 0; i < n_; ++i) {
+    const Particle& p = p_[static_cast<size_t>(i)];
+    var += p.w * ((p.x - mx) * (p.x - mx) + (p.y - my) * (p.y - my));
+  }
+  return std::sqrt(var / w);
+}
+
+float ParticleFilter::line_distance(float x, float y) const noexcept {
+  if (table_nx_ == 0) return 1e9f;
+  const int i = std::clamp(static_cast<int>((x - table_x0_) / table_cell_), 0, table_nx_ - 1);
+  const int j = std::clamp(static_cast<int>((y - table_y0_) / table_cell_), 0, table_ny_ - 1);
+  return 0.01f * static_cast<float>(table_[static_cast<size_t>(i * table_ny_ + j)]);
 }
 
 void ParticleFilter::uniform_particle(Particle& p) noexcept {
@@ -58,6 +110,7 @@ void ParticleFilter::reset_uniform() noexcept {
     p_[static_cast<size_t>(i)].w = 1.0f / static_cast<float>(n_);
   }
   w_slow_ = w_fast_ = 0;
+  fit_streak_ = 0;
 }
 
 void ParticleFilter::reset_to(float x, float y, float h, float sigma_m, float sigma_rad) noexcept {
@@ -67,6 +120,7 @@ void ParticleFilter::reset_to(float x, float y, float h, float sigma_m, float si
          wrap(h + sigma_rad * rng_.normal()), 1.0f / static_cast<float>(n_)};
   }
   w_slow_ = w_fast_ = 0;
+  fit_streak_ = params_.line_after_fits;  // told where it is
 }
 
 void ParticleFilter::predict(float dx, float dy, float dth) noexcept {
@@ -113,7 +167,8 @@ bool ParticleFilter::from_reading(const Observation* obs, int n, Particle& p) no
   return false;
 }
 
-int ParticleFilter::update(const Observation* in, int n) noexcept {
+int ParticleFilter::update(const Observation* in, int n, const LinePoint* line_in,
+                           int num_lines) noexcept {
   // The usable readings, copied (at most the map's size: one per landmark and frame).
   std::array<Observation, FieldMap::kMaxLandmarks> obs;
   int m = 0;
@@ -123,7 +178,30 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
       continue;
     obs[static_cast<size_t>(m++)] = o;
   }
-  if (m == 0) return 0;
+  // The usable line points, at most max_line_points, spread over those given; each with the
+  // sigma its range gives it.
+  constexpr int kMaxLines = 16;
+  std::array<LinePoint, kMaxLines> lines;
+  std::array<float, kMaxLines> line_k{};  // -1 / (2 sigma^2)
+  int k = 0;
+  if (table_nx_ > 0 && line_in != nullptr && num_lines > 0 && spread() <= params_.line_gate_m) {
+    std::array<int, kMaxLines> ok{};
+    int usable = 0;
+    for (int i = 0; i < num_lines && usable < kMaxLines; ++i)
+      if (finite(line_in[i].x_m) && finite(line_in[i].y_m)) ok[static_cast<size_t>(usable++)] = i;
+    const int want = std::clamp(params_.max_line_points, 0, kMaxLines);
+    const int take = usable >= params_.min_line_points ? std::min(usable, want) : 0;
+    for (int i = 0; i < take; ++i) {
+      const LinePoint& p = line_in[ok[static_cast<size_t>(i * usable / take)]];
+      const float sigma = params_.line_sigma_m +
+                          params_.line_sigma_per_m * std::sqrt(p.x_m * p.x_m + p.y_m * p.y_m);
+      lines[static_cast<size_t>(k)] = p;
+      line_k[static_cast<size_t>(k++)] = -0.5f / (sigma * sigma);
+    }
+  }
+  // Line points alone are used only once the landmarks have found the pose right for a while
+  // (the streak changes only on the landmarks' frames).
+  if (m == 0 && (k == 0 || fit_streak_ < params_.line_after_fits)) return 0;
   const float inv_b2 = 1.0f / (params_.bearing_sigma_rad * params_.bearing_sigma_rad);
   const float hx = static_cast<float>(map_.length_m) / 2 + params_.margin_m;
   const float hy = static_cast<float>(map_.width_m) / 2 + params_.margin_m;
@@ -131,8 +209,8 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
   for (int i = 0; i < n_; ++i) {
     Particle& p = p_[static_cast<size_t>(i)];
     float like = 1;
-    for (int k = 0; k < m; ++k) {
-      const Observation& o = obs[static_cast<size_t>(k)];
+    for (int r = 0; r < m; ++r) {
+      const Observation& o = obs[static_cast<size_t>(r)];
       const Landmark& l = map_.landmarks[static_cast<size_t>(o.landmark)];
       const float ex = static_cast<float>(l.x_m) - p.x, ey = static_cast<float>(l.y_m) - p.y;
       const float db = wrap(std::atan2(ey, ex) - p.h - o.bearing_rad);
@@ -146,23 +224,53 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
       like *= params_.outlier + (1 - params_.outlier) * std::exp(-0.5f * e2);
     }
     if (std::fabs(p.x) > hx || std::fabs(p.y) > hy) like *= params_.outlier;  // off the carpet
-    // The averages take each reading's share (the geometric mean), so that how many
+    // The averages take each landmark reading's share (the geometric mean), so that how many
     // landmarks happen to be in view does not read as being lost.
-    per_reading_sum += m == 1 ? like : std::pow(like, 1.0f / static_cast<float>(m));
+    if (m > 0) per_reading_sum += m == 1 ? like : std::pow(like, 1.0f / static_cast<float>(m));
     p.w *= like;
     total += p.w;
     total2 += p.w * p.w;
   }
-  // Thrun's averages of the readings' likelihood: lost when the fast one drops below the slow.
-  const float w_avg = per_reading_sum / static_cast<float>(n_);
-  w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + params_.alpha_slow * (w_avg - w_slow_);
-  w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + params_.alpha_fast * (w_avg - w_fast_);
-  // Lost, two ways: the readings fit much worse than they used to (a kidnap), or worse than
-  // a right pose makes them fit at all (a filter that settled on a wrong pose from the start,
-  // whose slow average never knew better).
-  const float relative = w_slow_ > 0 ? 1 - w_fast_ / (params_.lost_ratio * w_slow_) : 0.0f;
-  const float absolute = 1 - w_fast_ / params_.lost_likelihood;
-  const float reset = std::clamp(std::max(relative, absolute), 0.0f, params_.max_reset);
+  // Thrun's averages of the landmarks' likelihood: lost when the fast one drops below the
+  // slow. A frame of line points alone moves neither, and resets nothing.
+  float reset = 0;
+  if (m > 0) {
+    const float w_avg = per_reading_sum / static_cast<float>(n_);
+    w_slow_ = w_slow_ == 0 ? w_avg : w_slow_ + params_.alpha_slow * (w_avg - w_slow_);
+    w_fast_ = w_fast_ == 0 ? w_avg : w_fast_ + params_.alpha_fast * (w_avg - w_fast_);
+    // Lost, two ways: the readings fit much worse than they used to (a kidnap), or worse
+    // than a right pose makes them fit at all (a filter that settled on a wrong pose from
+    // the start, whose slow average never knew better).
+    const float relative = w_slow_ > 0 ? 1 - w_fast_ / (params_.lost_ratio * w_slow_) : 0.0f;
+    const float absolute = 1 - w_fast_ / params_.lost_likelihood;
+    reset = std::clamp(std::max(relative, absolute), 0.0f, params_.max_reset);
+    fit_streak_ = reset <= 0 ? fit_streak_ + 1 : 0;
+  }
+  // The line points, once the landmarks have found the pose right for a while.
+  if (k > 0 && fit_streak_ >= params_.line_after_fits) {
+    total = total2 = 0;
+    for (int i = 0; i < n_; ++i) {
+      Particle& p = p_[static_cast<size_t>(i)];
+      const float c = std::cos(p.h), s = std::sin(p.h);
+      float like = 1;
+      for (int j = 0; j < k; ++j) {
+        const LinePoint& q = lines[static_cast<size_t>(j)];
+        const float d = line_distance(p.x + c * q.x_m - s * q.y_m, p.y + s * q.x_m + c * q.y_m);
+        like *= params_.line_outlier +
+                (1 - params_.line_outlier) * std::exp(line_k[static_cast<size_t>(j)] * d * d);
+      }
+      p.w *= like;
+      total += p.w;
+      total2 += p.w * p.w;
+    }
+  } else {
+    k = 0;  // not used this frame
+  }
+  if ((!(total > 0) || !finite(total)) && m == 0) {  // lines alone never start again
+    for (int i = 0; i < n_; ++i)
+      p_[static_cast<size_t>(i)].w = 1.0f / static_cast<float>(n_);
+    return k;
+  }
   if (!(total > 0) || !finite(total)) {  // nothing fits at all: start again from the readings
     for (int i = 0; i < n_; ++i) {
       Particle& p = p_[static_cast<size_t>(i)];
@@ -170,7 +278,7 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
       p.w = 1.0f / static_cast<float>(n_);
     }
     reset_particles_ += n_;
-    return m;
+    return m + k;
   }
   // Resample when the weights have gathered on few particles (effective size below half) or
   // when lost; otherwise keep the weights (renormalised) and the particles' variety.
@@ -178,7 +286,7 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
   if (effective >= 0.5f * static_cast<float>(n_) && reset <= 0) {
     for (int i = 0; i < n_; ++i)
       p_[static_cast<size_t>(i)].w /= total;
-    return m;
+    return m + k;
   }
   // Low-variance resampling, a share `reset` drawn from the readings instead.
   const float step = total / static_cast<float>(n_);
@@ -193,7 +301,7 @@ int ParticleFilter::update(const Observation* in, int n) noexcept {
     next_[static_cast<size_t>(i)] = q;
   }
   std::copy(next_.begin(), next_.begin() + n_, p_.begin());
-  return m;
+  return m + k;
 }
 
 PoseEstimate ParticleFilter::estimate() const noexcept {

@@ -4,6 +4,18 @@
 #include <cmath>
 
 namespace quadfuzz::runtime {
+namespace {
+
+// The behaviours as configured, the localiser told how the gait carries the body (what it
+// puts the field lines' points on the ground with).
+behaviors::AttackerParams with_stance(const RobotConfig& c) noexcept {
+  behaviors::AttackerParams a = c.behavior;
+  a.localiser.body_height_m = c.motion.gait.stance_height_m + c.motion.model.paw_radius_m;
+  a.localiser.body_tilt_rad = c.motion.gait.body_tilt_rad;
+  return a;
+}
+
+}  // namespace
 
 std::vector<std::string> RobotConfig::validate() const {
   std::vector<std::string> e = motion.validate();
@@ -45,7 +57,7 @@ void RobotController::guard_tilt(const std::array<double, 3>& a) noexcept {
 RobotController::RobotController(const RobotConfig& config, const behaviors::ApproachBall& approach,
                                  const behaviors::ApproachBall* task_flc) noexcept
     : config_(config),
-      attacker_(config.behavior, approach, task_flc),
+      attacker_(with_stance(config), approach, task_flc),
       delay_(config.delay_steps),
       motion_(config.motion) {}
 

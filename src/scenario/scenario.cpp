@@ -258,7 +258,13 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                  .number("landmark_px_sigma_rel", c.landmark_px_sigma_rel, 0, 1)
                  .number("landmark_dropout", c.landmark_dropout, 0, 1, "(probability)")
                  .number("landmark_false_rate", c.landmark_false_rate, 0, 1, "(probability)")
-                 .number("min_landmark_px", c.min_landmark_px, 0, 1000, "px"))
+                 .number("min_landmark_px", c.min_landmark_px, 0, 1000, "px")
+                 .integer("line_columns", c.line_columns, 0, sim::CameraSpec::kMaxLineColumns)
+                 .number("line_sigma_rad", c.line_sigma_rad, 0, 1, "rad")
+                 .number("line_dropout", c.line_dropout, 0, 1, "(probability)")
+                 .number("line_false_rate", c.line_false_rate, 0, 1, "(probability)")
+                 .number("min_line_px", c.min_line_px, 0, 1000, "px")
+                 .number("max_line_range_m", c.max_line_range_m, 0, 100, "m"))
       .table("task", Schema()
                          .choice("kind", k.kind,
                                  {{"walk", TaskSpec::Kind::kWalk},
@@ -386,6 +392,12 @@ localisation::FieldMap field_map(const sim::FieldSpec& f) {
          f.goal_width_m});
   m.add({LandmarkKind::kGoal, colour(f.own_goal), colour(f.own_goal), -f.length_m / 2, 0,
          f.goal_width_m});
+  // The lines as the simulator paints them.
+  static_assert(sim::FieldSpec::kNumLineSegments <= localisation::FieldMap::kMaxLines);
+  m.num_lines = 0;
+  for (const sim::LineSegment& l : f.line_segments())
+    m.lines[static_cast<size_t>(m.num_lines++)] = {l.x0, l.y0, l.x1, l.y1};
+  m.circle_radius_m = f.centre_circle_radius_m;
   return m;
 }
 

@@ -82,6 +82,31 @@ TEST(Localiser, ThePoseFollowsEveryFrameAndReset) {
   EXPECT_NE(loc.pose().x_m, loc.filter().estimate().x_m);
 }
 
+// A line point is put back on the ground where it lies: the head turned until the camera's
+// axis meets a ground point (the chain moves the camera as it turns), that axis's
+// direction is projected through the chain and the stance.
+TEST(Localiser, PutsALinePointOnTheGroundWhereItLies) {
+  LocaliserParams p;
+  p.body_height_m = 0.115;
+  const Localiser loc(p, HeadGeometry{}, kFocal);
+  for (const auto& [gx, gy] : {std::pair{0.6, 0.2}, {0.3, -0.25}, {1.2, 0.5}}) {
+    HeadAngles head;
+    for (int it = 0; it < 20; ++it) {
+      const Point3 c = camera_position(HeadGeometry{}, head);
+      const double dx = gx - c.x, dy = gy - c.y, dz = -p.body_height_m - c.z;
+      head = point_head({std::atan2(dy, dx), std::atan2(dz, std::hypot(dx, dy))}, 0);
+    }
+    localisation::LinePoint g;
+    ASSERT_TRUE(loc.on_ground(head, {0, 0}, g)) << gx;
+    EXPECT_NEAR(g.x_m, gx, 1e-3);
+    EXPECT_NEAR(g.y_m, gy, 1e-3);
+  }
+  localisation::LinePoint g;
+  EXPECT_FALSE(loc.on_ground(HeadAngles{}, {0, 0.1}, g));              // above the horizon
+  EXPECT_FALSE(loc.on_ground(HeadAngles{}, {0, -0.05}, g));            // 5 m away: too far
+  EXPECT_TRUE(loc.on_ground(HeadAngles{-0.6, 0, 0}, {0.2, -0.1}, g));  // head down, near
+}
+
 TEST(Localiser, RefusesAndCountsWhatItCannotUseWithoutAllocating) {
   LocaliserParams p;
   Localiser loc(p, HeadGeometry{}, kFocal);
@@ -99,10 +124,15 @@ TEST(Localiser, RefusesAndCountsWhatItCannotUseWithoutAllocating) {
   v.landmarks[4].kind = 0;  // a sky-blue-over-sky-blue beacon: not on this pitch
   v.landmarks[5] = good;
   v.landmarks[5].size_px = INFINITY;
+  v.num_line_points = 3;
+  v.line_points[0] = {NAN, -0.3};
+  v.line_points[1] = {0.1, INFINITY};
+  v.line_points[2] = {0.0, -0.3};  // usable, but alone
   test::AllocCounter::start();
   loc.observe(v);
   EXPECT_EQ(test::AllocCounter::stop(), 0u);
-  EXPECT_EQ(loc.counts().rejected, 5);
+  EXPECT_EQ(loc.counts().rejected, 7);
+  EXPECT_EQ(loc.counts().line_points, 1);
   EXPECT_EQ(loc.counts().used, 1);
   EXPECT_TRUE(std::isfinite(loc.pose().x_m));
   // Off: nothing is done.

@@ -70,6 +70,9 @@ TEST(RobotConfig, BadFilesAreNamedByLineAndKey) {
             0u);
   EXPECT_EQ(first("[kick]\nsteer_deg = 200\n"),
             "r.toml:2: kick.steer_deg: expected a number in [0, 180] deg");
+  EXPECT_EQ(first("[localisation]\nmax_line_points = 17\n"),
+            "r.toml:2: localisation.max_line_points: expected an integer in [0, 16]");
+  EXPECT_EQ(first("[localisation]\nlines = 1\n").rfind("r.toml:2: localisation.lines:", 0), 0u);
   EXPECT_EQ(first("[attacker]\nkick_steps = 0\n"),
             "r.toml:2: attacker.kick_steps: expected an integer in [1, 100]");
   EXPECT_EQ(first("[attacker]\nnear_m = 0.7\n"),

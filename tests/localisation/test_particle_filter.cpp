@@ -4,6 +4,7 @@
 // what it cannot use, and never allocate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -107,6 +108,84 @@ TEST(ParticleFilter, FindsItselfAgainAfterAKidnap) {
   EXPECT_GE(recovered, 9);
 }
 
+// The white lines' points a robot at `p` sees in a ring of rays ahead (+-40 deg, out to
+// 1.2 m): where each ray first crosses a line, found by marching along it, with 2 cm of
+// noise along the ray. Body frame.
+std::vector<LinePoint> line_points(const FieldMap& m, const Pose& p, std::mt19937& rng) {
+  std::normal_distribution<double> n(0, 1);
+  std::vector<LinePoint> v;
+  for (int k = 0; k < 6; ++k) {
+    const double b = (-40 + 16 * k) * M_PI / 180;
+    for (double r = 0.1; r < 1.2; r += 0.005) {
+      const double x = p.x + r * std::cos(p.h + b), y = p.y + r * std::sin(p.h + b);
+      if (m.distance_to_line(x, y) < 0.005) {
+        const double rr = r + 0.02 * n(rng);
+        v.push_back({static_cast<float>(rr * std::cos(b)), static_cast<float>(rr * std::sin(b))});
+        break;
+      }
+    }
+  }
+  return v;
+}
+
+// Near the halfway line with the head down, a landmark only every second: the lines'
+// points keep the pose closer than the odometry between the landmarks does (same
+// readings, same seeds; the odometry 10 % long and turning 2 deg/s too little).
+TEST(ParticleFilter, LinePointsSharpenThePoseBetweenLandmarks) {
+  const FieldMap m = FieldMap::legged2005();
+  auto run = [&](bool lines) {
+    std::vector<double> errors;
+    for (uint64_t seed = 1; seed <= 5; ++seed) {
+      FilterParams fp;
+      fp.seed = seed;
+      ParticleFilter f(m, fp);
+      f.reset_to(-0.6f, -0.4f, 0.3f, 0.05f, 0.05f);
+      std::mt19937 rng(static_cast<unsigned>(seed));
+      Pose truth{-0.6, -0.4, 0.3};
+      for (int frame = 0; frame < 450; ++frame) {  // 15 s, 80 mm/s, turning 6 deg/s
+        const double dx = 0.08 / 30, dth = 0.1 / 30;
+        truth.x += std::cos(truth.h + dth / 2) * dx;
+        truth.y += std::sin(truth.h + dth / 2) * dx;
+        truth.h = wrap(truth.h + dth);
+        f.predict(static_cast<float>(dx * 1.1), 0, static_cast<float>(dth - 0.035 / 30));
+        const auto obs = frame % 30 == 0 ? look(m, truth, 0, rng) : std::vector<Observation>{};
+        const auto pts = line_points(m, truth, rng);
+        f.update(obs.data(), static_cast<int>(obs.size()), lines ? pts.data() : nullptr,
+                 lines ? static_cast<int>(pts.size()) : 0);
+        if (frame >= 60) errors.push_back(position_error(f.estimate(), truth));
+      }
+    }
+    std::sort(errors.begin(), errors.end());
+    return errors[errors.size() / 2];
+  };
+  const double with = run(true), without = run(false);
+  EXPECT_LT(with, 0.6 * without) << with << " against " << without;
+  EXPECT_LT(with, 0.05);
+}
+
+// The distance table is the map's distance to the nearest line, to within half a cell's
+// diagonal and its 1 cm rounding; off: no table, and line points change nothing.
+TEST(ParticleFilter, TheLineTableIsTheMapsDistance) {
+  const FieldMap m = FieldMap::legged2005();
+  ParticleFilter f(m, FilterParams{});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(-3.6, 3.6), uy(-2.7, 2.7);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = ux(rng), y = uy(rng);
+    const double want = std::min(2.55, m.distance_to_line(x, y));
+    EXPECT_NEAR(f.line_distance(static_cast<float>(x), static_cast<float>(y)), want,
+                0.05 * M_SQRT1_2 + 0.006)
+        << x << ", " << y;
+  }
+  FilterParams off;
+  off.lines = false;
+  ParticleFilter g(m, off);
+  EXPECT_GT(g.line_distance(0, 0), 100.0f);
+  g.reset_to(0.5f, 0.5f, 0, 0.05f, 0.05f);
+  const LinePoint pts[] = {{0.3f, 0}, {0.4f, 0.1f}, {0.5f, -0.1f}};
+  EXPECT_EQ(g.update(nullptr, 0, pts, 3), 0);
+}
+
 TEST(ParticleFilter, SkipsReadingsItCannotUseAndNeverAllocates) {
   const FieldMap m = FieldMap::legged2005();
   ParticleFilter f(m, FilterParams{});
@@ -118,6 +197,18 @@ TEST(ParticleFilter, SkipsReadingsItCannotUseAndNeverAllocates) {
   f.predict(NAN, 0, 0);                                         // a non-finite motion is no motion
   const Observation good[] = {{0, 0.3f, 2.0f}, {4, -0.2f, 0}};  // the goal: bearing only
   EXPECT_EQ(f.update(good, 2), 2);
+  // Line points, on a filter told where it is: the non-finite one skipped, a lone one
+  // unused (a false detection mostly comes alone), three used.
+  ParticleFilter g(m, FilterParams{});
+  g.reset_to(0.5f, 0.5f, 0, 0.05f, 0.05f);
+  const LinePoint one[] = {{0.4f, NAN}, {0.5f, 0.1f}};
+  EXPECT_EQ(g.update(nullptr, 0, one, 2), 0);
+  const LinePoint three[] = {{0.4f, 0}, {0.5f, 0.1f}, {0.6f, -0.1f}};
+  EXPECT_EQ(g.update(nullptr, 0, three, 3), 3);
+  // Lost by the landmarks (the readings fit nowhere near), the lines are not used.
+  const Observation wrong[] = {{0, 0.3f, 2.0f}};
+  g.update(wrong, 1);
+  EXPECT_EQ(g.update(nullptr, 0, three, 3), 0);
   EXPECT_EQ(test::AllocCounter::stop(), 0u);
   EXPECT_EQ(f.estimate().x_m == before.x_m, false);  // resampled after the good readings
   EXPECT_TRUE(std::isfinite(f.estimate().x_m));
@@ -153,6 +244,20 @@ TEST(FieldMap, NamesEachLandmarkOnceAndTheLeaguePitchesAreSymmetric) {
     }
     EXPECT_EQ(m.find(LandmarkKind::kBeacon, Colour::kPink, Colour::kPink), -1);
   }
+  // The lines: on each the distance is 0; elsewhere that to the nearest of the circle, the
+  // penalty area's front and the touch line.
+  const FieldMap l = FieldMap::legged2005();
+  EXPECT_EQ(l.num_lines, 11);
+  for (int i = 0; i < l.num_lines; ++i) {
+    const FieldLine& s = l.lines[static_cast<size_t>(i)];
+    EXPECT_NEAR(l.distance_to_line((s.x0 + s.x1) / 2, (s.y0 + s.y1) / 2), 0, 1e-12) << i;
+  }
+  EXPECT_NEAR(l.distance_to_line(0.1, 0), 0.08, 1e-12);    // the circle, nearer than x = 0
+  EXPECT_NEAR(l.distance_to_line(1.0, 0), 0.82, 1e-12);    // the circle at 0.18
+  EXPECT_NEAR(l.distance_to_line(1.4, 0.3), 0.65, 1e-12);  // the penalty area's front at 2.05
+  EXPECT_NEAR(l.distance_to_line(1.0, 1.5), 0.3, 1e-12);   // the touch line at 1.8
+  FieldMap none;
+  EXPECT_GT(none.distance_to_line(0, 0), 100);
   FieldMap full;
   for (int i = 0; i < FieldMap::kMaxLandmarks; ++i)
     EXPECT_TRUE(full.add({}));

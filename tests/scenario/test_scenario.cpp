@@ -42,6 +42,10 @@ TEST(Scenario, DefaultsWhereTheFileIsSilent) {
 TEST(Scenario, ErrorsNameTheLineAndTheKey) {
   EXPECT_EQ(first(parse("seconds = 2\n[camera]\nball_dropout = 1.5\n")),
             "s.toml:3: camera.ball_dropout: expected a number in [0, 1] (probability)");
+  EXPECT_EQ(first(parse("[camera]\nline_columns = 7\n")).rfind("s.toml:2: camera.line_columns:", 0),
+            0u);
+  EXPECT_EQ(first(parse("[camera]\nline_false_rate = -0.1\n")),
+            "s.toml:2: camera.line_false_rate: expected a number in [0, 1] (probability)");
   EXPECT_EQ(first(parse("[physics]\nstep_s = \"fast\"\n")),
             "s.toml:2: physics.step_s: expected a number in [1e-05, 0.02] s");
   EXPECT_EQ(first(parse("[robot]\nx_mm = 1\nheadin_deg = 3\n")),
@@ -292,6 +296,17 @@ TEST(LandmarkTable, TheShippedTableIsThePresetsAndAScenarioTakesIt) {
   EXPECT_EQ(m.find(localisation::LandmarkKind::kBeacon, localisation::Colour::kYellow,
                    localisation::Colour::kSkyBlue),
             0);
+  // The lines too: the preset's are the robot's own legged2005 map's, and the robot's map
+  // follows a world whose lines differ.
+  const localisation::FieldMap own = localisation::FieldMap::legged2005();
+  const localisation::FieldMap from_preset = field_map(preset);
+  EXPECT_EQ(from_preset.lines, own.lines);
+  EXPECT_EQ(from_preset.num_lines, own.num_lines);
+  EXPECT_EQ(from_preset.circle_radius_m, own.circle_radius_m);
+  sim::FieldSpec wide = preset;
+  wide.penalty_width_m = 2.0;
+  EXPECT_NEAR(field_map(wide).distance_to_line(2.3, 0.9), 0.1, 1e-12);  // its side at y = 1.0
+  EXPECT_NEAR(own.distance_to_line(2.3, 0.9), 0.25, 1e-12);             // legged2005's at 0.65
 }
 
 TEST(LandmarkTable, AnUnknownColourAPositionOffTheFieldAndTheRestAreNamed) {

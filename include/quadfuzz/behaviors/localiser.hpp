@@ -1,8 +1,9 @@
 // The robot's pose on the pitch for the behaviours (docs/localisation.md): the camera's
 // landmark sightings turned into body-frame bearings and ranges through the head chain,
 // the gait's odometry gathered between frames, both fed to the particle filter
-// (localisation::ParticleFilter). A sighting with a non-finite number, a size of zero or
-// a name the map does not know is refused and counted, never fed to the filter.
+// (localisation::ParticleFilter), and the white lines' points put on the ground. A sighting
+// with a non-finite number, a size of zero or a name the map does not know is refused and
+// counted, never fed to the filter.
 // noexcept, no heap.
 #pragma once
 
@@ -20,13 +21,21 @@ struct LocaliserParams {
   // Goals are bearing-only: their width shrinks seen from the side, so a range from it
   // would be long everywhere but in front.
   bool goal_ranges = false;
+  // The field lines' points are put on the ground through the head chain from the body's
+  // stance -- the ground below its centre and its tilt, nose down + (the gait's: the
+  // controller sets them from its gait) -- and used out to max_line_range_m (the range's
+  // error grows with its square). lines = false: none used.
+  bool lines = true;
+  double body_height_m = 0.115, body_tilt_rad = 0;
+  double max_line_range_m = 1.5;
   friend bool operator==(const LocaliserParams&, const LocaliserParams&) = default;
 };
 
 struct LocaliserCounts {
-  int32_t frames = 0;    // frames with at least one usable sighting
-  int32_t used = 0;      // sightings fed to the filter
-  int32_t rejected = 0;  // refused: non-finite, no size, or unknown to the map
+  int32_t frames = 0;       // frames with at least one usable sighting
+  int32_t used = 0;         // sightings fed to the filter (landmarks and line points)
+  int32_t rejected = 0;     // refused: non-finite, no size, or unknown to the map
+  int32_t line_points = 0;  // line points on the ground within range (before the filter's cap)
 };
 
 class Localiser {
@@ -47,6 +56,11 @@ class Localiser {
   const LocaliserCounts& counts() const noexcept { return counts_; }
   const localisation::ParticleFilter& filter() const noexcept { return filter_; }
   bool enabled() const noexcept { return p_.enabled; }
+  /// A camera-frame direction's point on the ground (body frame, below its centre), through
+  /// the head chain and the body's stance; false if the ray meets the ground beyond
+  /// max_line_range_m or not at all.
+  bool on_ground(const HeadAngles& head, const Direction& in_camera,
+                 localisation::LinePoint& out) const noexcept;
 
  private:
   LocaliserParams p_;

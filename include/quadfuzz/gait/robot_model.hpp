@@ -42,6 +42,9 @@ struct LegGeometry {
 struct RobotModel {
   double shoulder_x_m = 0.065;   // |x| of the shoulders from the body centre
   double shoulder_y_m = 0.0625;  // |y|
+  // The paws' contact spheres (the URDF's): the legs' chains end at their centres, so the
+  // ground is this far below the stance's height.
+  double paw_radius_m = 0.01;
   LegGeometry front{0.0695, 0.009, 0.0715};
   LegGeometry hind{0.0695, 0.009, 0.0765};
   // Limits of the front legs; a hind leg's J1 limits are these mirrored (see above).

@@ -26,12 +26,33 @@ struct Landmark {
   friend bool operator==(const Landmark&, const Landmark&) = default;
 };
 
+/// A straight white line of the pitch, along its middle, m.
+struct FieldLine {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  friend bool operator==(const FieldLine&, const FieldLine&) = default;
+};
+
 struct FieldMap {
   static constexpr int kMaxLandmarks = 10;
   std::array<Landmark, kMaxLandmarks> landmarks{};
   int count = 0;
   double length_m = 5.4, width_m = 3.6;  // between the goal lines / the touch lines
+  // The white lines vision reports points of: straight ones and the centre circle (radius
+  // about the centre spot; 0: none).
+  static constexpr int kMaxLines = 12;
+  std::array<FieldLine, kMaxLines> lines{};
+  int num_lines = 0;
+  double circle_radius_m = 0;
   friend bool operator==(const FieldMap&, const FieldMap&) = default;
+
+  /// The league's markings at this map's size: both goal lines and touch lines, the halfway
+  /// line, the centre circle, and a penalty area before each goal (depth from the goal line,
+  /// width across). Replaces any lines there were.
+  void set_markings(double penalty_depth_m, double penalty_width_m,
+                    double circle_radius_m) noexcept;
+  /// How far (x, y) is from the nearest line's middle, m (the circle's included); a map
+  /// without lines: a large number.
+  double distance_to_line(double x_m, double y_m) const noexcept;
 
   /// The index of the landmark vision names so, or -1.
   int find(LandmarkKind kind, Colour top, Colour bottom) const noexcept;
@@ -44,8 +65,9 @@ struct FieldMap {
   /// the right (-y) are pink over the nearer goal's colour, those on the left the goal's
   /// colour over pink.
   static FieldMap legged2005() noexcept;
+  /// Its lines: penalty areas 650 mm deep and 1300 mm wide, a centre circle of 180 mm.
   /// legged2004 (4.2 x 2.7 m): the same arrangement at its size (beacons at x = +-1050 mm,
-  /// y = +-1500 mm), 0.6 m goals.
+  /// y = +-1500 mm), 0.6 m goals, penalty areas 450 x 1000 mm.
   static FieldMap legged2004() noexcept;
 };
 

@@ -24,6 +24,12 @@ struct Observation {
   float range_m = 0;      // <= 0: bearing only
 };
 
+/// A point of a white field line on the ground, in the body frame (origin below the body's
+/// centre, +x ahead, +y left), m.
+struct LinePoint {
+  float x_m = 0, y_m = 0;
+};
+
 struct PoseEstimate {
   float x_m = 0, y_m = 0, heading_rad = 0;
   float sigma_m = 0;            // the particles' spread in position (root of the trace), m
@@ -43,6 +49,23 @@ struct FilterParams {
   float alpha_slow = 0.02f, alpha_fast = 0.3f, lost_ratio = 0.6f, lost_likelihood = 0.3f;
   float max_reset = 0.3f;
   float margin_m = 0.4f;  // how far outside the lines a pose may be
+  // The field lines' points: each a Gaussian in how far the point, put on the pitch by the
+  // particle's pose, lies from the nearest line -- sigma line_sigma_m + line_sigma_per_m x
+  // its range -- with its own floor; at most max_line_points a frame (spread over those
+  // seen: neighbours on one line are not independent). lines = false: not used (and the
+  // distance table not built).
+  // They refine a pose the filter has, and never choose one: used only while the particles'
+  // spread about their mean is within line_gate_m (lines repeat across the pitch; from
+  // a wide spread they would settle it on a pose that merely fits some line).
+  bool lines = true;
+  float line_sigma_m = 0.05f, line_sigma_per_m = 0.1f, line_outlier = 0.1f;
+  // A frame with fewer than min_line_points usable uses none: a real line crosses several
+  // scan columns, a false detection (a white robot, a glint) is mostly one point alone.
+  // And only after line_after_fits frames of landmarks in a row have found the pose right
+  // (none asked for a reset): lines alike across the pitch would otherwise hold a wrong
+  // pose against the resets that would mend it.
+  int max_line_points = 6, min_line_points = 2, line_after_fits = 10;
+  float line_gate_m = 0.5f;
   uint64_t seed = 1;
   friend bool operator==(const FilterParams&, const FilterParams&) = default;
 };
@@ -58,9 +81,15 @@ class ParticleFilter {
   void reset_to(float x_m, float y_m, float heading_rad, float sigma_m, float sigma_rad) noexcept;
   /// Moves every particle by the body's motion since the last call (body frame at its start).
   void predict(float dx_m, float dy_m, float dtheta_rad) noexcept;
-  /// Weighs the particles by one frame's readings and resamples; readings naming no landmark
-  /// of the map, or not finite, are skipped. Returns how many were used.
-  int update(const Observation* obs, int n) noexcept;
+  /// Weighs the particles by one frame's readings -- landmarks and field lines' points -- and
+  /// resamples; readings naming no landmark of the map, or not finite, are skipped. Only the
+  /// landmarks decide whether the robot is lost and seed the resets (a line point says little
+  /// on its own). Returns how many were used.
+  int update(const Observation* obs, int n, const LinePoint* lines = nullptr,
+             int num_lines = 0) noexcept;
+  /// The distance table's value at (x, y): how far the nearest line is, m (to 1 cm, within
+  /// half a cell; beyond the table, its edge's). A large number when lines are off.
+  float line_distance(float x_m, float y_m) const noexcept;
 
   PoseEstimate estimate() const noexcept;
   /// Particles drawn from readings (sensor resetting) since the start.
@@ -81,12 +110,22 @@ class ParticleFilter {
   bool from_reading(const Observation* obs, int n, Particle& p) noexcept;
   void uniform_particle(Particle& p) noexcept;
 
+  void build_line_table() noexcept;
+  float spread() const noexcept;  // the particles' position spread about their mean, m
+
   FieldMap map_;
   FilterParams params_;
+  // The distance from each cell's centre to the nearest line, cm (at most 2.55 m), over the
+  // pitch and 1 m beyond it: built once, so that weighing a line point is a look-up.
+  static constexpr int kMaxTableCells = 20480;
+  std::array<uint8_t, kMaxTableCells> table_{};
+  int table_nx_ = 0, table_ny_ = 0;
+  float table_x0_ = 0, table_y0_ = 0, table_cell_ = 0.05f;
   int n_;
   std::array<Particle, kMaxParticles> p_{}, next_{};
   Rng rng_;
   float w_slow_ = 0, w_fast_ = 0;
+  int fit_streak_ = 0;  // landmark frames in a row that found the pose right (no reset)
   int64_t reset_particles_ = 0;
 };
 
