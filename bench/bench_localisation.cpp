@@ -3,46 +3,35 @@
 // loc). docs/localisation.md.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-
+#include "localisation_frame.hpp"
 #include "quadfuzz/localisation/particle_filter.hpp"
 
 namespace {
 
 using namespace quadfuzz::localisation;
 
-void BM_FilterFrame(benchmark::State& state) {
+// A frame of the benchmarks' robot (localisation_frame.hpp): its three landmarks, and with
+// `lines` six points of the halfway line as well.
+void filter_frames(benchmark::State& state, bool lines) {
   FilterParams p;
   p.particles = static_cast<int>(state.range(0));
   ParticleFilter f(FieldMap::legged2005(), p);
   f.reset_to(-1.0f, 0.5f, 0.3f, 0.2f, 0.1f);
-  const Observation obs[3] = {{2, 0.28f, 2.7f}, {0, -1.05f, 3.5f}, {4, -0.45f, 0}};
+  const auto points = quadfuzz::bench::frame_line_points();
   for (auto _ : state) {
     f.predict(0.004f, 0, 0.001f);
-    f.update(obs, 3);
+    f.update(quadfuzz::bench::kFrameLandmarks, 3, lines ? points.data() : nullptr, lines ? 6 : 0);
     benchmark::DoNotOptimize(f.estimate());
   }
 }
+
+void BM_FilterFrame(benchmark::State& state) {
+  filter_frames(state, false);
+}
 BENCHMARK(BM_FilterFrame)->Arg(50)->Arg(100)->Arg(200)->Arg(256);
 
-// The same frame with six points of the halfway line as well.
 void BM_FilterFrameWithLines(benchmark::State& state) {
-  FilterParams p;
-  p.particles = static_cast<int>(state.range(0));
-  ParticleFilter f(FieldMap::legged2005(), p);
-  f.reset_to(-1.0f, 0.5f, 0.3f, 0.2f, 0.1f);
-  const Observation obs[3] = {{2, 0.28f, 2.7f}, {0, -1.05f, 3.5f}, {4, -0.45f, 0}};
-  LinePoint lines[6];
-  for (int i = 0; i < 6; ++i) {
-    const float dx = 1.0f, dy = 0.4f + 0.1f * static_cast<float>(i) - 0.5f;
-    lines[i] = {std::cos(0.3f) * dx + std::sin(0.3f) * dy,
-                -std::sin(0.3f) * dx + std::cos(0.3f) * dy};
-  }
-  for (auto _ : state) {
-    f.predict(0.004f, 0, 0.001f);
-    f.update(obs, 3, lines, 6);
-    benchmark::DoNotOptimize(f.estimate());
-  }
+  filter_frames(state, true);
 }
 BENCHMARK(BM_FilterFrameWithLines)->Arg(200);
 

@@ -3,11 +3,11 @@
 // beacons with ranges and a goal's bearing: "update"; one beacon: "one"; those three and
 // six points of the halfway line: "lines"), the estimate after each -- or the bare loop
 // ("harness"); for callgrind (tools/bench-callgrind loc).
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include "localisation_frame.hpp"
 #include "quadfuzz/localisation/particle_filter.hpp"
 
 namespace {
@@ -27,16 +27,9 @@ int main(int argc, char** argv) {
   if (!harness && !one && !with_lines && std::strcmp(v, "update")) return 2;
   ParticleFilter f(FieldMap::legged2005(), FilterParams{});
   f.reset_to(-1.0f, 0.5f, 0.3f, 0.2f, 0.1f);
-  // From (-1.0, 0.5) facing 0.3 rad: the sky-blue-over-pink beacon, the pink-over-sky-blue
-  // one and the sky-blue goal, with a little of each frame's own variation.
-  const Observation obs[3] = {{2, 0.28f, 2.7f}, {0, -1.05f, 3.5f}, {4, -0.45f, 0}};
-  // Six points of the halfway line (x = 0, y from 0.4 to 0.9 m), in the body frame there.
-  LinePoint lines[6];
-  for (int i = 0; i < 6; ++i) {
-    const float dx = 1.0f, dy = 0.4f + 0.1f * static_cast<float>(i) - 0.5f;
-    lines[i] = {std::cos(0.3f) * dx + std::sin(0.3f) * dy,
-                -std::sin(0.3f) * dx + std::cos(0.3f) * dy};
-  }
+  // The benchmarks' frame (localisation_frame.hpp), with a little of each frame's own variation.
+  const Observation* obs = quadfuzz::bench::kFrameLandmarks;
+  const auto lines = quadfuzz::bench::frame_line_points();
   float acc = 0;
   for (long k = 0; k < n; ++k) {
     if (harness) {
@@ -45,7 +38,7 @@ int main(int argc, char** argv) {
       continue;
     }
     f.predict(0.004f, 0, 0.002f * static_cast<float>(k % 3 - 1));
-    f.update(obs, one ? 1 : 3, with_lines ? lines : nullptr, with_lines ? 6 : 0);
+    f.update(obs, one ? 1 : 3, with_lines ? lines.data() : nullptr, with_lines ? 6 : 0);
     acc += f.estimate().x_m;
   }
   g_sink = acc;
