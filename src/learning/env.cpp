@@ -31,6 +31,12 @@ runtime::RobotConfig for_learning(runtime::RobotConfig c) {
   return c;
 }
 
+// Nor does the camera look for the field lines, which only the filter uses.
+scenario::Scenario for_learning(scenario::Scenario s) {
+  s.camera.line_columns = 0;
+  return s;
+}
+
 void finish(TrialResult& r, const scenario::Scenario& sc, const sim::Truth& end) {
   const runtime::FinalState f = runtime::final_state(end, sc.world.field);
   r.final_x_m = end.body.translation().x();
@@ -182,7 +188,7 @@ std::vector<std::string> StepEnvParams::validate() const {
 
 StepEnv::StepEnv(const scenario::Scenario& scenario, const StepModel& model,
                  const runtime::RobotConfig& config, const StepEnvParams& params)
-    : Env(scenario), model_(model), config_(for_learning(config)), p_(params) {
+    : Env(for_learning(scenario)), model_(model), config_(for_learning(config)), p_(params) {
   std::vector<std::string> e = p_.validate();
   for (const std::string& s : config_.validate())
     e.push_back("robot config: " + s);
@@ -289,7 +295,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
 
 OdeEnv::OdeEnv(const scenario::Scenario& scenario, const sim::RobotDescription& robot,
                const runtime::RobotConfig& config)
-    : Env(scenario), robot_(robot), config_(for_learning(config)) {}
+    : Env(for_learning(scenario)), robot_(robot), config_(for_learning(config)) {}
 
 TrialResult OdeEnv::run(const behaviors::ApproachBall& approach, const Start& st,
                         uint64_t seed) const {

@@ -313,7 +313,9 @@ VisionReading Camera::observe(const Pose& camera, const Vec3& ball, double ball_
       r.robots[static_cast<size_t>(i)] = {};
     r.num_robots = seen;
   }
-  // The field lines' points, from their own stream: noise, dropouts, and the odd false one.
+  // The field lines' points, from their own stream: noise, dropouts, and the odd false one
+  // (nothing drawn with the lines off).
+  if (spec_.line_columns <= 0) return r;
   int lines = 0;
   for (int i = 0; i < VisionReading::kMaxLinePoints; ++i) {
     const double drop = u01(line_rng_), eb = n01(line_rng_), ee = n01(line_rng_);
@@ -324,8 +326,7 @@ VisionReading Camera::observe(const Pose& camera, const Vec3& ball, double ball_
     r.line_points[static_cast<size_t>(lines++)] = p;
   }
   const double false_line = u01(line_rng_), lb = u01(line_rng_), le = u01(line_rng_);
-  if (spec_.line_columns > 0 && false_line < spec_.line_false_rate &&
-      lines < VisionReading::kMaxLinePoints)
+  if (false_line < spec_.line_false_rate && lines < VisionReading::kMaxLinePoints)
     r.line_points[static_cast<size_t>(lines++)] = {(lb - 0.5) * spec_.hfov_rad,
                                                    -le * spec_.vfov_rad / 2};
   for (int i = lines; i < VisionReading::kMaxLinePoints; ++i)
