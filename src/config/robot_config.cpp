@@ -54,7 +54,7 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .boolean("lines", a.localiser.lines)
                  .custom("line_sigma_m", unit_float(a.localiser.filter.line_sigma_m, 1e-3, 2))
                  .custom("line_sigma_per_m", unit_float(a.localiser.filter.line_sigma_per_m, 0, 2))
-                 .custom("line_outlier", unit_float(a.localiser.filter.line_outlier, 0, 1))
+                 .custom("line_outlier", unit_float(a.localiser.filter.line_outlier, 1e-3, 1))
                  .integer("max_line_points", a.localiser.filter.max_line_points, 0, 16)
                  .integer("min_line_points", a.localiser.filter.min_line_points, 0, 16)
                  .integer("line_after_fits", a.localiser.filter.line_after_fits, 0, 100000)

@@ -92,9 +92,13 @@ float ParticleFilter::spread() const noexcept {
 }
 
 float ParticleFilter::line_distance(float x, float y) const noexcept {
-  if (table_nx_ == 0) return 1e9f;
-  const int i = std::clamp(static_cast<int>((x - table_x0_) / table_cell_), 0, table_nx_ - 1);
-  const int j = std::clamp(static_cast<int>((y - table_y0_) / table_cell_), 0, table_ny_ - 1);
+  if (table_nx_ == 0 || !finite(x) || !finite(y)) return 1e9f;
+  // Clamped as floats first: a cast of a float beyond int's range is undefined.
+  const float fi =
+      std::clamp((x - table_x0_) / table_cell_, 0.0f, static_cast<float>(table_nx_ - 1));
+  const float fj =
+      std::clamp((y - table_y0_) / table_cell_, 0.0f, static_cast<float>(table_ny_ - 1));
+  const int i = static_cast<int>(fi), j = static_cast<int>(fj);
   return 0.01f * static_cast<float>(table_[static_cast<size_t>(i * table_ny_ + j)]);
 }
 
@@ -244,7 +248,7 @@ int ParticleFilter::update(const Observation* in, int n, const LinePoint* line_i
     const float relative = w_slow_ > 0 ? 1 - w_fast_ / (params_.lost_ratio * w_slow_) : 0.0f;
     const float absolute = 1 - w_fast_ / params_.lost_likelihood;
     reset = std::clamp(std::max(relative, absolute), 0.0f, params_.max_reset);
-    fit_streak_ = reset <= 0 ? fit_streak_ + 1 : 0;
+    fit_streak_ = reset <= 0 ? std::min(fit_streak_ + 1, params_.line_after_fits) : 0;
   }
   // The line points, once the landmarks have found the pose right for a while.
   if (k > 0 && fit_streak_ >= params_.line_after_fits) {
@@ -272,6 +276,7 @@ int ParticleFilter::update(const Observation* in, int n, const LinePoint* line_i
     return k;
   }
   if (!(total > 0) || !finite(total)) {  // nothing fits at all: start again from the readings
+    fit_streak_ = 0;
     for (int i = 0; i < n_; ++i) {
       Particle& p = p_[static_cast<size_t>(i)];
       if (!from_reading(obs.data(), m, p)) uniform_particle(p);

@@ -133,10 +133,11 @@ void add_line_points(const CameraSpec& cam, const Pose& camera, const FieldSpec&
     const double len = t.norm();
     if (len < 1e-6) continue;
     const Eigen::Vector2d along = t / len;
-    std::array<std::pair<double, Eigen::Vector2d>, 8> hits{};  // (share of the trace, tangent)
+    // (share of the trace, tangent): every segment and both of the circle's crossings.
+    std::array<std::pair<double, Eigen::Vector2d>, FieldSpec::kNumLineSegments + 2> hits{};
     int n = 0;
     for (const LineSegment& s : segments)
-      if (const auto c = crossing(a, e, s); c && n < 8)
+      if (const auto c = crossing(a, e, s); c)
         hits[static_cast<size_t>(n++)] = {*c,
                                           Eigen::Vector2d(s.x1 - s.x0, s.y1 - s.y0).normalized()};
     // The centre circle: |a + t s| = radius.
@@ -145,7 +146,7 @@ void add_line_points(const CameraSpec& cam, const Pose& camera, const FieldSpec&
     if (rc > 0 && disc > 0)
       for (double sign : {-1.0, 1.0}) {
         const double s = (-qb + sign * std::sqrt(disc)) / (2 * qa);
-        if (s >= 0 && s <= 1 && n < 8) {
+        if (s >= 0 && s <= 1) {
           const Eigen::Vector2d p = a + s * t;
           hits[static_cast<size_t>(n++)] = {s, Eigen::Vector2d(-p.y(), p.x()).normalized()};
         }

@@ -105,6 +105,20 @@ TEST(Localiser, PutsALinePointOnTheGroundWhereItLies) {
   EXPECT_FALSE(loc.on_ground(HeadAngles{}, {0, 0.1}, g));              // above the horizon
   EXPECT_FALSE(loc.on_ground(HeadAngles{}, {0, -0.05}, g));            // 5 m away: too far
   EXPECT_TRUE(loc.on_ground(HeadAngles{-0.6, 0, 0}, {0.2, -0.1}, g));  // head down, near
+  EXPECT_LT(std::hypot(g.x_m, g.y_m), 0.5);
+  // The body's tilt, nose down, turns the same sighting more steeply down: nearer, and
+  // tilted nose up, further.
+  const localisation::LinePoint level = g;
+  LocaliserParams down = p, up = p;
+  down.body_tilt_rad = 0.1;
+  up.body_tilt_rad = -0.1;
+  localisation::LinePoint gd, gu;
+  ASSERT_TRUE(
+      Localiser(down, HeadGeometry{}, kFocal).on_ground(HeadAngles{-0.6, 0, 0}, {0.2, -0.1}, gd));
+  ASSERT_TRUE(
+      Localiser(up, HeadGeometry{}, kFocal).on_ground(HeadAngles{-0.6, 0, 0}, {0.2, -0.1}, gu));
+  EXPECT_LT(gd.x_m, level.x_m - 0.02);
+  EXPECT_GT(gu.x_m, level.x_m + 0.02);
 }
 
 TEST(Localiser, RefusesAndCountsWhatItCannotUseWithoutAllocating) {
@@ -127,7 +141,7 @@ TEST(Localiser, RefusesAndCountsWhatItCannotUseWithoutAllocating) {
   v.num_line_points = 3;
   v.line_points[0] = {NAN, -0.3};
   v.line_points[1] = {0.1, INFINITY};
-  v.line_points[2] = {0.0, -0.3};  // usable, but alone
+  v.line_points[2] = {0.0, -0.3};  // on the ground, so counted (the filter decides its use)
   test::AllocCounter::start();
   loc.observe(v);
   EXPECT_EQ(test::AllocCounter::stop(), 0u);

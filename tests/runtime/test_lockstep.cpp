@@ -10,6 +10,8 @@
 
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
+#include "quadfuzz/runtime/messages.hpp"
+#include "quadfuzz/runtime/sim_messages.hpp"
 
 namespace quadfuzz::runtime {
 namespace {
@@ -64,6 +66,32 @@ behaviors::ApproachBall flc(const std::string& path) {
 
 double start_distance(const scenario::Scenario& s) {
   return std::hypot(s.ball.x() - s.robot.x_m, s.ball.y() - s.robot.y_m);
+}
+
+// The camera's field-line points reach the behaviours as they were seen, through the
+// message and back: the simulator's reading -> the behaviours' frame -> vision_t -> frame.
+TEST(VisionMessages, LinePointsGoThroughTheMessageAsTheyWereSeen) {
+  sim::VisionReading r;
+  r.num_line_points = 3;
+  r.line_points[0] = {-0.25, -0.5};
+  r.line_points[1] = {0.125, -0.375};
+  r.line_points[2] = {0.3125, -0.0625};
+  r.line_points[3] = {9, 9};  // beyond the count: not carried
+  const behaviors::VisionFrame f = vision_frame(r, {}, 7);
+  const vision_t m = to_message(f);
+  const behaviors::VisionFrame back = from_message(m);
+  ASSERT_EQ(m.num_line_points, 3);
+  ASSERT_EQ(back.num_line_points, 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(m.line_points[i].bearing_rad, r.line_points[static_cast<size_t>(i)].bearing_rad);
+    EXPECT_EQ(back.line_points[static_cast<size_t>(i)].elevation_rad,
+              r.line_points[static_cast<size_t>(i)].elevation_rad);
+  }
+  EXPECT_EQ(m.line_points[3].bearing_rad, 0);
+  // A message claiming more than the array holds is read up to the array.
+  vision_t big = m;
+  big.num_line_points = 100;
+  EXPECT_EQ(from_message(big).num_line_points, behaviors::VisionFrame::kMaxLinePoints);
 }
 
 TEST(Lockstep, TheApproachScenarioFindsAndClosesOnTheBall) {

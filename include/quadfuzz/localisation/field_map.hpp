@@ -64,8 +64,8 @@ struct FieldMap {
   /// the yellow one at -x. Looking from the yellow goal to the sky-blue one, the beacons on
   /// the right (-y) are pink over the nearer goal's colour, those on the left the goal's
   /// colour over pink.
-  static FieldMap legged2005() noexcept;
   /// Its lines: penalty areas 650 mm deep and 1300 mm wide, a centre circle of 180 mm.
+  static FieldMap legged2005() noexcept;
   /// legged2004 (4.2 x 2.7 m): the same arrangement at its size (beacons at x = +-1050 mm,
   /// y = +-1500 mm), 0.6 m goals, penalty areas 450 x 1000 mm.
   static FieldMap legged2004() noexcept;
