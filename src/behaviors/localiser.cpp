@@ -64,6 +64,9 @@ void Localiser::observe(const VisionFrame& v) noexcept {
   std::array<localisation::Observation, VisionFrame::kMaxLandmarks> obs;
   int n = 0;
   const Point3 cam = camera_position(head_, v.head);
+  // Every sighting of a frame whose head angles are not finite is refused.
+  const bool head_ok = std::isfinite(v.head.tilt_rad) && std::isfinite(v.head.pan_rad) &&
+                       std::isfinite(v.head.nod_rad);
   for (int i = 0; i < v.num_landmarks && i < VisionFrame::kMaxLandmarks; ++i) {
     const LandmarkSighting& s = v.landmarks[static_cast<size_t>(i)];
     const bool colours_ok = s.top >= 0 && s.top < localisation::kNumColours && s.bottom >= 0 &&
@@ -75,8 +78,7 @@ void Localiser::observe(const VisionFrame& v) noexcept {
                           : -1;
     if (index < 0 || !std::isfinite(s.direction.bearing_rad) ||
         !std::isfinite(s.direction.elevation_rad) || !std::isfinite(s.size_px) ||
-        !(s.size_px > 0) || !std::isfinite(v.head.tilt_rad) || !std::isfinite(v.head.pan_rad) ||
-        !std::isfinite(v.head.nod_rad)) {
+        !(s.size_px > 0) || !head_ok) {
       ++counts_.rejected;
       continue;
     }
@@ -98,8 +100,6 @@ void Localiser::observe(const VisionFrame& v) noexcept {
   }
   std::array<localisation::LinePoint, VisionFrame::kMaxLinePoints> lines;
   int k = 0;
-  const bool head_ok = std::isfinite(v.head.tilt_rad) && std::isfinite(v.head.pan_rad) &&
-                       std::isfinite(v.head.nod_rad);
   for (int i = 0; p_.lines && i < v.num_line_points && i < VisionFrame::kMaxLinePoints; ++i) {
     const Direction& d = v.line_points[static_cast<size_t>(i)];
     if (!head_ok || !std::isfinite(d.bearing_rad) || !std::isfinite(d.elevation_rad)) {

@@ -188,7 +188,11 @@ int ParticleFilter::update(const Observation* in, int n, const LinePoint* line_i
   std::array<LinePoint, kMaxLines> lines;
   std::array<float, kMaxLines> line_k{};  // -1 / (2 sigma^2)
   int k = 0;
-  if (table_nx_ > 0 && line_in != nullptr && num_lines > 0 && spread() <= params_.line_gate_m) {
+  // Line points alone count only once the landmarks have found the pose right for a while
+  // (the streak changes only on the landmarks' frames): otherwise they are not looked at.
+  const bool lines_may_count = m > 0 || fit_streak_ >= params_.line_after_fits;
+  if (table_nx_ > 0 && line_in != nullptr && num_lines > 0 && lines_may_count &&
+      spread() <= params_.line_gate_m) {
     std::array<int, kMaxLines> ok{};
     int usable = 0;
     for (int i = 0; i < num_lines && usable < kMaxLines; ++i)
@@ -203,9 +207,7 @@ int ParticleFilter::update(const Observation* in, int n, const LinePoint* line_i
       line_k[static_cast<size_t>(k++)] = -0.5f / (sigma * sigma);
     }
   }
-  // Line points alone are used only once the landmarks have found the pose right for a while
-  // (the streak changes only on the landmarks' frames).
-  if (m == 0 && (k == 0 || fit_streak_ < params_.line_after_fits)) return 0;
+  if (m == 0 && k == 0) return 0;
   const float inv_b2 = 1.0f / (params_.bearing_sigma_rad * params_.bearing_sigma_rad);
   const float hx = static_cast<float>(map_.length_m) / 2 + params_.margin_m;
   const float hy = static_cast<float>(map_.width_m) / 2 + params_.margin_m;
