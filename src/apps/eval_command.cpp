@@ -210,10 +210,10 @@ void run_eval(const EvalOptions& o) {
   const sim::RobotDescription robot = load_robot_or_exit(program, base.model_path);
   const std::string flc_path = flc_path_for(o.flc, base);
   const behaviors::ApproachBall flc = load_flc_or_exit(program, flc_path);
-  const auto task_flc = load_task_flc_or_exit(program, base);
   runtime::RobotConfig given = load_robot_config_or_exit(program, o.robot_config);
   given.motion.gait = load_gait_or_exit(program, o.gait);
   const runtime::RobotConfig cfg = robot_config_or_exit(program, base, given);
+  const auto task_flc = load_task_flc_or_exit(program, base, cfg);
   const uint64_t seed0 = o.seed_given ? o.seed : base.world.seed;
   std::unique_ptr<learning::StepEnv> step_env;
   if (o.env == "step" && (base.task.kind == scenario::TaskSpec::Kind::kBlock ||

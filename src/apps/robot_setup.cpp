@@ -20,11 +20,12 @@ void cannot_open_lcm_and_exit(const std::string& program, const std::string& url
                           "' (no multicast route? sudo ip route add 239.0.0.0/8 dev lo)"});
 }
 
-behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll) {
+behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll,
+                                         bool kicks) {
   auto r = fuzzy::read_fll_file(fll);
   if (!r.spec) fail_and_exit(program, r.errors);
   std::vector<std::string> errors;
-  auto a = behaviors::ApproachBall::build(*r.spec, &errors);
+  auto a = behaviors::ApproachBall::build(*r.spec, &errors, kicks);
   if (!a) {
     for (auto& e : errors)
       e = fll + ": " + e;

@@ -24,7 +24,8 @@ inline std::string default_flc() {
 [[noreturn]] void fail_and_exit(const std::string& program, const std::vector<std::string>& errors);
 
 /// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
-behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll);
+behaviors::ApproachBall load_flc_or_exit(const std::string& program, const std::string& fll,
+                                         bool kicks = false);
 /// The controller's parameters: a robot configuration file's (config/robot.toml) on the
 /// defaults in code, or the defaults alone if `path` is empty.
 runtime::RobotConfig load_robot_config_or_exit(const std::string& program, const std::string& path);

@@ -23,9 +23,18 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
 }
 
 std::optional<behaviors::ApproachBall> load_task_flc_or_exit(const std::string& program,
-                                                             const scenario::Scenario& s) {
-  if (s.task.kind != scenario::TaskSpec::Kind::kDribble) return std::nullopt;
-  return load_flc_or_exit(program, s.task.dribble_flc_path);
+                                                             const scenario::Scenario& s,
+                                                             const runtime::RobotConfig& cfg) {
+  if (s.task.kind == scenario::TaskSpec::Kind::kDribble)
+    return load_flc_or_exit(program, s.task.dribble_flc_path);
+  if (s.task.shoot_flc_path.empty()) return std::nullopt;
+  if (!cfg.behavior.kick.paw)
+    fail_and_exit(program,
+                  {s.task.shoot_flc_path +
+                   ": the scenario's Shoot FLC (task.shoot_flc) sets up the paw kick, which "
+                   "the robot file has off (kick.paw = false; config/paw_kick.toml turns "
+                   "it on)"});
+  return load_flc_or_exit(program, s.task.shoot_flc_path, /*kicks=*/true);  // with the kicks
 }
 
 std::string flc_path_for(const std::string& given, const scenario::Scenario& s) {
@@ -44,6 +53,10 @@ void check_scenario_or_exit(const std::string& program, const scenario::Scenario
   if (const char* why = scenario::lockstep_only_reason(s.task.kind); distributed && why)
     fail_and_exit(program, {where + "task.kind: \"" + scenario::to_string(s.task.kind) +
                             "\" runs in lockstep only (" + why + "); run it without --lcm-url"});
+  if (distributed && !s.task.shoot_flc_path.empty())
+    fail_and_exit(program, {where + "task.shoot_flc: the Shoot FLC runs in lockstep only "
+                                    "(quadfuzz-robot has no Shoot FLC option yet); run it "
+                                    "without --lcm-url"});
   if (distributed) return;
   std::vector<std::string> errors;
   for (const std::string& key : s.faults.distributed_only_keys())

@@ -31,9 +31,11 @@ sim::RobotDescription load_robot_or_exit(const std::string& program, const std::
 /// shipped config/approach_learned.fll (learned; config/approach_ball.fll is the hand-made one).
 std::string flc_path_for(const std::string& given, const scenario::Scenario& s);
 /// The scenario's second FLC for its task, loaded and checked: the Dribble FLC (task kind
-/// "dribble"); none for other tasks (the block task's Block FLC is its `flc`).
+/// "dribble"), the Shoot FLC (`shoot_flc`, attack and pass; it needs `cfg`'s paw kick on);
+/// none for other tasks (the block task's Block FLC is its `flc`).
 std::optional<behaviors::ApproachBall> load_task_flc_or_exit(const std::string& program,
-                                                             const scenario::Scenario& s);
+                                                             const scenario::Scenario& s,
+                                                             const runtime::RobotConfig& cfg);
 /// Checks that the scenario's physics step divides the controller's tick and, for a lockstep
 /// run (not `distributed`), that it sets none of the faults only the distributed mode applies.
 void check_scenario_or_exit(const std::string& program, const scenario::Scenario& s,

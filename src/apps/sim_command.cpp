@@ -237,7 +237,7 @@ void run_sim(const SimOptions& o) {
       cfg.fixed_command = fixed;
       flc_path = flc_path_for(o.flc, sc);
       const behaviors::ApproachBall flc = load_flc_or_exit("quadfuzz sim", flc_path);
-      const auto task_flc = load_task_flc_or_exit("quadfuzz sim", sc);
+      const auto task_flc = load_task_flc_or_exit("quadfuzz sim", sc, cfg);
       runtime::RunOptions ro;
       ro.task_flc = task_flc ? &*task_flc : nullptr;
       ro.log_path = o.log;

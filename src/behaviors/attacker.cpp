@@ -56,8 +56,10 @@ FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcep
   if (p_.task == Task::kIntercept)
     return flc_inputs_toward(map_, meeting_point(map_, p_.intercept), p_.unknown_goal_alpha_deg);
   FlcInputs in = flc_inputs(map_, p_.unknown_goal_alpha_deg);
-  if (p_.task == Task::kDribble || p_.task == Task::kPass) {
-    const double target = bearing_from(pose, p_.target_x_m, p_.target_y_m);
+  if (p_.task == Task::kDribble || aims_at_point()) {
+    const double target = p_.task == Task::kDribble
+                              ? bearing_from(pose, p_.target_x_m, p_.target_y_m)
+                              : bearing_from(pose, aim_x_m(), aim_y_m());
     in.alpha_deg = wrap_angle(target - map_.ball().bearing_rad()) * 180 / M_PI;
   }
   return in;
@@ -67,8 +69,7 @@ double Attacker::aim_deg() const noexcept {
   const Landmark& goal = map_.goal();
   const Landmark& ball = map_.ball();
   const double half = 0.5 * p_.map.goal_width_m - p_.aim_margin_m;
-  if (!(p_.aim_margin_m >= 0) || p_.task == Task::kPass || !goal.known || !ball.known ||
-      !(half > 0))
+  if (!(p_.aim_margin_m >= 0) || aims_at_point() || !goal.known || !ball.known || !(half > 0))
     return p_.aligned_deg;
   const double to_goal = std::hypot(goal.x_m - ball.x_m, goal.y_m - ball.y_m);
   const double aim = std::atan2(half, to_goal) * 180 / M_PI;
@@ -294,9 +295,11 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         break;
       case State::kKick:
         // The attack aims at the map's goal, the pass at the team-mate by the pose.
-        d = kick_.decide(map_, aim_known(),
-                         p_.task == Task::kPass ? bearing_from(pose, p_.target_x_m, p_.target_y_m)
-                                                : map_.goal().bearing_rad());
+        // The attack's and the pass's second FLC is the Shoot FLC (the paw kick's set-up).
+        d = kick_.decide(
+            map_, aim_known(),
+            aims_at_point() ? bearing_from(pose, aim_x_m(), aim_y_m()) : map_.goal().bearing_rad(),
+            task_flc_ && p_.task != Task::kDribble ? &*task_flc_ : nullptr);
         ++kick_steps_done_;
         break;
     }

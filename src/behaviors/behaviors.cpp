@@ -101,7 +101,7 @@ Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
 }
 
 std::optional<ApproachBall> ApproachBall::build(const fuzzy::FlcSpec& spec,
-                                                std::vector<std::string>* errors) {
+                                                std::vector<std::string>* errors, bool kicks) {
   std::vector<std::string> local;
   std::vector<std::string>& err = errors ? *errors : local;
   const size_t before = err.size();
@@ -113,7 +113,7 @@ std::optional<ApproachBall> ApproachBall::build(const fuzzy::FlcSpec& spec,
   map.fill(StepCommand::kStop);
   for (size_t m = 0; m < spec.outputs.size() && m < map.size(); ++m) {
     bool found = false;
-    for (int c = 0; c < gait::kNumStepCommands; ++c) {
+    for (int c = 0; c < (kicks ? gait::kNumCommands : gait::kNumStepCommands); ++c) {
       if (spec.outputs[m].name == gait::to_string(static_cast<StepCommand>(c))) {
         map[m] = static_cast<StepCommand>(c);
         found = true;
@@ -122,7 +122,8 @@ std::optional<ApproachBall> ApproachBall::build(const fuzzy::FlcSpec& spec,
     if (!found)
       err.push_back("approach-ball FLC: output term '" + spec.outputs[m].name +
                     "': expected the name of a one-step command (MF LF RF LT RT BACKWARD STOP "
-                    "SIDE_LEFT SIDE_RIGHT)");
+                    "SIDE_LEFT SIDE_RIGHT" +
+                    (kicks ? std::string(" KICK_LEFT KICK_RIGHT") : std::string()) + ")");
   }
   auto flc = Flc::build(spec, &err);
   if (!flc || err.size() != before) return std::nullopt;
@@ -170,14 +171,63 @@ Decision Kick::decide(const LocalMap& map) noexcept {
   return decide(map, map.goal().known, map.goal().bearing_rad());
 }
 
-Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_rad) noexcept {
+FlcInputs shoot_inputs(const LocalMap& map, double aim_bearing_rad, bool& mirrored) noexcept {
+  const Landmark& ball = map.ball();
+  mirrored = !(ball.y_m > 0);  // as the crisp set-up: a ball on the axis counts as right
+  FlcInputs in;
+  in.theta_deg = ball.x_m * 1e3;
+  in.ball_px = std::fabs(ball.y_m) * 1e3;
+  in.alpha_deg = (mirrored ? -aim_bearing_rad : aim_bearing_rad) * kDeg;
+  return in;
+}
+
+StepCommand mirror(StepCommand c) noexcept {
+  switch (c) {
+    case StepCommand::kLeftForward:
+      return StepCommand::kRightForward;
+    case StepCommand::kRightForward:
+      return StepCommand::kLeftForward;
+    case StepCommand::kTurnLeft:
+      return StepCommand::kTurnRight;
+    case StepCommand::kTurnRight:
+      return StepCommand::kTurnLeft;
+    case StepCommand::kSideLeft:
+      return StepCommand::kSideRight;
+    case StepCommand::kSideRight:
+      return StepCommand::kSideLeft;
+    case StepCommand::kKickLeft:
+      return StepCommand::kKickRight;
+    case StepCommand::kKickRight:
+      return StepCommand::kKickLeft;
+    default:
+      return c;
+  }
+}
+
+Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_rad,
+                      ApproachBall* shoot) noexcept {
   if (wait_ > 0) {
     --wait_;
     return {StepCommand::kStop, HeadMode::kTrackBall};
   }
   const Landmark& ball = map.ball();
-  if (p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known &&
-      std::fabs(aim_bearing_rad) * kDeg <= p_.paw_aim_deg && ball.distance_m() < p_.paw_setup_m) {
+  // The Shoot FLC's answer for the set-up (mirrored back for a ball on the right); LF or RF:
+  // not aimed, no shot.
+  std::optional<StepCommand> fuzzy;
+  bool shot = std::fabs(aim_bearing_rad) * kDeg <= p_.paw_aim_deg;
+  if (shoot && p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known &&
+      ball.distance_m() < p_.paw_setup_m) {
+    bool mirrored = false;
+    const Decision d = shoot->decide(shoot_inputs(map, aim_bearing_rad, mirrored));
+    if (shoot->last().ok()) {
+      fuzzy = mirrored ? mirror(d.command) : d.command;
+      shot = *fuzzy != StepCommand::kLeftForward && *fuzzy != StepCommand::kRightForward;
+    } else {
+      shot = false;  // no rule fired (the FLC's sets leave a gap): the walk kick
+    }
+  }
+  if (p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known && shot &&
+      ball.distance_m() < p_.paw_setup_m) {
     ++setup_;
     if (stood_ < p_.paw_stand_steps) {
       ++stood_;
@@ -187,7 +237,9 @@ Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_ra
     const double y = std::fabs(ball.y_m);
     const bool left = ball.y_m > 0;
     StepCommand c;
-    if (ball.x_m > p_.paw_x_max_m)
+    if (fuzzy)
+      c = *fuzzy;
+    else if (ball.x_m > p_.paw_x_max_m)
       c = StepCommand::kMoveForward;
     else if (ball.x_m < p_.paw_x_min_m)
       c = StepCommand::kBackward;
@@ -195,11 +247,12 @@ Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_ra
       c = left ? StepCommand::kSideRight : StepCommand::kSideLeft;
     else if (y > p_.paw_y_max_m)
       c = left ? StepCommand::kSideLeft : StepCommand::kSideRight;
-    else {
+    else
+      c = left ? StepCommand::kKickLeft : StepCommand::kKickRight;
+    if (gait::is_kick(c)) {
       wait_ = p_.paw_wait_steps;
       setup_ = p_.paw_setup_steps;  // done: no more setting up in this state
       ++paw_kicks_;
-      c = left ? StepCommand::kKickLeft : StepCommand::kKickRight;
     }
     return {c, HeadMode::kTrackBall};
   }

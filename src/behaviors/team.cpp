@@ -278,6 +278,45 @@ gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double 
   return C::kMoveForward;
 }
 
+void TeamPlayer::choose_pass(const Attacker& a, const Pose& pose, int64_t utime) noexcept {
+  const int kept = pass_to_;
+  if (a.state() == State::kKick && p_.pass) {
+    // A kick on its way keeps its aim: at the goal, or at the mate (where it was last heard).
+    if (const TeamMessage* m = kept ? model_.mate(kept, utime) : nullptr) {
+      pass_x_m_ = m->pose.x_m;
+      pass_y_m_ = m->pose.y_m;
+    }
+    return;
+  }
+  pass_to_ = 0;
+  const Landmark& b = a.map().ball();
+  double bx = 0, by = 0;
+  if (!p_.pass || !p_.coordinated || !b.known || b.age_s > 1.0 || b.distance_m() > p_.pass_near_m ||
+      !(pose.sigma_m <= p_.pass_sigma_m) || !own_ball(a, pose, bx, by))
+    return;
+  const double goal_x = p_.field_length_m / 2;
+  const double ball_to_goal = std::hypot(goal_x - bx, by);
+  if (ball_to_goal < p_.shoot_within_m) return;  // near enough to shoot
+  double best = HUGE_VAL;
+  for (int i = 2; i <= TeamModel::kMaxTeam; ++i) {
+    const TeamMessage* m = model_.mate(i, utime);
+    if (!m || !(m->pose.sigma_m <= p_.pass_sigma_m)) continue;
+    const double slack = i == kept ? p_.pass_keep_m : 0.0;  // the mate chosen before
+    const double d = std::hypot(m->pose.x_m - bx, m->pose.y_m - by);
+    const double to_goal = std::hypot(goal_x - m->pose.x_m, m->pose.y_m);
+    if (d < p_.pass_min_m - slack || d > p_.pass_max_m + slack ||
+        m->pose.x_m < bx + p_.pass_ahead_m - slack ||
+        to_goal > ball_to_goal - p_.pass_ahead_m + slack)
+      continue;
+    if (to_goal < best) {
+      best = to_goal;
+      pass_to_ = i;
+      pass_x_m_ = m->pose.x_m;
+      pass_y_m_ = m->pose.y_m;
+    }
+  }
+}
+
 gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attacker_command,
                                      int64_t utime) noexcept {
   const Pose pose = a.localiser().pose();  // one estimate for the whole decision
@@ -285,6 +324,12 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
   if (started_ && r != role_) ++role_switches_;
   role_ = r;
   started_ = true;
+  const State last = last_state_;
+  last_state_ = a.state();
+  if (r == Role::kAttacker)
+    choose_pass(a, pose, utime);
+  else
+    pass_to_ = 0;
   auto attacking = [&] {
     switch (a.state()) {
       case State::kLookForBall:
@@ -292,7 +337,8 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         break;
       case State::kAlignToGoal:
       case State::kKick:
-        intention_ = Intention::kKick;
+        intention_ = a.aims_at_point() ? Intention::kPass : Intention::kKick;
+        if (a.state() == State::kKick && last != State::kKick && a.aims_at_point()) ++passes_;
         break;
       default:
         intention_ = Intention::kGoToBall;
@@ -319,6 +365,24 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         intention_ = Intention::kGoToBall;  // meeting it
         return d.command;
       }
+    }
+  }
+  if (r == Role::kSupporter && p_.pass && p_.pass_receive_wait) {
+    for (int i = 1; i <= TeamModel::kMaxTeam; ++i) {
+      const TeamMessage* m = model_.mate(i, utime);
+      if (!m || m->intention != Intention::kPass) continue;
+      // A pass coming: wait for it facing the ball (or, not seeing it, the passer).
+      const Landmark& b = a.map().ball();
+      const double bearing =
+          b.known ? b.bearing_rad()
+                  : wrap_angle(std::atan2(m->pose.y_m - pose.y_m, m->pose.x_m - pose.x_m) -
+                               pose.heading_rad);
+      intention_ = Intention::kWait;
+      at_place_ = false;
+      constexpr double kDeg = M_PI / 180;
+      if (bearing > p_.face_ball_deg * kDeg) return gait::StepCommand::kTurnLeft;
+      if (bearing < -p_.face_ball_deg * kDeg) return gait::StepCommand::kTurnRight;
+      return gait::StepCommand::kStop;
     }
   }
   double x = 0, y = 0;

@@ -84,6 +84,7 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
         .number("supporter_x_mm", t.supporter_x_m, -3000, 3000, "mm", 1e-3)
         .number("avoid_ball_mm", t.avoid_ball_m, 0, 1000, "mm", 1e-3)
         .number("defender_clear_mm", t.defender_clear_m, 0, 3000, "mm", 1e-3)
+        .boolean("pass", t.pass)
         .path("goalie_block_flc", block_path, base_dir);
   };
   Schema root;
@@ -246,6 +247,7 @@ PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base
   tp.supporter_x_m = t.supporter_x_m;
   tp.avoid_ball_m = t.avoid_ball_m;
   tp.defender_clear_m = t.defender_clear_m;
+  tp.pass = t.pass;
   tp.send_every_s = spec.radio.send_every_s;
   tp.field_length_m = f.length_m;
   tp.field_width_m = f.width_m;
@@ -450,6 +452,13 @@ class Play {
   static constexpr int64_t kTruthEveryUs = 40000;  // 25 Hz per robot in the log
   int64_t frames_ = 0, next_paths_us_ = 0, next_truth_us_ = 0, next_state_us_ = 0, ticks_ = 0;
   std::array<double, 2> chase_run_s_{};
+  // A pass on its way (its passer's index, -1: none): once the passer has touched the ball
+  // (the kick), the next robot to touch it within kPassWindowUs of the pass's start receives
+  // it (a team-mate) or takes it (an opponent).
+  static constexpr int64_t kPassWindowUs = 8'000'000;
+  int pass_from_ = -1;
+  bool pass_kicked_ = false;
+  int64_t pass_utime_ = 0;
   MatchResult res_;
 };
 
@@ -507,6 +516,11 @@ void Play::decisions(int64_t t) {
     while (const std::optional<behavior_t> b = robots_.decision(static_cast<int>(i))) {
       Player& p = ps_[i];
       ++p.fig.decisions;
+      if (b->passes > p.last.passes) {  // a pass kick begun: who touches the ball next?
+        pass_from_ = static_cast<int>(i);
+        pass_kicked_ = world_.ball_last_touched_by() == pass_from_;
+        pass_utime_ = t;
+      }
       p.last = *b;
       if (b->role >= 0) p.role = static_cast<behaviors::Role>(b->role);
       if (b->intention >= 0) p.intention = static_cast<behaviors::Intention>(b->intention);
@@ -531,6 +545,20 @@ void Play::physics_step() {
   if (world_.diverged())
     throw std::runtime_error("the simulation diverged at " +
                              std::to_string(static_cast<double>(world_.utime()) * 1e-6) + " s");
+  if (pass_from_ >= 0) {
+    const int by = world_.ball_last_touched_by();
+    if (world_.utime() - pass_utime_ > kPassWindowUs || !game_->playing()) {
+      pass_from_ = -1;
+    } else if (by == pass_from_) {
+      pass_kicked_ = true;
+    } else if (pass_kicked_ && by >= 0) {
+      RobotFigures& f = ps_[static_cast<size_t>(pass_from_)].fig;
+      ++(ps_[static_cast<size_t>(by)].team == ps_[static_cast<size_t>(pass_from_)].team
+             ? f.passes_received
+             : f.passes_taken);
+      pass_from_ = -1;
+    }
+  }
   const size_t goals_before = game_->goal_touchers().size();
   game_->after_step(world_);
   if (game_->goal_touchers().size() > goals_before) {  // the role it held when it touched
@@ -631,6 +659,7 @@ MatchResult Play::finish(std::chrono::steady_clock::time_point started) {
     f.messages_heard = p.last.team_heard;
     f.messages_rejected = p.last.team_rejected;
     f.blocks = p.last.blocks;
+    f.passes = p.last.passes;
     f.falls = game_->falls_of(static_cast<int>(i));
     f.goal_removals = game_->goal_removals_of(static_cast<int>(i));
     f.partings = game_->partings_of(static_cast<int>(i));

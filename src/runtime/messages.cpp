@@ -165,6 +165,7 @@ behavior_t behavior_message(const RobotController& c, int32_t bad_messages) noex
     m.team_heard = t->model().heard();
     m.team_rejected = t->model().rejected();
     m.blocks = t->blocks();
+    m.passes = t->passes();
   }
   return m;
 }

@@ -92,7 +92,14 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   if (ai.decide) {
     out.decided = true;
     gait::StepCommand c = config_.fixed_command ? *config_.fixed_command : ao.command;
-    if (team_ && !config_.fixed_command) c = team_->decide(attacker_, c, in.utime);
+    if (team_ && !config_.fixed_command) {
+      c = team_->decide(attacker_, c, in.utime);
+      // A pass the team layer chose aims the attacker's next decisions at the mate.
+      if (team_->pass_to() != 0)
+        attacker_.aim_at(team_->pass_x_m(), team_->pass_y_m());
+      else
+        attacker_.aim_at_goal();
+    }
     out.decided_command = last_decided_ = in.stand ? gait::StepCommand::kStop : c;
     executing_ = delay_.push(out.decided_command);
     ++decisions_;

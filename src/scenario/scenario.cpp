@@ -286,6 +286,7 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                          .number("target_y_mm", k.target_y_m, -1e4, 1e4, "mm", kMm)
                          .number("target_radius_mm", k.target_radius_m, 1, 1e4, "mm", kMm)
                          .path("dribble_flc", k.dribble_flc_path, base_dir)
+                         .path("shoot_flc", k.shoot_flc_path, base_dir)
                          .number("rest_speed_mm_s", k.rest_speed_m_s, 0, 1e4, "mm/s", kMm)
                          .number("rest_s", k.rest_s, 0, 60, "s")
                          .number("meet_radius_mm", k.meet_radius_m, 1, 1e4, "mm", kMm)
@@ -370,6 +371,12 @@ ScenarioLoad parse_scenario(const std::string& text, const std::string& source,
     out.errors.push_back(source +
                          ": task.dribble_flc: expected the Dribble FLC's FLL file (task kind "
                          "\"dribble\"; config/dribble.fll is the hand-crafted one)");
+  if (out.errors.empty() && !s.task.shoot_flc_path.empty() &&
+      s.task.kind != TaskSpec::Kind::kAttack && s.task.kind != TaskSpec::Kind::kPass)
+    out.errors.push_back(source +
+                         ": task.shoot_flc: expected only with task kind \"attack\" or \"pass\" "
+                         "(the paw kick's set-up), not \"" +
+                         to_string(s.task.kind) + "\"");
   if (out.errors.empty() && s.task.kind == TaskSpec::Kind::kBlock && s.task.flc_path.empty())
     out.errors.push_back(source +
                          ": task.flc: expected the Block FLC's FLL file (task kind \"block\"; "

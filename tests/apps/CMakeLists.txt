@@ -39,7 +39,12 @@ add_test(NAME cli.sim_bad_scenario
                  -DEXIT=2 "-DSTDERR_HAS=bad_scenario.toml:3: camera.ball_dropout: expected a number in [0, 1]" -P ${cmp})
 add_test(NAME cli.sim_walk_scenario
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--command;STOP;--scenario;${PROJECT_SOURCE_DIR}/config/walk.toml;--seconds;1" -P ${cmp})
-set_tests_properties(cli.sim_bad_scenario cli.sim_walk_scenario PROPERTIES LABELS cli)
+# A Shoot FLC sets up the paw kick: with the robot file's paw kick off it is refused, naming it.
+add_test(NAME cli.sim_shoot_flc_needs_the_paw_kick
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--scenario;${PROJECT_SOURCE_DIR}/config/attacker_shoot.toml;--seconds;1"
+                 -DEXIT=2 "-DSTDERR_HAS=shoot.fll: the scenario's Shoot FLC (task.shoot_flc) sets up the paw kick, which the robot file has off" -P ${cmp})
+set_tests_properties(cli.sim_bad_scenario cli.sim_walk_scenario cli.sim_shoot_flc_needs_the_paw_kick
+                     PROPERTIES LABELS cli)
 add_test(NAME cli.sim_actuation_delay_shifts_by_one_step
          COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz> -P ${here}/sim_delay.cmake)
 set_tests_properties(cli.sim_actuation_delay_shifts_by_one_step PROPERTIES LABELS cli)

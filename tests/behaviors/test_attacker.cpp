@@ -287,6 +287,34 @@ TEST(Attacker, NearTheBallWithTheGoalOffToOneSideItOrbits) {
   EXPECT_EQ(r.attacker.state(), State::kKick);
 }
 
+// A pass (the team layer's aim_at): the attack aims at a point on the pitch by the pose, not
+// at the goal it sees -- the goal straight behind the ball, a mate 37 deg to the left: the
+// approach's alpha is the mate's, so the robot orbits instead of kicking; aim_at_goal() and
+// the goal's alpha again, and it kicks. The approach task never aims at a point.
+TEST(Attacker, AimedAtAMateTheAttackOrbitsToItInsteadOfKickingAtTheGoal) {
+  Rig r;
+  r.attacker.restart(0, 0, 0, 0);  // at the centre spot facing +x: the ball 0.33 m ahead
+  const double ball_x = kNearBall.x();
+  r.attacker.aim_at(ball_x + 1.0, 1.0);
+  EXPECT_TRUE(r.attacker.aims_at_point());
+  for (int s = 0; s < 3; ++s)
+    r.step(kNearBall, kGoalBehindBall);
+  // The mate's bearing by the pose (restarted within 0.1 m and 0.1 rad), the ball ahead.
+  EXPECT_NEAR(r.attacker.record().flc.alpha_deg, std::atan2(1.0, ball_x + 1.0) * 180 / M_PI, 3);
+  EXPECT_EQ(r.attacker.state(), State::kAlignToGoal);
+  r.attacker.aim_at_goal();
+  EXPECT_FALSE(r.attacker.aims_at_point());
+  for (int s = 0; s < 3 && r.attacker.state() != State::kKick; ++s)
+    r.step(kNearBall, kGoalBehindBall);
+  EXPECT_NEAR(r.attacker.record().flc.alpha_deg, 0, 3);
+  EXPECT_EQ(r.attacker.state(), State::kKick);
+  AttackerParams approach;
+  approach.task = Task::kApproach;
+  Rig q(approach);
+  q.attacker.aim_at(1.0, 1.0);
+  EXPECT_FALSE(q.attacker.aims_at_point());
+}
+
 // With aim_margin_m the kick waits until the ball's path from it to the goal passes within
 // the goal's opening less the margin: the goal 10 deg off the ball's line is inside 25 deg
 // (aligned_deg) but, 2.7 m from the ball, outside the 6.4 deg of a 0.8 m goal less 0.1 m a
@@ -737,6 +765,58 @@ TEST(Kick, OffOrWithTheGoalAsideOrTheBallFarItIsThePapersWalkKick) {
   EXPECT_EQ(unknown.decide(map_with_ball(0.15, 0.04), false, 0.0).command,
             StepCommand::kLeftForward);
   EXPECT_EQ(aside.paw_kicks() + far.paw_kicks(), 0u);
+}
+
+// The hand-crafted Shoot FLC (config/shoot.fll: its sets' crossovers at the crisp set-up's
+// box and aim) decides as the crisp set-up does -- standing, stepping, kicking with the paw
+// on the ball's side, or the walk kick when not aimed -- over a grid of balls both sides of
+// the axis and aims both ways (the crossovers themselves left out: a tie there goes to the
+// FLC's first set). Its commands need the kicks: without them it does not build.
+TEST(Kick, TheShootFlcDecidesAsTheCrispSetUpOnBothSides) {
+  auto r = fuzzy::read_fll_file(QF_SOURCE_DIR "/config/shoot.fll");
+  ASSERT_TRUE(r.spec.has_value());
+  std::vector<std::string> errors;
+  EXPECT_FALSE(ApproachBall::build(*r.spec, &errors).has_value());
+  ASSERT_FALSE(errors.empty());
+  EXPECT_NE(errors.front().find("KICK_LEFT"), std::string::npos) << errors.front();
+  const auto built = ApproachBall::build(*r.spec, nullptr, /*kicks=*/true);
+  ASSERT_TRUE(built.has_value());
+  KickParams p;
+  p.paw = true;
+  auto near = [](double v, double edge) { return std::fabs(v - edge) < 0.002; };
+  int cases = 0, kicks = 0, steps = 0, walks = 0;
+  for (double x = 0.100; x <= 0.200; x += 0.0065)
+    for (double y = -0.100; y <= 0.100; y += 0.0085)
+      for (double aim_deg = -34; aim_deg <= 34; aim_deg += 6.5) {
+        const LocalMap m = map_with_ball(x, y);
+        const Landmark& b = m.ball();
+        const double ay = std::fabs(b.y_m);
+        if (near(b.x_m, p.paw_x_min_m) || near(b.x_m, p.paw_x_max_m) || near(ay, p.paw_y_min_m) ||
+            near(ay, p.paw_y_max_m) || ay < 0.002)
+          continue;
+        ApproachBall shoot = *built;
+        Kick crisp(p), fuzzy(p);
+        const double aim = aim_deg * M_PI / 180;
+        for (int d = 0; d < 3; ++d) {
+          const StepCommand want = crisp.decide(m, true, aim).command;
+          const StepCommand got = fuzzy.decide(m, true, aim, &shoot).command;
+          ASSERT_EQ(got, want) << "ball " << b.x_m << ", " << b.y_m << " aim " << aim_deg
+                               << " decision " << d;
+          if (d == 1) {
+            kicks += gait::is_kick(want);
+            steps += want == StepCommand::kSideLeft || want == StepCommand::kSideRight ||
+                     want == StepCommand::kBackward;
+            walks += want == StepCommand::kLeftForward || want == StepCommand::kRightForward;
+          }
+        }
+        EXPECT_EQ(crisp.paw_kicks(), fuzzy.paw_kicks());
+        ++cases;
+      }
+  EXPECT_GT(cases, 1000);
+  // Every kind of answer came up (the grid is not all one cell).
+  EXPECT_GT(kicks, 50);
+  EXPECT_GT(steps, 50);
+  EXPECT_GT(walks, 50);
 }
 
 }  // namespace

@@ -251,6 +251,116 @@ TEST(TeamPlayer, TheDefenderPlaysANearBallOnlyFromItsGoalsSide) {
   EXPECT_EQ(defender_decides(0.0, 0.0).second, Intention::kPosition);  // clearing off
 }
 
+// The attacker at the ball passes to the mate ahead of it: nearer the goal it attacks than the
+// ball, within reach of a kick, both poses sure enough; not to a mate behind the ball, out of
+// reach, too near or lost, not near the goal (it shoots), not with passing off or not
+// coordinated; of two mates ahead the one nearer the goal; a mate chosen is kept a little
+// past the reach.
+TEST(TeamPlayer, TheAttackerPassesToAMateAheadOfTheBallAndShootsNearTheGoal) {
+  const ApproachBall flc = hand_flc();
+  struct Mate {
+    int8_t number;
+    float x, y, sigma;  // x from the robot's own
+  };
+  auto pass_from = [&](double x0, std::initializer_list<Mate> mates, const TeamParams& tp,
+                       int keep_to = 0) {
+    Attacker a(AttackerParams{}, flc);
+    a.restart(x0, 0, 0, 0);  // facing the goal it attacks (+x), the ball 0.33 m ahead
+    const AttackerParams ap;
+    for (int k = 0; k < 8; ++k) {
+      AttackerInput in;
+      in.utime = k * 8000;
+      VisionFrame v = test::see(ap.map, a.head_targets(), Eigen::Vector3d(0.33, 0.0, -0.07));
+      v.utime = in.utime;
+      v.frame = k;
+      in.vision = v;
+      a.step(in);
+    }
+    EXPECT_TRUE(a.map().ball().known);
+    TeamParams p = tp;
+    p.number = 2;
+    TeamPlayer t(p);
+    int32_t seq = 0;
+    auto hear_all = [&](float dx) {
+      for (const Mate& m : mates) {
+        TeamMessage msg = from(0, m.number, seq++);
+        msg.cost_to_ball_s = 9;  // robot 2, 0.33 m from the ball, attacks
+        msg.pose.x_m = static_cast<float>(x0) + m.x + (m.number == keep_to ? dx : 0.0f);
+        msg.pose.y_m = m.y;
+        msg.pose.sigma_m = m.sigma;
+        t.hear(msg, 0);
+      }
+    };
+    hear_all(0);
+    t.decide(a, gait::StepCommand::kStop, 64000);
+    EXPECT_EQ(t.role(), Role::kAttacker);
+    if (keep_to != 0) {  // the mate chosen moves on to 0.1 m past the reach
+      EXPECT_EQ(t.pass_to(), keep_to);
+      const float reach_x = std::sqrt(static_cast<float>(p.pass_max_m * p.pass_max_m) - 0.25f);
+      hear_all(reach_x + 0.33f + 0.1f - 1.3f);
+      t.decide(a, gait::StepCommand::kStop, 72000);
+    }
+    return std::make_tuple(t.pass_to(), t.pass_x_m(), t.pass_y_m());
+  };
+  TeamParams p;
+  p.pass = true;
+  const Mate ahead{3, 1.3f, 0.5f, 0.1f}, behind{4, -1.0f, -0.8f, 0.1f};
+  const auto [to, x, y] = pass_from(-1.0, {ahead, behind}, p);
+  EXPECT_EQ(to, 3);
+  EXPECT_FLOAT_EQ(static_cast<float>(x), -1.0f + 1.3f);
+  EXPECT_FLOAT_EQ(static_cast<float>(y), 0.5f);
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {behind}, p)), 0);                         // behind
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {{3, 2.6f, 0.0f, 0.1f}, behind}, p)), 0);  // out of reach
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {{3, 0.8f, 0.1f, 0.1f}, behind}, p)), 0);  // too near
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {{3, 1.3f, 0.5f, 0.6f}, behind}, p)), 0);  // lost
+  EXPECT_EQ(std::get<0>(pass_from(1.3, {ahead, behind}, p)), 0);                   // near the goal
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, {4, 1.5f, -0.3f, 0.1f}}, p)), 4);  // nearer it
+  // Kept 0.1 m past the reach (pass_keep_m 0.2); a new choice would not take it there.
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, behind}, p, 3)), 3);
+  const float past =
+      0.33f + std::sqrt(static_cast<float>(p.pass_max_m * p.pass_max_m) - 0.25f) + 0.1f;
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {{3, past, 0.5f, 0.1f}, behind}, p)), 0);
+  TeamParams off = p;
+  off.pass = false;
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, behind}, off)), 0);
+  TeamParams alone = p;
+  alone.coordinated = false;
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, behind}, alone)), 0);
+}
+
+// A supporter that hears its attacker passing stops to meet the ball instead of walking on to
+// its place; not when the attacker only kicks, nor with passing or the wait off.
+TEST(TeamPlayer, ASupporterWaitsForAPassItHears) {
+  const Attacker a(AttackerParams{}, hand_flc());
+  auto intention_with = [&](Intention passer, bool pass, bool wait) {
+    TeamParams p;
+    p.number = 3;
+    p.pass = pass;
+    p.pass_receive_wait = wait;
+    TeamPlayer t(p);
+    TeamMessage m2 = from(0, 2, 0), m4 = from(0, 4, 0);
+    m2.cost_to_ball_s = 1;  // attacks
+    m2.intention = passer;
+    m2.ball_known = true;
+    m2.pose.x_m = 0.5f;
+    m4.cost_to_ball_s = 9;
+    m4.pose.x_m = -2.0f;  // defends
+    t.hear(m2, 0);
+    t.hear(m4, 0);
+    const gait::StepCommand c = t.decide(a, gait::StepCommand::kMoveForward, 0);
+    EXPECT_EQ(t.role(), Role::kSupporter);
+    if (t.intention() == Intention::kWait) {
+      EXPECT_TRUE(c == gait::StepCommand::kStop || c == gait::StepCommand::kTurnLeft ||
+                  c == gait::StepCommand::kTurnRight);
+    }
+    return t.intention();
+  };
+  EXPECT_EQ(intention_with(Intention::kPass, true, true), Intention::kWait);
+  EXPECT_EQ(intention_with(Intention::kKick, true, true), Intention::kPosition);
+  EXPECT_EQ(intention_with(Intention::kPass, false, true), Intention::kPosition);
+  EXPECT_EQ(intention_with(Intention::kPass, true, false), Intention::kPosition);
+}
+
 // The goalie with a Block FLC, standing on its place: a shot rolling at it, to pass on its
 // left, is met with side steps (the FLC's command, not the walk to its place); the ball lying
 // still, it keeps to its place as before. Without a Block FLC it never steps for a shot; nor

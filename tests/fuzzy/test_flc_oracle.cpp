@@ -328,6 +328,19 @@ TEST(FuzzyliteOracle, StrongestRuleShippedFormAndRandomSets) {
   EXPECT_LT(c.near_crossover, c.fired / 10);
 }
 
+// The other shipped strongest-rule FLCs of three inputs: the game behaviours' (Block, Shoot).
+TEST(FuzzyliteOracle, StrongestRuleGameBehavioursShipped) {
+  for (const char* file : {"/config/block.fll", "/config/shoot.fll"}) {
+    SCOPED_TRACE(file);
+    auto r = read_fll_file(std::string(QF_SOURCE_DIR) + file);
+    ASSERT_TRUE(r.spec) << (r.errors.empty() ? "" : r.errors[0]);
+    StrongestCounts c;
+    compare_strongest(*r.spec, 5, &c);
+    if (HasFatalFailure()) return;
+    EXPECT_EQ(c.fired, kSamples);  // clamped, no gaps between the sets
+  }
+}
+
 TEST(FuzzyliteOracle, HandSpecThroughFll) {
   Counts c;
   compare(test::hand_spec(), 3, &c);

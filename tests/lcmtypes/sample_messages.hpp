@@ -156,6 +156,7 @@ inline behavior_t sample_behavior() {
   m.team_heard = 90;
   m.team_rejected = 10;
   m.blocks = 11;
+  m.passes = 12;
   return m;
 }
 

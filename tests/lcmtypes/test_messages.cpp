@@ -155,6 +155,7 @@ void expect_same(const behavior_t& a, const behavior_t& b) {
   EXPECT_EQ(a.team_heard, b.team_heard);
   EXPECT_EQ(a.team_rejected, b.team_rejected);
   EXPECT_EQ(a.blocks, b.blocks);
+  EXPECT_EQ(a.passes, b.passes);
 }
 void expect_same(const learning_t& a, const learning_t& b) {
   EXPECT_EQ(a.utime, b.utime);

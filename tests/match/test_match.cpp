@@ -55,6 +55,17 @@ TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
   EXPECT_TRUE(block.match->teams[kRed].goalie_block.has_value());
   EXPECT_FALSE(block.match->teams[kBlue].goalie_block.has_value());
   EXPECT_FALSE(ok.match->teams[kRed].goalie_block.has_value());
+  // Passing: off in the shipped file, on in match_pass.toml (red only), a team key that
+  // reaches every robot's team layer.
+  EXPECT_FALSE(ok.match->teams[kRed].pass);
+  EXPECT_TRUE(has(parse(head + "[red]\npass = 1\n"), "m.toml:4: red.pass"));
+  const MatchLoad pass = load_match(kConfig + "/match_pass.toml", "");
+  ASSERT_TRUE(pass.match) << (pass.errors.empty() ? "" : pass.errors[0]);
+  EXPECT_TRUE(pass.match->teams[kRed].pass);
+  EXPECT_FALSE(pass.match->teams[kBlue].pass);
+  EXPECT_DOUBLE_EQ(pass.match->teams[kRed].supporter_x_m, 0.8);
+  EXPECT_TRUE(player_setup(*pass.match, {}, kRed, 2).team_params.pass);
+  EXPECT_FALSE(player_setup(*pass.match, {}, kBlue, 2).team_params.pass);
 }
 
 TEST(Frames, BlueSeesTheFieldTurnedAndTurningTwiceIsTheIdentity) {

@@ -122,6 +122,21 @@ TEST(Scenario, APassNamesItsMateAndTheReleaseDistance) {
   EXPECT_DOUBLE_EQ(c.behavior.target_y_m, 0.9);
 }
 
+// The Shoot FLC sets up the paw kick of the attack and the pass; another task has no kick.
+TEST(Scenario, TheAttackAndThePassTakeAShootFlcNoOtherTask) {
+  EXPECT_EQ(first(parse("[task]\nkind = \"approach\"\nshoot_flc = \"s.fll\"\n")),
+            "s.toml: task.shoot_flc: expected only with task kind \"attack\" or \"pass\" (the "
+            "paw kick's set-up), not \"approach\"");
+  for (const char* kind : {"attack", "pass"}) {
+    const auto r = parse(std::string("[task]\nkind = \"") + kind + "\"\nshoot_flc = \"s.fll\"\n");
+    ASSERT_TRUE(r.scenario) << r.errors[0];
+    EXPECT_EQ(std::filesystem::path(r.scenario->task.shoot_flc_path).filename(), "s.fll");
+  }
+  const auto none = parse("[task]\nkind = \"attack\"\n");
+  ASSERT_TRUE(none.scenario);
+  EXPECT_TRUE(none.scenario->task.shoot_flc_path.empty());
+}
+
 TEST(Scenario, ABlockIsAShotRollingAtTheGoalieWithItsEndAndItsHead) {
   EXPECT_EQ(first(parse("[ball]\nvx_mm_s = 2e4\n")),
             "s.toml:2: ball.vx_mm_s: expected a number in [-10000, 10000] mm/s");

@@ -148,8 +148,9 @@ class Attacker {
   static constexpr int kTransitionLog = 16;
   /// `approach`: the approach FLC -- in Task::kBlock the Block FLC (the task has no approach).
   /// `task_flc`: the task's second FLC (three inputs, one-step commands): the Dribble FLC for
-  /// Task::kDribble (without one that task never leaves ApproachBall); copied, ignored by the
-  /// other tasks.
+  /// Task::kDribble (without one that task never leaves ApproachBall), the Shoot FLC for
+  /// Task::kAttack and Task::kPass (the paw kick's set-up, with KickParams::paw; without one,
+  /// the crisp set-up); copied, ignored by the other tasks.
   Attacker(const AttackerParams& p, const ApproachBall& approach,
            const ApproachBall* task_flc = nullptr) noexcept;
   AttackerOutput step(const AttackerInput& in) noexcept;
@@ -174,6 +175,19 @@ class Attacker {
   int32_t landmark_glances() const noexcept { return landmark_glances_; }
   Transition recent_transition(int i) const noexcept;
   const AttackerParams& params() const noexcept { return p_; }
+  /// The attack's aim (Task::kAttack): a point on the pitch (a team-mate, field frame), by the
+  /// pose, as Task::kPass aims at its target -- the approach's alpha, AlignToGoal's and the
+  /// kick's aim -- until aim_at_goal(). The team layer sets it for a pass (docs/match.md).
+  void aim_at(double x_m, double y_m) noexcept {
+    aim_point_ = true;
+    aim_x_m_ = x_m;
+    aim_y_m_ = y_m;
+  }
+  void aim_at_goal() noexcept { aim_point_ = false; }
+  /// Aiming at a point (Task::kPass's target, or the attack's aim_at), not at the goal.
+  bool aims_at_point() const noexcept {
+    return p_.task == Task::kPass || (p_.task == Task::kAttack && aim_point_);
+  }
 
  private:
   /// The state for this decision, from the decision's FLC inputs (inputs()).
@@ -187,7 +201,10 @@ class Attacker {
   double aim_deg() const noexcept;
   /// Whether the kick's aim is known: the attack aims at the map's goal, the pass at the
   /// team-mate, whose place the pose always gives.
-  bool aim_known() const noexcept { return p_.task == Task::kPass || map_.goal().known; }
+  bool aim_known() const noexcept { return aims_at_point() || map_.goal().known; }
+  /// The point aimed at (aims_at_point()), field frame.
+  double aim_x_m() const noexcept { return p_.task == Task::kPass ? p_.target_x_m : aim_x_m_; }
+  double aim_y_m() const noexcept { return p_.task == Task::kPass ? p_.target_y_m : aim_y_m_; }
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;
 
   AttackerParams p_;
@@ -196,7 +213,7 @@ class Attacker {
   HeadController head_;
   LookForBall look_;
   ApproachBall approach_;
-  std::optional<ApproachBall> task_flc_;  // Dribble's
+  std::optional<ApproachBall> task_flc_;  // Dribble's, or the Shoot FLC
   AlignToGoal align_;
   Kick kick_;
   State state_ = State::kLookForBall, previous_ = State::kLookForBall;
@@ -219,6 +236,8 @@ class Attacker {
   int32_t landmark_frames_ = 0;                  // the localiser's frame count then
   int32_t landmark_glances_ = 0;
   int64_t last_utime_ = 0;
+  bool aim_point_ = false;  // aim_at()
+  double aim_x_m_ = 0, aim_y_m_ = 0;
   HeadMode wanted_head_ = HeadMode::kScan;
   DecisionRecord record_;
   std::array<Transition, kTransitionLog> ring_{};

@@ -69,9 +69,10 @@ class ApproachBall {
  public:
   using Flc = fuzzy::ApproachFlc<double>;
   /// Builds from an FLL spec: three inputs of up to three sets; every singleton must be
-  /// named after a one-step command (MF LF RF LT RT BACKWARD STOP ...). nullopt + errors.
+  /// named after a one-step command (MF LF RF LT RT BACKWARD STOP ...), or with `kicks` also
+  /// after a kick (KICK_LEFT KICK_RIGHT: the Shoot FLC). nullopt + errors.
   static std::optional<ApproachBall> build(const fuzzy::FlcSpec& spec,
-                                           std::vector<std::string>* errors);
+                                           std::vector<std::string>* errors, bool kicks = false);
   /// A structure learner standing in for the rule table (host side: learning only). At
   /// every decision on which a rule fired it sees the inputs and the firing strengths and
   /// names the output singleton to execute (an index into the FLC's outputs; outside them:
@@ -168,6 +169,16 @@ Landmark meeting_point(const LocalMap& map, const InterceptParams& p = {}) noexc
 FlcInputs flc_inputs_toward(const LocalMap& map, const Landmark& point,
                             double unknown_goal_alpha_deg = 0) noexcept;
 
+/// The Shoot FLC's inputs (config/shoot.fll), for a ball on the robot's left: theta_deg holds
+/// the ball's centre ahead of the body centre (mm), ball_px its distance beside the axis (mm,
+/// |y|), alpha_deg the aim's bearing off the axis (deg) toward the ball's side. A ball on the
+/// right is the mirror image: `mirrored` is then true and the FLC's command is to be
+/// mirrored back (mirror()).
+FlcInputs shoot_inputs(const LocalMap& map, double aim_bearing_rad, bool& mirrored) noexcept;
+/// The command for the mirror image (left and right swapped: LF/RF, LT/RT, the side steps,
+/// the kicks); the others as they are.
+gait::StepCommand mirror(gait::StepCommand c) noexcept;
+
 /// Kick: a fast-walk kick -- full speed into the ball, steering to keep it centred.
 struct KickParams {
   double steer_deg = 12;  // steer (LF/RF) when the ball is further off centre
@@ -195,8 +206,11 @@ class Kick {
   explicit Kick(const Params& p = {}) noexcept : p_(p) {}
   /// Aiming at the map's goal.
   Decision decide(const LocalMap& map) noexcept;
-  /// Aiming at a target `aim_bearing_rad` off the body's axis (when `aim_known`).
-  Decision decide(const LocalMap& map, bool aim_known, double aim_bearing_rad) noexcept;
+  /// Aiming at a target `aim_bearing_rad` off the body's axis (when `aim_known`). With
+  /// `shoot` (the Shoot FLC, shoot_inputs) the paw kick's set-up asks it instead of the crisp
+  /// box and aim: its LF or RF means no shot (the fast-walk kick plays).
+  Decision decide(const LocalMap& map, bool aim_known, double aim_bearing_rad,
+                  ApproachBall* shoot = nullptr) noexcept;
   /// A new kick (the state entered): forget the last one's standing and stepping.
   void begin() noexcept { wait_ = stood_ = setup_ = 0; }
   /// Setting up or running a paw kick (the state should not end meanwhile).

@@ -19,7 +19,14 @@ enum class Role : int8_t { kGoalie = 0, kAttacker = 1, kSupporter = 2, kDefender
 inline constexpr int kNumRoles = 4;
 const char* to_string(Role r) noexcept;
 
-enum class Intention : int8_t { kSearch = 0, kGoToBall = 1, kKick = 2, kPosition = 3, kWait = 4 };
+enum class Intention : int8_t {
+  kSearch = 0,
+  kGoToBall = 1,
+  kKick = 2,
+  kPosition = 3,
+  kWait = 4,
+  kPass = 5  // at the ball, aiming it at a team-mate
+};
 
 /// The content of team_t (team frame, SI).
 struct TeamMessage {
@@ -78,6 +85,23 @@ struct TeamParams {
   // is (playing it pushes the ball away from that goal), as the goalie clears its area.
   // 0: never.
   double defender_clear_m = 0.5;
+  // Passing: the attacker at the ball (within pass_near_m of it) aims it at a team-mate ahead
+  // of it -- the mate nearer the goal the team attacks than the ball by pass_ahead_m, between
+  // pass_min_m and pass_max_m from the ball, its pose's spread and the attacker's own within
+  // pass_sigma_m -- unless the ball is within shoot_within_m of that goal's centre; of such
+  // mates the one nearest that goal. The mate kept while it stays within pass_keep_m more of
+  // those bounds (a mate at the edge would turn the aim to and fro). The aim is the mate's
+  // place by the pose (Attacker::aim_at); the kick that follows is the pass. false: the attack
+  // always aims at the goal.
+  bool pass = false;
+  double pass_near_m = 0.65;
+  double pass_min_m = 0.6, pass_max_m = 1.6, pass_ahead_m = 0.4;
+  double pass_sigma_m = 0.4;
+  double shoot_within_m = 1.8;
+  double pass_keep_m = 0.2;
+  // A supporter that hears a mate passing (Intention::kPass) stops where it is and faces the
+  // ball, to meet it (its place, kept from the ball, would walk it away from the pass).
+  bool pass_receive_wait = true;
 };
 
 /// The team-mates as this robot last heard them.
@@ -164,6 +188,13 @@ class TeamPlayer {
   int32_t blocks() const noexcept { return blocks_; }
   /// Its messages so far (message() calls).
   int32_t messages_sent() const noexcept { return seq_; }
+  /// The pass this decision chose (TeamParams::pass): the mate's number (0: none, aim at the
+  /// goal) and its place, team frame. The controller hands it to the attacker (aim_at).
+  int pass_to() const noexcept { return pass_to_; }
+  double pass_x_m() const noexcept { return pass_x_m_; }
+  double pass_y_m() const noexcept { return pass_y_m_; }
+  /// Kicks begun while aiming at a mate (the attacker entering Kick with a pass chosen).
+  int32_t passes() const noexcept { return passes_; }
 
  private:
   Role default_role() const noexcept;
@@ -176,6 +207,8 @@ class TeamPlayer {
                           int64_t utime) noexcept;
   bool team_ball(const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
                  double& y_m) const noexcept;
+  /// The attacker's pass for this decision (pass_to_ and its place).
+  void choose_pass(const Attacker& a, const Pose& pose, int64_t utime) noexcept;
 
   TeamParams p_;
   TeamModel model_;
@@ -192,6 +225,10 @@ class TeamPlayer {
   int64_t progress_utime_ = 0;
   int backing_ = 0;
   int32_t unsticks_ = 0;
+  int pass_to_ = 0;
+  double pass_x_m_ = 0, pass_y_m_ = 0;
+  int32_t passes_ = 0;
+  State last_state_ = State::kLookForBall;
 };
 
 }  // namespace quadfuzz::behaviors

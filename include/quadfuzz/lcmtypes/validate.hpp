@@ -176,9 +176,9 @@ inline ValidationError validate(const behavior_t& m) noexcept {
   if (m.role < -1 || m.role >= team_t::NUM_ROLES)
     return "behavior_t.role: expected -1 (no team layer) or a role code 0..3";
   if (m.intention < -1 || m.intention >= team_t::NUM_INTENTIONS)
-    return "behavior_t.intention: expected -1 (no team layer) or an intention code 0..4";
+    return "behavior_t.intention: expected -1 (no team layer) or an intention code 0..5";
   if (m.role_switches < 0 || m.unsticks < 0 || m.team_heard < 0 || m.team_rejected < 0 ||
-      m.blocks < 0)
+      m.blocks < 0 || m.passes < 0)
     return "behavior_t team counters: expected >= 0";
   return nullptr;
 }
@@ -210,7 +210,7 @@ inline ValidationError validate(const team_t& m) noexcept {
     return "team_t.ball_age_s: expected finite >= 0 s";
   if (m.role < 0 || m.role >= team_t::NUM_ROLES) return "team_t.role: expected a role code 0..3";
   if (m.intention < 0 || m.intention >= team_t::NUM_INTENTIONS)
-    return "team_t.intention: expected an intention code 0..4";
+    return "team_t.intention: expected an intention code 0..5";
   if (!std::isfinite(m.cost_to_ball_s) || m.cost_to_ball_s < 0)
     return "team_t.cost_to_ball_s: expected finite >= 0 s";
   return nullptr;  // the robot number is the receiver's to judge (its team's size)

@@ -41,6 +41,7 @@ struct TeamSpec {
   double supporter_x_m = behaviors::TeamParams{}.supporter_x_m;  // its place along x from the ball
   double avoid_ball_m = behaviors::TeamParams{}.avoid_ball_m;    // 0: positioning walks through
   double defender_clear_m = behaviors::TeamParams{}.defender_clear_m;  // 0: never plays it
+  bool pass = behaviors::TeamParams{}.pass;  // the attacker passes to a mate ahead of the ball
   // The Block FLC the team's goalie plays while a shot comes at it (goalie_block_flc, read
   // and checked with the file; none: the goalie keeps to its place).
   std::optional<behaviors::ApproachBall> goalie_block;
@@ -162,8 +163,12 @@ struct RobotFigures {
   int32_t unsticks = 0;  // times it backed off, stuck on the way to its place
   int32_t falls = 0;
   int32_t goal_removals = 0;  // times the referee took it out of a goal
-  int32_t partings = 0;   // times the referee parted it from a robot or the ball it was stuck on
-  int32_t blocks = 0;     // the goalie's decisions by its Block FLC
+  int32_t partings = 0;  // times the referee parted it from a robot or the ball it was stuck on
+  int32_t blocks = 0;    // the goalie's decisions by its Block FLC
+  int32_t passes = 0;    // kicks begun aiming at a team-mate
+  // Of them, those whose ball the next robot to touch it (other than the passer, within 8 s)
+  // was a team-mate, and those an opponent touched first.
+  int32_t passes_received = 0, passes_taken = 0;
   double distance_m = 0;  // walked
   // The longest stretch without moving 0.1 m or turning 15 deg while play was on, not counting
   // the time waiting at its place on purpose (Intention::kWait) or lying fallen.

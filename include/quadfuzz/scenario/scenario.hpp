@@ -103,6 +103,9 @@ struct TaskSpec {
   // centre comes within target_radius of it; dribble_flc: the Dribble FLC (resolved).
   double target_x_m = 2.0, target_y_m = 0, target_radius_m = 0.3;
   std::string dribble_flc_path;
+  // kAttack, kPass: the Shoot FLC (resolved; config/shoot.fll), which sets up the paw kick
+  // (the robot file's [kick] paw) in place of the crisp set-up. Empty: the crisp one.
+  std::string shoot_flc_path;
   // kBlock: keep the shot (the ball rolling at the start, [ball] vx_mm_s, vy_mm_s) out of the
   // own goal (at -x); the shot is over when the ball is in that goal, out of play, or has
   // rolled slower than rest_speed for rest_s; success when it is over, did not go in, and the
