@@ -33,6 +33,7 @@ void LocalMap::reset() noexcept {
   num_sightings_ = next_sighting_ = 0;
   ball_z_m_ = p_.ball_z_m;
   ball_in_view_ = false;
+  obstacles_.fill(Obstacle{});
 }
 
 bool LocalMap::observe(const VisionFrame& v) noexcept {
@@ -74,6 +75,46 @@ bool LocalMap::observe(const VisionFrame& v) noexcept {
     const Point3 c = camera_position(p_.head, v.head);
     fuse(goal_, c.x + dist * std::cos(b), c.y + dist * std::sin(b), p_.goal_gain);
   }
+  for (int i = 0; i < v.num_robots && i < VisionFrame::kMaxRobots; ++i) {
+    const RobotSighting& r = v.robots[static_cast<size_t>(i)];
+    if (!(r.size_px > 0) || !std::isfinite(r.size_px) || !std::isfinite(r.direction.bearing_rad) ||
+        !std::isfinite(r.direction.elevation_rad) || (r.team != 0 && r.team != 1))
+      continue;
+    // Its centre: the range from its width (the pinhole depth, then along the ray), through
+    // the head chain, on the ground.
+    const double depth = p_.focal_px * p_.robot_width_m / r.size_px;
+    const double along =
+        depth / (std::cos(r.direction.bearing_rad) * std::cos(r.direction.elevation_rad));
+    const Direction d = camera_to_body(v.head, r.direction);
+    const Point3 c = camera_position(p_.head, v.head);
+    const double ground = along * std::cos(d.elevation_rad);
+    const double x = c.x + ground * std::cos(d.bearing_rad),
+                 y = c.y + ground * std::sin(d.bearing_rad);
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    // The one remembered of its team nearest it (within the merge distance), else a free
+    // slot, else the oldest.
+    int slot = -1;
+    double best = p_.obstacle_merge_m;
+    for (int k = 0; k < kMaxObstacles; ++k) {
+      const Obstacle& o = obstacles_[static_cast<size_t>(k)];
+      const double dist = std::hypot(o.x_m - x, o.y_m - y);
+      if (o.known && o.team == r.team && dist < best) {
+        best = dist;
+        slot = k;
+      }
+    }
+    for (int k = 0; k < kMaxObstacles && slot < 0; ++k)
+      if (!obstacles_[static_cast<size_t>(k)].known) slot = k;
+    if (slot < 0) {
+      double oldest = -1;
+      for (int k = 0; k < kMaxObstacles; ++k)
+        if (obstacles_[static_cast<size_t>(k)].age_s > oldest) {
+          oldest = obstacles_[static_cast<size_t>(k)].age_s;
+          slot = k;
+        }
+    }
+    obstacles_[static_cast<size_t>(slot)] = {true, r.team, x, y, 0.0};
+  }
   return true;
 }
 
@@ -89,6 +130,12 @@ void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
     if (!l->known) continue;
     carry(l->x_m, l->y_m);
     l->age_s += dt_s;
+  }
+  for (Obstacle& ob : obstacles_) {
+    if (!ob.known) continue;
+    carry(ob.x_m, ob.y_m);
+    ob.age_s += dt_s;
+    if (ob.age_s > p_.obstacle_forget_s) ob.known = false;
   }
   for (int i = 0; i < num_sightings_; ++i)  // the raw ball sightings, the same way
     carry(sightings_[static_cast<size_t>(i)].x_m, sightings_[static_cast<size_t>(i)].y_m);

@@ -278,6 +278,21 @@ gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double 
   return C::kMoveForward;
 }
 
+bool lane_blocked(const LocalMap& map, int8_t team, double x_m, double y_m,
+                  double lane_m) noexcept {
+  const Landmark& b = map.ball();
+  const double ux = x_m - b.x_m, uy = y_m - b.y_m;
+  const double len2 = ux * ux + uy * uy;
+  for (const Obstacle& o : map.obstacles()) {
+    if (!o.known || o.team == team) continue;
+    // The obstacle's distance from the segment ball -> (x, y).
+    const double t =
+        len2 > 0 ? std::clamp(((o.x_m - b.x_m) * ux + (o.y_m - b.y_m) * uy) / len2, 0.0, 1.0) : 0.0;
+    if (std::hypot(o.x_m - (b.x_m + t * ux), o.y_m - (b.y_m + t * uy)) < lane_m) return true;
+  }
+  return false;
+}
+
 void TeamPlayer::choose_pass(const Attacker& a, const Pose& pose, int64_t utime) noexcept {
   const int kept = pass_to_;
   if (a.state() == State::kKick && p_.pass) {
@@ -308,6 +323,12 @@ void TeamPlayer::choose_pass(const Attacker& a, const Pose& pose, int64_t utime)
         m->pose.x_m < bx + p_.pass_ahead_m - slack ||
         to_goal > ball_to_goal - p_.pass_ahead_m + slack)
       continue;
+    if (p_.pass_lane_m > 0) {  // the mate in the body frame: an opponent in the way?
+      const double dx = m->pose.x_m - pose.x_m, dy = m->pose.y_m - pose.y_m;
+      const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
+      if (lane_blocked(a.map(), p_.team, c * dx + s * dy, -s * dx + c * dy, p_.pass_lane_m))
+        continue;
+    }
     if (to_goal < best) {
       best = to_goal;
       pass_to_ = i;

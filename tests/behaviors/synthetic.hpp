@@ -51,4 +51,17 @@ inline behaviors::VisionFrame see(const behaviors::LocalMapParams& p,
   return v;
 }
 
+/// Adds to `v` (taken at its head angles) a robot of `team` whose body centre is at `centre`
+/// (body frame), as the camera reports one: the centre's direction and the apparent width of
+/// a body robot_width_m wide at its depth.
+inline void see_robot(const behaviors::LocalMapParams& p, behaviors::VisionFrame& v,
+                      const Eigen::Vector3d& centre, int8_t team) {
+  const Eigen::Vector3d c = camera_in_body(p.head, v.head);
+  const Eigen::Vector3d d = head_rotation(v.head).transpose() * (centre - c);
+  behaviors::RobotSighting& r = v.robots[static_cast<size_t>(v.num_robots++)];
+  r.team = team;
+  r.direction = {std::atan2(d.y(), d.x()), std::atan2(d.z(), std::hypot(d.x(), d.y()))};
+  r.size_px = p.focal_px * p.robot_width_m / d.x();
+}
+
 }  // namespace quadfuzz::test

@@ -6,6 +6,7 @@
 #include "quadfuzz/behaviors/behaviors.hpp"
 #include "quadfuzz/behaviors/local_map.hpp"
 #include "quadfuzz/behaviors/perception.hpp"
+#include "quadfuzz/behaviors/team.hpp"
 #include "synthetic.hpp"
 
 namespace quadfuzz::behaviors {
@@ -128,6 +129,55 @@ TEST(LocalMap, PlacesTheBallFromItsSizeAndDirection) {
     EXPECT_NEAR(m.ball().age_s, 0, 0);
     EXPECT_TRUE(m.ball_in_view());
   }
+}
+
+// The other robots: placed from their width and direction, one seen again nearby is the same
+// one, another team's beside it another; carried along the odometry, forgotten after their
+// time, bad sightings skipped; the lane a pass would take is blocked by an opponent near it.
+TEST(LocalMap, RemembersTheRobotsItSeesAndWhetherOneBlocksALane) {
+  const LocalMapParams p;
+  LocalMap m(p);
+  const Eigen::Vector3d ball(0.3, 0.0, -0.07);
+  const HeadAngles h = point_head({0.0, -0.4}, 0);
+  VisionFrame v = test::see(p, h, ball);
+  test::see_robot(p, v, {1.2, 0.4, 0.02}, 1);
+  test::see_robot(p, v, {0.9, -0.6, 0.02}, 0);
+  v.frame = 1;
+  ASSERT_TRUE(m.observe(v));
+  auto known = [&] {
+    int n = 0;
+    for (const Obstacle& o : m.obstacles())
+      n += o.known;
+    return n;
+  };
+  ASSERT_EQ(known(), 2);
+  const Obstacle& blue = m.obstacles()[0];
+  EXPECT_EQ(blue.team, 1);
+  EXPECT_NEAR(blue.x_m, 1.2, 1e-9);
+  EXPECT_NEAR(blue.y_m, 0.4, 1e-9);
+  EXPECT_EQ(m.obstacles()[1].team, 0);
+  // The blue robot seen again 0.1 m on: the same one, moved; a red one there: another.
+  VisionFrame again = test::see(p, h, ball);
+  test::see_robot(p, again, {1.3, 0.4, 0.02}, 1);
+  test::see_robot(p, again, {1.25, -0.35, 0.02}, 0);
+  again.num_robots = 3;  // and a sighting of no size: skipped
+  again.robots[2] = {1, {0.1, 0.0}, 0.0};
+  again.frame = 2;
+  ASSERT_TRUE(m.observe(again));
+  EXPECT_EQ(known(), 3);
+  EXPECT_NEAR(m.obstacles()[0].x_m, 1.3, 1e-9);
+  // A pass from the ball to (2.0, 0.6) runs past the blue robot at (1.3, 0.4): blocked for
+  // red, not for blue (its own mate); to (0.6, -1.2) the lane is clear for red.
+  EXPECT_TRUE(lane_blocked(m, 0, 2.0, 0.6, 0.25));
+  EXPECT_FALSE(lane_blocked(m, 1, 2.0, 0.6, 0.25));  // the red ones at (0.9, -0.6), (1.25, -0.35)
+  EXPECT_TRUE(lane_blocked(m, 1, 2.0, -0.6, 0.25));  // ... in the way to (2.0, -0.6)
+  EXPECT_FALSE(lane_blocked(m, 0, 0.6, -1.2, 0.25));
+  // Carried along: 0.2 m forward brings it 0.2 m nearer; forgotten after obstacle_forget_s.
+  m.propagate({0.2, 0.0, 0.0}, 0.1);
+  EXPECT_NEAR(m.obstacles()[0].x_m, 1.1, 1e-9);
+  m.propagate({}, p.obstacle_forget_s);
+  EXPECT_EQ(known(), 0);
+  EXPECT_FALSE(lane_blocked(m, 0, 2.0, 0.6, 0.25));
 }
 
 TEST(LocalMap, PlacesTheGoalFromItsBearingAndWidth) {

@@ -253,9 +253,9 @@ TEST(TeamPlayer, TheDefenderPlaysANearBallOnlyFromItsGoalsSide) {
 
 // The attacker at the ball passes to the mate ahead of it: nearer the goal it attacks than the
 // ball, within reach of a kick, both poses sure enough; not to a mate behind the ball, out of
-// reach, too near or lost, not near the goal (it shoots), not with passing off or not
-// coordinated; of two mates ahead the one nearer the goal; a mate chosen is kept a little
-// past the reach.
+// reach, too near or lost, not through an opponent, not near the goal (it shoots), not with
+// passing off or not coordinated; of two mates ahead the one nearer the goal; a mate chosen is kept
+// a little past the reach.
 TEST(TeamPlayer, TheAttackerPassesToAMateAheadOfTheBallAndShootsNearTheGoal) {
   const ApproachBall flc = hand_flc();
   struct Mate {
@@ -263,7 +263,7 @@ TEST(TeamPlayer, TheAttackerPassesToAMateAheadOfTheBallAndShootsNearTheGoal) {
     float x, y, sigma;  // x from the robot's own
   };
   auto pass_from = [&](double x0, std::initializer_list<Mate> mates, const TeamParams& tp,
-                       int keep_to = 0) {
+                       int keep_to = 0, int blocker_team = -1) {
     Attacker a(AttackerParams{}, flc);
     a.restart(x0, 0, 0, 0);  // facing the goal it attacks (+x), the ball 0.33 m ahead
     const AttackerParams ap;
@@ -273,6 +273,8 @@ TEST(TeamPlayer, TheAttackerPassesToAMateAheadOfTheBallAndShootsNearTheGoal) {
       VisionFrame v = test::see(ap.map, a.head_targets(), Eigen::Vector3d(0.33, 0.0, -0.07));
       v.utime = in.utime;
       v.frame = k;
+      if (blocker_team >= 0)  // a robot on the way to the mate ahead (1.3, 0.5 from the robot)
+        test::see_robot(ap.map, v, {0.9, 0.28, 0.02}, static_cast<int8_t>(blocker_team));
       in.vision = v;
       a.step(in);
     }
@@ -320,6 +322,13 @@ TEST(TeamPlayer, TheAttackerPassesToAMateAheadOfTheBallAndShootsNearTheGoal) {
   const float past =
       0.33f + std::sqrt(static_cast<float>(p.pass_max_m * p.pass_max_m) - 0.25f) + 0.1f;
   EXPECT_EQ(std::get<0>(pass_from(-1.0, {{3, past, 0.5f, 0.1f}, behind}, p)), 0);
+  // An opponent in the ball's way to it: no pass; a team-mate there, or the lane not looked
+  // at: the pass.
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, behind}, p, 0, /*blue*/ 1)), 0);
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, behind}, p, 0, /*red*/ 0)), 3);
+  TeamParams blind = p;
+  blind.pass_lane_m = 0;
+  EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, behind}, blind, 0, 1)), 3);
   TeamParams off = p;
   off.pass = false;
   EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, behind}, off)), 0);

@@ -34,6 +34,12 @@ struct LocalMapParams {
   double velocity_min_span_s = 0.25;
   MapOdometry odometry = MapOdometry::kCommanded;
   HeadGeometry head;
+  // The other robots seen (a match; obstacles()): placed from their apparent width (the
+  // league's robots about robot_width_m wide), a sighting within obstacle_merge_m of one
+  // remembered of its team replaces it, forgotten after obstacle_forget_s.
+  double robot_width_m = 0.2;
+  double obstacle_merge_m = 0.3;
+  double obstacle_forget_s = 2.0;
   friend bool operator==(const LocalMapParams&, const LocalMapParams&) = default;
 };
 
@@ -44,6 +50,14 @@ struct Landmark {
   double age_s = 0;  // since it was last seen
   double bearing_rad() const noexcept;
   double distance_m() const noexcept;
+};
+
+/// Another robot remembered (body frame, m): its team's colour (0 red, 1 blue).
+struct Obstacle {
+  bool known = false;
+  int8_t team = 0;
+  double x_m = 0, y_m = 0;
+  double age_s = 0;  // since it was last seen
 };
 
 /// The ball's motion over the ground, body frame of now (m, m/s): where the fit puts it now
@@ -91,6 +105,9 @@ class LocalMap {
   /// line through the raw positions of the window, each carried along the odometry like the
   /// map. Unknown with too few sightings or too short a span (a ball just found).
   BallMotion ball_motion() const noexcept;
+  /// The other robots seen lately (known ones; at most kMaxObstacles, the oldest replaced).
+  static constexpr int kMaxObstacles = 8;
+  const std::array<Obstacle, kMaxObstacles>& obstacles() const noexcept { return obstacles_; }
   /// True if the ball was in the last valid exposure.
   bool ball_in_view() const noexcept { return ball_in_view_; }
   uint32_t rejected_frames() const noexcept { return rejected_; }
@@ -114,6 +131,7 @@ class LocalMap {
   std::array<Sighting, kSightings> sightings_{};
   int num_sightings_ = 0, next_sighting_ = 0;
   double clock_s_ = 0;  // the time propagated since the start
+  std::array<Obstacle, kMaxObstacles> obstacles_{};
 };
 
 }  // namespace quadfuzz::behaviors

@@ -99,6 +99,9 @@ struct TeamParams {
   double pass_sigma_m = 0.4;
   double shoot_within_m = 1.8;
   double pass_keep_m = 0.2;
+  // No pass through an opponent: none the map remembers (LocalMap::obstacles) within this of
+  // the ball's path to the mate (0: not looked at).
+  double pass_lane_m = 0.25;
   // A supporter that hears a mate passing (Intention::kPass) stops where it is and faces the
   // ball, to meet it (its place, kept from the ball, would walk it away from the pass).
   bool pass_receive_wait = true;
@@ -144,6 +147,10 @@ struct RoleInputs {
 };
 std::array<Role, TeamModel::kMaxTeam + 1> assign_roles(const RoleInputs& in,
                                                        const TeamParams& p) noexcept;
+
+/// Whether an opponent of `team` the map remembers lies within `lane_m` of the segment from
+/// the ball to (x_m, y_m) (body frame, m).
+bool lane_blocked(const LocalMap& map, int8_t team, double x_m, double y_m, double lane_m) noexcept;
 
 /// The bearing to walk on (robot frame) to a place `d_m` away at `bearing_rad`: the place's
 /// own, or, when `ball` (the robot's map's, fresh within 1 s) lies in the way (TeamParams
