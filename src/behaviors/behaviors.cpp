@@ -181,29 +181,6 @@ FlcInputs shoot_inputs(const LocalMap& map, double aim_bearing_rad, bool& mirror
   return in;
 }
 
-StepCommand mirror(StepCommand c) noexcept {
-  switch (c) {
-    case StepCommand::kLeftForward:
-      return StepCommand::kRightForward;
-    case StepCommand::kRightForward:
-      return StepCommand::kLeftForward;
-    case StepCommand::kTurnLeft:
-      return StepCommand::kTurnRight;
-    case StepCommand::kTurnRight:
-      return StepCommand::kTurnLeft;
-    case StepCommand::kSideLeft:
-      return StepCommand::kSideRight;
-    case StepCommand::kSideRight:
-      return StepCommand::kSideLeft;
-    case StepCommand::kKickLeft:
-      return StepCommand::kKickRight;
-    case StepCommand::kKickRight:
-      return StepCommand::kKickLeft;
-    default:
-      return c;
-  }
-}
-
 Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_rad,
                       ApproachBall* shoot) noexcept {
   if (wait_ > 0) {
@@ -220,7 +197,7 @@ Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_ra
     bool mirrored = false;
     const Decision d = shoot->decide(shoot_inputs(map, aim_bearing_rad, mirrored));
     if (shoot->last().ok()) {
-      fuzzy = mirrored ? mirror(d.command) : d.command;
+      fuzzy = mirrored ? gait::mirror(d.command) : d.command;
       shot = *fuzzy != StepCommand::kLeftForward && *fuzzy != StepCommand::kRightForward;
     } else {
       shot = false;  // no rule fired (the FLC's sets leave a gap): the walk kick

@@ -10,29 +10,10 @@ using gait::StepCommand;
 
 // The command that undoes c (turns, arcs and side steps; forward and backward).
 StepCommand opposite(StepCommand c) noexcept {
-  switch (c) {
-    case StepCommand::kMoveForward:
-      return StepCommand::kBackward;
-    case StepCommand::kBackward:
-      return StepCommand::kMoveForward;
-    case StepCommand::kLeftForward:
-      return StepCommand::kRightForward;
-    case StepCommand::kRightForward:
-      return StepCommand::kLeftForward;
-    case StepCommand::kTurnLeft:
-      return StepCommand::kTurnRight;
-    case StepCommand::kTurnRight:
-      return StepCommand::kTurnLeft;
-    case StepCommand::kSideLeft:
-      return StepCommand::kSideRight;
-    case StepCommand::kSideRight:
-      return StepCommand::kSideLeft;
-    case StepCommand::kStop:
-    case StepCommand::kKickLeft:
-    case StepCommand::kKickRight:
-      break;
-  }
-  return StepCommand::kStop;
+  if (c == StepCommand::kMoveForward) return StepCommand::kBackward;
+  if (c == StepCommand::kBackward) return StepCommand::kMoveForward;
+  if (c == StepCommand::kStop || gait::is_kick(c)) return StepCommand::kStop;
+  return gait::mirror(c);  // the turns, arcs and side steps: the other way
 }
 
 // Within this of the ball, the ball's motion is the robot's doing (a push or a knock).

@@ -14,6 +14,22 @@ namespace {
 
 using test::cmd;
 
+// A command's mirror image walks the mirror image of its velocity (forward the same, sideways
+// and turning the other way), mirrors back to itself, and swaps the kicks' paws.
+TEST(StepCommands, TheMirrorImageWalksTheMirroredVelocity) {
+  const GaitParams p;
+  for (int k = 0; k < kNumStepCommands; ++k) {
+    const StepCommand c = static_cast<StepCommand>(k);
+    const BodyVelocity v = command_velocity(p, c), m = command_velocity(p, mirror(c));
+    EXPECT_EQ(mirror(mirror(c)), c) << to_string(c);
+    EXPECT_DOUBLE_EQ(m.vx_m_s, v.vx_m_s) << to_string(c);
+    EXPECT_DOUBLE_EQ(m.vy_m_s, -v.vy_m_s) << to_string(c);
+    EXPECT_DOUBLE_EQ(m.yaw_rad_s, -v.yaw_rad_s) << to_string(c);
+  }
+  EXPECT_EQ(mirror(StepCommand::kKickLeft), StepCommand::kKickRight);
+  EXPECT_EQ(mirror(StepCommand::kKickRight), StepCommand::kKickLeft);
+}
+
 TEST(PatternGenerator, TrotDiagonalsInPhasePairsInAntiphase) {
   PatternGenerator pg(60, GaitPattern::kTrot);
   for (int t = 0; t < 200; ++t, pg.advance()) {

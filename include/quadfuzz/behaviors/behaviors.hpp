@@ -173,11 +173,8 @@ FlcInputs flc_inputs_toward(const LocalMap& map, const Landmark& point,
 /// the ball's centre ahead of the body centre (mm), ball_px its distance beside the axis (mm,
 /// |y|), alpha_deg the aim's bearing off the axis (deg) toward the ball's side. A ball on the
 /// right is the mirror image: `mirrored` is then true and the FLC's command is to be
-/// mirrored back (mirror()).
+/// mirrored back (gait::mirror()).
 FlcInputs shoot_inputs(const LocalMap& map, double aim_bearing_rad, bool& mirrored) noexcept;
-/// The command for the mirror image (left and right swapped: LF/RF, LT/RT, the side steps,
-/// the kicks); the others as they are.
-gait::StepCommand mirror(gait::StepCommand c) noexcept;
 
 /// Kick: a fast-walk kick -- full speed into the ball, steering to keep it centred.
 struct KickParams {

@@ -62,6 +62,30 @@ constexpr bool is_walk(StepCommand c) {
 constexpr bool is_kick(StepCommand c) {
   return c == StepCommand::kKickLeft || c == StepCommand::kKickRight;
 }
+/// The command of the mirror image (left and right swapped: LF/RF, LT/RT, the side steps,
+/// the kicks); the others as they are.
+constexpr StepCommand mirror(StepCommand c) {
+  switch (c) {
+    case StepCommand::kLeftForward:
+      return StepCommand::kRightForward;
+    case StepCommand::kRightForward:
+      return StepCommand::kLeftForward;
+    case StepCommand::kTurnLeft:
+      return StepCommand::kTurnRight;
+    case StepCommand::kTurnRight:
+      return StepCommand::kTurnLeft;
+    case StepCommand::kSideLeft:
+      return StepCommand::kSideRight;
+    case StepCommand::kSideRight:
+      return StepCommand::kSideLeft;
+    case StepCommand::kKickLeft:
+      return StepCommand::kKickRight;
+    case StepCommand::kKickRight:
+      return StepCommand::kKickLeft;
+    default:
+      return c;
+  }
+}
 const char* to_string(StepCommand c) noexcept;
 
 /// Body velocity in the body frame: +x forward, +y left, yaw rate counter-clockwise.
