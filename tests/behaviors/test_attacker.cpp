@@ -315,6 +315,27 @@ TEST(Attacker, AimedAtAMateTheAttackOrbitsToItInsteadOfKickingAtTheGoal) {
   EXPECT_FALSE(q.attacker.aims_at_point());
 }
 
+// Shoot by the pose: the attack aims at the opponent goal's centre where the pose puts it,
+// not at the goal the map remembers -- the robot at the centre spot facing it, the map's goal
+// 63 deg to the left (kGoalLeft): by the pose it is lined up and kicks; by the map it orbits.
+TEST(Attacker, ShootingByThePoseAimsAtTheGoalWhereThePosePutsIt) {
+  auto after = [](bool by_pose) {
+    AttackerParams p;
+    p.shoot_by_pose = by_pose;
+    Rig r(p);
+    r.attacker.restart(0, 0, 0, 0);
+    for (int s = 0; s < 3; ++s)
+      r.step(kNearBall, kGoalLeft);
+    return std::make_pair(r.attacker.state(), r.attacker.record().flc.alpha_deg);
+  };
+  const auto [state, alpha] = after(true);
+  EXPECT_EQ(state, State::kKick);
+  EXPECT_NEAR(alpha, 0, 6);  // the pose within 0.1 rad
+  const auto [map_state, map_alpha] = after(false);
+  EXPECT_EQ(map_state, State::kAlignToGoal);
+  EXPECT_GT(map_alpha, 40);
+}
+
 // With aim_margin_m the kick waits until the ball's path from it to the goal passes within
 // the goal's opening less the margin: the goal 10 deg off the ball's line is inside 25 deg
 // (aligned_deg) but, 2.7 m from the ball, outside the 6.4 deg of a 0.8 m goal less 0.1 m a

@@ -66,6 +66,10 @@ struct AttackerParams {
   // head's pan does: a ball about 90 deg to the side fires no rule. 0: never (the earlier
   // form; seen in matches standing 10-14 s, 1.1-1.8 m from a ball at its side).
   int far_stand_turn_steps = 2;
+  // The attack aims at the opponent goal's centre by the pose (Shoot by the pose: the
+  // approach's alpha, AlignToGoal's and the kick's aim, as aim_at() does), not at the goal the
+  // map remembers. false: the map's goal (the paper's).
+  bool shoot_by_pose = false;
   // The FLC's alpha while the map has no goal (flc_inputs): 0, the paper's; 180: behind.
   double unknown_goal_alpha_deg = 0;
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
@@ -186,7 +190,7 @@ class Attacker {
   void aim_at_goal() noexcept { aim_point_ = false; }
   /// Aiming at a point (Task::kPass's target, or the attack's aim_at), not at the goal.
   bool aims_at_point() const noexcept {
-    return p_.task == Task::kPass || (p_.task == Task::kAttack && aim_point_);
+    return p_.task == Task::kPass || (p_.task == Task::kAttack && (aim_point_ || p_.shoot_by_pose));
   }
 
  private:
@@ -203,8 +207,14 @@ class Attacker {
   /// team-mate, whose place the pose always gives.
   bool aim_known() const noexcept { return aims_at_point() || map_.goal().known; }
   /// The point aimed at (aims_at_point()), field frame.
-  double aim_x_m() const noexcept { return p_.task == Task::kPass ? p_.target_x_m : aim_x_m_; }
-  double aim_y_m() const noexcept { return p_.task == Task::kPass ? p_.target_y_m : aim_y_m_; }
+  double aim_x_m() const noexcept {
+    return p_.task == Task::kPass ? p_.target_x_m
+           : aim_point_           ? aim_x_m_
+                                  : p_.localiser.field.length_m / 2;  // shoot_by_pose
+  }
+  double aim_y_m() const noexcept {
+    return p_.task == Task::kPass ? p_.target_y_m : aim_point_ ? aim_y_m_ : 0.0;
+  }
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;
 
   AttackerParams p_;
