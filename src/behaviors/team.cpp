@@ -347,6 +347,9 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
   started_ = true;
   const State last = last_state_;
   last_state_ = a.state();
+  // The attacker's decision just taken aimed at the mate chosen at the last one (the
+  // controller hands it over: Attacker::aim_at); shoot_by_pose also aims at a point, the goal.
+  const bool passing = pass_to_ != 0;
   if (r == Role::kAttacker)
     choose_pass(a, pose, utime);
   else
@@ -358,8 +361,8 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         break;
       case State::kAlignToGoal:
       case State::kKick:
-        intention_ = a.aims_at_point() ? Intention::kPass : Intention::kKick;
-        if (a.state() == State::kKick && last != State::kKick && a.aims_at_point()) ++passes_;
+        intention_ = passing ? Intention::kPass : Intention::kKick;
+        if (a.state() == State::kKick && last != State::kKick && passing) ++passes_;
         break;
       default:
         intention_ = Intention::kGoToBall;

@@ -337,6 +337,39 @@ TEST(TeamPlayer, TheAttackerPassesToAMateAheadOfTheBallAndShootsNearTheGoal) {
   EXPECT_EQ(std::get<0>(pass_from(-1.0, {ahead, behind}, alone)), 0);
 }
 
+// An attacker that shoots by the pose aims at a point too (the goal), but it is kicking, not
+// passing: its intention is KICK and no pass is counted.
+TEST(TeamPlayer, ShootingByThePoseIsAKickNotAPass) {
+  AttackerParams ap;
+  ap.shoot_by_pose = true;
+  Attacker a(ap, hand_flc());
+  a.restart(0, 0, 0, 0);  // at the centre spot facing the goal it attacks
+  TeamParams p;
+  p.number = 2;
+  p.pass = true;
+  TeamPlayer t(p);
+  int64_t utime = 0;
+  for (int step = 0; step < 6 && a.state() != State::kKick; ++step)
+    for (int tick = 0; tick < 48; ++tick, utime += 8000) {
+      AttackerInput in;
+      in.utime = utime;
+      in.decide = tick == 0;
+      if (tick % 4 == 0) {
+        VisionFrame v = test::see(ap.map, a.head_targets(), Eigen::Vector3d(0.33, 0.0, -0.07));
+        v.utime = utime;
+        v.frame = static_cast<int32_t>(utime / 32000);
+        in.vision = v;
+      }
+      a.step(in);
+      if (in.decide) t.decide(a, gait::StepCommand::kMoveForward, utime);
+    }
+  ASSERT_EQ(a.state(), State::kKick);
+  ASSERT_TRUE(a.aims_at_point());
+  t.decide(a, gait::StepCommand::kMoveForward, utime);
+  EXPECT_EQ(t.intention(), Intention::kKick);
+  EXPECT_EQ(t.passes(), 0);
+}
+
 // A supporter that hears its attacker passing stops to meet the ball instead of walking on to
 // its place; not when the attacker only kicks, nor with passing or the wait off.
 TEST(TeamPlayer, ASupporterWaitsForAPassItHears) {
