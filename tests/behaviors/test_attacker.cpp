@@ -21,6 +21,14 @@ ApproachBall shipped_flc(const char* file = QF_SOURCE_DIR "/config/approach_ball
   return *a;
 }
 
+// The paper's aim: the attack at the goal the map remembers (shoot_by_pose off), for the tests
+// of the map's goal.
+AttackerParams aim_by_map() {
+  AttackerParams p;
+  p.shoot_by_pose = false;
+  return p;
+}
+
 // Drives an attacker tick by tick: the ball (and the goal) fixed in the body frame, an
 // exact camera at the head's current targets, one exposure every 4 ticks (~31 Hz).
 struct Rig {
@@ -273,7 +281,7 @@ TEST(Attacker, NearTheBallFacingTheGoalItKicksThenApproachesAgain) {
 }
 
 TEST(Attacker, NearTheBallWithTheGoalOffToOneSideItOrbits) {
-  Rig r;
+  Rig r(aim_by_map());
   r.step(kNearBall, kGoalLeft);
   r.step(kNearBall, kGoalLeft);
   const AttackerOutput o = r.step(kNearBall, kGoalLeft);
@@ -292,7 +300,7 @@ TEST(Attacker, NearTheBallWithTheGoalOffToOneSideItOrbits) {
 // approach's alpha is the mate's, so the robot orbits instead of kicking; aim_at_goal() and
 // the goal's alpha again, and it kicks. The approach task never aims at a point.
 TEST(Attacker, AimedAtAMateTheAttackOrbitsToItInsteadOfKickingAtTheGoal) {
-  Rig r;
+  Rig r(aim_by_map());
   r.attacker.restart(0, 0, 0, 0);  // at the centre spot facing +x: the ball 0.33 m ahead
   const double ball_x = kNearBall.x();
   r.attacker.aim_at(ball_x + 1.0, 1.0);
@@ -342,7 +350,7 @@ TEST(Attacker, ShootingByThePoseAimsAtTheGoalWhereThePosePutsIt) {
 // side; 1 m from the ball the same 10 deg are within its 16.7.
 TEST(Attacker, AimingAtTheGoalsOpeningTheKickWaitsForTheAngleTheGoalLeaves) {
   auto state_after = [](double margin_m, double goal_from_ball_m) {
-    AttackerParams p;
+    AttackerParams p = aim_by_map();
     p.aim_margin_m = margin_m;
     Rig r(p);
     const double a = 10 * M_PI / 180;

@@ -69,7 +69,7 @@ struct AttackerParams {
   // The attack aims at the opponent goal's centre by the pose (Shoot by the pose: the
   // approach's alpha, AlignToGoal's and the kick's aim, as aim_at() does), not at the goal the
   // map remembers. false: the map's goal (the paper's).
-  bool shoot_by_pose = false;
+  bool shoot_by_pose = true;
   // The FLC's alpha while the map has no goal (flc_inputs): 0, the paper's; 180: behind.
   double unknown_goal_alpha_deg = 0;
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
