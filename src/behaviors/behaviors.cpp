@@ -188,12 +188,13 @@ Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_ra
     return {StepCommand::kStop, HeadMode::kTrackBall};
   }
   const Landmark& ball = map.ball();
-  // The Shoot FLC's answer for the set-up (mirrored back for a ball on the right); LF or RF:
-  // not aimed, no shot.
+  const bool can_set_up = p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known &&
+                          ball.distance_m() < p_.paw_setup_m;
+  // Aimed: the crisp aim, or the Shoot FLC's answer (mirrored back for a ball on the right;
+  // LF or RF: not aimed, no shot).
   std::optional<StepCommand> fuzzy;
-  bool shot = std::fabs(aim_bearing_rad) * kDeg <= p_.paw_aim_deg;
-  if (shoot && p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known &&
-      ball.distance_m() < p_.paw_setup_m) {
+  bool shot = can_set_up && std::fabs(aim_bearing_rad) * kDeg <= p_.paw_aim_deg;
+  if (can_set_up && shoot) {
     bool mirrored = false;
     const Decision d = shoot->decide(shoot_inputs(map, aim_bearing_rad, mirrored));
     if (shoot->last().ok()) {
@@ -203,8 +204,7 @@ Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_ra
       shot = false;  // no rule fired (the FLC's sets leave a gap): the walk kick
     }
   }
-  if (p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known && shot &&
-      ball.distance_m() < p_.paw_setup_m) {
+  if (shot) {
     ++setup_;
     if (stood_ < p_.paw_stand_steps) {
       ++stood_;

@@ -80,16 +80,10 @@ bool LocalMap::observe(const VisionFrame& v) noexcept {
     if (!(r.size_px > 0) || !std::isfinite(r.size_px) || !std::isfinite(r.direction.bearing_rad) ||
         !std::isfinite(r.direction.elevation_rad) || (r.team != 0 && r.team != 1))
       continue;
-    // Its centre: the range from its width (the pinhole depth, then along the ray), through
-    // the head chain, on the ground.
-    const double depth = p_.focal_px * p_.robot_width_m / r.size_px;
-    const double along =
-        depth / (std::cos(r.direction.bearing_rad) * std::cos(r.direction.elevation_rad));
-    const Direction d = camera_to_body(v.head, r.direction);
-    const Point3 c = camera_position(p_.head, v.head);
-    const double ground = along * std::cos(d.elevation_rad);
-    const double x = c.x + ground * std::cos(d.bearing_rad),
-                 y = c.y + ground * std::sin(d.bearing_rad);
+    // Its centre at the range its width gives.
+    const Point3 q = sighting_point(camera_position(p_.head, v.head), v.head, r.direction,
+                                    p_.focal_px * p_.robot_width_m / r.size_px);
+    const double x = q.x, y = q.y;
     if (!std::isfinite(x) || !std::isfinite(y)) continue;
     // The one remembered of its team nearest it (within the merge distance), else a free
     // slot, else the oldest.

@@ -83,16 +83,11 @@ void Localiser::observe(const VisionFrame& v) noexcept {
       continue;
     }
     const localisation::Landmark& l = p_.field.landmarks[static_cast<size_t>(index)];
-    // The range from the size (the pinhole depth along the optical axis, then along the ray),
-    // the point in the body frame through the head chain, its bearing and ground range
+    // The point in the body frame at the range its size gives, its bearing and ground range
     // from the body centre.
-    const double depth = focal_px_ * l.size_m / s.size_px;
-    const double along =
-        depth / (std::cos(s.direction.bearing_rad) * std::cos(s.direction.elevation_rad));
-    const Direction d = camera_to_body(v.head, s.direction);
-    const double ce = std::cos(d.elevation_rad);
-    const double px = cam.x + along * ce * std::cos(d.bearing_rad);
-    const double py = cam.y + along * ce * std::sin(d.bearing_rad);
+    Direction d;
+    const Point3 q = sighting_point(cam, v.head, s.direction, focal_px_ * l.size_m / s.size_px, &d);
+    const double px = q.x, py = q.y;
     const bool ranged = l.kind == localisation::LandmarkKind::kBeacon || p_.goal_ranges;
     const double bearing = ranged ? std::atan2(py, px) : d.bearing_rad;
     obs[static_cast<size_t>(n++)] = {index, static_cast<float>(bearing),

@@ -58,6 +58,18 @@ Direction camera_to_body(const HeadAngles& h, const Direction& in_camera) noexce
   return to_direction(rot_up(rot_z(rot_up(unit(in_camera), h.nod_rad), h.pan_rad), h.tilt_rad));
 }
 
+Point3 sighting_point(const Point3& camera, const HeadAngles& head, const Direction& in_camera,
+                      double depth_m, Direction* in_body) noexcept {
+  const double along =
+      depth_m / (std::cos(in_camera.bearing_rad) * std::cos(in_camera.elevation_rad));
+  const Direction d = camera_to_body(head, in_camera);
+  if (in_body) *in_body = d;
+  const double ce = std::cos(d.elevation_rad);
+  return {camera.x + along * ce * std::cos(d.bearing_rad),
+          camera.y + along * ce * std::sin(d.bearing_rad),
+          camera.z + along * std::sin(d.elevation_rad)};
+}
+
 double horizon_bearing_to_body(const HeadAngles& h, double bearing_rad) noexcept {
   // The camera elevation e whose body elevation is 0, in closed form: with the chain's
   // rotation R, the body z of (cos e cos b, cos e sin b, sin e) is

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quadfuzz/localisation/field_map.hpp"
+
 namespace quadfuzz::behaviors {
 
 const char* to_string(Role r) noexcept {
@@ -231,6 +233,14 @@ double path_bearing(const Landmark& b, double bearing_rad, double d_m,
   return std::atan2(wy, wx);
 }
 
+gait::StepCommand TeamPlayer::wait_facing(double bearing_rad) noexcept {
+  constexpr double kDeg = M_PI / 180;
+  intention_ = Intention::kWait;
+  if (bearing_rad > p_.face_ball_deg * kDeg) return gait::StepCommand::kTurnLeft;
+  if (bearing_rad < -p_.face_ball_deg * kDeg) return gait::StepCommand::kTurnRight;
+  return gait::StepCommand::kStop;
+}
+
 gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double x_m, double y_m,
                                     int64_t utime) noexcept {
   using C = gait::StepCommand;
@@ -246,11 +256,7 @@ gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double 
     backing_ = 0;
     // Face the ball (or, not knowing it, the goal the team attacks).
     const Landmark& b = a.map().ball();
-    const double bearing = b.known ? b.bearing_rad() : wrap_angle(-pose.heading_rad);
-    intention_ = Intention::kWait;
-    if (bearing > p_.face_ball_deg * kDeg) return C::kTurnLeft;
-    if (bearing < -p_.face_ball_deg * kDeg) return C::kTurnRight;
-    return C::kStop;
+    return wait_facing(b.known ? b.bearing_rad() : wrap_angle(-pose.heading_rad));
   }
   intention_ = Intention::kPosition;
   // Stuck (no nearer to the place for unstick_after_s: against a robot, a post, a wall):
@@ -281,15 +287,10 @@ gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double 
 bool lane_blocked(const LocalMap& map, int8_t team, double x_m, double y_m,
                   double lane_m) noexcept {
   const Landmark& b = map.ball();
-  const double ux = x_m - b.x_m, uy = y_m - b.y_m;
-  const double len2 = ux * ux + uy * uy;
-  for (const Obstacle& o : map.obstacles()) {
-    if (!o.known || o.team == team) continue;
-    // The obstacle's distance from the segment ball -> (x, y).
-    const double t =
-        len2 > 0 ? std::clamp(((o.x_m - b.x_m) * ux + (o.y_m - b.y_m) * uy) / len2, 0.0, 1.0) : 0.0;
-    if (std::hypot(o.x_m - (b.x_m + t * ux), o.y_m - (b.y_m + t * uy)) < lane_m) return true;
-  }
+  for (const Obstacle& o : map.obstacles())
+    if (o.known && o.team != team &&
+        localisation::distance_to_segment(o.x_m, o.y_m, b.x_m, b.y_m, x_m, y_m) < lane_m)
+      return true;
   return false;
 }
 
@@ -397,16 +398,11 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
       if (!m || m->intention != Intention::kPass) continue;
       // A pass coming: wait for it facing the ball (or, not seeing it, the passer).
       const Landmark& b = a.map().ball();
-      const double bearing =
+      at_place_ = false;
+      return wait_facing(
           b.known ? b.bearing_rad()
                   : wrap_angle(std::atan2(m->pose.y_m - pose.y_m, m->pose.x_m - pose.x_m) -
-                               pose.heading_rad);
-      intention_ = Intention::kWait;
-      at_place_ = false;
-      constexpr double kDeg = M_PI / 180;
-      if (bearing > p_.face_ball_deg * kDeg) return gait::StepCommand::kTurnLeft;
-      if (bearing < -p_.face_ball_deg * kDeg) return gait::StepCommand::kTurnRight;
-      return gait::StepCommand::kStop;
+                               pose.heading_rad));
     }
   }
   double x = 0, y = 0;

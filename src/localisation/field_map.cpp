@@ -45,14 +45,18 @@ void FieldMap::set_markings(double penalty_depth_m, double penalty_width_m,
   circle_radius_m = circle_radius;
 }
 
+double distance_to_segment(double x, double y, double x0, double y0, double x1,
+                           double y1) noexcept {
+  const double ux = x1 - x0, uy = y1 - y0, len2 = ux * ux + uy * uy;
+  const double t = len2 > 0 ? std::clamp(((x - x0) * ux + (y - y0) * uy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(x - x0 - t * ux, y - y0 - t * uy);
+}
+
 double FieldMap::distance_to_line(double x, double y) const noexcept {
   double best = circle_radius_m > 0 ? std::fabs(std::hypot(x, y) - circle_radius_m) : 1e9;
   for (int i = 0; i < num_lines; ++i) {
     const FieldLine& l = lines[static_cast<size_t>(i)];
-    const double ux = l.x1 - l.x0, uy = l.y1 - l.y0, len2 = ux * ux + uy * uy;
-    const double t =
-        len2 > 0 ? std::clamp(((x - l.x0) * ux + (y - l.y0) * uy) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, std::hypot(x - l.x0 - t * ux, y - l.y0 - t * uy));
+    best = std::min(best, distance_to_segment(x, y, l.x0, l.y0, l.x1, l.y1));
   }
   return best;
 }

@@ -100,6 +100,13 @@ bool is_valid(const VisionFrame& v) noexcept;
 /// A camera-frame direction in the body frame, through the head chain.
 Direction camera_to_body(const HeadAngles& head, const Direction& in_camera) noexcept;
 
+/// The body-frame point a sighting stands for: `depth_m` along the optical axis (a pinhole's
+/// depth from the object's apparent size: focal x size / pixels), so that far along its ray
+/// from the camera at `camera` (camera_position at `head`). `in_body`, if given, gets the
+/// ray's body-frame direction (camera_to_body).
+Point3 sighting_point(const Point3& camera, const HeadAngles& head, const Direction& in_camera,
+                      double depth_m, Direction* in_body = nullptr) noexcept;
+
 /// Body-frame bearing of a point on the horizon (body elevation 0) that the camera sees at
 /// `bearing_rad` (the goal, whose elevation vision_t does not report).
 double horizon_bearing_to_body(const HeadAngles& head, double bearing_rad) noexcept;

@@ -212,6 +212,9 @@ class TeamPlayer {
              double& y_m) const noexcept;
   gait::StepCommand go_to(const Attacker& a, const Pose& pose, double x_m, double y_m,
                           int64_t utime) noexcept;
+  /// Waiting (Intention::kWait): turn toward `bearing_rad` (robot frame) beyond
+  /// face_ball_deg, else stand.
+  gait::StepCommand wait_facing(double bearing_rad) noexcept;
   bool team_ball(const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
                  double& y_m) const noexcept;
   /// The attacker's pass for this decision (pass_to_ and its place).

@@ -32,6 +32,9 @@ struct FieldLine {
   friend bool operator==(const FieldLine&, const FieldLine&) = default;
 };
 
+/// The distance from (x, y) to the segment (x0, y0) - (x1, y1), m.
+double distance_to_segment(double x, double y, double x0, double y0, double x1, double y1) noexcept;
+
 struct FieldMap {
   static constexpr int kMaxLandmarks = 10;
   std::array<Landmark, kMaxLandmarks> landmarks{};
