@@ -3,10 +3,14 @@
 // inline, nothing on the heap after construction) and the stack a controller tick uses,
 // measured by painting a thread's stack, running ticks on it and finding the high-water
 // mark (less the same thread's use without ticks); a scripted camera takes the FSM through
-// all four states (states_reached says how many it reached).
+// all four states (states_reached says how many it reached). The camera shows the ball and
+// the goal, no landmarks, so the attack that aims by the pose (the default) has no pose to aim
+// by and never kicks: the ticks run once with the default and once aiming at the goal the
+// map remembers (the paper's aim); the figures are the larger stack and the states of both.
 //   probe FLL
 #include <pthread.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdio>
@@ -92,11 +96,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   runtime::RobotController ctl(runtime::RobotConfig{}, *flc);
-  Job idle_job{&ctl, 0}, busy_job{&ctl, 3000};  // 24 s of ticks, a decision every cycle
+  runtime::RobotConfig by_map_cfg;
+  by_map_cfg.behavior.shoot_by_pose = false;
+  runtime::RobotController by_map(by_map_cfg, *flc);
+  // 24 s of ticks each, a decision every cycle
+  Job idle_job{&ctl, 0}, busy_job{&ctl, 3000}, by_map_job{&by_map, 3000};
   const size_t idle = stack_used(idle_job);
-  const size_t busy = stack_used(busy_job);
+  const size_t busy = std::max(stack_used(busy_job), stack_used(by_map_job));
   int states = 0;
-  for (unsigned b = busy_job.states; b; b >>= 1)
+  for (unsigned b = busy_job.states | by_map_job.states; b; b >>= 1)
     states += b & 1;
   std::printf(
       "{\"flc_fixed_bytes\": %zu, \"flc_double_bytes\": %zu, \"approach_ball_bytes\": %zu, "
