@@ -11,7 +11,6 @@
 
 #include "cli_checks.hpp"
 #include "csv.hpp"
-#include "quadfuzz/core/text_file.hpp"
 #include "quadfuzz/learning/diagnosis.hpp"
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/learning/parallel.hpp"
@@ -22,21 +21,6 @@
 
 namespace quadfuzz::apps {
 namespace {
-
-// The starts file, every row checked (on the pitch, clear of the goals: a start ODE cannot
-// take is named here, before any run, where a run that throws would cost the batch).
-std::vector<Start> read_starts(const std::string& path, const sim::WorldSpec& world) {
-  std::string text;
-  if (const std::string e = core::read_text_file(path, core::kMaxDataBytes, text); !e.empty()) {
-    std::cerr << "quadfuzz eval: " << e << "\n";
-    throw CLI::RuntimeError(2);
-  }
-  StartsLoad load = parse_starts(text, path, world);
-  for (const std::string& e : load.errors)
-    std::cerr << "quadfuzz eval: " << e << "\n";
-  if (!load.errors.empty()) throw CLI::RuntimeError(2);
-  return std::move(load.starts);
-}
 
 struct EvalOptions {
   std::string scenario, flc, starts, robot_config, gait,
@@ -205,7 +189,7 @@ void run_eval(const EvalOptions& o) {
   const char* const program = "quadfuzz eval";
   const std::unique_ptr<trials::Runner> runner = make_runner_or_exit(program, {o.workers, o.mpi});
   const scenario::Scenario base = load_scenario_or_exit(program, o.scenario);
-  const std::vector<Start> starts = read_starts(o.starts, base.world);
+  const std::vector<Start> starts = read_starts_or_exit(program, o.starts, base.world);
   check_scenario_or_exit(program, base, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(program, base.model_path);
   const std::string flc_path = flc_path_for(o.flc, base);
@@ -230,11 +214,7 @@ void run_eval(const EvalOptions& o) {
   auto run_one = [&](size_t i) -> nlohmann::json {
     const uint64_t solver_before = sim::World::solver_messages();
     scenario::Scenario sc = base;
-    const Start& s = starts[i];
-    sc.robot = {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180};
-    sc.ball = sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0);
-    sc.ball_velocity = sim::Vec3(s.ball_vx_mm_s / 1e3, s.ball_vy_mm_s / 1e3, 0);
-    sc.world.seed = seed0 + i;
+    place_start(starts[i], i, seed0, sc);
     runtime::RunResult r;
     learning::TrialResult trial;
     if (step_env) {

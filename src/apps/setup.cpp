@@ -1,10 +1,12 @@
 #include "setup.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "quadfuzz/core/text_file.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/sim/robot_description.hpp"
 
@@ -35,6 +37,27 @@ std::optional<behaviors::ApproachBall> load_task_flc_or_exit(const std::string& 
                    "the robot file has off (kick.paw = false; config/paw_kick.toml turns "
                    "it on)"});
   return load_flc_or_exit(program, s.task.shoot_flc_path, /*kicks=*/true);  // with the kicks
+}
+
+std::vector<Start> read_starts_or_exit(const std::string& program, const std::string& path,
+                                       const sim::WorldSpec& world) {
+  std::string text;
+  if (const std::string e = core::read_text_file(path, core::kMaxDataBytes, text); !e.empty()) {
+    std::cerr << program << ": " << e << "\n";
+    throw CLI::RuntimeError(2);
+  }
+  StartsLoad load = parse_starts(text, path, world);
+  for (const std::string& e : load.errors)
+    std::cerr << program << ": " << e << "\n";
+  if (!load.errors.empty()) throw CLI::RuntimeError(2);
+  return std::move(load.starts);
+}
+
+void place_start(const Start& s, size_t index, uint64_t base_seed, scenario::Scenario& sc) {
+  sc.robot = {s.x_mm / 1e3, s.y_mm / 1e3, s.heading_deg * M_PI / 180};
+  sc.ball = sim::Vec3(s.ball_x_mm / 1e3, s.ball_y_mm / 1e3, 0);
+  sc.ball_velocity = sim::Vec3(s.ball_vx_mm_s / 1e3, s.ball_vy_mm_s / 1e3, 0);
+  sc.world.seed = base_seed + index;
 }
 
 std::string flc_path_for(const std::string& given, const scenario::Scenario& s) {

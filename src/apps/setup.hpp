@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "csv.hpp"
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/learning/run.hpp"
 #include "quadfuzz/learning/run_files.hpp"
@@ -27,6 +28,16 @@ inline std::string default_model() {
 /// Each prints "<program>: ..." errors to stderr and throws CLI::RuntimeError(2).
 scenario::Scenario load_scenario_or_exit(const std::string& program, const std::string& path);
 sim::RobotDescription load_robot_or_exit(const std::string& program, const std::string& urdf);
+/// The starts file at `path` (`--starts`), every row checked: on the pitch, clear of the
+/// goals (a start ODE cannot take is named before any run).
+std::vector<Start> read_starts_or_exit(const std::string& program, const std::string& path,
+                                       const sim::WorldSpec& world);
+/// Puts `start` into `sc` (the robot's pose, the ball and its velocity) with the seed of run
+/// `index` (0-based) of a batch from `base_seed`: base_seed + index. The one conversion
+/// `quadfuzz eval --starts` and `quadfuzz sim --starts --start` use, so that sim replays an
+/// eval run to the digit (the same start written into a scenario file may differ in the last
+/// bit, mm times 1e-3 not being mm / 1000, and the physics is chaotic).
+void place_start(const Start& start, size_t index, uint64_t base_seed, scenario::Scenario& sc);
 /// The FLC a run uses: the one given on the command line, else the scenario's, else the
 /// shipped config/approach_learned.fll (learned; config/approach_ball.fll is the hand-made one).
 std::string flc_path_for(const std::string& given, const scenario::Scenario& s);

@@ -53,7 +53,8 @@ struct SimOptions {
   std::string model = default_model();
   std::string field = "legged2005";
   std::string command, flc, robot_config, gait;
-  std::string log, scenario, lcm_url, samples;
+  std::string log, scenario, lcm_url, samples, starts;
+  size_t start = 0;  // 1-based row of --starts; 0: none
   double seconds = 10, x_mm = 0, y_mm = 0, heading_deg = 0, ball_x_mm = 1000, ball_y_mm = 0;
   uint64_t seed = 1;
   int delay_steps = 1;
@@ -91,7 +92,18 @@ scenario::Scenario scenario_for(const SimOptions& o, bool fixed) {
   }
   if (fixed) sc.task.kind = scenario::TaskSpec::Kind::kWalk;
   if (o.seconds_given) sc.seconds = o.seconds;
-  if (o.seed_given) sc.world.seed = o.seed;
+  if (!o.starts.empty()) {
+    // Run N of `quadfuzz eval --starts FILE [--seed B]`, to the digit: its start, its seed.
+    const std::vector<Start> starts = read_starts_or_exit("quadfuzz sim", o.starts, sc.world);
+    if (o.start > starts.size()) {
+      std::cerr << "quadfuzz sim: --start " << o.start << ": " << o.starts << " has "
+                << starts.size() << " starts (expected 1 to " << starts.size() << ")\n";
+      throw CLI::RuntimeError(2);
+    }
+    place_start(starts[o.start - 1], o.start - 1, o.seed_given ? o.seed : sc.world.seed, sc);
+  } else if (o.seed_given) {
+    sc.world.seed = o.seed;
+  }
   if (o.delay_given) sc.task.delay_steps = o.delay_steps;
   if (!o.scenario_given)
     if (const auto p = sim::start_problems(sc.world, sc.robot, sc.ball); !p.empty()) {
@@ -306,8 +318,19 @@ void add_sim_command(CLI::App& app) {
       ->check(number_in(-360, 360));
   cmd->add_option("--ball-x-mm", o->ball_x_mm, "ball start x, mm")->check(number_in(-1e4, 1e4));
   cmd->add_option("--ball-y-mm", o->ball_y_mm, "ball start y, mm")->check(number_in(-1e4, 1e4));
-  auto* seed_opt = cmd->add_option("--seed", o->seed, "seed of the physics and the camera noise")
+  auto* seed_opt = cmd->add_option("--seed", o->seed,
+                                   "seed of the physics and the camera noise (with --start: the "
+                                   "base seed, as eval's)")
                        ->check(seed_number());
+  auto* starts_opt =
+      cmd->add_option("--starts", o->starts,
+                      "with --start N and --scenario: replay run N of `quadfuzz eval "
+                      "--starts FILE` (the row's start, seed base + N - 1)");
+  auto* start_opt =
+      cmd->add_option("--start", o->start, "the row of --starts (1-based, as eval's records)")
+          ->check(CLI::Range(size_t{1}, size_t{1000000}));
+  starts_opt->needs(start_opt)->needs(scenario_opt);
+  start_opt->needs(starts_opt);
   cmd->add_option("--log", o->log, "write an LCM log (lcm-logplayer replays it)");
   cmd->add_option("--samples", o->samples,
                   "write the robot's state at every step as CSV (mm, deg; for plots)");

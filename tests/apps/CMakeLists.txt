@@ -63,8 +63,16 @@ add_test(NAME cli.eval_same_results_whatever_the_worker_count
          COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz>
                  -DSCENARIO=${PROJECT_SOURCE_DIR}/config/approach_strongest.toml
                  -DSTARTS=${here}/three_starts.csv -P ${here}/eval_workers.cmake)
+add_test(NAME cli.sim_replays_an_eval_run
+         COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/config/approach_strongest.toml
+                 -DSTARTS=${here}/three_starts.csv -P ${here}/sim_replays_eval.cmake)
+add_test(NAME cli.sim_start_beyond_the_file
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;sim;--scenario;${PROJECT_SOURCE_DIR}/config/approach.toml;--starts;${here}/three_starts.csv;--start;4"
+                 -DEXIT=2 "-DSTDERR_HAS=--start 4: ${here}/three_starts.csv has 3 starts (expected 1 to 3)" -P ${cmp})
 set_tests_properties(cli.eval_reports_the_failure_classes
-                     cli.eval_same_results_whatever_the_worker_count PROPERTIES LABELS cli)
+                     cli.eval_same_results_whatever_the_worker_count cli.sim_replays_an_eval_run
+                     cli.sim_start_beyond_the_file PROPERTIES LABELS cli)
 add_test(NAME cli.identify_writes_a_model
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;identify;--steps;12;--json" -P ${cmp})
 add_test(NAME cli.identify_bad_step
