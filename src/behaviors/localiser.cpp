@@ -69,9 +69,10 @@ void Localiser::observe(const VisionFrame& v) noexcept {
                        std::isfinite(v.head.nod_rad);
   for (int i = 0; i < v.num_landmarks && i < VisionFrame::kMaxLandmarks; ++i) {
     const LandmarkSighting& s = v.landmarks[static_cast<size_t>(i)];
+    if ((s.kind == 2 || s.kind == 3) && !p_.goal_posts) continue;  // told not to use posts
     const bool colours_ok = s.top >= 0 && s.top < localisation::kNumColours && s.bottom >= 0 &&
                             s.bottom < localisation::kNumColours;
-    const int index = colours_ok && (s.kind == 0 || s.kind == 1)
+    const int index = colours_ok && s.kind >= 0 && s.kind <= 3
                           ? p_.field.find(static_cast<localisation::LandmarkKind>(s.kind),
                                           static_cast<localisation::Colour>(s.top),
                                           static_cast<localisation::Colour>(s.bottom))
@@ -88,7 +89,9 @@ void Localiser::observe(const VisionFrame& v) noexcept {
     Direction d;
     const Point3 q = sighting_point(cam, v.head, s.direction, focal_px_ * l.size_m / s.size_px, &d);
     const double px = q.x, py = q.y;
-    const bool ranged = l.kind == localisation::LandmarkKind::kBeacon || p_.goal_ranges;
+    // Beacons and posts by their height, which a view from the side does not shrink; goals
+    // only when told (their width does shrink).
+    const bool ranged = l.kind != localisation::LandmarkKind::kGoal || p_.goal_ranges;
     const double bearing = ranged ? std::atan2(py, px) : d.bearing_rad;
     obs[static_cast<size_t>(n++)] = {index, static_cast<float>(bearing),
                                      ranged ? static_cast<float>(std::hypot(px, py)) : 0.0f};

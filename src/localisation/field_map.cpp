@@ -61,11 +61,20 @@ double FieldMap::distance_to_line(double x, double y) const noexcept {
   return best;
 }
 
+void FieldMap::add_goal_posts(Colour goal, double x_m, double goal_width_m,
+                              double height_m) noexcept {
+  const double left_y = (x_m > 0 ? 1 : -1) * goal_width_m / 2;  // left as seen from the pitch
+  add({LandmarkKind::kPostLeft, goal, goal, x_m, left_y, height_m});
+  add({LandmarkKind::kPostRight, goal, goal, x_m, -left_y, height_m});
+}
+
 namespace {
 
 FieldMap league_pitch(double length_m, double width_m, double beacon_x_m, double beacon_y_m,
                       double goal_width_m) {
   constexpr double kBands = 0.2;  // two coloured bands of 100 mm
+  // The posts: 20 mm in radius, their axes just behind the goal line; 300 mm high.
+  constexpr double kPostRadius = 0.02, kGoalHeight = 0.3;
   FieldMap m;
   m.length_m = length_m;
   m.width_m = width_m;
@@ -76,6 +85,8 @@ FieldMap league_pitch(double length_m, double width_m, double beacon_x_m, double
   m.add({LandmarkKind::kBeacon, yellow, pink, -beacon_x_m, beacon_y_m, kBands});
   m.add({LandmarkKind::kGoal, blue, blue, length_m / 2, 0, goal_width_m});
   m.add({LandmarkKind::kGoal, yellow, yellow, -length_m / 2, 0, goal_width_m});
+  m.add_goal_posts(blue, length_m / 2 + kPostRadius, goal_width_m, kGoalHeight);
+  m.add_goal_posts(yellow, -length_m / 2 - kPostRadius, goal_width_m, kGoalHeight);
   return m;
 }
 

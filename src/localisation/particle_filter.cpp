@@ -145,14 +145,34 @@ void ParticleFilter::predict(float dx, float dy, float dth) noexcept {
 }
 
 bool ParticleFilter::from_reading(const Observation* obs, int n, Particle& p) noexcept {
+  // A beacon seeds; a post only with its goal's other post in the same frame (one post and
+  // the goal's bearing fit two poses; two posts' ranges one on the pitch), or when told.
+  auto kind_of = [&](const Observation& o) {
+    return map_.landmarks[static_cast<size_t>(o.landmark)].kind;
+  };
+  auto seeds = [&](const Observation& o) {
+    if (!(o.range_m > 0)) return false;
+    const LandmarkKind k = kind_of(o);
+    if (k == LandmarkKind::kBeacon || params_.reset_from_posts) return true;
+    if (k != LandmarkKind::kPostLeft && k != LandmarkKind::kPostRight) return false;
+    const Colour goal = map_.landmarks[static_cast<size_t>(o.landmark)].top;
+    for (int i = 0; i < n; ++i) {
+      const LandmarkKind other = kind_of(obs[i]);
+      if (obs[i].range_m > 0 && other != k &&
+          (other == LandmarkKind::kPostLeft || other == LandmarkKind::kPostRight) &&
+          map_.landmarks[static_cast<size_t>(obs[i].landmark)].top == goal)
+        return true;
+    }
+    return false;
+  };
   int ranged = 0;
   for (int i = 0; i < n; ++i)
-    ranged += obs[i].range_m > 0 ? 1 : 0;
+    ranged += seeds(obs[i]) ? 1 : 0;
   if (ranged == 0) return false;
   int pick = static_cast<int>(rng_.uniform() * static_cast<float>(ranged));
   const Observation* o = obs;
   for (int i = 0; i < n; ++i)
-    if (obs[i].range_m > 0 && pick-- == 0) o = &obs[i];
+    if (seeds(obs[i]) && pick-- == 0) o = &obs[i];
   const Landmark& l = map_.landmarks[static_cast<size_t>(o->landmark)];
   const float hx = static_cast<float>(map_.length_m) / 2 + params_.margin_m;
   const float hy = static_cast<float>(map_.width_m) / 2 + params_.margin_m;

@@ -26,7 +26,10 @@ behaviors::VisionFrame vision_frame(const sim::VisionReading& v, const behaviors
   static_assert(static_cast<int>(sim::Colour::kSkyBlue) == landmark_t::SKY_BLUE &&
                 static_cast<int>(sim::Colour::kYellow) == landmark_t::YELLOW &&
                 static_cast<int>(sim::Colour::kPink) == landmark_t::PINK);
-  static_assert(static_cast<int>(sim::LandmarkReading::Kind::kGoal) == landmark_t::GOAL);
+  static_assert(
+      static_cast<int>(sim::LandmarkReading::Kind::kGoal) == landmark_t::GOAL &&
+      static_cast<int>(sim::LandmarkReading::Kind::kPostLeft) == landmark_t::GOAL_POST_LEFT &&
+      static_cast<int>(sim::LandmarkReading::Kind::kPostRight) == landmark_t::GOAL_POST_RIGHT);
   f.num_landmarks = v.num_landmarks;
   for (int i = 0; i < v.num_landmarks; ++i) {
     const sim::LandmarkReading& l = v.landmarks[static_cast<size_t>(i)];

@@ -399,6 +399,10 @@ localisation::FieldMap field_map(const sim::FieldSpec& f) {
          f.goal_width_m});
   m.add({LandmarkKind::kGoal, colour(f.own_goal), colour(f.own_goal), -f.length_m / 2, 0,
          f.goal_width_m});
+  m.add_goal_posts(colour(f.opponent_goal), f.length_m / 2 + f.post_radius_m, f.goal_width_m,
+                   f.goal_height_m);
+  m.add_goal_posts(colour(f.own_goal), -f.length_m / 2 - f.post_radius_m, f.goal_width_m,
+                   f.goal_height_m);
   // The lines as the simulator paints them.
   static_assert(sim::FieldSpec::kNumLineSegments <= localisation::FieldMap::kMaxLines);
   m.num_lines = 0;

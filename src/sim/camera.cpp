@@ -34,17 +34,26 @@ bool through_cylinder(const Vec3& a, const Vec3& b, const Eigen::Vector2d& c, do
   return (a2 + t * d2 - c).norm() < radius && z >= 0 && z <= height;
 }
 
+// Does the segment a -> b pass through another robot?
+bool hidden_by_robot(const Vec3& a, const Vec3& b, std::span<const RobotObstacle> robots) {
+  for (const RobotObstacle& r : robots)
+    if (through_cylinder(a, b, {r.x_m, r.y_m}, r.radius_m, r.height_m)) return true;
+  return false;
+}
+
+// A goal post's axis (side +1 the goal at +x, -1 the one at -x; py its y), m.
+Eigen::Vector2d post_axis(const FieldSpec& f, double side, double py) {
+  return {side * (f.length_m / 2 + f.post_radius_m), py};
+}
+
 // Does the segment a -> b pass through a goal post (both goals) or another robot?
 bool blocked(const Vec3& a, const Vec3& b, const FieldSpec& f,
              std::span<const RobotObstacle> robots) {
   for (double side : {-1.0, 1.0})
     for (double py : {-f.goal_width_m / 2, f.goal_width_m / 2})
-      if (through_cylinder(a, b, {side * (f.length_m / 2 + f.post_radius_m), py}, f.post_radius_m,
-                           f.goal_height_m))
+      if (through_cylinder(a, b, post_axis(f, side, py), f.post_radius_m, f.goal_height_m))
         return true;
-  for (const RobotObstacle& r : robots)
-    if (through_cylinder(a, b, {r.x_m, r.y_m}, r.radius_m, r.height_m)) return true;
-  return false;
+  return hidden_by_robot(a, b, robots);
 }
 
 // The other robots in view, nearest first (at most VisionReading::kMaxRobots), each seen
@@ -254,6 +263,25 @@ VisionReading observe_exact(const CameraSpec& cam, const Pose& camera, const Vec
     if (in_view(cam, d) && size_px >= cam.min_landmark_px &&
         !blocked(camera.translation(), centre, field, robots))
       add(LandmarkReading::Kind::kBeacon, b.top, b.bottom, d, size_px);
+  }
+  // The goals' posts, last (a full frame drops them first), each seen from the pitch's side
+  // of its goal line with its axis at half height in view and no robot in front of it. As
+  // seen from the pitch facing a goal, its left post is the one on the robot's left.
+  for (double side : {1.0, -1.0}) {
+    if (!(side * camera.translation().x() < field.length_m / 2)) continue;
+    const Colour c = side > 0 ? field.opponent_goal : field.own_goal;
+    for (const bool left : {true, false}) {
+      const Eigen::Vector2d axis =
+          post_axis(field, side, (left ? side : -side) * field.goal_width_m / 2);
+      const Vec3 centre(axis.x(), axis.y(), field.goal_height_m / 2);
+      const Direction d = direction(camera, centre);
+      const Vec3 q = camera.inverse() * centre;
+      const double size_px = q.x() > 0 ? cam.focal_px * field.goal_height_m / q.x() : 0;
+      if (in_view(cam, d) && size_px >= cam.min_landmark_px &&
+          !hidden_by_robot(camera.translation(), centre, robots))
+        add(left ? LandmarkReading::Kind::kPostLeft : LandmarkReading::Kind::kPostRight, c, c, d,
+            size_px);
+    }
   }
   add_robots(cam, camera, field, robots, r);
   add_line_points(cam, camera, field, robots, r);

@@ -35,6 +35,39 @@ VisionFrame frame_from(const localisation::FieldMap& m, double x, double y, doub
   return v;
 }
 
+// Before the opponent goal, facing it, only the goal and its posts in view: the goal's
+// bearing alone leaves the distance open; the posts' bearings and ranges fix it. Off, the
+// posts are neither used nor refused.
+TEST(Localiser, TheGoalsPostsFixWhereItStandsBeforeTheGoal) {
+  for (const bool posts : {false, true}) {
+    LocaliserParams p;
+    p.goal_posts = posts;
+    Localiser loc(p, HeadGeometry{}, kFocal);
+    // The goal at -23 deg, its posts at +3 and -42 deg: all three within the frame's 28 deg.
+    const double x = 1.9, y = 0.35;
+    double h = -0.35 - 0.025;
+    for (int k = 0; k < 300; ++k) {  // 10 s swinging the body 1.4 deg either side
+      const double dh = (k / 20) % 2 ? -0.0025 : 0.0025;
+      loc.move({0, 0, dh});
+      h += dh;
+      loc.observe(frame_from(p.field, x, y, h));
+    }
+    const localisation::PoseEstimate e = loc.pose();
+    const double error = std::hypot(e.x_m - x, e.y_m - y);
+    EXPECT_EQ(loc.counts().rejected, 0);
+    if (posts) {
+      EXPECT_LT(error, 0.1) << e.x_m << ", " << e.y_m;
+      EXPECT_LT(e.sigma_m, 0.15);
+      EXPECT_LT(std::fabs(std::remainder(e.heading_rad - h, 2 * M_PI)), 3 * M_PI / 180);
+      EXPECT_GT(loc.counts().used, 600);  // the goal and mostly both posts (the swing's ends
+                                          // take a post out of the frame)
+    } else {
+      EXPECT_GT(e.sigma_m, 0.3) << "the goal's bearing alone cannot know the distance";
+      EXPECT_EQ(loc.counts().used, 300);
+    }
+  }
+}
+
 TEST(Localiser, FindsTheBodyFromTheCamerasSightings) {
   LocaliserParams p;
   Localiser loc(p, HeadGeometry{}, kFocal);
@@ -124,8 +157,9 @@ TEST(Localiser, PutsALinePointOnTheGroundWhereItLies) {
 TEST(Localiser, RefusesAndCountsWhatItCannotUseWithoutAllocating) {
   LocaliserParams p;
   Localiser loc(p, HeadGeometry{}, kFocal);
-  VisionFrame v = frame_from(p.field, 0, 0, 0);  // the sky-blue goal ahead
-  ASSERT_EQ(v.num_landmarks, 1);
+  VisionFrame v = frame_from(p.field, 0, 0, 0);  // the sky-blue goal ahead, then its posts
+  ASSERT_EQ(v.num_landmarks, 3);
+  ASSERT_EQ(v.landmarks[0].kind, 1);
   const LandmarkSighting good = v.landmarks[0];
   v.num_landmarks = 6;
   v.landmarks[1] = good;

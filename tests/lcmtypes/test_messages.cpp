@@ -318,7 +318,7 @@ TEST(Validation, RejectsABadLandmarkNamingItsField) {
   EXPECT_NE(bad([](vision_t& m) { m.num_landmarks = 9; }).find("num_landmarks"), std::string::npos);
   EXPECT_NE(bad([](vision_t& m) { m.num_landmarks = -1; }).find("num_landmarks"),
             std::string::npos);
-  EXPECT_NE(bad([](vision_t& m) { m.landmarks[1].kind = 2; }).find("kind"), std::string::npos);
+  EXPECT_NE(bad([](vision_t& m) { m.landmarks[1].kind = 4; }).find("kind"), std::string::npos);
   EXPECT_NE(bad([](vision_t& m) { m.landmarks[0].top_colour = 3; }).find("colour"),
             std::string::npos);
   EXPECT_NE(bad([](vision_t& m) { m.landmarks[0].bearing_rad = NAN; }).find("bearing_rad"),

@@ -108,6 +108,51 @@ TEST(ParticleFilter, FindsItselfAgainAfterAKidnap) {
   EXPECT_GE(recovered, 9);
 }
 
+// Carried to before the opponent goal, facing it: only the goal and its two posts in view
+// (the beacons behind). The two posts' ranges seed the resets (one pose on the pitch fits
+// both), and the filter finds itself; with the posts' ranges not given (bearings only)
+// nothing seeds a reset and it does not.
+TEST(ParticleFilter, FindsItselfBeforeTheGoalFromItsTwoPosts) {
+  const FieldMap m = FieldMap::legged2005();
+  for (const bool ranged : {true, false}) {
+    int recovered = 0;
+    for (uint64_t seed = 1; seed <= 10; ++seed) {
+      FilterParams fp;
+      fp.seed = seed;
+      ParticleFilter f(m, fp);
+      std::mt19937 rng(static_cast<unsigned>(seed));
+      Pose truth{-1.0, 0.5, 0.0};
+      for (int frame = 0; frame < 300; ++frame) {  // 10 s standing: found
+        const auto obs = look(m, truth, pan_at(frame), rng);
+        f.predict(0, 0, 0);
+        f.update(obs.data(), static_cast<int>(obs.size()));
+      }
+      ASSERT_LT(position_error(f.estimate(), truth), 0.2) << seed;
+      truth = {1.8, 0.0, 0.0};  // the goal ahead, its posts at +-23.5 deg
+      int frame = 0;
+      for (; frame < 300; ++frame) {  // 10 s, the head still
+        auto obs = look(m, truth, 0.0, rng);
+        for (Observation& o : obs)
+          if (m.landmarks[static_cast<size_t>(o.landmark)].kind != LandmarkKind::kPostLeft &&
+              m.landmarks[static_cast<size_t>(o.landmark)].kind != LandmarkKind::kPostRight)
+            o.range_m = 0;  // the goal: its bearing only, as the robot's localiser gives it
+          else if (!ranged)
+            o.range_m = 0;
+        f.predict(0, 0, 0);
+        f.update(obs.data(), static_cast<int>(obs.size()));
+        if (position_error(f.estimate(), truth) < 0.3 &&
+            std::fabs(wrap(f.estimate().heading_rad - truth.h)) < 15 * M_PI / 180)
+          break;
+      }
+      if (frame < 300) ++recovered;
+    }
+    if (ranged)
+      EXPECT_GE(recovered, 9);
+    else
+      EXPECT_LE(recovered, 1);
+  }
+}
+
 // The white lines' points a robot at `p` sees in a ring of rays ahead (+-40 deg, out to
 // 1.2 m): where each ray first crosses a line, found by marching along it, with 2 cm of
 // noise along the ray. Body frame.
@@ -236,11 +281,20 @@ TEST(ParticleFilter, TheSameSeedGivesTheSameEstimate) {
 
 TEST(FieldMap, NamesEachLandmarkOnceAndTheLeaguePitchesAreSymmetric) {
   for (const FieldMap& m : {FieldMap::legged2005(), FieldMap::legged2004()}) {
-    ASSERT_EQ(m.count, 6);
+    ASSERT_EQ(m.count, 10);  // four beacons, two goals, four posts
     for (int i = 0; i < m.count; ++i) {
       const Landmark& l = m.landmarks[static_cast<size_t>(i)];
       EXPECT_EQ(m.find(l.kind, l.top, l.bottom), i);
-      EXPECT_LE(std::fabs(l.x_m), m.length_m / 2 + 1e-9);
+      // On the pitch or, a post, its radius behind a goal line.
+      EXPECT_LE(std::fabs(l.x_m), m.length_m / 2 + 0.02 + 1e-9);
+      if (l.kind == LandmarkKind::kPostLeft || l.kind == LandmarkKind::kPostRight) {
+        // Left as seen from the pitch: the goal at +x has it at +y, the one at -x at -y.
+        const bool left = l.kind == LandmarkKind::kPostLeft;
+        EXPECT_GT(l.x_m * l.y_m * (left ? 1 : -1), 0) << i;
+        const int goal = m.find(LandmarkKind::kGoal, l.top, l.top);  // its goal's end
+        ASSERT_GE(goal, 0) << i;
+        EXPECT_GT(m.landmarks[static_cast<size_t>(goal)].x_m * l.x_m, 0) << i;
+      }
     }
     EXPECT_EQ(m.find(LandmarkKind::kBeacon, Colour::kPink, Colour::kPink), -1);
   }

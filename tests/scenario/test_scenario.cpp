@@ -307,7 +307,7 @@ TEST(LandmarkTable, TheShippedTableIsThePresetsAndAScenarioTakesIt) {
   sim::FieldSpec f;
   f.beacons = *b;
   const localisation::FieldMap m = field_map(f);
-  EXPECT_EQ(m.count, 4);  // two beacons and the goals
+  EXPECT_EQ(m.count, 8);  // two beacons, the goals and their posts
   EXPECT_EQ(m.find(localisation::LandmarkKind::kBeacon, localisation::Colour::kYellow,
                    localisation::Colour::kSkyBlue),
             0);
@@ -316,6 +316,8 @@ TEST(LandmarkTable, TheShippedTableIsThePresetsAndAScenarioTakesIt) {
   const localisation::FieldMap own = localisation::FieldMap::legged2005();
   const localisation::FieldMap from_preset = field_map(preset);
   EXPECT_EQ(from_preset.lines, own.lines);
+  EXPECT_EQ(from_preset.count, own.count);  // the landmarks too, posts and all
+  EXPECT_EQ(from_preset.landmarks, own.landmarks);
   EXPECT_EQ(from_preset.num_lines, own.num_lines);
   EXPECT_EQ(from_preset.circle_radius_m, own.circle_radius_m);
   sim::FieldSpec wide = preset;

@@ -128,14 +128,41 @@ TEST(Camera, SeesTheBeaconsAndBothGoalsByThePinholeModel) {
   const CameraSpec c;
   const FieldSpec f;
   ASSERT_EQ(f.beacons.size(), 4u);
-  // Facing the sky-blue goal from the centre spot: that goal, 2.7 m off, 0.8 m wide.
+  // Facing the sky-blue goal from the centre spot: that goal, 2.7 m off, 0.8 m wide, and
+  // its two posts.
   const VisionReading g = observe_exact(c, camera_at(0, 0, 0), Vec3(9, 9, 0), kR, f);
-  ASSERT_EQ(g.num_landmarks, 1);
+  ASSERT_EQ(g.num_landmarks, 3);
   const LandmarkReading& goal = g.landmarks[0];
   EXPECT_EQ(goal.kind, LandmarkReading::Kind::kGoal);
   EXPECT_EQ(goal.top, Colour::kSkyBlue);
   EXPECT_NEAR(goal.bearing_rad, 0, 1e-12);
   EXPECT_NEAR(goal.size_px, 192 * 0.8 / 2.7, 0.5);
+  // The posts' axes 20 mm behind the line, 0.4 m either side, at half their 0.3 m height
+  // (the camera 0.2 m up); the left one as seen from the pitch is the one at +y, ranged by
+  // its height.
+  for (const auto& [kind, y] : {std::pair{LandmarkReading::Kind::kPostLeft, 0.4},
+                                std::pair{LandmarkReading::Kind::kPostRight, -0.4}}) {
+    const LandmarkReading* post = find(g, kind, Colour::kSkyBlue);
+    ASSERT_NE(post, nullptr);
+    EXPECT_EQ(post->bottom, Colour::kSkyBlue);
+    EXPECT_NEAR(post->bearing_rad, std::atan2(y, 2.72), 1e-12);
+    EXPECT_NEAR(post->elevation_rad, std::atan2(0.15 - 0.2, std::hypot(2.72, y)), 1e-12);
+    EXPECT_NEAR(post->size_px, 192 * 0.3 / 2.72, 1e-9);
+  }
+  // A robot on the line of sight hides the left post (and not the right); from behind the
+  // goal line (inside the goal, looking out) that goal's posts are not seen.
+  const RobotObstacle in_front[] = {{2.3, 2.3 * 0.4 / 2.72, 0, 0.1, 0.28}};
+  const VisionReading hidden = observe_exact(c, camera_at(0, 0, 0), Vec3(9, 9, 0), kR, f, in_front);
+  EXPECT_EQ(find(hidden, LandmarkReading::Kind::kPostLeft, Colour::kSkyBlue), nullptr);
+  EXPECT_NE(find(hidden, LandmarkReading::Kind::kPostRight, Colour::kSkyBlue), nullptr);
+  const VisionReading behind = observe_exact(c, camera_at(2.9, 0, M_PI), Vec3(9, 9, 0), kR, f);
+  EXPECT_EQ(find(behind, LandmarkReading::Kind::kPostLeft, Colour::kSkyBlue), nullptr);
+  EXPECT_EQ(find(behind, LandmarkReading::Kind::kPostRight, Colour::kSkyBlue), nullptr);
+  // Facing the yellow goal from before it, its left post is the one at -y.
+  const VisionReading yellow = observe_exact(c, camera_at(-1.5, 0, M_PI), Vec3(9, 9, 0), kR, f);
+  const LandmarkReading* yl = find(yellow, LandmarkReading::Kind::kPostLeft, Colour::kYellow);
+  ASSERT_NE(yl, nullptr);
+  EXPECT_NEAR(yl->bearing_rad, std::atan2(0.4, 1.22), 1e-12);  // left of the view
   // Turned round: the yellow one.
   const VisionReading own = observe_exact(c, camera_at(0, 0, M_PI), Vec3(9, 9, 0), kR, f);
   ASSERT_NE(find(own, LandmarkReading::Kind::kGoal, Colour::kYellow), nullptr);
@@ -180,6 +207,7 @@ TEST(Camera, LandmarkNoiseDropoutsAndFalseBeaconsMatchTheirParameters) {
         EXPECT_NE(l.top, l.bottom);
         continue;
       }
+      if (l.kind != LandmarkReading::Kind::kGoal) continue;  // its posts
       ++seen;
       s += l.bearing_rad;
       s2 += l.bearing_rad * l.bearing_rad;

@@ -21,6 +21,10 @@ struct LocaliserParams {
   // Goals are bearing-only: their width shrinks seen from the side, so a range from it
   // would be long everywhere but in front.
   bool goal_ranges = false;
+  // The goals' posts (vision_t's GOAL_POST_LEFT and _RIGHT), each a bearing and a range from
+  // its height: near a goal they fix the distance the goal's bearing alone leaves open.
+  // False: ignored (neither used nor counted as refused), as before the posts were seen.
+  bool goal_posts = true;
   // The field lines' points are put on the ground through the head chain from the body's
   // stance -- the ground below its centre and its tilt, nose down + (the gait's: the
   // controller sets them from its gait) -- and used out to max_line_range_m (the range's

@@ -26,7 +26,7 @@ struct Direction {
 
 /// A landmark in a frame (vision_t's landmark_t): kind and colours as its codes.
 struct LandmarkSighting {
-  int8_t kind = 0;  // 0 a beacon, 1 a goal
+  int8_t kind = 0;  // 0 a beacon, 1 a goal, 2 and 3 a goal's left and right post (landmark_t)
   int8_t top = 0, bottom = 0;
   Direction direction;  // in the camera frame
   double size_px = 0;

@@ -73,8 +73,9 @@ inline ValidationError validate(const vision_t& m) noexcept {
   for (int i = 0; i < m.num_landmarks; ++i) {
     const landmark_t& l = m.landmarks[i];
     auto colour = [](int8_t c) { return c >= 0 && c < landmark_t::NUM_COLOURS; };
-    if (l.kind != landmark_t::BEACON && l.kind != landmark_t::GOAL)
-      return "vision_t.landmarks[].kind: expected BEACON (0) or GOAL (1)";
+    if (l.kind < landmark_t::BEACON || l.kind > landmark_t::GOAL_POST_RIGHT)
+      return "vision_t.landmarks[].kind: expected BEACON (0), GOAL (1), GOAL_POST_LEFT (2) or "
+             "GOAL_POST_RIGHT (3)";
     if (!colour(l.top_colour) || !colour(l.bottom_colour))
       return "vision_t.landmarks[].top_colour/bottom_colour: expected a colour code 0..2";
     if (!angle(l.bearing_rad)) return "vision_t.landmarks[].bearing_rad: expected a finite angle";

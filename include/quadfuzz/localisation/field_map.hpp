@@ -1,6 +1,7 @@
 // What the robot knows of the pitch before it looks (docs/localisation.md): the landmarks'
-// positions in the field frame -- the league's two-colour beacons and both goals -- and how
-// vision names them (a beacon by its top and bottom colours, a goal by its colour). The
+// positions in the field frame -- the league's two-colour beacons, both goals and their posts
+// -- and how vision names them (a beacon by its top and bottom colours, a goal by its colour,
+// a post by its goal's colour and its side). The
 // field frame: origin at the centre spot, +x toward the opponent goal, +y left, metres.
 // Fixed size, no heap: the map lives in the robot's controller.
 #pragma once
@@ -15,13 +16,16 @@ enum class Colour : int8_t { kPink = 0, kYellow = 1, kSkyBlue = 2 };
 inline constexpr int kNumColours = 3;
 const char* to_string(Colour c) noexcept;
 
-enum class LandmarkKind : int8_t { kBeacon = 0, kGoal = 1 };
+// A post: one of a goal's, on the left or right of its mouth as seen from the pitch (the
+// left post of the goal at +x is at +y, of the one at -x at -y); named by its goal's colour.
+enum class LandmarkKind : int8_t { kBeacon = 0, kGoal = 1, kPostLeft = 2, kPostRight = 3 };
 
 struct Landmark {
   LandmarkKind kind = LandmarkKind::kBeacon;
-  Colour top = Colour::kPink, bottom = Colour::kPink;  // a goal: both its colour
+  Colour top = Colour::kPink, bottom = Colour::kPink;  // a goal or a post: both the goal's colour
   double x_m = 0, y_m = 0;
-  // The size vision measures it by: a beacon's two coloured bands' height, a goal's width.
+  // The size vision measures it by: a beacon's two coloured bands' height, a goal's width, a
+  // post's height.
   double size_m = 0;
   friend bool operator==(const Landmark&, const Landmark&) = default;
 };
@@ -36,7 +40,7 @@ struct FieldLine {
 double distance_to_segment(double x, double y, double x0, double y0, double x1, double y1) noexcept;
 
 struct FieldMap {
-  static constexpr int kMaxLandmarks = 10;
+  static constexpr int kMaxLandmarks = 14;  // 8 beacons, 2 goals and their 4 posts
   std::array<Landmark, kMaxLandmarks> landmarks{};
   int count = 0;
   double length_m = 5.4, width_m = 3.6;  // between the goal lines / the touch lines
@@ -61,6 +65,9 @@ struct FieldMap {
   int find(LandmarkKind kind, Colour top, Colour bottom) const noexcept;
   /// Adds one; false when the map is full.
   bool add(const Landmark& l) noexcept;
+  /// Adds a goal's two posts, their axes at x_m (the goal line's x plus the posts' radius
+  /// outward), `goal_width_m` apart about y = 0.
+  void add_goal_posts(Colour goal, double x_m, double goal_width_m, double height_m) noexcept;
 
   /// The legged2005 pitch (5.4 x 3.6 m): four beacons 1350 mm either side of the halfway
   /// line on the carpet's edge (y = +-1950 mm), the sky-blue goal the opponent's at +x and

@@ -48,6 +48,13 @@ struct FilterParams {
   // level) of the particles, at most max_reset, is drawn from the readings.
   float alpha_slow = 0.02f, alpha_fast = 0.3f, lost_ratio = 0.6f, lost_likelihood = 0.3f;
   float max_reset = 0.3f;
+  // Whether a goal post's ranged reading may seed a reset alone (false: only with its goal's
+  // other post in the same frame; beacons always do). A post and the goal's bearing fit two
+  // poses mirrored about the line robot-post; seeded from one post while a false beacon had
+  // spread the particles, the attacker's filter locked onto the mirror (0.7 m off, 49 deg)
+  // in the paper's run. Two posts' ranges fit one pose on the pitch (the other is behind the
+  // goal line).
+  bool reset_from_posts = false;
   float margin_m = 0.4f;  // how far outside the lines a pose may be
   // The field lines' points: each a Gaussian in how far the point, put on the pitch by the
   // particle's pose, lies from the nearest line -- sigma line_sigma_m + line_sigma_per_m x

@@ -51,7 +51,8 @@ struct CameraSpec {
 /// line between the two bands, a goal's mouth at half height -- and its apparent size: a
 /// beacon's two bands' height, a goal's width, px.
 struct LandmarkReading {
-  enum class Kind : int8_t { kBeacon = 0, kGoal = 1 };
+  // A post: a goal's, on the left or right of its mouth as seen from the pitch.
+  enum class Kind : int8_t { kBeacon = 0, kGoal = 1, kPostLeft = 2, kPostRight = 3 };
   Kind kind = Kind::kBeacon;
   Colour top = Colour::kPink, bottom = Colour::kPink;
   double bearing_rad = 0, elevation_rad = 0, size_px = 0;
