@@ -69,10 +69,25 @@ double Attacker::aim_deg() const noexcept {
   const Landmark& goal = map_.goal();
   const Landmark& ball = map_.ball();
   const double half = 0.5 * p_.map.goal_width_m - p_.aim_margin_m;
-  if (!(p_.aim_margin_m >= 0) || aims_at_point() || !goal.known || !ball.known || !(half > 0))
-    return p_.aligned_deg;
-  const double to_goal = std::hypot(goal.x_m - ball.x_m, goal.y_m - ball.y_m);
-  const double aim = std::atan2(half, to_goal) * 180 / M_PI;
+  if (!(p_.aim_margin_m >= 0) || !ball.known || !(half > 0)) return p_.aligned_deg;
+  double aim = 0;
+  if (aims_at_point()) {
+    // A pass, or the attack's aim at a mate: aligned_deg. Shooting by the pose: half the
+    // angle the goal's opening, less the margin a side, makes at the ball where the pose
+    // puts it (from the side it is narrower than from in front).
+    if (p_.task != Task::kAttack || aim_point_) return p_.aligned_deg;
+    const localisation::PoseEstimate pose = loc_.pose();
+    const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
+    const double bx = pose.x_m + c * ball.x_m - s * ball.y_m;
+    const double by = pose.y_m + s * ball.x_m + c * ball.y_m;
+    const double gx = p_.localiser.field.length_m / 2;
+    const double left = std::atan2(half - by, gx - bx), right = std::atan2(-half - by, gx - bx);
+    aim = std::fabs(std::remainder(left - right, 2 * M_PI)) / 2 * 180 / M_PI;
+  } else {
+    if (!goal.known) return p_.aligned_deg;
+    const double to_goal = std::hypot(goal.x_m - ball.x_m, goal.y_m - ball.y_m);
+    aim = std::atan2(half, to_goal) * 180 / M_PI;
+  }
   return std::clamp(aim, std::fmin(p_.aim_min_deg, p_.aligned_deg), p_.aligned_deg);
 }
 

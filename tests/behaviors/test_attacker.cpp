@@ -365,6 +365,33 @@ TEST(Attacker, AimingAtTheGoalsOpeningTheKickWaitsForTheAngleTheGoalLeaves) {
   EXPECT_EQ(state_after(0.1, 1.0), State::kKick);
 }
 
+// Shooting by the pose, aim_margin_m looks at the opening between the posts from the ball
+// where the pose puts it: the goal's centre 10 deg off the ball's line (the robot turned
+// -10 deg from it, the ball 0.33 m ahead) is outside the opening 2.4 m out (0.3 m a side:
+// 7.1 deg) and inside it 0.9 m out (18.4 deg); from the side, at 60 deg to the goal's axis and
+// 0.9 m out, the opening is narrower than in front (10.3 deg): 5 deg fit, 15, within the
+// frontal 18.4, do not.
+TEST(Attacker, ShootingByThePoseTheKickWaitsForTheOpeningTheBallSeesBetweenThePosts) {
+  auto state_after = [](double margin_m, double ball_to_goal_m, double side_deg, double off_deg) {
+    AttackerParams p;
+    p.aim_margin_m = margin_m;
+    Rig r(p);
+    const double side = side_deg * M_PI / 180, off = off_deg * M_PI / 180;
+    const double bx = 2.7 - ball_to_goal_m * std::cos(side), by = ball_to_goal_m * std::sin(side);
+    const double line = std::atan2(-by, 2.7 - bx) - off;  // the robot's heading, on the ball
+    r.attacker.restart(bx - kNearBall.x() * std::cos(line), by - kNearBall.x() * std::sin(line),
+                       line, 0);
+    for (int s = 0; s < 3; ++s)
+      r.step(kNearBall, kGoalLeft);
+    return r.attacker.state();
+  };
+  EXPECT_EQ(state_after(-1, 2.4, 0, 10), State::kKick);  // the default: aligned_deg
+  EXPECT_EQ(state_after(0.1, 2.4, 0, 10), State::kAlignToGoal);
+  EXPECT_EQ(state_after(0.1, 0.9, 0, 10), State::kKick);
+  EXPECT_EQ(state_after(0.1, 0.9, 60, 5), State::kKick);
+  EXPECT_EQ(state_after(0.1, 0.9, 60, 15), State::kAlignToGoal);
+}
+
 // The learned FLC fires no rule for a ball under the chin (its Large set ends before the
 // size's range does), so it stands; 22 deg off the axis is not "facing" (20), so without
 // the hand-over the FSM waited there for ever (seen in ODE: 70 s standing at the ball).

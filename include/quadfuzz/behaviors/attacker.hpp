@@ -50,7 +50,9 @@ struct AttackerParams {
   double aligned_deg = 25;      // |alpha| within this: aligned, kick; beyond: align
   // Aiming at the goal's opening (attack): with aim_margin_m >= 0 the kick waits for |alpha|
   // within the angle, from the ball, of the goal's half width less the margin (the map's
-  // goal and ball), at least aim_min_deg and at most aligned_deg; negative: aligned_deg.
+  // goal and ball; shooting by the pose, half the angle between the posts moved in by the
+  // margin, from the ball where the pose puts it), at least aim_min_deg and at most
+  // aligned_deg; negative: aligned_deg.
   double aim_margin_m = -1;
   double aim_min_deg = 6;
   int kick_steps = 8;  // steps of a fast-walk kick
