@@ -51,6 +51,17 @@ Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach,
       align_(p.align),
       kick_(p.kick) {}
 
+bool Attacker::in_corner() const noexcept {
+  const Landmark& ball = map_.ball();
+  if (!(p_.corner_depth_m > 0) || !ball.known) return false;
+  const localisation::PoseEstimate pose = loc_.pose();
+  const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
+  const double bx = pose.x_m + c * ball.x_m - s * ball.y_m;
+  const double by = pose.y_m + s * ball.x_m + c * ball.y_m;
+  return bx > p_.localiser.field.length_m / 2 - p_.corner_depth_m &&
+         std::fabs(by) > p_.map.goal_width_m / 2;
+}
+
 FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcept {
   if (p_.task == Task::kBlock) return block_inputs(map_, p_.block);
   if (p_.task == Task::kIntercept)

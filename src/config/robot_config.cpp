@@ -77,6 +77,8 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .integer("stand_hand_over_steps", a.stand_hand_over_steps, 0, 1000)
                  .integer("far_stand_turn_steps", a.far_stand_turn_steps, 0, 1000)
                  .boolean("shoot_by_pose", a.shoot_by_pose)
+                 .number("corner_depth_m", a.corner_depth_m, 0, 3, "m")
+                 .number("corner_back_m", a.corner_back_m, 0, 3, "m")
                  .number("unknown_goal_alpha_deg", a.unknown_goal_alpha_deg, -180, 180, "deg")
                  .number("vision_timeout_s", a.vision_timeout_s, 0, 60, "s")
                  .number("glance_within_m", a.glance_within_m, 0, 10, "m")

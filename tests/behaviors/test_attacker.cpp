@@ -344,6 +344,23 @@ TEST(Attacker, ShootingByThePoseAimsAtTheGoalWhereThePosePutsIt) {
   EXPECT_GT(map_alpha, 40);
 }
 
+// Shooting by the pose, with corner_depth_m a ball beside the goal near its line is played
+// back to the goal's front: the ball at (2.55, 0.6) m, the robot 0.33 m behind it facing +x;
+// the goal's centre is 51 deg right of the ball, the point 0.6 m before the line 101 deg.
+TEST(Attacker, ShootingByThePoseABallBesideTheGoalNearItsLineIsPlayedBackToTheFront) {
+  auto alpha = [](double corner_depth_m, double ball_y) {
+    AttackerParams p;
+    p.corner_depth_m = corner_depth_m;
+    Rig r(p);
+    r.attacker.restart(2.55 - kNearBall.x(), ball_y, 0, 0);
+    r.step(kNearBall, kGoalLeft);
+    return r.attacker.record().flc.alpha_deg;
+  };
+  EXPECT_NEAR(alpha(0, 0.6), -51.3, 6);     // off: the goal's centre
+  EXPECT_NEAR(alpha(0.3, 0.6), -101.3, 6);  // the goal's front
+  EXPECT_NEAR(alpha(0.3, 0.3), -32.0, 6);   // before the goal's mouth: the goal
+}
+
 // With aim_margin_m the kick waits until the ball's path from it to the goal passes within
 // the goal's opening less the margin: the goal 10 deg off the ball's line is inside 25 deg
 // (aligned_deg) but, 2.7 m from the ball, outside the 6.4 deg of a 0.8 m goal less 0.1 m a

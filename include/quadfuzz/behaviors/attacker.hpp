@@ -72,6 +72,12 @@ struct AttackerParams {
   // approach's alpha, AlignToGoal's and the kick's aim, as aim_at() does), not at the goal the
   // map remembers. false: the map's goal (the paper's).
   bool shoot_by_pose = true;
+  // Shooting by the pose, a ball within corner_depth_m of the opponent goal line and outside
+  // its posts (where no straight shot passes between them and a push runs out over the line)
+  // is played back to the goal's front, corner_back_m before the line on its axis, instead;
+  // 0: off (before 2026-12-24).
+  double corner_depth_m = 0.3;
+  double corner_back_m = 0.6;
   // The FLC's alpha while the map has no goal (flc_inputs): 0, the paper's; 180: behind.
   double unknown_goal_alpha_deg = 0;
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
@@ -212,11 +218,15 @@ class Attacker {
   double aim_x_m() const noexcept {
     return p_.task == Task::kPass ? p_.target_x_m
            : aim_point_           ? aim_x_m_
+           : in_corner()          ? p_.localiser.field.length_m / 2 - p_.corner_back_m
                                   : p_.localiser.field.length_m / 2;  // shoot_by_pose
   }
   double aim_y_m() const noexcept {
     return p_.task == Task::kPass ? p_.target_y_m : aim_point_ ? aim_y_m_ : 0.0;
   }
+  /// Shooting by the pose: the ball, where the pose puts it, beside the opponent goal within
+  /// corner_depth_m of its line (corner_depth_m > 0).
+  bool in_corner() const noexcept;
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;
 
   AttackerParams p_;
