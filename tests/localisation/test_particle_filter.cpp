@@ -76,20 +76,36 @@ TEST(ParticleFilter, FindsThePoseFromNothingAndFollowsAWalk) {
   EXPECT_LT(f.estimate().sigma_m, 0.3f);
 }
 
+// A filter with its own seed.
+ParticleFilter seeded(const FieldMap& m, uint64_t seed) {
+  FilterParams fp;
+  fp.seed = seed;
+  return ParticleFilter(m, fp);
+}
+
+// 10 s standing at `truth` with the head sweeping: the filter finds the pose.
+void stand(ParticleFilter& f, const FieldMap& m, const Pose& truth, std::mt19937& rng) {
+  for (int frame = 0; frame < 300; ++frame) {
+    const auto obs = look(m, truth, pan_at(frame), rng);
+    f.predict(0, 0, 0);
+    f.update(obs.data(), static_cast<int>(obs.size()));
+  }
+}
+
+// Found: within 0.3 m and 15 deg.
+bool found(const ParticleFilter& f, const Pose& truth) {
+  return position_error(f.estimate(), truth) < 0.3 &&
+         std::fabs(wrap(f.estimate().heading_rad - truth.h)) < 15 * M_PI / 180;
+}
+
 TEST(ParticleFilter, FindsItselfAgainAfterAKidnap) {
   const FieldMap m = FieldMap::legged2005();
   int recovered = 0;
   for (uint64_t seed = 1; seed <= 10; ++seed) {
-    FilterParams fp;
-    fp.seed = seed;
-    ParticleFilter f(m, fp);
+    ParticleFilter f = seeded(m, seed);
     std::mt19937 rng(static_cast<unsigned>(seed));
     Pose truth{1.0, -0.5, 2.5};
-    for (int frame = 0; frame < 300; ++frame) {  // 10 s standing: found
-      const auto obs = look(m, truth, pan_at(frame), rng);
-      f.predict(0, 0, 0);
-      f.update(obs.data(), static_cast<int>(obs.size()));
-    }
+    stand(f, m, truth, rng);
     ASSERT_LT(position_error(f.estimate(), truth), 0.2) << seed;
     truth = {-1.5, 1.0, -1.0};  // carried to the other half, told nothing
     const int64_t resets_before = f.reset_particles();
@@ -98,9 +114,7 @@ TEST(ParticleFilter, FindsItselfAgainAfterAKidnap) {
       const auto obs = look(m, truth, pan_at(frame), rng);
       f.predict(0, 0, 0);
       f.update(obs.data(), static_cast<int>(obs.size()));
-      if (position_error(f.estimate(), truth) < 0.3 &&
-          std::fabs(wrap(f.estimate().heading_rad - truth.h)) < 15 * M_PI / 180)
-        break;
+      if (found(f, truth)) break;
     }
     if (frame < 600) ++recovered;
     EXPECT_GT(f.reset_particles(), resets_before) << seed;  // found again by resetting
@@ -117,16 +131,10 @@ TEST(ParticleFilter, FindsItselfBeforeTheGoalFromItsTwoPosts) {
   for (const bool ranged : {true, false}) {
     int recovered = 0;
     for (uint64_t seed = 1; seed <= 10; ++seed) {
-      FilterParams fp;
-      fp.seed = seed;
-      ParticleFilter f(m, fp);
+      ParticleFilter f = seeded(m, seed);
       std::mt19937 rng(static_cast<unsigned>(seed));
       Pose truth{-1.0, 0.5, 0.0};
-      for (int frame = 0; frame < 300; ++frame) {  // 10 s standing: found
-        const auto obs = look(m, truth, pan_at(frame), rng);
-        f.predict(0, 0, 0);
-        f.update(obs.data(), static_cast<int>(obs.size()));
-      }
+      stand(f, m, truth, rng);
       ASSERT_LT(position_error(f.estimate(), truth), 0.2) << seed;
       truth = {1.8, 0.0, 0.0};  // the goal ahead, its posts at +-23.5 deg
       int frame = 0;
@@ -140,9 +148,7 @@ TEST(ParticleFilter, FindsItselfBeforeTheGoalFromItsTwoPosts) {
             o.range_m = 0;
         f.predict(0, 0, 0);
         f.update(obs.data(), static_cast<int>(obs.size()));
-        if (position_error(f.estimate(), truth) < 0.3 &&
-            std::fabs(wrap(f.estimate().heading_rad - truth.h)) < 15 * M_PI / 180)
-          break;
+        if (found(f, truth)) break;
       }
       if (frame < 300) ++recovered;
     }
