@@ -54,10 +54,8 @@ Attacker::Attacker(const AttackerParams& p, const ApproachBall& approach,
 bool Attacker::in_corner() const noexcept {
   const Landmark& ball = map_.ball();
   if (!(p_.corner_depth_m > 0) || !ball.known) return false;
-  const localisation::PoseEstimate pose = loc_.pose();
-  const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
-  const double bx = pose.x_m + c * ball.x_m - s * ball.y_m;
-  const double by = pose.y_m + s * ball.x_m + c * ball.y_m;
+  double bx = 0, by = 0;
+  localisation::to_field(loc_.pose(), ball.x_m, ball.y_m, bx, by);
   return bx > p_.localiser.field.length_m / 2 - p_.corner_depth_m &&
          std::fabs(by) > p_.map.goal_width_m / 2;
 }
@@ -87,10 +85,8 @@ double Attacker::aim_deg() const noexcept {
     // angle the goal's opening, less the margin a side, makes at the ball where the pose
     // puts it (from the side it is narrower than from in front).
     if (p_.task != Task::kAttack || aim_point_) return p_.aligned_deg;
-    const localisation::PoseEstimate pose = loc_.pose();
-    const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
-    const double bx = pose.x_m + c * ball.x_m - s * ball.y_m;
-    const double by = pose.y_m + s * ball.x_m + c * ball.y_m;
+    double bx = 0, by = 0;
+    localisation::to_field(loc_.pose(), ball.x_m, ball.y_m, bx, by);
     const double gx = p_.localiser.field.length_m / 2;
     const double left = std::atan2(half - by, gx - bx), right = std::atan2(-half - by, gx - bx);
     aim = std::fabs(std::remainder(left - right, 2 * M_PI)) / 2 * 180 / M_PI;

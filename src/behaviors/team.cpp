@@ -111,9 +111,7 @@ std::array<Role, TeamModel::kMaxTeam + 1> assign_roles(const RoleInputs& in,
 bool TeamPlayer::own_ball(const Attacker& a, const Pose& pose, double& x_m, double& y_m) noexcept {
   const Landmark& b = a.map().ball();
   if (!b.known) return false;
-  const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
-  x_m = pose.x_m + c * b.x_m - s * b.y_m;
-  y_m = pose.y_m + s * b.x_m + c * b.y_m;
+  localisation::to_field(pose, b.x_m, b.y_m, x_m, y_m);
   return true;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "quadfuzz/localisation/field_map.hpp"
@@ -35,6 +36,14 @@ struct PoseEstimate {
   float sigma_m = 0;            // the particles' spread in position (root of the trace), m
   float sigma_heading_rad = 0;  // circular spread of their headings, rad
 };
+
+/// The body-frame point (x_m, y_m) (+x ahead, +y left) on the pitch as `pose` puts it.
+inline void to_field(const PoseEstimate& pose, double x_m, double y_m, double& field_x_m,
+                     double& field_y_m) noexcept {
+  const double c = std::cos(pose.heading_rad), s = std::sin(pose.heading_rad);
+  field_x_m = pose.x_m + c * x_m - s * y_m;
+  field_y_m = pose.y_m + s * x_m + c * y_m;
+}
 
 struct FilterParams {
   int particles = 200;
