@@ -195,10 +195,11 @@ HeadMode Attacker::head_mode(HeadMode wanted, int64_t utime) noexcept {
 
 bool Attacker::landmark_glance(HeadMode wanted, int64_t utime) noexcept {
   if (!(p_.landmark_glance_after_s > 0) || !loc_.enabled()) return false;
-  const double since_seen = seconds(utime - last_landmark_utime_);
+  const int64_t last_seen = p_.landmark_glance_beacons ? last_beacon_utime_ : last_landmark_utime_;
+  const double since_seen = seconds(utime - last_seen);
   if (landmark_glancing_) {
     const double t = seconds(utime - landmark_glance_utime_);
-    const bool seen = last_landmark_utime_ > landmark_glance_utime_;
+    const bool seen = last_seen > landmark_glance_utime_;
     if (t >= p_.landmark_glance_max_s || (t >= p_.glance_min_s && seen) ||
         wanted != HeadMode::kTrackBall) {
       landmark_glancing_ = false;
@@ -220,6 +221,7 @@ bool Attacker::landmark_glance(HeadMode wanted, int64_t utime) noexcept {
   double best_bearing = 0, best_cost = 1e9;
   for (int i = 0; i < field.count; ++i) {
     const localisation::Landmark& l = field.landmarks[static_cast<size_t>(i)];
+    if (p_.landmark_glance_beacons && l.kind != localisation::LandmarkKind::kBeacon) continue;
     const double b = bearing_from(pose, l.x_m, l.y_m);
     if (std::fabs(b) > p_.head.max_pan_rad) continue;
     const double cost = std::fabs(b - pan);
@@ -251,6 +253,14 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
       if (loc_.counts().frames != landmark_frames_) {
         landmark_frames_ = loc_.counts().frames;
         last_landmark_utime_ = in.utime;
+      }
+      const localisation::FieldMap& field = p_.localiser.field;
+      for (int i = 0; i < in.vision->num_landmarks && i < VisionFrame::kMaxLandmarks; ++i) {
+        const LandmarkSighting& s = in.vision->landmarks[static_cast<size_t>(i)];
+        if (s.kind == 0 && field.find(localisation::LandmarkKind::kBeacon,
+                                      static_cast<localisation::Colour>(s.top),
+                                      static_cast<localisation::Colour>(s.bottom)) >= 0)
+          last_beacon_utime_ = in.utime;
       }
       // Arrival on this controller's clock (a distributed sender's clock may differ).
       last_vision_utime_ = in.utime;

@@ -89,7 +89,8 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .number("landmark_glance_after_s", a.landmark_glance_after_s, 0, 600, "s")
                  .number("landmark_glance_sigma_m", a.landmark_glance_sigma_m, 0, 100, "m")
                  .number("landmark_glance_beyond_m", a.landmark_glance_beyond_m, 0, 10, "m")
-                 .number("landmark_glance_max_s", a.landmark_glance_max_s, 0, 60, "s"))
+                 .number("landmark_glance_max_s", a.landmark_glance_max_s, 0, 60, "s")
+                 .boolean("landmark_glance_beacons", a.landmark_glance_beacons))
       .table("look_for_ball",
              Schema()
                  .number("scan_before_turn_s", a.look.scan_before_turn_s, 0, 60, "s")

@@ -536,7 +536,7 @@ struct GlanceLog {
 };
 
 GlanceLog run_glances(const AttackerParams& p, const Eigen::Vector3d& ball, bool sightings,
-                      int steps) {
+                      int steps, bool goal_in_view = false) {
   Rig r(p);
   GlanceLog g;
   int run = 0;
@@ -556,6 +556,13 @@ GlanceLog run_glances(const AttackerParams& p, const Eigen::Vector3d& ball, bool
         s.direction = {0.1, 0.05};
         s.size_px = 0.2 * p.map.focal_px / 1.0;
         v.num_landmarks = 1;
+      }
+      if (goal_in_view && v.num_landmarks < VisionFrame::kMaxLandmarks) {
+        LandmarkSighting& s = v.landmarks[static_cast<size_t>(v.num_landmarks++)];
+        s.kind = 1;  // the sky-blue goal, 2.7 m off, in every frame
+        s.top = s.bottom = static_cast<int8_t>(localisation::Colour::kSkyBlue);
+        s.direction = {0.3, 0.0};
+        s.size_px = 0.8 * p.map.focal_px / 2.7;
       }
       in.vision = v;
     }
@@ -577,6 +584,7 @@ GlanceLog run_glances(const AttackerParams& p, const Eigen::Vector3d& ball, bool
 TEST(Attacker, GlancesAtALandmarkForThePoseWhenNoneHasBeenSeenForAWhile) {
   AttackerParams p;
   p.landmark_glance_after_s = 1.0;
+  p.landmark_glance_beacons = false;
   // 20 steps (7.7 s), never a landmark: a glance of 0.6 s (75 ticks) every 1.6 s or so.
   const GlanceLog blind = run_glances(p, kFarBall, false, 20);
   EXPECT_GE(blind.glances, 4);
@@ -589,7 +597,23 @@ TEST(Attacker, GlancesAtALandmarkForThePoseWhenNoneHasBeenSeenForAWhile) {
   EXPECT_LE(seen.longest_ticks, 33);
   // Not near the ball, and not when switched off.
   EXPECT_EQ(run_glances(p, Eigen::Vector3d(0.7, 0, -0.07), false, 20).glances, 0);
-  EXPECT_EQ(run_glances(AttackerParams{}, kFarBall, false, 20).glances, 0);
+  AttackerParams off;
+  off.landmark_glance_after_s = 0;
+  EXPECT_EQ(run_glances(off, kFarBall, false, 20).glances, 0);
+}
+
+// With landmark_glance_beacons a goal in every frame does not stop the glances (a goal and
+// its posts can fit a wrong pose); it does without. The spread's trigger is set out of reach.
+TEST(Attacker, GlancesForABeaconWhenOnlyAGoalHasBeenSeen) {
+  AttackerParams p;
+  p.landmark_glance_after_s = 1.0;
+  p.landmark_glance_sigma_m = 100;
+  p.landmark_glance_beacons = false;
+  EXPECT_EQ(run_glances(p, kFarBall, false, 20, /*goal_in_view=*/true).glances, 0);
+  p.landmark_glance_beacons = true;
+  const GlanceLog g = run_glances(p, kFarBall, false, 20, /*goal_in_view=*/true);
+  EXPECT_GE(g.glances, 1);         // (then the pose puts every beacon beyond the pan's reach)
+  EXPECT_EQ(g.longest_ticks, 75);  // no beacon comes, so a glance lasts its longest
 }
 
 // The block task (the goalie): the ball rolls in the body frame (the robot standing still)

@@ -96,6 +96,9 @@ struct AttackerParams {
   double landmark_glance_sigma_m = 0.3;  // ... or when the estimate's spread is wider than this
   double landmark_glance_beyond_m = 0.8;
   double landmark_glance_max_s = 0.6;
+  // Beacons only: "no landmark" above means no beacon, and the glance looks at a beacon (a
+  // goal and its posts alone can fit a wrong pose: docs/localisation.md, the kidnap).
+  bool landmark_glance_beacons = false;
   // The task's target, field frame: where Task::kDribble walks the ball, the team-mate
   // Task::kPass kicks it to (its alpha, AlignToGoal's and the kick's aim: the target's
   // direction by the pose, as the dribble's).
@@ -255,6 +258,7 @@ class Attacker {
   bool landmark_glancing_ = false;
   int64_t landmark_glance_utime_ = 0, landmark_glance_end_utime_ = INT64_MIN / 2;
   int64_t last_landmark_utime_ = INT64_MIN / 2;  // the last frame a landmark reached the filter
+  int64_t last_beacon_utime_ = INT64_MIN / 2;    // ... a beacon of the map was in a frame
   int32_t landmark_frames_ = 0;                  // the localiser's frame count then
   int32_t landmark_glances_ = 0;
   int64_t last_utime_ = 0;
