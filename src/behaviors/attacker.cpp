@@ -254,13 +254,9 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         landmark_frames_ = loc_.counts().frames;
         last_landmark_utime_ = in.utime;
       }
-      const localisation::FieldMap& field = p_.localiser.field;
-      for (int i = 0; i < in.vision->num_landmarks && i < VisionFrame::kMaxLandmarks; ++i) {
-        const LandmarkSighting& s = in.vision->landmarks[static_cast<size_t>(i)];
-        if (s.kind == 0 && field.find(localisation::LandmarkKind::kBeacon,
-                                      static_cast<localisation::Colour>(s.top),
-                                      static_cast<localisation::Colour>(s.bottom)) >= 0)
-          last_beacon_utime_ = in.utime;
+      if (loc_.counts().beacon_frames != beacon_frames_) {
+        beacon_frames_ = loc_.counts().beacon_frames;
+        last_beacon_utime_ = in.utime;
       }
       // Arrival on this controller's clock (a distributed sender's clock may differ).
       last_vision_utime_ = in.utime;

@@ -63,13 +63,15 @@ void Localiser::observe(const VisionFrame& v) noexcept {
   pending_ = {};
   std::array<localisation::Observation, VisionFrame::kMaxLandmarks> obs;
   int n = 0;
+  bool beacon = false;
   const Point3 cam = camera_position(head_, v.head);
   // Every sighting of a frame whose head angles are not finite is refused.
   const bool head_ok = std::isfinite(v.head.tilt_rad) && std::isfinite(v.head.pan_rad) &&
                        std::isfinite(v.head.nod_rad);
   for (int i = 0; i < v.num_landmarks && i < VisionFrame::kMaxLandmarks; ++i) {
     const LandmarkSighting& s = v.landmarks[static_cast<size_t>(i)];
-    if ((s.kind == 2 || s.kind == 3) && !p_.goal_posts) continue;  // told not to use posts
+    if (is_post(static_cast<localisation::LandmarkKind>(s.kind)) && !p_.goal_posts)
+      continue;  // told not to use posts
     const bool colours_ok = s.top >= 0 && s.top < localisation::kNumColours && s.bottom >= 0 &&
                             s.bottom < localisation::kNumColours;
     const int index = colours_ok && s.kind >= 0 && s.kind <= 3
@@ -92,6 +94,7 @@ void Localiser::observe(const VisionFrame& v) noexcept {
     // Beacons and posts by their height, which a view from the side does not shrink; goals
     // only when told (their width does shrink).
     const bool ranged = l.kind != localisation::LandmarkKind::kGoal || p_.goal_ranges;
+    beacon = beacon || l.kind == localisation::LandmarkKind::kBeacon;
     const double bearing = ranged ? std::atan2(py, px) : d.bearing_rad;
     obs[static_cast<size_t>(n++)] = {index, static_cast<float>(bearing),
                                      ranged ? static_cast<float>(std::hypot(px, py)) : 0.0f};
@@ -109,6 +112,7 @@ void Localiser::observe(const VisionFrame& v) noexcept {
   counts_.line_points += k;
   if (n == 0 && k == 0) return;
   ++counts_.frames;
+  if (beacon) ++counts_.beacon_frames;
   counts_.used += filter_.update(obs.data(), n, lines.data(), k);
 }
 

@@ -154,12 +154,11 @@ bool ParticleFilter::from_reading(const Observation* obs, int n, Particle& p) no
     if (!(o.range_m > 0)) return false;
     const LandmarkKind k = kind_of(o);
     if (k == LandmarkKind::kBeacon || params_.reset_from_posts) return true;
-    if (k != LandmarkKind::kPostLeft && k != LandmarkKind::kPostRight) return false;
+    if (!is_post(k)) return false;
     const Colour goal = map_.landmarks[static_cast<size_t>(o.landmark)].top;
     for (int i = 0; i < n; ++i) {
       const LandmarkKind other = kind_of(obs[i]);
-      if (obs[i].range_m > 0 && other != k &&
-          (other == LandmarkKind::kPostLeft || other == LandmarkKind::kPostRight) &&
+      if (obs[i].range_m > 0 && other != k && is_post(other) &&
           map_.landmarks[static_cast<size_t>(obs[i].landmark)].top == goal)
         return true;
     }

@@ -55,6 +55,7 @@ TEST(Localiser, TheGoalsPostsFixWhereItStandsBeforeTheGoal) {
     const localisation::PoseEstimate e = loc.pose();
     const double error = std::hypot(e.x_m - x, e.y_m - y);
     EXPECT_EQ(loc.counts().rejected, 0);
+    EXPECT_EQ(loc.counts().beacon_frames, 0);  // the beacons are behind it
     if (posts) {
       EXPECT_LT(error, 0.1) << e.x_m << ", " << e.y_m;
       EXPECT_LT(e.sigma_m, 0.15);
@@ -85,6 +86,9 @@ TEST(Localiser, FindsTheBodyFromTheCamerasSightings) {
   EXPECT_LT(std::fabs(std::remainder(e.heading_rad - h, 2 * M_PI)), 3 * M_PI / 180);
   EXPECT_GT(loc.counts().used, 300);
   EXPECT_EQ(loc.counts().rejected, 0);
+  // Turning round, some frames hold a beacon and some only a goal or its posts.
+  EXPECT_GT(loc.counts().beacon_frames, 0);
+  EXPECT_LT(loc.counts().beacon_frames, loc.counts().frames);
 }
 
 // pose() keeps the filter's estimate between changes of the filter: asked before and after

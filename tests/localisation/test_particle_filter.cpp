@@ -141,8 +141,7 @@ TEST(ParticleFilter, FindsItselfBeforeTheGoalFromItsTwoPosts) {
       for (; frame < 300; ++frame) {  // 10 s, the head still
         auto obs = look(m, truth, 0.0, rng);
         for (Observation& o : obs)
-          if (m.landmarks[static_cast<size_t>(o.landmark)].kind != LandmarkKind::kPostLeft &&
-              m.landmarks[static_cast<size_t>(o.landmark)].kind != LandmarkKind::kPostRight)
+          if (!is_post(m.landmarks[static_cast<size_t>(o.landmark)].kind))
             o.range_m = 0;  // the goal: its bearing only, as the robot's localiser gives it
           else if (!ranged)
             o.range_m = 0;
@@ -293,7 +292,7 @@ TEST(FieldMap, NamesEachLandmarkOnceAndTheLeaguePitchesAreSymmetric) {
       EXPECT_EQ(m.find(l.kind, l.top, l.bottom), i);
       // On the pitch or, a post, its radius behind a goal line.
       EXPECT_LE(std::fabs(l.x_m), m.length_m / 2 + 0.02 + 1e-9);
-      if (l.kind == LandmarkKind::kPostLeft || l.kind == LandmarkKind::kPostRight) {
+      if (is_post(l.kind)) {
         // Left as seen from the pitch: the goal at +x has it at +y, the one at -x at -y.
         const bool left = l.kind == LandmarkKind::kPostLeft;
         EXPECT_GT(l.x_m * l.y_m * (left ? 1 : -1), 0) << i;

@@ -258,7 +258,8 @@ class Attacker {
   bool landmark_glancing_ = false;
   int64_t landmark_glance_utime_ = 0, landmark_glance_end_utime_ = INT64_MIN / 2;
   int64_t last_landmark_utime_ = INT64_MIN / 2;  // the last frame a landmark reached the filter
-  int64_t last_beacon_utime_ = INT64_MIN / 2;    // ... a beacon of the map was in a frame
+  int64_t last_beacon_utime_ = INT64_MIN / 2;    // ... a beacon did
+  int32_t beacon_frames_ = 0;                    // the localiser's frames with a beacon then
   int32_t landmark_frames_ = 0;                  // the localiser's frame count then
   int32_t landmark_glances_ = 0;
   int64_t last_utime_ = 0;

@@ -36,10 +36,11 @@ struct LocaliserParams {
 };
 
 struct LocaliserCounts {
-  int32_t frames = 0;       // frames with at least one usable sighting
-  int32_t used = 0;         // sightings fed to the filter (landmarks and line points)
-  int32_t rejected = 0;     // refused: non-finite, no size, or unknown to the map
-  int32_t line_points = 0;  // line points on the ground within range (before the filter's cap)
+  int32_t frames = 0;         // frames with at least one usable sighting
+  int32_t beacon_frames = 0;  // ... with at least one beacon among them
+  int32_t used = 0;           // sightings fed to the filter (landmarks and line points)
+  int32_t rejected = 0;       // refused: non-finite, no size, or unknown to the map
+  int32_t line_points = 0;    // line points on the ground within range (before the filter's cap)
 };
 
 class Localiser {

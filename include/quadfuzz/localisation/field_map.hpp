@@ -19,6 +19,9 @@ const char* to_string(Colour c) noexcept;
 // A post: one of a goal's, on the left or right of its mouth as seen from the pitch (the
 // left post of the goal at +x is at +y, of the one at -x at -y); named by its goal's colour.
 enum class LandmarkKind : int8_t { kBeacon = 0, kGoal = 1, kPostLeft = 2, kPostRight = 3 };
+constexpr bool is_post(LandmarkKind k) noexcept {
+  return k == LandmarkKind::kPostLeft || k == LandmarkKind::kPostRight;
+}
 
 struct Landmark {
   LandmarkKind kind = LandmarkKind::kBeacon;
