@@ -208,8 +208,9 @@ bool Attacker::landmark_glance(HeadMode wanted, int64_t utime) noexcept {
     return landmark_glancing_;
   }
   const Landmark& ball = map_.ball();
-  if (wanted != HeadMode::kTrackBall || state_ == State::kKick || p_.task == Task::kBlock ||
-      !ball.known || ball.distance_m() < p_.landmark_glance_beyond_m ||
+  // Not while kicking, nor in the search (its look at a glimpsed ball is not a ball tracked).
+  if (wanted != HeadMode::kTrackBall || state_ == State::kKick || state_ == State::kLookForBall ||
+      p_.task == Task::kBlock || !ball.known || ball.distance_m() < p_.landmark_glance_beyond_m ||
       seconds(utime - landmark_glance_end_utime_) < p_.landmark_glance_after_s)
     return false;
   const localisation::PoseEstimate pose = loc_.pose();

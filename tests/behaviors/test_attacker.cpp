@@ -529,7 +529,7 @@ TEST(Attacker, GlancesAtTheGoalNearTheBallAndReturns) {
 // Landmark glances: tracking a far ball with no landmark reaching the filter, the head
 // looks up along the bearing the pose gives a landmark, for at most landmark_glance_max_s,
 // no sooner again than landmark_glance_after_s after the last; a sighting ends one early;
-// never near the ball, never when switched off (the default).
+// never near the ball, never when switched off (landmark_glance_after_s = 0).
 struct GlanceLog {
   int glances = 0, ticks_looking = 0, longest_ticks = 0;
   double max_tilt_looking = -10;

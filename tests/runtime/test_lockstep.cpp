@@ -217,6 +217,28 @@ TEST(Lockstep, TheAttackersPoseEstimateFollowsTheTruthAndFindsItselfAfterAKidnap
   EXPECT_LE(kr.loc.recovery_s, 10);
 }
 
+// The kidnap from start 2 of config/starts_20_kidnap.csv (as `quadfuzz eval --starts` places
+// it, seed 2): carried before its own goal with the head on the ball, one goal and its posts
+// fit a pose 0.8 m to the side as well as the true one, and without glances it is not found
+// in the 22 s left; the default glances for a beacon find it within 10 s.
+TEST(Lockstep, AKidnapThatOnlyTheGoalSeesIsFoundByGlancingForABeacon) {
+  TaskRig t = task_rig("attacker_kidnap.toml");
+  t.scenario.robot = {0.806, 0.823, 68 * M_PI / 180};
+  t.scenario.ball = sim::Vec3(-1.049, -0.212, 0);
+  t.scenario.world.seed = 2;
+  const behaviors::ApproachBall approach = flc(t.scenario.task.flc_path);
+  const RunResult with = run_lockstep(t.scenario, t.robot, t.config, approach, {});
+  RobotConfig off = t.config;
+  off.behavior.landmark_glance_after_s = 0;
+  const RunResult without = run_lockstep(t.scenario, t.robot, off, approach, {});
+  std::printf("kidnap, start 2: found after %.1f s with glances, %.1f without (-1: never)\n",
+              with.loc.recovery_s, without.loc.recovery_s);
+  EXPECT_NEAR(with.kidnapped_at_s, 8, 0.01);
+  EXPECT_GE(with.loc.recovery_s, 0);
+  EXPECT_LE(with.loc.recovery_s, 10);
+  EXPECT_TRUE(without.loc.recovery_s < 0 || without.loc.recovery_s > 10);
+}
+
 // Task "dribble" from the paper's start (config/dribble.toml): the approach lines the robot up
 // behind the ball as the target sees it, then the hand-crafted Dribble FLC walks the ball
 // into the target's 300 mm (with this seed in 60 steps). Without a Dribble FLC the FSM

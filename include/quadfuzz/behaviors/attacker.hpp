@@ -92,13 +92,13 @@ struct AttackerParams {
   // landmark_glance_after_s, look for at most landmark_glance_max_s at the landmark the pose
   // estimate puts nearest the head's pan (at least glance_min_s, or until one is used).
   // 0: never (the paper's attacker has no pose).
-  double landmark_glance_after_s = 0;
+  double landmark_glance_after_s = 3.0;
   double landmark_glance_sigma_m = 0.3;  // ... or when the estimate's spread is wider than this
-  double landmark_glance_beyond_m = 0.8;
+  double landmark_glance_beyond_m = 1.2;
   double landmark_glance_max_s = 0.6;
   // Beacons only: "no landmark" above means no beacon, and the glance looks at a beacon (a
   // goal and its posts alone can fit a wrong pose: docs/localisation.md, the kidnap).
-  bool landmark_glance_beacons = false;
+  bool landmark_glance_beacons = true;
   // The task's target, field frame: where Task::kDribble walks the ball, the team-mate
   // Task::kPass kicks it to (its alpha, AlignToGoal's and the kick's aim: the target's
   // direction by the pose, as the dribble's).
