@@ -665,7 +665,7 @@ TEST(HeadController, AFarFirstScanBeginsWithTheFarSweepFromTheCentreLeftward) {
   EXPECT_GT(far.pan_rad, 0.5);                           // sweeping out to the left
   EXPECT_LT(far.pan_rad, 0.8);                           // from the centre (wave at 0.5 s: 0.725)
   const HeadAngles near = after(false, 0.5);             // the attacker's: near, from the right
-  EXPECT_LT(near.tilt_rad, -0.7);
+  EXPECT_NEAR(near.tilt_rad, p.scan_tilt_near_rad, 1e-9);
   EXPECT_LT(near.pan_rad, -0.5);
 }
 

@@ -78,6 +78,35 @@ TEST(StepEnv, ItsCameraSitsWhereTheOdeRobotsCameraIs) {
   }
 }
 
+// The search's two sweeps between them see a ball straight ahead at every distance from
+// just beyond the chin to 3 m (the robot standing as in ODE, the camera exact): the near
+// tilt covers up to where the far one begins. (With the near tilt at -1.1 rad, its default
+// until 2026-12-24, the near view ended at 0.31 m and the far began at 0.45 m: a ball
+// backed away from there was in neither, and the search spun past it for dozens of steps.)
+TEST(StepEnv, TheSearchsNearAndFarSweepsLeaveNoGapInFrontOfTheRobot) {
+  const EnvRig g = env_rig();
+  const Stance st = measure_stance(g.scenario, g.robot, g.config);
+  const behaviors::HeadParams& head = g.config.behavior.head;
+  const double r = g.scenario.world.ball.radius_m;
+  auto seen_at = [&](double d, double tilt) {
+    const sim::Pose cam = camera_in_field(st, g.config.behavior.map.head, 0, 0, 0, {tilt, 0, 0});
+    return sim::observe_exact(g.scenario.camera, cam, sim::Vec3(d, 0, r), r, g.scenario.world.field)
+        .ball_seen;
+  };
+  int gaps = 0;
+  for (double d = 0.28; d <= 3.0; d += 0.01) {
+    const bool seen = seen_at(d, head.scan_tilt_near_rad) || seen_at(d, head.scan_tilt_far_rad);
+    gaps += !seen;
+    EXPECT_TRUE(seen) << d << " m ahead";
+  }
+  EXPECT_EQ(gaps, 0);
+  // The old near tilt leaves the gap this test is for.
+  int old_gaps = 0;
+  for (double d = 0.28; d <= 3.0; d += 0.01)
+    old_gaps += !(seen_at(d, -1.1) || seen_at(d, head.scan_tilt_far_rad));
+  EXPECT_GT(old_gaps, 5);
+}
+
 StepEnv step_env(const EnvRig& g) {
   const Stance st = measure_stance(g.scenario, g.robot, g.config);
   StepEnvParams p;

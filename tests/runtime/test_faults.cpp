@@ -61,7 +61,7 @@ TEST(Faults, NoFaultsCountNothing) {
 }
 
 // Each frame fault on its own, at rates well above a real camera link's: the attacker
-// scores anyway (in more steps than the 122 without faults, but for duplicates), upright, and
+// scores anyway (the steps docs/reliability.md lists: 200 without faults), upright, and
 // the counters saw them. (All four at once, it ran out of time: docs/reliability.md.)
 TEST(Faults, LostBurstyDoubledAndReorderedFramesAreSurvived) {
   struct Case {

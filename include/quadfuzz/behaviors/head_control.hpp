@@ -20,7 +20,9 @@ const char* to_string(HeadMode m) noexcept;
 struct HeadParams {
   double scan_period_s = 4.0;  // one sweep there and back (2 x 2.9 rad at the slew limit)
   double scan_pan_rad = 1.45;  // sweep amplitude (the pan joint stops at 1.62)
-  double scan_tilt_near_rad = -1.1, scan_tilt_far_rad = -0.2;  // alternate sweeps
+  // The sweeps alternate between the two tilts; standing, the near one sees a ball ahead
+  // from 0.27 to 0.64 m, the far one beyond 0.45 m (docs/behaviours.md §1, "The search").
+  double scan_tilt_near_rad = -0.7, scan_tilt_far_rad = -0.2;
   double max_rate_rad_s = 1.5;  // slew limit: faster head swings (4 rad/s) tip the robot in ODE
   double min_tilt_rad = -1.35, max_tilt_rad = 0.05;  // the joints' ranges (docs/architecture.md §7)
   double max_pan_rad = 1.6;
