@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/learning/env.hpp"
@@ -93,18 +94,18 @@ TEST(StepEnv, TheSearchsNearAndFarSweepsLeaveNoGapInFrontOfTheRobot) {
     return sim::observe_exact(g.scenario.camera, cam, sim::Vec3(d, 0, r), r, g.scenario.world.field)
         .ball_seen;
   };
-  int gaps = 0;
-  for (double d = 0.28; d <= 3.0; d += 0.01) {
-    const bool seen = seen_at(d, head.scan_tilt_near_rad) || seen_at(d, head.scan_tilt_far_rad);
-    gaps += !seen;
-    EXPECT_TRUE(seen) << d << " m ahead";
-  }
-  EXPECT_EQ(gaps, 0);
-  // The old near tilt leaves the gap this test is for.
-  int old_gaps = 0;
-  for (double d = 0.28; d <= 3.0; d += 0.01)
-    old_gaps += !(seen_at(d, -1.1) || seen_at(d, head.scan_tilt_far_rad));
-  EXPECT_GT(old_gaps, 5);
+  // The distances 0.28-3 m ahead, every 1 cm, that neither sweep sees with this near tilt.
+  auto unseen = [&](double near_tilt) {
+    std::vector<double> out;
+    for (int cm = 28; cm <= 300; ++cm)
+      if (!seen_at(cm / 100.0, near_tilt) && !seen_at(cm / 100.0, head.scan_tilt_far_rad))
+        out.push_back(cm / 100.0);
+    return out;
+  };
+  const std::vector<double> gaps = unseen(head.scan_tilt_near_rad);
+  EXPECT_TRUE(gaps.empty()) << gaps.size() << " distances unseen, the first "
+                            << (gaps.empty() ? 0.0 : gaps.front()) << " m ahead";
+  EXPECT_GT(unseen(-1.1).size(), 5u);  // the old near tilt leaves the gap this test is for
 }
 
 StepEnv step_env(const EnvRig& g) {
