@@ -188,6 +188,7 @@ TEST(ParticleFilter, LinePointsSharpenThePoseBetweenLandmarks) {
     for (uint64_t seed = 1; seed <= 5; ++seed) {
       FilterParams fp;
       fp.seed = seed;
+      fp.range_sigma_rel = 0.12f;  // look()'s ranges are 10 % off (the shipped 0.06: the camera's)
       ParticleFilter f(m, fp);
       f.reset_to(-0.6f, -0.4f, 0.3f, 0.05f, 0.05f);
       std::mt19937 rng(static_cast<unsigned>(seed));

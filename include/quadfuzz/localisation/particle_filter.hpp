@@ -50,7 +50,7 @@ struct FilterParams {
   // Motion noise per prediction: a share of each component of the motion plus a floor.
   float odo_sigma_rel = 0.25f, odo_floor_m = 0.01f, odo_floor_rad = 0.015f;
   // The sensor model: Gaussian in bearing and in relative range, with a floor (outliers).
-  float bearing_sigma_rad = 0.05f, range_sigma_rel = 0.12f, outlier = 0.05f;
+  float bearing_sigma_rad = 0.05f, range_sigma_rel = 0.06f, outlier = 0.05f;
   // Sensor resetting: the slow and fast averages' rates (of each reading's likelihood);
   // lost while the fast one is below lost_ratio of the slow one, or below lost_likelihood
   // (readings fitting a right pose score about 0.5), and then a share 1 - fast / (that
