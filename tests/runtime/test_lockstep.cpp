@@ -222,8 +222,9 @@ TEST(Lockstep, TheAttackersPoseEstimateFollowsTheTruthAndFindsItselfAfterAKidnap
 }
 
 // The kidnap from start 16 of config/starts_20_kidnap.csv (as `quadfuzz eval --starts`
-// places it, seed 16): without glances the estimate is found again only 12.4 s after the
-// kidnap; the default glances for a beacon find it within 10 s (0.4 s).
+// places it, seed 16): the default glances for a beacon find the estimate again within 10 s
+// of the kidnap (0.8 s), at least 5 s sooner than without them (7.7 s; 12.4 s before the
+// filter's range sigma of 2026-12-24).
 TEST(Lockstep, AKidnapIsFoundSoonerByGlancingForABeacon) {
   TaskRig t = task_rig("attacker_kidnap.toml");
   t.scenario.robot = {-0.787, 0.700, -119 * M_PI / 180};
@@ -239,8 +240,6 @@ TEST(Lockstep, AKidnapIsFoundSoonerByGlancingForABeacon) {
   EXPECT_NEAR(with.kidnapped_at_s, 8, 0.01);
   EXPECT_GE(with.loc.recovery_s, 0);
   EXPECT_LE(with.loc.recovery_s, 10);
-  // Since the filter's range sigma of 2026-12-24 it is found without glances too (7.7 s):
-  // the glances find it at least 5 s sooner (0.8 s).
   EXPECT_TRUE(without.loc.recovery_s < 0 || without.loc.recovery_s > with.loc.recovery_s + 5);
 }
 
@@ -248,9 +247,8 @@ TEST(Lockstep, AKidnapIsFoundSoonerByGlancingForABeacon) {
 // behind the ball as the target sees it, then the hand-crafted Dribble FLC walks the ball
 // into the target's 300 mm. It gets there with 3 of seeds 1-10 (1, 6, 8: 239, 130, 81 steps;
 // a baseline, not a working dribble: docs/behaviours.md §2); this is seed 6 (seed 8's ends
-// with the ball lost under the chin at the target). Without
-// a Dribble FLC the FSM never leaves ApproachBall, whose FLC stops at the ball: in the same
-// steps no arrival.
+// with the ball lost under the chin at the target). Without a Dribble FLC the FSM never
+// leaves ApproachBall, whose FLC stops at the ball: in the same steps no arrival.
 TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   TaskRig t = task_rig("dribble.toml");
   t.scenario.world.seed = 6;
