@@ -60,6 +60,15 @@ bool Attacker::in_corner() const noexcept {
          std::fabs(by) > p_.map.goal_width_m / 2;
 }
 
+bool Attacker::shoots_here() const noexcept {
+  const Landmark& ball = map_.ball();
+  if (!(p_.shoot_within_m > 0) || p_.task != Task::kAttack || aim_point_ || !ball.known)
+    return true;
+  double bx = 0, by = 0;
+  localisation::to_field(loc_.pose(), ball.x_m, ball.y_m, bx, by);
+  return std::hypot(p_.localiser.field.length_m / 2 - bx, by) <= p_.shoot_within_m;
+}
+
 FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcept {
   if (p_.task == Task::kBlock) return block_inputs(map_, p_.block);
   if (p_.task == Task::kIntercept)
@@ -328,7 +337,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         d = kick_.decide(
             map_, aim_known(),
             aims_at_point() ? bearing_from(pose, aim_x_m(), aim_y_m()) : map_.goal().bearing_rad(),
-            task_flc_ && p_.task != Task::kDribble ? &*task_flc_ : nullptr);
+            task_flc_ && p_.task != Task::kDribble ? &*task_flc_ : nullptr, shoots_here());
         ++kick_steps_done_;
         break;
     }

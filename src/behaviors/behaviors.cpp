@@ -94,8 +94,10 @@ Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
   const Landmark& b = map.ball();
   if (b.known && b.age_s < t && b.age_s < p_.glimpse_look_s) d.head = HeadMode::kTrackBall;
   const bool last_seen_close = last_seen_m_ < p_.too_close_m;
-  if (t < p_.scan_before_turn_s && last_seen_close) d.command = StepCommand::kBackward;
-  if (t >= p_.scan_before_turn_s)
+  const double back_off_s = p_.back_off_s > 0 ? p_.back_off_s : p_.scan_before_turn_s;
+  if (last_seen_close && t < back_off_s)
+    d.command = StepCommand::kBackward;
+  else if (t >= p_.scan_before_turn_s)
     d.command = last_seen_left_ ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
   return d;
 }
@@ -182,14 +184,14 @@ FlcInputs shoot_inputs(const LocalMap& map, double aim_bearing_rad, bool& mirror
 }
 
 Decision Kick::decide(const LocalMap& map, bool aim_known, double aim_bearing_rad,
-                      ApproachBall* shoot) noexcept {
+                      ApproachBall* shoot, bool may_shoot) noexcept {
   if (wait_ > 0) {
     --wait_;
     return {StepCommand::kStop, HeadMode::kTrackBall};
   }
   const Landmark& ball = map.ball();
-  const bool can_set_up = p_.paw && setup_ < p_.paw_setup_steps && ball.known && aim_known &&
-                          ball.distance_m() < p_.paw_setup_m;
+  const bool can_set_up = p_.paw && may_shoot && setup_ < p_.paw_setup_steps && ball.known &&
+                          aim_known && ball.distance_m() < p_.paw_setup_m;
   // Aimed: the crisp aim, or the Shoot FLC's answer (mirrored back for a ball on the right;
   // LF or RF: not aimed, no shot).
   std::optional<StepCommand> fuzzy;

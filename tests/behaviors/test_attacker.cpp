@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "../support/alloc_counter.hpp"
 #include "quadfuzz/behaviors/attacker.hpp"
@@ -409,6 +410,27 @@ TEST(Attacker, ShootingByThePoseTheKickWaitsForTheOpeningTheBallSeesBetweenThePo
   EXPECT_EQ(state_after(0.1, 0.9, 60, 15), State::kAlignToGoal);
 }
 
+// With the paw kick, shoot_within_m: the Kick state sets up a shot (it stands first) only
+// where the pose puts the ball within that distance of the opponent goal's centre; further
+// out it dribbles (the walk kick, straight on at a ball ahead). 0: it shoots from anywhere.
+TEST(Attacker, TheAttackShootsOnlyWithinShootWithinOfTheGoalAndDribblesElsewhere) {
+  auto kick_command = [](double shoot_within_m, double ball_to_goal_m) {
+    AttackerParams p;
+    p.kick.paw = true;
+    p.shoot_within_m = shoot_within_m;
+    Rig r(p);
+    const double bx = 2.7 - ball_to_goal_m;  // on the goal's axis, the robot facing it
+    r.attacker.restart(bx - kNearBall.x(), 0, 0, 0);
+    for (int s = 0; s < 6 && r.attacker.record().state != State::kKick; ++s)
+      r.step(kNearBall, kGoalLeft);
+    EXPECT_EQ(r.attacker.record().state, State::kKick);
+    return r.attacker.record().command;
+  };
+  EXPECT_EQ(kick_command(0, 2.4), StepCommand::kStop);  // setting up a shot from afar
+  EXPECT_EQ(kick_command(1.2, 0.9), StepCommand::kStop);
+  EXPECT_EQ(kick_command(1.2, 2.4), StepCommand::kMoveForward);  // dribbling it on
+}
+
 // The learned FLC fires no rule for a ball under the chin (its Large set ends before the
 // size's range does), so it stands; 22 deg off the axis is not "facing" (20), so without
 // the hand-over the FSM waited there for ever (seen in ODE: 70 s standing at the ball).
@@ -792,6 +814,44 @@ LocalMap map_with_ball(double x, double y, double goal_bearing_deg = 0) {
   return m;
 }
 
+// A ball lost close (under the camera, or beside the body) is backed off from for back_off_s
+// before the turn toward it (the first sweep's length when 0); one lost far is turned to
+// after the sweep with no back-off.
+TEST(LookForBall, ABallLostCloseIsBackedOffFromForBackOffSecondsThenTurnedTo) {
+  const LocalMap lost;
+  auto commands = [&](double ball_x, double ball_y, double back_off_s) {
+    LookForBallParams p;
+    p.back_off_s = back_off_s;
+    LookForBall look(p);
+    look.decide(map_with_ball(ball_x, ball_y), 0);  // last seen there
+    std::vector<StepCommand> c;
+    for (double t = 0; t < 8; t += 0.5)
+      c.push_back(look.decide(lost, t).command);
+    return c;  // at 0, 0.5, ..., 7.5 s
+  };
+  const LookForBallParams p;
+  ASSERT_EQ(p.scan_before_turn_s, 4.0);
+  // Beside the left flank: backs off for 4 s, then turns left.
+  auto c = commands(0.02, 0.12, 0);
+  EXPECT_EQ(c[0], StepCommand::kBackward);
+  EXPECT_EQ(c[7], StepCommand::kBackward);  // 3.5 s
+  EXPECT_EQ(c[8], StepCommand::kTurnLeft);  // 4 s
+  // With back_off_s = 6: backs off until 6 s, then turns.
+  c = commands(0.02, 0.12, 6);
+  EXPECT_EQ(c[8], StepCommand::kBackward);
+  EXPECT_EQ(c[11], StepCommand::kBackward);  // 5.5 s
+  EXPECT_EQ(c[12], StepCommand::kTurnLeft);  // 6 s
+  // Shorter than the sweep: backs off, stands, turns after the sweep.
+  c = commands(0.02, -0.12, 2);
+  EXPECT_EQ(c[3], StepCommand::kBackward);
+  EXPECT_EQ(c[4], StepCommand::kStop);
+  EXPECT_EQ(c[8], StepCommand::kTurnRight);
+  // Lost far: no back-off, the turn after the sweep.
+  c = commands(0.8, 0.3, 6);
+  EXPECT_EQ(c[0], StepCommand::kStop);
+  EXPECT_EQ(c[8], StepCommand::kTurnLeft);
+}
+
 TEST(Kick, ThePawKickStandsThenKicksWithThePawInFrontOfTheBallThenWaits) {
   KickParams p;
   p.paw = true;
@@ -843,7 +903,7 @@ TEST(Kick, ABallOutsideThePawsBoxIsSteppedToThenTheWalkKickAfterTheSetUpSteps) {
   EXPECT_EQ(k.paw_kicks(), 0u);
 }
 
-TEST(Kick, OffOrWithTheGoalAsideOrTheBallFarItIsThePapersWalkKick) {
+TEST(Kick, OffOrWithTheGoalAsideOrTheBallFarOrNotToShootItIsThePapersWalkKick) {
   KickParams p;
   Kick off(p);  // the default: the paper's
   EXPECT_EQ(off.decide(map_with_ball(0.15, 0.04)).command, StepCommand::kLeftForward);
@@ -861,7 +921,12 @@ TEST(Kick, OffOrWithTheGoalAsideOrTheBallFarItIsThePapersWalkKick) {
   Kick unknown(p);
   EXPECT_EQ(unknown.decide(map_with_ball(0.15, 0.04), false, 0.0).command,
             StepCommand::kLeftForward);
-  EXPECT_EQ(aside.paw_kicks() + far.paw_kicks(), 0u);
+  // Not to shoot from here (the attacker's shoot_within_m): the walk kick walks it on, aimed.
+  Kick dribble(p);
+  EXPECT_EQ(dribble.decide(map_with_ball(0.15, 0.04), true, 0.0, nullptr, false).command,
+            StepCommand::kLeftForward);
+  EXPECT_FALSE(dribble.busy());
+  EXPECT_EQ(aside.paw_kicks() + far.paw_kicks() + dribble.paw_kicks(), 0u);
 }
 
 // The hand-crafted Shoot FLC (config/shoot.fll: its sets' crossovers at the crisp set-up's

@@ -78,6 +78,11 @@ struct AttackerParams {
   // 0: off (before 2026-12-24).
   double corner_depth_m = 0.3;
   double corner_back_m = 0.6;
+  // > 0: the attack shoots (the paw kick, when the robot file's kick has it) only where the
+  // pose puts the ball within this of the opponent goal's centre, and dribbles elsewhere:
+  // the Kick state's walk kick (the paper's fast walk into the ball) walks it on toward the
+  // goal. A pass (aim_at) is always kicked. 0: it shoots wherever the kick's set-up allows.
+  double shoot_within_m = 0;
   // The FLC's alpha while the map has no goal (flc_inputs): 0, the paper's; 180: behind.
   double unknown_goal_alpha_deg = 0;
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
@@ -230,6 +235,8 @@ class Attacker {
   /// Shooting by the pose: the ball, where the pose puts it, beside the opponent goal within
   /// corner_depth_m of its line (corner_depth_m > 0).
   bool in_corner() const noexcept;
+  /// Whether the Kick state may shoot (shoot_within_m): not a dribble.
+  bool shoots_here() const noexcept;
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;
 
   AttackerParams p_;

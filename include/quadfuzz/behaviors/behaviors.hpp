@@ -44,6 +44,8 @@ double wrap_angle(double a) noexcept;
 struct LookForBallParams {
   double scan_before_turn_s = 4.0;  // one head sweep
   double too_close_m = 0.35;        // lost this close: under the camera -- back off while scanning
+  // How long that back-off lasts (the turn waits for it); 0: the first sweep's length.
+  double back_off_s = 0;
   double glimpse_look_s = 0.0;      // look at a glimpsed ball this long (0: sweep on)
   double near_search_within_m = 0;  // last seen within this: near and far sweeps (0: always)
   friend bool operator==(const LookForBallParams&, const LookForBallParams&) = default;
@@ -205,9 +207,10 @@ class Kick {
   Decision decide(const LocalMap& map) noexcept;
   /// Aiming at a target `aim_bearing_rad` off the body's axis (when `aim_known`). With
   /// `shoot` (the Shoot FLC, shoot_inputs) the paw kick's set-up asks it instead of the crisp
-  /// box and aim: its LF or RF means no shot (the fast-walk kick plays).
+  /// box and aim: its LF or RF means no shot (the fast-walk kick plays). `may_shoot` false:
+  /// no paw kick is set up (a dribble: the fast-walk kick walks the ball on).
   Decision decide(const LocalMap& map, bool aim_known, double aim_bearing_rad,
-                  ApproachBall* shoot = nullptr) noexcept;
+                  ApproachBall* shoot = nullptr, bool may_shoot = true) noexcept;
   /// A new kick (the state entered): forget the last one's standing and stepping.
   void begin() noexcept { wait_ = stood_ = setup_ = 0; }
   /// Setting up or running a paw kick (the state should not end meanwhile).
