@@ -189,31 +189,43 @@ Role TeamPlayer::choose_role(const Attacker& a, const Pose& pose, int64_t utime)
   return assign_roles(in, p_)[static_cast<size_t>(p_.number)];
 }
 
-bool TeamPlayer::place(Role r, const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
-                       double& y_m) const noexcept {
-  const double goal_x = -p_.field_length_m / 2;
-  double bx = 0, by = 0;
-  const bool ball = team_ball(a, pose, utime, bx, by);
+void role_place(Role r, const TeamParams& p, bool ball, double bx, double by, double& x_m,
+                double& y_m) noexcept {
+  const double goal_x = -p.field_length_m / 2;
   switch (r) {
     case Role::kGoalie:
-      x_m = goal_x + p_.goalie_x_m;
+      x_m = goal_x + p.goalie_x_m;
       y_m = ball ? std::clamp(0.3 * by, -0.3, 0.3) : 0.0;
       break;
     case Role::kDefender:
-      x_m = ball ? goal_x + p_.defender_share * (bx - goal_x) : -1.5;
-      x_m = std::clamp(x_m, goal_x + 0.6, p_.defender_max_x_m);
-      y_m = ball ? p_.defender_share * by : 0.0;
+      if (ball && p.defender_mark_m > 0) {  // on the line from the ball to the own goal
+        const double dx = goal_x - bx, dy = -by, d = std::hypot(dx, dy);
+        const double k = d > p.defender_mark_m ? p.defender_mark_m / d : 1.0;
+        x_m = bx + k * dx;
+        y_m = by + k * dy;
+      } else {
+        x_m = ball ? goal_x + p.defender_share * (bx - goal_x) : -1.5;
+        y_m = ball ? p.defender_share * by : 0.0;
+      }
+      x_m = std::min(std::max(x_m, goal_x + 0.6), p.defender_max_x_m);
       break;
     case Role::kSupporter:
     case Role::kAttacker:
-      x_m = ball ? bx + p_.supporter_x_m : -0.5;
-      y_m = ball ? by + (by > 0 ? -p_.supporter_side_m : p_.supporter_side_m) : 0.0;
+      x_m = ball ? bx + p.supporter_x_m : -0.5;
+      y_m = ball ? by + (by > 0 ? -p.supporter_side_m : p.supporter_side_m) : 0.0;
       break;
   }
   // Never into a goal (the robot gets stuck between its walls) nor against a line.
-  if (r != Role::kGoalie) x_m = std::max(x_m, goal_x + p_.place_clear_m);
-  x_m = std::clamp(x_m, goal_x + 0.2, p_.field_length_m / 2 - p_.place_clear_m);
-  y_m = std::clamp(y_m, -p_.field_width_m / 2 + 0.3, p_.field_width_m / 2 - 0.3);
+  if (r != Role::kGoalie) x_m = std::max(x_m, goal_x + p.place_clear_m);
+  x_m = std::clamp(x_m, goal_x + 0.2, p.field_length_m / 2 - p.place_clear_m);
+  y_m = std::clamp(y_m, -p.field_width_m / 2 + 0.3, p.field_width_m / 2 - 0.3);
+}
+
+bool TeamPlayer::place(Role r, const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
+                       double& y_m) const noexcept {
+  double bx = 0, by = 0;
+  const bool ball = team_ball(a, pose, utime, bx, by);
+  role_place(r, p_, ball, bx, by, x_m, y_m);
   return ball;
 }
 
@@ -370,11 +382,14 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
     return attacker_command;
   };
   if (r == Role::kAttacker) return attacking();
-  if (r == Role::kDefender && p_.defender_clear_m > 0) {
-    // A ball near the defender, on the far side of it from its own goal: it plays it.
+  const double clear_m = r == Role::kDefender    ? p_.defender_clear_m
+                         : r == Role::kSupporter ? p_.supporter_clear_m
+                                                 : 0.0;
+  if (clear_m > 0) {
+    // A ball near the defender (or supporter), on the far side of it from its own goal: it
+    // plays it.
     double bx = 0, by = 0;
-    if (own_ball(a, pose, bx, by) && a.map().ball().distance_m() < p_.defender_clear_m &&
-        bx > pose.x_m)
+    if (own_ball(a, pose, bx, by) && a.map().ball().distance_m() < clear_m && bx > pose.x_m)
       return attacking();
   }
   if (r == Role::kGoalie && block_ && at_place_ && a.map().ball().known) {

@@ -11,6 +11,7 @@
 
 #include "bus_robots.hpp"
 #include "match_robots.hpp"
+#include "quadfuzz/config/robot_config.hpp"
 #include "quadfuzz/config/toml_reader.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/gait/walk_engine.hpp"
@@ -76,16 +77,20 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
   std::string scenario_path;
   double delay_ms = m.radio.delay_s * 1e3, jitter_ms = m.radio.jitter_s * 1e3;
   double send_hz = 1 / m.radio.send_every_s;
-  std::array<std::string, 2> block_paths;
-  auto team = [&](TeamSpec& t, std::string& block_path) {
+  std::array<std::string, 2> block_paths, robot_paths;
+  auto team = [&](TeamSpec& t, std::string& block_path, std::string& robot_path) {
     return Schema()
         .custom("robots", numbers_reader(t.numbers, "legged2005"))
         .boolean("coordinated", t.coordinated)
         .number("supporter_x_mm", t.supporter_x_m, -3000, 3000, "mm", 1e-3)
         .number("avoid_ball_mm", t.avoid_ball_m, 0, 1000, "mm", 1e-3)
         .number("defender_clear_mm", t.defender_clear_m, 0, 3000, "mm", 1e-3)
+        .number("defender_mark_mm", t.defender_mark_m, 0, 3000, "mm", 1e-3)
+        .number("supporter_clear_mm", t.supporter_clear_m, 0, 3000, "mm", 1e-3)
+        .number("defender_max_x_mm", t.defender_max_x_m, -2000, 2700, "mm", 1e-3)
         .boolean("pass", t.pass)
-        .path("goalie_block_flc", block_path, base_dir);
+        .path("goalie_block_flc", block_path, base_dir)
+        .path("robot_config", robot_path, base_dir);
   };
   Schema root;
   root.integer("seed", m.seed, 0, INT64_MAX)
@@ -102,8 +107,8 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
                           .number("delay_ms", delay_ms, 0, 5000, "ms")
                           .number("jitter_ms", jitter_ms, 0, 5000, "ms")
                           .number("send_hz", send_hz, 0.1, 50, "Hz"))
-      .table("red", team(m.teams[kRed], block_paths[kRed]))
-      .table("blue", team(m.teams[kBlue], block_paths[kBlue]));
+      .table("red", team(m.teams[kRed], block_paths[kRed], robot_paths[kRed]))
+      .table("blue", team(m.teams[kBlue], block_paths[kBlue], robot_paths[kBlue]));
   out.errors = config::read_toml(text, source, root);
   if (scenario_path.empty())
     out.errors.push_back(source +
@@ -122,6 +127,22 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
     block = behaviors::ApproachBall::build(*fll.spec, &errors);
     for (const std::string& e : errors)
       out.errors.push_back(where + path + ": " + e);
+  }
+  for (int t : {kRed, kBlue}) {
+    const std::string& path = robot_paths[static_cast<size_t>(t)];
+    if (path.empty()) continue;
+    const std::string where = source + ": " + team_name(t) + ".robot_config: ";
+    std::vector<std::string> errors;
+    const std::optional<std::string> text = config::read_text_file(path, errors);
+    if (text) {  // checked here, read over the base robot file at each robot's setup
+      const config::RobotConfigLoad l = config::parse_robot_config(*text, path);
+      errors.insert(errors.end(), l.errors.begin(), l.errors.end());
+      TeamSpec& ts = m.teams[static_cast<size_t>(t)];
+      ts.robot_config_text = *text;
+      ts.robot_config_source = path;
+    }
+    for (const std::string& e : errors)  // each names the file and the line
+      out.errors.push_back(where + e);
   }
   if (!out.errors.empty()) return out;
   scenario::ScenarioLoad sc = scenario::load_scenario(scenario_path, default_model);
@@ -237,6 +258,12 @@ PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base
   s.number = number;
   s.field = team == kRed ? f : turned_field(f);
   s.config = base;
+  if (!t.robot_config_text.empty()) {  // checked when the match file was read
+    const config::RobotConfigLoad l =
+        config::parse_robot_config(t.robot_config_text, t.robot_config_source, base);
+    // The world's facts win over the team's file too (as over --config's).
+    if (l.config) s.config = scenario::controller_config(spec.scenario, *l.config);
+  }
   s.config.behavior.task = behaviors::Task::kAttack;
   s.config.behavior.localiser.field = scenario::field_map(s.field);
   behaviors::TeamParams& tp = s.team_params;
@@ -247,6 +274,9 @@ PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base
   tp.supporter_x_m = t.supporter_x_m;
   tp.avoid_ball_m = t.avoid_ball_m;
   tp.defender_clear_m = t.defender_clear_m;
+  tp.defender_mark_m = t.defender_mark_m;
+  tp.supporter_clear_m = t.supporter_clear_m;
+  tp.defender_max_x_m = t.defender_max_x_m;
   tp.pass = t.pass;
   tp.send_every_s = spec.radio.send_every_s;
   tp.field_length_m = f.length_m;

@@ -177,6 +177,33 @@ TEST(TeamPlayer, HeardMatesDecideTheRolesAndSilenceEndsIt) {
 // On the way to a place the robot passes beside a ball that lies in its path, on the side
 // away from the ball, and keeps its line when the ball is off it, beyond the place, behind
 // it, old or avoidance is off.
+// The defender's place: 35 % of the way from its goal to the ball; marking (defender_mark_m), that
+// far from the ball on the line to its goal's centre, in the way of a push toward it, still never
+// past its bound; no ball: waiting before its goal.
+TEST(Roles, TheDefendersPlaceIsBetweenItsGoalAndTheBallOrMarksTheBall) {
+  TeamParams p;  // the own goal's centre at (-2.7, 0)
+  double x = 0, y = 0;
+  role_place(Role::kDefender, p, true, -0.7, 1.0, x, y);
+  EXPECT_NEAR(x, -2.7 + 0.35 * 2.0, 1e-9);
+  EXPECT_NEAR(y, 0.35, 1e-9);
+  role_place(Role::kDefender, p, true, 2.5, 0.0, x, y);  // the far end of the field
+  EXPECT_NEAR(x, -2.7 + 0.35 * 5.2, 1e-9);
+  p.defender_mark_m = 0.5;
+  role_place(Role::kDefender, p, true, -1.5, 0.9, x, y);  // 1.5 m from the goal's centre
+  EXPECT_NEAR(std::hypot(x + 1.5, y - 0.9), 0.5, 1e-9);
+  EXPECT_NEAR(std::atan2(y - 0.9, x + 1.5), std::atan2(-0.9, -1.2), 1e-9);  // goal-side
+  p.defender_max_x_m = 0;
+  role_place(Role::kDefender, p, true, 1.0, 0.0, x, y);
+  EXPECT_DOUBLE_EQ(x, 0.0);  // 0.5 m goal-side of the ball would be 0.5: its bound
+  role_place(Role::kDefender, p, true, -0.5, 0.0, x, y);
+  EXPECT_NEAR(x, -1.0, 1e-9);
+  role_place(Role::kDefender, p, true, -2.5, 0.2, x, y);  // at the goal: kept 0.6 m out
+  EXPECT_NEAR(x, -2.1, 1e-9);
+  role_place(Role::kDefender, p, false, 0, 0, x, y);
+  EXPECT_DOUBLE_EQ(x, -1.5);
+  EXPECT_DOUBLE_EQ(y, 0.0);
+}
+
 TEST(TeamPlayer, OnTheWayToItsPlaceItWalksRoundABallInItsPath) {
   TeamParams p;
   auto ball = [](double x, double y, double age = 0) {

@@ -66,6 +66,40 @@ TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
   EXPECT_DOUBLE_EQ(pass.match->teams[kRed].supporter_x_m, 0.8);
   EXPECT_TRUE(player_setup(*pass.match, {}, kRed, 2).team_params.pass);
   EXPECT_FALSE(player_setup(*pass.match, {}, kBlue, 2).team_params.pass);
+  // The defender marking the ball: team keys in mm, reaching the team layer.
+  const MatchLoad mark = parse(head + "[red]\ndefender_mark_mm = 600\ndefender_max_x_mm = 0\n");
+  ASSERT_TRUE(mark.match) << (mark.errors.empty() ? "" : mark.errors[0]);
+  EXPECT_DOUBLE_EQ(player_setup(*mark.match, {}, kRed, 3).team_params.defender_mark_m, 0.6);
+  EXPECT_DOUBLE_EQ(player_setup(*mark.match, {}, kRed, 3).team_params.defender_max_x_m, 0.0);
+  EXPECT_DOUBLE_EQ(player_setup(*mark.match, {}, kBlue, 3).team_params.defender_mark_m, 0.0);
+  EXPECT_TRUE(has(parse(head + "[red]\ndefender_max_x_mm = -2500\n"), "red.defender_max_x_mm"));
+}
+
+// A team's own robot file: read and checked with the match file (its errors named under the
+// team's key, with its own file and line), its keys over the robot file every robot plays with.
+TEST(MatchFile, ATeamsRobotFileIsReadOverTheBaseForThatTeamOnly) {
+  const std::string head = "[match]\nscenario = \"attacker.toml\"\n";
+  EXPECT_TRUE(
+      has(parse(head + "[blue]\nrobot_config = \"none.toml\"\n"), "m.toml: blue.robot_config: "));
+  EXPECT_TRUE(has(parse(head + "[blue]\nrobot_config = \"none.toml\"\n"), "cannot open"));
+  // A match file is no robot file: its keys are unknown there, named with that file's lines.
+  const MatchLoad wrong = parse(head + "[red]\nrobot_config = \"match.toml\"\n");
+  EXPECT_FALSE(wrong.match);
+  EXPECT_TRUE(has(wrong, "m.toml: red.robot_config: "));
+  EXPECT_TRUE(has(wrong, "match.toml:"));
+  const MatchLoad paw = parse(head + "[red]\nrobot_config = \"paw_kick.toml\"\n");
+  ASSERT_TRUE(paw.match) << (paw.errors.empty() ? "" : paw.errors[0]);
+  runtime::RobotConfig base;
+  base.behavior.look.too_close_m = 0.5;  // the base's own keys stay
+  const PlayerSetup red = player_setup(*paw.match, base, kRed, 2);
+  const PlayerSetup blue = player_setup(*paw.match, base, kBlue, 2);
+  EXPECT_TRUE(red.config.behavior.kick.paw);
+  EXPECT_FALSE(blue.config.behavior.kick.paw);
+  EXPECT_DOUBLE_EQ(red.config.behavior.look.too_close_m, 0.5);
+  EXPECT_DOUBLE_EQ(blue.config.behavior.look.too_close_m, 0.5);
+  // The world's facts still win (the scenario's ball and camera, not the robot file's).
+  EXPECT_DOUBLE_EQ(red.config.behavior.map.focal_px, blue.config.behavior.map.focal_px);
+  EXPECT_EQ(red.config.behavior.task, behaviors::Task::kAttack);
 }
 
 TEST(Frames, BlueSeesTheFieldTurnedAndTurningTwiceIsTheIdentity) {

@@ -72,8 +72,12 @@ struct TeamParams {
   double supporter_x_m = -0.8, supporter_side_m = 0.7;
   double defender_share = 0.35;    // of the way from the own goal to the ball
   double defender_max_x_m = -0.5;  // never further up than this
-  double goalie_x_m = 0.25;        // in front of the own goal line
-  double goalie_clear_m = 0.7;     // a ball this near the goalie in its area: it clears it
+  // > 0: the defender marks the ball instead, its place this far from the ball on the line
+  // from the ball to the own goal's centre (still never further up than defender_max_x_m):
+  // goal-side of the ball, in the way of a push toward that goal. 0: the share above.
+  double defender_mark_m = 0;
+  double goalie_x_m = 0.25;     // in front of the own goal line
+  double goalie_clear_m = 0.7;  // a ball this near the goalie in its area: it clears it
   double goalie_area_x_m = 0.65, goalie_area_y_m = 1.0;  // its area, from the goal line
   double turn_to_place_deg = 35, arc_to_place_deg = 12, face_ball_deg = 25;
   // On the way to its place a robot walks round the ball when it lies in its path (within
@@ -85,6 +89,7 @@ struct TeamParams {
   // is (playing it pushes the ball away from that goal), as the goalie clears its area.
   // 0: never.
   double defender_clear_m = 0.5;
+  double supporter_clear_m = 0;  // the same for the supporter (0: never)
   // Passing: the attacker at the ball (within pass_near_m of it) aims it at a team-mate ahead
   // of it -- the mate nearer the goal the team attacks than the ball by pass_ahead_m, between
   // pass_min_m and pass_max_m from the ball, its pose's spread and the attacker's own within
@@ -106,6 +111,13 @@ struct TeamParams {
   // ball, to meet it (its place, kept from the ball, would walk it away from the pass).
   bool pass_receive_wait = true;
 };
+
+/// The place of a positioning role (team frame, m) with the ball at (bx, by) when `ball`,
+/// else where the role waits for one: the goalie before its goal, the defender between it
+/// and the ball (or marking the ball, defender_mark_m), the supporter behind and inside the
+/// ball; never in a goal nor against a line.
+void role_place(Role r, const TeamParams& p, bool ball, double bx, double by, double& x_m,
+                double& y_m) noexcept;
 
 /// The team-mates as this robot last heard them.
 class TeamModel {

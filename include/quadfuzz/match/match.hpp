@@ -40,11 +40,18 @@ struct TeamSpec {
   bool coordinated = true;  // false: independent attackers, no messages (the baseline)
   double supporter_x_m = behaviors::TeamParams{}.supporter_x_m;  // its place along x from the ball
   double avoid_ball_m = behaviors::TeamParams{}.avoid_ball_m;    // 0: positioning walks through
-  double defender_clear_m = behaviors::TeamParams{}.defender_clear_m;  // 0: never plays it
+  double defender_clear_m = behaviors::TeamParams{}.defender_clear_m;    // 0: never plays it
+  double defender_mark_m = behaviors::TeamParams{}.defender_mark_m;      // 0: the share's place
+  double supporter_clear_m = behaviors::TeamParams{}.supporter_clear_m;  // 0: never plays it
+  double defender_max_x_m = behaviors::TeamParams{}.defender_max_x_m;    // never further up
   bool pass = behaviors::TeamParams{}.pass;  // the attacker passes to a mate ahead of the ball
   // The Block FLC the team's goalie plays while a shot comes at it (goalie_block_flc, read
   // and checked with the file; none: the goalie keeps to its place).
   std::optional<behaviors::ApproachBall> goalie_block;
+  // The team's own robot file (robot_config, read and checked with the match file): its keys
+  // over the robot configuration every robot plays with (quadfuzz match --config's, or the
+  // defaults). Empty: that one alone.
+  std::string robot_config_text, robot_config_source;
 };
 
 struct RadioSpec {
