@@ -45,7 +45,7 @@ struct LookForBallParams {
   double scan_before_turn_s = 4.0;  // one head sweep
   double too_close_m = 0.35;        // lost this close: under the camera -- back off while scanning
   // How long that back-off lasts (the turn waits for it); 0: the first sweep's length.
-  double back_off_s = 0;
+  double back_off_s = 6;
   double glimpse_look_s = 0.0;      // look at a glimpsed ball this long (0: sweep on)
   double near_search_within_m = 0;  // last seen within this: near and far sweeps (0: always)
   friend bool operator==(const LookForBallParams&, const LookForBallParams&) = default;
