@@ -36,7 +36,8 @@ double wrap_angle(double a) noexcept;
 
 /// LookForBall: scan with the head for one sweep, then turn the body toward the side the
 /// ball was last seen on (left if never), still scanning. A ball lost very close is
-/// likely under the camera: back off during the first sweep. A ball glimpsed during the
+/// likely under the camera or beside the body: back off first (back_off_s; the turn waits
+/// for it). A ball glimpsed during the
 /// search (seen since it began, but not in the last frames: the sweep went past it) is
 /// looked at where the map carries it, for up to `glimpse_look_s` after the sighting,
 /// rather than swept past again. A ball never seen, or last seen beyond `near_search_within_m`
