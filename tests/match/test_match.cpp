@@ -34,6 +34,9 @@ TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
   EXPECT_EQ(ok.match->robots(), 8);
   EXPECT_TRUE(ok.match->teams[kRed].coordinated);
   EXPECT_FALSE(ok.match->teams[kBlue].coordinated);
+  // Both teams play config/match_robot.toml over the base: the search's 4 s back-off.
+  for (int team : {kRed, kBlue})
+    EXPECT_DOUBLE_EQ(player_setup(*ok.match, {}, team, 2).config.behavior.look.back_off_s, 4.0);
   const std::string head = "[match]\nscenario = \"attacker.toml\"\n";
   EXPECT_TRUE(has(parse(head + "[red]\nrobots = [1, 2, 2]\n"),
                   "m.toml:4: red.robots: robot number 2 twice"));
