@@ -43,7 +43,10 @@ function(qf_add_process_test name source)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   add_test(NAME runtime.${name}
            COMMAND "${PROJECT_SOURCE_DIR}/tools/with-multicast-route" $<TARGET_FILE:${name}>)
-  set_tests_properties(runtime.${name} PROPERTIES LABELS "${labels}" TIMEOUT 120
+  # RUN_SERIAL: the processes are paced in real time, and sharing the two cores with another
+  # test (under tsan, another pair of slowed processes) once left the robot's pose 700 mm off
+  # in runtime.distributed_sim_and_robot (59-144 mm alone).
+  set_tests_properties(runtime.${name} PROPERTIES LABELS "${labels}" TIMEOUT 120 RUN_SERIAL TRUE
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 # the motion node alone; the simulator and the motion node together (distributed mode)
