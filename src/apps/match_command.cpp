@@ -121,6 +121,8 @@ void run(const MatchOptions& o) {
   runtime::RobotConfig base = load_robot_config_or_exit(program, o.robot_config);
   base.motion.gait = load_gait_or_exit(program, o.gait);
   const runtime::RobotConfig cfg = robot_config_or_exit(program, m.scenario, base);
+  if (const auto errors = match::team_config_errors(m, cfg); !errors.empty())
+    fail_and_exit(program, errors);
   const std::string flc_path = flc_path_for(o.flc, m.scenario);
   const behaviors::ApproachBall flc = load_flc_or_exit(program, flc_path);
   match::MatchOptions mo;

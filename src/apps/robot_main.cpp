@@ -171,6 +171,8 @@ int main(int argc, char** argv) {
     std::optional<match::RefereeListener> referee;
     if (match) {
       const match::PlayerSetup s = match::player_setup(*match, cfg, team, number);
+      if (const auto errors = s.config.validate(); !errors.empty())  // its team's robot file
+        apps::fail_and_exit("quadfuzz-robot", errors);
       cfg = s.config;
       team_layer = std::make_unique<behaviors::TeamPlayer>(s.team_params, s.goalie_block);
       referee.emplace(s.field, team, number);

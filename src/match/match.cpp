@@ -261,8 +261,9 @@ PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base
   if (!t.robot_config_text.empty()) {  // checked when the match file was read
     const config::RobotConfigLoad l =
         config::parse_robot_config(t.robot_config_text, t.robot_config_source, base);
-    // The world's facts win over the team's file too (as over --config's).
-    if (l.config) s.config = scenario::controller_config(spec.scenario, *l.config);
+    // The world's facts win over the team's file too (as over --config's); the task and the
+    // actuation delay stay the caller's (quadfuzz-robot's --delay).
+    if (l.config) s.config = scenario::with_world_facts(spec.scenario, *l.config);
   }
   s.config.behavior.task = behaviors::Task::kAttack;
   s.config.behavior.localiser.field = scenario::field_map(s.field);
@@ -283,6 +284,21 @@ PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base
   tp.field_width_m = f.width_m;
   s.goalie_block = t.goalie_block ? &*t.goalie_block : nullptr;
   return s;
+}
+
+std::vector<std::string> team_config_errors(const MatchSpec& spec,
+                                            const runtime::RobotConfig& base) {
+  std::vector<std::string> out;
+  for (int team : {kRed, kBlue}) {
+    const TeamSpec& t = spec.teams[static_cast<size_t>(team)];
+    if (t.robot_config_text.empty()) continue;
+    // Read over this base, the file is checked whole (RobotConfig::validate too), as
+    // player_setup reads it; each error names the file.
+    const config::RobotConfigLoad l =
+        config::parse_robot_config(t.robot_config_text, t.robot_config_source, base);
+    out.insert(out.end(), l.errors.begin(), l.errors.end());
+  }
+  return out;
 }
 
 bool RefereeListener::hear(const game_state_t& m, sim::RobotPose2D& place) noexcept {

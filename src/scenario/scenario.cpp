@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include "quadfuzz/config/toml_reader.hpp"
 
@@ -425,13 +426,17 @@ runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotCo
     c.behavior.head.scan_far_first = true;
   c.behavior.target_x_m = s.task.target_x_m;
   c.behavior.target_y_m = s.task.target_y_m;
+  c.delay_steps = s.task.delay_steps;
+  return with_world_facts(s, std::move(c));
+}
+
+runtime::RobotConfig with_world_facts(const Scenario& s, runtime::RobotConfig c) {
   c.behavior.map.focal_px = s.camera.focal_px;
   c.behavior.map.ball_diameter_m = 2 * s.world.ball.radius_m;
   c.behavior.map.goal_width_m = s.world.field.goal_width_m;
   c.behavior.localiser.field = field_map(s.world.field);
   if (s.task.unknown_goal_alpha_rad)
     c.behavior.unknown_goal_alpha_deg = *s.task.unknown_goal_alpha_rad * 180 / M_PI;
-  c.delay_steps = s.task.delay_steps;
   return c;
 }
 

@@ -100,9 +100,23 @@ TEST(MatchFile, ATeamsRobotFileIsReadOverTheBaseForThatTeamOnly) {
   EXPECT_FALSE(blue.config.behavior.kick.paw);
   EXPECT_DOUBLE_EQ(red.config.behavior.look.too_close_m, 0.5);
   EXPECT_DOUBLE_EQ(blue.config.behavior.look.too_close_m, 0.5);
-  // The world's facts still win (the scenario's ball and camera, not the robot file's).
+  // The world's facts still win (the scenario's ball and camera, not the robot file's); the
+  // caller's actuation delay stays (quadfuzz-robot's --delay).
   EXPECT_DOUBLE_EQ(red.config.behavior.map.focal_px, blue.config.behavior.map.focal_px);
   EXPECT_EQ(red.config.behavior.task, behaviors::Task::kAttack);
+  runtime::RobotConfig delayed = base;
+  delayed.delay_steps = base.delay_steps + 2;
+  EXPECT_EQ(player_setup(*paw.match, delayed, kRed, 2).config.delay_steps, delayed.delay_steps);
+  // The team's robots are checked as --config's are: the paw kick with a gait it does not fit
+  // is named with the team's file.
+  EXPECT_TRUE(team_config_errors(*paw.match, base).empty());
+  runtime::RobotConfig low = base;
+  low.motion.gait.kick.strike_x_m = 0.30;  // beyond the leg's reach
+  const std::vector<std::string> e = team_config_errors(*paw.match, low);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NE(e[0].find("paw_kick.toml: kick.paw: expected a gait the paw kick fits"),
+            std::string::npos)
+      << e[0];
 }
 
 TEST(Frames, BlueSeesTheFieldTurnedAndTurningTwiceIsTheIdentity) {

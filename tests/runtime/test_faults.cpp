@@ -39,8 +39,8 @@ Rig attacker() {
   auto f = fuzzy::read_fll_file(s.scenario->task.flc_path);
   auto a = behaviors::ApproachBall::build(*f.spec, nullptr);
   RobotConfig c = scenario::controller_config(*s.scenario);
-  // Seed 8's run: seed 1's (`make run`'s) no longer scores since the filter's range sigma of
-  // 2026-12-24 (docs/reliability.md).
+  // Seed 8's run: seed 1's (`make run`'s) did not score with the filter's range sigma of
+  // 2026-12-24 and the search's 4 s back-off (docs/reliability.md); the table is seed 8's.
   s.scenario->world.seed = 8;
   return {*s.scenario, *r.robot, c, *a};
 }

@@ -125,10 +125,11 @@ TEST(Lockstep, TheApproachScenarioFindsAndClosesOnTheBall) {
 // goal-line corner, the ball on the far half, noise on; it must score within the scenario's
 // budget of one-step commands, standing, looking for the ball first, approaching it and
 // kicking. (The paper: about 96 steps; docs/behaviours.md §1 has ten seeds of both FLCs:
-// the learned one scores with 9 of them, not with seed 1, `make run`'s, since the filter's
-// range sigma of 2026-12-24: the ball against the robot's flank, out of the camera's sight,
-// it turns on the spot. The learned FLC's test is seed 8's run, 102 steps.) Returns the
-// states the run went through.
+// the learned one scores with 8 of them; seed 1, `make run`'s, in 271 steps since the
+// search's 6 s back-off (with the filter's range sigma of 2026-12-24 and the 4 s back-off it
+// did not: the ball against the robot's flank, out of the camera's sight, it turned on the
+// spot). The learned FLC's test is seed 8's run, 102 steps.) Returns the states the run went
+// through.
 std::array<bool, behaviors::kNumStates> attack_scores(const Rig& s) {
   EXPECT_GT(s.scenario.task.max_steps, 0);  // the run ends there if it has not scored
   RunOptions o;

@@ -114,6 +114,11 @@ struct PlayerSetup {
 };
 PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base, int team,
                          int number);
+/// The errors of each team's own robot file read over `base` (RobotConfig::validate's too,
+/// such as the paw kick with a gait it does not fit), each naming that file; empty: every
+/// robot plays as player_setup sets it up (which, given a file with errors, would keep `base`).
+std::vector<std::string> team_config_errors(const MatchSpec& spec,
+                                            const runtime::RobotConfig& base);
 
 /// A robot's side of the game controller (the distributed mode's robots): from the
 /// game_state_t it hears, whether to stand (before the first one, while play is not on and

@@ -214,5 +214,10 @@ localisation::FieldMap field_map(const sim::FieldSpec& f);
 /// world (the simulated world is what it is), and the scenario's alpha for an unseen goal
 /// when it gives one. Check it with RobotConfig::validate().
 runtime::RobotConfig controller_config(const Scenario& s, const runtime::RobotConfig& base = {});
+/// Of those, only what the scenario's world and task fix whatever a robot file says (the local
+/// map's ball diameter, goal width and focal length, the localisation's pitch, the alpha for
+/// an unseen goal when the scenario gives one), on `c`: controller_config applies them, and
+/// so does a match over a team's own robot file, leaving the caller's task and delay alone.
+runtime::RobotConfig with_world_facts(const Scenario& s, runtime::RobotConfig c);
 
 }  // namespace quadfuzz::scenario
