@@ -170,9 +170,9 @@ int main(int argc, char** argv) {
 #ifdef QF_ROBOT_READS_SCENARIOS
     std::optional<match::RefereeListener> referee;
     if (match) {
+      if (const auto errors = match::team_config_errors(*match, cfg); !errors.empty())
+        apps::fail_and_exit("quadfuzz-robot", errors);  // a team's own robot file
       const match::PlayerSetup s = match::player_setup(*match, cfg, team, number);
-      if (const auto errors = s.config.validate(); !errors.empty())  // its team's robot file
-        apps::fail_and_exit("quadfuzz-robot", errors);
       cfg = s.config;
       team_layer = std::make_unique<behaviors::TeamPlayer>(s.team_params, s.goalie_block);
       referee.emplace(s.field, team, number);
