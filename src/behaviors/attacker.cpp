@@ -55,7 +55,7 @@ bool Attacker::in_corner() const noexcept {
   const Landmark& ball = map_.ball();
   if (!(p_.corner_depth_m > 0) || !ball.known) return false;
   double bx = 0, by = 0;
-  localisation::to_field(loc_.pose(), ball.x_m, ball.y_m, bx, by);
+  localisation::to_field(pose(), ball.x_m, ball.y_m, bx, by);
   return bx > p_.localiser.field.length_m / 2 - p_.corner_depth_m &&
          std::fabs(by) > p_.map.goal_width_m / 2;
 }
@@ -65,7 +65,7 @@ bool Attacker::shoots_here() const noexcept {
   if (!(p_.shoot_within_m > 0) || p_.task != Task::kAttack || aim_point_ || !ball.known)
     return true;
   double bx = 0, by = 0;
-  localisation::to_field(loc_.pose(), ball.x_m, ball.y_m, bx, by);
+  localisation::to_field(pose(), ball.x_m, ball.y_m, bx, by);
   return std::hypot(p_.localiser.field.length_m / 2 - bx, by) <= p_.shoot_within_m;
 }
 
@@ -83,6 +83,17 @@ FlcInputs Attacker::inputs(const localisation::PoseEstimate& pose) const noexcep
   return in;
 }
 
+localisation::PoseEstimate Attacker::pose() const noexcept {
+  localisation::PoseEstimate p = loc_.pose();
+  if (!predicting_) return p;
+  const double c = std::cos(p.heading_rad), s = std::sin(p.heading_rad);
+  const Odometry& o = predicted_;
+  p.x_m = static_cast<float>(p.x_m + c * o.dx_m - s * o.dy_m);
+  p.y_m = static_cast<float>(p.y_m + s * o.dx_m + c * o.dy_m);
+  p.heading_rad = static_cast<float>(wrap_angle(p.heading_rad + o.dtheta_rad));
+  return p;
+}
+
 double Attacker::aim_deg() const noexcept {
   const Landmark& goal = map_.goal();
   const Landmark& ball = map_.ball();
@@ -95,7 +106,7 @@ double Attacker::aim_deg() const noexcept {
     // puts it (from the side it is narrower than from in front).
     if (p_.task != Task::kAttack || aim_point_) return p_.aligned_deg;
     double bx = 0, by = 0;
-    localisation::to_field(loc_.pose(), ball.x_m, ball.y_m, bx, by);
+    localisation::to_field(pose(), ball.x_m, ball.y_m, bx, by);
     const double gx = p_.localiser.field.length_m / 2;
     const double left = std::atan2(half - by, gx - bx), right = std::atan2(-half - by, gx - bx);
     aim = std::fabs(std::remainder(left - right, 2 * M_PI)) / 2 * 180 / M_PI;
@@ -280,8 +291,19 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
   AttackerOutput out;
   if (in.decide) {
     // The pose and the FLC's inputs once for the decision (the state and the behaviour).
-    const localisation::PoseEstimate pose = loc_.pose();
-    const FlcInputs flc_in = inputs(pose);
+    const localisation::PoseEstimate pose_now = loc_.pose();
+    const FlcInputs flc_now = inputs(pose_now);
+    // Looking through the delay: the map and the pose moved ahead by the pending commands.
+    std::optional<LocalMap> map_now;
+    if (p_.predict_pending && in.pending) {
+      map_now = map_;
+      const double g = p_.pending_gain;
+      predicted_ = {in.pending->dx_m * g, in.pending->dy_m * g, in.pending->dtheta_rad * g};
+      map_.propagate(predicted_, 0.0);
+      predicting_ = true;
+    }
+    const localisation::PoseEstimate pose = this->pose();
+    const FlcInputs flc_in = predicting_ ? inputs(pose) : flc_now;
     const State next = next_state(state_, flc_in);
     if (next != state_) enter(next, in.utime);
     DecisionRecord& r = record_;
@@ -303,6 +325,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
       case State::kApproachBall:
       case State::kDribble: {
         ApproachBall& flc = state_ == State::kDribble ? *task_flc_ : approach_;
+        if (predicting_ && !p_.predict_flc) r.flc = flc_now;  // the FLC on the map as it is
         d = flc.decide(r.flc);
         const auto& res = flc.last();
         r.flc_used = true;
@@ -341,6 +364,10 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         ++kick_steps_done_;
         break;
     }
+    if (map_now) {  // back to the map as it is
+      map_ = *map_now;
+      predicting_ = false;
+    }
     if (!std::isfinite(r.flc.theta_deg) || !std::isfinite(r.flc.ball_px) ||
         !std::isfinite(r.flc.alpha_deg)) {
       ++r.nan_inputs;  // cannot happen from validated frames; a safe answer if it does
@@ -348,7 +375,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
     }
     if (!have_vision_ || seconds(in.utime - last_vision_utime_) > p_.vision_timeout_s)
       ++r.stale_vision;
-    r.pose = pose;
+    r.pose = pose_now;
     r.landmarks_used = loc_.counts().used;
     r.landmark_glances = landmark_glances_;
     r.landmarks_rejected = loc_.counts().rejected;

@@ -15,6 +15,7 @@
 #include "quadfuzz/runtime/actuation_delay.hpp"
 #include "quadfuzz/runtime/lockstep.hpp"
 #include "quadfuzz/runtime/motion_node.hpp"
+#include "quadfuzz/runtime/robot_controller.hpp"
 #include "quadfuzz/runtime/sim_messages.hpp"
 #include "quadfuzz/sim/camera.hpp"
 #include "quadfuzz/sim/world.hpp"
@@ -238,6 +239,8 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
     in.decide = decide;
     in.odometry = behaviors::odometry_over(stance, dt);
     in.commanded = behaviors::odometry_over(velocity, dt);
+    if (decide && delay.steps() > 0)
+      in.pending = runtime::pending_motion(gp, delay, velocity, homes_);
     if (utime >= camera.frame_utime(frames)) {
       const sim::Pose cam =
           camera_in_field({p_.body_height_m, p_.body_pitch_rad}, geom, x, y, heading, head);

@@ -61,6 +61,18 @@ RobotController::RobotController(const RobotConfig& config, const behaviors::App
       delay_(config.delay_steps),
       motion_(config.motion) {}
 
+behaviors::Odometry pending_motion(const gait::GaitParams& gp, const ActuationDelay& delay,
+                                   gait::BodyVelocity commanded,
+                                   const std::array<gait::Vec3, gait::kNumLegs>& homes) noexcept {
+  behaviors::Odometry ahead;
+  for (int i = 0; i < delay.steps(); ++i) {
+    commanded = gait::blend_toward(
+        gp, commanded, gait::limit_velocity(gp, gait::command_velocity(gp, delay.due(i)), homes));
+    ahead = behaviors::followed_by(ahead, behaviors::odometry_over(commanded, gp.cycle_s()));
+  }
+  return ahead;
+}
+
 RobotOutput RobotController::step(const RobotInput& in) noexcept {
   if (in.accel_m_s2) {
     heard_body_ = true;
@@ -86,6 +98,8 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   ai.odometry = behaviors::odometry_over(velocity_, dt);
   ai.commanded = behaviors::odometry_over(commanded_, dt);
   ai.decide = tick_ >= static_cast<int64_t>(config_.settle_cycles) * cycle && tick_ % cycle == 0;
+  if (ai.decide && delay_.steps() > 0)
+    ai.pending = pending_motion(config_.motion.gait, delay_, commanded_, motion_.walk().homes());
   const behaviors::AttackerOutput ao = attacker_.step(ai);
 
   RobotOutput out;

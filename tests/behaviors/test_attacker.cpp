@@ -40,11 +40,14 @@ struct Rig {
   explicit Rig(AttackerParams p = {}, const ApproachBall& flc = shipped_flc())
       : params(p), attacker(p, flc) {}
 
+  std::optional<Odometry> pending;  // given with every decision (the controller's delay)
+
   AttackerOutput tick_once(const std::optional<Eigen::Vector3d>& ball,
                            const std::optional<Eigen::Vector3d>& goal, bool decide) {
     AttackerInput in;
     in.utime = utime;
     in.decide = decide;
+    if (decide) in.pending = pending;
     if (tick % 4 == 0) {
       const HeadAngles h = attacker.head_targets();
       VisionFrame v = ball ? test::see(params.map, h, *ball, goal.has_value(),
@@ -279,6 +282,34 @@ TEST(Attacker, NearTheBallFacingTheGoalItKicksThenApproachesAgain) {
   }
   EXPECT_EQ(kick_steps, r.params.kick_steps);
   EXPECT_EQ(r.attacker.state(), State::kApproachBall);
+}
+
+// Looking through the actuation delay (predict_pending): a decision is taken on the map
+// moved ahead by the motion still to execute. Kicking, a ball 16 deg to the right steers the
+// walk kick right (RF) -- unless a turn to the right is pending, which brings it ahead: then
+// the kick walks on (MF). Without the key, or with nothing pending, RF; the map itself stays
+// as it is either way.
+TEST(Attacker, LookingThroughTheDelayTheKickSteersWhereThePendingTurnBringsTheBall) {
+  const double b = -16 * M_PI / 180;
+  const Eigen::Vector3d right(0.33 * std::cos(b), 0.33 * std::sin(b), -0.07);
+  auto kick = [&](bool predict, std::optional<Odometry> pending) {
+    AttackerParams p = aim_by_map();
+    p.predict_pending = predict;
+    Rig r(p);
+    for (int s = 0; s < 6 && r.attacker.state() != State::kKick; ++s)
+      r.step(kNearBall, kGoalBehindBall);
+    EXPECT_EQ(r.attacker.state(), State::kKick);
+    r.step(right, kGoalBehindBall);  // the map's ball moves to the right
+    r.pending = pending;
+    const AttackerOutput o = r.step(right, kGoalBehindBall);
+    EXPECT_EQ(r.attacker.state(), State::kKick);
+    EXPECT_NEAR(r.attacker.map().ball().bearing_rad(), b, 0.02);
+    return o.command;
+  };
+  const Odometry turning_right{0.0, 0.0, -0.4};
+  EXPECT_EQ(kick(true, turning_right), StepCommand::kMoveForward);
+  EXPECT_EQ(kick(true, std::nullopt), StepCommand::kRightForward);
+  EXPECT_EQ(kick(false, turning_right), StepCommand::kRightForward);
 }
 
 TEST(Attacker, NearTheBallWithTheGoalOffToOneSideItOrbits) {

@@ -234,6 +234,10 @@ TEST(ActuationDelay, ExecutesEachDecisionTheGivenNumberOfStepsLater) {
   for (int d = 0; d <= 3; ++d) {
     ActuationDelay delay(d);
     for (int k = 0; k < 5; ++k) {
+      // due(i): what the next pushes will return, the decisions still waiting, in order.
+      for (int i = 0; i < d; ++i)
+        EXPECT_EQ(delay.due(i), k + i < d ? StepCommand::kStop : seq[k + i - d])
+            << "delay " << d << " step " << k << " due " << i;
       const StepCommand executed = delay.push(seq[k]);
       EXPECT_EQ(executed, k < d ? StepCommand::kStop : seq[k - d])
           << "delay " << d << " step " << k;

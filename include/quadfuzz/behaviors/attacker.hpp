@@ -83,6 +83,15 @@ struct AttackerParams {
   // the Kick state's walk kick (the paper's fast walk into the ball) walks it on toward the
   // goal. A pass (aim_at) is always kicked. 0: it shoots wherever the kick's set-up allows.
   double shoot_within_m = 0;
+  // The actuation delay looked through (AttackerInput::pending): a decision is taken on the
+  // map and the pose moved ahead by the motion of the commands still to execute before it
+  // (the gait's velocities, times pending_gain: the trot makes about 0.8 of MF's), so a turn
+  // decided a step ago is not turned again. predict_flc: the approach FLC's inputs too (it
+  // was learned with the delay in the loop); false: the FSM's transitions, AlignToGoal and
+  // the kick only. false: decisions on the map as it is (the paper's).
+  bool predict_pending = false;
+  bool predict_flc = false;
+  double pending_gain = 0.8;
   // The FLC's alpha while the map has no goal (flc_inputs): 0, the paper's; 180: behind.
   double unknown_goal_alpha_deg = 0;
   double vision_timeout_s = 0.5;  // a decision on older vision counts as stale
@@ -155,6 +164,10 @@ struct AttackerInput {
   Odometry commanded;   // the gait's commanded (blended) velocity over that tick: half a cycle
                         // ahead of the body in a trot (LocalMapParams::odometry chooses)
   bool decide = false;  // a step boundary: choose the next command
+  // With decide: the body's motion, by the gait's velocities, over the commands decided
+  // before and still to execute ahead of this decision (the actuation delay's queue), in the
+  // body frame of now; unset without a delay.
+  std::optional<Odometry> pending;
 };
 
 struct AttackerOutput {
@@ -238,6 +251,9 @@ class Attacker {
   /// Whether the Kick state may shoot (shoot_within_m): not a dribble.
   bool shoots_here() const noexcept;
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;
+  /// The pose the decision is taken on: the localiser's, moved ahead by the pending motion
+  /// while a decision looks through the delay (predict_pending).
+  localisation::PoseEstimate pose() const noexcept;
 
   AttackerParams p_;
   LocalMap map_;
@@ -270,6 +286,8 @@ class Attacker {
   int32_t landmark_frames_ = 0;                  // the localiser's frame count then
   int32_t landmark_glances_ = 0;
   int64_t last_utime_ = 0;
+  bool predicting_ = false;  // a decision on the map and pose moved ahead (predict_pending)
+  Odometry predicted_;
   bool aim_point_ = false;  // aim_at()
   double aim_x_m_ = 0, aim_y_m_ = 0;
   HeadMode wanted_head_ = HeadMode::kScan;

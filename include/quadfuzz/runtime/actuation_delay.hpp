@@ -30,6 +30,12 @@ class ActuationDelay {
     return due;
   }
   int steps() const noexcept { return steps_; }
+  /// The command push() will return `i` pushes from now (0 .. steps() - 1): the decisions
+  /// still to execute, the next first.
+  gait::StepCommand due(int i) const noexcept {
+    QF_ASSERT(i >= 0 && i < steps_);
+    return queue_[static_cast<size_t>((head_ + i) % steps_)];
+  }
 
  private:
   int steps_;

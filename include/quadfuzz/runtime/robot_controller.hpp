@@ -47,6 +47,15 @@ struct RobotConfig {
   std::vector<std::string> validate() const;
 };
 
+/// The body's motion over the decisions still in `delay` (the next to execute first), each
+/// one gait cycle at the velocity the gait blends to from `commanded` (its commanded velocity
+/// now), in the body frame of now: what a decision taken now looks through
+/// (behaviors::AttackerInput::pending). The lockstep controller's and the learners' step
+/// model's, so both decide alike.
+behaviors::Odometry pending_motion(const gait::GaitParams& gp, const ActuationDelay& delay,
+                                   gait::BodyVelocity commanded,
+                                   const std::array<gait::Vec3, gait::kNumLegs>& homes) noexcept;
+
 struct RobotInput {
   int64_t utime = 0;
   std::optional<behaviors::VisionFrame> vision;     // a new exposure since the last tick
