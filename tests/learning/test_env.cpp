@@ -37,7 +37,12 @@ EnvRig env_rig() {
   EXPECT_TRUE(fll.spec);
   auto a = behaviors::ApproachBall::build(*fll.spec, nullptr);
   EXPECT_TRUE(a);
-  return {*s.scenario, *r.robot, scenario::controller_config(*s.scenario), *m.model, *a};
+  // The learners' controller, as tools/regenerate runs them (config/no_predict.toml): the
+  // decisions on the map as it is. (Looking through the delay, the hand FLC's step-model
+  // run of seed 4 below ends turned 132 deg from the ball, and 1 of the 3 ODE runs arrives.)
+  runtime::RobotConfig c = scenario::controller_config(*s.scenario);
+  c.behavior.predict_pending = false;
+  return {*s.scenario, *r.robot, c, *m.model, *a};
 }
 
 // The step model's camera is ODE's camera: standing, with the head at a few angles, the

@@ -39,9 +39,9 @@ Rig attacker() {
   auto f = fuzzy::read_fll_file(s.scenario->task.flc_path);
   auto a = behaviors::ApproachBall::build(*f.spec, nullptr);
   RobotConfig c = scenario::controller_config(*s.scenario);
-  // Seed 8's run: seed 1's (`make run`'s) did not score with the filter's range sigma of
-  // 2026-12-24 and the search's 4 s back-off (docs/reliability.md); the table is seed 8's.
-  s.scenario->world.seed = 8;
+  // Seed 1's run (`make run`'s; seed 8's from the filter's range sigma of 2026-12-24 until
+  // the attacker looked through the actuation delay: docs/reliability.md has both columns).
+  s.scenario->world.seed = 1;
   return {*s.scenario, *r.robot, c, *a};
 }
 
@@ -64,7 +64,7 @@ TEST(Faults, NoFaultsCountNothing) {
 }
 
 // Each frame fault on its own, at rates well above a real camera link's: the attacker
-// scores anyway (the steps docs/reliability.md lists: 102 without faults), upright, and
+// scores anyway (the steps docs/reliability.md lists: 129 without faults), upright, and
 // the counters saw them. (All four at once, it ran out of time: docs/reliability.md.)
 TEST(Faults, LostBurstyDoubledAndReorderedFramesAreSurvived) {
   struct Case {
