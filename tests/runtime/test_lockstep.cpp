@@ -245,8 +245,9 @@ TEST(Lockstep, AKidnapIsFoundSoonerByGlancingForABeacon) {
 // behind the ball as the target sees it, then the hand-crafted Dribble FLC walks the ball
 // into the target's 300 mm. It gets there with 2 of seeds 1-10 (2 and 8: 62 and 166 steps;
 // a baseline, not a working dribble: docs/behaviours.md §2); this is seed 8 (seeds 1, 6
-// and 8 until the attacker looked through the actuation delay, and seed 6 here). Without a Dribble FLC the FSM never
-// leaves ApproachBall, whose FLC stops at the ball: in the same steps no arrival.
+// and 8 until the attacker looked through the actuation delay, and seed 6 here). Without a
+// Dribble FLC the FSM never leaves ApproachBall, whose FLC stops at the ball: in the same
+// steps no arrival.
 TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   TaskRig t = task_rig("dribble.toml");
   t.scenario.world.seed = 8;
