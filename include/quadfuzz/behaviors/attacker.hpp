@@ -86,9 +86,10 @@ struct AttackerParams {
   // The actuation delay looked through (AttackerInput::pending): a decision is taken on the
   // map and the pose moved ahead by the motion of the commands still to execute before it
   // (the gait's velocities, times pending_gain: the trot makes about 0.8 of MF's), so a turn
-  // decided a step ago is not turned again. predict_flc: the approach FLC's inputs too; false: the
-  // FSM's transitions, AlignToGoal and the kick only. predict_pending false: decisions on the map
-  // as it is (the paper's; before 2026-12-24, latest: config/no_predict.toml).
+  // decided a step ago is not turned again. predict_flc: the FLC's inputs too (the approach's;
+  // Dribble's, Block's); false: the FSM's transitions, AlignToGoal and the kick only.
+  // predict_pending false: decisions on the map as it is (the paper's; before 2026-12-24, latest:
+  // config/no_predict.toml).
   bool predict_pending = true;
   bool predict_flc = true;
   double pending_gain = 0.8;
