@@ -131,4 +131,9 @@ BodyVelocity blend_toward(const GaitParams& p, const BodyVelocity& from,
   return {from.vx_m_s + f * dx, from.vy_m_s + f * dy, from.yaw_rad_s + f * dw};
 }
 
+BodyVelocity blend_toward_command(const GaitParams& p, const BodyVelocity& from, StepCommand c,
+                                  const std::array<Vec3, kNumLegs>& homes) noexcept {
+  return blend_toward(p, from, limit_velocity(p, command_velocity(p, c), homes));
+}
+
 }  // namespace quadfuzz::gait

@@ -239,7 +239,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
     in.decide = decide;
     in.odometry = behaviors::odometry_over(stance, dt);
     in.commanded = behaviors::odometry_over(velocity, dt);
-    if (decide && delay.steps() > 0)
+    if (decide && delay.steps() > 0 && ap.predict_pending)
       in.pending = runtime::pending_motion(gp, delay, velocity, homes_);
     if (utime >= camera.frame_utime(frames)) {
       const sim::Pose cam =
@@ -264,8 +264,7 @@ TrialResult StepEnv::run(const behaviors::ApproachBall& approach, const Start& s
       tick_turn = d.z() / tps;
       tick_move = chord_matrix(tick_turn) * straight / tps;
       before_blend = velocity;
-      velocity = gait::blend_toward(
-          gp, velocity, gait::limit_velocity(gp, gait::command_velocity(gp, executing), homes_));
+      velocity = gait::blend_toward_command(gp, velocity, executing, homes_);
     }
     // This tick's paws on the ground (the robot's next tick reads them).
     stance =

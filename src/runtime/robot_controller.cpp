@@ -66,8 +66,7 @@ behaviors::Odometry pending_motion(const gait::GaitParams& gp, const ActuationDe
                                    const std::array<gait::Vec3, gait::kNumLegs>& homes) noexcept {
   behaviors::Odometry ahead;
   for (int i = 0; i < delay.steps(); ++i) {
-    commanded = gait::blend_toward(
-        gp, commanded, gait::limit_velocity(gp, gait::command_velocity(gp, delay.due(i)), homes));
+    commanded = gait::blend_toward_command(gp, commanded, delay.due(i), homes);
     ahead = behaviors::followed_by(ahead, behaviors::odometry_over(commanded, gp.cycle_s()));
   }
   return ahead;
@@ -98,7 +97,7 @@ RobotOutput RobotController::step(const RobotInput& in) noexcept {
   ai.odometry = behaviors::odometry_over(velocity_, dt);
   ai.commanded = behaviors::odometry_over(commanded_, dt);
   ai.decide = tick_ >= static_cast<int64_t>(config_.settle_cycles) * cycle && tick_ % cycle == 0;
-  if (ai.decide && delay_.steps() > 0)
+  if (ai.decide && delay_.steps() > 0 && config_.behavior.predict_pending)
     ai.pending = pending_motion(config_.motion.gait, delay_, commanded_, motion_.walk().homes());
   const behaviors::AttackerOutput ao = attacker_.step(ai);
 

@@ -92,6 +92,12 @@ BodyVelocity limit_velocity(const GaitParams& p, const BodyVelocity& v,
 BodyVelocity blend_toward(const GaitParams& p, const BodyVelocity& from,
                           const BodyVelocity& to) noexcept;
 
+/// The commanded velocity a cycle on, as the walk engine blends it once a cycle: from `from`
+/// toward one-step command c's velocity, limited (the learners' step model and the
+/// controller's look through the actuation delay).
+BodyVelocity blend_toward_command(const GaitParams& p, const BodyVelocity& from, StepCommand c,
+                                  const std::array<Vec3, kNumLegs>& homes) noexcept;
+
 /// Paw stroke over one stance for a body velocity: the paw moves with -(v + w x r).
 Vec3 stroke_for(const BodyVelocity& v, const Vec3& home, double stance_s) noexcept;
 
