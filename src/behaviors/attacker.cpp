@@ -140,6 +140,7 @@ void Attacker::enter(State s, int64_t utime) noexcept {
   kick_steps_done_ = 0;
   approach_stands_ = far_stands_ = 0;
   kick_.begin();
+  align_.begin();
 }
 
 State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
@@ -352,7 +353,7 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         break;
       }
       case State::kAlignToGoal:
-        d = align_.decide(map_, flc_in, aim_known());
+        d = align_.decide(map_, flc_in, aim_known(), seconds(in.utime - entered_utime_));
         break;
       case State::kKick:
         // The attack aims at the map's goal, the pass at the team-mate by the pose.

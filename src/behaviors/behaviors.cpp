@@ -154,8 +154,26 @@ Decision ApproachBall::decide(const FlcInputs& inputs) noexcept {
   return d;
 }
 
-Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in,
-                             bool aim_known) const noexcept {
+Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in, bool aim_known,
+                             double t_s) noexcept {
+  if (p_.reverse_after_s > 0) {
+    // Blocked: alpha no further from where it was reverse_after_s ago than the progress.
+    if (!aim_known) {
+      tracking_ = false;  // alpha says nothing without an aim
+    } else if (!tracking_ || std::fabs(std::remainder(in.alpha_deg - anchor_alpha_deg_, 360.0)) >=
+                                 p_.reverse_progress_deg) {
+      tracking_ = true;
+      anchor_alpha_deg_ = in.alpha_deg;
+      anchor_t_s_ = t_s;
+    } else if (t_s - anchor_t_s_ >= p_.reverse_after_s) {
+      const StepCommand way = forced_ != StepCommand::kStop ? forced_
+                              : in.alpha_deg > 0            ? StepCommand::kSideRight
+                                                            : StepCommand::kSideLeft;
+      forced_ = gait::mirror(way);
+      anchor_t_s_ = t_s;
+      ++reversals_;
+    }
+  }
   Decision d{StepCommand::kStop, HeadMode::kTrackBall};
   if (std::fabs(in.theta_deg) > p_.face_ball_deg)
     d.command = turn_toward(map.ball().bearing_rad());
@@ -163,6 +181,8 @@ Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in,
     d.command = StepCommand::kMoveForward;
   else if (map.ball().distance_m() < p_.back_off_m)
     d.command = StepCommand::kBackward;
+  else if (forced_ != StepCommand::kStop)  // reversed: that way round
+    d.command = forced_;
   else  // goal left of the ball: circle clockwise (step right), and the other way round;
         // while the goal is unknown, circle clockwise to look for it
     d.command = !aim_known || in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;

@@ -883,6 +883,53 @@ TEST(LookForBall, ABallLostCloseIsBackedOffFromForBackOffSecondsThenTurnedTo) {
   EXPECT_EQ(c[8], StepCommand::kTurnLeft);
 }
 
+// Blocked (a goal post, a wall): alpha stays put however long the orbit side-steps, so after
+// reverse_after_s it circles the other way, and keeps that way through alpha's wrap at 180
+// deg; an orbit that turns alpha, or the paper's (0), never reverses; begin() starts afresh.
+TEST(AlignToGoal, AnOrbitBlockedForReverseAfterSecondsCirclesTheOtherWay) {
+  AlignToGoalParams p;
+  p.reverse_after_s = 3.0;
+  const LocalMap m = map_with_ball(0.38, 0.0);
+  FlcInputs in;
+  in.alpha_deg = 40;  // the goal left of the ball: clockwise, stepping right
+  AlignToGoal a(p);
+  a.begin();
+  double t = 0;
+  for (; t < 2.9; t += 0.4)
+    EXPECT_EQ(a.decide(m, in, true, t).command, StepCommand::kSideRight);
+  for (; t < 3.4; t += 0.4)
+    a.decide(m, in, true, t);
+  EXPECT_EQ(a.reversals(), 1);
+  EXPECT_EQ(a.decide(m, in, true, t).command, StepCommand::kSideLeft);
+  // Moving now, the long way round: through 180 deg to the other side, still stepping left.
+  for (const double alpha : {55.0, 80.0, 120.0, 170.0, -160.0, -120.0}) {
+    in.alpha_deg = alpha;
+    t += 1.0;
+    EXPECT_EQ(a.decide(m, in, true, t).command, StepCommand::kSideLeft) << alpha;
+  }
+  EXPECT_EQ(a.reversals(), 1);
+  // Blocked again: back to stepping right.
+  for (int s = 0; s < 10; ++s)
+    a.decide(m, in, true, t += 0.4);
+  EXPECT_EQ(a.reversals(), 2);
+  EXPECT_EQ(a.decide(m, in, true, t).command, StepCommand::kSideRight);
+  // A new orbit: alpha's side again (alpha < 0: counter-clockwise, stepping left).
+  a.begin();
+  EXPECT_EQ(a.decide(m, in, true, 0).command, StepCommand::kSideLeft);
+  // Alpha turning 12 deg every 2 s: never blocked.
+  AlignToGoal moving(p);
+  in.alpha_deg = 150;
+  for (t = 0; t < 20; t += 2, in.alpha_deg -= 12)
+    EXPECT_EQ(moving.decide(m, in, true, t).command, StepCommand::kSideRight) << t;
+  EXPECT_EQ(moving.reversals(), 0);
+  // The paper's orbit (reverse_after_s = 0): stepping right however long.
+  AlignToGoal paper{AlignToGoalParams{}};
+  in.alpha_deg = 40;
+  for (t = 0; t < 20; t += 0.4)
+    EXPECT_EQ(paper.decide(m, in, true, t).command, StepCommand::kSideRight) << t;
+  EXPECT_EQ(paper.reversals(), 0);
+}
+
 TEST(Kick, ThePawKickStandsThenKicksWithThePawInFrontOfTheBallThenWaits) {
   KickParams p;
   p.paw = true;

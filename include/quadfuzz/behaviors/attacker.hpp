@@ -205,6 +205,8 @@ class Attacker {
   int32_t num_transitions() const noexcept { return num_transitions_; }
   /// Decisions ApproachBall turned to a ball far away where its FLC stood (far_stand_turn_steps).
   int32_t far_stand_turns() const noexcept { return far_stand_turns_; }
+  /// AlignToGoal's orbits turned the other way for being blocked (its reverse_after_s).
+  int32_t align_reversals() const noexcept { return align_.reversals(); }
   /// Landmark glances begun since start.
   int32_t landmark_glances() const noexcept { return landmark_glances_; }
   Transition recent_transition(int i) const noexcept;

@@ -108,23 +108,41 @@ class ApproachBall {
 };
 
 /// AlignToGoal: orbit the ball -- side steps away from the goal's side, turning to keep the
-/// ball ahead and stepping in when it drifts away -- until ball and goal line up.
+/// ball ahead and stepping in when it drifts away -- until ball and goal line up. With
+/// reverse_after_s > 0, an orbit that does not turn alpha (the aim's direction relative to the
+/// ball's, which a turn on the spot leaves alone) by reverse_progress_deg for that long is
+/// blocked -- by a goal post, a wall, a robot -- and circles the other way, that way until
+/// the state is left or it is blocked again.
 struct AlignToGoalParams {
-  double face_ball_deg = 20;  // turn to the ball first when it is further off than this
-  double close_in_m = 0.45;   // walk in when the ball is further than this
-  double back_off_m = 0.30;   // step back when it is closer than this (out of sight below)
+  double face_ball_deg = 20;         // turn to the ball first when it is further off than this
+  double close_in_m = 0.45;          // walk in when the ball is further than this
+  double back_off_m = 0.30;          // step back when it is closer than this (out of sight below)
+  double reverse_after_s = 0;        // blocked this long: circle the other way (0: never)
+  double reverse_progress_deg = 10;  // ... blocked: alpha moved less than this
   friend bool operator==(const AlignToGoalParams&, const AlignToGoalParams&) = default;
 };
 class AlignToGoal {
  public:
   using Params = AlignToGoalParams;
   explicit AlignToGoal(const Params& p = {}) noexcept : p_(p) {}
+  /// A new orbit (the FSM enters the state): the way round from alpha's side again.
+  void begin() noexcept {
+    forced_ = gait::StepCommand::kStop;
+    tracking_ = false;
+  }
   /// Aligning ball and the aim (the attack's: the map's goal; the pass's: the team-mate): `in`
-  /// with its alpha (the aim's direction relative to the ball's), known or not.
-  Decision decide(const LocalMap& map, const FlcInputs& in, bool aim_known) const noexcept;
+  /// with its alpha (the aim's direction relative to the ball's), known or not; `t_s` the
+  /// time since begin().
+  Decision decide(const LocalMap& map, const FlcInputs& in, bool aim_known, double t_s) noexcept;
+  /// Orbits turned the other way for being blocked, since construction.
+  int32_t reversals() const noexcept { return reversals_; }
 
  private:
   Params p_;
+  gait::StepCommand forced_ = gait::StepCommand::kStop;  // the way round once reversed
+  bool tracking_ = false;                                // anchor_* hold alpha and its time
+  double anchor_alpha_deg_ = 0, anchor_t_s_ = 0;
+  int32_t reversals_ = 0;
 };
 
 /// Block (the goalie's save): the Block FLC's three inputs, from the map's ball and its
