@@ -120,11 +120,15 @@ void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
     px = c * x + s * y;
     py = -s * x + c * y;
   };
+  const bool pushable = p_.push_x_m > 0 && ball_.known && !ball_in_view_ &&
+                        ball_.x_m >= p_.push_x_m && std::fabs(ball_.y_m) < p_.push_half_width_m;
   for (Landmark* l : {&ball_, &goal_}) {
     if (!l->known) continue;
     carry(l->x_m, l->y_m);
     l->age_s += dt_s;
   }
+  if (pushable && ball_.x_m < p_.push_x_m && std::fabs(ball_.y_m) < p_.push_half_width_m)
+    ball_.x_m = p_.push_x_m;  // walked into: pushed ahead of the chest
   for (Obstacle& ob : obstacles_) {
     if (!ob.known) continue;
     carry(ob.x_m, ob.y_m);

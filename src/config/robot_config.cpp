@@ -158,7 +158,9 @@ Schema robot_schema(runtime::RobotConfig& c) {
                         .number("velocity_min_span_s", m.velocity_min_span_s, 0.01, 10, "s")
                         .choice("odometry", m.odometry,
                                 {{"commanded", behaviors::MapOdometry::kCommanded},
-                                 {"stance", behaviors::MapOdometry::kStance}}))
+                                 {"stance", behaviors::MapOdometry::kStance}})
+                        .number("push_x_m", m.push_x_m, 0, 1, "m")
+                        .number("push_half_width_m", m.push_half_width_m, 0, 1, "m"))
       .table("head_geometry", Schema()
                                   .number("neck_x_m", g.neck_x_m, -1, 1, "m")
                                   .number("neck_z_m", g.neck_z_m, -1, 1, "m")

@@ -206,6 +206,36 @@ TEST(LocalMap, OdometryCarriesTheMapAlong) {
   EXPECT_NEAR(m.ball().y_m, -0.8, 1e-12);
 }
 
+// Walking into an unseen ball pushes it: with push_x_m the odometry carries it no nearer than
+// the chest's front (within the lane of push_half_width_m); beside the lane, in view (the
+// camera decides), or with push_x_m = 0 (the earlier map) it is carried through.
+TEST(LocalMap, AnUnseenBallWalkedIntoIsPushedAheadOfTheChest) {
+  auto after_walk = [](double push_x_m, double ball_y, bool in_view) {
+    LocalMapParams p;
+    p.push_x_m = push_x_m;
+    LocalMap m(p);
+    VisionFrame v = test::see(p, point_head({0, -0.6}, 0), {0.3, ball_y, -0.07});
+    v.frame = 1;
+    m.observe(v);
+    if (!in_view) {
+      v.ball_seen = false;
+      v.frame = 2;
+      m.observe(v);
+    }
+    EXPECT_EQ(m.ball_in_view(), in_view);
+    for (int s = 0; s < 4; ++s)
+      m.propagate({0.05, 0, 0}, 0.1);         // 0.2 m forward
+    EXPECT_NEAR(m.ball().age_s, 0.4, 1e-12);  // pushed or not, unseen since
+    return Eigen::Vector2d(m.ball().x_m, m.ball().y_m);
+  };
+  const Eigen::Vector2d pushed = after_walk(0.15, 0.02, false);
+  EXPECT_NEAR(pushed.x(), 0.15, 1e-12);
+  EXPECT_NEAR(pushed.y(), 0.02, 1e-9);
+  EXPECT_NEAR(after_walk(0.0, 0.02, false).x(), 0.1, 1e-9);   // off: through the chest
+  EXPECT_NEAR(after_walk(0.15, 0.02, true).x(), 0.1, 1e-9);   // in view: the camera's
+  EXPECT_NEAR(after_walk(0.15, 0.15, false).x(), 0.1, 1e-9);  // beside the lane: passed
+}
+
 TEST(LocalMap, ForgetsAfterItsTimeAndRejectsBadFrames) {
   LocalMapParams p;
   p.ball_forget_s = 1.0;
