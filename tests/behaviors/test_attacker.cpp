@@ -923,7 +923,9 @@ TEST(AlignToGoal, AnOrbitBlockedForReverseAfterSecondsCirclesTheOtherWay) {
     EXPECT_EQ(moving.decide(m, in, true, t).command, StepCommand::kSideRight) << t;
   EXPECT_EQ(moving.reversals(), 0);
   // The paper's orbit (reverse_after_s = 0): stepping right however long.
-  AlignToGoal paper{AlignToGoalParams{}};
+  AlignToGoalParams papers;
+  papers.reverse_after_s = 0;
+  AlignToGoal paper(papers);
   in.alpha_deg = 40;
   for (t = 0; t < 20; t += 0.4)
     EXPECT_EQ(paper.decide(m, in, true, t).command, StepCommand::kSideRight) << t;

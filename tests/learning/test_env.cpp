@@ -37,11 +37,14 @@ EnvRig env_rig() {
   EXPECT_TRUE(fll.spec);
   auto a = behaviors::ApproachBall::build(*fll.spec, nullptr);
   EXPECT_TRUE(a);
-  // The learners' controller, as tools/regenerate runs them (config/no_predict.toml): the
-  // decisions on the map as it is. (Looking through the delay, the hand FLC's step-model
-  // run of seed 4 below ends turned 132 deg from the ball, and 1 of the 3 ODE runs arrives.)
+  // The learners' controller, as tools/regenerate runs them (config/as_learned.toml): the
+  // decisions on the map as it is, an unseen ball carried through the chest, the paper's
+  // orbit. (Looking through the delay, the hand FLC's step-model run of seed 4 below ends
+  // turned 132 deg from the ball, and 1 of the 3 ODE runs arrives.)
   runtime::RobotConfig c = scenario::controller_config(*s.scenario);
   c.behavior.predict_pending = false;
+  c.behavior.map.push_x_m = 0;
+  c.behavior.align.reverse_after_s = 0;
   return {*s.scenario, *r.robot, c, *m.model, *a};
 }
 

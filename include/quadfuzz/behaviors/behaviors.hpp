@@ -117,7 +117,7 @@ struct AlignToGoalParams {
   double face_ball_deg = 20;         // turn to the ball first when it is further off than this
   double close_in_m = 0.45;          // walk in when the ball is further than this
   double back_off_m = 0.30;          // step back when it is closer than this (out of sight below)
-  double reverse_after_s = 0;        // blocked this long: circle the other way (0: never)
+  double reverse_after_s = 6;        // blocked this long: circle the other way (0: never)
   double reverse_progress_deg = 10;  // ... blocked: alpha moved less than this
   friend bool operator==(const AlignToGoalParams&, const AlignToGoalParams&) = default;
 };

@@ -36,7 +36,7 @@ struct LocalMapParams {
   // The ball cannot pass through the robot: an unseen ball in front that the odometry carries
   // behind push_x_m (the chest's front plus the ball's radius), within push_half_width_m of
   // the axis, is being pushed and stays at push_x_m (0: off, carried through).
-  double push_x_m = 0;
+  double push_x_m = 0.15;
   double push_half_width_m = 0.1;
   HeadGeometry head;
   // The other robots seen (a match; obstacles()): placed from their apparent width (the
