@@ -156,6 +156,12 @@ Decision ApproachBall::decide(const FlcInputs& inputs) noexcept {
 
 Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in, bool aim_known,
                              double t_s) noexcept {
+  // The way round: the goal left of the ball, circle clockwise (step right), and the other
+  // way round; while the goal is unknown, clockwise to look for it; once reversed, that way.
+  auto way_round = [&] {
+    if (forced_ != StepCommand::kStop) return forced_;
+    return !aim_known || in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;
+  };
   if (p_.reverse_after_s > 0) {
     // Blocked: alpha no further from where it was reverse_after_s ago than the progress.
     if (!aim_known) {
@@ -166,10 +172,7 @@ Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in, bool aim_
       anchor_alpha_deg_ = in.alpha_deg;
       anchor_t_s_ = t_s;
     } else if (t_s - anchor_t_s_ >= p_.reverse_after_s) {
-      const StepCommand way = forced_ != StepCommand::kStop ? forced_
-                              : in.alpha_deg > 0            ? StepCommand::kSideRight
-                                                            : StepCommand::kSideLeft;
-      forced_ = gait::mirror(way);
+      forced_ = gait::mirror(way_round());
       anchor_t_s_ = t_s;
       ++reversals_;
     }
@@ -181,11 +184,8 @@ Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in, bool aim_
     d.command = StepCommand::kMoveForward;
   else if (map.ball().distance_m() < p_.back_off_m)
     d.command = StepCommand::kBackward;
-  else if (forced_ != StepCommand::kStop)  // reversed: that way round
-    d.command = forced_;
-  else  // goal left of the ball: circle clockwise (step right), and the other way round;
-        // while the goal is unknown, circle clockwise to look for it
-    d.command = !aim_known || in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;
+  else
+    d.command = way_round();
   return d;
 }
 
