@@ -60,6 +60,23 @@ bool Attacker::in_corner() const noexcept {
          std::fabs(by) > p_.map.goal_width_m / 2;
 }
 
+StepCommand Attacker::orbit_way(const localisation::PoseEstimate& pose) const noexcept {
+  const Landmark& ball = map_.ball();
+  if (!(p_.orbit_off_line_m > 0) || !aims_at_point() || !ball.known) return StepCommand::kStop;
+  double bx = 0, by = 0;
+  localisation::to_field(pose, ball.x_m, ball.y_m, bx, by);
+  if (p_.localiser.field.length_m / 2 - bx > p_.orbit_off_line_m) return StepCommand::kStop;
+  // Angles about the ball, counter-clockwise: where the robot stands, where the orbit ends
+  // (behind the ball from the aim) and the goal line's side (+x). A side step right, facing
+  // the ball, circles counter-clockwise.
+  auto ccw = [](double from, double to) {
+    return std::fmod(std::fmod(to - from, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
+  };
+  const double robot = std::atan2(pose.y_m - by, pose.x_m - bx);
+  const double end = std::atan2(by - aim_y_m(), bx - aim_x_m());
+  return ccw(robot, 0.0) < ccw(robot, end) ? StepCommand::kSideLeft : StepCommand::kSideRight;
+}
+
 bool Attacker::shoots_here() const noexcept {
   const Landmark& ball = map_.ball();
   if (!(p_.shoot_within_m > 0) || p_.task != Task::kAttack || aim_point_ || !ball.known)
@@ -353,7 +370,8 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
         break;
       }
       case State::kAlignToGoal:
-        d = align_.decide(map_, flc_in, aim_known(), seconds(in.utime - entered_utime_));
+        d = align_.decide(map_, flc_in, aim_known(), seconds(in.utime - entered_utime_),
+                          orbit_way(pose));
         break;
       case State::kKick:
         // The attack aims at the map's goal, the pass at the team-mate by the pose.

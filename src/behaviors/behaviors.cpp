@@ -154,12 +154,14 @@ Decision ApproachBall::decide(const FlcInputs& inputs) noexcept {
   return d;
 }
 
-Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in, bool aim_known,
-                             double t_s) noexcept {
+Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in, bool aim_known, double t_s,
+                             StepCommand way) noexcept {
   // The way round: the goal left of the ball, circle clockwise (step right), and the other
-  // way round; while the goal is unknown, clockwise to look for it; once reversed, that way.
+  // way round; while the goal is unknown, clockwise to look for it; the caller's way where it
+  // gives one; once reversed, that way.
   auto way_round = [&] {
     if (forced_ != StepCommand::kStop) return forced_;
+    if (way == StepCommand::kSideLeft || way == StepCommand::kSideRight) return way;
     return !aim_known || in.alpha_deg > 0 ? StepCommand::kSideRight : StepCommand::kSideLeft;
   };
   if (p_.reverse_after_s > 0) {

@@ -80,6 +80,7 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .number("corner_depth_m", a.corner_depth_m, 0, 3, "m")
                  .number("shoot_within_m", a.shoot_within_m, 0, 20, "m")
                  .number("corner_back_m", a.corner_back_m, 0, 3, "m")
+                 .number("orbit_off_line_m", a.orbit_off_line_m, 0, 3, "m")
                  .boolean("predict_pending", a.predict_pending)
                  .boolean("predict_flc", a.predict_flc)
                  .number("pending_gain", a.pending_gain, 0, 2)

@@ -393,6 +393,32 @@ TEST(Attacker, ShootingByThePoseABallBesideTheGoalNearItsLineIsPlayedBackToTheFr
   EXPECT_NEAR(alpha(0.3, 0.3), -32.0, 6);   // before the goal's mouth: the goal
 }
 
+// Aiming by the pose with orbit_off_line_m, a ball that near the opponent goal line is orbited
+// the way round that keeps the robot off the line: the ball 0.38 m before the line and 0.5 m
+// left of the goal's axis, the robot on its goal-line side 20 deg right of +x from it, facing
+// it. The goal's centre is 120 deg left of the ball (step right, the short way, through the
+// line's side); with the rule it steps left, the long way round on the pitch. 1.5 m before
+// the line (the ball 1 m left of the axis, the goal 160 deg left of it) the rule leaves
+// alpha's side.
+TEST(Attacker, NearTheGoalLineTheOrbitGoesRoundTheBallOnThePitchsSide) {
+  auto command = [](double off_line_m, double ball_x, double ball_y) {
+    AttackerParams p;
+    p.orbit_off_line_m = off_line_m;
+    Rig r(p);
+    const double side = -20 * M_PI / 180, d = kNearBall.x();
+    r.attacker.restart(ball_x + d * std::cos(side), ball_y + d * std::sin(side), side + M_PI, 0);
+    AttackerOutput o;
+    for (int s = 0; s < 3; ++s)
+      o = r.step(kNearBall, kGoalLeft);
+    EXPECT_EQ(r.attacker.state(), State::kAlignToGoal);
+    EXPECT_GT(r.attacker.record().flc.alpha_deg, 100);
+    return o.command;
+  };
+  EXPECT_EQ(command(0, 2.32, 0.5), StepCommand::kSideRight);   // off: alpha's side
+  EXPECT_EQ(command(0.5, 2.32, 0.5), StepCommand::kSideLeft);  // not between ball and line
+  EXPECT_EQ(command(0.5, 1.2, 1.0), StepCommand::kSideRight);  // far from the line
+}
+
 // With aim_margin_m the kick waits until the ball's path from it to the goal passes within
 // the goal's opening less the margin: the goal 10 deg off the ball's line is inside 25 deg
 // (aligned_deg) but, 2.7 m from the ball, outside the 6.4 deg of a 0.8 m goal less 0.1 m a

@@ -78,6 +78,12 @@ struct AttackerParams {
   // 0: off (before 2026-12-24).
   double corner_depth_m = 0.3;
   double corner_back_m = 0.6;
+  // Aiming by the pose, AlignToGoal orbits a ball within orbit_off_line_m of the opponent
+  // goal line (where the pose puts it) the way round that does not pass between the ball and
+  // that line: past the line stand the goal's posts and net, and a robot that circled into
+  // the goal's mouth stood against a post orbiting (docs/behaviours.md §1). 0: off, the way
+  // round from alpha's side (the paper's; before 2026-12-25, later).
+  double orbit_off_line_m = 0.5;
   // > 0: the attack shoots (the paw kick, when the robot file's kick has it) only where the
   // pose puts the ball within this of the opponent goal's centre, and dribbles elsewhere:
   // the Kick state's walk kick (the paper's fast walk into the ball) walks it on toward the
@@ -251,6 +257,9 @@ class Attacker {
   /// Shooting by the pose: the ball, where the pose puts it, beside the opponent goal within
   /// corner_depth_m of its line (corner_depth_m > 0).
   bool in_corner() const noexcept;
+  /// AlignToGoal's way round near the opponent goal line (orbit_off_line_m): SIDE_LEFT or
+  /// SIDE_RIGHT, or STOP where alpha's side decides.
+  gait::StepCommand orbit_way(const localisation::PoseEstimate& pose) const noexcept;
   /// Whether the Kick state may shoot (shoot_within_m): not a dribble.
   bool shoots_here() const noexcept;
   bool landmark_glance(HeadMode wanted, int64_t utime) noexcept;

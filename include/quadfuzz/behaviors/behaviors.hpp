@@ -132,8 +132,11 @@ class AlignToGoal {
   }
   /// Aligning ball and the aim (the attack's: the map's goal; the pass's: the team-mate): `in`
   /// with its alpha (the aim's direction relative to the ball's), known or not; `t_s` the
-  /// time since begin().
-  Decision decide(const LocalMap& map, const FlcInputs& in, bool aim_known, double t_s) noexcept;
+  /// time since begin(). `way`: SIDE_LEFT or SIDE_RIGHT to circle that way round instead of
+  /// from alpha's side (the attacker's rule near the goal line); a blocked orbit's reversal
+  /// still comes first.
+  Decision decide(const LocalMap& map, const FlcInputs& in, bool aim_known, double t_s,
+                  gait::StepCommand way = gait::StepCommand::kStop) noexcept;
   /// Orbits turned the other way for being blocked, since construction.
   int32_t reversals() const noexcept { return reversals_; }
 
