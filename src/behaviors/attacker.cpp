@@ -364,7 +364,10 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
                                (!res.ok() || d.command == StepCommand::kStop);
         far_stands_ = far_stand ? far_stands_ + 1 : 0;
         if (p_.far_stand_turn_steps > 0 && far_stands_ >= p_.far_stand_turn_steps) {
-          d.command = r.flc.theta_deg >= 0 ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
+          if (p_.far_stand_walk_deg > 0 && std::fabs(r.flc.theta_deg) <= p_.far_stand_walk_deg)
+            d.command = StepCommand::kMoveForward;  // ahead: walk at it
+          else
+            d.command = r.flc.theta_deg >= 0 ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
           ++far_stand_turns_;
         }
         break;

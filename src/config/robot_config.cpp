@@ -76,6 +76,7 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .integer("kick_steps", a.kick_steps, 1, 100)
                  .integer("stand_hand_over_steps", a.stand_hand_over_steps, 0, 1000)
                  .integer("far_stand_turn_steps", a.far_stand_turn_steps, 0, 1000)
+                 .number("far_stand_walk_deg", a.far_stand_walk_deg, 0, 180, "deg")
                  .boolean("shoot_by_pose", a.shoot_by_pose)
                  .number("corner_depth_m", a.corner_depth_m, 0, 3, "m")
                  .number("shoot_within_m", a.shoot_within_m, 0, 20, "m")

@@ -546,6 +546,30 @@ TEST(Attacker, AnApproachThatStandsFarFromTheBallTurnsToIt) {
   }
 }
 
+// The goal straight behind the robot as it faces a ball 1 m ahead (alpha -170 deg, the pose
+// turned 170 deg from the goal): the learned FLC's alpha sets end at -163 deg, no rule fires.
+// With far_stand_walk_deg the stand is answered by walking at the ball ahead; with 0, by a
+// turn (theta's sign), which on the pitch swung the robot about the ball step after step.
+TEST(Attacker, AnApproachThatStandsFarFromABallAheadWalksAtIt) {
+  const ApproachBall learned = shipped_flc(QF_SOURCE_DIR "/config/approach_learned.fll");
+  for (const double walk_deg : {20.0, 0.0}) {
+    SCOPED_TRACE(testing::Message() << "walk within " << walk_deg);
+    AttackerParams p;
+    p.far_stand_walk_deg = walk_deg;
+    Rig r(p, learned);
+    r.attacker.restart(0, 0, 170 * M_PI / 180, 0);
+    const Eigen::Vector3d ball(1.0, 0.0, -0.07);
+    StepCommand last = StepCommand::kStop;
+    for (int s = 0; s < 5; ++s)
+      last = r.step(ball).command;
+    ASSERT_EQ(r.attacker.state(), State::kApproachBall);
+    EXPECT_LT(r.attacker.record().flc.alpha_deg, -163);
+    EXPECT_FALSE(r.attacker.record().rule_fired);
+    EXPECT_GT(r.attacker.far_stand_turns(), 0);
+    EXPECT_EQ(last, walk_deg > 0 ? StepCommand::kMoveForward : StepCommand::kTurnLeft);
+  }
+}
+
 TEST(Attacker, ApproachTaskEndsWhenTheFlcStopsAtTheBall) {
   AttackerParams p;
   p.task = Task::kApproach;

@@ -68,6 +68,12 @@ struct AttackerParams {
   // head's pan does: a ball about 90 deg to the side fires no rule. 0: never (the earlier
   // form; seen in matches standing 10-14 s, 1.1-1.8 m from a ball at its side).
   int far_stand_turn_steps = 2;
+  // ... but with the ball within far_stand_walk_deg of straight ahead it walks at it (MF)
+  // instead: the learned FLC's alpha sets leave a gap (no rule for alpha below -163 deg, the
+  // goal straight behind the robot as it faces the ball), and turning by theta's sign there,
+  // each turn answered a step late, swung the robot +-35 deg about the ball for hundreds of
+  // steps (docs/behaviours.md §1). 0: always turn (before 2026-12-25, later).
+  double far_stand_walk_deg = 20;
   // The attack aims at the opponent goal's centre by the pose (Shoot by the pose: the
   // approach's alpha, AlignToGoal's and the kick's aim, as aim_at() does), not at the goal the
   // map remembers. false: the map's goal (the paper's).
