@@ -156,9 +156,9 @@ Decision ApproachBall::decide(const FlcInputs& inputs) noexcept {
 
 Decision AlignToGoal::decide(const LocalMap& map, const FlcInputs& in, bool aim_known, double t_s,
                              StepCommand way) noexcept {
-  // The way round: the goal left of the ball, circle clockwise (step right), and the other
-  // way round; while the goal is unknown, clockwise to look for it; the caller's way where it
-  // gives one; once reversed, that way.
+  // The way round: the goal left of the ball, step right (counter-clockwise about the ball, seen
+  // from above), and the other way round; while the goal is unknown, that way to look for it; the
+  // caller's way where it gives one; once reversed, that way.
   auto way_round = [&] {
     if (forced_ != StepCommand::kStop) return forced_;
     if (way == StepCommand::kSideLeft || way == StepCommand::kSideRight) return way;

@@ -319,7 +319,7 @@ TEST(Attacker, NearTheBallWithTheGoalOffToOneSideItOrbits) {
   const AttackerOutput o = r.step(kNearBall, kGoalLeft);
   EXPECT_EQ(r.attacker.state(), State::kAlignToGoal);
   EXPECT_GT(r.attacker.record().flc.alpha_deg, r.params.aligned_deg);
-  // The goal left of the ball: circle clockwise around it, stepping right.
+  // The goal left of the ball: step right, counter-clockwise about it seen from above.
   EXPECT_EQ(o.command, StepCommand::kSideRight);
   // Once ball and goal line up (the map needs a few exposures to move the goal): kick.
   for (int s = 0; s < 4 && r.attacker.state() != State::kKick; ++s)
@@ -941,7 +941,7 @@ TEST(AlignToGoal, AnOrbitBlockedForReverseAfterSecondsCirclesTheOtherWay) {
   p.reverse_after_s = 3.0;
   const LocalMap m = map_with_ball(0.38, 0.0);
   FlcInputs in;
-  in.alpha_deg = 40;  // the goal left of the ball: clockwise, stepping right
+  in.alpha_deg = 40;  // the goal left of the ball: stepping right, counter-clockwise
   AlignToGoal a(p);
   a.begin();
   double t = 0;
@@ -963,7 +963,7 @@ TEST(AlignToGoal, AnOrbitBlockedForReverseAfterSecondsCirclesTheOtherWay) {
     a.decide(m, in, true, t += 0.4);
   EXPECT_EQ(a.reversals(), 2);
   EXPECT_EQ(a.decide(m, in, true, t).command, StepCommand::kSideRight);
-  // A new orbit: alpha's side again (alpha < 0: counter-clockwise, stepping left).
+  // A new orbit: alpha's side again (alpha < 0: stepping left, clockwise).
   a.begin();
   EXPECT_EQ(a.decide(m, in, true, 0).command, StepCommand::kSideLeft);
   // Alpha turning 12 deg every 2 s: never blocked.
