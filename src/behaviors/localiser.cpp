@@ -43,7 +43,9 @@ void Localiser::move(const Odometry& o) noexcept {
   if (!p_.enabled || !std::isfinite(o.dx_m) || !std::isfinite(o.dy_m) ||
       !std::isfinite(o.dtheta_rad))
     return;
-  pending_ = followed_by(pending_, o);
+  Odometry body = o;
+  body.dtheta_rad += p_.turn_per_sideways_rad_m * o.dy_m;
+  pending_ = followed_by(pending_, body);
 }
 
 void Localiser::reset_to(double x_m, double y_m, double heading_rad, double sigma_m,

@@ -62,6 +62,8 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .integer("line_after_fits", a.localiser.filter.line_after_fits, 0, 100000)
                  .custom("line_gate_m", unit_float(a.localiser.filter.line_gate_m, 0, 100))
                  .number("max_line_range_m", a.localiser.max_line_range_m, 0, 10, "m")
+                 .number("turn_per_sideways_rad_m", a.localiser.turn_per_sideways_rad_m, -10, 10,
+                         "rad/m")
                  .integer("seed", a.localiser.filter.seed, 0, INT64_MAX))
       .table("attacker",
              Schema()
@@ -82,6 +84,7 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .number("shoot_within_m", a.shoot_within_m, 0, 20, "m")
                  .number("corner_back_m", a.corner_back_m, 0, 3, "m")
                  .number("orbit_off_line_m", a.orbit_off_line_m, 0, 3, "m")
+                 .boolean("kick_leaves_corner", a.kick_leaves_corner)
                  .boolean("predict_pending", a.predict_pending)
                  .boolean("predict_flc", a.predict_flc)
                  .number("pending_gain", a.pending_gain, 0, 2)

@@ -419,6 +419,30 @@ TEST(Attacker, NearTheGoalLineTheOrbitGoesRoundTheBallOnThePitchsSide) {
   EXPECT_EQ(command(0.5, 1.2, 1.0), StepCommand::kSideRight);  // far from the line
 }
 
+// kick_leaves_corner: a walk kick begun at a ball before the goal (lined up, the pose 0.65 m
+// before the line) ends once the ball is beside the goal near its line (0.45 m left, 0.25 m
+// from the line: the corner, whose aim is the goal's front, 45 deg off the kick); off, the
+// kick runs on its steps.
+TEST(Attacker, AWalkKickEndsWhenTheBallIsInTheCornerIfKickLeavesCorner) {
+  for (const bool leave : {true, false}) {
+    SCOPED_TRACE(testing::Message() << "kick_leaves_corner " << leave);
+    AttackerParams p;
+    p.kick_leaves_corner = leave;
+    Rig r(p);
+    r.attacker.restart(2.05, 0, 0, 0);
+    for (int s = 0; s < 4 && r.attacker.state() != State::kKick; ++s)
+      r.step(kNearBall, kGoalLeft);
+    ASSERT_EQ(r.attacker.state(), State::kKick);
+    const Eigen::Vector3d corner(0.40, 0.45, -0.07);
+    for (int s = 0; s < 3; ++s)
+      r.step(corner, kGoalLeft);
+    if (leave)
+      EXPECT_NE(r.attacker.state(), State::kKick);
+    else
+      EXPECT_EQ(r.attacker.state(), State::kKick);
+  }
+}
+
 // With aim_margin_m the kick waits until the ball's path from it to the goal passes within
 // the goal's opening less the margin: the goal 10 deg off the ball's line is inside 25 deg
 // (aligned_deg) but, 2.7 m from the ball, outside the 6.4 deg of a 0.8 m goal less 0.1 m a

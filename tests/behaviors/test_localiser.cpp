@@ -119,6 +119,22 @@ TEST(Localiser, ThePoseFollowsEveryFrameAndReset) {
   EXPECT_NE(loc.pose().x_m, loc.filter().estimate().x_m);
 }
 
+// A side step turns the body where the paws' odometry says it does not
+// (turn_per_sideways_rad_m): 0.1 m stepped right is 0.072 rad turned left with the shipped
+// -0.72 rad per m; with 0 the odometry is taken as it is.
+TEST(Localiser, ASideStepTurnsThePoseByTurnPerSideways) {
+  for (const double k : {-0.72, 0.0}) {
+    LocaliserParams p;
+    p.turn_per_sideways_rad_m = k;
+    Localiser loc(p, HeadGeometry{}, kFocal);
+    loc.reset_to(0, 0, 0, 1e-4, 1e-4);
+    const double before = loc.pose().heading_rad;
+    loc.move({0, -0.1, 0});
+    EXPECT_NEAR(loc.pose().heading_rad - before, k * -0.1, 1e-4) << "k " << k;
+    EXPECT_NEAR(loc.pose().y_m, -0.1, 1e-3);
+  }
+}
+
 // A line point is put back on the ground where it lies: the head turned until the camera's
 // axis meets a ground point (the chain moves the camera as it turns), that axis's
 // direction is projected through the chain and the stance.

@@ -47,6 +47,7 @@ EnvRig env_rig() {
   c.behavior.align.reverse_after_s = 0;
   c.behavior.orbit_off_line_m = 0;
   c.behavior.far_stand_walk_deg = 0;
+  c.behavior.localiser.turn_per_sideways_rad_m = 0;
   return {*s.scenario, *r.robot, c, *m.model, *a};
 }
 

@@ -90,6 +90,12 @@ struct AttackerParams {
   // the goal's mouth stood against a post orbiting (docs/behaviours.md §1). 0: off, the way
   // round from alpha's side (the paper's; before 2026-12-25, later).
   double orbit_off_line_m = 0.5;
+  // The walk kick (the Kick state's MF into the ball, steering to keep it centred) ends when
+  // the ball, where the pose puts it, is in the corner (corner_depth_m, beside the goal near
+  // its line) and the kick is not lined up with the goal's front it is then aimed at: chasing
+  // it there walks the robot into a post or pushes the ball out over the line; AlignToGoal
+  // then plays it back to the front. false: the kick runs its steps.
+  bool kick_leaves_corner = false;
   // > 0: the attack shoots (the paw kick, when the robot file's kick has it) only where the
   // pose puts the ball within this of the opponent goal's centre, and dribbles elsewhere:
   // the Kick state's walk kick (the paper's fast walk into the ball) walks it on toward the

@@ -32,6 +32,11 @@ struct LocaliserParams {
   bool lines = true;
   double body_height_m = 0.115, body_tilt_rad = 0;
   double max_line_range_m = 1.5;
+  // A side step turns the body, which the paws' odometry does not see: the filter's motion
+  // takes dtheta + turn_per_sideways_rad_m x dy (the body's turn from sideways motion in
+  // `quadfuzz identify --json`'s stance scale matrix: -0.72 rad per m; docs/localisation.md,
+  // "The odometry"). 0: the odometry as it is (before 2026-12-25, latest).
+  double turn_per_sideways_rad_m = -0.72;
   friend bool operator==(const LocaliserParams&, const LocaliserParams&) = default;
 };
 
