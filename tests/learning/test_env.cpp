@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "quadfuzz/config/robot_config.hpp"
 #include "quadfuzz/fuzzy/fll.hpp"
 #include "quadfuzz/learning/env.hpp"
 #include "quadfuzz/learning/structure.hpp"
@@ -37,17 +38,14 @@ EnvRig env_rig() {
   EXPECT_TRUE(fll.spec);
   auto a = behaviors::ApproachBall::build(*fll.spec, nullptr);
   EXPECT_TRUE(a);
-  // The learners' controller, as tools/regenerate runs them (config/as_learned.toml): the
-  // decisions on the map as it is, an unseen ball carried through the chest, the paper's
-  // orbit. (Looking through the delay, the hand FLC's step-model run of seed 4 below ends
-  // turned 132 deg from the ball, and 1 of the 3 ODE runs arrives.)
-  runtime::RobotConfig c = scenario::controller_config(*s.scenario);
-  c.behavior.predict_pending = false;
-  c.behavior.map.push_x_m = 0;
-  c.behavior.align.reverse_after_s = 0;
-  c.behavior.orbit_off_line_m = 0;
-  c.behavior.far_stand_walk_deg = 0;
-  c.behavior.localiser.turn_per_sideways_rad_m = 0;
+  // The learners' controller, the file tools/regenerate runs them with: the decisions on the
+  // map as it is, an unseen ball carried through the chest, the paper's orbit. (Looking
+  // through the delay, the hand FLC's step-model run of seed 4 below ends turned 132 deg from
+  // the ball, and 1 of the 3 ODE runs arrives.)
+  auto learned_with = config::load_robot_config(QF_SOURCE_DIR "/config/as_learned.toml");
+  EXPECT_TRUE(learned_with.config) << (learned_with.errors.empty() ? "" : learned_with.errors[0]);
+  const runtime::RobotConfig c = scenario::controller_config(
+      *s.scenario, learned_with.config.value_or(runtime::RobotConfig{}));
   return {*s.scenario, *r.robot, c, *m.model, *a};
 }
 
