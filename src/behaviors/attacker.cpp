@@ -195,8 +195,7 @@ State Attacker::next_state(State s, const FlcInputs& in) const noexcept {
     case State::kKick:
       if (kick_.busy()) return s;  // a paw kick on its way
       // In the corner the aim is the goal's front: a kick not lined up with it ends.
-      if (p_.kick_leaves_corner && kick_steps_done_ > 0 && !aligned && aims_at_point() &&
-          !aim_point_ && in_corner())
+      if (p_.kick_leaves_corner && kick_steps_done_ > 0 && !aligned && aims_at_corner())
         return State::kApproachBall;
       return kick_steps_done_ >= p_.kick_steps || dist > p_.far_m ? State::kApproachBall : s;
     case State::kLookForBall:

@@ -260,8 +260,13 @@ class Attacker {
   double aim_x_m() const noexcept {
     return p_.task == Task::kPass ? p_.target_x_m
            : aim_point_           ? aim_x_m_
-           : in_corner()          ? p_.localiser.field.length_m / 2 - p_.corner_back_m
+           : aims_at_corner()     ? p_.localiser.field.length_m / 2 - p_.corner_back_m
                                   : p_.localiser.field.length_m / 2;  // shoot_by_pose
+  }
+  /// Shooting by the pose with the ball in the corner (in_corner()): the aim is the goal's
+  /// front, corner_back_m before its line, not the goal.
+  bool aims_at_corner() const noexcept {
+    return aims_at_point() && p_.task != Task::kPass && !aim_point_ && in_corner();
   }
   double aim_y_m() const noexcept {
     return p_.task == Task::kPass ? p_.target_y_m : aim_point_ ? aim_y_m_ : 0.0;
