@@ -215,7 +215,7 @@ HeadMode Attacker::head_mode(HeadMode wanted, int64_t utime) noexcept {
     // An unknown goal is searched for with a sweep, which takes longer than a look.
     const double max_s = glance_for_unknown_ ? p_.glance_search_s : p_.glance_max_s;
     if (t >= max_s || (t >= p_.glance_min_s && seen) || wanted == HeadMode::kScan ||
-        wanted == HeadMode::kScanFar) {
+        wanted == HeadMode::kScanFar || wanted == HeadMode::kScanClose) {
       glancing_ = false;
       glance_end_utime_ = utime;
     }

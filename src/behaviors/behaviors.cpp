@@ -95,9 +95,10 @@ Decision LookForBall::decide(const LocalMap& map, double t) noexcept {
   if (b.known && b.age_s < t && b.age_s < p_.glimpse_look_s) d.head = HeadMode::kTrackBall;
   const bool last_seen_close = last_seen_m_ < p_.too_close_m;
   const double back_off_s = p_.back_off_s > 0 ? p_.back_off_s : p_.scan_before_turn_s;
-  if (last_seen_close && t < back_off_s)
+  if (last_seen_close && t < back_off_s) {
     d.command = StepCommand::kBackward;
-  else if (t >= p_.scan_before_turn_s)
+    if (p_.back_off_close_scan) d.head = HeadMode::kScanClose;
+  } else if (t >= p_.scan_before_turn_s)
     d.command = last_seen_left_ ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
   return d;
 }

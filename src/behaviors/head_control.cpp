@@ -30,6 +30,8 @@ const char* to_string(HeadMode m) noexcept {
       return "look-at-landmark";
     case HeadMode::kScanFar:
       return "scan-far";
+    case HeadMode::kScanClose:
+      return "scan-close";
   }
   return "?";
 }
@@ -53,6 +55,15 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
                      sweep_wave(std::fmax(t, 0.0) + 0.25 * p_.scan_period_s, p_.scan_period_s);
       want.tilt_rad = p_.scan_tilt_far_rad;
       break;
+    case HeadMode::kScanClose: {  // the same pan rate over the narrower arc
+      const double period = p_.scan_period_s * std::fabs(p_.scan_close_pan_rad) /
+                            std::fmax(std::fabs(p_.scan_pan_rad), 1e-6);
+      want.pan_rad =
+          period > 0 ? p_.scan_close_pan_rad * sweep_wave(std::fmax(t, 0.0) + 0.25 * period, period)
+                     : 0.0;
+      want.tilt_rad = p_.scan_tilt_close_rad;
+      break;
+    }
     case HeadMode::kTrackBall:
       if (map.ball().known) want = point_head(map.ball_from_camera(target_), 0);
       break;

@@ -32,7 +32,7 @@ void LocalMap::reset() noexcept {
   ball_ = goal_ = Landmark{};
   num_sightings_ = next_sighting_ = 0;
   ball_z_m_ = p_.ball_z_m;
-  ball_in_view_ = false;
+  ball_in_view_ = ball_held_ = false;
   obstacles_.fill(Obstacle{});
 }
 
@@ -51,6 +51,7 @@ bool LocalMap::observe(const VisionFrame& v) noexcept {
   have_frame_ = true;
   last_frame_ = v.frame;
   ball_in_view_ = v.ball_seen;
+  if (v.ball_seen) ball_held_ = false;
   head_ = v.head;
   if (v.ball_seen) {
     // The ball's centre: along the ray from the camera, at the range its size gives.
@@ -127,8 +128,12 @@ void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
     carry(l->x_m, l->y_m);
     l->age_s += dt_s;
   }
-  if (pushable && ball_.x_m < p_.push_x_m && std::fabs(ball_.y_m) < p_.push_half_width_m)
+  if (pushable && ball_.x_m < p_.push_x_m && std::fabs(ball_.y_m) < p_.push_half_width_m) {
     ball_.x_m = p_.push_x_m;  // walked into: pushed ahead of the chest
+    ball_held_ = true;
+  } else if (!pushable || ball_.x_m > p_.push_x_m || std::fabs(ball_.y_m) >= p_.push_half_width_m) {
+    ball_held_ = false;  // left behind: the body stepped back or turned away
+  }
   for (Obstacle& ob : obstacles_) {
     if (!ob.known) continue;
     carry(ob.x_m, ob.y_m);
@@ -138,7 +143,8 @@ void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
   for (int i = 0; i < num_sightings_; ++i)  // the raw ball sightings, the same way
     carry(sightings_[static_cast<size_t>(i)].x_m, sightings_[static_cast<size_t>(i)].y_m);
   clock_s_ += dt_s;
-  if (ball_.known && ball_.age_s > p_.ball_forget_s) ball_.known = false;
+  // A ball held at the chest is where the push keeps it: aged, but not forgotten.
+  if (ball_.known && !ball_held_ && ball_.age_s > p_.ball_forget_s) ball_.known = false;
   if (goal_.known && goal_.age_s > p_.goal_forget_s) goal_.known = false;
 }
 

@@ -105,6 +105,7 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .number("scan_before_turn_s", a.look.scan_before_turn_s, 0, 60, "s")
                  .number("too_close_m", a.look.too_close_m, 0, 10, "m")
                  .number("back_off_s", a.look.back_off_s, 0, 60, "s")
+                 .boolean("back_off_close_scan", a.look.back_off_close_scan)
                  .number("glimpse_look_s", a.look.glimpse_look_s, 0, 60, "s")
                  .number("near_search_within_m", a.look.near_search_within_m, 0, 100, "m"))
       .table("align_to_goal",
@@ -143,6 +144,8 @@ Schema robot_schema(runtime::RobotConfig& c) {
                          .number("scan_pan_rad", h.scan_pan_rad, 0, 3.2, "rad")
                          .number("scan_tilt_near_rad", h.scan_tilt_near_rad, -3.2, 3.2, "rad")
                          .number("scan_tilt_far_rad", h.scan_tilt_far_rad, -3.2, 3.2, "rad")
+                         .number("scan_close_pan_rad", h.scan_close_pan_rad, 0, 3.2, "rad")
+                         .number("scan_tilt_close_rad", h.scan_tilt_close_rad, -3.2, 3.2, "rad")
                          .number("max_rate_rad_s", h.max_rate_rad_s, 0.01, 100, "rad/s")
                          .number("min_tilt_rad", h.min_tilt_rad, -3.2, 3.2, "rad")
                          .number("max_tilt_rad", h.max_tilt_rad, -3.2, 3.2, "rad")

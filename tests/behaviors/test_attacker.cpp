@@ -122,7 +122,8 @@ TEST(Attacker, ABallGlimpsedDuringTheSearchIsLookedAtNotSweptPast) {
 }
 
 // With near_search_within_m a ball never seen, or lost far away, is searched for with far
-// sweeps only; one lost near the paws with the near and far sweeps (it may be under the chin).
+// sweeps only; one lost near with the near and far sweeps; one lost under the chin (within
+// too_close_m) with the close sweep while the robot backs off. A kick-off forgets both.
 TEST(Attacker, TheSearchSweepsFarUnlessTheBallWasLostNear) {
   AttackerParams p;
   p.look.near_search_within_m = 0.6;
@@ -145,10 +146,42 @@ TEST(Attacker, TheSearchSweepsFarUnlessTheBallWasLostNear) {
   EXPECT_EQ(never, HeadMode::kScanFar);
   EXPECT_NEAR(never_head.tilt_rad, h.scan_tilt_far_rad, 1e-9);
   EXPECT_EQ(lost_at(kFarBall).first, HeadMode::kScanFar);
-  EXPECT_EQ(lost_at(kNearBall).first, HeadMode::kScan);
+  const Eigen::Vector3d near_ball(0.5, 0.0, -0.07);  // within 0.6 m, beyond too_close_m
+  EXPECT_EQ(lost_at(near_ball).first, HeadMode::kScan);
+  EXPECT_EQ(lost_at(near_ball, true).first, HeadMode::kScanFar);
+  EXPECT_EQ(lost_at(kNearBall).first, HeadMode::kScanClose);  // under the chin: backing off
   EXPECT_EQ(lost_at(kNearBall, true).first, HeadMode::kScanFar);
   p.look.near_search_within_m = 0;  // the default: near and far sweeps always
   EXPECT_EQ(lost_at(std::nullopt).first, HeadMode::kScan);
+}
+
+// A ball lost under the chin is backed off from; with back_off_close_scan the head sweeps
+// the close arc meanwhile (low, narrow), the search's sweeps once the back-off is over.
+TEST(Attacker, BackingOffFromABallLostCloseTheHeadSweepsClose) {
+  auto lost_close = [](bool close_scan, int steps_after) {
+    AttackerParams p;
+    p.look.back_off_close_scan = close_scan;
+    Rig r(p);
+    const Eigen::Vector3d ball(0.25, 0.0, -0.07);
+    r.step(ball);
+    r.step(ball);
+    for (int s = 0; s < 6 && r.attacker.state() != State::kLookForBall; ++s)
+      r.step(std::nullopt);  // lost: after ball_lost_s (1.5 s)
+    EXPECT_EQ(r.attacker.state(), State::kLookForBall);
+    AttackerOutput o;
+    for (int s = 0; s < steps_after; ++s)
+      o = r.step(std::nullopt);
+    return std::make_tuple(o.command, r.attacker.head_mode(), r.attacker.head_targets());
+  };
+  const HeadParams h;
+  const auto [command, mode, head] = lost_close(true, 5);  // 1.9 s into the 6 s back-off
+  EXPECT_EQ(command, StepCommand::kBackward);
+  EXPECT_EQ(mode, HeadMode::kScanClose);
+  EXPECT_NEAR(head.tilt_rad, h.scan_tilt_close_rad, 1e-9);
+  EXPECT_LE(std::fabs(head.pan_rad), h.scan_close_pan_rad + 1e-9);
+  EXPECT_EQ(std::get<1>(lost_close(true, 18)), HeadMode::kScan);  // 6.9 s: backed off
+  EXPECT_EQ(std::get<0>(lost_close(false, 5)), StepCommand::kBackward);
+  EXPECT_EQ(std::get<1>(lost_close(false, 5)), HeadMode::kScan);  // the key's default
 }
 
 TEST(Attacker, FindsTheBallThenApproachesItWithTheFlc) {
@@ -794,6 +827,36 @@ TEST(HeadController, AFarFirstScanBeginsWithTheFarSweepFromTheCentreLeftward) {
   const HeadAngles near = after(false, 0.5);             // the attacker's: near, from the right
   EXPECT_NEAR(near.tilt_rad, p.scan_tilt_near_rad, 1e-9);
   EXPECT_LT(near.pan_rad, -0.5);
+}
+
+TEST(HeadController, ACloseScanSweepsTheNarrowArcAtTheCloseTiltAtTheScansPanRate) {
+  const LocalMap map;
+  HeadParams p;
+  p.scan_close_pan_rad = 0.9;
+  p.scan_tilt_close_rad = -1.1;
+  HeadController h(p);
+  double min_pan = 0, max_pan = 0, max_rate = 0, last_pan = 0;
+  for (int i = 0; i * 0.008 < 8; ++i) {
+    const HeadAngles a = h.step(HeadMode::kScanClose, i * 0.008, map, 0.008);
+    if (i * 0.008 > 1.0) {  // there at the slew limit
+      EXPECT_NEAR(a.tilt_rad, -1.1, 1e-9) << i;
+    }
+    if (i == 62) {  // 0.5 s: on the way out to the left from the centre
+      EXPECT_GT(a.pan_rad, 0.4);
+      EXPECT_LT(a.pan_rad, 0.9);
+    }
+    if (i > 0) max_rate = std::max(max_rate, std::fabs(a.pan_rad - last_pan) / 0.008);
+    last_pan = a.pan_rad;
+    min_pan = std::min(min_pan, a.pan_rad);
+    max_pan = std::max(max_pan, a.pan_rad);
+  }
+  EXPECT_LT(min_pan, -0.85);
+  EXPECT_GT(min_pan, -0.9 - 1e-9);
+  EXPECT_GT(max_pan, 0.85);
+  EXPECT_LT(max_pan, 0.9 + 1e-9);
+  // The wave's rate: 4 x 0.9 rad over 4 s x 0.9 / 1.45, the scan's 1.45 rad/s, within the
+  // slew limit (1.5).
+  EXPECT_NEAR(max_rate, 4 * 1.45 / 4.0, 0.02);
 }
 
 TEST(HeadController, AFarScanSweepsFromTheCentreLeftwardAtTheFarTiltOnly) {

@@ -236,6 +236,46 @@ TEST(LocalMap, AnUnseenBallWalkedIntoIsPushedAheadOfTheChest) {
   EXPECT_NEAR(after_walk(0.15, 0.15, false).x(), 0.1, 1e-9);  // beside the lane: passed
 }
 
+TEST(LocalMap, ABallHeldAtTheChestIsNotForgottenUntilTheBodyLeavesIt) {
+  LocalMapParams p;
+  p.ball_forget_s = 1.0;
+  LocalMap m(p);
+  VisionFrame v = test::see(p, point_head({0, -0.6}, 0), {0.3, 0.02, -0.07});
+  v.frame = 1;
+  m.observe(v);
+  v.ball_seen = false;
+  v.frame = 2;
+  m.observe(v);
+  m.propagate({0.1, 0, 0}, 0.1);  // 0.2 m ahead: not yet reached
+  EXPECT_FALSE(m.ball_held());
+  m.propagate({0.1, 0, 0}, 0.1);  // walked into
+  EXPECT_TRUE(m.ball_held());
+  for (int s = 0; s < 20; ++s)
+    m.propagate({0.02, 0, 0}, 0.1);  // 2 s pushing, unseen
+  EXPECT_TRUE(m.ball().known);
+  EXPECT_TRUE(m.ball_held());
+  EXPECT_NEAR(m.ball().age_s, 2.2, 1e-9);
+  m.propagate({}, 0.1);  // standing: still against the chest
+  EXPECT_TRUE(m.ball_held());
+  m.propagate({-0.02, 0, 0}, 0.1);  // a step back leaves it, long unseen: forgotten
+  EXPECT_FALSE(m.ball_held());
+  EXPECT_FALSE(m.ball().known);
+  // Seen again: not held.
+  LocalMap seen(p);
+  v = test::see(p, point_head({0, -0.6}, 0), {0.3, 0.02, -0.07});
+  v.frame = 1;
+  seen.observe(v);
+  v.ball_seen = false;
+  v.frame = 2;
+  seen.observe(v);
+  seen.propagate({0.2, 0, 0}, 0.1);
+  ASSERT_TRUE(seen.ball_held());
+  v = test::see(p, point_head({0, -0.6}, 0), {0.3, 0.02, -0.07});
+  v.frame = 3;
+  seen.observe(v);
+  EXPECT_FALSE(seen.ball_held());
+}
+
 TEST(LocalMap, ForgetsAfterItsTimeAndRejectsBadFrames) {
   LocalMapParams p;
   p.ball_forget_s = 1.0;

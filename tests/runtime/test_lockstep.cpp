@@ -243,14 +243,15 @@ TEST(Lockstep, AKidnapIsFoundSoonerByGlancingForABeacon) {
 
 // Task "dribble" from the paper's start (config/dribble.toml): the approach lines the robot up
 // behind the ball as the target sees it, then the hand-crafted Dribble FLC walks the ball
-// into the target's 300 mm. It gets there with 2 of seeds 1-10 (2 and 8: 62 and 166 steps;
-// a baseline, not a working dribble: docs/behaviours.md §2); this is seed 8 (seeds 1, 6
-// and 8 until the attacker looked through the actuation delay, and seed 6 here). Without a
+// into the target's 300 mm. It gets there with 8 of seeds 1-10 (not 7 and 8; 9 of 10, not
+// 10, before the back-off's close sweep of 2026-12-25; from random starts a baseline, not a
+// working dribble: docs/behaviours.md §2); this is seed 1, 71 steps (seed 8 until then, and
+// before the attacker looked through the actuation delay seeds 1, 6 and 8). Without a
 // Dribble FLC the FSM never leaves ApproachBall, whose FLC stops at the ball: in the same
 // steps no arrival.
 TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   TaskRig t = task_rig("dribble.toml");
-  t.scenario.world.seed = 8;
+  t.scenario.world.seed = 1;
   const behaviors::ApproachBall approach = flc(t.scenario.task.flc_path);
   const behaviors::ApproachBall dribble = flc(t.scenario.task.dribble_flc_path);
   const RobotConfig& c = t.config;

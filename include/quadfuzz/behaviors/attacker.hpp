@@ -52,8 +52,9 @@ struct AttackerParams {
   // within the angle, from the ball, of the goal's half width less the margin (the map's
   // goal and ball; shooting by the pose, half the angle between the posts moved in by the
   // margin, from the ball where the pose puts it), at least aim_min_deg and at most
-  // aligned_deg; negative: aligned_deg.
-  double aim_margin_m = -1;
+  // aligned_deg; negative: aligned_deg (before 2026-12-25, last). 0.1 m: the ball's radius
+  // (0.04) and a little for the push's error, set before it was measured.
+  double aim_margin_m = 0.1;
   double aim_min_deg = 6;
   int kick_steps = 8;  // steps of a fast-walk kick
   // After this many decisions in a row standing within near_m (the approach FLC's STOP, or

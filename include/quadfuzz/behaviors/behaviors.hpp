@@ -47,6 +47,10 @@ struct LookForBallParams {
   double too_close_m = 0.35;        // lost this close: under the camera -- back off while scanning
   // How long that back-off lasts (the turn waits for it); 0: the first sweep's length.
   double back_off_s = 6;
+  // The head during that back-off: the close sweep (HeadMode::kScanClose: a ball under the
+  // chin comes into view 0.2-0.3 m ahead, beside where it was lost); false: the search's
+  // (before 2026-12-25, last).
+  bool back_off_close_scan = true;
   double glimpse_look_s = 0.0;      // look at a glimpsed ball this long (0: sweep on)
   double near_search_within_m = 0;  // last seen within this: near and far sweeps (0: always)
   friend bool operator==(const LookForBallParams&, const LookForBallParams&) = default;
@@ -56,8 +60,12 @@ class LookForBall {
   using Params = LookForBallParams;
   explicit LookForBall(const Params& p = {}) noexcept : p_(p) {}
   Decision decide(const LocalMap& map, double time_in_state_s) noexcept;
-  /// The map was reset (a kick-off): the ball counts as never seen for the far search.
-  void forget_sightings() noexcept { seen_ = false; }
+  /// The map was reset (a kick-off): the ball counts as never seen for the far search, and
+  /// as not lost close (no back-off from where it lay before).
+  void forget_sightings() noexcept {
+    seen_ = false;
+    last_seen_m_ = std::numeric_limits<double>::infinity();
+  }
 
  private:
   Params p_;

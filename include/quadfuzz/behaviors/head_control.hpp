@@ -13,8 +13,17 @@ namespace quadfuzz::behaviors {
 
 // kScan alternates near and far sweeps (for a ball lost near the paws: it may be under the
 // chin); kScanFar sweeps at the far tilt only, from the centre out to the left (the far
-// sweep sees the floor from about 0.35 m on, the near one only what is under the chin).
-enum class HeadMode : uint8_t { kScan, kTrackBall, kLookAtGoal, kLookAtLandmark, kScanFar };
+// sweep sees the floor from about 0.35 m on, the near one only what is under the chin);
+// kScanClose sweeps a narrower arc at the close tilt, from the centre out to the left (a
+// ball just lost under the chin, backing off from it).
+enum class HeadMode : uint8_t {
+  kScan,
+  kTrackBall,
+  kLookAtGoal,
+  kLookAtLandmark,
+  kScanFar,
+  kScanClose
+};
 const char* to_string(HeadMode m) noexcept;
 
 struct HeadParams {
@@ -23,6 +32,9 @@ struct HeadParams {
   // The sweeps alternate between the two tilts; standing, the near one sees a ball ahead
   // from 0.27 to 0.64 m, the far one beyond 0.45 m (docs/behaviours.md §1, "The search").
   double scan_tilt_near_rad = -0.7, scan_tilt_far_rad = -0.2;
+  // kScanClose: the pan amplitude and the tilt (at the same pan rate as the scan's).
+  // Standing, -0.9 rad sees the centre of a ball ahead from about 0.23 m (the head's geometry).
+  double scan_close_pan_rad = 0.9, scan_tilt_close_rad = -0.9;
   double max_rate_rad_s = 1.5;  // slew limit: faster head swings (4 rad/s) tip the robot in ODE
   double min_tilt_rad = -1.35, max_tilt_rad = 0.05;  // the joints' ranges (docs/architecture.md §7)
   double max_pan_rad = 1.6;

@@ -23,7 +23,7 @@ struct LocalMapParams {
   double focal_px = 192.0;      // the camera's focal length, px (pinhole)
   double ball_gain = 0.5;       // weight of a new ball observation against the map
   double goal_gain = 0.5;       // and of a new goal observation
-  double ball_forget_s = 4.0;   // older than this: the ball is unknown
+  double ball_forget_s = 4.0;   // older than this: the ball is unknown (unless held: push_x_m)
   double goal_forget_s = 20.0;  // older than this: the goal is unknown
   double ball_z_m = -0.07;      // the ball's centre below the body centre: prior, m
   // The ball's motion (ball_motion()): a straight-line fit over the raw sightings of the last
@@ -115,6 +115,9 @@ class LocalMap {
   const std::array<Obstacle, kMaxObstacles>& obstacles() const noexcept { return obstacles_; }
   /// True if the ball was in the last valid exposure.
   bool ball_in_view() const noexcept { return ball_in_view_; }
+  /// True while the unseen ball is held against the chest by the push (push_x_m): the
+  /// odometry carried it there and it has not been seen since, nor left it.
+  bool ball_held() const noexcept { return ball_held_; }
   uint32_t rejected_frames() const noexcept { return rejected_; }
   /// Frames ignored as duplicated or out of order (see kRestartFrames).
   uint32_t stale_frames() const noexcept { return stale_; }
@@ -126,6 +129,7 @@ class LocalMap {
   double ball_z_m_;  // the ball centre's height in the body frame, estimated
   HeadAngles head_;  // at the last exposure
   bool ball_in_view_ = false;
+  bool ball_held_ = false;
   uint32_t rejected_ = 0, stale_ = 0;
   bool have_frame_ = false;  // the sequence: the number of the last frame taken
   int32_t last_frame_ = 0;
