@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -115,6 +116,34 @@ TEST(StepEnv, TheSearchsNearAndFarSweepsLeaveNoGapInFrontOfTheRobot) {
   EXPECT_TRUE(gaps.empty()) << gaps.size() << " distances unseen, the first "
                             << (gaps.empty() ? 0.0 : gaps.front()) << " m ahead";
   EXPECT_GT(unseen(-1.1).size(), 5u);  // the old near tilt leaves the gap this test is for
+}
+
+// The back-off's close sweep (HeadParams::scan_tilt_close_rad) sees a ball nearer than the
+// near sweep does: where a ball lost under the chin comes out as the robot backs off.
+TEST(StepEnv, TheCloseSweepSeesABallNearerThanTheNearSweepDoes) {
+  const EnvRig g = env_rig();
+  const Stance st = measure_stance(g.scenario, g.robot, g.config);
+  const behaviors::HeadParams& head = g.config.behavior.head;
+  const double r = g.scenario.world.ball.radius_m;
+  auto range = [&](double tilt) {  // the nearest and the furthest distance ahead seen, cm
+    const sim::Pose cam = camera_in_field(st, g.config.behavior.map.head, 0, 0, 0, {tilt, 0, 0});
+    int first = -1, last = -1;
+    for (int cm = 5; cm <= 300; ++cm)
+      if (sim::observe_exact(g.scenario.camera, cam, sim::Vec3(cm / 100.0, 0, r), r,
+                             g.scenario.world.field)
+              .ball_seen) {
+        if (first < 0) first = cm;
+        last = cm;
+      }
+    return std::make_pair(first, last);
+  };
+  const auto [close_first, close_last] = range(head.scan_tilt_close_rad);
+  const auto [near_first, near_last] = range(head.scan_tilt_near_rad);
+  std::printf("close sweep %d-%d cm, near sweep %d-%d cm\n", close_first, close_last, near_first,
+              near_last);
+  EXPECT_GT(close_first, 0);
+  EXPECT_LT(close_first, near_first - 2);  // at least 3 cm nearer
+  EXPECT_GE(close_last, near_first);       // and no gap up to the near sweep's view
 }
 
 StepEnv step_env(const EnvRig& g) {

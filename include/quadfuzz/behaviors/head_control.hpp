@@ -33,7 +33,7 @@ struct HeadParams {
   // from 0.27 to 0.64 m, the far one beyond 0.45 m (docs/behaviours.md §1, "The search").
   double scan_tilt_near_rad = -0.7, scan_tilt_far_rad = -0.2;
   // kScanClose: the pan amplitude and the tilt (at the same pan rate as the scan's).
-  // Standing, -0.9 rad sees the centre of a ball ahead from about 0.23 m (the head's geometry).
+  // Standing, -0.9 rad sees a ball 0.23-0.40 m ahead (the near sweep's -0.7: 0.27-0.63 m).
   double scan_close_pan_rad = 0.9, scan_tilt_close_rad = -0.9;
   double max_rate_rad_s = 1.5;  // slew limit: faster head swings (4 rad/s) tip the robot in ODE
   double min_tilt_rad = -1.35, max_tilt_rad = 0.05;  // the joints' ranges (docs/architecture.md §7)
