@@ -47,9 +47,9 @@ struct LookForBallParams {
   double too_close_m = 0.35;        // lost this close: under the camera -- back off while scanning
   // How long that back-off lasts (the turn waits for it); 0: the first sweep's length.
   double back_off_s = 6;
-  // The head during that back-off: the close sweep (HeadMode::kScanClose: a ball under the
-  // chin comes into view 0.2-0.3 m ahead, beside where it was lost); false: the search's
-  // (before 2026-12-25, last).
+  // The head during that back-off: the close sweep (HeadMode::kScanClose: a ball lost under
+  // the chin comes back into view from about 0.23 m, beside where it was lost); false: the
+  // search's sweeps (before 2026-12-25, last).
   bool back_off_close_scan = true;
   double glimpse_look_s = 0.0;      // look at a glimpsed ball this long (0: sweep on)
   double near_search_within_m = 0;  // last seen within this: near and far sweeps (0: always)
