@@ -16,6 +16,11 @@ double sweep_wave(double t, double period) {
   return phase < 1 ? 2 * phase - 1 : 3 - 2 * phase;
 }
 
+// The same wave started where it crosses the centre rising (out to the left first).
+double centre_out_wave(double t, double period) {
+  return period > 0 ? sweep_wave(std::fmax(t, 0.0) + 0.25 * period, period) : 0.0;
+}
+
 }  // namespace
 
 const char* to_string(HeadMode m) noexcept {
@@ -50,17 +55,14 @@ HeadAngles HeadController::step(HeadMode mode, double t, const LocalMap& map,
       want.tilt_rad = far ? p_.scan_tilt_far_rad : p_.scan_tilt_near_rad;
       break;
     }
-    case HeadMode::kScanFar:  // the same wave from the centre rising, at the far tilt only
-      want.pan_rad = p_.scan_pan_rad *
-                     sweep_wave(std::fmax(t, 0.0) + 0.25 * p_.scan_period_s, p_.scan_period_s);
+    case HeadMode::kScanFar:  // the wave from the centre rising, at the far tilt only
+      want.pan_rad = p_.scan_pan_rad * centre_out_wave(t, p_.scan_period_s);
       want.tilt_rad = p_.scan_tilt_far_rad;
       break;
-    case HeadMode::kScanClose: {  // the same pan rate over the narrower arc
+    case HeadMode::kScanClose: {  // the same, at the scan's pan rate over the narrower arc
       const double period = p_.scan_period_s * std::fabs(p_.scan_close_pan_rad) /
                             std::fmax(std::fabs(p_.scan_pan_rad), 1e-6);
-      want.pan_rad =
-          period > 0 ? p_.scan_close_pan_rad * sweep_wave(std::fmax(t, 0.0) + 0.25 * period, period)
-                     : 0.0;
+      want.pan_rad = p_.scan_close_pan_rad * centre_out_wave(t, period);
       want.tilt_rad = p_.scan_tilt_close_rad;
       break;
     }

@@ -128,10 +128,13 @@ void LocalMap::propagate(const Odometry& o, double dt_s) noexcept {
     carry(l->x_m, l->y_m);
     l->age_s += dt_s;
   }
-  if (pushable && ball_.x_m < p_.push_x_m && std::fabs(ball_.y_m) < p_.push_half_width_m) {
+  // Still in the chest's lane, at or behind push_x_m, after the motion.
+  const bool at_chest =
+      pushable && ball_.x_m <= p_.push_x_m && std::fabs(ball_.y_m) < p_.push_half_width_m;
+  if (at_chest && ball_.x_m < p_.push_x_m) {
     ball_.x_m = p_.push_x_m;  // walked into: pushed ahead of the chest
     ball_held_ = true;
-  } else if (!pushable || ball_.x_m > p_.push_x_m || std::fabs(ball_.y_m) >= p_.push_half_width_m) {
+  } else if (!at_chest) {
     ball_held_ = false;  // left behind: the body stepped back or turned away
   }
   for (Obstacle& ob : obstacles_) {

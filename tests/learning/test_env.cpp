@@ -89,6 +89,15 @@ TEST(StepEnv, ItsCameraSitsWhereTheOdeRobotsCameraIs) {
   }
 }
 
+// Whether the camera, exact, sees a ball on the ground d m straight ahead of the robot
+// standing as in ODE, the head at pan 0 and `tilt`.
+bool ball_seen_ahead(const EnvRig& g, const Stance& st, double d, double tilt) {
+  const double r = g.scenario.world.ball.radius_m;
+  const sim::Pose cam = camera_in_field(st, g.config.behavior.map.head, 0, 0, 0, {tilt, 0, 0});
+  return sim::observe_exact(g.scenario.camera, cam, sim::Vec3(d, 0, r), r, g.scenario.world.field)
+      .ball_seen;
+}
+
 // The search's two sweeps between them see a ball straight ahead at every distance from
 // just beyond the chin to 3 m (the robot standing as in ODE, the camera exact): the near
 // tilt covers up to where the far one begins. (With the near tilt at -1.1 rad, its default
@@ -98,17 +107,12 @@ TEST(StepEnv, TheSearchsNearAndFarSweepsLeaveNoGapInFrontOfTheRobot) {
   const EnvRig g = env_rig();
   const Stance st = measure_stance(g.scenario, g.robot, g.config);
   const behaviors::HeadParams& head = g.config.behavior.head;
-  const double r = g.scenario.world.ball.radius_m;
-  auto seen_at = [&](double d, double tilt) {
-    const sim::Pose cam = camera_in_field(st, g.config.behavior.map.head, 0, 0, 0, {tilt, 0, 0});
-    return sim::observe_exact(g.scenario.camera, cam, sim::Vec3(d, 0, r), r, g.scenario.world.field)
-        .ball_seen;
-  };
   // The distances 0.28-3 m ahead, every 1 cm, that neither sweep sees with this near tilt.
   auto unseen = [&](double near_tilt) {
     std::vector<double> out;
     for (int cm = 28; cm <= 300; ++cm)
-      if (!seen_at(cm / 100.0, near_tilt) && !seen_at(cm / 100.0, head.scan_tilt_far_rad))
+      if (!ball_seen_ahead(g, st, cm / 100.0, near_tilt) &&
+          !ball_seen_ahead(g, st, cm / 100.0, head.scan_tilt_far_rad))
         out.push_back(cm / 100.0);
     return out;
   };
@@ -124,14 +128,10 @@ TEST(StepEnv, TheCloseSweepSeesABallNearerThanTheNearSweepDoes) {
   const EnvRig g = env_rig();
   const Stance st = measure_stance(g.scenario, g.robot, g.config);
   const behaviors::HeadParams& head = g.config.behavior.head;
-  const double r = g.scenario.world.ball.radius_m;
   auto range = [&](double tilt) {  // the nearest and the furthest distance ahead seen, cm
-    const sim::Pose cam = camera_in_field(st, g.config.behavior.map.head, 0, 0, 0, {tilt, 0, 0});
     int first = -1, last = -1;
     for (int cm = 5; cm <= 300; ++cm)
-      if (sim::observe_exact(g.scenario.camera, cam, sim::Vec3(cm / 100.0, 0, r), r,
-                             g.scenario.world.field)
-              .ball_seen) {
+      if (ball_seen_ahead(g, st, cm / 100.0, tilt)) {
         if (first < 0) first = cm;
         last = cm;
       }
