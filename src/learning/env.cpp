@@ -53,12 +53,7 @@ void finish(TrialResult& r, const scenario::Scenario& sc, const sim::Truth& end)
   r.outcome.final_theta_deg = f.theta_rad * kDeg;
   r.outcome.final_alpha_deg = f.alpha_rad * kDeg;
   r.outcome.final_ball_px = ball_px_at(sc.camera, sc.world.ball.radius_m, f.dist_m);
-  r.outcome.success = r.success;
-  r.outcome.dist_excess_mm = std::max(0.0, f.dist_m - sc.task.success_dist_m) * 1e3;
-  r.outcome.theta_excess_deg =
-      std::max(0.0, std::fabs(f.theta_rad) - sc.task.success_theta_rad) * kDeg;
-  r.outcome.alpha_excess_deg =
-      std::max(0.0, std::fabs(f.alpha_rad) - sc.task.success_alpha_rad) * kDeg;
+  score_success_test(r.outcome, sc.task, r.success, f.dist_m, f.theta_rad, f.alpha_rad);
 }
 
 // V(phi) of the planar exponential map: the chord of a constant-twist motion that turns by

@@ -22,7 +22,10 @@ std::vector<std::pair<std::string, double>> PayoffSpec::fields() const {
           {"w_early", w_early},
           {"w_dist", w_dist},
           {"w_theta", w_theta},
-          {"w_alpha", w_alpha}};
+          {"w_alpha", w_alpha},
+          {"dist_margin_mm", dist_margin_mm},
+          {"theta_margin_deg", theta_margin_deg},
+          {"alpha_margin_deg", alpha_margin_deg}};
 }
 
 const char* to_string(PayoffSpec::Form f) {
@@ -308,7 +311,10 @@ Schema scenario_schema(Scenario& s, const std::string& base_dir) {
                            .number("w_early", w.w_early, 0, 1e6)
                            .number("w_dist", w.w_dist, 0, 1e6)
                            .number("w_theta", w.w_theta, 0, 1e6)
-                           .number("w_alpha", w.w_alpha, 0, 1e6))
+                           .number("w_alpha", w.w_alpha, 0, 1e6)
+                           .number("dist_margin_mm", w.dist_margin_mm, 0, 1e4, "mm")
+                           .number("theta_margin_deg", w.theta_margin_deg, 0, 90, "deg")
+                           .number("alpha_margin_deg", w.alpha_margin_deg, 0, 90, "deg"))
       .table(
           "faults",
           Schema()

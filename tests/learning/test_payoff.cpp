@@ -71,6 +71,52 @@ TEST(Payoff, TheSuccessFormScoresTheSuccessTest) {
   EXPECT_DOUBLE_EQ(final_reward(p, miss), payoff(p, miss));
 }
 
+// The payoff's test is the task's, narrowed by the payoff's margins: a stop the
+// task passes a few degrees inside its edge fails the learner's stricter test and is scored
+// by how far it missed that; with no margin the task's test and excesses are unchanged.
+TEST(Payoff, TheMarginsNarrowTheLearnersTestNotTheTasks) {
+  scenario::TaskSpec task;
+  task.success_dist_m = 0.45;
+  task.success_theta_rad = 20 * M_PI / 180;
+  task.success_alpha_rad = 25 * M_PI / 180;
+  const double deg = M_PI / 180;
+  TrialOutcome o;
+  score_success_test(o, task, true, 0.3, 17 * deg, -22 * deg);
+  EXPECT_TRUE(o.success);
+  EXPECT_EQ(o.theta_excess_deg, 0);
+  EXPECT_EQ(o.alpha_excess_deg, 0);
+  score_success_test(o, task, false, 0.6, -23 * deg, 40 * deg);  // outside: by 150 mm, 3, 15
+  EXPECT_FALSE(o.success);
+  EXPECT_NEAR(o.dist_excess_mm, 150, 1e-9);
+  EXPECT_NEAR(o.theta_excess_deg, 3, 1e-9);
+  EXPECT_NEAR(o.alpha_excess_deg, 15, 1e-9);
+
+  task.payoff.theta_margin_deg = 6;  // the learner's test: |theta| <= 14, |alpha| <= 20
+  task.payoff.alpha_margin_deg = 5;
+  score_success_test(o, task, true, 0.3, 17 * deg, -10 * deg);
+  EXPECT_FALSE(o.success);  // the task's pass, 3 deg outside the learner's
+  EXPECT_NEAR(o.theta_excess_deg, 3, 1e-9);
+  EXPECT_EQ(o.alpha_excess_deg, 0);
+  score_success_test(o, task, true, 0.3, -13 * deg, 22 * deg);
+  EXPECT_FALSE(o.success);
+  EXPECT_NEAR(o.alpha_excess_deg, 2, 1e-9);
+  score_success_test(o, task, true, 0.3, -13 * deg, 19 * deg);
+  EXPECT_TRUE(o.success);
+  score_success_test(o, task, false, 0.6, 0, 0);  // the task's fail stays one (distance)
+  EXPECT_FALSE(o.success);
+  EXPECT_NEAR(o.dist_excess_mm, 150, 1e-9);
+  score_success_test(o, task, false, 0.3, 0, 0);  // nor any other (a fall, say)
+  EXPECT_FALSE(o.success);
+  task.payoff.dist_margin_mm = 100;  // the learner's distance: 350 mm
+  score_success_test(o, task, true, 0.4, 0, 0);
+  EXPECT_FALSE(o.success);
+  EXPECT_NEAR(o.dist_excess_mm, 50, 1e-9);
+  task.payoff.theta_margin_deg = 90;  // a margin wider than the test: nothing but 0 passes
+  score_success_test(o, task, true, 0.3, 0.5 * deg, 0);
+  EXPECT_FALSE(o.success);
+  EXPECT_NEAR(o.theta_excess_deg, 0.5, 1e-9);
+}
+
 TEST(Payoff, StepAndFinalRewardsAddUpToEquationFive) {
   PayoffParams p;
   p.w1 = 0.5;

@@ -60,11 +60,14 @@ TEST(Scenario, ErrorsNameTheLineAndTheKey) {
             "s.toml:3: payoff.w4: expected a number in [0, 1e+06]");
   EXPECT_EQ(first(parse("[payoff]\nC = 180\n")),
             "s.toml:2: payoff.C: unknown key (expected one of form, w1, w2, w3, w4, w5, A_steps, "
-            "B_deg, C_deg, bonus, w_early, w_dist, w_theta, w_alpha)");
+            "B_deg, C_deg, bonus, w_early, w_dist, w_theta, w_alpha, dist_margin_mm, "
+            "theta_margin_deg, alpha_margin_deg)");
   EXPECT_EQ(first(parse("[payoff]\nform = \"eq5\"\n")),
             "s.toml:2: payoff.form: expected \"paper\" or \"success\"");
   EXPECT_EQ(first(parse("[payoff]\nform = \"success\"\nw_alpha = -2\n")),
             "s.toml:3: payoff.w_alpha: expected a number in [0, 1e+06]");
+  EXPECT_EQ(first(parse("[payoff]\ntheta_margin_deg = 91\n")),
+            "s.toml:2: payoff.theta_margin_deg: expected a number in [0, 90] deg");
   EXPECT_EQ(first(parse("[task]\nunknown_goal_alpha_deg = 270\n")),
             "s.toml:2: task.unknown_goal_alpha_deg: expected a number in [-180, 180] deg");
   const auto syntax = parse("seconds = 2\n[ball\nx_mm = 1\n");
@@ -199,7 +202,8 @@ TEST(Scenario, ThePayoffsWeightsAreRead) {
 TEST(Scenario, TheSuccessPayoffAndTheUnknownGoalsAlphaAreRead) {
   const auto r = parse(
       "[task]\nunknown_goal_alpha_deg = 180\n[payoff]\nform = \"success\"\nbonus = 50\n"
-      "w_early = 1\nw_dist = 2\nw_theta = 3\nw_alpha = 4\n");
+      "w_early = 1\nw_dist = 2\nw_theta = 3\nw_alpha = 4\ntheta_margin_deg = 6\n"
+      "alpha_margin_deg = 2.5\ndist_margin_mm = 50\n");
   ASSERT_TRUE(r.scenario) << r.errors[0];
   const PayoffSpec& p = r.scenario->task.payoff;
   EXPECT_EQ(p.form, PayoffSpec::Form::kSuccess);
@@ -209,9 +213,12 @@ TEST(Scenario, TheSuccessPayoffAndTheUnknownGoalsAlphaAreRead) {
   EXPECT_EQ(p.w_dist, 2);
   EXPECT_EQ(p.w_theta, 3);
   EXPECT_EQ(p.w_alpha, 4);
+  EXPECT_EQ(p.theta_margin_deg, 6);
+  EXPECT_EQ(p.alpha_margin_deg, 2.5);
+  EXPECT_EQ(p.dist_margin_mm, 50);
   ASSERT_TRUE(r.scenario->task.unknown_goal_alpha_rad);
   EXPECT_DOUBLE_EQ(*r.scenario->task.unknown_goal_alpha_rad, M_PI);
-  EXPECT_EQ(PayoffSpec{}.fields().size(), 14u);  // every number a checkpoint compares
+  EXPECT_EQ(PayoffSpec{}.fields().size(), 17u);  // every number a checkpoint compares
 }
 
 TEST(Scenario, TheFaultsAreReadAndAServoFaultNamesItsJoint) {

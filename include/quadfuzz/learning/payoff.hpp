@@ -29,6 +29,14 @@ struct TrialOutcome {
 
 double payoff(const PayoffParams& p, const TrialOutcome& o) noexcept;
 
+/// Fills the outcome's success and excesses from a trial's final state (distance body centre
+/// -> ball, theta, alpha; rad) and whether it passed the task's own test: the payoff's test is
+/// the task's narrowed by the payoff's margins (dist_margin_mm, theta_margin_deg,
+/// alpha_margin_deg), so with margins a trial may pass the task and not the payoff's test,
+/// never the other way round.
+void score_success_test(TrialOutcome& o, const scenario::TaskSpec& task, bool passed, double dist_m,
+                        double theta_rad, double alpha_rad) noexcept;
+
 /// The payoff split into what each step earns and what the end adds, for learners that
 /// credit steps (fuzzy Q-learning): payoff = sum over the steps of step_reward(s) +
 /// final_reward(outcome).

@@ -23,7 +23,9 @@
 //             the robot configuration's, 0 by default), kickoffs = true (attack: the
 //             ball back on its spot after each goal or ball out of play; a soak)
 //   [payoff]  form = "paper" | "success"; paper: w1, w2, w3, w4, w5, A_steps, B_deg, C_deg
-//             (eq. 5); success: bonus, w_early, w_dist, w_theta, w_alpha (and A_steps)
+//             (eq. 5); success: bonus, w_early, w_dist, w_theta, w_alpha (and A_steps),
+//             dist_margin_mm, theta_margin_deg, alpha_margin_deg (the learner's test that
+//             much stricter)
 //   [faults]  injected faults (FaultSpec below; none by default): seed, vision_drop,
 //             vision_burst_every_s, vision_burst_s, vision_duplicate, vision_delay,
 //             false_ball, servo_joint, servo ("weak" | "stuck" | "dead"), servo_strength,
@@ -54,6 +56,11 @@ namespace quadfuzz::scenario {
 ///            with D, T, Al the success test's distance and angles and (x)+ = max(x, 0):
 ///            a successful trial scores the bonus and the steps it saved; any other is
 ///            scored by how far it ended outside the test, each excess on its own scale.
+///            The learner's test may be stricter than the task's by a margin on each part
+///            (dist_margin_mm, theta_margin_deg, alpha_margin_deg; 0: the task's own): D, T
+///            and Al above are then the task's less the margins, so that what is learned on the
+///            step model still passes the task's test in ODE, where a stop a few degrees off lands
+///            outside it. The task's success test itself is never changed by them.
 struct PayoffSpec {
   enum class Form : uint8_t { kPaper, kSuccess };
   Form form = Form::kPaper;
@@ -62,6 +69,7 @@ struct PayoffSpec {
   double B = 90;   // deg: |theta| at which the theta term is zero
   double C = 180;  // deg: |alpha| at which the alpha term is zero
   double bonus = 100, w_early = 0.5, w_dist = 10, w_theta = 5, w_alpha = 5;
+  double dist_margin_mm = 0, theta_margin_deg = 0, alpha_margin_deg = 0;  // the learner's test
   /// Every broken condition (empty: valid): finite values, non-negative weights, A, B, C > 0.
   std::vector<std::string> validate() const;
   /// Every number with its name in the scenario file (form as 0 paper / 1 success): what a
