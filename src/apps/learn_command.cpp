@@ -3,6 +3,7 @@
 #include <lcm/lcm.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -42,7 +43,29 @@ struct Sources {
   std::string scenario, env, step_model;
   std::string robot_config;  // empty: the defaults in code
   std::string gait;          // empty: the compiled defaults
+  // The success payoff's margins given on the command line over the scenario's [payoff]
+  // (negative: the scenario's): dist_margin_mm, theta_margin_deg, alpha_margin_deg.
+  std::array<double, 3> margins{-1, -1, -1};
 };
+constexpr std::array<const char*, 3> kMarginKeys = {"dist_margin_mm", "theta_margin_deg",
+                                                    "alpha_margin_deg"};
+constexpr std::array<const char*, 3> kMarginOptions = {"--dist-margin-mm", "--theta-margin-deg",
+                                                       "--alpha-margin-deg"};
+
+// The scenario's payoff with the command line's margins; an error if they are given for the
+// paper's payoff, which has no success test to narrow.
+void apply_margins(const Sources& s, scenario::Scenario& sc) {
+  double* fields[] = {&sc.task.payoff.dist_margin_mm, &sc.task.payoff.theta_margin_deg,
+                      &sc.task.payoff.alpha_margin_deg};
+  for (size_t i = 0; i < kMarginKeys.size(); ++i) {
+    if (s.margins[i] < 0) continue;
+    if (sc.task.payoff.form != scenario::PayoffSpec::Form::kSuccess)
+      fail_and_exit(kProgram, {std::string(kMarginOptions[i]) + ": " + s.scenario +
+                               ": expected [payoff] form = \"success\" (the paper's payoff has "
+                               "no success test to narrow)"});
+    *fields[i] = s.margins[i];
+  }
+}
 
 // A file's bytes as learning::fnv1a_hex (an unreadable file: no bytes).
 std::string content_hash(const std::string& path) {
@@ -125,6 +148,9 @@ Sources read_command_json(const fs::path& command_path) {
     src = {j.at("scenario").get<std::string>(), j.at("env").get<std::string>(),
            j.at("step_model").get<std::string>(), j.value("robot_config", std::string()),
            j.value("gait", std::string())};
+    if (j.contains("payoff_margins"))
+      for (size_t i = 0; i < kMarginKeys.size(); ++i)
+        src.margins[i] = j.at("payoff_margins").value(kMarginKeys[i], -1.0);
     if (src.env != "step" && src.env != "ode")
       fail_and_exit(kProgram,
                     {where + "env: expected \"step\" or \"ode\", got \"" + src.env + "\""});
@@ -152,17 +178,22 @@ nlohmann::json command_json(const Sources& src, const std::string& flc_path) {
   const auto absolute = [](const std::string& p) {
     return p.empty() ? std::string() : fs::absolute(p).string();
   };
-  return {{"scenario", absolute(src.scenario)},
-          {"scenario_hash", content_hash(src.scenario)},
-          {"env", src.env},
-          {"step_model", absolute(src.step_model)},
-          {"step_model_hash", content_hash(src.step_model)},
-          {"robot_config", absolute(src.robot_config)},
-          {"robot_config_hash",
-           src.robot_config.empty() ? std::string() : content_hash(src.robot_config)},
-          {"gait", absolute(src.gait)},
-          {"gait_hash", src.gait.empty() ? std::string() : content_hash(src.gait)},
-          {"flc", absolute(flc_path)}};
+  nlohmann::json margins = nlohmann::json::object();
+  for (size_t i = 0; i < kMarginKeys.size(); ++i)
+    if (src.margins[i] >= 0) margins[kMarginKeys[i]] = src.margins[i];
+  nlohmann::json j = {{"scenario", absolute(src.scenario)},
+                      {"scenario_hash", content_hash(src.scenario)},
+                      {"env", src.env},
+                      {"step_model", absolute(src.step_model)},
+                      {"step_model_hash", content_hash(src.step_model)},
+                      {"robot_config", absolute(src.robot_config)},
+                      {"robot_config_hash",
+                       src.robot_config.empty() ? std::string() : content_hash(src.robot_config)},
+                      {"gait", absolute(src.gait)},
+                      {"gait_hash", src.gait.empty() ? std::string() : content_hash(src.gait)},
+                      {"flc", absolute(flc_path)}};
+  if (!margins.empty()) j["payoff_margins"] = margins;
+  return j;
 }
 
 // A new run in `dir` (command.json first: a folder with a checkpoint always has it), or the
@@ -243,8 +274,9 @@ void run_learn(const LearnOptions& o) {
   const std::optional<learning::RunLock> lock =
       writer ? lock_run_folder_or_exit(kProgram, dir, o.resume.empty()) : std::nullopt;
   const Sources src = o.resume.empty() ? o.src : read_command_json(fs::path(dir) / "command.json");
-  const scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
+  scenario::Scenario sc = load_scenario_or_exit(kProgram, src.scenario);
   check_scenario_or_exit(kProgram, sc, src.scenario);
+  apply_margins(src, sc);
   const bool block = sc.task.kind == scenario::TaskSpec::Kind::kBlock;
   if (sc.task.kind != scenario::TaskSpec::Kind::kApproach && !block)
     fail_and_exit(kProgram, {src.scenario + ": task.kind: expected \"approach\" (learning "
@@ -374,6 +406,16 @@ void add_learn_command(CLI::App& app) {
                   "direct (invalid FLCs rejected, the paper's) | ordered (every genome valid)")
       ->check(CLI::IsMember({"direct", "ordered"}));
   cmd->add_flag("--elitism", o->cfg.ga.elitism, "GA: keep the best individual");
+  cmd->add_option("--dist-margin-mm", o->src.margins[0],
+                  "the success payoff's test this much nearer than the task's (over the "
+                  "scenario's [payoff] dist_margin_mm; the task's test is not changed)")
+      ->check(number_in(0.0, 1e4));
+  cmd->add_option("--theta-margin-deg", o->src.margins[1],
+                  "... its |theta| this much narrower (theta_margin_deg)")
+      ->check(number_in(0.0, 90.0));
+  cmd->add_option("--alpha-margin-deg", o->src.margins[2],
+                  "... its |alpha| this much narrower (alpha_margin_deg)")
+      ->check(number_in(0.0, 90.0));
   cmd->add_option("--fitness-starts", o->cfg.fitness_starts, "trials per GA fitness")
       ->check(number_in(1, 100000));
   cmd->add_flag("--fresh-fitness-starts", o->cfg.fresh_fitness_starts,

@@ -92,8 +92,16 @@ add_test(NAME cli.learn_needs_an_approach_scenario
 add_test(NAME cli.learn_block_only_its_sets_in_ode
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;learn;all;--scenario;${PROJECT_SOURCE_DIR}/config/block.toml;--env;ode;--out;${CMAKE_CURRENT_BINARY_DIR}/learn_block"
                  -DEXIT=2 "-DSTDERR_HAS=block.toml: task.kind: \"block\": its FLC's sets are learned in ODE only" -P ${cmp})
+# The success payoff's margins from the command line: paid for, kept, resumed.
+add_test(NAME cli.learn_margins_narrow_the_payoffs_test
+         COMMAND ${CMAKE_COMMAND} -DQUADFUZZ=$<TARGET_FILE:quadfuzz> -DSRC=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/learn_margins -P ${here}/learn_margins.cmake)
+add_test(NAME cli.learn_margins_need_the_success_payoff
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;learn;params;--scenario;${PROJECT_SOURCE_DIR}/config/approach.toml;--theta-margin-deg;6;--out;${CMAKE_CURRENT_BINARY_DIR}/learn_margins_paper"
+                 -DEXIT=2 "-DSTDERR_HAS=--theta-margin-deg: ${PROJECT_SOURCE_DIR}/config/approach.toml: expected [payoff] form = \"success\"" -P ${cmp})
 set_tests_properties(cli.learn_resumes_to_the_same_result cli.learn_resume_without_a_run
                      cli.learn_needs_an_approach_scenario cli.learn_block_only_its_sets_in_ode
+                     cli.learn_margins_narrow_the_payoffs_test cli.learn_margins_need_the_success_payoff
                      PROPERTIES LABELS cli)
 
 # The controller's parameters from a file (config/robot.toml).
