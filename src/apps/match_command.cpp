@@ -89,6 +89,7 @@ nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r
           {"coordinated", {m.teams[0].coordinated, m.teams[1].coordinated}},
           {"goal_times_s", r.goal_times_s},
           {"goal_teams", r.goal_teams},
+          {"goal_halves", r.goal_halves},
           {"goal_last_touch", touches},
           {"outs", r.outs},
           {"sim_time_s", r.sim_time_s},

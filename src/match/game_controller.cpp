@@ -258,6 +258,7 @@ void GameController::after_step(sim::World& w) {
     ++goals_[static_cast<size_t>(scorer)];
     goal_times_s_.push_back(static_cast<double>(now) * 1e-6);
     goal_teams_.push_back(scorer);
+    goal_halves_.push_back(half_);
     goal_touchers_.push_back(w.ball_last_touched_by());
     kick_off(w, 1 - scorer);
     return;

@@ -692,6 +692,7 @@ MatchResult Play::finish(std::chrono::steady_clock::time_point started) {
   res.falls = game_->falls();
   res.goal_times_s = game_->goal_times_s();
   res.goal_teams = game_->goal_teams();
+  res.goal_halves = game_->goal_halves();
   res.goal_touchers = game_->goal_touchers();
   res.sim_time_s = static_cast<double>(world_.utime()) * 1e-6;
   res.messages_sent = radio_.sent();

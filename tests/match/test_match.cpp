@@ -261,6 +261,33 @@ TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
   EXPECT_EQ(m.score[0], 1);
   EXPECT_EQ(m.score[1], 1);
   EXPECT_EQ(m.outs, 1);
+  EXPECT_EQ(g.goal_halves(), (std::vector<int>{1, 1}));
+}
+
+// Each goal's half is counted (red kicks off the first half, blue the second): the figure
+// that shows what a half's kick-off is worth (docs/match.md, "Measured play").
+TEST(GameController, CountsTheHalfOfEachGoal) {
+  Rig r = rig({1, 2}, {2}, 4);  // two halves of 2 s
+  sim::World w(r.robot, r.spec.scenario.world, 3);
+  const sim::JointArray stance = reset_anywhere(w);
+  GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
+  g.start(w);
+  const int set = static_cast<int>(r.spec.set_s / 0.008) + 1;
+  play(w, g, set);
+  ASSERT_TRUE(g.playing());
+  ASSERT_TRUE(w.place_ball(sim::Vec3(2.85, 0, 0)));  // red's goal in the first half
+  play(w, g, 1);
+  play(w, g, set);
+  for (int i = 0; i < 400 && g.message(w.utime()).half == 1; ++i)
+    play(w, g, 1);
+  ASSERT_EQ(g.message(w.utime()).half, 2);
+  EXPECT_EQ(g.kickoff_team(), kBlue);
+  play(w, g, set);
+  ASSERT_TRUE(g.playing());
+  ASSERT_TRUE(w.place_ball(sim::Vec3(-2.85, 0.1, 0)));  // blue's, in the second
+  play(w, g, 1);
+  EXPECT_EQ(g.goal_teams(), (std::vector<int>{kRed, kBlue}));
+  EXPECT_EQ(g.goal_halves(), (std::vector<int>{1, 2}));
 }
 
 // The distributed mode's robot hears the game controller: it stands until play is on and

@@ -53,6 +53,9 @@ class GameController {
   int falls_of(int i) const { return falls_of_[static_cast<size_t>(i)]; }
   const std::vector<double>& goal_times_s() const { return goal_times_s_; }
   const std::vector<int>& goal_teams() const { return goal_teams_; }
+  /// For each goal, the half it was scored in (1-based; the first half's kick-off is red's,
+  /// every later half's blue's).
+  const std::vector<int>& goal_halves() const { return goal_halves_; }
   /// For each goal, the robot (world index) that touched the ball last before it went in, -1
   /// if none did.
   const std::vector<int>& goal_touchers() const { return goal_touchers_; }
@@ -85,7 +88,7 @@ class GameController {
   int outs_ = 0, falls_ = 0, kickoffs_ = 0;
   int32_t seq_ = 0;
   std::vector<double> goal_times_s_;
-  std::vector<int> goal_teams_, goal_touchers_;
+  std::vector<int> goal_teams_, goal_touchers_, goal_halves_;
   std::vector<int64_t> fallen_since_;
   std::vector<int> falls_of_;
   std::vector<sim::Truth> truths_;      // every robot's, this step (after_step)

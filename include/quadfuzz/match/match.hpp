@@ -206,6 +206,7 @@ struct MatchResult {
   std::array<double, 2> mates_touching_s{}, chase_together_max_s{};
   std::vector<double> goal_times_s;
   std::vector<int> goal_teams;
+  std::vector<int> goal_halves;  // 1-based; red kicks off the first half, blue the others
   // For each goal, the robot that touched the ball last (index into `robots`, -1: none) and
   // the role it held then.
   std::vector<int> goal_touchers;
