@@ -90,6 +90,7 @@ nlohmann::json match_json(const match::MatchSpec& m, const match::MatchResult& r
           {"goal_times_s", r.goal_times_s},
           {"goal_teams", r.goal_teams},
           {"goal_halves", r.goal_halves},
+          {"first_kickoff", match::team_name(m.first_kickoff)},
           {"goal_last_touch", touches},
           {"outs", r.outs},
           {"sim_time_s", r.sim_time_s},

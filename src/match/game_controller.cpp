@@ -57,7 +57,7 @@ void GameController::kick_off(sim::World& w, int team) {
 }
 
 void GameController::start(sim::World& w) {
-  kick_off(w, kRed);
+  kick_off(w, spec_.first_kickoff);
 }
 
 bool GameController::take_kickoff() {
@@ -277,7 +277,7 @@ void GameController::after_step(sim::World& w) {
     if (half_ < spec_.halves) {
       ++half_;
       half_played_s_ = 0;
-      kick_off(w, kBlue);  // the first half's kick-off was red's
+      kick_off(w, 1 - spec_.first_kickoff);  // the other team's
     } else {
       state_ = game_state_t::FINISHED;
       changed_ = true;

@@ -101,7 +101,9 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
                           .number("set_s", m.set_s, 0, 60, "s")
                           .number("fallen_s", m.fallen_s, 0, 60, "s")
                           .number("in_goal_s", m.in_goal_s, 0, 60, "s")
-                          .number("stuck_s", m.stuck_s, 0, 60, "s"))
+                          .number("stuck_s", m.stuck_s, 0, 60, "s")
+                          .choice("first_kickoff", m.first_kickoff,
+                                  {{"red", kRed}, {"blue", kBlue}}))
       .table("radio", Schema()
                           .number("loss", m.radio.loss, 0, 1)
                           .number("delay_ms", delay_ms, 0, 5000, "ms")

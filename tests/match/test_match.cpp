@@ -48,6 +48,9 @@ TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
   EXPECT_TRUE(has(parse(head + "[radio]\nloss = 1.5\n"), "m.toml:4: radio.loss"));
   EXPECT_TRUE(has(parse(head + "[radio]\nlos = 0.3\n"), "radio.los"));
   EXPECT_TRUE(has(parse("[match]\nseconds = 10\n"), "match.scenario: expected the scenario file"));
+  EXPECT_EQ(ok.match->first_kickoff, kRed);
+  EXPECT_TRUE(has(parse("[match]\nscenario = \"attacker.toml\"\nfirst_kickoff = \"green\"\n"),
+                  "m.toml:3: match.first_kickoff: expected \"red\" or \"blue\""));
   EXPECT_TRUE(has(parse("[match]\nscenario = \"nothing.toml\"\n"), "nothing.toml: cannot open"));
   // The goalie's Block FLC: read with the file, its problems named under the team's key.
   EXPECT_TRUE(has(parse(head + "[red]\ngoalie_block_flc = \"none.fll\"\n"),
@@ -264,12 +267,25 @@ TEST(GameController, KicksOffCountsGoalsAtBothEndsAndThrowsTheBallIn) {
   EXPECT_EQ(g.goal_halves(), (std::vector<int>{1, 1}));
 }
 
-// Each goal's half is counted (red kicks off the first half, blue the second): the figure
-// that shows what a half's kick-off is worth (docs/match.md, "Measured play").
+// Each goal's half is counted (red kicks off the first half, blue the second, or the other
+// way round with first_kickoff): the figure that shows what a half's kick-off is worth
+// (docs/match.md, "Measured play").
 TEST(GameController, CountsTheHalfOfEachGoal) {
   Rig r = rig({1, 2}, {2}, 4);  // two halves of 2 s
   sim::World w(r.robot, r.spec.scenario.world, 3);
   const sim::JointArray stance = reset_anywhere(w);
+  {
+    MatchSpec blue_first = r.spec;
+    blue_first.first_kickoff = kBlue;
+    GameController b(blue_first, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
+    b.start(w);
+    EXPECT_EQ(b.kickoff_team(), kBlue);
+    EXPECT_NEAR(w.truth(2).body.translation().x(), 0.35, 0.01);  // blue's kicker at the ball
+    const int set = static_cast<int>(r.spec.set_s / 0.008) + 1;
+    for (int i = 0; i < 2 * set + 400 && b.message(w.utime()).half == 1; ++i) play(w, b, 1);
+    EXPECT_EQ(b.message(w.utime()).half, 2);
+    EXPECT_EQ(b.kickoff_team(), kRed);  // the second half's: the other team's
+  }
   GameController g(r.spec, {kRed, kRed, kBlue}, {1, 2, 2}, stance);
   g.start(w);
   const int set = static_cast<int>(r.spec.set_s / 0.008) + 1;

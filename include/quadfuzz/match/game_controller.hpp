@@ -53,8 +53,8 @@ class GameController {
   int falls_of(int i) const { return falls_of_[static_cast<size_t>(i)]; }
   const std::vector<double>& goal_times_s() const { return goal_times_s_; }
   const std::vector<int>& goal_teams() const { return goal_teams_; }
-  /// For each goal, the half it was scored in (1-based; the first half's kick-off is red's,
-  /// every later half's blue's).
+  /// For each goal, the half it was scored in (1-based; the first half's kick-off is
+  /// MatchSpec::first_kickoff's, the second's the other team's).
   const std::vector<int>& goal_halves() const { return goal_halves_; }
   /// For each goal, the robot (world index) that touched the ball last before it went in, -1
   /// if none did.

@@ -71,6 +71,7 @@ struct MatchSpec {
   double in_goal_s = 2;  // a robot inside a goal is taken out after this long (0: never)
   double stuck_s = 5;    // a robot stuck on another or over the ball is parted after this long
                          // (0: never)
+  int first_kickoff = kRed;  // the first half's kick-off (the second's is the other team's)
   RadioSpec radio;
   std::array<TeamSpec, 2> teams;
   uint64_t seed = 1;
@@ -206,7 +207,7 @@ struct MatchResult {
   std::array<double, 2> mates_touching_s{}, chase_together_max_s{};
   std::vector<double> goal_times_s;
   std::vector<int> goal_teams;
-  std::vector<int> goal_halves;  // 1-based; red kicks off the first half, blue the others
+  std::vector<int> goal_halves;  // 1-based; MatchSpec::first_kickoff kicks off the first half
   // For each goal, the robot that touched the ball last (index into `robots`, -1: none) and
   // the role it held then.
   std::vector<int> goal_touchers;
