@@ -26,6 +26,7 @@ struct MatchOptions {
   double seconds = 0;
   uint64_t seed = 1;
   double loss = -1;
+  std::string first_kickoff;  // empty: the match file's
   bool json = false, seconds_given = false, seed_given = false;
 };
 
@@ -118,6 +119,8 @@ void run(const MatchOptions& o) {
   if (o.seconds_given) m.seconds = o.seconds;
   if (o.seed_given) m.seed = m.scenario.world.seed = o.seed;
   if (o.loss >= 0) m.radio.loss = o.loss;
+  if (!o.first_kickoff.empty())
+    m.first_kickoff = o.first_kickoff == "blue" ? match::kBlue : match::kRed;
   check_scenario_or_exit(program, m.scenario, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(program, m.scenario.model_path);
   runtime::RobotConfig base = load_robot_config_or_exit(program, o.robot_config);
@@ -182,6 +185,10 @@ void add_match_command(CLI::App& app) {
                    ->check(seed_number());
   cmd->add_option("--loss", o->loss, "the share of team messages lost (overrides [radio] loss)")
       ->check(number_in(0, 1));
+  cmd->add_option("--first-kickoff", o->first_kickoff,
+                  "the team that kicks off the first half, red | blue (overrides [match] "
+                  "first_kickoff; the second half's is the other team's)")
+      ->check(CLI::IsMember({"red", "blue"}));
   cmd->add_option("--log", o->log,
                   "write an LCM log (game_state_t, team_t, every robot's truth_t; lcm-logplayer "
                   "replays it)");

@@ -137,7 +137,14 @@ add_test(NAME cli.match_bad_file
 add_test(NAME cli.match_json
          COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;match;--scenario;${PROJECT_SOURCE_DIR}/config/match_2v2.toml;--seconds;4;--json"
                  "-DSTDOUT_HAS=\"real_time_factor\"" -P ${cmp})
-set_tests_properties(cli.match_bad_file cli.match_json PROPERTIES LABELS cli)
+add_test(NAME cli.match_first_kickoff
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;match;--scenario;${PROJECT_SOURCE_DIR}/config/match_2v2.toml;--seconds;4;--first-kickoff;blue;--json"
+                 "-DSTDOUT_HAS=\"first_kickoff\": \"blue\"" -P ${cmp})
+add_test(NAME cli.match_first_kickoff_bad
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:quadfuzz>;match;--scenario;${PROJECT_SOURCE_DIR}/config/match_2v2.toml;--first-kickoff;green"
+                 -DEXIT=2 "-DSTDERR_HAS=--first-kickoff: green not in {red,blue}" -P ${cmp})
+set_tests_properties(cli.match_bad_file cli.match_json cli.match_first_kickoff
+                     cli.match_first_kickoff_bad PROPERTIES LABELS cli)
 
 # Hostile inputs (issue: reliability): each is refused with exit 2 and a message naming the
 # option, file or line -- never an abort, a silent default, a dropped row or a wrapped number.
