@@ -94,16 +94,16 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
   };
   Schema root;
   root.integer("seed", m.seed, 0, INT64_MAX)
-      .table("match", Schema()
-                          .path("scenario", scenario_path, base_dir)
-                          .number("seconds", m.seconds, 1, 3600, "s")
-                          .integer("halves", m.halves, 1, 2)
-                          .number("set_s", m.set_s, 0, 60, "s")
-                          .number("fallen_s", m.fallen_s, 0, 60, "s")
-                          .number("in_goal_s", m.in_goal_s, 0, 60, "s")
-                          .number("stuck_s", m.stuck_s, 0, 60, "s")
-                          .choice("first_kickoff", m.first_kickoff,
-                                  {{"red", kRed}, {"blue", kBlue}}))
+      .table("match",
+             Schema()
+                 .path("scenario", scenario_path, base_dir)
+                 .number("seconds", m.seconds, 1, 3600, "s")
+                 .integer("halves", m.halves, 1, 2)
+                 .number("set_s", m.set_s, 0, 60, "s")
+                 .number("fallen_s", m.fallen_s, 0, 60, "s")
+                 .number("in_goal_s", m.in_goal_s, 0, 60, "s")
+                 .number("stuck_s", m.stuck_s, 0, 60, "s")
+                 .choice("first_kickoff", m.first_kickoff, {{"red", kRed}, {"blue", kBlue}}))
       .table("radio", Schema()
                           .number("loss", m.radio.loss, 0, 1)
                           .number("delay_ms", delay_ms, 0, 5000, "ms")

@@ -282,7 +282,8 @@ TEST(GameController, CountsTheHalfOfEachGoal) {
     EXPECT_EQ(b.kickoff_team(), kBlue);
     EXPECT_NEAR(w.truth(2).body.translation().x(), 0.35, 0.01);  // blue's kicker at the ball
     const int set = static_cast<int>(r.spec.set_s / 0.008) + 1;
-    for (int i = 0; i < 2 * set + 400 && b.message(w.utime()).half == 1; ++i) play(w, b, 1);
+    for (int i = 0; i < 2 * set + 400 && b.message(w.utime()).half == 1; ++i)
+      play(w, b, 1);
     EXPECT_EQ(b.message(w.utime()).half, 2);
     EXPECT_EQ(b.kickoff_team(), kRed);  // the second half's: the other team's
   }

@@ -66,11 +66,11 @@ struct MatchSpec {
   scenario::Scenario scenario;  // world, camera, controller, FLC (the [match] scenario)
   double seconds = 120;         // of play, both halves
   int halves = 2;
-  double set_s = 2;      // robots stand still this long before each kick-off
-  double fallen_s = 3;   // a fallen robot is stood up where it lies after this long
-  double in_goal_s = 2;  // a robot inside a goal is taken out after this long (0: never)
-  double stuck_s = 5;    // a robot stuck on another or over the ball is parted after this long
-                         // (0: never)
+  double set_s = 2;          // robots stand still this long before each kick-off
+  double fallen_s = 3;       // a fallen robot is stood up where it lies after this long
+  double in_goal_s = 2;      // a robot inside a goal is taken out after this long (0: never)
+  double stuck_s = 5;        // a robot stuck on another or over the ball is parted after this long
+                             // (0: never)
   int first_kickoff = kRed;  // the first half's kick-off (the second's is the other team's)
   RadioSpec radio;
   std::array<TeamSpec, 2> teams;
