@@ -47,23 +47,27 @@ struct Sources {
   // (negative: the scenario's): dist_margin_mm, theta_margin_deg, alpha_margin_deg.
   std::array<double, 3> margins{-1, -1, -1};
 };
-constexpr std::array<const char*, 3> kMarginKeys = {"dist_margin_mm", "theta_margin_deg",
-                                                    "alpha_margin_deg"};
-constexpr std::array<const char*, 3> kMarginOptions = {"--dist-margin-mm", "--theta-margin-deg",
-                                                       "--alpha-margin-deg"};
+// Each margin: its key in [payoff] and in command.json, its option, its field.
+struct Margin {
+  const char* key;
+  const char* option;
+  double scenario::PayoffSpec::*field;
+};
+constexpr std::array<Margin, 3> kMargins = {
+    {{"dist_margin_mm", "--dist-margin-mm", &scenario::PayoffSpec::dist_margin_mm},
+     {"theta_margin_deg", "--theta-margin-deg", &scenario::PayoffSpec::theta_margin_deg},
+     {"alpha_margin_deg", "--alpha-margin-deg", &scenario::PayoffSpec::alpha_margin_deg}}};
 
 // The scenario's payoff with the command line's margins; an error if they are given for the
 // paper's payoff, which has no success test to narrow.
 void apply_margins(const Sources& s, scenario::Scenario& sc) {
-  double* fields[] = {&sc.task.payoff.dist_margin_mm, &sc.task.payoff.theta_margin_deg,
-                      &sc.task.payoff.alpha_margin_deg};
-  for (size_t i = 0; i < kMarginKeys.size(); ++i) {
+  for (size_t i = 0; i < kMargins.size(); ++i) {
     if (s.margins[i] < 0) continue;
     if (sc.task.payoff.form != scenario::PayoffSpec::Form::kSuccess)
-      fail_and_exit(kProgram, {std::string(kMarginOptions[i]) + ": " + s.scenario +
+      fail_and_exit(kProgram, {std::string(kMargins[i].option) + ": " + s.scenario +
                                ": expected [payoff] form = \"success\" (the paper's payoff has "
                                "no success test to narrow)"});
-    *fields[i] = s.margins[i];
+    sc.task.payoff.*kMargins[i].field = s.margins[i];
   }
 }
 
@@ -149,8 +153,8 @@ Sources read_command_json(const fs::path& command_path) {
            j.at("step_model").get<std::string>(), j.value("robot_config", std::string()),
            j.value("gait", std::string())};
     if (j.contains("payoff_margins"))
-      for (size_t i = 0; i < kMarginKeys.size(); ++i)
-        src.margins[i] = j.at("payoff_margins").value(kMarginKeys[i], -1.0);
+      for (size_t i = 0; i < kMargins.size(); ++i)
+        src.margins[i] = j.at("payoff_margins").value(kMargins[i].key, -1.0);
     if (src.env != "step" && src.env != "ode")
       fail_and_exit(kProgram,
                     {where + "env: expected \"step\" or \"ode\", got \"" + src.env + "\""});
@@ -179,8 +183,8 @@ nlohmann::json command_json(const Sources& src, const std::string& flc_path) {
     return p.empty() ? std::string() : fs::absolute(p).string();
   };
   nlohmann::json margins = nlohmann::json::object();
-  for (size_t i = 0; i < kMarginKeys.size(); ++i)
-    if (src.margins[i] >= 0) margins[kMarginKeys[i]] = src.margins[i];
+  for (size_t i = 0; i < kMargins.size(); ++i)
+    if (src.margins[i] >= 0) margins[kMargins[i].key] = src.margins[i];
   nlohmann::json j = {{"scenario", absolute(src.scenario)},
                       {"scenario_hash", content_hash(src.scenario)},
                       {"env", src.env},
@@ -406,14 +410,14 @@ void add_learn_command(CLI::App& app) {
                   "direct (invalid FLCs rejected, the paper's) | ordered (every genome valid)")
       ->check(CLI::IsMember({"direct", "ordered"}));
   cmd->add_flag("--elitism", o->cfg.ga.elitism, "GA: keep the best individual");
-  cmd->add_option("--dist-margin-mm", o->src.margins[0],
+  cmd->add_option(kMargins[0].option, o->src.margins[0],
                   "the success payoff's test this much nearer than the task's (over the "
                   "scenario's [payoff] dist_margin_mm; the task's test is not changed)")
       ->check(number_in(0.0, 1e4));
-  cmd->add_option("--theta-margin-deg", o->src.margins[1],
+  cmd->add_option(kMargins[1].option, o->src.margins[1],
                   "... its |theta| this much narrower (theta_margin_deg)")
       ->check(number_in(0.0, 90.0));
-  cmd->add_option("--alpha-margin-deg", o->src.margins[2],
+  cmd->add_option(kMargins[2].option, o->src.margins[2],
                   "... its |alpha| this much narrower (alpha_margin_deg)")
       ->check(number_in(0.0, 90.0));
   cmd->add_option("--fitness-starts", o->cfg.fitness_starts, "trials per GA fitness")
