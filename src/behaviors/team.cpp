@@ -221,14 +221,6 @@ void role_place(Role r, const TeamParams& p, bool ball, double bx, double by, do
   y_m = std::clamp(y_m, -p.field_width_m / 2 + 0.3, p.field_width_m / 2 - 0.3);
 }
 
-bool TeamPlayer::place(Role r, const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
-                       double& y_m) const noexcept {
-  double bx = 0, by = 0;
-  const bool ball = team_ball(a, pose, utime, bx, by);
-  role_place(r, p_, ball, bx, by, x_m, y_m);
-  return ball;
-}
-
 double path_bearing(const Landmark& b, double bearing_rad, double d_m,
                     const TeamParams& p) noexcept {
   if (p.avoid_ball_m <= 0 || !b.known || b.age_s > 1.0) return bearing_rad;
@@ -418,8 +410,15 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
                                pose.heading_rad));
     }
   }
-  double x = 0, y = 0;
-  const bool ball = place(r, a, pose, utime, x, y);
+  double ball_x = 0, ball_y = 0, x = 0, y = 0;
+  const bool ball = team_ball(a, pose, utime, ball_x, ball_y);
+  role_place(r, p_, ball, ball_x, ball_y, x, y);
+  if (ball) {
+    last_ball_ = true;
+    last_ball_x_m_ = ball_x;
+    last_ball_y_m_ = ball_y;
+    last_ball_utime_ = utime;
+  }
   if (r == Role::kGoalie && ball) {
     // A ball in the goalie's area and near it: the goalie clears it as an attacker would.
     double bx = 0, by = 0;
@@ -428,7 +427,35 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         bx < -p_.field_length_m / 2 + p_.goalie_area_x_m && std::fabs(by) < p_.goalie_area_y_m)
       return attacking();
   }
-  return go_to(a, pose, x, y, utime);
+  const gait::StepCommand to_place = go_to(a, pose, x, y, utime);
+  // The goalie on its place does not see a ball that lies near it (its mates' ball, or the
+  // last it knew, within goalie_search_s): it turns toward it while it lies off its heading,
+  // and steps back from one ahead (under its chin, below the head's reach), never over its
+  // goal line.
+  const double to_ball_x = last_ball_x_m_ - pose.x_m, to_ball_y = last_ball_y_m_ - pose.y_m;
+  const bool search = r == Role::kGoalie && at_place_ && p_.goalie_search_m > 0 &&
+                      !a.map().ball().known && last_ball_ &&
+                      static_cast<double>(utime - last_ball_utime_) < p_.goalie_search_s * 1e6 &&
+                      std::hypot(to_ball_x, to_ball_y) < p_.goalie_search_m;
+  if (!search) {
+    searching_ = false;
+    return to_place;
+  }
+  if (!searching_) ++searches_;
+  searching_ = true;
+  intention_ = Intention::kSearch;
+  constexpr double kDeg = M_PI / 180;
+  const double bearing = wrap_angle(std::atan2(to_ball_y, to_ball_x) - pose.heading_rad);
+  if (std::fabs(bearing) > p_.face_ball_deg * kDeg) {
+    // Behind it the way it turned before (a bearing near 180 deg flips from step to step).
+    if (std::fabs(bearing) < 150 * kDeg) search_left_ = bearing > 0;
+    return search_left_ ? gait::StepCommand::kTurnLeft : gait::StepCommand::kTurnRight;
+  }
+  constexpr double kBackStepM = 0.1;  // about two steps back, then the line is near
+  const double goal_x = -p_.field_length_m / 2;
+  if (pose.x_m - kBackStepM * std::cos(pose.heading_rad) > goal_x + 0.05)
+    return gait::StepCommand::kBackward;
+  return wait_facing(bearing);  // on its line, facing it: it waits for it to come out
 }
 
 bool TeamPlayer::message_due(int64_t utime) const noexcept {

@@ -89,6 +89,8 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
         .number("supporter_clear_mm", t.supporter_clear_m, 0, 3000, "mm", 1e-3)
         .number("defender_max_x_mm", t.defender_max_x_m, -2000, 2700, "mm", 1e-3)
         .boolean("pass", t.pass)
+        .number("goalie_search_mm", t.goalie_search_m, 0, 3000, "mm", 1e-3)
+        .number("goalie_search_s", t.goalie_search_s, 0, 60, "s")
         .path("goalie_block_flc", block_path, base_dir)
         .path("robot_config", robot_path, base_dir);
   };
@@ -281,6 +283,8 @@ PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base
   tp.supporter_clear_m = t.supporter_clear_m;
   tp.defender_max_x_m = t.defender_max_x_m;
   tp.pass = t.pass;
+  tp.goalie_search_m = t.goalie_search_m;
+  tp.goalie_search_s = t.goalie_search_s;
   tp.send_every_s = spec.radio.send_every_s;
   tp.field_length_m = f.length_m;
   tp.field_width_m = f.width_m;

@@ -474,5 +474,65 @@ TEST(TeamPlayer, TheGoalieWithABlockFlcStepsIntoAShotsPath) {
   EXPECT_EQ(c0, goalie_decides({0, 0}, nullptr).first);
 }
 
+// A goalie on its place that does not see a ball lying near it -- one it saw and lost, or
+// one its mates report -- turns toward it while it lies off its heading and steps back from
+// one ahead, for goalie_search_s after the ball was known; one lost far away, or with the
+// search off, stands facing the field.
+TEST(TeamPlayer, TheGoalieLooksForABallNearItThatItDoesNotSee) {
+  const ApproachBall flc = hand_flc();
+  // `seen`: the ball in view for a third of a second first (robot frame); else a mate's
+  // message says where it lies (team frame). Then `lost_for_s` without a frame of it.
+  auto goalie = [&](const Eigen::Vector3d& ball, bool seen, double search_m, double lost_for_s) {
+    Attacker a(AttackerParams{}, flc);
+    a.restart(-2.45, 0, 0, 0);  // on its place, facing the field
+    const AttackerParams ap;
+    TeamParams p;
+    p.number = 1;
+    p.goalie_search_m = search_m;
+    TeamPlayer t(p);
+    int64_t utime = 0;
+    for (int k = 0; seen && k < 10; ++k) {
+      utime = static_cast<int64_t>(k * 1e6 / 30);
+      AttackerInput in;
+      in.utime = utime;
+      VisionFrame f = test::see(ap.map, a.head_targets(), ball);
+      f.utime = utime;
+      f.frame = k;
+      in.vision = f;
+      a.step(in);
+    }
+    EXPECT_EQ(a.map().ball().known, seen);
+    t.decide(a, gait::StepCommand::kMoveForward, utime);  // finds itself on its place
+    EXPECT_EQ(t.searches(), 0);
+    const int64_t lost = utime + static_cast<int64_t>(lost_for_s * 1e6);
+    for (int64_t u = utime + 100000; u <= lost; u += 100000) {
+      AttackerInput in;
+      in.utime = u;
+      a.step(in);
+    }
+    EXPECT_FALSE(a.map().ball().known);
+    if (!seen) {
+      TeamMessage m = from(0, 3, 0, lost);
+      m.ball_known = true;
+      m.ball_x_m = ball.x();
+      m.ball_y_m = ball.y();
+      t.hear(m, lost);
+    }
+    const gait::StepCommand c = t.decide(a, gait::StepCommand::kMoveForward, lost);
+    EXPECT_EQ(t.role(), Role::kGoalie);
+    return std::make_pair(c, t.searches());
+  };
+  using C = gait::StepCommand;
+  const Eigen::Vector3d left(0.25, 0.3, -0.07), right(0.25, -0.3, -0.07);
+  EXPECT_EQ(goalie(left, true, 1.0, 6), std::make_pair(C::kTurnLeft, 1));
+  EXPECT_EQ(goalie(right, true, 1.0, 6), std::make_pair(C::kTurnRight, 1));
+  // A mate's ball at its paws, ahead (team frame: 0.25 m in front of it): it steps back.
+  EXPECT_EQ(goalie({-2.2, 0.05, 0}, false, 1.0, 1), std::make_pair(C::kBackward, 1));
+  // Off, lost far away, or lost longer ago than goalie_search_s (10 s): it stands.
+  EXPECT_EQ(goalie(left, true, 0.0, 6), std::make_pair(C::kStop, 0));
+  EXPECT_EQ(goalie({2.5, 0.3, -0.07}, true, 1.0, 6), std::make_pair(C::kStop, 0));
+  EXPECT_EQ(goalie(left, true, 1.0, 11), std::make_pair(C::kStop, 0));
+}
+
 }  // namespace
 }  // namespace quadfuzz::behaviors

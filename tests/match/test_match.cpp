@@ -79,6 +79,14 @@ TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
   EXPECT_DOUBLE_EQ(player_setup(*mark.match, {}, kRed, 3).team_params.defender_max_x_m, 0.0);
   EXPECT_DOUBLE_EQ(player_setup(*mark.match, {}, kBlue, 3).team_params.defender_mark_m, 0.0);
   EXPECT_TRUE(has(parse(head + "[red]\ndefender_max_x_mm = -2500\n"), "red.defender_max_x_mm"));
+  // The goalie's search: off unless the team's file sets it; mm and s, reaching the team layer.
+  EXPECT_DOUBLE_EQ(player_setup(*ok.match, {}, kRed, 1).team_params.goalie_search_m, 0.0);
+  const MatchLoad search = parse(head + "[red]\ngoalie_search_mm = 1000\ngoalie_search_s = 6\n");
+  ASSERT_TRUE(search.match) << (search.errors.empty() ? "" : search.errors[0]);
+  EXPECT_DOUBLE_EQ(player_setup(*search.match, {}, kRed, 1).team_params.goalie_search_m, 1.0);
+  EXPECT_DOUBLE_EQ(player_setup(*search.match, {}, kRed, 1).team_params.goalie_search_s, 6.0);
+  EXPECT_DOUBLE_EQ(player_setup(*search.match, {}, kBlue, 1).team_params.goalie_search_m, 0.0);
+  EXPECT_TRUE(has(parse(head + "[red]\ngoalie_search_mm = -1\n"), "red.goalie_search_mm"));
 }
 
 // A team's own robot file: read and checked with the match file (its errors named under the

@@ -79,6 +79,13 @@ struct TeamParams {
   double goalie_x_m = 0.25;     // in front of the own goal line
   double goalie_clear_m = 0.7;  // a ball this near the goalie in its area: it clears it
   double goalie_area_x_m = 0.65, goalie_area_y_m = 1.0;  // its area, from the goal line
+  // > 0: a goalie on its place that does not see a ball lying within this of it (its mates'
+  // ball, or the last it knew, for up to goalie_search_s after it was known) turns toward it,
+  // its head sweeping, and steps back from one ahead (under the chin), never over its goal
+  // line, instead of standing facing the field: a ball beside it, behind it or at its paws is
+  // out of the head's reach. 0: it stands.
+  double goalie_search_m = 0;
+  double goalie_search_s = 10;
   double turn_to_place_deg = 35, arc_to_place_deg = 12, face_ball_deg = 25;
   // On the way to its place a robot walks round the ball when it lies in its path (within
   // this much of the straight line, nearer than the place and than avoid_within_m): it passes
@@ -214,14 +221,13 @@ class TeamPlayer {
   double pass_y_m() const noexcept { return pass_y_m_; }
   /// Kicks begun while aiming at a mate (the attacker entering Kick with a pass chosen).
   int32_t passes() const noexcept { return passes_; }
+  /// Searches the goalie began for a ball lost near it (TeamParams::goalie_search_m).
+  int32_t searches() const noexcept { return searches_; }
 
  private:
   Role default_role() const noexcept;
   // Each of a decision's steps takes the decision's one pose estimate.
   Role choose_role(const Attacker& a, const Pose& pose, int64_t utime) noexcept;
-  /// The place of a positioning role, team frame; false: no ball known to place by.
-  bool place(Role r, const Attacker& a, const Pose& pose, int64_t utime, double& x_m,
-             double& y_m) const noexcept;
   gait::StepCommand go_to(const Attacker& a, const Pose& pose, double x_m, double y_m,
                           int64_t utime) noexcept;
   /// Waiting (Intention::kWait): turn toward `bearing_rad` (robot frame) beyond
@@ -250,6 +256,12 @@ class TeamPlayer {
   int pass_to_ = 0;
   double pass_x_m_ = 0, pass_y_m_ = 0;
   int32_t passes_ = 0;
+  // The ball as last known (team frame; goalie_search_m) and the goalie's search's way.
+  bool last_ball_ = false;
+  double last_ball_x_m_ = 0, last_ball_y_m_ = 0;
+  int64_t last_ball_utime_ = 0;
+  bool searching_ = false, search_left_ = true;
+  int32_t searches_ = 0;
   State last_state_ = State::kLookForBall;
 };
 

@@ -45,6 +45,8 @@ struct TeamSpec {
   double supporter_clear_m = behaviors::TeamParams{}.supporter_clear_m;  // 0: never plays it
   double defender_max_x_m = behaviors::TeamParams{}.defender_max_x_m;    // never further up
   bool pass = behaviors::TeamParams{}.pass;  // the attacker passes to a mate ahead of the ball
+  double goalie_search_m = behaviors::TeamParams{}.goalie_search_m;  // 0: the goalie stands
+  double goalie_search_s = behaviors::TeamParams{}.goalie_search_s;
   // The Block FLC the team's goalie plays while a shot comes at it (goalie_block_flc, read
   // and checked with the file; none: the goalie keeps to its place).
   std::optional<behaviors::ApproachBall> goalie_block;
