@@ -120,7 +120,7 @@ void run(const MatchOptions& o) {
   if (o.seed_given) m.seed = m.scenario.world.seed = o.seed;
   if (o.loss >= 0) m.radio.loss = o.loss;
   if (!o.first_kickoff.empty())
-    m.first_kickoff = o.first_kickoff == "blue" ? match::kBlue : match::kRed;
+    m.first_kickoff = match::team_of(o.first_kickoff).value_or(m.first_kickoff);  // CLI-checked
   check_scenario_or_exit(program, m.scenario, o.scenario);
   const sim::RobotDescription robot = load_robot_or_exit(program, m.scenario.model_path);
   runtime::RobotConfig base = load_robot_config_or_exit(program, o.robot_config);

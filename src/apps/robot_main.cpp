@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
         flc = r.scenario->task.flc_path;
     }
     std::optional<match::MatchSpec> match;
-    const int team = team_name == "red" ? match::kRed : match::kBlue;
+    const int team = match::team_of(team_name).value_or(match::kRed);  // CLI-checked
     if (!match_path.empty()) {
       match::MatchLoad r = match::load_match(match_path, "");
       if (!r.match) apps::fail_and_exit("quadfuzz-robot", r.errors);

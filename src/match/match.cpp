@@ -30,6 +30,12 @@ const char* team_name(int team) noexcept {
   return team == kRed ? "red" : "blue";
 }
 
+std::optional<int> team_of(const std::string& name) noexcept {
+  if (name == "red") return kRed;
+  if (name == "blue") return kBlue;
+  return std::nullopt;
+}
+
 // --- the file ------------------------------------------------------------------------------
 
 namespace {

@@ -51,6 +51,11 @@ TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
   EXPECT_EQ(ok.match->first_kickoff, kRed);
   EXPECT_TRUE(has(parse("[match]\nscenario = \"attacker.toml\"\nfirst_kickoff = \"green\"\n"),
                   "m.toml:3: match.first_kickoff: expected \"red\" or \"blue\""));
+  // The names the command lines take (quadfuzz match --first-kickoff, quadfuzz-robot --team).
+  EXPECT_EQ(team_of("red"), kRed);
+  EXPECT_EQ(team_of("blue"), kBlue);
+  EXPECT_EQ(team_of("green"), std::nullopt);
+  EXPECT_EQ(team_of(team_name(kBlue)), kBlue);
   EXPECT_TRUE(has(parse("[match]\nscenario = \"nothing.toml\"\n"), "nothing.toml: cannot open"));
   // The goalie's Block FLC: read with the file, its problems named under the team's key.
   EXPECT_TRUE(has(parse(head + "[red]\ngoalie_block_flc = \"none.fll\"\n"),

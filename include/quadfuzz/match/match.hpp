@@ -34,6 +34,8 @@ namespace quadfuzz::match {
 
 inline constexpr int kRed = 0, kBlue = 1;
 const char* team_name(int team) noexcept;
+/// The team a name names ("red", "blue"); nullopt for any other.
+std::optional<int> team_of(const std::string& name) noexcept;
 
 struct TeamSpec {
   std::vector<int> numbers = {1, 2, 3, 4};  // player numbers (1: the goalie's place)
