@@ -427,7 +427,7 @@ gait::StepCommand TeamPlayer::decide(const Attacker& a, gait::StepCommand attack
         bx < -p_.field_length_m / 2 + p_.goalie_area_x_m && std::fabs(by) < p_.goalie_area_y_m)
       return attacking();
   }
-  const gait::StepCommand to_place = go_to(a, pose, x, y, utime);
+  const gait::StepCommand to_place = go_to(a, pose, x, y, utime);  // also decides at_place_
   // The goalie on its place does not see a ball that lies near it (its mates' ball, or the
   // last it knew, within goalie_search_s): it turns toward it while it lies off its heading,
   // and steps back from one ahead (under its chin, below the head's reach), never over its

@@ -31,8 +31,8 @@ const char* team_name(int team) noexcept {
 }
 
 std::optional<int> team_of(const std::string& name) noexcept {
-  if (name == "red") return kRed;
-  if (name == "blue") return kBlue;
+  for (int team : {kRed, kBlue})
+    if (name == team_name(team)) return team;
   return std::nullopt;
 }
 
