@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   std::string urdf = QF_SOURCE_DIR "/models/quadfuzz_ers7.urdf";
   app.add_option("--seeds", seeds)->check(CLI::PositiveNumber);
   app.add_option("--seconds", seconds)->check(CLI::PositiveNumber);
-  app.add_option("--first-cmd", first, "first step_command_t code drawn (9, 10: the kicks)")
+  app.add_option("--first-cmd", first,
+                 "first step_command_t code drawn (9, 10: the kicks; 11: SPRINT)")
       ->check(CLI::Range(0, gait::kNumCommands - 1));
   app.add_option("--last-cmd", last, "last code drawn")
       ->check(CLI::Range(0, gait::kNumCommands - 1));

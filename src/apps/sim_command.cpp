@@ -21,9 +21,12 @@
 namespace quadfuzz::apps {
 namespace {
 
+// A walking command's code: the nine and SPRINT (the kicks are no walk to hold).
 int command_code(const std::string& name) {
   for (int c = 0; c < gait::kNumStepCommands; ++c)
     if (name == gait::to_string(static_cast<gait::StepCommand>(c))) return c;
+  if (name == gait::to_string(gait::StepCommand::kSprint))
+    return static_cast<int>(gait::StepCommand::kSprint);
   return -1;
 }
 
@@ -70,7 +73,7 @@ std::optional<gait::StepCommand> fixed_command(const SimOptions& o) {
   const int code = command_code(o.command);
   if (code < 0) {
     std::cerr << "quadfuzz sim: --command '" << o.command
-              << "': expected one of MF LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT\n";
+              << "': expected one of MF LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT SPRINT\n";
     throw CLI::RuntimeError(2);
   }
   return static_cast<gait::StepCommand>(code);
@@ -303,7 +306,7 @@ void add_sim_command(CLI::App& app) {
       ->check(CLI::IsMember({"legged2004", "legged2005"}));
   cmd->add_option("--command", o->command,
                   "drive the robot with one fixed one-step command instead of the behaviours: MF "
-                  "LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT");
+                  "LF RF LT RT BACKWARD STOP SIDE_LEFT SIDE_RIGHT SPRINT");
   auto* flc_opt = cmd->add_option("--flc", o->flc,
                                   "approach-ball FLC (FLL) for the behaviours; default: the "
                                   "scenario's, else config/approach_learned.fll");

@@ -373,6 +373,10 @@ AttackerOutput Attacker::step(const AttackerInput& in) noexcept {
             d.command = r.flc.theta_deg >= 0 ? StepCommand::kTurnLeft : StepCommand::kTurnRight;
           ++far_stand_turns_;
         }
+        if (d.command == StepCommand::kMoveForward && state_ == State::kApproachBall &&
+            p_.sprint_beyond_m > 0 && map_.ball().distance_m() > p_.sprint_beyond_m &&
+            std::fabs(r.flc.theta_deg) <= p_.sprint_within_deg)
+          d.command = StepCommand::kSprint;
         break;
       }
       case State::kAlignToGoal:

@@ -24,15 +24,15 @@ Schema gait_schema(gait::GaitParams& p) {
                            .number("hind_dx_m", p.home_dx_hind_m, -0.2, 0.2, "m")
                            .number("dy_m", p.home_dy_m, -0.2, 0.2, "m")
                            .number("step_height_m", p.step_height_m, 0, 0.2, "m"))
-      .table("commands",
-             Schema()
-                 .number("forward_m_s", p.forward_m_s, 0, 2, "m/s")
-                 .number("backward_m_s", p.backward_m_s, 0, 2, "m/s")
-                 .number("sideways_m_s", p.sideways_m_s, 0, 2, "m/s")
-                 .number("turn_rad_s", p.turn_rad_s, 0, 10, "rad/s")
-                 .number("arc_forward_m_s", p.arc_forward_m_s, 0, 2, "m/s")
-                 .number("arc_turn_rad_s", p.arc_turn_rad_s, 0, 10, "rad/s")
-                 .number("forward_trim_rad_s", p.forward_trim_rad_s, -0.5, 0.5, "rad/s"))
+      .table("commands", Schema()
+                             .number("forward_m_s", p.forward_m_s, 0, 2, "m/s")
+                             .number("backward_m_s", p.backward_m_s, 0, 2, "m/s")
+                             .number("sideways_m_s", p.sideways_m_s, 0, 2, "m/s")
+                             .number("turn_rad_s", p.turn_rad_s, 0, 10, "rad/s")
+                             .number("arc_forward_m_s", p.arc_forward_m_s, 0, 2, "m/s")
+                             .number("arc_turn_rad_s", p.arc_turn_rad_s, 0, 10, "rad/s")
+                             .number("forward_trim_rad_s", p.forward_trim_rad_s, -0.5, 0.5, "rad/s")
+                             .number("sprint_m_s", p.sprint_m_s, 0, 2, "m/s"))
       .table("limits", Schema()
                            .number("max_vx_m_s", p.max_vx_m_s, 0, 2, "m/s")
                            .number("max_vy_m_s", p.max_vy_m_s, 0, 2, "m/s")
@@ -118,6 +118,7 @@ std::string gait_params_toml(const gait::GaitParams& p, const std::string& heade
     << "arc_turn_rad_s = " << shortest(p.arc_turn_rad_s) << "\n"
     << "forward_trim_rad_s = " << shortest(p.forward_trim_rad_s)
     << "  # MF's yaw rate: cancels the trot's heading drift\n"
+    << "sprint_m_s = " << shortest(p.sprint_m_s) << "  # SPRINT (0: MF's speed)\n"
     << "\n[limits]  # of any velocity, then of the longest paw stroke over one stance\n"
     << "max_vx_m_s = " << shortest(p.max_vx_m_s) << "\n"
     << "max_vy_m_s = " << shortest(p.max_vy_m_s) << "\n"

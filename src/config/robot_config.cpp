@@ -79,6 +79,8 @@ Schema robot_schema(runtime::RobotConfig& c) {
                  .integer("stand_hand_over_steps", a.stand_hand_over_steps, 0, 1000)
                  .integer("far_stand_turn_steps", a.far_stand_turn_steps, 0, 1000)
                  .number("far_stand_walk_deg", a.far_stand_walk_deg, 0, 180, "deg")
+                 .number("sprint_beyond_m", a.sprint_beyond_m, 0, 100, "m")
+                 .number("sprint_within_deg", a.sprint_within_deg, 0, 180, "deg")
                  .boolean("shoot_by_pose", a.shoot_by_pose)
                  .number("corner_depth_m", a.corner_depth_m, 0, 3, "m")
                  .number("shoot_within_m", a.shoot_within_m, 0, 20, "m")

@@ -71,6 +71,8 @@ BodyVelocity command_velocity(const GaitParams& p, StepCommand c) noexcept {
   switch (c) {
     case StepCommand::kMoveForward:
       return {p.forward_m_s, 0, p.forward_trim_rad_s};
+    case StepCommand::kSprint:
+      return {p.sprint_m_s > 0 ? p.sprint_m_s : p.forward_m_s, 0, p.forward_trim_rad_s};
     case StepCommand::kLeftForward:
       return {p.arc_forward_m_s, 0, p.arc_turn_rad_s};
     case StepCommand::kRightForward:

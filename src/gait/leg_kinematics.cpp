@@ -6,9 +6,9 @@
 namespace quadfuzz::gait {
 
 const char* to_string(StepCommand c) noexcept {
-  static constexpr const char* kNames[] = {"MF",         "LF",        "RF",        "LT",
-                                           "RT",         "BACKWARD",  "STOP",      "SIDE_LEFT",
-                                           "SIDE_RIGHT", "KICK_LEFT", "KICK_RIGHT"};
+  static constexpr const char* kNames[] = {"MF",         "LF",        "RF",         "LT",
+                                           "RT",         "BACKWARD",  "STOP",       "SIDE_LEFT",
+                                           "SIDE_RIGHT", "KICK_LEFT", "KICK_RIGHT", "SPRINT"};
   return is_valid(c) ? kNames[static_cast<int>(c)] : "?";
 }
 

@@ -15,7 +15,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GaitParams, tick_s, cycle_ticks, pattern, dut
                                    step_height_m, forward_m_s, backward_m_s, sideways_m_s,
                                    turn_rad_s, arc_forward_m_s, arc_turn_rad_s, forward_trim_rad_s,
                                    max_vx_m_s, max_vy_m_s, max_yaw_rad_s, max_stroke_m, max_dv_m_s,
-                                   max_dyaw_rad_s)
+                                   max_dyaw_rad_s, sprint_m_s)
 }  // namespace quadfuzz::gait
 
 namespace quadfuzz::learning {

@@ -627,6 +627,38 @@ TEST(Attacker, AnApproachThatStandsFarFromABallAheadWalksAtIt) {
   }
 }
 
+// ApproachBall's MF is a SPRINT while the ball lies beyond sprint_beyond_m and within
+// sprint_within_deg of straight ahead; nearer, further off the axis, or with the key at 0 it
+// stays MF (the FLC's own command).
+TEST(Attacker, TheWalkToAFarBallAheadIsASprint) {
+  struct Case {
+    double beyond_m, within_deg;
+    Eigen::Vector3d ball;
+    StepCommand expected;
+  };
+  const double a = 6 * M_PI / 180;  // 6 deg to the left
+  const Eigen::Vector3d far_ahead(2.5, 0.0, -0.07), near_ahead(1.2, 0.0, -0.07),
+      far_aside(2.5 * std::cos(a), 2.5 * std::sin(a), -0.07);
+  for (const Case& c : {Case{1.5, 15, far_ahead, StepCommand::kSprint},
+                        Case{1.5, 15, near_ahead, StepCommand::kMoveForward},
+                        Case{0.0, 15, far_ahead, StepCommand::kMoveForward},
+                        Case{1.5, 15, far_aside, StepCommand::kSprint},
+                        Case{1.5, 3, far_aside, StepCommand::kMoveForward}}) {
+    SCOPED_TRACE(testing::Message() << "beyond " << c.beyond_m << " within " << c.within_deg
+                                    << " ball " << c.ball.transpose());
+    AttackerParams p;
+    p.sprint_beyond_m = c.beyond_m;
+    p.sprint_within_deg = c.within_deg;
+    Rig r(p);
+    r.step(std::nullopt);
+    r.step(c.ball);
+    const AttackerOutput d = r.step(c.ball);
+    ASSERT_EQ(r.attacker.state(), State::kApproachBall);
+    EXPECT_EQ(r.attacker.record().command, c.expected);
+    EXPECT_EQ(d.command, c.expected);
+  }
+}
+
 TEST(Attacker, ApproachTaskEndsWhenTheFlcStopsAtTheBall) {
   AttackerParams p;
   p.task = Task::kApproach;

@@ -30,6 +30,31 @@ TEST(StepCommands, TheMirrorImageWalksTheMirroredVelocity) {
   EXPECT_EQ(mirror(StepCommand::kKickRight), StepCommand::kKickLeft);
 }
 
+// SPRINT walks MF's direction and trim at the sprint speed, MF's speed when that is 0, within
+// the velocity limits (the stroke limit scales it), and is its own mirror image.
+TEST(StepCommands, TheSprintIsMfAtTheSprintSpeed) {
+  GaitParams p;
+  p.forward_trim_rad_s = 0.02;
+  EXPECT_STREQ(to_string(StepCommand::kSprint), "SPRINT");
+  EXPECT_EQ(mirror(StepCommand::kSprint), StepCommand::kSprint);
+  EXPECT_TRUE(is_valid(StepCommand::kSprint));
+  EXPECT_FALSE(is_walk(StepCommand::kSprint));  // not among the FLCs' nine
+  const BodyVelocity s = command_velocity(p, StepCommand::kSprint);
+  EXPECT_DOUBLE_EQ(s.vx_m_s, p.sprint_m_s);
+  EXPECT_GT(s.vx_m_s, command_velocity(p, StepCommand::kMoveForward).vx_m_s);
+  EXPECT_DOUBLE_EQ(s.vy_m_s, 0);
+  EXPECT_DOUBLE_EQ(s.yaw_rad_s, p.forward_trim_rad_s);
+  p.sprint_m_s = 0;
+  EXPECT_EQ(command_velocity(p, StepCommand::kSprint),
+            command_velocity(p, StepCommand::kMoveForward));
+  p.sprint_m_s = 1.0;  // beyond max_vx_m_s: the limits cut it to what the strokes allow
+  const WalkEngine engine(RobotModel{}, p);
+  const BodyVelocity cut =
+      limit_velocity(p, command_velocity(p, StepCommand::kSprint), engine.homes());
+  EXPECT_LE(cut.vx_m_s, p.max_vx_m_s + 1e-12);
+  EXPECT_GT(cut.vx_m_s, command_velocity(p, StepCommand::kMoveForward).vx_m_s);
+}
+
 TEST(PatternGenerator, TrotDiagonalsInPhasePairsInAntiphase) {
   PatternGenerator pg(60, GaitPattern::kTrot);
   for (int t = 0; t < 200; ++t, pg.advance()) {

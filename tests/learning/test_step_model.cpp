@@ -182,6 +182,20 @@ TEST(StepModel, BadFilesNameTheLineAndWhatWasExpected) {
   EXPECT_NE(first("[[step]\n").find("m.toml:1:"), std::string::npos);  // TOML syntax
 }
 
+// The model knows the nine walking commands: SPRINT (the attacker's, never an FLC's) steps
+// as MF, a kick as STOP -- never an index past the tables.
+TEST(StepModel, TheSprintStepsAsMfAndAKickAsStop) {
+  const StepModelLoad r = StepModel::load(QF_SOURCE_DIR "/config/step_model_order2.toml");
+  ASSERT_TRUE(r.model) << r.errors[0];
+  const StepModel& m = *r.model;
+  const StepCommand mf = StepCommand::kMoveForward, lt = StepCommand::kTurnLeft;
+  EXPECT_EQ(m.pair(lt, StepCommand::kSprint).mean, m.pair(lt, mf).mean);
+  EXPECT_EQ(m.pair(StepCommand::kSprint, lt).count, m.pair(mf, lt).count);
+  EXPECT_EQ(m.triple(StepCommand::kSprint, mf, StepCommand::kSprint).mean,
+            m.triple(mf, mf, mf).mean);
+  EXPECT_EQ(m.pair(mf, StepCommand::kKickLeft).mean, m.pair(mf, StepCommand::kStop).mean);
+}
+
 }  // namespace
 }  // namespace quadfuzz::learning
 

@@ -75,6 +75,11 @@ struct AttackerParams {
   // each turn answered a step late, swung the robot +-35 deg about the ball for hundreds of
   // steps (docs/behaviours.md §1). 0: always turn (before 2026-12-25, later).
   double far_stand_walk_deg = 20;
+  // ApproachBall's MF becomes SPRINT (the gait's sprint_m_s) while the map's ball is beyond
+  // sprint_beyond_m and within sprint_within_deg of straight ahead: the walk to a far ball
+  // at a longer stride, the approach's end game at MF's (docs/behaviours.md §1, "The
+  // sprint"). 0: never (before 2026-12-25, latest).
+  double sprint_beyond_m = 1.5, sprint_within_deg = 15.0;
   // The attack aims at the opponent goal's centre by the pose (Shoot by the pose: the
   // approach's alpha, AlignToGoal's and the kick's aim, as aim_at() does), not at the goal the
   // map remembers. false: the map's goal (the paper's).

@@ -64,9 +64,12 @@ struct GaitParams {
   double arc_turn_rad_s = 0.6;    // LF / RF yaw rate
   // MF's yaw rate: a calibration that cancels the trot's own heading drift (0: none).
   double forward_trim_rad_s = 0.0;
+  // SPRINT: MF's direction (and trim) at this speed (0: MF's own speed). The trot makes
+  // 0.4 m/s asked (the stroke limit leaves 0.39) about 420 mm/s steady, against MF's 157.
+  double sprint_m_s = 0.4;
 
   // Limits of the omnidirectional velocity.
-  double max_vx_m_s = 0.30, max_vy_m_s = 0.15, max_yaw_rad_s = 2.0;
+  double max_vx_m_s = 0.40, max_vy_m_s = 0.15, max_yaw_rad_s = 2.0;  // vx: the sprint's
   double max_stroke_m = 0.075;  // no paw strokes farther than this over one stance
   // Blending: per cycle, the velocity changes by at most these amounts.
   double max_dv_m_s = 0.12, max_dyaw_rad_s = 1.0;

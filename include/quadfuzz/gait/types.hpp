@@ -50,9 +50,13 @@ enum class StepCommand : int8_t {
   kSideRight = 8,
   kKickLeft = 9,
   kKickRight = 10,
+  // MF at the gait's sprint speed (GaitParams::sprint_m_s): the attack's walk to a far ball
+  // straight ahead. Not one of the paper's commands nor an FLC's: the attacker asks it in
+  // MF's place (AttackerParams::sprint_beyond_m).
+  kSprint = 11,
 };
-inline constexpr int kNumStepCommands = 9;  // the walking commands, 0 .. 8
-inline constexpr int kNumCommands = 11;     // with the kicks
+inline constexpr int kNumStepCommands = 9;  // the walking commands an FLC chooses, 0 .. 8
+inline constexpr int kNumCommands = 12;     // with the kicks and the sprint
 constexpr bool is_valid(StepCommand c) {
   return static_cast<int>(c) >= 0 && static_cast<int>(c) < kNumCommands;
 }

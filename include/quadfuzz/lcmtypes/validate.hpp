@@ -109,8 +109,8 @@ inline ValidationError validate(const vision_t& m) noexcept {
 inline ValidationError validate(const step_command_t& m) noexcept {
   if (m.utime < 0) return "step_command_t.utime: expected >= 0 microseconds";
   if (m.command < 0 || m.command >= step_command_t::NUM_COMMANDS)
-    return "step_command_t.command: expected a command code 0..10 (MF..SIDE_RIGHT, KICK_LEFT, "
-           "KICK_RIGHT)";
+    return "step_command_t.command: expected a command code 0..11 (MF..SIDE_RIGHT, KICK_LEFT, "
+           "KICK_RIGHT, SPRINT)";
   return nullptr;
 }
 
@@ -165,7 +165,7 @@ inline ValidationError validate(const behavior_t& m) noexcept {
   for (double s : m.rule_strength)
     if (!finite(s) || s < 0 || s > 1) return "behavior_t.rule_strength: expected values in [0, 1]";
   if (m.command < 0 || m.command >= step_command_t::NUM_COMMANDS)
-    return "behavior_t.command: expected a command code 0..10";
+    return "behavior_t.command: expected a command code 0..11";
   if (m.nan_inputs < 0 || m.no_rule_fired < 0 || m.stale_vision < 0 || m.bad_messages < 0 ||
       m.stale_frames < 0 || m.tilt_trips < 0)
     return "behavior_t fault counters: expected >= 0";
