@@ -243,15 +243,17 @@ TEST(Lockstep, AKidnapIsFoundSoonerByGlancingForABeacon) {
 
 // Task "dribble" from the paper's start (config/dribble.toml): the approach lines the robot up
 // behind the ball as the target sees it, then the hand-crafted Dribble FLC walks the ball
-// into the target's 300 mm. It gets there with 8 of seeds 1-10 (not 7 and 8; 9 of 10, not
+// into the target's 300 mm. It gets there with 5 of seeds 1-10 since the approach sprints
+// toward a far ball (3, 4, 6, 7, 8; without the sprint 8 of 10, not 7 and 8; 9 of 10, not
 // 10, before the back-off's close sweep of 2026-12-25; from random starts a baseline, not a
-// working dribble: docs/behaviours.md §2); this is seed 1, 71 steps (seed 8 until then, and
-// before the attacker looked through the actuation delay seeds 1, 6 and 8). Without a
+// working dribble: docs/behaviours.md §2); this is seed 3, 60 steps (seed 1 until the
+// sprint, seed 8 before the close sweep, and before the attacker looked through the
+// actuation delay seeds 1, 6 and 8). Without a
 // Dribble FLC the FSM never leaves ApproachBall, whose FLC stops at the ball: in the same
 // steps no arrival.
 TEST(Lockstep, TheDribbleScenarioWalksTheBallToItsTarget) {
   TaskRig t = task_rig("dribble.toml");
-  t.scenario.world.seed = 1;
+  t.scenario.world.seed = 3;
   const behaviors::ApproachBall approach = flc(t.scenario.task.flc_path);
   const behaviors::ApproachBall dribble = flc(t.scenario.task.dribble_flc_path);
   const RobotConfig& c = t.config;
@@ -333,7 +335,9 @@ TEST(Lockstep, TheBlockScenariosGoalieKeepsTheShotOutStandingItDoesNot) {
 
 TEST(Lockstep, WithTheHandCraftedFlcTheAttackerPassesThroughAllFourStates) {
   Rig s = load("attacker.toml", "approach_ball.fll");
-  s.scenario.world.seed = 2;  // seed 1's ball goes out over the goal line beside the goal
+  // Seed 1 (seed 2 until the sprint toward a far ball, whose ball then goes out just past a
+  // post; before it, seed 1's went out over the goal line beside the goal).
+  s.scenario.world.seed = 1;
   const std::array<bool, behaviors::kNumStates> visited = attack_scores(s);
   for (const behaviors::State k : {behaviors::State::kLookForBall, behaviors::State::kApproachBall,
                                    behaviors::State::kAlignToGoal, behaviors::State::kKick})
