@@ -283,7 +283,7 @@ gait::StepCommand TeamPlayer::go_to(const Attacker& a, const Pose& pose, double 
     return bearing > 0 ? C::kTurnLeft : C::kTurnRight;
   if (std::fabs(bearing) > p_.arc_to_place_deg * kDeg)
     return bearing > 0 ? C::kLeftForward : C::kRightForward;
-  return C::kMoveForward;
+  return p_.sprint_to_place_m > 0 && d > p_.sprint_to_place_m ? C::kSprint : C::kMoveForward;
 }
 
 bool lane_blocked(const LocalMap& map, int8_t team, double x_m, double y_m,

@@ -97,6 +97,7 @@ MatchLoad parse_match(const std::string& text, const std::string& source,
         .boolean("pass", t.pass)
         .number("goalie_search_mm", t.goalie_search_m, 0, 3000, "mm", 1e-3)
         .number("goalie_search_s", t.goalie_search_s, 0, 60, "s")
+        .number("sprint_to_place_mm", t.sprint_to_place_m, 0, 10000, "mm", 1e-3)
         .path("goalie_block_flc", block_path, base_dir)
         .path("robot_config", robot_path, base_dir);
   };
@@ -291,6 +292,7 @@ PlayerSetup player_setup(const MatchSpec& spec, const runtime::RobotConfig& base
   tp.pass = t.pass;
   tp.goalie_search_m = t.goalie_search_m;
   tp.goalie_search_s = t.goalie_search_s;
+  tp.sprint_to_place_m = t.sprint_to_place_m;
   tp.send_every_s = spec.radio.send_every_s;
   tp.field_length_m = f.length_m;
   tp.field_width_m = f.width_m;

@@ -174,6 +174,25 @@ TEST(TeamPlayer, HeardMatesDecideTheRolesAndSilenceEndsIt) {
   EXPECT_EQ(t.role_switches(), 1);
 }
 
+// A robot walking straight to a place further than sprint_to_place_m sprints; with the key
+// at 0 (the default) or the place near, it walks MF.
+TEST(TeamPlayer, AFarPlaceStraightAheadIsSprintedToWhenAsked) {
+  for (const double sprint_m : {1.0, 0.0, 6.0}) {
+    SCOPED_TRACE(testing::Message() << "sprint to a place beyond " << sprint_m << " m");
+    Attacker a(AttackerParams{}, hand_flc());
+    a.restart(1.5, 0, M_PI, 0);  // facing its own goal, far from the defender's place
+    TeamParams p;
+    p.number = 3;  // alone: the defender, its place before its goal
+    p.sprint_to_place_m = sprint_m;
+    TeamPlayer t(p);
+    const gait::StepCommand c = t.decide(a, gait::StepCommand::kStop, 0);
+    ASSERT_EQ(t.role(), Role::kDefender);
+    EXPECT_EQ(t.intention(), Intention::kPosition);
+    EXPECT_EQ(c, sprint_m > 0 && sprint_m < 3 ? gait::StepCommand::kSprint
+                                              : gait::StepCommand::kMoveForward);
+  }
+}
+
 // On the way to a place the robot passes beside a ball that lies in its path, on the side
 // away from the ball, and keeps its line when the ball is off it, beyond the place, behind
 // it, old or avoidance is off.

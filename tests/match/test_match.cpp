@@ -91,6 +91,11 @@ TEST(MatchFile, TheShippedOneReadsAndBadOnesAreNamed) {
   EXPECT_DOUBLE_EQ(player_setup(*search.match, {}, kRed, 1).team_params.goalie_search_m, 1.0);
   EXPECT_DOUBLE_EQ(player_setup(*search.match, {}, kRed, 1).team_params.goalie_search_s, 6.0);
   EXPECT_DOUBLE_EQ(player_setup(*search.match, {}, kBlue, 1).team_params.goalie_search_m, 0.0);
+  const MatchLoad sprint = parse(head + "[red]\nsprint_to_place_mm = 1500\n");
+  ASSERT_TRUE(sprint.match) << (sprint.errors.empty() ? "" : sprint.errors[0]);
+  EXPECT_DOUBLE_EQ(player_setup(*sprint.match, {}, kRed, 2).team_params.sprint_to_place_m, 1.5);
+  EXPECT_DOUBLE_EQ(player_setup(*sprint.match, {}, kBlue, 2).team_params.sprint_to_place_m, 0.0);
+  EXPECT_DOUBLE_EQ(player_setup(*ok.match, {}, kRed, 2).team_params.sprint_to_place_m, 0.0);
   EXPECT_TRUE(has(parse(head + "[red]\ngoalie_search_mm = -1\n"), "red.goalie_search_mm"));
 }
 

@@ -86,6 +86,9 @@ struct TeamParams {
   // out of the head's reach. 0: it stands.
   double goalie_search_m = 0;
   double goalie_search_s = 10;
+  // > 0: a robot walking straight to its place further than this sprints (SPRINT, the
+  // gait's sprint_m_s) instead of MF. 0: MF.
+  double sprint_to_place_m = 0;
   double turn_to_place_deg = 35, arc_to_place_deg = 12, face_ball_deg = 25;
   // On the way to its place a robot walks round the ball when it lies in its path (within
   // this much of the straight line, nearer than the place and than avoid_within_m): it passes

@@ -49,6 +49,7 @@ struct TeamSpec {
   bool pass = behaviors::TeamParams{}.pass;  // the attacker passes to a mate ahead of the ball
   double goalie_search_m = behaviors::TeamParams{}.goalie_search_m;  // 0: the goalie stands
   double goalie_search_s = behaviors::TeamParams{}.goalie_search_s;
+  double sprint_to_place_m = behaviors::TeamParams{}.sprint_to_place_m;  // 0: MF to a place
   // The Block FLC the team's goalie plays while a shot comes at it (goalie_block_flc, read
   // and checked with the file; none: the goalie keeps to its place).
   std::optional<behaviors::ApproachBall> goalie_block;
