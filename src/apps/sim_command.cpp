@@ -21,12 +21,12 @@
 namespace quadfuzz::apps {
 namespace {
 
-// A walking command's code: the nine and SPRINT (the kicks are no walk to hold).
+// A walking command's code: any but the kicks (no walk to hold).
 int command_code(const std::string& name) {
-  for (int c = 0; c < gait::kNumStepCommands; ++c)
-    if (name == gait::to_string(static_cast<gait::StepCommand>(c))) return c;
-  if (name == gait::to_string(gait::StepCommand::kSprint))
-    return static_cast<int>(gait::StepCommand::kSprint);
+  for (int c = 0; c < gait::kNumCommands; ++c)
+    if (!gait::is_kick(static_cast<gait::StepCommand>(c)) &&
+        name == gait::to_string(static_cast<gait::StepCommand>(c)))
+      return c;
   return -1;
 }
 

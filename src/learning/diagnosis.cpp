@@ -10,7 +10,8 @@ using gait::StepCommand;
 
 // The command that undoes c (turns, arcs and side steps; forward and backward).
 StepCommand opposite(StepCommand c) noexcept {
-  if (c == StepCommand::kMoveForward || c == StepCommand::kSprint) return StepCommand::kBackward;
+  c = gait::walks_as(c);
+  if (c == StepCommand::kMoveForward) return StepCommand::kBackward;
   if (c == StepCommand::kBackward) return StepCommand::kMoveForward;
   if (c == StepCommand::kStop || gait::is_kick(c)) return StepCommand::kStop;
   return gait::mirror(c);  // the turns, arcs and side steps: the other way
@@ -65,8 +66,8 @@ Diagnosis diagnose(const runtime::RunResult& run, const scenario::Scenario& sc) 
   for (size_t i = 0; i < run.samples.size(); ++i) {
     const runtime::StepSample& s = run.samples[i];
     ++d.steps_in_state[static_cast<size_t>(s.state)];
-    const StepCommand c = s.command == StepCommand::kSprint ? StepCommand::kMoveForward : s.command;
-    if (gait::is_walk(c)) ++d.commands[static_cast<size_t>(c)];  // SPRINT counted as MF
+    const StepCommand c = gait::walks_as(s.command);  // SPRINT counted as MF
+    if (gait::is_walk(c)) ++d.commands[static_cast<size_t>(c)];
     const runtime::FinalState st = state_at(s, sc.world.field);
     d.closest_m = std::min(d.closest_m, st.dist_m);
     d.steps_in_success += runtime::in_success_region(task, st);

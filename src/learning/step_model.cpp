@@ -13,7 +13,7 @@ namespace {
 // The model knows the nine walking commands: SPRINT steps as MF (its speed is not in the
 // model), anything else as STOP.
 size_t index(gait::StepCommand c) {
-  if (c == gait::StepCommand::kSprint) c = gait::StepCommand::kMoveForward;
+  c = gait::walks_as(c);
   if (!gait::is_walk(c)) c = gait::StepCommand::kStop;
   return static_cast<size_t>(c);
 }

@@ -39,6 +39,9 @@ TEST(StepCommands, TheSprintIsMfAtTheSprintSpeed) {
   EXPECT_EQ(mirror(StepCommand::kSprint), StepCommand::kSprint);
   EXPECT_TRUE(is_valid(StepCommand::kSprint));
   EXPECT_FALSE(is_walk(StepCommand::kSprint));  // not among the FLCs' nine
+  EXPECT_EQ(walks_as(StepCommand::kSprint),
+            StepCommand::kMoveForward);  // where only they are known
+  EXPECT_EQ(walks_as(StepCommand::kSideLeft), StepCommand::kSideLeft);
   const BodyVelocity s = command_velocity(p, StepCommand::kSprint);
   EXPECT_DOUBLE_EQ(s.vx_m_s, p.sprint_m_s);
   EXPECT_GT(s.vx_m_s, command_velocity(p, StepCommand::kMoveForward).vx_m_s);

@@ -66,6 +66,11 @@ constexpr bool is_walk(StepCommand c) {
 constexpr bool is_kick(StepCommand c) {
   return c == StepCommand::kKickLeft || c == StepCommand::kKickRight;
 }
+/// The walking command c walks as: SPRINT as MF (at another speed), every other as itself.
+/// Where only the nine walking commands are known (the step model, the runs' command counts).
+constexpr StepCommand walks_as(StepCommand c) {
+  return c == StepCommand::kSprint ? StepCommand::kMoveForward : c;
+}
 /// The command of the mirror image (left and right swapped: LF/RF, LT/RT, the side steps,
 /// the kicks); the others as they are.
 constexpr StepCommand mirror(StepCommand c) {
